@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(TrajLab VERSION 0.1.0 LANGUAGES CXX)
+
+# --- Language and output layout ---
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+# --- Dependencies: all from Debian 12 packages (trajlab.sh installs them) ---
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
+find_package(QCustomPlotQt6 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# Warnings for our own code only (imported targets are SYSTEM includes).
+add_library(trajlab_warnings INTERFACE)
+target_compile_options(trajlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# Where the built-in resources (scenarios, models) live.
+set(TRAJLAB_RESOURCE_DIR ${PROJECT_SOURCE_DIR}/resources)
+
+add_subdirectory(core)
+add_subdirectory(ui)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

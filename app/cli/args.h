@@ -1,0 +1,38 @@
+#pragma once
+// Command-line arguments of one trajlab-cli subcommand: positionals, options with values, flags,
+// and the repeatable --set key.path=value. Bad usage throws UsageError (exit status 2).
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace trajlab::cli {
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct OptionSpec {
+  std::set<std::string> withValue;  // "--out", "--method", …
+  std::set<std::string> flags;      // "--json", "--paper", …
+};
+
+struct Args {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> values;
+  std::set<std::string> flags;
+  std::vector<std::string> sets;  // --set overrides, in order
+  bool help = false;
+
+  bool has(const std::string& option) const { return values.count(option) || flags.count(option); }
+  std::string value(const std::string& option, const std::string& fallback = "") const;
+  int intValue(const std::string& option, int fallback) const;  // UsageError if not an integer
+};
+
+// Parses argv[first…]; "--opt=value" and "--opt value" both work. --set and --help are always known.
+Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec);
+
+}  // namespace trajlab::cli

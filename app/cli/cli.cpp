@@ -1,0 +1,63 @@
+#include "cli/cli.h"
+
+#include "cli/command.h"
+#include "common/error.h"
+#include "scenario/scenario_file.h"
+
+namespace trajlab::cli {
+
+namespace {
+
+void overview(std::ostream& out) {
+  out << "usage: trajlab-cli COMMAND [ARGS] [--set key.path=value]...\n\n"
+         "TrajLab's command line: the same core as the GUI.\n\ncommands:\n";
+  for (const Command& c : commands()) out << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << "\n";
+  out << "\n'trajlab-cli COMMAND --help' explains one command.\n"
+         "Exit status: 0 ok, 1 bad input, 2 usage error.\n";
+}
+
+}  // namespace
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {knotsCommand(), validateCommand()};
+  return list;
+}
+
+Scenario scenarioArgument(const Args& args) {
+  if (args.positional.empty()) throw UsageError("missing SCENARIO file");
+  if (args.positional.size() > 1) throw UsageError("unexpected argument " + args.positional[1]);
+  return loadScenario(args.positional[0], args.sets);
+}
+
+int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+  if (argv.empty()) {
+    overview(err);
+    return kUsage;
+  }
+  if (argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
+    overview(out);
+    return kOk;
+  }
+  for (const Command& command : commands()) {
+    if (command.name != argv[0]) continue;
+    try {
+      const Args args = parseArgs({argv.begin() + 1, argv.end()}, command.options);
+      if (args.help) {
+        out << command.usage;
+        return kOk;
+      }
+      return command.run(args, out, err);
+    } catch (const UsageError& e) {
+      err << "trajlab-cli " << command.name << ": " << e.what() << "\n\n" << command.usage;
+      return kUsage;
+    } catch (const Error& e) {
+      err << e.what() << "\n";
+      return kBadInput;
+    }
+  }
+  err << "trajlab-cli: unknown command '" << argv[0] << "'\n\n";
+  overview(err);
+  return kUsage;
+}
+
+}  // namespace trajlab::cli

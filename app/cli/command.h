@@ -1,0 +1,32 @@
+#pragma once
+// One trajlab-cli subcommand: its name, usage text, options, and what it does.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "cli/args.h"
+#include "scenario/scenario.h"
+
+namespace trajlab::cli {
+
+struct Command {
+  std::string name;
+  std::string summary;  // one line for the overview
+  std::string usage;    // the full --help text
+  OptionSpec options;
+  int (*run)(const Args& args, std::ostream& out, std::ostream& err);
+};
+
+// The subcommands, in the order --help lists them.
+const std::vector<Command>& commands();
+
+// The scenario named by the first positional argument, with the --set overrides applied.
+// Throws UsageError when no file is given, ScenarioError when it is bad.
+Scenario scenarioArgument(const Args& args);
+
+// The individual commands (each in its own file).
+Command knotsCommand();
+Command validateCommand();
+
+}  // namespace trajlab::cli

@@ -1,0 +1,25 @@
+#pragma once
+// A plain-text table with a header row and right-aligned columns, as the CLI prints them.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace trajlab::cli {
+
+class Table {
+ public:
+  explicit Table(std::vector<std::string> header) : header_(std::move(header)) {}
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  // The first column is left-aligned (names), the others right-aligned (numbers).
+  void print(std::ostream& out) const;
+
+ private:
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// printf-style number formatting: num(3.14159, 3) == "3.142".
+std::string num(double value, int decimals);
+
+}  // namespace trajlab::cli

@@ -1,0 +1,19 @@
+# trajlab_core: everything that computes. C++ and Eigen only, no Qt.
+add_library(trajlab_core STATIC)
+target_include_directories(trajlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trajlab_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)
+target_compile_definitions(trajlab_core PUBLIC
+  TRAJLAB_RESOURCE_DIR="${TRAJLAB_RESOURCE_DIR}")
+
+# One folder per concept; each adds its own sources.
+add_subdirectory(common)
+add_subdirectory(robot)
+add_subdirectory(path)
+add_subdirectory(knots)
+add_subdirectory(scenario)
+add_subdirectory(plan)
+add_subdirectory(eval)
+add_subdirectory(metrics)
+add_subdirectory(pipeline)

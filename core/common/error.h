@@ -1,0 +1,18 @@
+#pragma once
+// The one error type of TrajLab's core: every bad input ends here, with a message that names the
+// thing, the value and the rule it breaks. Tests check these messages exactly.
+
+#include <stdexcept>
+#include <string>
+
+namespace trajlab {
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+// Formats a double with up to 6 significant digits for messages ("0.5", "1e-07").
+std::string fmt(double value);
+
+}  // namespace trajlab

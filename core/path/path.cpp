@@ -1,0 +1,161 @@
+#include "path/path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+
+namespace trajlab {
+
+Path Path::polyline(std::vector<Vec2> points) {
+  // Validate: enough points, all finite, no zero-length segment.
+  if (points.size() < 2)
+    throw Error("path.points has " + std::to_string(points.size()) +
+                " point(s): a polyline needs at least 2");
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite())
+      throw Error("path.points[" + std::to_string(i) + "] is not a finite point");
+    if (i > 0 && points[i] == points[i - 1])
+      throw Error("path.points[" + std::to_string(i) + "] = (" + fmt(points[i].x()) + ", " +
+                  fmt(points[i].y()) + ") repeats the previous point: segments must have length");
+  }
+  Path path;
+  path.kind_ = Kind::Polyline;
+  path.vertices_ = std::move(points);
+  path.buildPolyline();
+  return path;
+}
+
+Path Path::arc(const Vec2& center, double radius, double startAngle, double endAngle, bool ccw) {
+  if (!(radius > 0)) throw Error("path.radius = " + fmt(radius) + " must be positive [m]");
+  if (!center.allFinite() || !std::isfinite(startAngle) || !std::isfinite(endAngle))
+    throw Error("path: arc centre and angles must be finite");
+  // Sweep modulo one turn, into (0, 2π]: equal start and end angles mean a full circle.
+  double sweep = ccw ? endAngle - startAngle : startAngle - endAngle;
+  sweep = std::fmod(sweep, 2 * kPi);
+  if (sweep <= 0) sweep += 2 * kPi;
+  Path path;
+  path.kind_ = Kind::Arc;
+  path.center_ = center;
+  path.radius_ = radius;
+  path.start_ = startAngle;
+  path.sweep_ = ccw ? sweep : -sweep;
+  path.length_ = radius * sweep;
+  return path;
+}
+
+Path Path::freehand(const std::vector<Vec2>& raw, double smoothing) {
+  if (!(smoothing >= 0) || !std::isfinite(smoothing))
+    throw Error("path.smoothing = " + fmt(smoothing) + " must be at least 0 [m]");
+  // Drop repeated points (a mouse reports the same pixel many times).
+  std::vector<Vec2> points;
+  for (const Vec2& p : raw)
+    if (points.empty() || p != points.back()) points.push_back(p);
+  const Path stroke = polyline(points);
+
+  // Resample evenly by arc length.
+  const int n = std::max(1, static_cast<int>(std::ceil(stroke.length() / kFreehandSpacing)));
+  std::vector<Vec2> even = stroke.sampled(n);
+
+  // Gaussian smoothing over arc length with a window symmetric about each point, so the ends stay.
+  std::vector<Vec2> smooth = even;
+  const double h = stroke.length() / n;
+  if (smoothing > 0) {
+    const int reach = static_cast<int>(std::ceil(3 * smoothing / h));
+    for (int i = 1; i < n; ++i) {
+      const int w = std::min({reach, i, n - i});
+      Vec2 sum = Vec2::Zero();
+      double weights = 0;
+      for (int k = -w; k <= w; ++k) {
+        const double d = k * h / smoothing;
+        const double weight = std::exp(-0.5 * d * d);
+        sum += weight * even[i + k];
+        weights += weight;
+      }
+      smooth[i] = sum / weights;
+    }
+  }
+  Path path = polyline(std::move(smooth));
+  path.kind_ = Kind::Freehand;
+  return path;
+}
+
+void Path::buildPolyline() {
+  cumulative_.assign(1, 0.0);
+  for (size_t i = 1; i < vertices_.size(); ++i)
+    cumulative_.push_back(cumulative_.back() + (vertices_[i] - vertices_[i - 1]).norm());
+  length_ = cumulative_.back();
+}
+
+int Path::segmentAt(double s) const {
+  const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+  const int i = static_cast<int>(it - cumulative_.begin()) - 1;
+  return std::clamp(i, 0, static_cast<int>(vertices_.size()) - 2);
+}
+
+Vec2 Path::pointAt(double s) const {
+  s = std::clamp(s, 0.0, length_);
+  if (kind_ == Kind::Arc) {
+    const double a = start_ + sweep_ * (s / length_);
+    return center_ + radius_ * Vec2(std::cos(a), std::sin(a));
+  }
+  const int i = segmentAt(s);
+  const double seg = cumulative_[i + 1] - cumulative_[i];
+  const double u = (s - cumulative_[i]) / seg;
+  if (u >= 1) return vertices_[i + 1];
+  return vertices_[i] + u * (vertices_[i + 1] - vertices_[i]);
+}
+
+Vec2 Path::tangentAt(double s) const {
+  s = std::clamp(s, 0.0, length_);
+  if (kind_ == Kind::Arc) {
+    const double a = start_ + sweep_ * (s / length_);
+    const double dir = sweep_ > 0 ? 1.0 : -1.0;
+    return dir * Vec2(-std::sin(a), std::cos(a));
+  }
+  const int i = segmentAt(s);
+  return (vertices_[i + 1] - vertices_[i]).normalized();
+}
+
+Path::Nearest Path::nearest(const Vec2& p) const {
+  Nearest best;
+  if (kind_ == Kind::Arc) {
+    // Angle of p along the sweep, clamped into the arc.
+    const Vec2 d = p - center_;
+    double a = std::atan2(d.y(), d.x()) - start_;
+    const double dir = sweep_ > 0 ? 1.0 : -1.0;
+    a = std::fmod(dir * a, 2 * kPi);
+    if (a < 0) a += 2 * kPi;
+    const double span = std::abs(sweep_);
+    if (a > span) a = (a - span < 2 * kPi - a) ? span : 0.0;  // past the end: the closer end
+    best.s = radius_ * a;
+    best.point = pointAt(best.s);
+    best.distance = (p - best.point).norm();
+    return best;
+  }
+  // Polyline: project on every segment, keep the closest.
+  best.distance = INFINITY;
+  for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
+    const Vec2 a = vertices_[i], ab = vertices_[i + 1] - a;
+    const double len2 = ab.squaredNorm();
+    const double u = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+    const Vec2 q = a + u * ab;
+    const double dist = (p - q).norm();
+    if (dist < best.distance) {
+      best.distance = dist;
+      best.point = q;
+      best.s = cumulative_[i] + u * std::sqrt(len2);
+    }
+  }
+  return best;
+}
+
+std::vector<Vec2> Path::sampled(int n) const {
+  std::vector<Vec2> points;
+  points.reserve(n + 1);
+  for (int k = 0; k <= n; ++k) points.push_back(pointAt(length_ * k / n));
+  return points;
+}
+
+}  // namespace trajlab

@@ -1,0 +1,128 @@
+#include "robot/scara.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace trajlab {
+
+namespace {
+
+std::string pointText(const Vec2& p) {
+  return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ") m";
+}
+
+std::string limitText(const JointLimit& limit) {
+  return "[" + fmt(radToDeg(limit.lo)) + ", " + fmt(radToDeg(limit.hi)) + "] deg";
+}
+
+}  // namespace
+
+Scara::Scara(const ScaraParams& params) : params_(params) {
+  // Reject a robot that cannot exist before anything is computed with it.
+  if (!(params.l1 > 0)) throw Error("robot.l1 = " + fmt(params.l1) + " must be positive [m]");
+  if (!(params.l2 > 0)) throw Error("robot.l2 = " + fmt(params.l2) + " must be positive [m]");
+  if (params.elbow != 1 && params.elbow != -1)
+    throw Error("robot.elbow = " + std::to_string(params.elbow) + " must be 1 or -1");
+  for (int j = 0; j < 2; ++j) {
+    const JointLimit& lim = params.limits[j];
+    if (!(lim.lo <= lim.hi))
+      throw Error("robot.joint_limits_deg[" + std::to_string(j) + "] = " + limitText(lim) +
+                  ": the lower limit must not exceed the upper one");
+  }
+}
+
+double Scara::innerRadius() const { return std::abs(params_.l1 - params_.l2); }
+double Scara::outerRadius() const { return params_.l1 + params_.l2; }
+
+Vec2 Scara::forward(const Joints& q) const {
+  const double a = q[0], b = q[0] + q[1];
+  return {params_.l1 * std::cos(a) + params_.l2 * std::cos(b),
+          params_.l1 * std::sin(a) + params_.l2 * std::sin(b)};
+}
+
+bool Scara::solve(const Vec2& p, double nearTheta1, Joints& q, std::string& reason) const {
+  const double l1 = params_.l1, l2 = params_.l2;
+  const double r = p.norm();
+
+  // Radial reach: the annulus |l1 − l2| ≤ r ≤ l1 + l2 (with a little rounding slack).
+  const double slack = 1e-12 * (l1 + l2);
+  if (r > outerRadius() + slack || r < innerRadius() - slack) {
+    reason = "point " + pointText(p) + " is at radius " + fmt(r) + " m, outside the reachable " +
+             "annulus " + fmt(innerRadius()) + " m ≤ r ≤ " + fmt(outerRadius()) + " m";
+    return false;
+  }
+
+  // Elbow angle on the chosen branch, from the law of cosines.
+  double c2 = (r * r - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+  c2 = std::clamp(c2, -1.0, 1.0);
+  const double theta2 = params_.elbow * std::acos(c2);
+  const JointLimit& lim2 = params_.limits[1];
+  if (theta2 < lim2.lo || theta2 > lim2.hi) {
+    reason = "point " + pointText(p) + " needs θ2 = " + fmt(radToDeg(theta2)) +
+             " deg, outside the joint 2 limit " + limitText(lim2);
+    return false;
+  }
+
+  // Shoulder angle, then the 2π representative within the limit that is closest to nearTheta1.
+  double theta1 = std::atan2(p.y(), p.x()) -
+                  std::atan2(l2 * std::sin(theta2), l1 + l2 * std::cos(theta2));
+  theta1 += 2 * kPi * std::round((nearTheta1 - theta1) / (2 * kPi));
+  const JointLimit& lim1 = params_.limits[0];
+  if (theta1 < lim1.lo || theta1 > lim1.hi) {
+    // The closest turn is outside the limit: try the neighbouring turns.
+    const double up = theta1 + 2 * kPi, down = theta1 - 2 * kPi;
+    const bool upOk = up >= lim1.lo && up <= lim1.hi;
+    const bool downOk = down >= lim1.lo && down <= lim1.hi;
+    if (!upOk && !downOk) {
+      reason = "point " + pointText(p) + " needs θ1 = " + fmt(radToDeg(theta1)) +
+               " deg, outside the joint 1 limit " + limitText(lim1);
+      return false;
+    }
+    theta1 = (upOk && (!downOk || std::abs(up - nearTheta1) < std::abs(down - nearTheta1))) ? up
+                                                                                              : down;
+  }
+  q = {theta1, theta2};
+  return true;
+}
+
+Joints Scara::inverse(const Vec2& p, double nearTheta1) const {
+  Joints q;
+  std::string reason;
+  if (!solve(p, nearTheta1, q, reason)) throw Error(reason);
+  return q;
+}
+
+std::string Scara::unreachableReason(const Vec2& p) const {
+  Joints q;
+  std::string reason;
+  solve(p, 0.0, q, reason);
+  return reason;
+}
+
+Eigen::Matrix2d Scara::jacobian(const Joints& q) const {
+  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
+  const double s12 = std::sin(q[0] + q[1]), c12 = std::cos(q[0] + q[1]);
+  Eigen::Matrix2d j;
+  j << -params_.l1 * s1 - params_.l2 * s12, -params_.l2 * s12,  //
+      params_.l1 * c1 + params_.l2 * c12, params_.l2 * c12;
+  return j;
+}
+
+double Scara::manipulability(const Joints& q) const {
+  return params_.l1 * params_.l2 * std::abs(std::sin(q[1]));
+}
+
+std::vector<Joints> Scara::inverseAlong(const std::vector<Vec2>& points) const {
+  std::vector<Joints> q;
+  q.reserve(points.size());
+  double near = 0.0;
+  for (const Vec2& p : points) {
+    q.push_back(inverse(p, near));
+    near = q.back()[0];
+  }
+  return q;
+}
+
+}  // namespace trajlab

@@ -1,0 +1,380 @@
+#include "scenario/scenario_file.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+
+#include "common/file_io.h"
+#include "knots/knot_set.h"
+#include "path/path.h"
+
+namespace trajlab {
+
+using json = nlohmann::ordered_json;
+
+namespace {
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const auto& line : lines) text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+
+// Short text of a JSON value for messages.
+std::string shown(const json& value) {
+  std::string text = value.dump();
+  return text.size() > 60 ? text.substr(0, 57) + "..." : text;
+}
+
+// Reads the JSON tree into a Scenario, recording every problem with its JSON path.
+class Reader {
+ public:
+  explicit Reader(std::vector<std::string>& problems) : problems_(problems) {}
+
+  void problem(const std::string& where, const json& value, const std::string& rule) {
+    problems_.push_back(where + " = " + shown(value) + ": " + rule);
+  }
+  void missing(const std::string& where) { problems_.push_back(where + " is missing"); }
+
+  // An object whose keys must all be known.
+  bool object(const json& j, const std::string& where, const std::set<std::string>& known) {
+    if (!j.is_object()) {
+      problem(where, j, "must be an object");
+      return false;
+    }
+    for (const auto& [key, value] : j.items()) {
+      if (!known.count(key)) {
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        problems_.push_back(join(where, key) + ": unknown key (known: " + list + ")");
+      }
+    }
+    return true;
+  }
+
+  static std::string join(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+  }
+
+  void number(const json& obj, const std::string& key, const std::string& where, double& out) {
+    if (!obj.contains(key)) return;
+    const json& v = obj[key];
+    if (!v.is_number()) return problem(join(where, key), v, "must be a number");
+    out = v.get<double>();
+  }
+  void integer(const json& obj, const std::string& key, const std::string& where, int& out) {
+    if (!obj.contains(key)) return;
+    const json& v = obj[key];
+    if (!v.is_number_integer()) return problem(join(where, key), v, "must be an integer");
+    out = v.get<int>();
+  }
+  void boolean(const json& obj, const std::string& key, const std::string& where, bool& out) {
+    if (!obj.contains(key)) return;
+    const json& v = obj[key];
+    if (!v.is_boolean()) return problem(join(where, key), v, "must be true or false");
+    out = v.get<bool>();
+  }
+  void text(const json& obj, const std::string& key, const std::string& where, std::string& out) {
+    if (!obj.contains(key)) return;
+    const json& v = obj[key];
+    if (!v.is_string()) return problem(join(where, key), v, "must be a string");
+    out = v.get<std::string>();
+  }
+  bool point(const json& v, const std::string& where, Vec2& out) {
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+      problem(where, v, "must be a point [x, y] of two numbers [m]");
+      return false;
+    }
+    out = {v[0].get<double>(), v[1].get<double>()};
+    return true;
+  }
+  // One of a fixed set of names; returns the index or −1.
+  int choice(const json& obj, const std::string& key, const std::string& where,
+             const std::vector<std::string>& names) {
+    const std::string at = join(where, key);
+    if (!obj.contains(key)) return -1;
+    const json& v = obj[key];
+    for (size_t i = 0; i < names.size(); ++i)
+      if (v.is_string() && v.get<std::string>() == names[i]) return static_cast<int>(i);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "\"" : ", \"") + n + "\"";
+    problem(at, v, "must be one of " + list);
+    return -2;
+  }
+
+  void robot(const json& j, RobotSpec& r) {
+    if (!object(j, "robot", {"l1", "l2", "elbow", "joint_limits_deg"})) return;
+    number(j, "l1", "robot", r.l1);
+    number(j, "l2", "robot", r.l2);
+    integer(j, "elbow", "robot", r.elbow);
+    if (!j.contains("joint_limits_deg")) return;
+    const json& lim = j["joint_limits_deg"];
+    const auto pair = [](const json& v) {
+      return v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
+    };
+    if (!lim.is_array() || lim.size() != 2 || !pair(lim[0]) || !pair(lim[1]))
+      return problem("robot.joint_limits_deg", lim,
+                     "must be [[lo, hi], [lo, hi]] in degrees for θ1 and θ2");
+    for (int i = 0; i < 2; ++i)
+      for (int k = 0; k < 2; ++k) r.jointLimitsDeg[i][k] = lim[i][k].get<double>();
+  }
+
+  void path(const json& j, PathSpec& p) {
+    if (!j.is_object()) return problem("path", j, "must be an object");
+    const int type = choice(j, "type", "path", {"polyline", "arc", "freehand"});
+    if (type == -1) return missing("path.type");
+    if (type < 0) return;
+    p.type = static_cast<PathSpec::Type>(type);
+    if (p.type == PathSpec::Type::Arc) {
+      object(j, "path", {"type", "center", "radius", "start_deg", "end_deg", "ccw"});
+      for (const char* key : {"center", "radius", "start_deg", "end_deg"})
+        if (!j.contains(key)) missing(std::string("path.") + key);
+      if (j.contains("center")) point(j["center"], "path.center", p.center);
+      number(j, "radius", "path", p.radius);
+      number(j, "start_deg", "path", p.startDeg);
+      number(j, "end_deg", "path", p.endDeg);
+      boolean(j, "ccw", "path", p.ccw);
+      return;
+    }
+    if (p.type == PathSpec::Type::Freehand) {
+      object(j, "path", {"type", "points", "smoothing"});
+      number(j, "smoothing", "path", p.smoothing);
+    } else {
+      object(j, "path", {"type", "points"});
+    }
+    if (!j.contains("points")) return missing("path.points");
+    const json& pts = j["points"];
+    if (!pts.is_array()) return problem("path.points", pts, "must be an array of [x, y] points");
+    p.points.clear();
+    for (size_t i = 0; i < pts.size(); ++i) {
+      Vec2 v;
+      if (point(pts[i], "path.points[" + std::to_string(i) + "]", v)) p.points.push_back(v);
+    }
+  }
+
+  void knots(const json& j, KnotSpec& k) {
+    if (!object(j, "knots", {"mode", "segments", "s"})) return;
+    const int mode = choice(j, "mode", "knots", {"segments", "vertices"});
+    if (mode >= 0) k.mode = static_cast<KnotSpec::Mode>(mode);
+    integer(j, "segments", "knots", k.segments);
+    number(j, "s", "knots", k.s);
+  }
+
+  void timing(const json& j, TimingSpec& t) {
+    if (!object(j, "timing", {"mode", "speed", "duration", "segment_time"})) return;
+    const int mode = choice(j, "mode", "timing", {"speed", "duration", "equal"});
+    if (mode >= 0) t.mode = static_cast<TimingSpec::Mode>(mode);
+    number(j, "speed", "timing", t.speed);
+    number(j, "duration", "timing", t.duration);
+    number(j, "segment_time", "timing", t.segmentTime);
+  }
+
+  void planner(const json& j, PlannerSettings& p) {
+    if (!object(j, "planner", {"method", "blend_ratio", "alpha", "block_size"})) return;
+    std::string id;
+    text(j, "method", "planner", id);
+    if (!id.empty()) {
+      try {
+        p.method = methodFromId(id);
+      } catch (const Error& e) {
+        problems_.push_back(std::string("planner.method: ") + e.what());
+      }
+    }
+    number(j, "blend_ratio", "planner", p.blendRatio);
+    if (j.contains("alpha")) {
+      double alpha = 0;
+      number(j, "alpha", "planner", alpha);
+      p.alpha = alpha;
+    }
+    integer(j, "block_size", "planner", p.blockSize);
+  }
+
+  void scenario(const json& j, Scenario& s) {
+    if (!object(j, "", {"trajlab", "name", "robot", "path", "knots", "timing", "planner",
+                        "servo_period", "view"}))
+      return;
+    if (!j.contains("trajlab"))
+      missing("trajlab (the file format version, 1)");
+    else if (j["trajlab"] != 1)
+      problem("trajlab", j["trajlab"], "this TrajLab reads format version 1");
+    text(j, "name", "", s.name);
+    if (j.contains("robot")) robot(j["robot"], s.robot);
+    if (j.contains("path"))
+      path(j["path"], s.path);
+    else
+      missing("path");
+    if (j.contains("knots")) knots(j["knots"], s.knots);
+    if (j.contains("timing")) timing(j["timing"], s.timing);
+    if (j.contains("planner")) planner(j["planner"], s.planner);
+    number(j, "servo_period", "", s.servoPeriod);
+    if (j.contains("view")) {
+      if (j["view"].is_object())
+        s.viewJson = j["view"].dump();
+      else
+        problem("view", j["view"], "must be an object");
+    }
+  }
+
+ private:
+  std::vector<std::string>& problems_;
+};
+
+// Applies one "key.path=value" override to the JSON tree (value parsed as JSON, else a string).
+void applyOverride(json& root, const std::string& setting) {
+  const size_t eq = setting.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw Error("--set " + setting + ": expected key.path=value");
+  const std::string key = setting.substr(0, eq), valueText = setting.substr(eq + 1);
+  json value = json::parse(valueText, nullptr, false);
+  if (value.is_discarded()) value = valueText;
+
+  json* node = &root;
+  size_t start = 0;
+  while (true) {
+    const size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (part.empty()) throw Error("--set " + setting + ": empty part in key '" + key + "'");
+    const bool index = part.find_first_not_of("0123456789") == std::string::npos;
+    if (index && node->is_array()) {
+      const size_t i = std::stoul(part);
+      if (i >= node->size())
+        throw Error("--set " + setting + ": index " + part + " is past the end (size " +
+                    std::to_string(node->size()) + ")");
+      node = &(*node)[i];
+    } else if (node->is_object() || node->is_null()) {
+      node = &(*node)[part];
+    } else {
+      throw Error("--set " + setting + ": '" + key.substr(0, start ? start - 1 : 0) +
+                  "' is not an object");
+    }
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  *node = value;
+}
+
+std::vector<std::string> prefixed(const std::string& source, const std::vector<std::string>& list) {
+  std::vector<std::string> out;
+  for (const auto& line : list) out.push_back(source + ": " + line);
+  return out;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::vector<std::string> problems)
+    : Error(joined(problems)), problems_(std::move(problems)) {}
+
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& overrides) {
+  // Syntax first: a file that is not JSON has nothing more to say.
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw ScenarioError({source + ": not valid JSON: " + e.what()});
+  }
+  for (const auto& setting : overrides) {
+    try {
+      applyOverride(root, setting);
+    } catch (const Error& e) {
+      throw ScenarioError({e.what()});
+    }
+  }
+
+  // Form (types, unknown keys), then meaning (ranges, reach, planner fit).
+  Scenario scenario;
+  std::vector<std::string> problems;
+  Reader(problems).scenario(root, scenario);
+  if (problems.empty()) problems = checkScenario(scenario);
+  if (!problems.empty()) throw ScenarioError(prefixed(source, problems));
+  return scenario;
+}
+
+Scenario loadScenario(const std::string& file, const std::vector<std::string>& overrides) {
+  std::string text;
+  try {
+    text = readFile(file);
+  } catch (const Error& e) {
+    throw ScenarioError({e.what()});
+  }
+  return parseScenario(text, file, overrides);
+}
+
+std::vector<std::string> checkScenario(const Scenario& s) {
+  std::vector<std::string> problems;
+  const auto check = [&](auto&& step) {
+    try {
+      step();
+      return true;
+    } catch (const Error& e) {
+      problems.push_back(e.what());
+      return false;
+    }
+  };
+  if (!(s.servoPeriod > 0) || !std::isfinite(s.servoPeriod))
+    problems.push_back("servo_period = " + fmt(s.servoPeriod) + " must be positive [s]");
+  std::optional<Scara> robot;
+  std::optional<Path> path;
+  check([&] { robot.emplace(s.robot.params()); });
+  check([&] { path.emplace(s.path.build()); });
+  check([&] { segmentDurations({1.0}, s.timing); });
+  if (robot && path) {
+    check([&] {
+      const KnotSet knots = buildKnots(*path, s.knots, s.timing, *robot);
+      validate(s.planner, knots.segments());
+    });
+  }
+  return problems;
+}
+
+std::string scenarioToJson(const Scenario& s) {
+  json root = json::object();
+  root["trajlab"] = 1;
+  root["name"] = s.name;
+  root["robot"] = {{"l1", s.robot.l1},
+                   {"l2", s.robot.l2},
+                   {"elbow", s.robot.elbow},
+                   {"joint_limits_deg", s.robot.jointLimitsDeg}};
+  const auto pointJson = [](const Vec2& p) { return json::array({p.x(), p.y()}); };
+  json path;
+  switch (s.path.type) {
+    case PathSpec::Type::Arc:
+      path = {{"type", "arc"},         {"center", pointJson(s.path.center)},
+              {"radius", s.path.radius}, {"start_deg", s.path.startDeg},
+              {"end_deg", s.path.endDeg}, {"ccw", s.path.ccw}};
+      break;
+    case PathSpec::Type::Polyline:
+    case PathSpec::Type::Freehand: {
+      json points = json::array();
+      for (const Vec2& p : s.path.points) points.push_back(pointJson(p));
+      path = {{"type", s.path.type == PathSpec::Type::Polyline ? "polyline" : "freehand"},
+              {"points", points}};
+      if (s.path.type == PathSpec::Type::Freehand) path["smoothing"] = s.path.smoothing;
+      break;
+    }
+  }
+  root["path"] = path;
+  root["knots"] = {{"mode", s.knots.mode == KnotSpec::Mode::Segments ? "segments" : "vertices"},
+                   {"segments", s.knots.segments},
+                   {"s", s.knots.s}};
+  static const char* timingModes[] = {"speed", "duration", "equal"};
+  root["timing"] = {{"mode", timingModes[static_cast<int>(s.timing.mode)]},
+                    {"speed", s.timing.speed},
+                    {"duration", s.timing.duration},
+                    {"segment_time", s.timing.segmentTime}};
+  json planner = {{"method", std::string(methodInfo(s.planner.method).id)},
+                  {"blend_ratio", s.planner.blendRatio},
+                  {"block_size", s.planner.blockSize}};
+  if (s.planner.alpha) planner["alpha"] = *s.planner.alpha;
+  root["planner"] = planner;
+  root["servo_period"] = s.servoPeriod;
+  if (!s.viewJson.empty()) root["view"] = json::parse(s.viewJson);
+  return root.dump(2) + "\n";
+}
+
+void saveScenario(const std::string& file, const Scenario& scenario) {
+  writeFileAtomically(file, scenarioToJson(scenario));
+}
+
+}  // namespace trajlab

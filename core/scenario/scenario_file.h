@@ -1,0 +1,38 @@
+#pragma once
+// Reading and writing scenario files (JSON). Unknown keys are errors; every problem names the file,
+// the JSON path of the bad value, the value and the rule. Saving is atomic.
+
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "scenario/scenario.h"
+
+namespace trajlab {
+
+// Every problem found in a scenario, one message each.
+class ScenarioError : public Error {
+ public:
+  explicit ScenarioError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+// Parses scenario JSON text; `source` (a file name) prefixes every message. Throws ScenarioError.
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::vector<std::string>& overrides = {});
+// Reads a file; `overrides` are "key.path=value" settings applied before validation (--set).
+Scenario loadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
+
+// The file text (2-space indented JSON, doubles in shortest round-trip form).
+std::string scenarioToJson(const Scenario& scenario);
+// Atomic save: writes FILE.tmp-XXXX beside FILE, then renames. Throws Error naming the file and why.
+void saveScenario(const std::string& file, const Scenario& scenario);
+
+// Checks that go beyond the file's form: the path can be built, the knots are reachable, the
+// planner settings fit the knot count. Returns every problem found (empty: ok).
+std::vector<std::string> checkScenario(const Scenario& scenario);
+
+}  // namespace trajlab

@@ -1,0 +1,13 @@
+include(GoogleTest)
+
+# trajlab_gtest(NAME src...): a GoogleTest binary on trajlab_core, each test registered with ctest.
+function(trajlab_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE trajlab_core GTest::gtest GTest::gtest_main trajlab_warnings)
+  target_compile_definitions(${name} PRIVATE TRAJLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endfunction()
+
+# One folder per area of the code.
+add_subdirectory(foundation)
+add_subdirectory(plan)

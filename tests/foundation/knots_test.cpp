@@ -1,0 +1,140 @@
+// Knot selection and timing: end/interior = 1/s, lengths sum to the path, times add up.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "common/error.h"
+#include "knots/knot_set.h"
+#include "path/path.h"
+#include "robot/scara.h"
+#include "scenario/scenario.h"
+
+namespace trajlab {
+namespace {
+
+std::vector<double> lengthsOf(const std::vector<double>& s) {
+  std::vector<double> l;
+  for (size_t k = 1; k < s.size(); ++k) l.push_back(s[k] - s[k - 1]);
+  return l;
+}
+
+void expectEndsShorterByS(const Path& path, int n, double s) {
+  const std::vector<double> knots = knotArcLengths(path, {KnotSpec::Mode::Segments, n, s});
+  ASSERT_EQ(knots.size(), static_cast<size_t>(n + 1));
+  EXPECT_EQ(knots.front(), 0.0);
+  EXPECT_EQ(knots.back(), path.length());
+  const std::vector<double> l = lengthsOf(knots);
+  double sum = 0;
+  for (double x : l) sum += x;
+  EXPECT_NEAR(sum, path.length(), 1e-15 * n);
+  for (int i = 1; i + 1 < n; ++i) EXPECT_NEAR(l[i], l[1], 1e-14) << "interior segment " << i;
+  if (n >= 3) {
+    EXPECT_NEAR(l[1] / l.front(), s, 1e-12);
+    EXPECT_NEAR(l[1] / l.back(), s, 1e-12);
+  }
+}
+
+TEST(Knots, EndSegmentsAreSTimesShorterOnLinesArcsAndPolylines) {
+  const Path line = Path::polyline({{0.496, 0.276}, {0.496, -0.298}});
+  const Path arc = Path::arc({0.4, 0}, 0.15, -kPi / 2, kPi / 2, true);
+  const Path poly = Path::polyline({{0.3, 0.3}, {0.5, 0.3}, {0.5, -0.2}, {0.3, -0.25}});
+  for (const Path* p : {&line, &arc, &poly})
+    for (int n : {3, 4, 7, 8, 40})
+      for (double s : {1.0, 2.0, 2.97, 3.0}) expectEndsShorterByS(*p, n, s);
+}
+
+TEST(Knots, PaperExampleLengths) {
+  // L = 0.574 m, n = 8, s = 2.97: d = L / (6 + 2/2.97).
+  const Path line = Path::polyline({{0.496, 0.276}, {0.496, -0.298}});
+  const std::vector<double> l = lengthsOf(knotArcLengths(line, {KnotSpec::Mode::Segments, 8, 2.97}));
+  const double d = 0.574 / (6 + 2 / 2.97);
+  EXPECT_NEAR(l[1], d, 1e-15);
+  EXPECT_NEAR(l[0], d / 2.97, 1e-15);
+  EXPECT_NEAR(l[0] / 0.181, 0.160, 5e-4);  // the end segments last 0.160 s at 0.181 m/s
+}
+
+TEST(Knots, OneAndTwoSegments) {
+  const Path line = Path::polyline({{0, 0}, {1, 0}});
+  EXPECT_EQ(knotArcLengths(line, {KnotSpec::Mode::Segments, 1, 3}), (std::vector<double>{0, 1}));
+  EXPECT_EQ(knotArcLengths(line, {KnotSpec::Mode::Segments, 2, 3}), (std::vector<double>{0, 0.5, 1}));
+}
+
+TEST(Knots, VerticesModeUsesThePolylinesOwnPoints) {
+  const Path poly = Path::polyline({{0, 0}, {3, 0}, {3, 4}});
+  EXPECT_EQ(knotArcLengths(poly, {KnotSpec::Mode::Vertices, 0, 1}), (std::vector<double>{0, 3, 7}));
+  try {
+    knotArcLengths(Path::arc({0, 0}, 1, 0, 1, true), {KnotSpec::Mode::Vertices, 0, 1});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "knots.mode = \"vertices\" needs a polyline path, the path is an arc");
+  }
+}
+
+TEST(Knots, BadKnotSpecsAreRejected) {
+  const Path line = Path::polyline({{0, 0}, {1, 0}});
+  try {
+    knotArcLengths(line, {KnotSpec::Mode::Segments, 8, 0.5});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "knots.s = 0.5 must be at least 1");
+  }
+  try {
+    knotArcLengths(line, {KnotSpec::Mode::Segments, 0, 1});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "knots.segments = 0 must be at least 1");
+  }
+}
+
+TEST(Timing, SpeedDurationAndEqualModes) {
+  const std::vector<double> lengths{0.1, 0.3, 0.1};
+  const auto speed = segmentDurations(lengths, {TimingSpec::Mode::Speed, 0.2, 0, 0});
+  EXPECT_DOUBLE_EQ(speed[0], 0.5);
+  EXPECT_DOUBLE_EQ(speed[1], 1.5);
+  const auto duration = segmentDurations(lengths, {TimingSpec::Mode::Duration, 0, 2.0, 0});
+  EXPECT_NEAR(duration[0] + duration[1] + duration[2], 2.0, 1e-15);
+  EXPECT_NEAR(duration[1] / duration[0], 3.0, 1e-14);
+  const auto equal = segmentDurations(lengths, {TimingSpec::Mode::Equal, 0, 0, 0.25});
+  EXPECT_EQ(equal, (std::vector<double>{0.25, 0.25, 0.25}));
+  try {
+    segmentDurations(lengths, {TimingSpec::Mode::Speed, -1, 0, 0});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "timing.speed = -1 must be positive [m/s]");
+  }
+}
+
+TEST(Knots, PaperExampleKnotSetTimesPointsAndJoints) {
+  const Scenario s = paperExample();
+  const Scara robot(s.robot.params());
+  const Path path = s.path.build();
+  const KnotSet knots = buildKnots(path, s.knots, s.timing, robot);
+  ASSERT_EQ(knots.segments(), 8);
+  EXPECT_NEAR(knots.duration(), 0.574 / 0.181, 1e-14);
+  for (int k = 0; k <= 8; ++k) {
+    EXPECT_NEAR(knots.point[k].x(), 0.496, 1e-15);
+    EXPECT_NEAR((robot.forward(knots.q[k]) - knots.point[k]).norm(), 0, 1e-12);
+    EXPECT_GE(knots.q[k][1], 0.0);  // elbow branch 1
+  }
+  // The desired motion is at the knots at knot times, and moves linearly in between.
+  EXPECT_NEAR(knots.desiredArcLength(knots.time[3]), knots.arcLength[3], 1e-15);
+  const double mid = 0.5 * (knots.time[3] + knots.time[4]);
+  EXPECT_NEAR(knots.desiredArcLength(mid), 0.5 * (knots.arcLength[3] + knots.arcLength[4]), 1e-15);
+}
+
+TEST(Knots, UnreachableKnotIsNamed) {
+  const Scara robot(paperExample().robot.params());
+  const Path line = Path::polyline({{0.5, 0.0}, {0.7, 0.0}});
+  try {
+    buildKnots(line, {KnotSpec::Mode::Segments, 2, 1}, {}, robot);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "knot 2: point (0.7, 0) m is at radius 0.7 m, outside the reachable annulus "
+                 "0.068 m ≤ r ≤ 0.656 m");
+  }
+}
+
+}  // namespace
+}  // namespace trajlab

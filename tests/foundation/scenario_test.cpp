@@ -1,0 +1,194 @@
+// Scenario files: exact round trip, defaults, --set overrides, and a table of bad inputs, each
+// rejected with its exact message.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/file_io.h"
+#include "scenario/scenario_file.h"
+
+namespace trajlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resource(const std::string& name) {
+  return std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/" + name;
+}
+
+fs::path tempDir() {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("trajlab-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                        "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(Scenario, PaperExampleFileEqualsTheBuiltInExample) {
+  EXPECT_EQ(loadScenario(resource("paper-fig6.json")), paperExample());
+}
+
+TEST(Scenario, EveryShippedScenarioLoadsAndRoundTripsExactly) {
+  for (const auto& entry : fs::directory_iterator(std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios")) {
+    const Scenario a = loadScenario(entry.path().string());
+    const std::string text = scenarioToJson(a);
+    const Scenario b = parseScenario(text, "again");
+    EXPECT_EQ(a, b) << entry.path();
+    EXPECT_EQ(scenarioToJson(b), text) << entry.path();
+  }
+}
+
+TEST(Scenario, AwkwardDoublesAndViewStateRoundTripBitForBit) {
+  Scenario s = paperExample();
+  s.knots.s = 0.1 + 0.2 + 2.0;  // 2.3000000000000003
+  s.timing.speed = 1.0 / 3.0;
+  s.path.points[0] = {std::nextafter(0.496, 1.0), -0.0};
+  s.planner.alpha = 12.345678901234567;
+  s.viewJson = R"({"zoom":2.5,"methods":["lspb","cubic"]})";
+  const Scenario back = parseScenario(scenarioToJson(s), "mem");
+  EXPECT_EQ(back, s);
+  EXPECT_EQ(back.knots.s, 0.1 + 0.2 + 2.0);
+}
+
+TEST(Scenario, MissingOptionalKeysTakeDefaults) {
+  const Scenario s = parseScenario(
+      R"({"trajlab": 1, "path": {"type": "polyline", "points": [[0.4, 0.1], [0.4, -0.1]]}})", "min");
+  EXPECT_EQ(s.name, "untitled");
+  EXPECT_EQ(s.robot.l1, 0.294);
+  EXPECT_EQ(s.knots.segments, 8);
+  EXPECT_EQ(s.knots.s, 1.0);
+  EXPECT_EQ(s.timing.mode, TimingSpec::Mode::Speed);
+  EXPECT_EQ(s.planner.method, Method::LinearOverlapped);
+  EXPECT_EQ(s.planner.blendRatio, 0.25);
+  EXPECT_FALSE(s.planner.alpha.has_value());
+  EXPECT_EQ(s.servoPeriod, 0.001);
+}
+
+TEST(Scenario, SetOverridesAnyValue) {
+  const Scenario s = loadScenario(resource("paper-fig6.json"),
+                                  {"knots.s=3", "planner.method=\"cubic\"", "planner.alpha=5",
+                                   "path.points.1.1=-0.2", "name=renamed"});
+  EXPECT_EQ(s.knots.s, 3.0);
+  EXPECT_EQ(s.planner.method, Method::Cubic);
+  EXPECT_EQ(s.planner.alpha, 5.0);
+  EXPECT_EQ(s.path.points[1].y(), -0.2);
+  EXPECT_EQ(s.name, "renamed");
+  try {
+    loadScenario(resource("paper-fig6.json"), {"knots.s"});
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "--set knots.s: expected key.path=value");
+  }
+}
+
+struct BadCase {
+  const char* what;
+  std::string override;  // applied to the paper example's file
+  std::string message;   // the exact first problem, after "FILE: "
+};
+
+class BadScenario : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScenario, IsRejectedWithItsMessageAndNothingIsWritten) {
+  const fs::path dir = tempDir();
+  const fs::path out = dir / "out.json";
+  const std::string file = resource("paper-fig6.json");
+  try {
+    const Scenario s = loadScenario(file, {GetParam().override});
+    saveScenario(out.string(), s);
+    FAIL() << "accepted: " << GetParam().what;
+  } catch (const ScenarioError& e) {
+    ASSERT_FALSE(e.problems().empty());
+    EXPECT_EQ(e.problems().front(), file + ": " + GetParam().message);
+  }
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, BadScenario,
+    ::testing::Values(
+        BadCase{"s below 1", "knots.s=0.5", "knots.s = 0.5 must be at least 1"},
+        BadCase{"s not a number", "knots.s=\"big\"", "knots.s = \"big\": must be a number"},
+        BadCase{"segments not an integer", "knots.segments=2.5", "knots.segments = 2.5: must be an integer"},
+        BadCase{"zero segments", "knots.segments=0", "knots.segments = 0 must be at least 1"},
+        BadCase{"typo key", "knots.ss=2", "knots.ss: unknown key (known: mode, s, segments)"},
+        BadCase{"typo top key", "servo_periode=0.001",
+                "servo_periode: unknown key (known: knots, name, path, planner, robot, servo_period, "
+                "timing, trajlab, view)"},
+        BadCase{"bad mode", "knots.mode=\"every\"",
+                "knots.mode = \"every\": must be one of \"segments\", \"vertices\""},
+        BadCase{"negative l1", "robot.l1=-0.3", "robot.l1 = -0.3 must be positive [m]"},
+        BadCase{"elbow 0", "robot.elbow=0", "robot.elbow = 0 must be 1 or -1"},
+        BadCase{"bad limits", "robot.joint_limits_deg=[1,2]",
+                "robot.joint_limits_deg = [1,2]: must be [[lo, hi], [lo, hi]] in degrees for θ1 and θ2"},
+        BadCase{"unreachable point", "path.points.1=[0.496,-0.44]",
+                "knot 8: point (0.496, -0.44) m is at radius 0.663035 m, outside the reachable annulus "
+                "0.068 m ≤ r ≤ 0.656 m"},
+        BadCase{"one point", "path.points=[[0.4,0.1]]",
+                "path.points has 1 point(s): a polyline needs at least 2"},
+        BadCase{"bad point", "path.points.0=[0.4]",
+                "path.points[0] = [0.4]: must be a point [x, y] of two numbers [m]"},
+        BadCase{"bad path type", "path.type=\"spline\"",
+                "path.type = \"spline\": must be one of \"polyline\", \"arc\", \"freehand\""},
+        BadCase{"arc key on a polyline", "path.radius=0.1",
+                "path.radius: unknown key (known: points, type)"},
+        BadCase{"zero speed", "timing.speed=0", "timing.speed = 0 must be positive [m/s]"},
+        BadCase{"bad servo period", "servo_period=-0.001", "servo_period = -0.001 must be positive [s]"},
+        BadCase{"unknown method", "planner.method=\"spline\"",
+                "planner.method: unknown planner method 'spline' (known: linear, cubic, "
+                "cubic-quartic-ends, overlapped, overlapped-quartic-ends, block-434, block-353, lspb, "
+                "bbpb, lspb+cubic, lspb+overlapped, linear+cubic, linear+overlapped, spline-block, "
+                "global-spline)"},
+        BadCase{"format version", "trajlab=2", "trajlab = 2: this TrajLab reads format version 1"}),
+    [](const ::testing::TestParamInfo<BadCase>& info) {
+      std::string name = info.param.what;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+TEST(Scenario, ValidateReportsEveryProblemNotJustTheFirst) {
+  try {
+    loadScenario(resource("paper-fig6.json"), {"knots.s=\"x\"", "robot.l2=\"y\"", "name=3"});
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.problems().size(), 3u);
+  }
+}
+
+TEST(Scenario, InvalidJsonNamesTheFile) {
+  try {
+    parseScenario("{\"trajlab\": 1,", "broken.json");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("broken.json: not valid JSON: ", 0), 0u) << e.what();
+  }
+}
+
+TEST(Scenario, SaveIsAtomicAndAFailedSaveKeepsTheOldFile) {
+  const fs::path dir = tempDir();
+  const fs::path file = dir / "s.json";
+  saveScenario(file.string(), paperExample());
+  const std::string before = readFile(file.string());
+  EXPECT_EQ(loadScenario(file.string()), paperExample());
+  // A folder that does not exist cannot be written: the error names the file, nothing is left.
+  const std::string bad = (dir / "missing" / "s.json").string();
+  try {
+    saveScenario(bad, paperExample());
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write " + bad + ": No such file or directory");
+  }
+  EXPECT_EQ(readFile(file.string()), before);
+  int files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1) << "no temporary file may be left behind";
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace trajlab

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# TrajLab set-up: installs missing Debian packages, configures and builds, then
+#   ./trajlab.sh [FILE]        opens the GUI (on the paper example, or FILE)
+#   ./trajlab.sh test          runs the whole test suite (exit status is the suite's)
+#   ./trajlab.sh cli ARGS...   runs trajlab-cli ARGS...
+#   ./trajlab.sh bench ARGS... runs the benchmarks (trajlab-bench ARGS...)
+set -euo pipefail
+cd "$(dirname "$0")"
+
+BUILD_DIR=${TRAJLAB_BUILD_DIR:-build}
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  qt6-base-dev qt6-serialport-dev qt6-svg-dev libqcustomplot-dev
+  libeigen3-dev libmujoco-dev libqhull-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  xvfb xauth libgl1-mesa-dri libgl1-mesa-dev socat
+)
+
+say() { printf 'trajlab.sh: %s\n' "$*" >&2; }
+
+# --- 1. Debian packages: install only what is missing ---
+install_packages() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  say "installing missing packages: ${missing[*]}"
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { say "need root or sudo to install: ${missing[*]}"; exit 1; }
+    sudo=(sudo)
+  fi
+  # Another process may hold the apt lock for a while: wait and retry.
+  local attempt
+  for attempt in 1 2 3 4 5 6; do
+    if "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -q &&
+       "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}"; then
+      return 0
+    fi
+    say "apt-get failed (attempt $attempt), retrying in 20 s"
+    sleep 20
+  done
+  say "could not install: ${missing[*]}"
+  exit 1
+}
+
+# --- 2. Configure and build (Release with debug info, all cores) ---
+build() {
+  if [ ! -f "$BUILD_DIR/build.ninja" ]; then
+    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  fi
+  cmake --build "$BUILD_DIR" -j "$(nproc)"
+}
+
+# --- 3. Run a GUI program, under xvfb-run when there is no display ---
+run_gui() {
+  if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
+    if command -v xvfb-run >/dev/null; then
+      say "no display: running under xvfb-run (nothing will be visible)"
+      exec xvfb-run -a -s "-screen 0 1440x900x24" "$@"
+    fi
+    say "no display and no xvfb-run: cannot open a window"
+    exit 1
+  fi
+  exec "$@"
+}
+
+cmd=${1:-gui}
+case "$cmd" in
+  test)
+    shift
+    install_packages
+    build
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" "$@"
+    ;;
+  cli)
+    shift
+    install_packages
+    build >&2
+    exec "$BUILD_DIR/bin/trajlab-cli" "$@"
+    ;;
+  bench)
+    shift
+    install_packages
+    build >&2
+    exec "$BUILD_DIR/bin/trajlab-bench" "$@"
+    ;;
+  -h|--help|help)
+    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    ;;
+  *)
+    [ "$cmd" = gui ] && shift || true
+    install_packages
+    build
+    run_gui "$BUILD_DIR/bin/trajlab" "$@"
+    ;;
+esac

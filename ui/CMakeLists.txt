@@ -1,0 +1,1 @@
+# Widgets: filled by the GUI issue.
