@@ -1,0 +1,134 @@
+#include "eval/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+#include "eval/evaluate_piece.h"
+
+namespace trajlab {
+
+namespace {
+
+// A piece's value at local time tau as a JointState.
+JointState stateOf(const Piece<double>& piece, double tau) {
+  const PieceValue<double> v = evaluatePiece(piece, tau);
+  JointState s;
+  for (int j = 0; j < kJoints; ++j) {
+    s.q[j] = v.q[j];
+    s.dq[j] = v.dq[j];
+    s.ddq[j] = v.ddq[j];
+    s.dddq[j] = v.dddq[j];
+  }
+  return s;
+}
+
+double endOf(const Piece<double>& piece) { return piece.t0 + piece.duration; }
+
+}  // namespace
+
+// --- Construction ---
+Trajectory::Trajectory(std::vector<Piece<double>> pieces) : pieces_(std::move(pieces)) {
+  if (pieces_.empty()) throw Error("a trajectory needs at least one piece");
+  for (size_t i = 0; i < pieces_.size(); ++i) {
+    const Piece<double>& p = pieces_[i];
+    if (!(p.duration > 0))
+      throw Error("piece " + std::to_string(i) + ": duration " + fmt(p.duration) +
+                  " s is not positive");
+    if (i > 0 && std::abs(p.t0 - endOf(pieces_[i - 1])) > 1e-9)
+      throw Error("piece " + std::to_string(i) + " starts at " + fmt(p.t0) +
+                  " s, not where the previous one ends (" + fmt(endOf(pieces_[i - 1])) + " s)");
+  }
+}
+
+void Trajectory::requireNonEmpty() const {
+  if (pieces_.empty()) throw Error("the trajectory is empty");
+}
+
+double Trajectory::startTime() const {
+  requireNonEmpty();
+  return pieces_.front().t0;
+}
+
+double Trajectory::endTime() const {
+  requireNonEmpty();
+  return endOf(pieces_.back());
+}
+
+// --- Evaluation ---
+int Trajectory::pieceAt(double t) const {
+  if (!(t >= startTime() && t <= endTime()))
+    throw Error("time " + fmt(t) + " s is outside the trajectory [" + fmt(startTime()) + ", " +
+                fmt(endTime()) + "] s");
+  // The last piece starting at or before t.
+  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
+                             [](double time, const Piece<double>& p) { return time < p.t0; });
+  return static_cast<int>(it - pieces_.begin()) - 1;
+}
+
+JointState Trajectory::at(double t) const {
+  const int i = pieceAt(t);
+  return stateOf(pieces_[i], t - pieces_[i].t0);
+}
+
+JointState Trajectory::leftLimit(double t) const {
+  if (!(t > startTime() && t <= endTime()))
+    throw Error("left limit at " + fmt(t) + " s is outside (" + fmt(startTime()) + ", " +
+                fmt(endTime()) + "] s");
+  // The last piece starting strictly before t.
+  auto it = std::lower_bound(pieces_.begin(), pieces_.end(), t,
+                             [](const Piece<double>& p, double time) { return p.t0 < time; });
+  const Piece<double>& p = *(it - 1);
+  return stateOf(p, t - p.t0);
+}
+
+// --- Times ---
+std::vector<double> Trajectory::knotTimes() const {
+  std::vector<double> times = {startTime()};
+  for (const Piece<double>& p : pieces_)
+    if (p.endsAtKnot) times.push_back(endOf(p));
+  return times;
+}
+
+std::vector<double> Trajectory::breakTimes() const {
+  std::vector<double> times = {startTime()};
+  for (const Piece<double>& p : pieces_) times.push_back(endOf(p));
+  return times;
+}
+
+std::vector<double> servoTimes(double t0, double tn, double servoPeriod) {
+  if (!(servoPeriod > 0))
+    throw Error("servo_period = " + fmt(servoPeriod) + " s must be positive");
+  std::vector<double> times;
+  times.reserve(static_cast<size_t>((tn - t0) / servoPeriod) + 2);
+  for (long k = 0;; ++k) {
+    const double t = t0 + static_cast<double>(k) * servoPeriod;
+    if (t >= tn - 1e-9 * servoPeriod) break;
+    times.push_back(t);
+  }
+  times.push_back(tn);
+  return times;
+}
+
+std::vector<double> Trajectory::sampleTimes(double servoPeriod) const {
+  return servoTimes(startTime(), endTime(), servoPeriod);
+}
+
+std::vector<JointState> Trajectory::statesAt(const std::vector<double>& ascendingTimes) const {
+  std::vector<JointState> states;
+  states.reserve(ascendingTimes.size());
+  size_t i = 0;
+  for (double t : ascendingTimes) {
+    if (!(t >= startTime() && t <= endTime()))
+      throw Error("time " + fmt(t) + " s is outside the trajectory [" + fmt(startTime()) + ", " +
+                  fmt(endTime()) + "] s");
+    // Walk forward to the last piece starting at or before t.
+    if (i > 0 && t < pieces_[i].t0) i = static_cast<size_t>(pieceAt(t));
+    while (i + 1 < pieces_.size() && pieces_[i + 1].t0 <= t) ++i;
+    states.push_back(stateOf(pieces_[i], t - pieces_[i].t0));
+  }
+  return states;
+}
+
+}  // namespace trajlab

@@ -1,0 +1,59 @@
+#pragma once
+// A planned joint trajectory as a value: the planner's pieces, evaluated exactly at any time.
+
+#include <vector>
+
+#include "common/vec2.h"
+#include "plan/piece.h"
+
+namespace trajlab {
+
+// The state of both joints at one time.
+struct JointState {
+  Joints q = Joints::Zero();     // [rad]
+  Joints dq = Joints::Zero();    // [rad/s]
+  Joints ddq = Joints::Zero();   // [rad/s²] (finite part)
+  Joints dddq = Joints::Zero();  // [rad/s³]
+};
+
+class Trajectory {
+ public:
+  Trajectory() = default;  // empty; every query but empty() and pieces() throws
+  // Throws Error when pieces is empty, a duration is not positive, or a piece does not start where
+  // the previous one ends (to 1e-9 s).
+  explicit Trajectory(std::vector<Piece<double>> pieces);
+
+  bool empty() const { return pieces_.empty(); }
+  const std::vector<Piece<double>>& pieces() const { return pieces_; }
+  double startTime() const;  // t_0 [s]
+  double endTime() const;    // t_n [s]
+  double duration() const { return endTime() - startTime(); }
+
+  // State at t [s], right-continuous at breaks; at endTime the end state (left limit there).
+  // Throws Error for t outside [startTime, endTime] (no clamping: outside, the robot's state is
+  // the caller's business, e.g. at rest).
+  JointState at(double t) const;
+  // Limit from the left at t ∈ (startTime, endTime]; equals at(t) wherever the pieces are smooth.
+  JointState leftLimit(double t) const;
+
+  // Knot times t_0 … t_n [s] (piece ends that are knots, LSPB blend breaks excluded).
+  std::vector<double> knotTimes() const;
+  // All piece boundaries, t_0 … t_n with every interior break [s].
+  std::vector<double> breakTimes() const;
+
+  // Servo grid t_k = t_0 + k·dt while before t_n, then t_n itself (a grid point within 1e-9·dt of
+  // t_n is replaced by t_n). Throws Error for dt ≤ 0.
+  std::vector<double> sampleTimes(double servoPeriod) const;
+  // States at ascending times, walking the pieces once (as at()).
+  std::vector<JointState> statesAt(const std::vector<double>& ascendingTimes) const;
+
+ private:
+  int pieceAt(double t) const;  // index of the piece holding t, right-continuous
+  void requireNonEmpty() const;
+  std::vector<Piece<double>> pieces_;
+};
+
+// The servo grid from t0 to tn [s], as Trajectory::sampleTimes (shared with the desired motion).
+std::vector<double> servoTimes(double t0, double tn, double servoPeriod);
+
+}  // namespace trajlab

@@ -1,0 +1,554 @@
+#pragma once
+// The on-line planner: knots are pushed one at a time, finished polynomial pieces come out as soon
+// as the look-ahead window allows, finish() flushes the end. It keeps only the current window of
+// knots (from the current block's start knot on) and the velocity carried at that knot, so its
+// memory does not grow with the path — except global-spline, which by definition holds the whole
+// path, and the three-segment blocks when the segment count is not given in advance (their first
+// segment depends on n mod 3, paper-notes item 6), which then hold every knot until finish().
+//
+// The arithmetic is generic over the number type T: T needs + − * /, comparisons, construction
+// from double, an unqualified sqrt (found by ADL or std::sqrt) and explicit conversion to double
+// (error messages only), so that an operation-counting type runs this very code.
+//
+// Each method, as paper-notes "The methods and the readings TrajLab follows" (n segments):
+// - linear: a line per segment.
+// - lspb, bbpb: knot velocities by eq. 11 (0 at the path ends), tb = r·tf (bbpb: r = 1/2).
+// - cubic (= spline-block with m = 2), spline-block, global-spline (m = ∞): blocks of m segments
+//   from P_0; block-end velocity by eq. 11, 0 at the path ends; interior knots by the spline
+//   system; a shorter last block when m does not divide n (odd n in 3-3…3: one cubic).
+// - cubic-quartic-ends (4-3…4): as cubic, the first segment a quartic with a_0 = 0, the last a
+//   quartic with a_n = 0, each in its block. Odd n: the blocks (0,2), …, (n−3, n−1) and then a
+//   last block of the single quartic P_{n−1}P_n, with v_{n−1} by eq. 11. n = 2: one block of two
+//   quartics.
+// - overlapped (3-2(3)…3): v_j for j = 1…n−1 from the window [cubic P_{j−1}P_j, quadratic
+//   P_jP_{j+1}] (eq. 14), v_0 = v_n = 0; each window emits its cubic.
+// - overlapped-quartic-ends (4-3-2(3)…4): start window [quartic, cubic, quadratic] over P_0…P_3
+//   gives v_1, v_2; eq. 14 for P_3…P_{n−2}; end block [cubic, quartic] gives v_{n−1}. n = 2:
+//   [quartic, quartic]; n = 3: [quartic, cubic, quartic], one block each.
+// - block-434, block-353: blocks of three segments, block-end velocity by eq. 11 and acceleration
+//   0; when n mod 3 = 2 the first and last segments are linear and the blocks start and end with
+//   their slopes; when n mod 3 = 1 the last segment is a quintic with the same end rule.
+// - linear+cubic, linear+overlapped: first and last segments linear, v_1 = m_1, v_{n−1} = m_n, the
+//   inner path P_1…P_{n−1} by 3-3…3 (blocks from P_1) or by eq. 14 for j = 2…n−2.
+// - lspb+cubic, lspb+overlapped: first and last segments LSPB from and to rest, v_1 by eq. 11, the
+//   inner path as the inner method with v_{n−1} by its own rule (eq. 11, or eq. 14 over the last
+//   segment); tb = r·tf, or with planner.alpha the blend time of blend_alpha.h, per end segment.
+
+#include <deque>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "plan/blend_alpha.h"
+#include "plan/hermite.h"
+#include "plan/lspb.h"
+#include "plan/method.h"
+#include "plan/piece.h"
+#include "plan/three_segment.h"
+#include "plan/velocity_block.h"
+
+namespace trajlab {
+
+template <class T>
+class OnlinePlanner {
+ public:
+  // Throws Error for bad settings. `segments`, when given, is the path's knot segment count n,
+  // known in advance: it is checked against the method here and against the knots at finish(),
+  // and lets the three-segment blocks plan on-line. The pieces do not depend on it.
+  explicit OnlinePlanner(const PlannerSettings& settings,
+                         std::optional<int> segments = std::nullopt);
+
+  // Knots beyond the last knot of a block that must have been pushed (or finish() called) before
+  // that block's pieces come out; the largest over the path. 0 for global-spline.
+  int lookahead() const;
+  // Segments per planning block: 1 (linear, LSPB family), 2 (cubic families; the overlapped
+  // windows overlap, each emits its first segment), 3 (three-segment blocks), m (spline-block),
+  // 0 for global-spline (the whole path).
+  int blockSize() const;
+
+  // Appends knot P_k; throws Error when its time is not after the previous knot's.
+  void push(const JointKnot<T>& knot);
+  // The last pushed knot is the path end: plans the rest. Throws Error when the method needs more
+  // knot segments (validate's wording).
+  void finish();
+
+  // Finished pieces, in time order.
+  bool hasPiece() const { return !out_.empty(); }
+  Piece<T> popPiece();
+
+  // Knots currently buffered.
+  int heldKnots() const { return static_cast<int>(window_.size()); }
+
+ private:
+  using Values = std::array<T, kJoints>;  // one value per joint
+  enum class Family { Linear, Lspb, SplineBlock, Overlapped, ThreeSegment };
+  enum class Ends { Rest, Linear, Lspb };  // how the path's first and last segments are planned
+
+  // --- Window access (global knot indices) ---
+  const JointKnot<T>& knot(int k) const { return window_[k - first_]; }
+  bool has(int k) const { return k < pushed_; }
+  // Whether n ≤ k, once that is known.
+  std::optional<bool> endsBy(int k) const;
+  Values slope(int k) const;     // m_k of the segment P_{k−1}P_k [rad/s]
+  Values averaged(int k) const;  // eq. 11 at P_k [rad/s]
+
+  // --- One block per call; false when the window does not allow it yet ---
+  bool step();
+  bool stepLinear();
+  bool stepLspb();
+  std::optional<bool> stepOuter();  // the first/last segment of Linear/LSPB ends; nullopt: inner
+  bool stepSplineBlock();
+  bool stepOverlapped();
+  bool stepThreeSegment();
+
+  // --- Emission ---
+  void emit(int segment, T t0, T duration, int degree,
+            const std::array<Coefficients<T>, kJoints>& c, bool endsAtKnot);
+  void emitLine(int s);
+  void emitLspb(int s, const Values& v0, const Values& v1, T tb);
+  T endBlendTime(int s, const Values& v0, const Values& v1) const;
+  // Solves the block of kinds.size() segments from P_s and emits its first `emitted` segments;
+  // returns the velocity at P_{s+emitted}.
+  Values planVelocityBlock(int s, const std::vector<SegmentKind>& kinds, const Values& v0,
+                           const Values& vEnd, int emitted);
+  // The next block starts at P_k with velocity v; older knots are dropped.
+  void advance(int k, const Values& v);
+
+  PlannerSettings settings_;
+  Family family_ = Family::Linear;
+  Ends ends_ = Ends::Rest;
+  bool quarticEnds_ = false;  // 4-3…4 and 4-3-2(3)…4
+  int m_ = 1;                 // spline block size [segments]
+
+  std::deque<JointKnot<T>> window_;  // knots P_first_ … P_{pushed_−1}
+  int first_ = 0;                    // index of window_.front()
+  int pushed_ = 0;                   // knots pushed so far
+  std::optional<int> expected_;      // n given in advance
+  std::optional<int> n_;             // n, once known
+  bool finished_ = false;
+
+  int start_ = 0;  // current block's start knot
+  Values v_{};     // velocity at P_start_ [rad/s]
+  int block_ = 0;  // current block's number
+  std::deque<Piece<T>> out_;
+};
+
+// --- Construction: the method's family and ends ---
+template <class T>
+OnlinePlanner<T>::OnlinePlanner(const PlannerSettings& settings, std::optional<int> segments)
+    : settings_(settings), expected_(segments) {
+  if (segments) {
+    validate(settings, *segments);
+  } else {
+    validateSettings(settings);
+  }
+  n_ = expected_;
+  switch (settings.method) {
+    case Method::Linear: family_ = Family::Linear; break;
+    case Method::Lspb:
+    case Method::Bbpb: family_ = Family::Lspb; break;
+    case Method::Cubic: family_ = Family::SplineBlock, m_ = 2; break;
+    case Method::CubicQuarticEnds: family_ = Family::SplineBlock, m_ = 2, quarticEnds_ = true; break;
+    case Method::SplineBlock: family_ = Family::SplineBlock, m_ = settings.blockSize; break;
+    case Method::GlobalSpline:
+      family_ = Family::SplineBlock, m_ = std::numeric_limits<int>::max() / 4;
+      break;
+    case Method::LinearCubic: family_ = Family::SplineBlock, m_ = 2, ends_ = Ends::Linear; break;
+    case Method::LspbCubic: family_ = Family::SplineBlock, m_ = 2, ends_ = Ends::Lspb; break;
+    case Method::Overlapped: family_ = Family::Overlapped; break;
+    case Method::OverlappedQuarticEnds: family_ = Family::Overlapped, quarticEnds_ = true; break;
+    case Method::LinearOverlapped: family_ = Family::Overlapped, ends_ = Ends::Linear; break;
+    case Method::LspbOverlapped: family_ = Family::Overlapped, ends_ = Ends::Lspb; break;
+    case Method::Block434:
+    case Method::Block353: family_ = Family::ThreeSegment; break;
+  }
+}
+
+template <class T>
+int OnlinePlanner<T>::lookahead() const {
+  switch (settings_.method) {
+    case Method::Linear:
+    case Method::Overlapped:
+    case Method::GlobalSpline: return 0;
+    case Method::LinearCubic: return 2;
+    default: return 1;
+  }
+}
+
+template <class T>
+int OnlinePlanner<T>::blockSize() const {
+  switch (family_) {
+    case Family::Linear:
+    case Family::Lspb: return 1;
+    case Family::Overlapped: return 2;
+    case Family::ThreeSegment: return 3;
+    case Family::SplineBlock: break;
+  }
+  return settings_.method == Method::GlobalSpline ? 0 : m_;
+}
+
+// --- Input and output ---
+template <class T>
+void OnlinePlanner<T>::push(const JointKnot<T>& k) {
+  if (finished_) throw Error("knot " + std::to_string(pushed_) + " pushed after finish()");
+  if (expected_ && pushed_ > *expected_)
+    throw Error("knot " + std::to_string(pushed_) + " is beyond the " +
+                std::to_string(*expected_) + " knot segments the planner was given");
+  if (pushed_ > 0 && !(window_.back().t < k.t))
+    throw Error("knot " + std::to_string(pushed_) + ": time " + fmt(static_cast<double>(k.t)) +
+                " s is not after the previous knot's " +
+                fmt(static_cast<double>(window_.back().t)) + " s");
+  window_.push_back(k);
+  ++pushed_;
+  while (step()) {
+  }
+}
+
+template <class T>
+void OnlinePlanner<T>::finish() {
+  if (finished_) throw Error("finish() called twice");
+  const int segments = pushed_ > 0 ? pushed_ - 1 : 0;
+  if (expected_ && segments != *expected_)
+    throw Error("the planner was given " + std::to_string(*expected_) +
+                " knot segments, got " + std::to_string(segments));
+  validate(settings_, segments);
+  finished_ = true;
+  n_ = segments;
+  while (step()) {
+  }
+  if (start_ != segments)
+    throw Error("internal: planner stopped at knot " + std::to_string(start_) + " of " +
+                std::to_string(segments));
+}
+
+template <class T>
+Piece<T> OnlinePlanner<T>::popPiece() {
+  if (out_.empty()) throw Error("popPiece() without a finished piece");
+  Piece<T> piece = out_.front();
+  out_.pop_front();
+  return piece;
+}
+
+// --- Window access ---
+template <class T>
+std::optional<bool> OnlinePlanner<T>::endsBy(int k) const {
+  if (n_) return *n_ <= k;
+  if (has(k + 1)) return false;
+  return std::nullopt;
+}
+
+template <class T>
+auto OnlinePlanner<T>::slope(int k) const -> Values {
+  Values m;
+  const T dt = knot(k).t - knot(k - 1).t;
+  for (int j = 0; j < kJoints; ++j) m[j] = (knot(k).q[j] - knot(k - 1).q[j]) / dt;
+  return m;
+}
+
+template <class T>
+auto OnlinePlanner<T>::averaged(int k) const -> Values {
+  const Values left = slope(k), right = slope(k + 1);
+  Values v;
+  for (int j = 0; j < kJoints; ++j) v[j] = (left[j] + right[j]) / T(2);
+  return v;
+}
+
+// --- Steps ---
+template <class T>
+bool OnlinePlanner<T>::step() {
+  if (n_ && start_ >= *n_) return false;
+  if (!has(start_ + 1)) return false;
+  switch (family_) {
+    case Family::Linear: return stepLinear();
+    case Family::Lspb: return stepLspb();
+    case Family::SplineBlock: return stepSplineBlock();
+    case Family::Overlapped: return stepOverlapped();
+    case Family::ThreeSegment: return stepThreeSegment();
+  }
+  return false;
+}
+
+template <class T>
+bool OnlinePlanner<T>::stepLinear() {
+  emitLine(start_);
+  advance(start_ + 1, slope(start_ + 1));
+  return true;
+}
+
+template <class T>
+bool OnlinePlanner<T>::stepLspb() {
+  const int s = start_;
+  const std::optional<bool> last = endsBy(s + 1);
+  if (!last || (!*last && !has(s + 2))) return false;
+  const Values v1 = *last ? Values{} : averaged(s + 1);
+  const double r = settings_.method == Method::Bbpb ? 0.5 : settings_.blendRatio;
+  emitLspb(s, v_, v1, T(r) * (knot(s + 1).t - knot(s).t));
+  advance(s + 1, v1);
+  return true;
+}
+
+template <class T>
+std::optional<bool> OnlinePlanner<T>::stepOuter() {
+  const int s = start_;
+  if (ends_ == Ends::Rest) return std::nullopt;
+  // First segment: a line at slope m_1, or an LSPB from rest to v_1 by eq. 11.
+  if (s == 0) {
+    if (ends_ == Ends::Linear) {
+      emitLine(0);
+      advance(1, slope(1));
+      return true;
+    }
+    if (!has(2)) return false;
+    const Values v1 = averaged(1);
+    emitLspb(0, Values{}, v1, endBlendTime(0, Values{}, v1));
+    advance(1, v1);
+    return true;
+  }
+  // Last segment: a line, or an LSPB from v_{n−1} to rest.
+  const std::optional<bool> last = endsBy(s + 1);
+  if (!last) return false;
+  if (!*last) return std::nullopt;
+  if (ends_ == Ends::Linear) {
+    emitLine(s);
+  } else {
+    emitLspb(s, v_, Values{}, endBlendTime(s, v_, Values{}));
+  }
+  advance(s + 1, Values{});
+  return true;
+}
+
+template <class T>
+bool OnlinePlanner<T>::stepSplineBlock() {
+  if (const std::optional<bool> outer = stepOuter()) return *outer;
+  const int s = start_;
+  const int off = ends_ == Ends::Rest ? 0 : 1;  // the inner path is P_off … P_{n−off}
+  // Does the inner path end by the regular block end e? Linear ends must know whether P_{e+1}
+  // is the path end (v_{n−1} = m_n differs from eq. 11); LSPB ends use eq. 11 there anyway.
+  int e = s + m_;
+  const std::optional<bool> shortPath = endsBy(ends_ == Ends::Linear ? e + 1 : e);
+  if (!shortPath) return false;
+  Values vEnd;
+  if (*shortPath) {
+    const int n = *n_;
+    if (!has(n)) return false;
+    e = n - off;
+    vEnd = ends_ == Ends::Rest ? Values{} : ends_ == Ends::Linear ? slope(n) : averaged(e);
+  } else {
+    if (!has(e + 1)) return false;
+    vEnd = averaged(e);
+  }
+  // Every segment a cubic, but the path's end segments in 4-3…4.
+  std::vector<SegmentKind> kinds(e - s, SegmentKind::Cubic);
+  if (quarticEnds_ && s == 0) kinds.front() = SegmentKind::QuarticRestStart;
+  if (quarticEnds_ && *shortPath) kinds.back() = SegmentKind::QuarticRestEnd;
+  planVelocityBlock(s, kinds, v_, vEnd, e - s);
+  advance(e, vEnd);
+  return true;
+}
+
+template <class T>
+bool OnlinePlanner<T>::stepOverlapped() {
+  if (const std::optional<bool> outer = stepOuter()) return *outer;
+  const int s = start_;
+  using K = SegmentKind;
+  // Cubic + quadratic window P_s … P_{s+2}: v_{s+1} by eq. 14, the cubic P_sP_{s+1} comes out.
+  auto window = [&] {
+    if (!has(s + 2)) return false;
+    advance(s + 1, planVelocityBlock(s, {K::Cubic, K::Quadratic}, v_, Values{}, 1));
+    return true;
+  };
+  if (quarticEnds_) {
+    if (s == 0) {
+      // Start window [quartic, cubic, quadratic] gives v_1, v_2; n = 2, 3: one block to the end.
+      const std::optional<bool> shortPath = endsBy(3);
+      if (!shortPath) return false;
+      if (!*shortPath) {
+        if (!has(3)) return false;
+        advance(2, planVelocityBlock(0, {K::QuarticRestStart, K::Cubic, K::Quadratic}, Values{},
+                                     Values{}, 2));
+        return true;
+      }
+      const int n = *n_;
+      if (!has(n)) return false;
+      const std::vector<K> kinds = n == 2 ? std::vector<K>{K::QuarticRestStart, K::QuarticRestEnd}
+                                          : std::vector<K>{K::QuarticRestStart, K::Cubic,
+                                                           K::QuarticRestEnd};
+      planVelocityBlock(0, kinds, Values{}, Values{}, n);
+      advance(n, Values{});
+      return true;
+    }
+    // End block [cubic, quartic] once P_{s+2} is known to be the end.
+    const std::optional<bool> endBlock = endsBy(s + 2);
+    if (!endBlock) return false;
+    if (!*endBlock) return window();
+    if (!has(s + 2)) return false;
+    planVelocityBlock(s, {K::Cubic, K::QuarticRestEnd}, v_, Values{}, 2);
+    advance(s + 2, Values{});
+    return true;
+  }
+  // Rest and Linear ends fix the velocity at the inner path's end (0, m_n); LSPB ends use eq. 14
+  // there too, with the quadratic over the last segment.
+  if (ends_ != Ends::Lspb) {
+    const int off = ends_ == Ends::Rest ? 0 : 1;
+    const std::optional<bool> atEnd = endsBy(s + 1 + off);
+    if (!atEnd) return false;
+    if (*atEnd) {
+      if (!has(s + 1 + off)) return false;
+      const Values vEnd = ends_ == Ends::Rest ? Values{} : slope(s + 2);
+      planVelocityBlock(s, {K::Cubic}, v_, vEnd, 1);
+      advance(s + 1, vEnd);
+      return true;
+    }
+  }
+  return window();
+}
+
+template <class T>
+bool OnlinePlanner<T>::stepThreeSegment() {
+  if (!n_) return false;
+  const int s = start_, n = *n_;
+  const bool linearEnds = n % 3 == 2;
+  const int hi = linearEnds ? n - 1 : n;  // the blocks cover P_{n−hi} … P_hi
+  // Linear first and last segments.
+  if (linearEnds && (s == 0 || s == hi)) {
+    emitLine(s);
+    advance(s + 1, s == 0 ? slope(1) : Values{});
+    return true;
+  }
+  // End state of the next block (or of a leftover quintic): v by eq. 11, m_n or 0; a = 0.
+  const int e = s + 3 <= hi ? s + 3 : s + 1;
+  if (!has(e < n ? e + 1 : e)) return false;
+  const Values vEnd = e == n ? Values{} : e == hi ? slope(n) : averaged(e);
+  std::vector<T> t, q;
+  for (int k = s; k <= e; ++k) t.push_back(knot(k).t);
+  if (e == s + 1) {
+    std::array<Coefficients<T>, kJoints> c;
+    for (int j = 0; j < kJoints; ++j)
+      c[j] = quintic(t[1] - t[0], knot(s).q[j], v_[j], T(0), knot(e).q[j], vEnd[j], T(0));
+    emit(s, t[0], t[1] - t[0], 5, c, true);
+  } else {
+    std::array<BlockPolynomials<T>, kJoints> block;
+    for (int j = 0; j < kJoints; ++j) {
+      q.clear();
+      for (int k = s; k <= e; ++k) q.push_back(knot(k).q[j]);
+      block[j] = settings_.method == Method::Block434 ? fourThreeFour(t, q, v_[j], vEnd[j])
+                                                      : threeFiveThree(t, q, v_[j], vEnd[j]);
+    }
+    const std::array<int, 3> degrees =
+        settings_.method == Method::Block434 ? std::array<int, 3>{4, 3, 4}
+                                             : std::array<int, 3>{3, 5, 3};
+    for (int i = 0; i < 3; ++i) {
+      std::array<Coefficients<T>, kJoints> c;
+      for (int j = 0; j < kJoints; ++j) c[j] = block[j][i];
+      emit(s + i, t[i], t[i + 1] - t[i], degrees[i], c, true);
+    }
+  }
+  advance(e, vEnd);
+  return true;
+}
+
+// --- Emission ---
+template <class T>
+void OnlinePlanner<T>::emit(int segment, T t0, T duration, int degree,
+                            const std::array<Coefficients<T>, kJoints>& c, bool endsAtKnot) {
+  Piece<T> piece;
+  piece.t0 = t0;
+  piece.duration = duration;
+  piece.degree = degree;
+  piece.c = c;
+  piece.segment = segment;
+  piece.block = block_;
+  piece.endsAtKnot = endsAtKnot;
+  out_.push_back(piece);
+}
+
+template <class T>
+void OnlinePlanner<T>::emitLine(int s) {
+  const Values m = slope(s + 1);
+  std::array<Coefficients<T>, kJoints> c;
+  for (int j = 0; j < kJoints; ++j) c[j] = linePolynomial(knot(s).q[j], m[j]);
+  emit(s, knot(s).t, knot(s + 1).t - knot(s).t, 1, c, true);
+}
+
+template <class T>
+void OnlinePlanner<T>::emitLspb(int s, const Values& v0, const Values& v1, T tb) {
+  const T t0 = knot(s).t, tf = knot(s + 1).t - t0;
+  std::array<Coefficients<T>, kJoints> in, linear, out;
+  for (int j = 0; j < kJoints; ++j) {
+    const LspbParts<T> parts = lspbParts(tf, tb, knot(s).q[j], v0[j], knot(s + 1).q[j], v1[j]);
+    in[j] = parts.blendIn;
+    linear[j] = parts.linear;
+    out[j] = parts.blendOut;
+  }
+  emit(s, t0, tb, 2, in, false);
+  if (tb + tb < tf) emit(s, t0 + tb, tf - tb - tb, 1, linear, false);
+  emit(s, t0 + (tf - tb), tb, 2, out, true);
+}
+
+template <class T>
+T OnlinePlanner<T>::endBlendTime(int s, const Values& v0, const Values& v1) const {
+  const T tf = knot(s + 1).t - knot(s).t;
+  if (!settings_.alpha) return T(settings_.blendRatio) * tf;
+  Values delta, w;
+  for (int j = 0; j < kJoints; ++j) {
+    delta[j] = knot(s + 1).q[j] - knot(s).q[j];
+    w[j] = (v0[j] + v1[j]) / T(2);
+  }
+  return blendTimeForAcceleration(tf, delta, w, T(*settings_.alpha), s == 0 ? "first" : "last");
+}
+
+template <class T>
+auto OnlinePlanner<T>::planVelocityBlock(int s, const std::vector<SegmentKind>& kinds,
+                                         const Values& v0, const Values& vEnd, int emitted)
+    -> Values {
+  const int segments = static_cast<int>(kinds.size());
+  std::vector<T> t, q;
+  for (int k = s; k <= s + segments; ++k) t.push_back(knot(k).t);
+  // Knot velocities per joint, then each emitted segment's polynomial from them.
+  std::array<std::vector<T>, kJoints> v;
+  for (int j = 0; j < kJoints; ++j) {
+    q.clear();
+    for (int k = s; k <= s + segments; ++k) q.push_back(knot(k).q[j]);
+    v[j] = blockVelocities(t, q, kinds, v0[j], vEnd[j]);
+  }
+  for (int i = 0; i < emitted; ++i) {
+    const T duration = t[i + 1] - t[i];
+    std::array<Coefficients<T>, kJoints> c;
+    for (int j = 0; j < kJoints; ++j) {
+      const T p0 = knot(s + i).q[j], p1 = knot(s + i + 1).q[j];
+      const T va = v[j][i], vb = v[j][i + 1];
+      switch (kinds[i]) {
+        case SegmentKind::Cubic: c[j] = hermiteCubic(duration, p0, va, p1, vb); break;
+        case SegmentKind::QuarticRestStart:
+          c[j] = quarticFromStartAcceleration(duration, p0, va, T(0), p1, vb);
+          break;
+        case SegmentKind::QuarticRestEnd:
+          c[j] = quarticFromStartAcceleration(
+              duration, p0, va, quarticStartAcceleration(duration, p0, va, p1, vb, T(0)), p1, vb);
+          break;
+        case SegmentKind::Quadratic: throw Error("internal: a quadratic look-ahead segment emitted");
+      }
+    }
+    emit(s + i, t[i], duration, kinds[i] == SegmentKind::Cubic ? 3 : 4, c, true);
+  }
+  Values out;
+  for (int j = 0; j < kJoints; ++j) out[j] = v[j][emitted];
+  return out;
+}
+
+template <class T>
+void OnlinePlanner<T>::advance(int k, const Values& v) {
+  start_ = k;
+  v_ = v;
+  ++block_;
+  while (first_ < start_) {
+    window_.pop_front();
+    ++first_;
+  }
+}
+
+extern template class OnlinePlanner<double>;
+
+}  // namespace trajlab
