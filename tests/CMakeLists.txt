@@ -11,3 +11,5 @@ endfunction()
 # One folder per area of the code.
 add_subdirectory(foundation)
 add_subdirectory(plan)
+add_subdirectory(metrics)
+add_subdirectory(ui)

@@ -19,7 +19,8 @@ void overview(std::ostream& out) {
 }  // namespace
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> list = {knotsCommand(), validateCommand()};
+  static const std::vector<Command> list = {knotsCommand(), validateCommand(), planCommand(),
+                                               compareCommand()};
   return list;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.h"
+#include "cli/cli.h"
 #include "scenario/scenario.h"
 
 namespace trajlab::cli {
@@ -28,5 +29,7 @@ Scenario scenarioArgument(const Args& args);
 // The individual commands (each in its own file).
 Command knotsCommand();
 Command validateCommand();
+Command planCommand();
+Command compareCommand();
 
 }  // namespace trajlab::cli

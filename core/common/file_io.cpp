@@ -59,4 +59,11 @@ void writeFileAtomically(const std::string& file, const std::string& text) {
   }
 }
 
+std::string fileExtension(const std::string& file) {
+  const size_t dot = file.find_last_of('.');
+  const size_t slash = file.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  return file.substr(dot);
+}
+
 }  // namespace trajlab

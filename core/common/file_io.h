@@ -12,4 +12,7 @@ std::string readFile(const std::string& file);
 // Throws Error "cannot write FILE: reason"; the old file is then untouched.
 void writeFileAtomically(const std::string& file, const std::string& text);
 
+// The extension of a file name with its dot (".json"), or "" when there is none.
+std::string fileExtension(const std::string& file);
+
 }  // namespace trajlab

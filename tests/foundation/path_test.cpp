@@ -66,7 +66,9 @@ TEST(Path, FreehandKeepsItsEndsAndStaysCloseToAStraightStroke) {
   EXPECT_EQ(smooth.kind(), Path::Kind::Freehand);
   EXPECT_EQ(smooth.pointAt(0), raw.front());
   EXPECT_EQ(smooth.pointAt(smooth.length()), raw.back());
-  for (const Vec2& v : smooth.vertices()) EXPECT_LT(std::abs(v.y()), 0.0005);
+  // The ±0.5 mm zig-zag is averaged out away from the fixed ends.
+  const auto& v = smooth.vertices();
+  for (size_t i = 5; i + 5 < v.size(); ++i) EXPECT_LT(std::abs(v[i].y()), 0.0001) << i;
   // Evenly resampled: vertices no further apart than the resampling step on the raw stroke.
   const Path rough = Path::freehand(raw, 0);
   EXPECT_GT(rough.length(), smooth.length());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <Eigen/LU>
 #include <random>
 
 #include "common/error.h"

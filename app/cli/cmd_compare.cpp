@@ -1,0 +1,146 @@
+// trajlab-cli compare: every method side by side, as the paper's Table 2 (and more).
+
+#include <cmath>
+#include <sstream>
+
+#include "cli/command.h"
+#include "cli/table.h"
+#include "io/comparison_file.h"
+#include "metrics/paper_table2.h"
+#include "pipeline/compare.h"
+
+namespace trajlab::cli {
+
+namespace {
+
+std::vector<Method> methodList(const Args& args) {
+  if (!args.has("--methods")) return everyMethod();
+  std::vector<Method> methods;
+  std::stringstream list(args.value("--methods"));
+  for (std::string id; std::getline(list, id, ',');) methods.push_back(methodFromId(id));
+  return methods;
+}
+
+// "δ(t)" when the joint has velocity jumps, else the number.
+std::string accCell(const JointMetrics& jm, double value) {
+  return jm.impulses.empty() ? num(radToDeg(value), 2) : "δ(t)";
+}
+
+std::string deviation(double ours, double paper) {
+  const double pct = 100.0 * (ours - paper) / paper;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.0f%%", pct);
+  return buf;
+}
+
+int runCompare(const Args& args, std::ostream& out, std::ostream&) {
+  const Scenario scenario = scenarioArgument(args);
+  const int joint = args.intValue("--joint", 2);
+  if (joint != 1 && joint != 2) throw UsageError("--joint must be 1 or 2");
+  const std::vector<Method> methods = methodList(args);
+  const PreparedScenario prepared = prepare(scenario);
+  const std::vector<MethodOutcome> outcomes = compareMethods(prepared, methods);
+
+  if (args.has("--json")) {
+    out << comparisonJson(outcomes);
+    return kOk;
+  }
+  const bool paper = args.has("--paper");
+  const int j = joint - 1;
+
+  // Table 2: the paper's time-synchronous path error, velocity and acceleration.
+  out << scenario.name << ": " << prepared.knots.segments() << " segments, s = " << scenario.knots.s
+      << ", " << num(prepared.knots.duration(), 4) << " s, joint θ" << joint
+      << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"
+         "velocity jumps (impulses); the mean includes them as Σ|Δv|/duration.\n\n";
+  Table table({"method", "max err [deg]", "max err [cm]", "mean err [deg]", "mean err [cm]",
+               "max vel [deg/s]", "mean vel [deg/s]", "max acc [deg/s²]", "mean acc [deg/s²]"});
+  int agree5 = 0, agree15 = 0, cells = 0;
+  for (const MethodOutcome& o : outcomes) {
+    const MethodInfo& info = methodInfo(o.method);
+    if (!o.result) {
+      table.add({std::string(info.name), "(" + o.error + ")"});
+      continue;
+    }
+    const Metrics& m = o.result->metrics;
+    const JointMetrics& jm = m.joints[j];
+    const double ours[] = {radToDeg(jm.pathError.max),  100 * m.cartesianError.max,
+                           radToDeg(jm.pathError.mean), 100 * m.cartesianError.mean,
+                           radToDeg(jm.maxVel),         radToDeg(jm.meanVel)};
+    table.add({std::string(info.name), num(ours[0], 3), num(ours[1], 3), num(ours[2], 3),
+               num(ours[3], 3), num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
+               num(radToDeg(jm.meanAccInclImpulses), 2)});
+    const std::optional<PaperRow> row = paperTable2(o.method);
+    if (!paper || !row || joint != 2) continue;
+
+    // The paper's row under ours, each cell with our deviation from it.
+    const double theirs[] = {row->maxPathErrorDeg, row->maxPathErrorCm, row->meanPathErrorDeg,
+                             row->meanPathErrorCm, row->maxVelDegS,     row->meanVelDegS};
+    std::vector<std::string> cellsText{"  paper (ours vs paper)"};
+    for (int c = 0; c < 6; ++c) {
+      cellsText.push_back(num(theirs[c], c < 4 ? 3 : 2) + " " + deviation(ours[c], theirs[c]));
+      const double rel = std::abs(ours[c] - theirs[c]) / theirs[c];
+      ++cells;
+      agree5 += rel <= 0.05;
+      agree15 += rel <= 0.15;
+    }
+    const auto optCell = [&](const std::optional<double>& v, double mine) {
+      if (!v) return std::string("δ(t)");
+      const double rel = std::abs(mine - *v) / *v;
+      ++cells;
+      agree5 += rel <= 0.05;
+      agree15 += rel <= 0.15;
+      return num(*v, 2) + " " + deviation(mine, *v);
+    };
+    cellsText.push_back(optCell(row->maxAccDegS2, radToDeg(jm.maxAcc)));
+    cellsText.push_back(optCell(row->meanAccDegS2, radToDeg(jm.meanAccInclImpulses)));
+    table.add(cellsText);
+  }
+  table.print(out);
+  if (paper && joint == 2 && cells > 0)
+    out << "\nAgreement with the paper's Table 2: " << agree5 << " of " << cells
+        << " numeric cells within 5 %, " << agree15 << " within 15 %.\n"
+        << "(paper-notes explains the cells no reading reproduces: the 3-3…3 and 3-2(3)…3 maximum\n"
+           "accelerations, the mean-velocity column, and the 4-3-4 Cartesian entries.)\n";
+  if (paper && joint != 2) out << "\n(The paper's Table 2 reports joint θ2 only.)\n";
+
+  // Beyond Table 2: geometric error, jerk, impulses, continuity at the knots.
+  out << "\nGeometric path error (distance to the nearest path point), jerk, impulses and the\n"
+         "continuity class reached at each knot P0…Pn (against rest outside the path):\n\n";
+  Table extra({"method", "geo max [deg]", "geo max [cm]", "geo mean [deg]", "geo mean [cm]",
+               "max jerk [deg/s³]", "impulses", "continuity P0…Pn"});
+  for (const MethodOutcome& o : outcomes) {
+    if (!o.result) continue;
+    const Metrics& m = o.result->metrics;
+    const JointMetrics& jm = m.joints[j];
+    std::string continuity;
+    for (Continuity c : m.continuity) continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
+    extra.add({std::string(methodInfo(o.method).name), num(radToDeg(jm.geometricPathError.max), 3),
+               num(100 * m.geometricCartesianError.max, 3),
+               num(radToDeg(jm.geometricPathError.mean), 3),
+               num(100 * m.geometricCartesianError.mean, 3), num(radToDeg(jm.maxJerk), 0),
+               std::to_string(jm.impulses.size()), continuity});
+  }
+  extra.print(out);
+  return kOk;
+}
+
+}  // namespace
+
+Command compareCommand() {
+  std::string ids;
+  for (const MethodInfo& info : allMethods())
+    ids += "  " + std::string(info.id) + std::string(26 - info.id.size(), ' ') + std::string(info.name) + "\n";
+  return {"compare", "compare planning methods side by side (the paper's Table 2)",
+          "usage: trajlab-cli compare SCENARIO [--json] [--joint 1|2] [--methods a,b,…] [--paper]\n"
+          "                           [--set key.path=value]...\n\n"
+          "Plans SCENARIO with every method (or those listed) and prints a Table-2-like table for\n"
+          "one joint (default θ2, as the paper): path error (time-synchronous, the paper's), max and\n"
+          "mean velocity and acceleration; then geometric path error, jerk, impulses, continuity.\n"
+          "--paper puts the paper's own Table 2 values under TrajLab's (joint θ2).\n"
+          "--json prints every joint and both error definitions (deg, cm, s).\n\nmethods:\n" + ids,
+          {{"--joint", "--methods"}, {"--json", "--paper"}},
+          runCompare};
+}
+
+}  // namespace trajlab::cli

@@ -1,0 +1,1 @@
+target_sources(trajlab_core PRIVATE number_text.cpp trajectory_file.cpp comparison_file.cpp)

@@ -1,0 +1,17 @@
+#pragma once
+// The comparison of methods (Table 2) as JSON (as `trajlab-cli compare --json` prints it) and CSV.
+// Units in the files: deg, cm, s, as the paper's table.
+
+#include <string>
+#include <vector>
+
+#include "pipeline/compare.h"
+
+namespace trajlab {
+
+std::string comparisonJson(const std::vector<MethodOutcome>& outcomes);
+std::string comparisonCsv(const std::vector<MethodOutcome>& outcomes);
+// By extension (.json or .csv), atomically.
+void saveComparison(const std::string& file, const std::vector<MethodOutcome>& outcomes);
+
+}  // namespace trajlab

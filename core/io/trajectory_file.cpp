@@ -1,0 +1,91 @@
+#include "io/trajectory_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "common/file_io.h"
+#include "io/number_text.h"
+
+namespace trajlab {
+
+using json = nlohmann::ordered_json;
+
+std::string trajectoryCsv(const PlanResult& result) {
+  std::string text = "t,q1,q2,dq1,dq2,ddq1,ddq2,x,y\n";
+  text.reserve(result.samples.size() * 160);
+  for (const Sample& s : result.samples) {
+    const double row[] = {s.t,      s.q[0],   s.q[1],      s.dq[0],     s.dq[1],
+                          s.ddq[0], s.ddq[1], s.tool.x(), s.tool.y()};
+    for (size_t c = 0; c < std::size(row); ++c) {
+      if (c) text += ',';
+      text += exactNumber(row[c]);
+    }
+    text += '\n';
+  }
+  return text;
+}
+
+std::string trajectoryJson(const PreparedScenario& prepared, const PlanResult& result) {
+  json root;
+  root["scenario"] = prepared.scenario.name;
+  root["method"] = std::string(methodInfo(result.settings.method).id);
+  root["servo_period"] = prepared.scenario.servoPeriod;
+
+  // Knots, as `trajlab-cli knots --json` prints them.
+  const KnotSet& knots = prepared.knots;
+  json knotList = json::array();
+  for (int k = 0; k <= knots.segments(); ++k)
+    knotList.push_back({{"t", knots.time[k]},
+                        {"x", knots.point[k].x()},
+                        {"y", knots.point[k].y()},
+                        {"q", {knots.q[k][0], knots.q[k][1]}}});
+  root["knots"] = knotList;
+
+  // Pieces: coefficients of τ^0 … τ^degree per joint, τ = t − t0 [s].
+  json pieces = json::array();
+  for (const Piece<double>& p : result.trajectory.pieces()) {
+    json coefficients = json::array();
+    for (int j = 0; j < kJoints; ++j)
+      coefficients.push_back(std::vector<double>(p.c[j].begin(), p.c[j].begin() + p.degree + 1));
+    pieces.push_back({{"t0", p.t0},
+                      {"duration", p.duration},
+                      {"degree", p.degree},
+                      {"segment", p.segment},
+                      {"block", p.block},
+                      {"coefficients", coefficients}});
+  }
+  root["pieces"] = pieces;
+
+  // Samples, column by column.
+  json samples;
+  const auto column = [&](const char* name, auto get) {
+    std::vector<double> values;
+    values.reserve(result.samples.size());
+    for (const Sample& s : result.samples) values.push_back(get(s));
+    samples[name] = values;
+  };
+  column("t", [](const Sample& s) { return s.t; });
+  column("q1", [](const Sample& s) { return s.q[0]; });
+  column("q2", [](const Sample& s) { return s.q[1]; });
+  column("dq1", [](const Sample& s) { return s.dq[0]; });
+  column("dq2", [](const Sample& s) { return s.dq[1]; });
+  column("ddq1", [](const Sample& s) { return s.ddq[0]; });
+  column("ddq2", [](const Sample& s) { return s.ddq[1]; });
+  column("x", [](const Sample& s) { return s.tool.x(); });
+  column("y", [](const Sample& s) { return s.tool.y(); });
+  root["samples"] = samples;
+  return root.dump(1) + "\n";
+}
+
+void saveTrajectory(const std::string& file, const PreparedScenario& prepared,
+                    const PlanResult& result) {
+  const std::string ext = fileExtension(file);
+  if (ext == ".csv")
+    writeFileAtomically(file, trajectoryCsv(result));
+  else if (ext == ".json")
+    writeFileAtomically(file, trajectoryJson(prepared, result));
+  else
+    throw Error(file + ": unknown trajectory format '" + ext + "' (use .csv or .json)");
+}
+
+}  // namespace trajlab

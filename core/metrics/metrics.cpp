@@ -1,0 +1,17 @@
+#include "metrics/metrics.h"
+
+namespace trajlab {
+
+const char* continuityName(Continuity c) {
+  switch (c) {
+    case Continuity::C0:
+      return "C0";
+    case Continuity::C1:
+      return "C1";
+    case Continuity::C2:
+      break;
+  }
+  return "C2";
+}
+
+}  // namespace trajlab

@@ -1,0 +1,66 @@
+#pragma once
+// The one-way data flow of TrajLab as plain values:
+// scenario → knots → planner pieces → samples → metrics. The GUI, the CLI and the tests all call
+// these functions; nothing else plans.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eval/trajectory.h"
+#include "knots/knot_set.h"
+#include "metrics/metrics.h"
+#include "path/path.h"
+#include "plan/method.h"
+#include "robot/scara.h"
+#include "scenario/scenario.h"
+
+namespace trajlab {
+
+// One servo sample of a planned trajectory.
+struct Sample {
+  double t = 0;  // [s]
+  Joints q = Joints::Zero();    // [rad]
+  Joints dq = Joints::Zero();   // [rad/s]
+  Joints ddq = Joints::Zero();  // [rad/s²] (finite part)
+  Vec2 tool = Vec2::Zero();     // FK(q) [m]
+  Vec2 desired = Vec2::Zero();  // time-synchronous desired point p_d(t) [m]
+};
+
+// The time-synchronous desired motion at the servo times, shared by every method (all methods
+// start at t_0 and end at t_n, so they share the sample grid).
+struct Reference {
+  std::vector<double> t;     // servo times t_k = t_0 + k·dt, plus t_n [s]
+  std::vector<Vec2> point;   // p_d(t_k): arc length piecewise linear in time through the knots [m]
+  std::vector<Joints> q;     // IK(p_d(t_k)) on the robot's branch, θ1 unwrapped [rad]
+};
+
+// What is computed once per scenario and shared by every method.
+struct PreparedScenario {
+  Scenario scenario;
+  Scara robot;
+  Path path;
+  KnotSet knots;
+  std::vector<JointKnot<double>> jointKnots;  // the planner's input
+  Reference reference;
+};
+
+// Builds robot, path and knots; throws Error (the first problem) when the scenario is bad.
+PreparedScenario prepare(const Scenario& scenario);
+
+// Everything TrajLab knows about one method on one scenario.
+struct PlanResult {
+  PlannerSettings settings;     // scenario.planner with the method in use
+  Trajectory trajectory;        // the planner's pieces
+  std::vector<Sample> samples;  // at the servo period: t_k = t_0 + k·dt, plus t_n
+  Metrics metrics;
+};
+
+// Plans, samples and measures one method (default: the scenario's own). Throws Error when the
+// method cannot run on these knots (too few, bad settings).
+PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method = {});
+
+// Samples a trajectory at the servo period with FK and the desired point.
+std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared, const Trajectory& trajectory);
+
+}  // namespace trajlab
