@@ -57,14 +57,18 @@ double Trajectory::endTime() const {
 }
 
 // --- Evaluation ---
-int Trajectory::pieceAt(double t) const {
-  if (!(t >= startTime() && t <= endTime()))
+void Trajectory::requireInside(double t) const {
+  if (!(t >= startTime() - kTimeTolerance && t <= endTime() + kTimeTolerance))
     throw Error("time " + fmt(t) + " s is outside the trajectory [" + fmt(startTime()) + ", " +
                 fmt(endTime()) + "] s");
-  // The last piece starting at or before t.
+}
+
+int Trajectory::pieceAt(double t) const {
+  requireInside(t);
+  // The last piece starting at or before t (the first one for t just before the start).
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
                              [](double time, const Piece<double>& p) { return time < p.t0; });
-  return static_cast<int>(it - pieces_.begin()) - 1;
+  return std::max(0, static_cast<int>(it - pieces_.begin()) - 1);
 }
 
 JointState Trajectory::at(double t) const {
@@ -73,7 +77,7 @@ JointState Trajectory::at(double t) const {
 }
 
 JointState Trajectory::leftLimit(double t) const {
-  if (!(t > startTime() && t <= endTime()))
+  if (!(t > startTime() && t <= endTime() + kTimeTolerance))
     throw Error("left limit at " + fmt(t) + " s is outside (" + fmt(startTime()) + ", " +
                 fmt(endTime()) + "] s");
   // The last piece starting strictly before t.
@@ -120,9 +124,7 @@ std::vector<JointState> Trajectory::statesAt(const std::vector<double>& ascendin
   states.reserve(ascendingTimes.size());
   size_t i = 0;
   for (double t : ascendingTimes) {
-    if (!(t >= startTime() && t <= endTime()))
-      throw Error("time " + fmt(t) + " s is outside the trajectory [" + fmt(startTime()) + ", " +
-                  fmt(endTime()) + "] s");
+    requireInside(t);
     // Walk forward to the last piece starting at or before t.
     if (i > 0 && t < pieces_[i].t0) i = static_cast<size_t>(pieceAt(t));
     while (i + 1 < pieces_.size() && pieces_[i + 1].t0 <= t) ++i;

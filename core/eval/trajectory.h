@@ -16,6 +16,10 @@ struct JointState {
   Joints dddq = Joints::Zero();  // [rad/s³]
 };
 
+// Times this close outside [startTime, endTime] count as the ends [s]: a piece's t0 + duration
+// can miss the next knot time by rounding.
+constexpr double kTimeTolerance = 1e-9;
+
 class Trajectory {
  public:
   Trajectory() = default;  // empty; every query but empty() and pieces() throws
@@ -30,10 +34,11 @@ class Trajectory {
   double duration() const { return endTime() - startTime(); }
 
   // State at t [s], right-continuous at breaks; at endTime the end state (left limit there).
-  // Throws Error for t outside [startTime, endTime] (no clamping: outside, the robot's state is
-  // the caller's business, e.g. at rest).
+  // Throws Error for t outside [startTime, endTime] by more than kTimeTolerance (no clamping:
+  // outside, the robot's state is the caller's business, e.g. at rest).
   JointState at(double t) const;
-  // Limit from the left at t ∈ (startTime, endTime]; equals at(t) wherever the pieces are smooth.
+  // Limit from the left at t ∈ (startTime, endTime] (end tolerance as at()); equals at(t)
+  // wherever the pieces are smooth.
   JointState leftLimit(double t) const;
 
   // Knot times t_0 … t_n [s] (piece ends that are knots, LSPB blend breaks excluded).
@@ -49,6 +54,7 @@ class Trajectory {
 
  private:
   int pieceAt(double t) const;  // index of the piece holding t, right-continuous
+  void requireInside(double t) const;
   void requireNonEmpty() const;
   std::vector<Piece<double>> pieces_;
 };
