@@ -39,6 +39,11 @@ TEST(EvaluatePiece, DerivativesByHorner) {
   EXPECT_DOUBLE_EQ(v.q[1], 0.3);
   EXPECT_DOUBLE_EQ(v.dq[1], 1);
   EXPECT_DOUBLE_EQ(v.ddq[1], 0);
+  // Positions only: the same position, no derivatives.
+  const PieceValue<double> q = evaluatePiece<double, 0>(p, t);
+  EXPECT_EQ(q.q, v.q);
+  EXPECT_EQ(q.dq[0], 0);
+  EXPECT_EQ((evaluatePiece<double, 1>(p, t).dq), v.dq);
 }
 
 TEST(Trajectory, RightContinuousWithLeftLimits) {
