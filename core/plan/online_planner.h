@@ -120,7 +120,7 @@ class OnlinePlanner {
   Family family_ = Family::Linear;
   Ends ends_ = Ends::Rest;
   bool quarticEnds_ = false;  // 4-3…4 and 4-3-2(3)…4
-  int m_ = 1;                 // spline block size [segments]
+  int m_ = 2;                 // spline block size [segments] (global-spline: beyond any n)
 
   std::deque<JointKnot<T>> window_;  // knots P_first_ … P_{pushed_−1}
   int first_ = 0;                    // index of window_.front()
@@ -145,25 +145,31 @@ OnlinePlanner<T>::OnlinePlanner(const PlannerSettings& settings, std::optional<i
     validateSettings(settings);
   }
   n_ = expected_;
+  // Family, block size, ends.
   switch (settings.method) {
     case Method::Linear: family_ = Family::Linear; break;
     case Method::Lspb:
     case Method::Bbpb: family_ = Family::Lspb; break;
-    case Method::Cubic: family_ = Family::SplineBlock, m_ = 2; break;
-    case Method::CubicQuarticEnds: family_ = Family::SplineBlock, m_ = 2, quarticEnds_ = true; break;
-    case Method::SplineBlock: family_ = Family::SplineBlock, m_ = settings.blockSize; break;
+    case Method::Cubic:
+    case Method::CubicQuarticEnds:
+    case Method::SplineBlock:
     case Method::GlobalSpline:
-      family_ = Family::SplineBlock, m_ = std::numeric_limits<int>::max() / 4;
-      break;
-    case Method::LinearCubic: family_ = Family::SplineBlock, m_ = 2, ends_ = Ends::Linear; break;
-    case Method::LspbCubic: family_ = Family::SplineBlock, m_ = 2, ends_ = Ends::Lspb; break;
-    case Method::Overlapped: family_ = Family::Overlapped; break;
-    case Method::OverlappedQuarticEnds: family_ = Family::Overlapped, quarticEnds_ = true; break;
-    case Method::LinearOverlapped: family_ = Family::Overlapped, ends_ = Ends::Linear; break;
-    case Method::LspbOverlapped: family_ = Family::Overlapped, ends_ = Ends::Lspb; break;
+    case Method::LinearCubic:
+    case Method::LspbCubic: family_ = Family::SplineBlock; break;
+    case Method::Overlapped:
+    case Method::OverlappedQuarticEnds:
+    case Method::LinearOverlapped:
+    case Method::LspbOverlapped: family_ = Family::Overlapped; break;
     case Method::Block434:
     case Method::Block353: family_ = Family::ThreeSegment; break;
   }
+  const Method m = settings.method;
+  m_ = m == Method::SplineBlock    ? settings.blockSize
+       : m == Method::GlobalSpline ? std::numeric_limits<int>::max() / 4
+                                   : 2;
+  quarticEnds_ = m == Method::CubicQuarticEnds || m == Method::OverlappedQuarticEnds;
+  if (m == Method::LinearCubic || m == Method::LinearOverlapped) ends_ = Ends::Linear;
+  if (m == Method::LspbCubic || m == Method::LspbOverlapped) ends_ = Ends::Lspb;
 }
 
 template <class T>
