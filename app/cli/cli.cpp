@@ -20,7 +20,7 @@ void overview(std::ostream& out) {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {knotsCommand(), validateCommand(), planCommand(),
-                                               compareCommand()};
+                                               compareCommand(), costCommand()};
   return list;
 }
 

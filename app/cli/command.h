@@ -31,5 +31,6 @@ Command knotsCommand();
 Command validateCommand();
 Command planCommand();
 Command compareCommand();
+Command costCommand();
 
 }  // namespace trajlab::cli

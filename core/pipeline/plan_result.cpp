@@ -38,6 +38,14 @@ Reference buildReference(const KnotSet& knots, const Path& path, const Scara& ro
 
 }  // namespace
 
+std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
+  std::vector<JointKnot<double>> jointKnots;
+  jointKnots.reserve(knots.time.size());
+  for (int k = 0; k <= knots.segments(); ++k)
+    jointKnots.push_back({knots.time[k], {knots.q[k][0], knots.q[k][1]}});
+  return jointKnots;
+}
+
 PreparedScenario prepare(const Scenario& scenario) {
   if (!(scenario.servoPeriod > 0) || !std::isfinite(scenario.servoPeriod))
     throw Error("servo_period = " + fmt(scenario.servoPeriod) + " must be positive [s]");
@@ -46,11 +54,7 @@ PreparedScenario prepare(const Scenario& scenario) {
   checkPathReachable(path, robot);
   KnotSet knots = buildKnots(path, scenario.knots, scenario.timing, robot);
 
-  // The planner's input: knot times and joint values.
-  std::vector<JointKnot<double>> jointKnots;
-  for (int k = 0; k <= knots.segments(); ++k)
-    jointKnots.push_back({knots.time[k], {knots.q[k][0], knots.q[k][1]}});
-
+  std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
   Reference reference = buildReference(knots, path, robot, scenario.servoPeriod);
   return {scenario, std::move(robot), std::move(path), std::move(knots), std::move(jointKnots),
           std::move(reference)};

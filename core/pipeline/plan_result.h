@@ -45,6 +45,9 @@ struct PreparedScenario {
   Reference reference;
 };
 
+// The planner's input from a knot set: knot times and joint values.
+std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
+
 // Builds robot, path and knots; throws Error (the first problem) when the scenario is bad.
 PreparedScenario prepare(const Scenario& scenario);
 

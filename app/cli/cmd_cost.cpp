@@ -1,0 +1,172 @@
+// trajlab-cli cost: the paper's Table 1 (operation counts) from TrajLab's own code, the MC68000
+// time estimate and a real-time verdict.
+
+#include <nlohmann/json.hpp>
+
+#include "cli/command.h"
+#include "cli/table.h"
+#include "cost/method_cost.h"
+#include "knots/knot_set.h"
+#include "path/path.h"
+#include "pipeline/plan_result.h"
+#include "scenario/scenario_file.h"
+
+namespace trajlab::cli {
+
+namespace {
+
+std::string countsText(const OpCounts& c) {
+  std::string s = std::to_string(c.add) + "a " + std::to_string(c.mul) + "m " + std::to_string(c.div) + "d";
+  if (c.sqrt) s += " " + std::to_string(c.sqrt) + "t";
+  return s;
+}
+
+nlohmann::ordered_json countsJson(const OpCounts& c) {
+  return {{"add", c.add}, {"mul", c.mul}, {"div", c.div}, {"sqrt", c.sqrt}, {"cmp", c.cmp}};
+}
+
+nlohmann::ordered_json linearJson(const LinearCount& c) {
+  return {{"per_segment", c.perSegment},
+          {"per_segment_per_eval", c.perSegmentPerEval},
+          {"constant", c.constant},
+          {"constant_per_eval", c.constantPerEval}};
+}
+
+nlohmann::ordered_json formulaJson(const CostFormula& f) {
+  return {{"text", f.text()},      {"add", linearJson(f.add)}, {"mul", linearJson(f.mul)},
+          {"div", linearJson(f.div)}, {"sqrt", linearJson(f.sqrt)}, {"cmp", linearJson(f.cmp)}};
+}
+
+// What the 1989 controller could afford: CPU load of planning and servo evaluation, both joints.
+struct Verdict {
+  double planPerSegment_s;  // planning one segment, both joints, on the MC68000 [s]
+  double evalStep_s;        // one servo evaluation, both joints [s]
+  double shortestSegment_s; // the scenario's shortest segment [s]
+  double servoPeriod_s;     // [s]
+  double load() const { return planPerSegment_s / shortestSegment_s + evalStep_s / servoPeriod_s; }
+  bool affordable() const { return load() <= 1.0; }
+  // Shortest servo period at which the load stays at 100 % [s].
+  double fastestServo() const { return evalStep_s / (1.0 - planPerSegment_s / shortestSegment_s); }
+};
+
+int runCost(const Args& args, std::ostream& out, std::ostream&) {
+  // The knots come from a scenario (default: the paper's example) with n segments.
+  Scenario scenario = args.positional.empty() ? paperExample() : scenarioArgument(args);
+  if (args.positional.empty() && !args.sets.empty()) scenario = parseScenario(scenarioToJson(scenario), "paper example", args.sets);
+  const int n = args.intValue("--segments", scenario.knots.segments);
+  const int h = args.intValue("--h", 10);
+  if (n < 1) throw UsageError("--segments must be at least 1");
+  if (h < 1) throw UsageError("--h must be at least 1");
+  if (args.has("--all") && args.has("--method")) throw UsageError("--method and --all exclude each other");
+  const Scara robot(scenario.robot.params());
+  const Path path = scenario.path.build();
+  const KnotSource knots = [&](int segments) {
+    KnotSpec spec = scenario.knots;
+    spec.mode = KnotSpec::Mode::Segments;
+    spec.segments = segments;
+    return jointKnotsOf(buildKnots(path, spec, scenario.timing, robot));
+  };
+  const KnotSet actual = [&] {
+    KnotSpec spec = scenario.knots;
+    spec.mode = KnotSpec::Mode::Segments;
+    spec.segments = n;
+    return buildKnots(path, spec, scenario.timing, robot);
+  }();
+  double shortest = actual.segmentDuration(0);
+  for (int i = 1; i < n; ++i) shortest = std::min(shortest, actual.segmentDuration(i));
+
+  std::vector<Method> methods;
+  if (args.has("--method"))
+    methods.push_back(methodFromId(args.value("--method")));
+  else
+    for (const MethodInfo& info : allMethods()) methods.push_back(info.method);
+
+  nlohmann::ordered_json json = nlohmann::ordered_json::array();
+  Table formulas({"method", "TrajLab (both joints, counted)", "paper Table 1 (one joint)"});
+  Table times({"method", "TrajLab", "paper ×2", "MC68000 [ms]", "paper ×2 [ms]",
+               "plan/seg [ms]", "servo step [µs]", "CPU load", "real-time"});
+  for (Method method : methods) {
+    PlannerSettings settings = scenario.planner;
+    settings.method = method;
+    validate(settings, n);
+    const MethodCost cost = measureCost(settings, n, h, knots);
+    const std::optional<CostFormula> paper = paperTable1(method);
+    const MethodInfo& info = methodInfo(method);
+
+    OpCounts total = cost.planning;
+    total += cost.evaluation;
+    const OpCounts perStep = cost.formula.at(n, 1) - cost.formula.at(n, 0);  // h = 1 minus h = 0
+    const Verdict verdict{mc68000Seconds(cost.planning) / n, mc68000Seconds(perStep) / n, shortest,
+                          scenario.servoPeriod};
+    // The paper counts one joint: the SCARA needs twice that.
+    const std::optional<OpCounts> paperCounts =
+        paper ? std::optional<OpCounts>(paper->at(n, h) * 2) : std::nullopt;
+    const std::string name = std::string(info.name);
+    formulas.add({name, cost.formula.text() + (cost.linearInN ? "" : " (not linear in n!)"),
+                  paper ? paper->text() : "—"});
+    char load[32];
+    std::snprintf(load, sizeof load, "%.1f %%", 100 * verdict.load());
+    times.add({name, countsText(total), paper ? countsText(*paperCounts) : "—",
+               num(1e3 * mc68000Seconds(total), 3),
+               paper ? num(1e3 * mc68000Seconds(*paperCounts), 3) : "—",
+               num(1e3 * verdict.planPerSegment_s, 3), num(1e6 * verdict.evalStep_s, 1), load,
+               verdict.affordable() ? "yes" : "NO"});
+
+    json.push_back({{"id", std::string(info.id)},
+                    {"name", name},
+                    {"segments", n},
+                    {"evaluations_per_segment", h},
+                    {"both_joints", {{"planning", countsJson(cost.planning)},
+                                   {"evaluation", countsJson(cost.evaluation)}}},
+                    {"formula", formulaJson(cost.formula)},
+                    {"linear_in_n", cost.linearInN},
+                    {"paper_formula", paper ? formulaJson(*paper) : nlohmann::ordered_json()},
+                    {"mc68000_s", mc68000Seconds(total)},
+                    {"paper_two_joints_mc68000_s", paper ? nlohmann::ordered_json(mc68000Seconds(*paperCounts))
+                                              : nlohmann::ordered_json()},
+                    {"realtime", {{"plan_per_segment_both_joints_s", verdict.planPerSegment_s},
+                                  {"servo_step_both_joints_s", verdict.evalStep_s},
+                                  {"shortest_segment_s", shortest},
+                                  {"servo_period_s", scenario.servoPeriod},
+                                  {"cpu_load", verdict.load()},
+                                  {"affordable", verdict.affordable()},
+                                  {"fastest_servo_period_s", verdict.fastestServo()}}}});
+  }
+  if (args.has("--json")) {
+    out << nlohmann::ordered_json{{"methods", json}}.dump(2) << "\n";
+    return kOk;
+  }
+
+  out << "Computation cost of both joints, counted by running TrajLab's own planner and evaluator\n"
+         "on a counting number type (a: add/sub, m: mul, d: div, t: sqrt; comparisons not shown).\n"
+         "n segments, h evaluations of the joint positions per segment (the dearest piece of each).\n"
+         "The paper's Table 1 counts one joint; the time comparison uses twice its counts.\n\n";
+  formulas.print(out);
+  out << "\nAt n = " << n << ", h = " << h << " on the 8 MHz MC68000 (ADD 4, MUL 70, DIV 158 clocks of "
+      << "125 ns;\nsqrt taken as " << kSqrtClocks << " clocks). Real-time: CPU load of planning (both joints, "
+      << "per shortest\nsegment of " << num(1e3 * shortest, 1) << " ms) plus one servo step (both joints) "
+      << "every " << num(1e3 * scenario.servoPeriod, 3) << " ms.\n\n";
+  times.print(out);
+  out << "\nTrajLab evaluates by Horner's rule: a cubic costs 3m + 3a per joint and step (plus one\n"
+         "shared subtraction for the local time), the paper's power form 6m + 3a. Its planning\n"
+         "counts include building the local-time coefficients of every piece.\n";
+  return kOk;
+}
+
+}  // namespace
+
+Command costCommand() {
+  return {"cost", "operation counts (the paper's Table 1), MC68000 time, real-time verdict",
+          "usage: trajlab-cli cost [SCENARIO] [--method ID | --all] [--segments n] [--h h] [--json]\n"
+          "                        [--set key.path=value]...\n\n"
+          "Counts the additions, multiplications and divisions TrajLab's planner and evaluator do,\n"
+          "by running the same code on a counting number type, fits the paper's formula in n and h,\n"
+          "shows the paper's Table 1 formula beside it, and estimates the time on the paper's 8 MHz\n"
+          "MC68000 with a real-time verdict (CPU load of planning + servo evaluation, both joints).\n"
+          "SCENARIO (default: the paper's example) gives the knots and timing; --segments sets n\n"
+          "(default: the scenario's), --h the evaluations per segment (default 10).\n",
+          {{"--method", "--segments", "--h"}, {"--all", "--json"}},
+          runCost};
+}
+
+}  // namespace trajlab::cli

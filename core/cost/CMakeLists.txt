@@ -1,0 +1,1 @@
+target_sources(trajlab_core PRIVATE cost_formula.cpp method_cost.cpp planner_counted.cpp)

@@ -1,0 +1,11 @@
+// The planner on the operation-counting number type, compiled once, here.
+#include "cost/counted.h"
+#include "plan/batch.h"
+
+namespace trajlab {
+
+template class OnlinePlanner<Counted>;
+template std::vector<Piece<Counted>> planBatch(const PlannerSettings&,
+                                               const std::vector<JointKnot<Counted>>&);
+
+}  // namespace trajlab
