@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "common/file_io.h"
 
 #include "cli/cli.h"
 
@@ -81,10 +85,129 @@ TEST(Cli, ExitCodesForUsageAndBadInput) {
   EXPECT_EQ(missing.err, "cannot read /nonexistent.json: No such file or directory\n");
 }
 
+std::string tempFile(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "trajlab-cli-test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+TEST(Cli, PlanWritesTheSampledTrajectoryAsCsvWithFullPrecision) {
+  const std::string out = tempFile("plan.csv");
+  const Result r = cli({"plan", kPaper, "--method", "lspb", "--out", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string text = readFile(out);
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "t,q1,q2,dq1,dq2,ddq1,ddq2,x,y");
+  int rows = 0;
+  std::string first, last;
+  while (std::getline(lines, line)) {
+    if (rows == 0) first = line;
+    last = line;
+    ++rows;
+  }
+  // 0.574 m at 0.181 m/s = 3.1713… s: samples at 0, 1, …, 3171 ms, then the end time.
+  EXPECT_EQ(rows, 3173);
+  EXPECT_EQ(first.rfind("0,", 0), 0u) << first;
+  // The last row is the end knot: x = 0.496, y = −0.298 to the last digits, at rest.
+  std::vector<double> v;
+  std::stringstream cells(last);
+  for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::stod(cell));
+  ASSERT_EQ(v.size(), 9u);
+  EXPECT_NEAR(v[0], 0.574 / 0.181, 1e-15);
+  EXPECT_NEAR(v[7], 0.496, 1e-15);
+  EXPECT_NEAR(v[8], -0.298, 1e-15);
+  EXPECT_EQ(v[3], 0.0);
+  EXPECT_EQ(v[4], 0.0);
+  std::filesystem::remove(out);
+}
+
+TEST(Cli, PlanJsonHoldsKnotsPiecesAndSamples) {
+  const std::string out = tempFile("plan.json");
+  const Result r = cli({"plan", kPaper, "--out", out, "--set", "planner.method=\"cubic\""});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(readFile(out));
+  EXPECT_EQ(j["method"], "cubic");
+  EXPECT_EQ(j["knots"].size(), 9u);
+  ASSERT_EQ(j["pieces"].size(), 8u);  // one cubic per segment
+  EXPECT_EQ(j["pieces"][0]["degree"], 3);
+  EXPECT_EQ(j["pieces"][0]["coefficients"][0].size(), 4u);
+  EXPECT_EQ(j["pieces"][1]["block"], 0);  // segments 1 and 2 form block 0
+  EXPECT_EQ(j["pieces"][2]["block"], 1);
+  EXPECT_EQ(j["samples"]["t"].size(), 3173u);
+  // The first coefficient of each piece is the knot's joint value.
+  EXPECT_EQ(j["pieces"][3]["coefficients"][1][0].get<double>(), j["knots"][3]["q"][1].get<double>());
+  std::filesystem::remove(out);
+}
+
+TEST(Cli, PlanRefusesAnUnknownFormatAndWritesNothing) {
+  const std::string out = tempFile("plan.txt");
+  std::filesystem::remove(out);
+  const Result r = cli({"plan", kPaper, "--out", out});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, out + ": unknown trajectory format '.txt' (use .csv or .json)\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(cli({"plan", kPaper}).code, 2);  // no --out
+  const Result unknown = cli({"plan", kPaper, "--method", "nope", "--out", tempFile("x.csv")});
+  EXPECT_EQ(unknown.code, 1);
+  EXPECT_EQ(unknown.err.rfind("unknown planner method 'nope' (known: linear, ", 0), 0u) << unknown.err;
+}
+
+TEST(Cli, CompareJsonHasEveryMethodBothErrorDefinitionsAndEveryJoint) {
+  const Result r = cli({"compare", kPaper, "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["methods"].size(), 15u);
+  for (const auto& m : j["methods"]) {
+    for (const char* key : {"id", "name", "duration_s", "max_path_error_cm", "mean_path_error_cm",
+                            "geometric", "joints", "continuity"})
+      EXPECT_TRUE(m.contains(key)) << m["id"] << " " << key;
+    ASSERT_EQ(m["joints"].size(), 2u);
+    ASSERT_EQ(m["geometric"]["joints"].size(), 2u);
+    EXPECT_EQ(m["continuity"].size(), 9u);
+    for (const char* key : {"max_path_error_deg", "mean_path_error_deg", "max_vel_deg_s", "mean_vel_deg_s",
+                            "max_acc_deg_s2", "mean_acc_deg_s2", "mean_acc_incl_impulses_deg_s2",
+                            "impulses", "max_jerk_deg_s3"})
+      EXPECT_TRUE(m["joints"][1].contains(key)) << key;
+  }
+  // Linear interpolation: impulses at all 9 knots, an impulsive mean acceleration.
+  const auto& linear = j["methods"][0];
+  EXPECT_EQ(linear["id"], "linear");
+  EXPECT_EQ(linear["joints"][1]["impulses"].size(), 9u);
+  EXPECT_EQ(linear["joints"][1]["max_acc_deg_s2"].get<double>(), 0.0);
+  EXPECT_GT(linear["joints"][1]["mean_acc_incl_impulses_deg_s2"].get<double>(), 30.0);
+}
+
+TEST(Cli, CompareChosenMethodsJointAndPaperColumns) {
+  const Result two = cli({"compare", kPaper, "--json", "--methods", "lspb,cubic"});
+  ASSERT_EQ(two.code, 0) << two.err;
+  const auto j = nlohmann::json::parse(two.out);
+  ASSERT_EQ(j["methods"].size(), 2u);
+  EXPECT_EQ(j["methods"][0]["id"], "lspb");
+  const Result paper = cli({"compare", kPaper, "--paper"});
+  ASSERT_EQ(paper.code, 0);
+  EXPECT_NE(paper.out.find("paper (ours vs paper)"), std::string::npos);
+  EXPECT_NE(paper.out.find("Agreement with the paper's Table 2: "), std::string::npos);
+  EXPECT_EQ(cli({"compare", kPaper, "--joint", "3"}).code, 2);
+}
+
+TEST(Cli, CostJsonCountsEveryMethod) {
+  const Result r = cli({"cost", "--json", "--segments", "8", "--h", "10"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["methods"].size(), 15u);
+  for (const auto& m : j["methods"]) {
+    EXPECT_TRUE(m["linear_in_n"].get<bool>()) << m["id"];
+    EXPECT_GT(m["both_joints"]["planning"]["add"].get<int>(), 0) << m["id"];
+  }
+  EXPECT_EQ(j["methods"][1]["paper_formula"]["text"], "[(6+3h)a + (10+6h)m + 1d]n");
+}
+
 TEST(Cli, EverySubcommandHasHelp) {
   const Result overview = cli({"--help"});
   EXPECT_EQ(overview.code, 0);
-  for (const std::string name : {"knots", "validate"}) {
+  for (const std::string name : {"knots", "validate", "plan", "compare", "cost"}) {
     const Result r = cli({name, "--help"});
     EXPECT_EQ(r.code, 0) << name;
     EXPECT_EQ(r.out.rfind("usage: trajlab-cli " + name, 0), 0u) << r.out;
