@@ -1,0 +1,56 @@
+// trajlab: the GUI's thin main.
+//   trajlab [FILE]                          opens FILE (default: the paper's example)
+//   trajlab --screenshot OUT.png [FILE]     renders the window after loading, writes OUT.png, exits
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTimer>
+#include <cstdio>
+
+#include "main_window.h"
+#include "planning.h"
+#include "timeline.h"
+
+int main(int argc, char** argv) {
+  QApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("TrajLab");
+  QApplication::setApplicationName("TrajLab");
+  QApplication::setApplicationVersion("0.1.0");
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("TrajLab: on-line trajectory planners for a 2-axis SCARA");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.", "OUT.png");
+  const QCommandLineOption time("time", "Put the time cursor at SECONDS.", "SECONDS");
+  parser.addOption(screenshot);
+  parser.addOption(time);
+  parser.addPositionalArgument("FILE", "Scenario file to open.", "[FILE]");
+  parser.process(app);
+  const QStringList files = parser.positionalArguments();
+  const bool shooting = parser.isSet(screenshot);
+
+  // Screenshots use the default layout, not the user's remembered one.
+  trajlab::MainWindow window(trajlab::MainWindow::Options{.useSettings = !shooting});
+  window.show();
+  if (!files.isEmpty() && !window.openFile(files.first()) && shooting) return 1;
+
+  if (shooting) {
+    // Let the layout settle, place the time cursor (default: mid-motion, to show the arm), grab.
+    window.planning()->waitForIdle();
+    QApplication::processEvents();
+    const auto plans = window.planning()->current();
+    const double mid = plans ? 0.45 * plans->prepared.knots.duration() : 0.0;
+    window.timeline()->setTime(parser.isSet(time) ? parser.value(time).toDouble() : mid);
+    QTimer::singleShot(200, &app, [&] {
+      const QImage image = window.grab().toImage();
+      const bool ok = !image.isNull() && image.save(parser.value(screenshot));
+      if (!ok) std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(parser.value(screenshot)));
+      app.exit(ok ? 0 : 1);
+    });
+    return app.exec();
+  }
+  if (parser.isSet(time)) window.timeline()->setTime(parser.value(time).toDouble());
+  return app.exec();
+}

@@ -1,0 +1,11 @@
+# GUI tests: widgets driven by QTest events on the offscreen platform (no display needed).
+add_executable(ui_tests ui_test_main.cpp window_test.cpp)
+target_link_libraries(ui_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
+gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# `trajlab --screenshot` writes a non-empty PNG.
+add_test(NAME ui.screenshot
+  COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot.png
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
+set_tests_properties(ui.screenshot PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,0 +1,342 @@
+// The TrajLab window driven like a user: mouse on the canvas, values in the panel, files.
+// Every check compares what the GUI shows with what the core computes for the same scenario.
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <gtest/gtest.h>
+#include <qcustomplot.h>
+
+#include "common/error.h"
+#include "dialogs.h"
+#include "knots/knot_set.h"
+#include "main_window.h"
+#include "number_field.h"
+#include "parameter_panel.h"
+#include "path/path.h"
+#include "planning.h"
+#include "plot_panel.h"
+#include "project.h"
+#include "workspace_canvas.h"
+
+namespace trajlab {
+namespace {
+
+// Answers every question without a person and records the error messages.
+struct RecordingDialogs : Dialogs {
+  std::vector<QString> errors;
+  SaveChoice answer = SaveChoice::Discard;
+  int asked = 0;
+  void error(QWidget*, const QString& title, const QString& text) override { errors.push_back(title + "\n" + text); }
+  SaveChoice askSaveChanges(QWidget*, const QString&) override {
+    ++asked;
+    return answer;
+  }
+  QString openFileName(QWidget*, const QString&, const QString&, const QString&) override { return {}; }
+  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return {}; }
+};
+
+std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
+  auto window = std::make_unique<MainWindow>(MainWindow::Options{.useSettings = false});
+  auto recording = std::make_unique<RecordingDialogs>();
+  if (dialogs) *dialogs = recording.get();
+  window->setDialogs(std::move(recording));
+  window->resize(1400, 900);
+  window->show();
+  QApplication::processEvents();
+  return window;
+}
+
+void writeFile(const QString& name, const QByteArray& text) {
+  QFile f(name);
+  ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write(text);
+}
+
+QByteArray readFile(const QString& name) {
+  QFile f(name);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// A mouse event with the buttons held, as a drag sends them.
+void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons held) {
+  QMouseEvent event(type, at, w->mapToGlobal(at), button, held, Qt::NoModifier);
+  QApplication::sendEvent(w, &event);
+}
+
+class WindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window = makeWindow(&dialogs);
+    settle();
+  }
+  void settle() {
+    window->planning()->waitForIdle();
+    QApplication::processEvents();
+  }
+  Project* project() { return window->project(); }
+  const PlanSet& shown() { return *window->planning()->current(); }
+  void setSpin(NumberField* field, double v) {
+    field->spinBox()->setValue(v);
+    settle();
+  }
+  void pickMethod(Method m) {
+    QComboBox* box = window->parameters()->methodBox();
+    const int index = box->findData(static_cast<int>(m));
+    box->setCurrentIndex(index);
+    emit box->activated(index);
+    settle();
+  }
+
+  // Every curve of the current method equals the core's samples of the same scenario, in display units.
+  void expectPlotsMatchCore() {
+    const PreparedScenario prepared = prepare(project()->scenario());
+    const PlanResult expected = planMethod(prepared);
+    const Method m = project()->scenario().planner.method;
+    for (int j = 0; j < 2; ++j) {
+      const QCPGraph* rows[3] = {window->plots()->graph(PlotPanel::Position, m, j),
+                                 window->plots()->graph(PlotPanel::Velocity, m, j),
+                                 window->plots()->graph(PlotPanel::Acceleration, m, j)};
+      for (int r = 0; r < 3; ++r) {
+        ASSERT_NE(rows[r], nullptr);
+        ASSERT_EQ(rows[r]->data()->size(), static_cast<int>(expected.samples.size()));
+        auto it = rows[r]->data()->constBegin();
+        for (const Sample& s : expected.samples) {
+          const double value = r == 0 ? s.q[j] : (r == 1 ? s.dq[j] : s.ddq[j]);
+          ASSERT_DOUBLE_EQ(it->key, s.t);
+          ASSERT_DOUBLE_EQ(it->value, radToDeg(value)) << "row " << r << " joint " << j << " t " << s.t;
+          ++it;
+        }
+      }
+    }
+    const QCPGraph* cartesian = window->plots()->graph(PlotPanel::PathError, m, PlotPanel::kCartesian);
+    ASSERT_NE(cartesian, nullptr);
+    auto it = cartesian->data()->constBegin();
+    for (const Sample& s : expected.samples) ASSERT_DOUBLE_EQ((it++)->value, (s.tool - s.desired).norm() * 100);
+    ASSERT_EQ(shown().prepared.knots.point.size(), expected.samples.empty() ? 0 : prepared.knots.point.size());
+  }
+
+  std::unique_ptr<MainWindow> window;
+  RecordingDialogs* dialogs = nullptr;
+  QTemporaryDir dir;
+};
+
+TEST_F(WindowTest, OpensOnThePaperExample) {
+  EXPECT_TRUE(project()->scenario() == paperExample());
+  EXPECT_TRUE(window->planning()->error().isEmpty());
+  EXPECT_EQ(shown().prepared.knots.segments(), 8);
+  EXPECT_FALSE(project()->isDirty());
+  expectPlotsMatchCore();
+}
+
+TEST_F(WindowTest, DrawingALineGivesTheCoresKnots) {
+  WorkspaceCanvas* canvas = window->canvas();
+  canvas->setTool(WorkspaceCanvas::Tool::Line);
+  const QPoint a = canvas->toScreen(Vec2(0.40, 0.25)).toPoint();
+  const QPoint b = canvas->toScreen(Vec2(0.42, -0.20)).toPoint();
+  QTest::mousePress(canvas, Qt::LeftButton, {}, a);
+  QTest::mouseMove(canvas, b);
+  QTest::mouseRelease(canvas, Qt::LeftButton, {}, b);
+  settle();
+
+  const Scenario& s = project()->scenario();
+  const Vec2 wa = canvas->toWorld(a), wb = canvas->toWorld(b);
+  ASSERT_EQ(s.path.type, PathSpec::Type::Polyline);
+  ASSERT_EQ(s.path.points.size(), 2u);
+  EXPECT_EQ(s.path.points[0], wa);
+  EXPECT_EQ(s.path.points[1], wb);
+  const KnotSet expected = buildKnots(Path::polyline({wa, wb}), s.knots, s.timing, Scara(s.robot.params()));
+  const KnotSet& knots = shown().prepared.knots;
+  ASSERT_EQ(knots.point.size(), 9u);
+  for (size_t k = 0; k < knots.point.size(); ++k) {
+    EXPECT_EQ(knots.point[k], expected.point[k]) << "knot " << k;
+    EXPECT_EQ(knots.time[k], expected.time[k]) << "knot " << k;
+  }
+  EXPECT_LT(knots.segmentLength(0), knots.segmentLength(1));  // s = 2.97: shorter end segments
+  EXPECT_EQ(project()->undoStack()->count(), 1);
+  expectPlotsMatchCore();
+}
+
+TEST_F(WindowTest, DrawingAPolylineEndsOnDoubleClick) {
+  WorkspaceCanvas* canvas = window->canvas();
+  canvas->setTool(WorkspaceCanvas::Tool::Polyline);
+  const QPoint p[3] = {canvas->toScreen(Vec2(0.45, 0.2)).toPoint(), canvas->toScreen(Vec2(0.30, 0.0)).toPoint(),
+                       canvas->toScreen(Vec2(0.45, -0.2)).toPoint()};
+  QTest::mouseClick(canvas, Qt::LeftButton, {}, p[0]);
+  QTest::mouseClick(canvas, Qt::LeftButton, {}, p[1]);
+  QTest::mouseClick(canvas, Qt::LeftButton, {}, p[2]);
+  QTest::mouseDClick(canvas, Qt::LeftButton, {}, p[2]);
+  settle();
+  const Scenario& s = project()->scenario();
+  ASSERT_EQ(s.path.points.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(s.path.points[i], canvas->toWorld(p[i]));
+}
+
+TEST_F(WindowTest, AnUnreachablePointIsRefusedWithTheReason) {
+  WorkspaceCanvas* canvas = window->canvas();
+  canvas->setTool(WorkspaceCanvas::Tool::Line);
+  QSignalSpy messages(canvas, &WorkspaceCanvas::message);
+  const QPoint base = canvas->toScreen(Vec2(0.01, 0.0)).toPoint();  // inside the inner radius
+  QTest::mousePress(canvas, Qt::LeftButton, {}, base);
+  QTest::mouseRelease(canvas, Qt::LeftButton, {}, canvas->toScreen(Vec2(0.4, 0.0)).toPoint());
+  settle();
+  ASSERT_GE(messages.count(), 1);
+  EXPECT_FALSE(messages.first().first().toString().isEmpty());
+  EXPECT_TRUE(project()->scenario() == paperExample());
+  EXPECT_EQ(project()->undoStack()->count(), 0);
+}
+
+TEST_F(WindowTest, DraggingAKnotMovesItAndUndoRestores) {
+  WorkspaceCanvas* canvas = window->canvas();
+  const std::vector<Vec2> before = shown().prepared.knots.point;
+  const QPointF from = canvas->toScreen(before[4]);
+  const QPointF to = from + QPointF(-40, 10);
+  mouse(canvas, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  mouse(canvas, QEvent::MouseMove, from + QPointF(-20, 5), Qt::NoButton, Qt::LeftButton);
+  mouse(canvas, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+  mouse(canvas, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  settle();
+
+  const Scenario& s = project()->scenario();
+  EXPECT_EQ(s.knots.mode, KnotSpec::Mode::Vertices);
+  ASSERT_EQ(s.path.points.size(), 9u);
+  const std::vector<Vec2>& after = shown().prepared.knots.point;
+  ASSERT_EQ(after.size(), 9u);
+  for (size_t k = 0; k < after.size(); ++k) {
+    const Vec2 expected = k == 4 ? canvas->toWorld(to) : before[k];
+    EXPECT_LT((after[k] - expected).norm(), 1e-12) << "knot " << k;
+  }
+  EXPECT_EQ(project()->undoStack()->count(), 1);  // one drag, one undo step
+  EXPECT_TRUE(project()->isDirty());
+
+  project()->undoStack()->undo();
+  settle();
+  EXPECT_TRUE(project()->scenario() == paperExample());
+  EXPECT_EQ(shown().prepared.knots.point, before);
+  EXPECT_FALSE(project()->isDirty());
+}
+
+TEST_F(WindowTest, ChangingSMethodAndBlendRatioReplotsTheCoresOutput) {
+  ParameterPanel* panel = window->parameters();
+  setSpin(panel->sField(), 2.0);
+  EXPECT_EQ(project()->scenario().knots.s, 2.0);
+  expectPlotsMatchCore();
+
+  pickMethod(Method::Lspb);
+  EXPECT_EQ(project()->scenario().planner.method, Method::Lspb);
+  expectPlotsMatchCore();
+
+  setSpin(panel->blendField(), 0.4);
+  EXPECT_DOUBLE_EQ(project()->scenario().planner.blendRatio, 0.4);
+  expectPlotsMatchCore();
+  EXPECT_EQ(project()->undoStack()->count(), 3);
+
+  project()->undoStack()->undo();
+  settle();
+  EXPECT_DOUBLE_EQ(project()->scenario().planner.blendRatio, 0.25);
+  expectPlotsMatchCore();
+}
+
+TEST_F(WindowTest, AnInvalidCombinationIsExplainedAndKeepsTheLastResult) {
+  pickMethod(Method::Block434);
+  ASSERT_TRUE(window->planning()->error().isEmpty());
+  setSpin(window->parameters()->segmentsField(), 2);
+  EXPECT_EQ(project()->scenario().knots.segments, 2);
+  EXPECT_TRUE(window->planning()->error().contains("needs at least")) << window->planning()->error().toStdString();
+  EXPECT_FALSE(window->parameters()->segmentsField()->message().isEmpty());
+  EXPECT_EQ(shown().prepared.knots.segments(), 8);  // the last valid result stays
+  EXPECT_EQ(shown().main.settings.method, Method::Block434);
+}
+
+TEST_F(WindowTest, SaveAndOpenRoundTrip) {
+  setSpin(window->parameters()->sField(), 2.5);
+  window->canvas()->setErrorGain(25);
+  const QString file = dir.filePath("project.json");
+  ASSERT_TRUE(window->saveTo(file));
+  EXPECT_FALSE(project()->isDirty());
+  EXPECT_EQ(project()->fileName(), QFileInfo(file).absoluteFilePath());
+
+  RecordingDialogs* otherDialogs = nullptr;
+  auto other = makeWindow(&otherDialogs);
+  ASSERT_TRUE(other->openFile(file));
+  EXPECT_TRUE(otherDialogs->errors.empty());
+  EXPECT_TRUE(other->project()->scenario() == project()->scenario());
+  EXPECT_EQ(other->project()->scenario().knots.s, 2.5);
+  EXPECT_EQ(other->canvas()->errorGain(), 25);
+  // Saving what was opened writes the same file again.
+  const QString again = dir.filePath("again.json");
+  ASSERT_TRUE(other->saveTo(again));
+  EXPECT_EQ(readFile(again), readFile(file));
+}
+
+TEST_F(WindowTest, ABadFileGivesAnErrorAndLeavesTheProjectUntouched) {
+  setSpin(window->parameters()->sField(), 2.5);
+  const Scenario before = project()->scenario();
+  const int steps = project()->undoStack()->count();
+  for (const QByteArray& text : {QByteArray("{ not json"),
+                                 QByteArray(R"({"trajlab": 1, "path": {"type": "polyline", "points": [[0.4, 0.1]]},
+                                               "knots": {"segments": 0}})")}) {
+    const QString bad = dir.filePath("bad.json");
+    writeFile(bad, text);
+    dialogs->errors.clear();
+    EXPECT_FALSE(window->openFile(bad));
+    ASSERT_EQ(dialogs->errors.size(), 1u);
+    EXPECT_TRUE(dialogs->errors[0].contains("bad.json")) << dialogs->errors[0].toStdString();
+    EXPECT_TRUE(project()->scenario() == before);
+    EXPECT_TRUE(project()->isDirty());
+    EXPECT_TRUE(project()->fileName().isEmpty());
+    EXPECT_EQ(project()->undoStack()->count(), steps);
+  }
+  EXPECT_EQ(dialogs->asked, 2);  // asked to save the unsaved edit first, answered "discard"
+}
+
+TEST_F(WindowTest, TheRealErrorDialogAppears) {
+  auto plain = std::make_unique<MainWindow>(MainWindow::Options{.useSettings = false});
+  plain->show();
+  const QString bad = dir.filePath("broken.json");
+  writeFile(bad, "[1, 2");
+  QString seen;
+  QTimer closer;
+  QObject::connect(&closer, &QTimer::timeout, [&] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      seen = box->windowTitle() + "\n" + box->text();
+      box->accept();
+    }
+  });
+  closer.start(20);
+  EXPECT_FALSE(plain->openFile(bad));
+  EXPECT_TRUE(seen.contains("broken.json")) << seen.toStdString();
+  EXPECT_TRUE(plain->project()->scenario() == paperExample());
+}
+
+TEST_F(WindowTest, CancelAtTheUnsavedPromptKeepsTheProject) {
+  setSpin(window->parameters()->sField(), 3.5);
+  const Scenario edited = project()->scenario();
+  dialogs->answer = Dialogs::SaveChoice::Cancel;
+  window->newProject();
+  EXPECT_TRUE(project()->scenario() == edited);
+  EXPECT_TRUE(project()->isDirty());
+  dialogs->answer = Dialogs::SaveChoice::Discard;
+  window->newProject();
+  EXPECT_TRUE(project()->scenario() == paperExample());
+  EXPECT_FALSE(project()->isDirty());
+}
+
+TEST_F(WindowTest, PlotsExportAsPngPdfAndSvg) {
+  for (const char* name : {"plots.png", "plots.pdf", "plots.svg"}) {
+    const QString file = dir.filePath(name);
+    window->plots()->exportTo(file);
+    EXPECT_GT(QFileInfo(file).size(), 1000) << name;
+  }
+  EXPECT_THROW(window->plots()->exportTo(dir.filePath("plots.txt")), Error);
+}
+
+}  // namespace
+}  // namespace trajlab

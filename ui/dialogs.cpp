@@ -1,0 +1,34 @@
+#include "dialogs.h"
+
+#include <QFileDialog>
+#include <QMessageBox>
+
+namespace trajlab {
+
+void Dialogs::error(QWidget* parent, const QString& title, const QString& text) {
+  QMessageBox box(QMessageBox::Critical, title, text, QMessageBox::Ok, parent);
+  box.setTextInteractionFlags(Qt::TextSelectableByMouse);
+  box.exec();
+}
+
+Dialogs::SaveChoice Dialogs::askSaveChanges(QWidget* parent, const QString& name) {
+  const auto answer = QMessageBox::warning(
+      parent, QObject::tr("Unsaved changes"),
+      QObject::tr("The project \"%1\" has unsaved changes.\nSave them first?").arg(name),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save) return SaveChoice::Save;
+  if (answer == QMessageBox::Discard) return SaveChoice::Discard;
+  return SaveChoice::Cancel;
+}
+
+QString Dialogs::openFileName(QWidget* parent, const QString& title, const QString& dir,
+                              const QString& filter) {
+  return QFileDialog::getOpenFileName(parent, title, dir, filter);
+}
+
+QString Dialogs::saveFileName(QWidget* parent, const QString& title, const QString& suggestion,
+                              const QString& filter) {
+  return QFileDialog::getSaveFileName(parent, title, suggestion, filter);
+}
+
+}  // namespace trajlab

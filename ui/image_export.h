@@ -1,0 +1,20 @@
+#pragma once
+// Exports of a view as an image file: PNG (twice the logical pixels, for high-DPI), PDF or SVG
+// (vector), chosen by the file's extension. Written atomically; a failure throws Error naming the
+// file and why, and leaves any existing file as it was.
+
+#include <QSize>
+#include <QString>
+#include <functional>
+
+class QPaintDevice;
+
+namespace trajlab {
+
+// `paint` draws the view onto the device in logical pixels of `size`; `vector` is true for PDF/SVG.
+void exportImage(const QString& file, QSize size,
+                 const std::function<void(QPaintDevice& device, bool vector)>& paint);
+
+inline const char* kImageFilter = "PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)";
+
+}  // namespace trajlab

@@ -1,0 +1,518 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPainter>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include "comparison_table.h"
+#include "dialogs.h"
+#include "image_export.h"
+#include "io/comparison_file.h"
+#include "io/trajectory_file.h"
+#include "parameter_panel.h"
+#include "planning.h"
+#include "plot_panel.h"
+#include "project.h"
+#include "timeline.h"
+#include "tool_icons.h"
+#include "workspace_canvas.h"
+
+namespace trajlab {
+
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+const char* kProjectFilter = "TrajLab scenario (*.json);;All files (*)";
+
+QString methodName(Method m) {
+  const auto name = methodInfo(m).name;
+  return QString::fromUtf8(name.data(), static_cast<int>(name.size()));
+}
+
+}  // namespace
+
+MainWindow::MainWindow(Options options, QWidget* parent)
+    : QMainWindow(parent),
+      options_(options),
+      dialogs_(std::make_unique<Dialogs>()),
+      project_(new Project(this)),
+      planning_(new Planning(this)),
+      canvas_(new WorkspaceCanvas(this)),
+      parameters_(new ParameterPanel),
+      plots_(new PlotPanel),
+      comparison_(new ComparisonTable),
+      timeline_(new Timeline),
+      cursorLabel_(new QLabel(this)),
+      planLabel_(new QLabel(this)) {
+  setCentralWidget(canvas_);
+  setAcceptDrops(true);
+  setDockNestingEnabled(true);
+  buildDocks();
+  buildActions();
+  statusBar()->addPermanentWidget(cursorLabel_);
+  statusBar()->addPermanentWidget(planLabel_);
+
+  // Data flow: edits → project → re-plan → every view.
+  connect(canvas_, &WorkspaceCanvas::edited, project_, &Project::edit);
+  connect(parameters_, &ParameterPanel::edited, project_, &Project::edit);
+  connect(project_, &Project::scenarioChanged, this, [this] {
+    canvas_->setScenario(project_->scenario());
+    parameters_->setScenario(project_->scenario());
+    replan();
+  });
+  connect(project_, &Project::fileStateChanged, this, &MainWindow::updateTitle);
+  connect(planning_, &Planning::updated, this, &MainWindow::showPlans);
+  connect(comparison_, &ComparisonTable::overlayChanged, this, &MainWindow::replan);
+  connect(comparison_, &ComparisonTable::methodActivated, this, [this](Method m) {
+    Scenario s = project_->scenario();
+    s.planner.method = m;
+    project_->edit(s, tr("Method %1").arg(methodName(m)));
+  });
+  // One time cursor for the canvas, the plots and the timeline.
+  connect(timeline_, &Timeline::timeChanged, this, [this](double t) {
+    canvas_->setTime(t);
+    plots_->setTime(t);
+  });
+  connect(plots_, &PlotPanel::timeRequested, timeline_, &Timeline::setTime);
+  connect(canvas_, &WorkspaceCanvas::cursorMoved, cursorLabel_, &QLabel::setText);
+  connect(canvas_, &WorkspaceCanvas::message, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+
+  resize(1440, 900);
+  if (options_.useSettings) {
+    const QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+  }
+  canvas_->setScenario(project_->scenario());
+  parameters_->setScenario(project_->scenario());
+  replan();
+  updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::setDialogs(std::unique_ptr<Dialogs> dialogs) { dialogs_ = std::move(dialogs); }
+
+// --- Layout ---
+
+void MainWindow::buildDocks() {
+  auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(content);
+    addDockWidget(area, d);
+    return d;
+  };
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(parameters_);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
+  dock(tr("Parameters"), "parameters", scroll, Qt::LeftDockWidgetArea);
+  QDockWidget* plots = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
+  QDockWidget* table = dock(tr("Table 2: methods compared"), "comparison", comparison_, Qt::BottomDockWidgetArea);
+  resizeDocks({plots}, {600}, Qt::Horizontal);
+  resizeDocks({table}, {230}, Qt::Vertical);
+
+  auto* bar = new QToolBar(tr("Timeline"), this);
+  bar->setObjectName("timeline");
+  bar->addWidget(timeline_);
+  addToolBar(Qt::BottomToolBarArea, bar);
+}
+
+void MainWindow::buildActions() {
+  auto action = [this](QMenu* menu, const QString& text, const QKeySequence& key, auto slot) {
+    QAction* a = menu->addAction(text);
+    if (!key.isEmpty()) a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+    return a;
+  };
+  const auto icon = [this](QStyle::StandardPixmap p) { return style()->standardIcon(p); };
+
+  // File.
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  action(file, tr("&New"), QKeySequence::New, &MainWindow::newProject)->setIcon(icon(QStyle::SP_FileIcon));
+  action(file, tr("&Open…"), QKeySequence::Open, &MainWindow::openDialog)->setIcon(icon(QStyle::SP_DialogOpenButton));
+  file->addMenu(buildRecentMenu());
+  QMenu* examples = file->addMenu(tr("Open &example"));
+  for (const QFileInfo& f : QDir(TRAJLAB_RESOURCE_DIR "/scenarios").entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+    const QString path = f.absoluteFilePath();
+    examples->addAction(f.completeBaseName(), this, [this, path] { openFile(path); });
+  }
+  action(file, tr("&Save"), QKeySequence::Save, &MainWindow::save)->setIcon(icon(QStyle::SP_DialogSaveButton));
+  action(file, tr("Save &as…"), QKeySequence::SaveAs, &MainWindow::saveAs);
+  file->addSeparator();
+  action(file, tr("Export &trajectory (CSV/JSON)…"), QKeySequence(tr("Ctrl+E")), &MainWindow::exportTrajectory);
+  action(file, tr("Export &comparison table…"), QKeySequence(), &MainWindow::exportComparison);
+  action(file, tr("Export &plots (PNG/PDF/SVG)…"), QKeySequence(tr("Ctrl+Shift+E")), &MainWindow::exportPlots);
+  action(file, tr("Export ca&nvas (PNG/PDF/SVG)…"), QKeySequence(), &MainWindow::exportCanvas);
+  file->addSeparator();
+  action(file, tr("&Quit"), QKeySequence::Quit, &QWidget::close);
+
+  // Edit.
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = project_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setIcon(icon(QStyle::SP_ArrowBack));
+  QAction* redo = project_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+  redo->setIcon(icon(QStyle::SP_ArrowForward));
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  action(edit, tr("&Delete vertex"), QKeySequence::Delete, [this] { canvas_->deleteSelection(); });
+  QAction* snap = edit->addAction(toolIcon(ToolIcon::Snap), tr("S&nap to grid"));
+  snap->setShortcut(QKeySequence(tr("G")));
+  snap->setCheckable(true);
+  snap->setToolTip(tr("Snap drawn and dragged points to the grid (G)"));
+  connect(snap, &QAction::toggled, canvas_, &WorkspaceCanvas::setSnap);
+
+  // Tools.
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  auto* toolGroup = new QActionGroup(this);
+  struct ToolEntry {
+    WorkspaceCanvas::Tool tool;
+    ToolIcon icon;
+    QString text, key, tip;
+  };
+  const ToolEntry entries[] = {
+      {WorkspaceCanvas::Tool::Select, ToolIcon::Select, tr("&Select"), "V", tr("Select and drag knots or vertices (V)")},
+      {WorkspaceCanvas::Tool::Line, ToolIcon::Line, tr("&Line"), "L", tr("Draw a line: drag, or click twice (L)")},
+      {WorkspaceCanvas::Tool::Polyline, ToolIcon::Polyline, tr("&Polyline"),
+       "P", tr("Draw a polyline: click the points, double-click or Enter to end (P)")},
+      {WorkspaceCanvas::Tool::Arc, ToolIcon::Arc, tr("&Arc"), "A", tr("Draw an arc: click the centre, the start, then the end (A)")},
+      {WorkspaceCanvas::Tool::Freehand, ToolIcon::Freehand, tr("&Freehand"), "D", tr("Draw freehand: drag (D)")},
+  };
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setObjectName("tools");
+  bar->setIconSize(QSize(22, 22));
+  bar->addAction(undo);
+  bar->addAction(redo);
+  bar->addSeparator();
+  for (const ToolEntry& e : entries) {
+    QAction* a = tools->addAction(toolIcon(e.icon), e.text);
+    a->setShortcut(QKeySequence(e.key));
+    a->setToolTip(e.tip);
+    a->setCheckable(true);
+    a->setChecked(e.tool == WorkspaceCanvas::Tool::Select);
+    toolGroup->addAction(a);
+    bar->addAction(a);
+    const auto tool = e.tool;
+    connect(a, &QAction::triggered, this, [this, tool] { canvas_->setTool(tool); });
+  }
+  bar->addSeparator();
+  bar->addAction(snap);
+
+  // View.
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QAction* fit = action(view, tr("&Fit workspace"), QKeySequence(tr("F")), [this] { canvas_->fitToView(); });
+  fit->setIcon(toolIcon(ToolIcon::Fit));
+  fit->setToolTip(tr("Fit the workspace into the canvas (F)"));
+  bar->addAction(fit);
+  action(view, tr("Zoom &in"), QKeySequence::ZoomIn, [this] { canvas_->zoomBy(1.25); });
+  action(view, tr("Zoom &out"), QKeySequence::ZoomOut, [this] { canvas_->zoomBy(0.8); });
+  action(view, tr("&Reset plot view"), QKeySequence(tr("R")), [this] { plots_->resetView(); });
+  view->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+
+  errorGain_ = new QSpinBox(this);
+  errorGain_->setRange(1, 100);
+  errorGain_->setValue(static_cast<int>(canvas_->errorGain()));
+  errorGain_->setPrefix(tr("path error ×"));
+  errorGain_->setToolTip(tr("Magnification of the tool's deviation from the desired point on the canvas "
+                            "(×1 … ×100), so that sub-millimetre errors become visible"));
+  connect(errorGain_, &QSpinBox::valueChanged, canvas_, &WorkspaceCanvas::setErrorGain);
+  bar->addSeparator();
+  bar->addWidget(errorGain_);
+
+  // Planner: every method, the first nine on Ctrl+1 … Ctrl+9.
+  QMenu* planner = menuBar()->addMenu(tr("&Planner"));
+  methodActions_ = new QActionGroup(this);
+  int index = 0;
+  for (const MethodInfo& info : allMethods()) {
+    QAction* a = planner->addAction(methodName(info.method));
+    a->setCheckable(true);
+    a->setData(static_cast<int>(info.method));
+    a->setToolTip(QString::fromUtf8(info.id.data(), static_cast<int>(info.id.size())));
+    if (++index <= 9) a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(index)));
+    methodActions_->addAction(a);
+    const Method m = info.method;
+    connect(a, &QAction::triggered, this, [this, m] {
+      Scenario s = project_->scenario();
+      s.planner.method = m;
+      project_->edit(s, tr("Method %1").arg(methodName(m)));
+    });
+  }
+
+  // Playback.
+  QMenu* play = menuBar()->addMenu(tr("P&layback"));
+  action(play, tr("&Play / pause"), QKeySequence(Qt::Key_Space), [this] { timeline_->togglePlaying(); });
+  action(play, tr("P&revious knot"), QKeySequence(Qt::Key_PageUp), [this] { timeline_->stepKnot(-1); });
+  action(play, tr("&Next knot"), QKeySequence(Qt::Key_PageDown), [this] { timeline_->stepKnot(+1); });
+  action(play, tr("&Start"), QKeySequence(Qt::Key_Home), [this] { timeline_->setTime(-1e300); });
+  action(play, tr("&End"), QKeySequence(Qt::Key_End), [this] { timeline_->setTime(1e300); });
+
+  // Help.
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  action(help, tr("&About TrajLab"), QKeySequence(), [this] {
+    QMessageBox::about(this, tr("About TrajLab"),
+                       tr("<b>TrajLab %1</b><p>On-line trajectory planners of Cho, Suh, Lim, Yang and Im (1989) on "
+                          "a 2-axis SCARA: draw a path, tune the knots, s, block size and blend time, and see the "
+                          "joint motion and the path error at once.</p>")
+                           .arg(QApplication::applicationVersion()));
+  });
+}
+
+QMenu* MainWindow::buildRecentMenu() {
+  auto* menu = new QMenu(tr("Open &recent"), this);
+  connect(menu, &QMenu::aboutToShow, this, [this, menu] {
+    menu->clear();
+    const QStringList files = QSettings().value("recentFiles").toStringList();
+    for (const QString& f : files) menu->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); })->setToolTip(f);
+    if (files.isEmpty()) menu->addAction(tr("(none)"))->setEnabled(false);
+  });
+  return menu;
+}
+
+// --- Planning and views ---
+
+void MainWindow::replan() {
+  planning_->request({project_->scenario(), comparison_->overlay(), true});
+}
+
+void MainWindow::showPlans() {
+  const auto plans = planning_->current();
+  const QString& error = planning_->error();
+  canvas_->setPlans(plans, error);
+  if (error.isEmpty()) {
+    parameters_->clearProblems();
+  } else {
+    parameters_->showProblem(error);
+    statusBar()->showMessage(tr("Not planned: %1").arg(error), 8000);
+  }
+  if (!plans || plans.get() == shownPlans_) return;
+  shownPlans_ = plans.get();
+  plots_->setPlans(plans);
+  comparison_->setOutcomes(plans->table, plans->main.settings.method);
+  const KnotSet& knots = plans->prepared.knots;
+  timeline_->setKnotTimes(knots.time);
+  timeline_->setRange(knots.time.front(), knots.time.back());
+  plots_->setTime(timeline_->time());
+  canvas_->setTime(timeline_->time());
+  for (QAction* a : methodActions_->actions())
+    a->setChecked(a->data().toInt() == static_cast<int>(project_->scenario().planner.method));
+  planLabel_->setText(tr("planned %1 methods in %2 ms").arg(plans->table.size()).arg(plans->elapsedMs, 0, 'f', 1));
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(QString("%1[*] — TrajLab").arg(project_->displayName()));
+  setWindowModified(project_->isDirty());
+}
+
+ViewState MainWindow::viewState() const {
+  ViewState v;
+  v.canvasCenter = canvas_->viewCenter();
+  v.canvasScale = canvas_->viewScale();
+  v.errorGain = canvas_->errorGain();
+  v.overlay = comparison_->overlay();
+  v.time = timeline_->time();
+  return v;
+}
+
+void MainWindow::applyViewState(const ViewState& view) {
+  if (view.canvasCenter)
+    canvas_->setView(*view.canvasCenter, view.canvasScale);
+  else
+    canvas_->fitToView();
+  errorGain_->setValue(static_cast<int>(view.errorGain));
+  comparison_->setOverlay(view.overlay);
+  replan();
+  timeline_->setTime(view.time);
+}
+
+// --- Files ---
+
+void MainWindow::showError(const QString& title, const QString& text) {
+  statusBar()->showMessage(title, 8000);
+  dialogs_->error(this, title, text);
+}
+
+bool MainWindow::maybeSave() {
+  if (!project_->isDirty()) return true;
+  switch (dialogs_->askSaveChanges(this, project_->displayName())) {
+    case Dialogs::SaveChoice::Save: return save();
+    case Dialogs::SaveChoice::Discard: return true;
+    case Dialogs::SaveChoice::Cancel: break;
+  }
+  return false;
+}
+
+void MainWindow::newProject() {
+  if (!maybeSave()) return;
+  project_->reset(paperExample());
+  applyViewState(ViewState{});
+}
+
+void MainWindow::openDialog() {
+  const QString file = dialogs_->openFileName(this, tr("Open scenario"), lastDir(), tr(kProjectFilter));
+  if (!file.isEmpty()) openFile(file);
+}
+
+bool MainWindow::openFile(const QString& file) {
+  if (!maybeSave()) return false;
+  try {
+    project_->load(file);
+  } catch (const std::exception& e) {  // ScenarioError lists every problem, one a line
+    showError(tr("Cannot open %1").arg(QFileInfo(file).fileName()), QString::fromStdString(e.what()));
+    return false;
+  }
+  applyViewState(viewStateFromJson(project_->scenario().viewJson));
+  addRecentFile(project_->fileName());
+  rememberDir(file);
+  statusBar()->showMessage(tr("Opened %1").arg(project_->fileName()), 4000);
+  return true;
+}
+
+bool MainWindow::save() { return project_->fileName().isEmpty() ? saveAs() : saveTo(project_->fileName()); }
+
+bool MainWindow::saveAs() {
+  const QString suggestion = project_->fileName().isEmpty() ? QDir(lastDir()).filePath("scenario.json") : project_->fileName();
+  const QString file = dialogs_->saveFileName(this, tr("Save scenario"), suggestion, tr(kProjectFilter));
+  return !file.isEmpty() && saveTo(file);
+}
+
+bool MainWindow::saveTo(const QString& file) {
+  try {
+    project_->save(file, viewStateToJson(viewState()));
+  } catch (const std::exception& e) {
+    showError(tr("Cannot save %1").arg(QFileInfo(file).fileName()), QString::fromStdString(e.what()));
+    return false;
+  }
+  addRecentFile(project_->fileName());
+  rememberDir(file);
+  statusBar()->showMessage(tr("Saved %1").arg(project_->fileName()), 4000);
+  return true;
+}
+
+// --- Exports ---
+
+void MainWindow::exportTrajectory() {
+  const auto plans = planning_->current();
+  if (!plans || !planning_->error().isEmpty())
+    return showError(tr("Nothing to export"), tr("The current scenario is not planned: %1").arg(planning_->error()));
+  const QString file = dialogs_->saveFileName(this, tr("Export trajectory"), QDir(lastDir()).filePath("trajectory.csv"),
+                                              tr("CSV samples (*.csv);;JSON pieces and samples (*.json)"));
+  if (file.isEmpty()) return;
+  try {
+    saveTrajectory(file.toStdString(), plans->prepared, plans->main);
+    rememberDir(file);
+    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export the trajectory"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::exportComparison() {
+  const auto plans = planning_->current();
+  if (!plans || !planning_->error().isEmpty())
+    return showError(tr("Nothing to export"), tr("The current scenario is not planned: %1").arg(planning_->error()));
+  const QString file = dialogs_->saveFileName(this, tr("Export comparison"), QDir(lastDir()).filePath("comparison.csv"),
+                                              tr("CSV table (*.csv);;JSON (*.json)"));
+  if (file.isEmpty()) return;
+  try {
+    saveComparison(file.toStdString(), plans->table);
+    rememberDir(file);
+    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export the comparison"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::exportPlots() {
+  const QString file = dialogs_->saveFileName(this, tr("Export plots"), QDir(lastDir()).filePath("plots.png"), tr(kImageFilter));
+  if (file.isEmpty()) return;
+  try {
+    plots_->exportTo(file);
+    rememberDir(file);
+    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export the plots"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::exportCanvas() {
+  const QString file = dialogs_->saveFileName(this, tr("Export canvas"), QDir(lastDir()).filePath("workspace.png"), tr(kImageFilter));
+  if (file.isEmpty()) return;
+  try {
+    exportImage(file, canvas_->size(), [this](QPaintDevice& device, bool) {
+      QPainter painter(&device);
+      canvas_->render(&painter);
+    });
+    rememberDir(file);
+    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
+  } catch (const std::exception& e) {
+    showError(tr("Cannot export the canvas"), QString::fromStdString(e.what()));
+  }
+}
+
+// --- Settings ---
+
+void MainWindow::addRecentFile(const QString& file) {
+  if (!options_.useSettings) return;
+  QSettings settings;
+  QStringList files = settings.value("recentFiles").toStringList();
+  files.removeAll(file);
+  files.prepend(file);
+  while (files.size() > kMaxRecentFiles) files.removeLast();
+  settings.setValue("recentFiles", files);
+}
+
+QString MainWindow::lastDir() const {
+  return options_.useSettings ? QSettings().value("lastDir", QDir::homePath()).toString() : QDir::homePath();
+}
+
+void MainWindow::rememberDir(const QString& file) {
+  if (options_.useSettings) QSettings().setValue("lastDir", QFileInfo(file).absolutePath());
+}
+
+// --- Window events ---
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) return event->ignore();
+  if (options_.useSettings) {
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+  }
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.first().isLocalFile()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (urls.isEmpty() || !urls.first().isLocalFile()) return;
+  event->acceptProposedAction();
+  openFile(urls.first().toLocalFile());
+}
+
+}  // namespace trajlab

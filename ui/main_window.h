@@ -1,0 +1,98 @@
+#pragma once
+// The TrajLab window: the workspace canvas in the middle, the parameters on the left, the live
+// plots on the right, Table 2 below and the timeline at the bottom. It owns the project and the
+// re-planning, and wires every view to them. Docks leave room for more views (a 3D view later).
+
+#include <QMainWindow>
+#include <memory>
+
+#include "view_state.h"
+
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QSpinBox;
+
+namespace trajlab {
+
+class ComparisonTable;
+class Dialogs;
+class ParameterPanel;
+class Planning;
+class PlotPanel;
+class Project;
+class Timeline;
+class WorkspaceCanvas;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  struct Options {
+    bool useSettings = true;  // restore and remember layout, recent files, last directory
+  };
+  explicit MainWindow(Options options, QWidget* parent = nullptr);
+  MainWindow() : MainWindow(Options{}) {}
+  ~MainWindow() override;
+
+  // Replaces the dialogs (tests answer them without a person).
+  void setDialogs(std::unique_ptr<Dialogs> dialogs);
+
+  // File operations; each returns false when cancelled or failed (after telling the user why).
+  bool openFile(const QString& file);  // asks to save unsaved changes first
+  bool saveTo(const QString& file);
+  void newProject();
+
+  Project* project() const { return project_; }
+  Planning* planning() const { return planning_; }
+  WorkspaceCanvas* canvas() const { return canvas_; }
+  ParameterPanel* parameters() const { return parameters_; }
+  PlotPanel* plots() const { return plots_; }
+  ComparisonTable* comparison() const { return comparison_; }
+  Timeline* timeline() const { return timeline_; }
+
+  ViewState viewState() const;
+  void applyViewState(const ViewState& view);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void buildActions();
+  void buildDocks();
+  QMenu* buildRecentMenu();
+  void replan();
+  void showPlans();
+  void updateTitle();
+  bool maybeSave();
+  bool save();
+  bool saveAs();
+  void openDialog();
+  void exportTrajectory();
+  void exportComparison();
+  void exportPlots();
+  void exportCanvas();
+  void addRecentFile(const QString& file);
+  QString lastDir() const;
+  void rememberDir(const QString& file);
+  void showError(const QString& title, const QString& text);
+
+  Options options_;
+  std::unique_ptr<Dialogs> dialogs_;
+  Project* project_;
+  Planning* planning_;
+  WorkspaceCanvas* canvas_;
+  ParameterPanel* parameters_;
+  PlotPanel* plots_;
+  ComparisonTable* comparison_;
+  Timeline* timeline_;
+  QSpinBox* errorGain_ = nullptr;
+  QActionGroup* methodActions_ = nullptr;
+  QLabel* cursorLabel_;
+  QLabel* planLabel_;
+  const void* shownPlans_ = nullptr;  // the plan set the views show, to skip redundant redraws
+};
+
+}  // namespace trajlab

@@ -1,0 +1,361 @@
+#include "parameter_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QStandardItemModel>
+#include <QVBoxLayout>
+
+#include "number_field.h"
+#include "path/path.h"
+
+namespace trajlab {
+
+namespace {
+
+// Display units of the panel: cm, deg, ms (SI inside).
+constexpr double kCm = 100.0;
+constexpr double kMs = 1000.0;
+
+bool usesBlendRatio(Method m) {
+  return m == Method::Lspb || m == Method::LspbCubic || m == Method::LspbOverlapped;
+}
+bool usesAlpha(Method m) { return m == Method::LspbCubic || m == Method::LspbOverlapped; }
+
+QLabel* messageLabel(QWidget* parent) {
+  auto* label = new QLabel(parent);
+  label->setWordWrap(true);
+  label->setStyleSheet("color: #b00020;");
+  label->hide();
+  return label;
+}
+
+QString pathKindName(PathSpec::Type type) {
+  switch (type) {
+    case PathSpec::Type::Arc: return QObject::tr("Arc");
+    case PathSpec::Type::Freehand: return QObject::tr("Freehand");
+    case PathSpec::Type::Polyline: break;
+  }
+  return QObject::tr("Polyline");
+}
+
+}  // namespace
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent), problem_(messageLabel(this)) {
+  problem_->setStyleSheet(
+      "color: #b00020; background: #fdecee; border: 1px solid #e8a0a8; border-radius: 3px; padding: 4px;");
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+  layout->addWidget(problem_);
+  layout->addWidget(buildPlannerGroup());
+  layout->addWidget(buildKnotsGroup());
+  layout->addWidget(buildTimingGroup());
+  layout->addWidget(buildRobotGroup());
+  layout->addWidget(buildPathGroup());
+  layout->addStretch(1);
+  setScenario(scenario_);
+}
+
+// --- Groups ---
+
+QWidget* ParameterPanel::buildPlannerGroup() {
+  auto* box = new QGroupBox(tr("Planner"), this);
+  auto* form = new QFormLayout(box);
+  method_ = new QComboBox(box);
+  method_->setToolTip(tr("Planning method, in the paper's notation (Ctrl+1 … Ctrl+9 pick the first nine)"));
+  // The paper's methods first, then the extensions under a separator.
+  bool extensions = false;
+  for (const MethodInfo& info : allMethods()) {
+    if (!info.inPaper && !extensions) {
+      method_->insertSeparator(method_->count());
+      extensions = true;
+    }
+    method_->addItem(QString::fromUtf8(info.name.data(), static_cast<int>(info.name.size())),
+                     static_cast<int>(info.method));
+    method_->setItemData(method_->count() - 1,
+                         tr("%1 — %2\nneeds at least %3 knot segment(s)%4")
+                             .arg(QString::fromUtf8(info.id.data(), static_cast<int>(info.id.size())),
+                                  QString::fromUtf8(info.summary.data(), static_cast<int>(info.summary.size())))
+                             .arg(info.minSegments)
+                             .arg(info.inPaper ? QString() : tr("\n(beyond the paper)")),
+                         Qt::ToolTipRole);
+  }
+  methodMessage_ = messageLabel(box);
+  methodSummary_ = new QLabel(box);
+  methodSummary_->setWordWrap(true);
+  methodSummary_->setStyleSheet("color: palette(mid);");
+  connect(method_, &QComboBox::activated, this, [this](int index) {
+    Scenario s = scenario_;
+    s.planner.method = static_cast<Method>(method_->itemData(index).toInt());
+    emit edited(s, tr("Method %1").arg(method_->itemText(index)), {});
+  });
+
+  block_ = new NumberField(1, 32, 0, QString(), box);
+  block_->setToolTip(tr("Block size m of the spline-block method: m = 2 is 3-3…3, m = n the global spline"));
+  bind(block_, "block", tr("block size"), [](Scenario& s, double v) { s.planner.blockSize = static_cast<int>(v); });
+  blend_ = new NumberField(0.01, 0.5, 3, QString(), box);
+  blend_->setToolTip(tr("Blend ratio r = tb/tf of the LSPB segments (BBPB is r = 0.5)"));
+  bind(blend_, "blend", tr("blend ratio"), [](Scenario& s, double v) { s.planner.blendRatio = v; });
+
+  useAlpha_ = new QCheckBox(tr("set start/stop α"), box);
+  useAlpha_->setToolTip(tr("Mixed LSPB methods: choose the blend time from a start/stop acceleration α instead of r"));
+  alpha_ = new NumberField(10, 20000, 0, tr(" °/s²"), box);
+  alpha_->setToolTip(tr("Start/stop acceleration α of the LSPB end segments"));
+  bind(alpha_, "alpha", tr("α"), [](Scenario& s, double v) { s.planner.alpha = degToRad(v); });
+  connect(useAlpha_, &QCheckBox::toggled, this, [this](bool on) {
+    Scenario s = scenario_;
+    if (on)
+      s.planner.alpha = degToRad(alpha_->value());
+    else
+      s.planner.alpha.reset();
+    emit edited(s, on ? tr("Use start/stop α") : tr("Blend time from r"), {});
+  });
+
+  form->addRow(tr("Method"), method_);
+  form->addRow(QString(), methodSummary_);
+  form->addRow(QString(), methodMessage_);
+  form->addRow(tr("Block size m"), block_);
+  form->addRow(tr("Blend tb/tf"), blend_);
+  form->addRow(useAlpha_);
+  form->addRow(tr("α"), alpha_);
+  return box;
+}
+
+QWidget* ParameterPanel::buildKnotsGroup() {
+  auto* box = new QGroupBox(tr("Knots"), this);
+  auto* form = new QFormLayout(box);
+  knotMode_ = new QComboBox(box);
+  knotMode_->addItem(tr("n segments, ends ÷ s"));
+  knotMode_->addItem(tr("at path vertices"));
+  knotMode_->setToolTip(tr("Knots evenly along the path with the two end segments s times shorter, "
+                           "or one knot at every vertex of a polyline (taught points)"));
+  connect(knotMode_, &QComboBox::activated, this, [this](int index) {
+    Scenario s = scenario_;
+    s.knots.mode = index == 0 ? KnotSpec::Mode::Segments : KnotSpec::Mode::Vertices;
+    emit edited(s, tr("Knots %1").arg(knotMode_->itemText(index)), {});
+  });
+  segments_ = new NumberField(1, 64, 0, QString(), box);
+  segments_->setToolTip(tr("Number of knot segments n (n + 1 knots P0 … Pn; the paper's example has 8)"));
+  bind(segments_, "segments", tr("n"), [](Scenario& s, double v) { s.knots.segments = static_cast<int>(v); });
+  s_ = new NumberField(1, 10, 2, QString(), box);
+  s_->setToolTip(tr("End-segment factor s ≥ 1: the first and last segments are s times shorter "
+                    "than the interior ones (the paper's example: 2.97)"));
+  bind(s_, "s", tr("s"), [](Scenario& s, double v) { s.knots.s = v; });
+  form->addRow(tr("Placement"), knotMode_);
+  form->addRow(tr("Segments n"), segments_);
+  form->addRow(tr("End factor s"), s_);
+  return box;
+}
+
+QWidget* ParameterPanel::buildTimingGroup() {
+  auto* box = new QGroupBox(tr("Timing"), this);
+  auto* form = new QFormLayout(box);
+  timingMode_ = new QComboBox(box);
+  timingMode_->addItems({tr("constant speed"), tr("total duration"), tr("equal segment time")});
+  timingMode_->setToolTip(tr("How the knot times are chosen"));
+  connect(timingMode_, &QComboBox::activated, this, [this](int index) {
+    Scenario s = scenario_;
+    s.timing.mode = static_cast<TimingSpec::Mode>(index);
+    emit edited(s, tr("Timing: %1").arg(timingMode_->itemText(index)), {});
+  });
+  speed_ = new NumberField(0.5, 100, 1, tr(" cm/s"), box);
+  speed_->setToolTip(tr("Constant Cartesian tool speed along the path"));
+  bind(speed_, "speed", tr("speed"), [](Scenario& s, double v) { s.timing.speed = v / kCm; });
+  duration_ = new NumberField(0.05, 60, 2, tr(" s"), box);
+  duration_->setToolTip(tr("Time for the whole path at constant speed"));
+  bind(duration_, "duration", tr("duration"), [](Scenario& s, double v) { s.timing.duration = v; });
+  segmentTime_ = new NumberField(0.005, 5, 3, tr(" s"), box);
+  segmentTime_->setToolTip(tr("Every knot segment takes this long"));
+  bind(segmentTime_, "segment_time", tr("segment time"), [](Scenario& s, double v) { s.timing.segmentTime = v; });
+  servo_ = new NumberField(0.1, 50, 2, tr(" ms"), box);
+  servo_->setToolTip(tr("Servo period: the sampling interval of the trajectory (the paper: 1 ms)"));
+  bind(servo_, "servo", tr("servo period"), [](Scenario& s, double v) { s.servoPeriod = v / kMs; });
+  form->addRow(tr("Mode"), timingMode_);
+  form->addRow(tr("Speed"), speed_);
+  form->addRow(tr("Duration"), duration_);
+  form->addRow(tr("Segment time"), segmentTime_);
+  form->addRow(tr("Servo period"), servo_);
+  return box;
+}
+
+QWidget* ParameterPanel::buildRobotGroup() {
+  auto* box = new QGroupBox(tr("Robot"), this);
+  auto* form = new QFormLayout(box);
+  l1_ = new NumberField(1, 100, 1, tr(" cm"), box);
+  l1_->setToolTip(tr("Upper arm length l1, base to elbow"));
+  bind(l1_, "l1", tr("l1"), [](Scenario& s, double v) { s.robot.l1 = v / kCm; });
+  l2_ = new NumberField(1, 100, 1, tr(" cm"), box);
+  l2_->setToolTip(tr("Forearm length l2, elbow to tool"));
+  bind(l2_, "l2", tr("l2"), [](Scenario& s, double v) { s.robot.l2 = v / kCm; });
+  elbow_ = new QComboBox(box);
+  elbow_->addItems({tr("θ2 ≥ 0 (elbow +1)"), tr("θ2 ≤ 0 (elbow −1)")});
+  elbow_->setToolTip(tr("Inverse-kinematics branch used for every knot"));
+  connect(elbow_, &QComboBox::activated, this, [this](int index) {
+    Scenario s = scenario_;
+    s.robot.elbow = index == 0 ? 1 : -1;
+    emit edited(s, tr("Elbow %1").arg(elbow_->itemText(index)), {});
+  });
+
+  // Joint limits: two rows of [lo, hi] in degrees.
+  auto* limits = new QWidget(box);
+  auto* grid = new QGridLayout(limits);
+  grid->setContentsMargins(0, 0, 0, 0);
+  for (int j = 0; j < 2; ++j) {
+    grid->addWidget(new QLabel(j == 0 ? tr("θ1") : tr("θ2"), limits), j, 0);
+    for (int side = 0; side < 2; ++side) {
+      auto* spin = new QDoubleSpinBox(limits);
+      spin->setRange(-360, 360);
+      spin->setDecimals(1);
+      spin->setSuffix(tr("°"));
+      spin->setKeyboardTracking(false);
+      spin->setToolTip(tr("%1 limit of θ%2").arg(side == 0 ? tr("Lower") : tr("Upper")).arg(j + 1));
+      limits_[j][side] = spin;
+      grid->addWidget(spin, j, side + 1);
+      connect(spin, &QDoubleSpinBox::valueChanged, this, [this, j, side](double v) {
+        Scenario s = scenario_;
+        s.robot.jointLimitsDeg[j][side] = v;
+        emit edited(s, tr("θ%1 %2 limit %3°").arg(j + 1).arg(side == 0 ? tr("lower") : tr("upper")).arg(v),
+                 QString("limit%1%2").arg(j).arg(side));
+      });
+    }
+  }
+  form->addRow(tr("l1"), l1_);
+  form->addRow(tr("l2"), l2_);
+  form->addRow(tr("Elbow"), elbow_);
+  form->addRow(tr("Limits"), limits);
+  return box;
+}
+
+QWidget* ParameterPanel::buildPathGroup() {
+  auto* box = new QGroupBox(tr("Path"), this);
+  auto* form = new QFormLayout(box);
+  pathInfo_ = new QLabel(box);
+  pathInfo_->setWordWrap(true);
+  smoothing_ = new NumberField(0, 5, 2, tr(" cm"), box);
+  smoothing_->setToolTip(tr("Freehand strokes: standard deviation of the Gaussian smoothing"));
+  bind(smoothing_, "smoothing", tr("smoothing"), [](Scenario& s, double v) { s.path.smoothing = v / kCm; });
+  form->addRow(pathInfo_);
+  form->addRow(tr("Smoothing"), smoothing_);
+  return box;
+}
+
+// --- Edits ---
+
+void ParameterPanel::bind(NumberField* field, const QString& key, const QString& label,
+                          void (*set)(Scenario&, double)) {
+  connect(field, &NumberField::edited, this, [this, field, key, label, set](double v) {
+    Scenario s = scenario_;
+    set(s, v);
+    emit edited(s, tr("Set %1 = %2").arg(label, field->spinBox()->textFromValue(v)), key);
+  });
+}
+
+void ParameterPanel::setScenario(const Scenario& scenario) {
+  scenario_ = scenario;
+  const auto& p = scenario.planner;
+  {
+    const QSignalBlocker block(method_);
+    method_->setCurrentIndex(method_->findData(static_cast<int>(p.method)));
+  }
+  const MethodInfo& info = methodInfo(p.method);
+  methodSummary_->setText(QString::fromUtf8(info.summary.data(), static_cast<int>(info.summary.size())));
+  block_->setValue(p.blockSize);
+  blend_->setValue(p.method == Method::Bbpb ? 0.5 : p.blendRatio);
+  {
+    const QSignalBlocker block(useAlpha_);
+    useAlpha_->setChecked(p.alpha.has_value());
+  }
+  if (p.alpha) alpha_->setValue(radToDeg(*p.alpha));
+  {
+    const QSignalBlocker block(knotMode_);
+    knotMode_->setCurrentIndex(scenario.knots.mode == KnotSpec::Mode::Segments ? 0 : 1);
+  }
+  segments_->setValue(scenario.knots.segments);
+  s_->setValue(scenario.knots.s);
+  {
+    const QSignalBlocker block(timingMode_);
+    timingMode_->setCurrentIndex(static_cast<int>(scenario.timing.mode));
+  }
+  speed_->setValue(scenario.timing.speed * kCm);
+  duration_->setValue(scenario.timing.duration);
+  segmentTime_->setValue(scenario.timing.segmentTime);
+  servo_->setValue(scenario.servoPeriod * kMs);
+  l1_->setValue(scenario.robot.l1 * kCm);
+  l2_->setValue(scenario.robot.l2 * kCm);
+  {
+    const QSignalBlocker block(elbow_);
+    elbow_->setCurrentIndex(scenario.robot.elbow >= 0 ? 0 : 1);
+  }
+  for (int j = 0; j < 2; ++j)
+    for (int side = 0; side < 2; ++side) {
+      const QSignalBlocker block(limits_[j][side]);
+      limits_[j][side]->setValue(scenario.robot.jointLimitsDeg[j][side]);
+    }
+  smoothing_->setValue(scenario.path.smoothing * kCm);
+
+  // Path summary: kind, length, knot count.
+  QString info2 = pathKindName(scenario.path.type);
+  try {
+    const Path path = scenario.path.build();
+    info2 += tr(" · %1 cm").arg(path.length() * kCm, 0, 'f', 1);
+    if (scenario.knots.mode == KnotSpec::Mode::Vertices)
+      info2 += tr(" · knots at %1 vertices").arg(path.vertices().size());
+    else
+      info2 += tr(" · %1 knots").arg(scenario.knots.segments + 1);
+  } catch (const std::exception& e) {
+    info2 += " · " + QString::fromStdString(e.what());
+  }
+  pathInfo_->setText(info2);
+  updateEnabled();
+}
+
+void ParameterPanel::updateEnabled() {
+  const Method m = scenario_.planner.method;
+  block_->setEnabled(m == Method::SplineBlock);
+  blend_->setEnabled(usesBlendRatio(m) && !(usesAlpha(m) && scenario_.planner.alpha));
+  useAlpha_->setEnabled(usesAlpha(m));
+  alpha_->setEnabled(usesAlpha(m) && scenario_.planner.alpha.has_value());
+  const bool segmentsMode = scenario_.knots.mode == KnotSpec::Mode::Segments;
+  segments_->setEnabled(segmentsMode);
+  s_->setEnabled(segmentsMode);
+  speed_->setEnabled(scenario_.timing.mode == TimingSpec::Mode::Speed);
+  duration_->setEnabled(scenario_.timing.mode == TimingSpec::Mode::Duration);
+  segmentTime_->setEnabled(scenario_.timing.mode == TimingSpec::Mode::Equal);
+  smoothing_->setEnabled(scenario_.path.type == PathSpec::Type::Freehand);
+}
+
+// --- Problems: routed by what the core's message names ---
+
+void ParameterPanel::showProblem(const QString& message) {
+  clearProblems();
+  if (message.startsWith("planner.blend_ratio"))
+    blend_->setMessage(message);
+  else if (message.startsWith("planner.block_size"))
+    block_->setMessage(message);
+  else if (message.startsWith("planner.alpha"))
+    alpha_->setMessage(message);
+  else if (message.contains("needs at least")) {
+    methodMessage_->setText(message);
+    methodMessage_->show();
+    segments_->setMessage(tr("too few for this method"));
+  } else {
+    problem_->setText(tr("Not planned — showing the last valid result:\n%1").arg(message));
+    problem_->show();
+  }
+}
+
+void ParameterPanel::clearProblems() {
+  problem_->hide();
+  problem_->clear();
+  methodMessage_->hide();
+  for (NumberField* f : {block_, blend_, alpha_, segments_}) f->setMessage({});
+}
+
+QString ParameterPanel::generalProblem() const { return problem_->text(); }
+
+}  // namespace trajlab

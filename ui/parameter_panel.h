@@ -1,0 +1,76 @@
+#pragma once
+// Everything a user tunes besides the path: planner method and settings, knots, timing, servo
+// period, robot. Every change is emitted at once as an edited scenario; the panel shows the core's
+// complaint beside the control it is about.
+
+#include <QWidget>
+
+#include "scenario/scenario.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace trajlab {
+
+class NumberField;
+
+class ParameterPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ParameterPanel(QWidget* parent = nullptr);
+
+  void setScenario(const Scenario& scenario);  // shows it; emits nothing
+  // Shows why the scenario cannot be planned, beside the control concerned (or on top).
+  void showProblem(const QString& message);
+  void clearProblems();
+
+  // The controls, for tests and for the main window's shortcuts.
+  QComboBox* methodBox() const { return method_; }
+  NumberField* segmentsField() const { return segments_; }
+  NumberField* sField() const { return s_; }
+  NumberField* blendField() const { return blend_; }
+  NumberField* blockField() const { return block_; }
+  QString generalProblem() const;
+
+ signals:
+  void edited(const trajlab::Scenario& scenario, const QString& text, const QString& mergeKey);
+
+ private:
+  QWidget* buildPlannerGroup();
+  QWidget* buildKnotsGroup();
+  QWidget* buildTimingGroup();
+  QWidget* buildRobotGroup();
+  QWidget* buildPathGroup();
+  // Connects a field so that a user change applies `set` to a copy of the scenario and emits it.
+  void bind(NumberField* field, const QString& key, const QString& label,
+            void (*set)(Scenario&, double));
+  void updateEnabled();
+
+  Scenario scenario_;
+  QLabel* problem_;
+  QComboBox* method_;
+  QLabel* methodMessage_;
+  QLabel* methodSummary_;
+  NumberField* block_;
+  NumberField* blend_;
+  QCheckBox* useAlpha_;
+  NumberField* alpha_;
+  QComboBox* knotMode_;
+  NumberField* segments_;
+  NumberField* s_;
+  QComboBox* timingMode_;
+  NumberField* speed_;
+  NumberField* duration_;
+  NumberField* segmentTime_;
+  NumberField* servo_;
+  NumberField* l1_;
+  NumberField* l2_;
+  QComboBox* elbow_;
+  QDoubleSpinBox* limits_[2][2];
+  QLabel* pathInfo_;
+  NumberField* smoothing_;
+};
+
+}  // namespace trajlab

@@ -1,0 +1,377 @@
+#include "plot_panel.h"
+
+#include <QToolTip>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <qcustomplot.h>
+
+#include "image_export.h"
+#include "palette.h"
+#include "planning.h"
+
+namespace trajlab {
+
+namespace {
+
+constexpr double kCm = 100.0;
+const char* kMarksLayer = "marks";  // knot lines and block shading, under the curves
+
+QString methodName(Method m) {
+  const auto name = methodInfo(m).name;
+  return QString::fromUtf8(name.data(), static_cast<int>(name.size()));
+}
+
+QString jointName(int joint) {
+  return joint == PlotPanel::kCartesian ? QObject::tr("Cartesian") : QObject::tr("θ%1").arg(joint + 1);
+}
+
+QString rowUnit(int row, int joint) {
+  switch (row) {
+    case PlotPanel::Position: return "°";
+    case PlotPanel::Velocity: return "°/s";
+    case PlotPanel::Acceleration: return "°/s²";
+    default: return joint == PlotPanel::kCartesian ? "cm" : "°";
+  }
+}
+
+// A vertical line at time t across the whole height of `rect`.
+QCPItemLine* verticalLine(QCustomPlot* plot, QCPAxisRect* rect, double t, const QPen& pen, const QString& layer) {
+  auto* line = new QCPItemLine(plot);
+  for (QCPItemPosition* end : {line->start, line->end}) {
+    end->setAxisRect(rect);
+    end->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    end->setTypeX(QCPItemPosition::ptPlotCoords);
+    end->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  }
+  line->start->setCoords(t, 0);
+  line->end->setCoords(t, 1);
+  line->setPen(pen);
+  line->setClipAxisRect(rect);
+  line->setLayer(layer);
+  return line;
+}
+
+// A band from t0 to t1 across the whole height of `rect`.
+void band(QCustomPlot* plot, QCPAxisRect* rect, double t0, double t1, const QBrush& brush) {
+  auto* box = new QCPItemRect(plot);
+  for (QCPItemPosition* corner : {box->topLeft, box->bottomRight}) {
+    corner->setAxisRect(rect);
+    corner->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+    corner->setTypeX(QCPItemPosition::ptPlotCoords);
+    corner->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  }
+  box->topLeft->setCoords(t0, 0);
+  box->bottomRight->setCoords(t1, 1);
+  box->setPen(Qt::NoPen);
+  box->setBrush(brush);
+  box->setClipAxisRect(rect);
+  box->setLayer(kMarksLayer);
+}
+
+}  // namespace
+
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(plot_);
+  setMinimumSize(360, 400);
+  plot_->setToolTip(QString());
+  plot_->setAutoAddPlottableToLegend(false);
+  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  plot_->addLayer(kMarksLayer, plot_->layer("grid"), QCustomPlot::limAbove);
+
+  // Four stacked rows, left margins aligned, one shared time axis.
+  plot_->plotLayout()->clear();
+  auto* margins = new QCPMarginGroup(plot_);
+  const QString labels[RowCount] = {tr("position [°]"), tr("velocity [°/s]"), tr("accel. [°/s²]"),
+                                    tr("path error [°]")};
+  for (int r = 0; r < RowCount; ++r) {
+    auto* rect = new QCPAxisRect(plot_);
+    rows_[r] = rect;
+    plot_->plotLayout()->addElement(r, 0, rect);
+    rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+    rect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
+    rect->setRangeZoomAxes(rect->axis(QCPAxis::atBottom), nullptr);  // wheel zooms time only
+    rect->axis(QCPAxis::atLeft)->setLabel(labels[r]);
+    rect->axis(QCPAxis::atBottom)->setTickLabels(r == RowCount - 1);
+    rect->axis(QCPAxis::atBottom)->grid()->setSubGridVisible(false);
+    for (QCPAxis* axis : rect->axes()) axis->setLayer("axes");
+    connect(rect->axis(QCPAxis::atBottom), qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+            [this](const QCPRange& range) {
+              for (QCPAxisRect* other : rows_) other->axis(QCPAxis::atBottom)->setRange(range);
+            });
+  }
+  rows_[RowCount - 1]->axis(QCPAxis::atBottom)->setLabel(tr("t [s]"));
+  QCPAxis* cartesian = rows_[PathError]->axis(QCPAxis::atRight);
+  cartesian->setVisible(true);
+  cartesian->setLabel(tr("Cartesian [cm]"));
+  rows_[PathError]->setRangeDragAxes({rows_[PathError]->axis(QCPAxis::atBottom)},
+                                     {rows_[PathError]->axis(QCPAxis::atLeft), cartesian});
+
+  // The legend is a row of its own above the plots, so that it hides no curve and no knot label.
+  legend_ = new QCPLegend;
+  plot_->plotLayout()->insertRow(0);
+  plot_->plotLayout()->addElement(0, 0, legend_);
+  plot_->plotLayout()->setRowStretchFactor(0, 0.001);
+  legend_->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  legend_->setWrap(4);
+  legend_->setMargins(QMargins(4, 2, 4, 2));
+  legend_->setLayer("legend");
+  legend_->setBrush(QColor(255, 255, 255, 220));
+  legend_->setBorderPen(QPen(QColor(190, 190, 195)));
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.85);
+  legend_->setFont(small);
+  legend_->setRowSpacing(0);
+  legend_->setColumnSpacing(12);
+
+  // Mouse: drag pans, wheel zooms time, double-click resets, click sets the time, hover shows values.
+  connect(plot_, &QCustomPlot::mousePress, this, [this](QMouseEvent* e) { pressAt_ = e->pos(); });
+  connect(plot_, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+    if ((e->pos() - pressAt_).manhattanLength() > 3) {
+      userZoomed_ = true;
+      return;
+    }
+    for (QCPAxisRect* rect : rows_)
+      if (rect->rect().contains(e->pos()))
+        emit timeRequested(rect->axis(QCPAxis::atBottom)->pixelToCoord(e->pos().x()));
+  });
+  connect(plot_, &QCustomPlot::mouseWheel, this, [this] { userZoomed_ = true; });
+  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] { resetView(); });
+  connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { showValuesAt(e); });
+}
+
+QCPGraph* PlotPanel::graph(Row row, Method method, int joint) const {
+  const auto it = graphs_.find({row, static_cast<int>(method), joint});
+  return it == graphs_.end() ? nullptr : it->second;
+}
+
+// --- Data ---
+
+void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
+  const bool sameDuration = plans_ && plans &&
+                            std::abs(plans_->main.metrics.duration - plans->main.metrics.duration) < 1e-12;
+  plans_ = std::move(plans);
+  plot_->clearGraphs();
+  plot_->clearItems();
+  legend_->clearItems();
+  graphs_.clear();
+  for (QCPItemLine*& c : cursor_) c = nullptr;
+  if (!plans_) return plot_->replot();
+
+  const bool overlay = std::any_of(plans_->overlays.begin(), plans_->overlays.end(),
+                                   [](const MethodOutcome& o) { return o.result.has_value(); });
+  for (const MethodOutcome& o : plans_->overlays)
+    if (o.result) addMethod(*o.result, *plans_, true);
+  addMethod(plans_->main, *plans_, overlay);
+  addMarks(*plans_);
+  for (int r = 0; r < RowCount; ++r)
+    cursor_[r] = verticalLine(plot_, rows_[r], time_, QPen(QColor(210, 0, 40), 1.5), "overlay");
+  fitRows(sameDuration && userZoomed_);
+  plot_->replot();
+}
+
+// The curves of one method. Colours: by joint for a single method, by method when overlaid
+// (then θ1 solid, θ2 dashed, Cartesian dotted).
+void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool overlay) {
+  const auto& samples = result.samples;
+  const int n = static_cast<int>(samples.size());
+  QVector<double> t(n);
+  QVector<double> values[RowCount][3];
+  for (auto& row : values)
+    for (auto& v : row) v.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const Sample& s = samples[i];
+    t[i] = s.t;
+    // Joint error against the IK of the desired point, on the branch the motion is on.
+    Joints desiredQ = Joints::Constant(qQNaN());
+    try {
+      desiredQ = plans.prepared.robot.inverse(s.desired, s.q[0]);
+    } catch (const std::exception&) {
+      // The desired point is outside the workspace here: no joint error to show.
+    }
+    for (int j = 0; j < 2; ++j) {
+      values[Position][j][i] = radToDeg(s.q[j]);
+      values[Velocity][j][i] = radToDeg(s.dq[j]);
+      values[Acceleration][j][i] = radToDeg(s.ddq[j]);
+      values[PathError][j][i] = radToDeg(std::abs(s.q[j] - desiredQ[j]));
+    }
+    values[PathError][kCartesian][i] = (s.tool - s.desired).norm() * kCm;
+  }
+  const Method m = result.settings.method;
+  const bool main = m == plans.main.settings.method;
+  for (int r = 0; r < RowCount; ++r) {
+    for (int j = 0; j < (r == PathError ? 3 : 2); ++j) {
+      QCPAxis* valueAxis = rows_[r]->axis(j == kCartesian ? QCPAxis::atRight : QCPAxis::atLeft);
+      QCPGraph* g = plot_->addGraph(rows_[r]->axis(QCPAxis::atBottom), valueAxis);
+      g->setData(t, values[r][j], true);
+      QPen pen(overlay ? methodColor(m) : (j == kCartesian ? QColor(60, 60, 60) : jointColor(j)));
+      pen.setWidthF(overlay && main ? 2.2 : 1.4);
+      pen.setStyle(j == 0 ? Qt::SolidLine : (j == 1 ? (overlay ? Qt::DashLine : Qt::SolidLine) : Qt::DotLine));
+      g->setPen(pen);
+      graphs_[{r, static_cast<int>(m), j}] = g;
+      // Legend: joints for one method; methods when overlaid.
+      if (r == Position && !overlay) {
+        g->setName(jointName(j));
+        g->addToLegend(legend_);
+      } else if (r == Position && overlay && j == 0) {
+        g->setName(methodName(m) + (main ? tr(" (current)") : QString()));
+        g->addToLegend(legend_);
+      } else if (r == PathError && j == kCartesian && !overlay) {
+        g->setName(tr("Cartesian (right axis)"));
+        g->addToLegend(legend_);
+      }
+    }
+  }
+}
+
+// Knot lines (labelled P_k on top), shading of every other planning block, δ arrows for impulses.
+void PlotPanel::addMarks(const PlanSet& plans) {
+  const PlanResult& main = plans.main;
+  const auto& pieces = main.trajectory.pieces();
+  std::map<int, std::pair<double, double>> blocks;
+  for (const auto& piece : pieces) {
+    auto [it, fresh] = blocks.try_emplace(piece.block, piece.t0, piece.t0 + piece.duration);
+    it->second.first = std::min(it->second.first, piece.t0);
+    it->second.second = std::max(it->second.second, piece.t0 + piece.duration);
+  }
+  for (const auto& [block, span] : blocks)
+    if (block % 2 == 1)
+      for (QCPAxisRect* rect : rows_) band(plot_, rect, span.first, span.second, QColor(0, 0, 0, 14));
+
+  const auto& knotTimes = plans.prepared.knots.time;
+  const int n = static_cast<int>(knotTimes.size()) - 1;
+  const int labelEvery = std::max(1, (n + 24) / 25);
+  QFont small = font();
+  small.setPointSizeF(small.pointSizeF() * 0.8);
+  for (int k = 0; k <= n; ++k) {
+    for (QCPAxisRect* rect : rows_)
+      verticalLine(plot_, rect, knotTimes[k], QPen(QColor(120, 120, 130), 0, Qt::DotLine), kMarksLayer);
+    if (k % labelEvery != 0) continue;
+    auto* label = new QCPItemText(plot_);
+    label->position->setAxisRect(rows_[Position]);
+    label->position->setAxes(rows_[Position]->axis(QCPAxis::atBottom), rows_[Position]->axis(QCPAxis::atLeft));
+    label->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords(knotTimes[k], 0);
+    label->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
+    label->setText(QString("P%1").arg(k));
+    label->setFont(small);
+    label->setColor(QColor(90, 90, 100));
+    label->setClipToAxisRect(false);
+    label->setLayer(kMarksLayer);
+  }
+
+  // Impulses of the current method: arrows scaled so that the largest reaches ~90 % of the
+  // finite acceleration's extent (or a fixed height when the finite part is zero, as for Linear).
+  double maxAcc = 0, maxJump = 0;
+  for (const Sample& s : main.samples) maxAcc = std::max({maxAcc, std::abs(s.ddq[0]), std::abs(s.ddq[1])});
+  for (const auto& jm : main.metrics.joints)
+    for (const Impulse& imp : jm.impulses) maxJump = std::max(maxJump, std::abs(imp.dv));
+  impulseExtent_ = 0;
+  if (maxJump <= 0) return;
+  const double height = maxAcc > 1e-9 ? 0.9 * radToDeg(maxAcc) : 100.0;
+  const double perJump = height / radToDeg(maxJump);
+  QCPAxisRect* acc = rows_[Acceleration];
+  for (int j = 0; j < 2; ++j) {
+    for (const Impulse& imp : main.metrics.joints[j].impulses) {
+      const double tip = radToDeg(imp.dv) * perJump;
+      auto* arrow = new QCPItemLine(plot_);
+      arrow->setClipAxisRect(acc);
+      for (QCPItemPosition* end : {arrow->start, arrow->end}) {
+        end->setAxisRect(acc);
+        end->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
+      }
+      arrow->start->setCoords(imp.t, 0);
+      arrow->end->setCoords(imp.t, tip);
+      arrow->setHead(QCPLineEnding(QCPLineEnding::esSpikeArrow, 7, 9));
+      arrow->setPen(QPen(jointColor(j), 1.6));
+      auto* text = new QCPItemText(plot_);
+      text->setClipAxisRect(acc);
+      text->position->setAxisRect(acc);
+      text->position->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
+      text->position->setCoords(imp.t, tip);
+      const bool late = imp.t > 0.5 * (main.samples.front().t + main.samples.back().t);
+      text->setPositionAlignment((tip >= 0 ? Qt::AlignBottom : Qt::AlignTop) | (late ? Qt::AlignRight : Qt::AlignLeft));
+      text->setText(QString("δ %1°/s").arg(radToDeg(imp.dv), 0, 'f', 1));
+      text->setFont(small);
+      text->setColor(jointColor(j));
+      impulseExtent_ = std::max(impulseExtent_, std::abs(tip));
+    }
+  }
+}
+
+// --- View ---
+
+void PlotPanel::fitRows(bool keepTime) {
+  if (!plans_) return;
+  if (!keepTime) {
+    const double t0 = plans_->main.samples.front().t, t1 = plans_->main.samples.back().t;
+    const double pad = 0.02 * (t1 - t0);
+    rows_[0]->axis(QCPAxis::atBottom)->setRange(t0 - pad, t1 + pad);  // the others follow
+  }
+  for (int r = 0; r < RowCount; ++r) {
+    for (QCPAxis::AxisType side : {QCPAxis::atLeft, QCPAxis::atRight}) {
+      QCPAxis* axis = rows_[r]->axis(side);
+      if (axis->graphs().isEmpty()) continue;
+      axis->rescale(true);
+      QCPRange range = axis->range();
+      if (r == Acceleration) range.expand(QCPRange(-impulseExtent_, impulseExtent_));
+      if (r == PathError) range.lower = 0;
+      if (range.size() < 1e-9) range = QCPRange(range.center() - 1, range.center() + 1);
+      const double pad = 0.08 * range.size();
+      axis->setRange(r == PathError ? range.lower : range.lower - pad, range.upper + pad);
+    }
+  }
+}
+
+void PlotPanel::resetView() {
+  userZoomed_ = false;
+  fitRows(false);
+  plot_->replot();
+}
+
+void PlotPanel::setTime(double t) {
+  time_ = t;
+  for (QCPItemLine* c : cursor_) {
+    if (!c) return;
+    c->start->setCoords(t, 0);
+    c->end->setCoords(t, 1);
+  }
+  plot_->layer("overlay")->replot();
+}
+
+void PlotPanel::showValuesAt(QMouseEvent* event) {
+  if (event->buttons() != Qt::NoButton) return;
+  for (int r = 0; r < RowCount; ++r) {
+    if (!rows_[r]->rect().contains(event->pos())) continue;
+    const double t = rows_[r]->axis(QCPAxis::atBottom)->pixelToCoord(event->pos().x());
+    QString text = tr("t = %1 s").arg(t, 0, 'f', 3);
+    for (const auto& [key, g] : graphs_) {
+      const auto [row, method, joint] = key;
+      if (row != r || g->data()->isEmpty()) continue;
+      auto it = g->data()->findBegin(t);
+      if (it == g->data()->constEnd()) continue;
+      text += QString("\n%1 %2: %3 %4")
+                  .arg(methodName(static_cast<Method>(method)), jointName(joint))
+                  .arg(it->value, 0, 'g', 5)
+                  .arg(rowUnit(r, joint));
+    }
+    QToolTip::showText(event->globalPosition().toPoint(), text, plot_);
+    return;
+  }
+  QToolTip::hideText();
+}
+
+void PlotPanel::exportTo(const QString& file) const {
+  const QSize size = plot_->size();
+  exportImage(file, size, [this, size](QPaintDevice& device, bool vector) {
+    QCPPainter painter(&device);
+    if (vector) painter.setMode(QCPPainter::pmVectorized);
+    plot_->toPainter(&painter, size.width(), size.height());
+  });
+}
+
+}  // namespace trajlab

@@ -1,0 +1,64 @@
+#pragma once
+// Live plots of the planned motion, stacked with one shared time axis: joint position, velocity,
+// acceleration and path error against time, with knot lines, block shading, impulse arrows (δ)
+// and the time cursor. Several methods overlay in their colours with a legend.
+
+#include <QWidget>
+#include <map>
+#include <memory>
+#include <tuple>
+
+#include "plan/method.h"
+
+class QCustomPlot;
+class QCPAxisRect;
+class QCPGraph;
+class QCPItemLine;
+class QCPLegend;
+class QMouseEvent;
+
+namespace trajlab {
+
+struct PlanSet;
+struct PlanResult;
+
+class PlotPanel : public QWidget {
+  Q_OBJECT
+ public:
+  enum Row { Position, Velocity, Acceleration, PathError, RowCount };
+  static constexpr int kCartesian = 2;  // "joint" index of the Cartesian error in the PathError row
+
+  explicit PlotPanel(QWidget* parent = nullptr);
+
+  void setPlans(std::shared_ptr<const PlanSet> plans);
+  void setTime(double t);  // [s]
+  void resetView();        // whole trajectory, every row fitted
+  // Exports the stacked plots (PNG/PDF/SVG by extension); throws Error.
+  void exportTo(const QString& file) const;
+
+  // The plotted series of one method: joint 0/1, or kCartesian in the PathError row. Null if not shown.
+  QCPGraph* graph(Row row, Method method, int joint) const;
+  QCustomPlot* plot() const { return plot_; }
+
+ signals:
+  void timeRequested(double t);  // the user clicked a time
+
+ private:
+  void addMethod(const PlanResult& result, const PlanSet& plans, bool overlay);
+  void addMarks(const PlanSet& plans);
+  void fitRows(bool keepTime);
+  void showValuesAt(QMouseEvent* event);
+
+  QCustomPlot* plot_;
+  QCPAxisRect* rows_[RowCount];
+  QCPLegend* legend_;
+  QCPItemLine* cursor_[RowCount] = {};
+  std::map<std::tuple<int, int, int>, QCPGraph*> graphs_;  // (row, method, joint)
+  std::shared_ptr<const PlanSet> plans_;
+  double impulseExtent_ = 0;  // |y| reached by the δ arrows in the acceleration row [deg/s²]
+  double time_ = 0;
+  bool userZoomed_ = false;
+  QPoint pressAt_;
+};
+
+}  // namespace trajlab

@@ -1,0 +1,51 @@
+#include "project.h"
+
+#include <QFileInfo>
+
+#include "commands.h"
+#include "scenario/scenario_file.h"
+
+namespace trajlab {
+
+Project::Project(QObject* parent) : QObject(parent), scenario_(paperExample()) {
+  connect(&undo_, &QUndoStack::cleanChanged, this, &Project::fileStateChanged);
+}
+
+QString Project::displayName() const {
+  if (!fileName_.isEmpty()) return QFileInfo(fileName_).fileName();
+  return QString::fromStdString(scenario_.name);
+}
+
+void Project::edit(const Scenario& after, const QString& text, const QString& mergeKey) {
+  if (after == scenario_) return;
+  undo_.push(new ScenarioEditCommand(this, text, scenario_, after, mergeKey));
+}
+
+void Project::reset(const Scenario& scenario, const QString& fileName) {
+  undo_.clear();
+  fileName_ = fileName;
+  apply(scenario);
+  emit fileStateChanged();
+}
+
+void Project::load(const QString& file) {
+  const Scenario loaded = loadScenario(file.toStdString());
+  reset(loaded, QFileInfo(file).absoluteFilePath());
+}
+
+void Project::save(const QString& file, const std::string& viewJson) {
+  Scenario toWrite = scenario_;
+  toWrite.viewJson = viewJson;
+  saveScenario(file.toStdString(), toWrite);
+  scenario_.viewJson = viewJson;  // view state is not an edit: no undo step, no dirty flag
+  fileName_ = QFileInfo(file).absoluteFilePath();
+  undo_.setClean();
+  emit fileStateChanged();
+}
+
+void Project::apply(const Scenario& scenario) {
+  scenario_ = scenario;
+  emit scenarioChanged();
+}
+
+}  // namespace trajlab

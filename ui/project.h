@@ -1,0 +1,48 @@
+#pragma once
+// The open project: one scenario (the file's content), its file name, and the undo history of
+// every edit. The dirty flag is the undo stack's clean state.
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include "scenario/scenario.h"
+
+namespace trajlab {
+
+class Project : public QObject {
+  Q_OBJECT
+ public:
+  explicit Project(QObject* parent = nullptr);  // the paper example, never saved
+
+  const Scenario& scenario() const { return scenario_; }
+  const QString& fileName() const { return fileName_; }  // "" = never saved
+  QString displayName() const;                           // file's base name, or the scenario name
+  bool isDirty() const { return !undo_.isClean(); }
+  QUndoStack* undoStack() { return &undo_; }
+
+  // Replaces the scenario through an undoable command. Consecutive edits with the same non-empty
+  // `mergeKey` (one drag, one slider) within a short time become one undo step. No-op edits are dropped.
+  void edit(const Scenario& after, const QString& text, const QString& mergeKey = {});
+  // A fresh project (New): clears the history.
+  void reset(const Scenario& scenario, const QString& fileName = {});
+  // Reads FILE; throws Error (ScenarioError lists every problem) and then changes nothing.
+  void load(const QString& file);
+  // Writes the scenario with `viewJson` as its view state to FILE (atomic); throws Error and then
+  // changes nothing. On success FILE becomes the project's file and the project is clean.
+  void save(const QString& file, const std::string& viewJson);
+
+ signals:
+  void scenarioChanged();
+  void fileStateChanged();  // file name or dirty flag
+
+ private:
+  friend class ScenarioEditCommand;
+  void apply(const Scenario& scenario);
+
+  Scenario scenario_;
+  QString fileName_;
+  QUndoStack undo_;
+};
+
+}  // namespace trajlab

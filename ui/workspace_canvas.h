@@ -1,0 +1,127 @@
+#pragma once
+// Top view of the SCARA: the reachable workspace to scale, the base, the arm at the current time,
+// the desired path with its numbered knots, the planned tool path(s) with the path error magnified,
+// and the drawing and editing tools. Edits leave as whole scenarios (undoable by the project).
+
+#include <QImage>
+#include <QWidget>
+#include <memory>
+
+#include "scenario/scenario.h"
+
+namespace trajlab {
+
+struct PlanSet;
+
+class WorkspaceCanvas : public QWidget {
+  Q_OBJECT
+ public:
+  enum class Tool { Select, Line, Polyline, Arc, Freehand };
+
+  explicit WorkspaceCanvas(QWidget* parent = nullptr);
+
+  void setScenario(const Scenario& scenario);
+  // The last valid plans; `error` (may be empty) says why the current scenario is not planned.
+  void setPlans(std::shared_ptr<const PlanSet> plans, const QString& error);
+  void setTime(double t);  // [s]
+
+  Tool tool() const { return tool_; }
+  void setTool(Tool tool);
+  bool snap() const { return snap_; }
+  void setSnap(bool on);
+  double errorGain() const { return errorGain_; }
+  void setErrorGain(double gain);  // path error magnification, 1 … 100
+
+  // View: world point at the widget's centre [m] and scale [px/m].
+  Vec2 viewCenter() const { return center_; }
+  double viewScale() const { return scale_; }
+  void setView(const Vec2& center, double pxPerM);
+  void fitToView();
+  void zoomBy(double factor);
+  QPointF toScreen(const Vec2& p) const;
+  Vec2 toWorld(const QPointF& p) const;
+  double gridStep() const;  // minor grid spacing = snap step [m]
+
+  void deleteSelection();
+  void cancelDrawing();
+
+  QSize sizeHint() const override { return {640, 560}; }
+
+ signals:
+  void edited(const trajlab::Scenario& scenario, const QString& text, const QString& mergeKey);
+  void cursorMoved(const QString& text);  // coordinates in cm (and why unreachable)
+  void message(const QString& text);      // refusals and hints for the status bar
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+  void resizeEvent(QResizeEvent*) override;
+  void mousePressEvent(QMouseEvent*) override;
+  void mouseMoveEvent(QMouseEvent*) override;
+  void mouseReleaseEvent(QMouseEvent*) override;
+  void mouseDoubleClickEvent(QMouseEvent*) override;
+  void wheelEvent(QWheelEvent*) override;
+  void keyPressEvent(QKeyEvent*) override;
+  void leaveEvent(QEvent*) override;
+
+ private:
+  // A point of the path or of the knots that the Select tool can drag.
+  struct Handle {
+    enum Kind { None, Knot, Vertex, ArcCenter, ArcStart, ArcEnd } kind = None;
+    int index = 0;
+    bool operator==(const Handle&) const = default;
+  };
+
+  // Painting, back to front.
+  void paintWorkspace(QPainter& p) const;
+  void paintGrid(QPainter& p) const;
+  void paintBase(QPainter& p) const;
+  void paintPath(QPainter& p) const;
+  void paintToolPaths(QPainter& p) const;
+  void paintKnots(QPainter& p) const;
+  void paintArm(QPainter& p) const;
+  void paintHandles(QPainter& p) const;
+  void paintDrawing(QPainter& p) const;
+  void paintOverlayText(QPainter& p) const;
+
+  // Editing.
+  Vec2 snapped(const Vec2& p) const;
+  QString whyUnreachable(const Vec2& p) const;
+  QString whyUnreachableAlong(const std::vector<Vec2>& points) const;  // first failing sample
+  std::vector<Vec2> handlePoints(Handle::Kind kind) const;
+  Handle handleAt(const QPointF& screen) const;
+  void dragHandleTo(const Vec2& p);
+  void finishPolyline();
+  void emitPath(const PathSpec& path, const QString& text);
+  void refuse(const QString& reason, const QPointF& at);
+  void updateCursorText(const QPointF& screen);
+  void rebuildWorkspaceImage();
+
+  Scenario scenario_;
+  std::shared_ptr<const PlanSet> plans_;
+  QString planError_;
+  double time_ = 0;
+  Tool tool_ = Tool::Select;
+  bool snap_ = false;
+  double errorGain_ = 10;
+
+  Vec2 center_ = Vec2::Zero();
+  double scale_ = 400;
+  bool autoFit_ = true;  // fit on resize until the user zooms or pans
+
+  QImage workspaceImage_;  // reachable area, classified by the core's kinematics
+  double workspaceHalfSize_ = 1;  // the image covers [−h, h]² [m]
+
+  // Interaction state.
+  Handle hover_, selected_, dragging_;
+  int dragSerial_ = 0;  // tells successive drags apart for undo merging
+  bool panning_ = false;
+  QPointF lastMouse_;
+  std::vector<Vec2> drawing_;  // points placed so far by the active drawing tool
+  double arcSweep_ = 0;        // Arc tool: accumulated signed sweep of the end point [rad]
+  Vec2 cursorWorld_ = Vec2::Zero();
+  bool cursorInside_ = false;
+  QString refusal_;
+  QPointF refusalAt_;
+};
+
+}  // namespace trajlab
