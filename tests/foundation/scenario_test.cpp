@@ -90,6 +90,8 @@ struct BadCase {
   std::string message;   // the exact first problem, after "FILE: "
 };
 
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.what; }
+
 class BadScenario : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadScenario, IsRejectedWithItsMessageAndNothingIsWritten) {
