@@ -286,7 +286,9 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   Scenario scenario;
   std::vector<std::string> problems;
   Reader(problems).scenario(root, scenario);
-  if (problems.empty()) problems = checkScenario(scenario);
+  // A value with a form problem keeps its (valid) default, so the meaning checks still report
+  // every other problem without knock-on errors.
+  for (const std::string& p : checkScenario(scenario)) problems.push_back(p);
   if (!problems.empty()) throw ScenarioError(prefixed(source, problems));
   return scenario;
 }

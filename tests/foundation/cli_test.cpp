@@ -70,7 +70,8 @@ TEST(Cli, ValidateSaysOkOrListsEveryProblem) {
   EXPECT_EQ(ok.out, kPaper + ": ok (Paper Fig. 6: straight line x = 0.496 m)\n");
   const Result bad = cli({"validate", kPaper, "--set", "knots.s=0", "--set", "robot.elbow=\"up\""});
   EXPECT_EQ(bad.code, 1);
-  EXPECT_EQ(bad.err, kPaper + ": robot.elbow = \"up\": must be an integer\n" + "1 problem found\n");
+  EXPECT_EQ(bad.err, kPaper + ": robot.elbow = \"up\": must be an integer\n" + kPaper +
+                        ": knots.s = 0 must be at least 1\n2 problems found\n");
 }
 
 TEST(Cli, ExitCodesForUsageAndBadInput) {
