@@ -7,6 +7,25 @@
 
 namespace trajlab {
 
+// What both joints share on one LSPB segment, computed once. The divisions by tf − tb and 2tb stay
+// divisions per joint, not products with a shared reciprocal: with them the paper example's last
+// sample is exactly at rest (a CLI test checks it bit for bit); a reciprocal leaves ~1e-17 rad/s.
+template <class T>
+struct LspbTiming {
+  T tb{};             // blend time [s]
+  T rest{};           // tf − tb, where the blend out starts [s]
+  T linearTime{};     // tf − 2tb, the linear part's duration (0 for BBPB) [s]
+  T halfBlend{};      // tb/2 [s]
+  T twoTb{};          // 2tb [s]
+};
+
+// tf, tb [s].
+template <class T>
+LspbTiming<T> lspbTiming(T tf, T tb) {
+  const T rest = tf - tb;
+  return {tb, rest, rest - tb, tb * T(0.5), tb + tb};
+}
+
 template <class T>
 struct LspbParts {
   T linearVelocity{};        // V [rad/s]
@@ -15,15 +34,16 @@ struct LspbParts {
   Coefficients<T> blendOut;  // 0 ≤ τ ≤ tb: from velocity V to (p1, v1)
 };
 
-// tf, tb [s]; p0, p1 [rad]; v0, v1 [rad/s].
+// p0, p1 [rad], delta = p1 − p0 [rad]; v0, v1 [rad/s].
 template <class T>
-LspbParts<T> lspbParts(T tf, T tb, T p0, T v0, T p1, T v1) {
+LspbParts<T> lspbParts(const LspbTiming<T>& timing, T p0, T delta, T v0, T p1, T v1) {
   LspbParts<T> parts;
-  const T V = (p1 - p0 - tb * (v0 + v1) / T(2)) / (tf - tb);
+  const T V = (delta - (v0 + v1) * timing.halfBlend) / timing.rest;
   parts.linearVelocity = V;
-  parts.blendIn = {p0, v0, (V - v0) / (T(2) * tb), T(0), T(0), T(0)};
-  parts.linear = linePolynomial(p0 + (v0 + V) * tb / T(2), V);
-  parts.blendOut = {p1 - (v1 + V) * tb / T(2), V, (v1 - V) / (T(2) * tb), T(0), T(0), T(0)};
+  parts.blendIn = {p0, v0, (V - v0) / timing.twoTb, T(0), T(0), T(0)};
+  parts.linear = linePolynomial(p0 + (v0 + V) * timing.halfBlend, V);
+  parts.blendOut = {p1 - (v1 + V) * timing.halfBlend, V, (v1 - V) / timing.twoTb,
+                    T(0), T(0), T(0)};
   return parts;
 }
 

@@ -34,9 +34,9 @@
 //   inner path as the inner method with v_{n−1} by its own rule (eq. 11, or eq. 14 over the last
 //   segment); tb = r·tf, or with planner.alpha the blend time of blend_alpha.h, per end segment.
 
-#include <deque>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -46,6 +46,7 @@
 #include "plan/lspb.h"
 #include "plan/method.h"
 #include "plan/piece.h"
+#include "plan/segment.h"
 #include "plan/three_segment.h"
 #include "plan/velocity_block.h"
 
@@ -75,11 +76,11 @@ class OnlinePlanner {
   void finish();
 
   // Finished pieces, in time order.
-  bool hasPiece() const { return !out_.empty(); }
+  bool hasPiece() const { return outHead_ < out_.size(); }
   Piece<T> popPiece();
 
   // Knots currently buffered.
-  int heldKnots() const { return static_cast<int>(window_.size()); }
+  int heldKnots() const { return static_cast<int>(window_.size() - head_); }
 
  private:
   using Values = std::array<T, kJoints>;  // one value per joint
@@ -87,12 +88,18 @@ class OnlinePlanner {
   enum class Ends { Rest, Linear, Lspb };  // how the path's first and last segments are planned
 
   // --- Window access (global knot indices) ---
-  const JointKnot<T>& knot(int k) const { return window_[k - first_]; }
+  const HeldKnot<T>& held(int k) const { return window_[head_ + (k - first_)]; }
+  const JointKnot<T>& knot(int k) const { return held(k).knot; }
+  const Segment<T>& segment(int k) const { return held(k).in; }  // P_{k−1}P_k
+  // P_s … P_{s+segments}, as held.
+  std::span<const HeldKnot<T>> knots(int s, int segments) const {
+    return {window_.data() + head_ + (s - first_), static_cast<size_t>(segments + 1)};
+  }
   bool has(int k) const { return k < pushed_; }
   // Whether n ≤ k, once that is known.
   std::optional<bool> endsBy(int k) const;
-  Values slope(int k) const;     // m_k of the segment P_{k−1}P_k [rad/s]
-  Values averaged(int k) const;  // eq. 11 at P_k [rad/s]
+  const Values& slope(int k) const { return segment(k).slope; }  // m_k [rad/s]
+  Values averaged(int k) const;                                   // eq. 11 at P_k [rad/s]
 
   // --- One block per call; false when the window does not allow it yet ---
   bool step();
@@ -109,10 +116,10 @@ class OnlinePlanner {
   void emitLine(int s);
   void emitLspb(int s, const Values& v0, const Values& v1, T tb);
   T endBlendTime(int s, const Values& v0, const Values& v1) const;
-  // Solves the block of kinds.size() segments from P_s and emits its first `emitted` segments;
+  // Solves the block of shape.segments segments from P_s and emits its first `emitted` segments;
   // returns the velocity at P_{s+emitted}.
-  Values planVelocityBlock(int s, const std::vector<SegmentKind>& kinds, const Values& v0,
-                           const Values& vEnd, int emitted);
+  Values planVelocityBlock(int s, const BlockShape& shape, const Values& v0, const Values& vEnd,
+                           int emitted);
   // The next block starts at P_k with velocity v; older knots are dropped.
   void advance(int k, const Values& v);
 
@@ -122,17 +129,23 @@ class OnlinePlanner {
   bool quarticEnds_ = false;  // 4-3…4 and 4-3-2(3)…4
   int m_ = 2;                 // spline block size [segments] (global-spline: beyond any n)
 
-  std::deque<JointKnot<T>> window_;  // knots P_first_ … P_{pushed_−1}
-  int first_ = 0;                    // index of window_.front()
-  int pushed_ = 0;                   // knots pushed so far
-  std::optional<int> expected_;      // n given in advance
-  std::optional<int> n_;             // n, once known
+  // Knots P_first_ … P_{pushed_−1} are window_[head_ …]; the dropped front is erased once it is
+  // at least half the vector, so that the storage is reused, not reallocated.
+  std::vector<HeldKnot<T>> window_;
+  size_t head_ = 0;
+  int first_ = 0;                // index of the first held knot
+  int pushed_ = 0;               // knots pushed so far
+  std::optional<int> expected_;  // n given in advance
+  std::optional<int> n_;         // n, once known
   bool finished_ = false;
 
   int start_ = 0;  // current block's start knot
   Values v_{};     // velocity at P_start_ [rad/s]
   int block_ = 0;  // current block's number
-  std::deque<Piece<T>> out_;
+  VelocityBlock<T> solver_;
+  // Finished pieces out_[outHead_ …]; cleared (capacity kept) once all are popped.
+  std::vector<Piece<T>> out_;
+  size_t outHead_ = 0;
 };
 
 // --- Construction: the method's family and ends ---
@@ -202,11 +215,16 @@ void OnlinePlanner<T>::push(const JointKnot<T>& k) {
   if (expected_ && pushed_ > *expected_)
     throw Error("knot " + std::to_string(pushed_) + " is beyond the " +
                 std::to_string(*expected_) + " knot segments the planner was given");
-  if (pushed_ > 0 && !(window_.back().t < k.t))
-    throw Error("knot " + std::to_string(pushed_) + ": time " + fmt(static_cast<double>(k.t)) +
-                " s is not after the previous knot's " +
-                fmt(static_cast<double>(window_.back().t)) + " s");
-  window_.push_back(k);
+  if (pushed_ > 0) {
+    const JointKnot<T>& previous = window_.back().knot;
+    if (!(previous.t < k.t))
+      throw Error("knot " + std::to_string(pushed_) + ": time " + fmt(static_cast<double>(k.t)) +
+                  " s is not after the previous knot's " + fmt(static_cast<double>(previous.t)) +
+                  " s");
+    window_.push_back({k, segmentBetween(previous, k)});
+  } else {
+    window_.push_back({k, Segment<T>{}});
+  }
   ++pushed_;
   while (step()) {
   }
@@ -231,9 +249,12 @@ void OnlinePlanner<T>::finish() {
 
 template <class T>
 Piece<T> OnlinePlanner<T>::popPiece() {
-  if (out_.empty()) throw Error("popPiece() without a finished piece");
-  Piece<T> piece = out_.front();
-  out_.pop_front();
+  if (!hasPiece()) throw Error("popPiece() without a finished piece");
+  Piece<T> piece = out_[outHead_++];
+  if (outHead_ == out_.size()) {
+    out_.clear();
+    outHead_ = 0;
+  }
   return piece;
 }
 
@@ -246,18 +267,10 @@ std::optional<bool> OnlinePlanner<T>::endsBy(int k) const {
 }
 
 template <class T>
-auto OnlinePlanner<T>::slope(int k) const -> Values {
-  Values m;
-  const T dt = knot(k).t - knot(k - 1).t;
-  for (int j = 0; j < kJoints; ++j) m[j] = (knot(k).q[j] - knot(k - 1).q[j]) / dt;
-  return m;
-}
-
-template <class T>
 auto OnlinePlanner<T>::averaged(int k) const -> Values {
-  const Values left = slope(k), right = slope(k + 1);
+  const Values &left = slope(k), &right = slope(k + 1);
   Values v;
-  for (int j = 0; j < kJoints; ++j) v[j] = (left[j] + right[j]) / T(2);
+  for (int j = 0; j < kJoints; ++j) v[j] = (left[j] + right[j]) * T(0.5);
   return v;
 }
 
@@ -290,7 +303,7 @@ bool OnlinePlanner<T>::stepLspb() {
   if (!last || (!*last && !has(s + 2))) return false;
   const Values v1 = *last ? Values{} : averaged(s + 1);
   const double r = settings_.method == Method::Bbpb ? 0.5 : settings_.blendRatio;
-  emitLspb(s, v_, v1, T(r) * (knot(s + 1).t - knot(s).t));
+  emitLspb(s, v_, v1, T(r) * segment(s + 1).duration);
   advance(s + 1, v1);
   return true;
 }
@@ -346,10 +359,10 @@ bool OnlinePlanner<T>::stepSplineBlock() {
     vEnd = averaged(e);
   }
   // Every segment a cubic, but the path's end segments in 4-3…4.
-  std::vector<SegmentKind> kinds(e - s, SegmentKind::Cubic);
-  if (quarticEnds_ && s == 0) kinds.front() = SegmentKind::QuarticRestStart;
-  if (quarticEnds_ && *shortPath) kinds.back() = SegmentKind::QuarticRestEnd;
-  planVelocityBlock(s, kinds, v_, vEnd, e - s);
+  using K = SegmentKind;
+  const BlockShape shape{e - s, quarticEnds_ && s == 0 ? K::QuarticRestStart : K::Cubic,
+                         quarticEnds_ && *shortPath ? K::QuarticRestEnd : K::Cubic};
+  planVelocityBlock(s, shape, v_, vEnd, e - s);
   advance(e, vEnd);
   return true;
 }
@@ -362,7 +375,7 @@ bool OnlinePlanner<T>::stepOverlapped() {
   // Cubic + quadratic window P_s … P_{s+2}: v_{s+1} by eq. 14, the cubic P_sP_{s+1} comes out.
   auto window = [&] {
     if (!has(s + 2)) return false;
-    advance(s + 1, planVelocityBlock(s, {K::Cubic, K::Quadratic}, v_, Values{}, 1));
+    advance(s + 1, planVelocityBlock(s, {2, K::Cubic, K::Quadratic}, v_, Values{}, 1));
     return true;
   };
   if (quarticEnds_) {
@@ -372,16 +385,13 @@ bool OnlinePlanner<T>::stepOverlapped() {
       if (!shortPath) return false;
       if (!*shortPath) {
         if (!has(3)) return false;
-        advance(2, planVelocityBlock(0, {K::QuarticRestStart, K::Cubic, K::Quadratic}, Values{},
+        advance(2, planVelocityBlock(0, {3, K::QuarticRestStart, K::Quadratic}, Values{},
                                      Values{}, 2));
         return true;
       }
       const int n = *n_;
       if (!has(n)) return false;
-      const std::vector<K> kinds = n == 2 ? std::vector<K>{K::QuarticRestStart, K::QuarticRestEnd}
-                                          : std::vector<K>{K::QuarticRestStart, K::Cubic,
-                                                           K::QuarticRestEnd};
-      planVelocityBlock(0, kinds, Values{}, Values{}, n);
+      planVelocityBlock(0, {n, K::QuarticRestStart, K::QuarticRestEnd}, Values{}, Values{}, n);
       advance(n, Values{});
       return true;
     }
@@ -390,7 +400,7 @@ bool OnlinePlanner<T>::stepOverlapped() {
     if (!endBlock) return false;
     if (!*endBlock) return window();
     if (!has(s + 2)) return false;
-    planVelocityBlock(s, {K::Cubic, K::QuarticRestEnd}, v_, Values{}, 2);
+    planVelocityBlock(s, {2, K::Cubic, K::QuarticRestEnd}, v_, Values{}, 2);
     advance(s + 2, Values{});
     return true;
   }
@@ -403,7 +413,7 @@ bool OnlinePlanner<T>::stepOverlapped() {
     if (*atEnd) {
       if (!has(s + 1 + off)) return false;
       const Values vEnd = ends_ == Ends::Rest ? Values{} : slope(s + 2);
-      planVelocityBlock(s, {K::Cubic}, v_, vEnd, 1);
+      planVelocityBlock(s, {1, K::Cubic, K::Cubic}, v_, vEnd, 1);
       advance(s + 1, vEnd);
       return true;
     }
@@ -427,28 +437,28 @@ bool OnlinePlanner<T>::stepThreeSegment() {
   const int e = s + 3 <= hi ? s + 3 : s + 1;
   if (!has(e < n ? e + 1 : e)) return false;
   const Values vEnd = e == n ? Values{} : e == hi ? slope(n) : averaged(e);
-  std::vector<T> t, q;
-  for (int k = s; k <= e; ++k) t.push_back(knot(k).t);
+  std::array<Coefficients<T>, kJoints> c;
   if (e == s + 1) {
-    std::array<Coefficients<T>, kJoints> c;
+    // A leftover segment: one quintic.
+    const Segment<T>& seg = segment(e);
+    const auto inv = inversePowers<4>(seg.inverse);
     for (int j = 0; j < kJoints; ++j)
-      c[j] = quintic(t[1] - t[0], knot(s).q[j], v_[j], T(0), knot(e).q[j], vEnd[j], T(0));
-    emit(s, t[0], t[1] - t[0], 5, c, true);
+      c[j] = quintic(seg.duration, knot(s).q[j], seg.slope[j], v_[j], T(0), vEnd[j], T(0), inv);
+    emit(s, knot(s).t, seg.duration, 5, c, true);
+  } else if (settings_.method == Method::Block434) {
+    using K = SegmentKind;
+    planVelocityBlock(s, {3, K::QuarticRestStart, K::QuarticRestEnd}, v_, vEnd, 3);
   } else {
+    const auto invA = inversePowers<2>(segment(s + 1).inverse);
+    const auto invB = inversePowers<4>(segment(s + 2).inverse);
+    const auto invC = inversePowers<2>(segment(s + 3).inverse);
     std::array<BlockPolynomials<T>, kJoints> block;
-    for (int j = 0; j < kJoints; ++j) {
-      q.clear();
-      for (int k = s; k <= e; ++k) q.push_back(knot(k).q[j]);
-      block[j] = settings_.method == Method::Block434 ? fourThreeFour(t, q, v_[j], vEnd[j])
-                                                      : threeFiveThree(t, q, v_[j], vEnd[j]);
-    }
-    const std::array<int, 3> degrees =
-        settings_.method == Method::Block434 ? std::array<int, 3>{4, 3, 4}
-                                             : std::array<int, 3>{3, 5, 3};
+    for (int j = 0; j < kJoints; ++j)
+      block[j] = threeFiveThree(knots(s, 3), invA, invB, invC, j, v_[j], vEnd[j]);
+    constexpr std::array<int, 3> kDegrees{3, 5, 3};
     for (int i = 0; i < 3; ++i) {
-      std::array<Coefficients<T>, kJoints> c;
       for (int j = 0; j < kJoints; ++j) c[j] = block[j][i];
-      emit(s + i, t[i], t[i + 1] - t[i], degrees[i], c, true);
+      emit(s + i, knot(s + i).t, segment(s + i + 1).duration, kDegrees[i], c, true);
     }
   }
   advance(e, vEnd);
@@ -459,7 +469,7 @@ bool OnlinePlanner<T>::stepThreeSegment() {
 template <class T>
 void OnlinePlanner<T>::emit(int segment, T t0, T duration, int degree,
                             const std::array<Coefficients<T>, kJoints>& c, bool endsAtKnot) {
-  Piece<T> piece;
+  Piece<T>& piece = out_.emplace_back();
   piece.t0 = t0;
   piece.duration = duration;
   piece.degree = degree;
@@ -467,80 +477,73 @@ void OnlinePlanner<T>::emit(int segment, T t0, T duration, int degree,
   piece.segment = segment;
   piece.block = block_;
   piece.endsAtKnot = endsAtKnot;
-  out_.push_back(piece);
 }
 
 template <class T>
 void OnlinePlanner<T>::emitLine(int s) {
-  const Values m = slope(s + 1);
+  const Values& m = slope(s + 1);
   std::array<Coefficients<T>, kJoints> c;
   for (int j = 0; j < kJoints; ++j) c[j] = linePolynomial(knot(s).q[j], m[j]);
-  emit(s, knot(s).t, knot(s + 1).t - knot(s).t, 1, c, true);
+  emit(s, knot(s).t, segment(s + 1).duration, 1, c, true);
 }
 
 template <class T>
 void OnlinePlanner<T>::emitLspb(int s, const Values& v0, const Values& v1, T tb) {
-  const T t0 = knot(s).t, tf = knot(s + 1).t - t0;
+  const Segment<T>& seg = segment(s + 1);
+  const T t0 = knot(s).t;
+  const LspbTiming<T> timing = lspbTiming(seg.duration, tb);
   std::array<Coefficients<T>, kJoints> in, linear, out;
   for (int j = 0; j < kJoints; ++j) {
-    const LspbParts<T> parts = lspbParts(tf, tb, knot(s).q[j], v0[j], knot(s + 1).q[j], v1[j]);
+    const LspbParts<T> parts =
+        lspbParts(timing, knot(s).q[j], seg.delta[j], v0[j], knot(s + 1).q[j], v1[j]);
     in[j] = parts.blendIn;
     linear[j] = parts.linear;
     out[j] = parts.blendOut;
   }
   emit(s, t0, tb, 2, in, false);
-  if (tb + tb < tf) emit(s, t0 + tb, tf - tb - tb, 1, linear, false);
-  emit(s, t0 + (tf - tb), tb, 2, out, true);
+  if (T(0) < timing.linearTime) emit(s, t0 + tb, timing.linearTime, 1, linear, false);
+  emit(s, t0 + timing.rest, tb, 2, out, true);
 }
 
 template <class T>
 T OnlinePlanner<T>::endBlendTime(int s, const Values& v0, const Values& v1) const {
-  const T tf = knot(s + 1).t - knot(s).t;
-  if (!settings_.alpha) return T(settings_.blendRatio) * tf;
-  Values delta, w;
-  for (int j = 0; j < kJoints; ++j) {
-    delta[j] = knot(s + 1).q[j] - knot(s).q[j];
-    w[j] = (v0[j] + v1[j]) / T(2);
-  }
-  return blendTimeForAcceleration(tf, delta, w, T(*settings_.alpha), s == 0 ? "first" : "last");
+  const Segment<T>& seg = segment(s + 1);
+  if (!settings_.alpha) return T(settings_.blendRatio) * seg.duration;
+  Values w;
+  for (int j = 0; j < kJoints; ++j) w[j] = (v0[j] + v1[j]) * T(0.5);
+  return blendTimeForAcceleration(seg.duration, seg.delta, w, T(*settings_.alpha),
+                                  s == 0 ? "first" : "last");
 }
 
 template <class T>
-auto OnlinePlanner<T>::planVelocityBlock(int s, const std::vector<SegmentKind>& kinds,
-                                         const Values& v0, const Values& vEnd, int emitted)
-    -> Values {
-  const int segments = static_cast<int>(kinds.size());
-  std::vector<T> t, q;
-  for (int k = s; k <= s + segments; ++k) t.push_back(knot(k).t);
-  // Knot velocities per joint, then each emitted segment's polynomial from them.
-  std::array<std::vector<T>, kJoints> v;
-  for (int j = 0; j < kJoints; ++j) {
-    q.clear();
-    for (int k = s; k <= s + segments; ++k) q.push_back(knot(k).q[j]);
-    v[j] = blockVelocities(t, q, kinds, v0[j], vEnd[j]);
-  }
+auto OnlinePlanner<T>::planVelocityBlock(int s, const BlockShape& shape, const Values& v0,
+                                         const Values& vEnd, int emitted) -> Values {
+  // Knot velocities of both joints, then each emitted segment's polynomial from them.
+  solver_.solve(knots(s, shape.segments), shape, v0, vEnd);
   for (int i = 0; i < emitted; ++i) {
-    const T duration = t[i + 1] - t[i];
+    const SegmentKind kind = shape.kind(i);
+    const Segment<T>& seg = segment(s + i + 1);
     std::array<Coefficients<T>, kJoints> c;
-    for (int j = 0; j < kJoints; ++j) {
-      const T p0 = knot(s + i).q[j], p1 = knot(s + i + 1).q[j];
-      const T va = v[j][i], vb = v[j][i + 1];
-      switch (kinds[i]) {
-        case SegmentKind::Cubic: c[j] = hermiteCubic(duration, p0, va, p1, vb); break;
-        case SegmentKind::QuarticRestStart:
-          c[j] = quarticFromStartAcceleration(duration, p0, va, T(0), p1, vb);
-          break;
-        case SegmentKind::QuarticRestEnd:
-          c[j] = quarticFromStartAcceleration(
-              duration, p0, va, quarticStartAcceleration(duration, p0, va, p1, vb, T(0)), p1, vb);
-          break;
-        case SegmentKind::Quadratic: throw Error("internal: a quadratic look-ahead segment emitted");
+    if (kind == SegmentKind::Quadratic) throw Error("internal: a quadratic look-ahead segment emitted");
+    if (kind == SegmentKind::Cubic) {
+      const auto inv = inversePowers<2>(seg.inverse);
+      for (int j = 0; j < kJoints; ++j)
+        c[j] = hermiteCubic(knot(s + i).q[j], seg.slope[j], solver_.velocity(j, i),
+                            solver_.velocity(j, i + 1), inv);
+    } else {
+      const auto inv = inversePowers<3>(seg.inverse);
+      for (int j = 0; j < kJoints; ++j) {
+        const T va = solver_.velocity(j, i), vb = solver_.velocity(j, i + 1), m = seg.slope[j];
+        const T a0 = kind == SegmentKind::QuarticRestStart
+                         ? T(0)
+                         : quarticStartAcceleration(m, va, vb, T(0), inv);
+        c[j] = quarticFromStartAcceleration(seg.duration, knot(s + i).q[j], m, va, a0, vb, inv);
       }
     }
-    emit(s + i, t[i], duration, kinds[i] == SegmentKind::Cubic ? 3 : 4, c, true);
+    emit(s + i, knot(s + i).t, seg.duration, kind == SegmentKind::Cubic ? 3 : 4, c, true);
   }
   Values out;
-  for (int j = 0; j < kJoints; ++j) out[j] = v[j][emitted];
+  for (int j = 0; j < kJoints; ++j) out[j] = solver_.velocity(j, emitted);
   return out;
 }
 
@@ -549,9 +552,11 @@ void OnlinePlanner<T>::advance(int k, const Values& v) {
   start_ = k;
   v_ = v;
   ++block_;
-  while (first_ < start_) {
-    window_.pop_front();
-    ++first_;
+  head_ += static_cast<size_t>(start_ - first_);
+  first_ = start_;
+  if (head_ > 0 && 2 * head_ >= window_.size()) {
+    window_.erase(window_.begin(), window_.begin() + static_cast<std::ptrdiff_t>(head_));
+    head_ = 0;
   }
 }
 
