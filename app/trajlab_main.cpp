@@ -37,12 +37,14 @@ int main(int argc, char** argv) {
   if (!files.isEmpty() && !window.openFile(files.first()) && shooting) return 1;
 
   if (shooting) {
-    // Let the layout settle, place the time cursor (default: mid-motion, to show the arm), grab.
+    // Let the layout settle, place the time cursor (--time, else the file's, else mid-motion), grab.
     window.planning()->waitForIdle();
     QApplication::processEvents();
     const auto plans = window.planning()->current();
-    const double mid = plans ? 0.45 * plans->prepared.knots.duration() : 0.0;
-    window.timeline()->setTime(parser.isSet(time) ? parser.value(time).toDouble() : mid);
+    if (parser.isSet(time))
+      window.timeline()->setTime(parser.value(time).toDouble());
+    else if (files.isEmpty() && plans)
+      window.timeline()->setTime(0.45 * plans->prepared.knots.duration());
     QTimer::singleShot(200, &app, [&] {
       const QImage image = window.grab().toImage();
       const bool ok = !image.isNull() && image.save(parser.value(screenshot));

@@ -6,6 +6,7 @@ add_library(trajlab_ui STATIC
   dialogs.cpp
   main_window.cpp
   number_field.cpp
+  method_text.cpp
   palette.cpp
   parameter_panel.cpp
   planning.cpp

@@ -1,4 +1,5 @@
 #include "comparison_table.h"
+#include "method_text.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -17,7 +18,7 @@ namespace {
 
 constexpr double kCm = 100.0;
 
-enum Column { Show, Name, ErrMax, ErrMean, CartMax, CartMean, VelMax, AccMax, AccMean, Impulses, Smooth, ColumnCount };
+enum Column { Show, Name, ErrMax, ErrMean, CartMax, CartMean, VelMax, AccMax, AccMean, Impulses, Smooth, About, ColumnCount };
 
 QTableWidgetItem* number(double v, int decimals) {
   auto* item = new QTableWidgetItem(QString::number(v, 'f', decimals));
@@ -46,7 +47,7 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   table_->setHorizontalHeaderLabels({tr("show"), tr("method"), tr("path err\nmax [°]"), tr("path err\nmean [°]"),
                                      tr("Cartesian\nmax [cm]"), tr("Cartesian\nmean [cm]"), tr("max |θ̇|\n[°/s]"),
                                      tr("max |θ̈|\n[°/s²]"), tr("mean |θ̈| incl. δ\n[°/s²]"), tr("impulses\nδ"),
-                                     tr("weakest\nknot")});
+                                     tr("weakest\nknot"), tr("about the method")});
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -108,19 +109,21 @@ void ComparisonTable::refill() {
     show->setData(Qt::UserRole, static_cast<int>(o.method));
     show->setData(Qt::DecorationRole, methodColor(o.method));
     table_->setItem(row, Show, show);
-    const auto name = methodInfo(o.method).name;
-    auto* nameItem = new QTableWidgetItem(QString::fromUtf8(name.data(), static_cast<int>(name.size())));
-    const auto id = methodInfo(o.method).id;
-    nameItem->setToolTip(QString::fromUtf8(id.data(), static_cast<int>(id.size())));
+    auto* nameItem = new QTableWidgetItem(methodName(o.method));
+    nameItem->setToolTip(methodId(o.method));
     QFont f = table_->font();
     f.setBold(o.method == current_);
     nameItem->setFont(f);
     table_->setItem(row, Name, nameItem);
+    auto* about = new QTableWidgetItem(methodSummary(o.method) +
+                                       (methodInfo(o.method).inPaper ? QString() : tr(" (beyond the paper)")));
+    about->setForeground(QColor(90, 90, 100));
+    table_->setItem(row, About, about);
     if (!o.result) {
       auto* why = new QTableWidgetItem(QString::fromStdString(o.error));
       why->setForeground(QColor(150, 0, 30));
       table_->setItem(row, ErrMax, why);
-      table_->setSpan(row, ErrMax, 1, ColumnCount - ErrMax);
+      table_->setSpan(row, ErrMax, 1, About - ErrMax);
       continue;
     }
     if (table_->columnSpan(row, ErrMax) > 1) table_->setSpan(row, ErrMax, 1, 1);

@@ -1,4 +1,5 @@
 #include "main_window.h"
+#include "method_text.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -39,11 +40,6 @@ namespace {
 
 constexpr int kMaxRecentFiles = 8;
 const char* kProjectFilter = "TrajLab scenario (*.json);;All files (*)";
-
-QString methodName(Method m) {
-  const auto name = methodInfo(m).name;
-  return QString::fromUtf8(name.data(), static_cast<int>(name.size()));
-}
 
 }  // namespace
 
@@ -221,10 +217,11 @@ void MainWindow::buildActions() {
 
   // View.
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  QAction* fit = action(view, tr("&Fit workspace"), QKeySequence(tr("F")), [this] { canvas_->fitToView(); });
+  QAction* fit = action(view, tr("&Fit path"), QKeySequence(tr("F")), [this] { canvas_->fitToView(); });
   fit->setIcon(toolIcon(ToolIcon::Fit));
-  fit->setToolTip(tr("Fit the workspace into the canvas (F)"));
+  fit->setToolTip(tr("Fit the path and the arm into the canvas (F)"));
   bar->addAction(fit);
+  action(view, tr("Fit the whole &workspace"), QKeySequence(tr("Shift+F")), [this] { canvas_->fitToWorkspace(); });
   action(view, tr("Zoom &in"), QKeySequence::ZoomIn, [this] { canvas_->zoomBy(1.25); });
   action(view, tr("Zoom &out"), QKeySequence::ZoomOut, [this] { canvas_->zoomBy(0.8); });
   action(view, tr("&Reset plot view"), QKeySequence(tr("R")), [this] { plots_->resetView(); });
@@ -249,7 +246,7 @@ void MainWindow::buildActions() {
     QAction* a = planner->addAction(methodName(info.method));
     a->setCheckable(true);
     a->setData(static_cast<int>(info.method));
-    a->setToolTip(QString::fromUtf8(info.id.data(), static_cast<int>(info.id.size())));
+    a->setToolTip(methodId(info.method));
     if (++index <= 9) a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(index)));
     methodActions_->addAction(a);
     const Method m = info.method;

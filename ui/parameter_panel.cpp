@@ -1,4 +1,5 @@
 #include "parameter_panel.h"
+#include "method_text.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -75,12 +76,11 @@ QWidget* ParameterPanel::buildPlannerGroup() {
       method_->insertSeparator(method_->count());
       extensions = true;
     }
-    method_->addItem(QString::fromUtf8(info.name.data(), static_cast<int>(info.name.size())),
+    method_->addItem(methodName(info.method),
                      static_cast<int>(info.method));
     method_->setItemData(method_->count() - 1,
                          tr("%1 — %2\nneeds at least %3 knot segment(s)%4")
-                             .arg(QString::fromUtf8(info.id.data(), static_cast<int>(info.id.size())),
-                                  QString::fromUtf8(info.summary.data(), static_cast<int>(info.summary.size())))
+                             .arg(methodId(info.method), methodSummary(info.method))
                              .arg(info.minSegments)
                              .arg(info.inPaper ? QString() : tr("\n(beyond the paper)")),
                          Qt::ToolTipRole);
@@ -262,8 +262,7 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
     const QSignalBlocker block(method_);
     method_->setCurrentIndex(method_->findData(static_cast<int>(p.method)));
   }
-  const MethodInfo& info = methodInfo(p.method);
-  methodSummary_->setText(QString::fromUtf8(info.summary.data(), static_cast<int>(info.summary.size())));
+  methodSummary_->setText(methodSummary(p.method));
   block_->setValue(p.blockSize);
   blend_->setValue(p.method == Method::Bbpb ? 0.5 : p.blendRatio);
   {
@@ -355,7 +354,5 @@ void ParameterPanel::clearProblems() {
   methodMessage_->hide();
   for (NumberField* f : {block_, blend_, alpha_, segments_}) f->setMessage({});
 }
-
-QString ParameterPanel::generalProblem() const { return problem_->text(); }
 
 }  // namespace trajlab

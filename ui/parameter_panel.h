@@ -32,7 +32,6 @@ class ParameterPanel : public QWidget {
   NumberField* sField() const { return s_; }
   NumberField* blendField() const { return blend_; }
   NumberField* blockField() const { return block_; }
-  QString generalProblem() const;
 
  signals:
   void edited(const trajlab::Scenario& scenario, const QString& text, const QString& mergeKey);

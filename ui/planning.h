@@ -41,7 +41,6 @@ class Planning : public QObject {
   std::shared_ptr<const PlanSet> current() const { return current_; }
   // Why the newest request failed, or "" when it succeeded.
   const QString& error() const { return error_; }
-  bool busy() const { return pending_ > 0; }
   // Blocks until the worker is idle and its result delivered (tests, screenshots).
   void waitForIdle();
 

@@ -1,4 +1,5 @@
 #include "plot_panel.h"
+#include "method_text.h"
 
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -16,11 +17,6 @@ namespace {
 
 constexpr double kCm = 100.0;
 const char* kMarksLayer = "marks";  // knot lines and block shading, under the curves
-
-QString methodName(Method m) {
-  const auto name = methodInfo(m).name;
-  return QString::fromUtf8(name.data(), static_cast<int>(name.size()));
-}
 
 QString jointName(int joint) {
   return joint == PlotPanel::kCartesian ? QObject::tr("Cartesian") : QObject::tr("θ%1").arg(joint + 1);
@@ -318,7 +314,7 @@ void PlotPanel::fitRows(bool keepTime) {
       if (axis->graphs().isEmpty()) continue;
       axis->rescale(true);
       QCPRange range = axis->range();
-      if (r == Acceleration) range.expand(QCPRange(-impulseExtent_, impulseExtent_));
+      if (r == Acceleration) range.expand(QCPRange(-1.3 * impulseExtent_, 1.3 * impulseExtent_));
       if (r == PathError) range.lower = 0;
       if (range.size() < 1e-9) range = QCPRange(range.center() - 1, range.center() + 1);
       const double pad = 0.08 * range.size();

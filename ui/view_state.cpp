@@ -1,4 +1,5 @@
 #include "view_state.h"
+#include "method_text.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -14,7 +15,7 @@ std::string viewStateToJson(const ViewState& view) {
   }
   o["error_gain"] = view.errorGain;
   QJsonArray overlay;
-  for (Method m : view.overlay) overlay.append(QString::fromUtf8(methodInfo(m).id.data(), static_cast<int>(methodInfo(m).id.size())));
+  for (Method m : view.overlay) overlay.append(methodId(m));
   o["overlay"] = overlay;
   o["time_s"] = view.time;
   return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString();

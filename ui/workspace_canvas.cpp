@@ -1,4 +1,5 @@
 #include "workspace_canvas.h"
+#include "method_text.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -95,15 +96,34 @@ void WorkspaceCanvas::setErrorGain(double gain) {
 void WorkspaceCanvas::setView(const Vec2& center, double pxPerM) {
   center_ = center;
   scale_ = std::clamp(pxPerM, 20.0, 200000.0);
-  autoFit_ = false;
+  autoFit_ = AutoFit::None;
   update();
 }
 
 void WorkspaceCanvas::fitToView() {
+  // The box around the base, the path and the circle the elbow moves on.
+  const double l1 = scenario_.robot.l1;
+  Vec2 lo(-l1, -l1), hi(l1, l1);
+  try {
+    for (const Vec2& q : scenario_.path.build().sampled(256)) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+  } catch (const std::exception&) {
+    // No valid path: the elbow circle alone.
+  }
+  const Vec2 size = (hi - lo) * 1.25;
+  center_ = (lo + hi) / 2;
+  scale_ = std::max(20.0, std::min(width() / size.x(), height() / size.y()));
+  autoFit_ = AutoFit::View;
+  update();
+}
+
+void WorkspaceCanvas::fitToWorkspace() {
   const double r = Scara(scenario_.robot.params()).outerRadius() * 1.06;
   center_ = Vec2::Zero();
   scale_ = std::max(20.0, std::min(width(), height()) / (2 * r));
-  autoFit_ = true;
+  autoFit_ = AutoFit::Workspace;
   update();
 }
 
@@ -127,7 +147,8 @@ double WorkspaceCanvas::gridStep() const {
 }
 
 void WorkspaceCanvas::resizeEvent(QResizeEvent*) {
-  if (autoFit_) fitToView();
+  if (autoFit_ == AutoFit::View) fitToView();
+  if (autoFit_ == AutoFit::Workspace) fitToWorkspace();
 }
 
 // Classifies a square around the base with the core's own reachability test.
@@ -276,6 +297,9 @@ void WorkspaceCanvas::paintKnots(QPainter& p) const {
   const Path& path = plans_->prepared.path;
   p.setFont(QFont(font().family(), std::max(7, font().pointSize() - 1)));
   const int n = knots.segments();
+  // Labels go on the side of the path away from the knots' centroid (outside a curve).
+  Vec2 centroid = Vec2::Zero();
+  for (const Vec2& q : knots.point) centroid += q / static_cast<double>(knots.point.size());
   for (int k = 0; k <= n; ++k) {
     const QPointF c = toScreen(knots.point[k]);
     const bool highlighted = hover_ == Handle{Handle::Knot, k} || selected_ == Handle{Handle::Knot, k};
@@ -285,7 +309,9 @@ void WorkspaceCanvas::paintKnots(QPainter& p) const {
     // Label on the left of the direction of travel, when knots are not crowded.
     if (n <= 40 || k % ((n + 39) / 40) == 0) {
       const Vec2 t = path.tangentAt(knots.arcLength[k]);
-      const QPointF normal(-t.y(), -t.x());  // screen y points down
+      Vec2 side(-t.y(), t.x());
+      if (side.dot(knots.point[k] - centroid) < -1e-9) side = -side;
+      const QPointF normal(side.x(), -side.y());  // screen y points down
       const QPointF at = c + normal * 14.0;
       const QString label = QString("P%1").arg(k);
       const QRectF box(at.x() - 14, at.y() - 8, 28, 16);
@@ -385,6 +411,7 @@ void WorkspaceCanvas::paintDrawing(QPainter& p) const {
     box.moveTopLeft(refusalAt_ + QPointF(12, 10));
     if (box.right() > width()) box.moveRight(refusalAt_.x() - 12);
     if (box.bottom() > height()) box.moveBottom(refusalAt_.y() - 10);
+    box.moveLeft(std::clamp(box.left(), 4.0, std::max(4.0, width() - box.width() - 4)));
     p.setPen(QColor(190, 0, 30));
     p.setBrush(QColor(255, 240, 242, 235));
     p.drawRoundedRect(box, 3, 3);
@@ -394,37 +421,7 @@ void WorkspaceCanvas::paintDrawing(QPainter& p) const {
 
 void WorkspaceCanvas::paintOverlayText(QPainter& p) const {
   const QFontMetrics fm(font());
-  // Legend: which tool path is which, and the magnification.
-  if (plans_) {
-    std::vector<std::pair<Method, bool>> rows{{plans_->main.settings.method, true}};
-    for (const MethodOutcome& o : plans_->overlays)
-      if (o.result) rows.push_back({o.method, false});
-    const int lineH = fm.height() + 2;
-    const QString title = tr("Tool path, error ×%1").arg(errorGain_, 0, 'g', 3);
-    int w = fm.horizontalAdvance(title);
-    for (auto& [m, main] : rows) {
-      const auto name = methodInfo(m).name;
-      w = std::max(w, 28 + fm.horizontalAdvance(QString::fromUtf8(name.data(), static_cast<int>(name.size()))));
-    }
-    const QRectF box(8, 8, w + 16, lineH * (rows.size() + 1) + 8);
-    p.setPen(QColor(200, 200, 205));
-    p.setBrush(QColor(255, 255, 255, 225));
-    p.drawRoundedRect(box, 3, 3);
-    p.setPen(QColor(40, 40, 40));
-    p.drawText(QPointF(box.left() + 8, box.top() + 4 + fm.ascent()), title);
-    for (size_t i = 0; i < rows.size(); ++i) {
-      const double y = box.top() + 4 + lineH * (i + 1) + fm.ascent();
-      p.setPen(QPen(methodColor(rows[i].first), rows[i].second ? 2.5 : 1.5));
-      p.drawLine(QPointF(box.left() + 8, y - fm.ascent() / 2.0 + 1), QPointF(box.left() + 28, y - fm.ascent() / 2.0 + 1));
-      p.setPen(QColor(40, 40, 40));
-      const auto name = methodInfo(rows[i].first).name;
-      QFont f = font();
-      f.setBold(rows[i].second);
-      p.setFont(f);
-      p.drawText(QPointF(box.left() + 34, y), QString::fromUtf8(name.data(), static_cast<int>(name.size())));
-      p.setFont(font());
-    }
-  }
+  double top = 8;  // the legend goes below the banner
   // The planner's complaint, while the last valid result stays on screen.
   if (!planError_.isEmpty()) {
     const QString text = tr("Not planned: %1").arg(planError_);
@@ -437,6 +434,36 @@ void WorkspaceCanvas::paintOverlayText(QPainter& p) const {
     p.setBrush(QColor(253, 236, 238, 240));
     p.drawRoundedRect(box, 3, 3);
     p.drawText(box.adjusted(6, 4, -6, -4), Qt::TextWordWrap, text);
+    top = box.bottom() + 6;
+  }
+  // Legend: which tool path is which, and the magnification.
+  if (plans_) {
+    std::vector<std::pair<Method, bool>> rows{{plans_->main.settings.method, true}};
+    for (const MethodOutcome& o : plans_->overlays)
+      if (o.result) rows.push_back({o.method, false});
+    const int lineH = fm.height() + 2;
+    const QString title = tr("Tool path, error ×%1").arg(errorGain_, 0, 'g', 3);
+    int w = fm.horizontalAdvance(title);
+    for (auto& [m, main] : rows) {
+      w = std::max(w, 28 + fm.horizontalAdvance(methodName(m)));
+    }
+    const QRectF box(8, top, w + 16, lineH * (rows.size() + 1) + 8);
+    p.setPen(QColor(200, 200, 205));
+    p.setBrush(QColor(255, 255, 255, 225));
+    p.drawRoundedRect(box, 3, 3);
+    p.setPen(QColor(40, 40, 40));
+    p.drawText(QPointF(box.left() + 8, box.top() + 4 + fm.ascent()), title);
+    for (size_t i = 0; i < rows.size(); ++i) {
+      const double y = box.top() + 4 + lineH * (i + 1) + fm.ascent();
+      p.setPen(QPen(methodColor(rows[i].first), rows[i].second ? 2.5 : 1.5));
+      p.drawLine(QPointF(box.left() + 8, y - fm.ascent() / 2.0 + 1), QPointF(box.left() + 28, y - fm.ascent() / 2.0 + 1));
+      p.setPen(QColor(40, 40, 40));
+      QFont f = font();
+      f.setBold(rows[i].second);
+      p.setFont(f);
+      p.drawText(QPointF(box.left() + 34, y), methodName(rows[i].first));
+      p.setFont(font());
+    }
   }
   // Scale bar, bottom right.
   const double bar = gridStep() * 5;
@@ -680,7 +707,7 @@ void WorkspaceCanvas::mouseMoveEvent(QMouseEvent* event) {
   if (panning_) {
     const QPointF d = pos - lastMouse_;
     center_ -= Vec2(d.x(), -d.y()) / scale_;
-    autoFit_ = false;
+    autoFit_ = AutoFit::None;
     lastMouse_ = pos;
     update();
     return;
@@ -775,7 +802,7 @@ void WorkspaceCanvas::wheelEvent(QWheelEvent* event) {
   scale_ = std::clamp(scale_ * std::pow(1.0015, event->angleDelta().y()), 20.0, 200000.0);
   const Vec2 after = toWorld(pos);
   center_ += before - after;
-  autoFit_ = false;
+  autoFit_ = AutoFit::None;
   update();
 }
 

@@ -36,7 +36,8 @@ class WorkspaceCanvas : public QWidget {
   Vec2 viewCenter() const { return center_; }
   double viewScale() const { return scale_; }
   void setView(const Vec2& center, double pxPerM);
-  void fitToView();
+  void fitToView();       // the path and the arm's reach, with a margin
+  void fitToWorkspace();  // the whole reachable annulus
   void zoomBy(double factor);
   QPointF toScreen(const Vec2& p) const;
   Vec2 toWorld(const QPointF& p) const;
@@ -106,7 +107,8 @@ class WorkspaceCanvas : public QWidget {
 
   Vec2 center_ = Vec2::Zero();
   double scale_ = 400;
-  bool autoFit_ = true;  // fit on resize until the user zooms or pans
+  enum class AutoFit { None, View, Workspace };
+  AutoFit autoFit_ = AutoFit::View;  // refit on resize and new paths until the user zooms or pans
 
   QImage workspaceImage_;  // reachable area, classified by the core's kinematics
   double workspaceHalfSize_ = 1;  // the image covers [−h, h]² [m]

@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -23,6 +24,7 @@
 #include "path/path.h"
 #include "planning.h"
 #include "plot_panel.h"
+#include "timeline.h"
 #include "project.h"
 #include "workspace_canvas.h"
 
@@ -274,6 +276,43 @@ TEST_F(WindowTest, SaveAndOpenRoundTrip) {
   const QString again = dir.filePath("again.json");
   ASSERT_TRUE(other->saveTo(again));
   EXPECT_EQ(readFile(again), readFile(file));
+}
+
+TEST_F(WindowTest, DroppingAFileOpensIt) {
+  const QString file = dir.filePath("dropped.json");
+  Scenario s = paperExample();
+  s.knots.segments = 6;
+  project()->edit(s, "n = 6");
+  ASSERT_TRUE(window->saveTo(file));
+  project()->reset(paperExample());
+
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(file)});
+  QDragEnterEvent enter(QPoint(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &drop);
+  settle();
+  EXPECT_TRUE(dialogs->errors.empty()) << dialogs->errors.front().toStdString();
+  EXPECT_TRUE(drop.isAccepted());
+  EXPECT_EQ(project()->fileName(), QFileInfo(file).absoluteFilePath());
+  EXPECT_EQ(project()->scenario().knots.segments, 6);
+  EXPECT_EQ(shown().prepared.knots.segments(), 6);
+}
+
+TEST_F(WindowTest, TheTimelineStepsFromKnotToKnot) {
+  Timeline* timeline = window->timeline();
+  const auto& times = shown().prepared.knots.time;
+  timeline->setTime(0);
+  timeline->stepKnot(+1);
+  EXPECT_DOUBLE_EQ(timeline->time(), times[1]);
+  timeline->stepKnot(+1);
+  EXPECT_DOUBLE_EQ(timeline->time(), times[2]);
+  timeline->stepKnot(-1);
+  EXPECT_DOUBLE_EQ(timeline->time(), times[1]);
+  timeline->setTime(1e9);
+  EXPECT_DOUBLE_EQ(timeline->time(), times.back());
 }
 
 TEST_F(WindowTest, ABadFileGivesAnErrorAndLeavesTheProjectUntouched) {

@@ -1,0 +1,13 @@
+#include "method_text.h"
+
+namespace trajlab {
+
+namespace {
+QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+}  // namespace
+
+QString methodName(Method method) { return text(methodInfo(method).name); }
+QString methodId(Method method) { return text(methodInfo(method).id); }
+QString methodSummary(Method method) { return text(methodInfo(method).summary); }
+
+}  // namespace trajlab
