@@ -146,6 +146,12 @@ void ComparisonTable::refill() {
     smooth->setToolTip(tr("The weakest smoothness over the knots P0 … Pn (ends against rest)"));
     table_->setItem(row, Smooth, smooth);
   }
+  // Keep the current method's row in view.
+  for (int row = 0; row < static_cast<int>(outcomes_.size()); ++row)
+    if (outcomes_[row].method == current_) {
+      table_->selectRow(row);
+      table_->scrollTo(table_->model()->index(row, Name));
+    }
 }
 
 }  // namespace trajlab

@@ -108,9 +108,15 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
 
   // The legend is a row of its own above the plots, so that it hides no curve and no knot label.
   legend_ = new QCPLegend;
+  auto* top = new QCPLayoutGrid;
   plot_->plotLayout()->insertRow(0);
-  plot_->plotLayout()->addElement(0, 0, legend_);
+  plot_->plotLayout()->addElement(0, 0, top);
   plot_->plotLayout()->setRowStretchFactor(0, 0.001);
+  top->addElement(0, 0, legend_);
+  styleNote_ = new QCPTextElement(plot_, QString(), font());
+  styleNote_->setTextColor(QColor(90, 90, 100));
+  top->addElement(0, 1, styleNote_);
+  top->setColumnStretchFactor(1, 0.001);
   legend_->setFillOrder(QCPLayoutGrid::foColumnsFirst);
   legend_->setWrap(4);
   legend_->setMargins(QMargins(4, 2, 4, 2));
@@ -159,6 +165,7 @@ void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
 
   const bool overlay = std::any_of(plans_->overlays.begin(), plans_->overlays.end(),
                                    [](const MethodOutcome& o) { return o.result.has_value(); });
+  styleNote_->setText(overlay ? tr("— θ1   - - θ2   ··· Cartesian") : QString());
   for (const MethodOutcome& o : plans_->overlays)
     if (o.result) addMethod(*o.result, *plans_, true);
   addMethod(plans_->main, *plans_, overlay);

@@ -15,6 +15,7 @@ class QCPAxisRect;
 class QCPGraph;
 class QCPItemLine;
 class QCPLegend;
+class QCPTextElement;
 class QMouseEvent;
 
 namespace trajlab {
@@ -52,6 +53,7 @@ class PlotPanel : public QWidget {
   QCustomPlot* plot_;
   QCPAxisRect* rows_[RowCount];
   QCPLegend* legend_;
+  QCPTextElement* styleNote_;  // explains the line styles when methods are overlaid
   QCPItemLine* cursor_[RowCount] = {};
   std::map<std::tuple<int, int, int>, QCPGraph*> graphs_;  // (row, method, joint)
   std::shared_ptr<const PlanSet> plans_;
