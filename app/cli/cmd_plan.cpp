@@ -1,19 +1,49 @@
-// trajlab-cli plan: plan one method and write the sampled trajectory (.csv or .json).
+// trajlab-cli plan: plan one method and write the sampled trajectory (.csv or .json), or stream it
+// (plan and sample on-line, the path never stored) as CSV.
+
+#include <fstream>
+#include <iostream>
 
 #include "cli/command.h"
+#include "common/error.h"
+#include "common/file_io.h"
 #include "io/trajectory_file.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/stream_plan.h"
 
 namespace trajlab::cli {
 
 namespace {
 
+// --stream: rows written as they are sampled, to FILE.csv or to standard output for "-".
+int runStream(const Scenario& scenario, std::optional<Method> method, const std::string& file,
+              std::ostream& out) {
+  if (file != "-" && fileExtension(file) != ".csv")
+    throw UsageError("--stream writes CSV: --out must be FILE.csv or -, got " + file);
+  StreamSummary summary;
+  if (file == "-") {
+    summary = streamTrajectoryCsv(scenario, method, std::cout);
+    std::cout.flush();
+    return kOk;
+  }
+  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
+  if (!stream) throw Error("cannot write " + file);
+  summary = streamTrajectoryCsv(scenario, method, stream);
+  stream.close();
+  if (!stream) throw Error("cannot write " + file);
+  out << file << ": " << summary.samples << " samples, " << summary.pieces << " pieces of "
+      << methodInfo(method ? *method : scenario.planner.method).name << " over "
+      << summary.segments << " knot segments (streamed)\n";
+  return kOk;
+}
+
 int runPlan(const Args& args, std::ostream& out, std::ostream&) {
   const Scenario scenario = scenarioArgument(args);
   if (!args.has("--out")) throw UsageError("missing --out FILE (.csv or .json)");
-  const PreparedScenario prepared = prepare(scenario);
   std::optional<Method> method;
   if (args.has("--method")) method = methodFromId(args.value("--method"));
+  if (args.has("--stream")) return runStream(scenario, method, args.value("--out"), out);
+  const PreparedScenario prepared = prepare(scenario);
   const PlanResult result = planMethod(prepared, method);
   saveTrajectory(args.value("--out"), prepared, result);
   out << args.value("--out") << ": " << result.samples.size() << " samples, "
@@ -26,14 +56,20 @@ int runPlan(const Args& args, std::ostream& out, std::ostream&) {
 
 Command planCommand() {
   return {"plan", "plan one method and write the sampled trajectory",
-          "usage: trajlab-cli plan SCENARIO [--method ID] --out FILE [--set key.path=value]...\n\n"
+          "usage: trajlab-cli plan SCENARIO [--method ID] --out FILE [--stream]\n"
+          "                        [--set key.path=value]...\n\n"
           "Plans SCENARIO with its own method (or ID) and writes the trajectory:\n"
           "  FILE.csv   header t,q1,q2,dq1,dq2,ddq1,ddq2,x,y; one row per servo sample; SI units;\n"
           "             full double precision\n"
           "  FILE.json  the knots, the pieces (t0, duration, coefficients of τ^k per joint) and\n"
           "             the samples\n"
-          "The file is written atomically. Method ids: trajlab-cli compare --help.\n",
-          {{"--method", "--out"}, {}},
+          "The file is written atomically. Method ids: trajlab-cli compare --help.\n\n"
+          "--stream plans and samples on-line without storing the path: the knots are made one by\n"
+          "one, the pieces sampled as they come and the CSV rows written at once (to FILE.csv, or\n"
+          "to standard output for --out -), so memory stays flat however many knots there are\n"
+          "(e.g. --set knots.segments=1000000). The rows equal those of the CSV written without\n"
+          "--stream; a file is written in place, not atomically.\n",
+          {{"--method", "--out"}, {"--stream"}},
           runPlan};
 }
 

@@ -13,15 +13,6 @@ namespace {
 // Points checked along the path between knots, so that a chord through the base is refused.
 constexpr int kReachChecks = 512;
 
-void checkPathReachable(const Path& path, const Scara& robot) {
-  for (int k = 0; k <= kReachChecks; ++k) {
-    const double s = path.length() * k / kReachChecks;
-    const std::string reason = robot.unreachableReason(path.pointAt(s));
-    if (!reason.empty())
-      throw Error("path at s = " + fmt(s) + " m of " + fmt(path.length()) + " m: " + reason);
-  }
-}
-
 Reference buildReference(const KnotSet& knots, const Path& path, const Scara& robot, double dt) {
   Reference ref;
   ref.t = servoTimes(knots.time.front(), knots.time.back(), dt);
@@ -38,6 +29,20 @@ Reference buildReference(const KnotSet& knots, const Path& path, const Scara& ro
 
 }  // namespace
 
+void checkServoPeriod(double servoPeriod) {
+  if (!(servoPeriod > 0) || !std::isfinite(servoPeriod))
+    throw Error("servo_period = " + fmt(servoPeriod) + " must be positive [s]");
+}
+
+void checkPathReachable(const Path& path, const Scara& robot) {
+  for (int k = 0; k <= kReachChecks; ++k) {
+    const double s = path.length() * k / kReachChecks;
+    const std::string reason = robot.unreachableReason(path.pointAt(s));
+    if (!reason.empty())
+      throw Error("path at s = " + fmt(s) + " m of " + fmt(path.length()) + " m: " + reason);
+  }
+}
+
 std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
   std::vector<JointKnot<double>> jointKnots;
   jointKnots.reserve(knots.time.size());
@@ -47,8 +52,7 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
 }
 
 PreparedScenario prepare(const Scenario& scenario) {
-  if (!(scenario.servoPeriod > 0) || !std::isfinite(scenario.servoPeriod))
-    throw Error("servo_period = " + fmt(scenario.servoPeriod) + " must be positive [s]");
+  checkServoPeriod(scenario.servoPeriod);
   Scara robot(scenario.robot.params());
   Path path = scenario.path.build();
   checkPathReachable(path, robot);

@@ -48,6 +48,12 @@ struct PreparedScenario {
 // The planner's input from a knot set: knot times and joint values.
 std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
 
+// The checks prepare() makes before any knot is built, in this order: a positive, finite servo
+// period [s]; a path the robot reaches everywhere (checked at 513 points, so that a chord through
+// the base is refused). Each throws Error naming the value and the rule.
+void checkServoPeriod(double servoPeriod);
+void checkPathReachable(const Path& path, const Scara& robot);
+
 // Builds robot, path and knots; throws Error (the first problem) when the scenario is bad.
 PreparedScenario prepare(const Scenario& scenario);
 

@@ -1,0 +1,243 @@
+// trajlab-bench: how fast TrajLab is on this machine, as ratios to a bare baseline and per knot.
+//   Evaluate/<method>   one servo sample (2 joints, q, q̇, q̈) walking the pieces; counter
+//                       vs_horner = time per sample / a bare Horner cubic's (target ≤ 2)
+//   PlanKnot/<method>   pushing one knot into the on-line planner, steady state (target < 100 ns)
+//   CompareAll/<knots>  prepare + every method planned, sampled at 1 ms, all metrics; the paper
+//                       example (8 segments, target < 5 ms) and taught paths of 100 … 10 000 knots
+//                       (counter s_per_knot: roughly constant when the cost is linear in knots)
+//   StreamMemory/<knots> peak RSS of a fresh process streaming the paper example with that many
+//                       knots (in-process streamPlan, and trajlab-cli plan --stream)
+// Run: ./trajlab.sh bench [--benchmark_filter=REGEX] [--benchmark_repetitions=N].
+
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "eval/evaluate_piece.h"
+#include "pipeline/compare.h"
+#include "pipeline/stream_plan.h"
+#include "plan/batch.h"
+
+namespace trajlab {
+namespace {
+
+// --- Evaluation per sample against a bare Horner cubic ---
+struct CubicBaseline {
+  std::array<std::array<double, 4>, kJoints> c{{{0.1, 0.2, -0.3, 0.4}, {-0.2, 0.1, 0.5, -0.6}}};
+};
+
+// q, q̇, q̈ of a cubic per joint by Horner's rule, written out: the least work a sample can take.
+inline void hornerCubic(const CubicBaseline& b, double tau, JointState& s) {
+  for (int j = 0; j < kJoints; ++j) {
+    const auto& c = b.c[j];
+    s.q[j] = ((c[3] * tau + c[2]) * tau + c[1]) * tau + c[0];
+    s.dq[j] = (3 * c[3] * tau + 2 * c[2]) * tau + c[1];
+    s.ddq[j] = 6 * c[3] * tau + 2 * c[2];
+  }
+}
+
+// Seconds per sample of the bare cubic over the same times.
+double hornerSecondsPerSample(const std::vector<double>& times, int rounds) {
+  CubicBaseline b;
+  JointState s;
+  const auto start = std::chrono::steady_clock::now();
+  for (int r = 0; r < rounds; ++r)
+    for (double t : times) {
+      hornerCubic(b, t, s);
+      benchmark::DoNotOptimize(s);
+    }
+  const std::chrono::duration<double> d = std::chrono::steady_clock::now() - start;
+  return d.count() / (static_cast<double>(times.size()) * rounds);
+}
+
+void evaluateMethod(benchmark::State& state, Method method) {
+  const PreparedScenario prepared = prepare(paperExample());
+  PlannerSettings settings = prepared.scenario.planner;
+  settings.method = method;
+  const std::vector<Piece<double>> pieces = planBatch(settings, prepared.jointKnots);
+  const std::vector<double>& times = prepared.reference.t;
+  JointState s;
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    // Walk the pieces as the servo loop does: the current piece, the next when its start is due.
+    size_t i = 0;
+    for (double t : times) {
+      while (i + 1 < pieces.size() && pieces[i + 1].t0 <= t) ++i;
+      const PieceValue<double> v = evaluatePiece<double, 2>(pieces[i], t - pieces[i].t0);
+      s.q = {v.q[0], v.q[1]};
+      s.dq = {v.dq[0], v.dq[1]};
+      s.ddq = {v.ddq[0], v.ddq[1]};
+      benchmark::DoNotOptimize(s);
+    }
+  }
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  // The bare cubic right after, over the same times as often.
+  const auto rounds = static_cast<int>(std::max<benchmark::IterationCount>(state.iterations(), 1));
+  const double samples = static_cast<double>(times.size()) * static_cast<double>(rounds);
+  const double horner = hornerSecondsPerSample(times, rounds);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(times.size()));
+  state.counters["ns_per_sample"] = 1e9 * elapsed.count() / samples;
+  state.counters["horner_ns"] = 1e9 * horner;
+  state.counters["vs_horner"] = elapsed.count() / samples / horner;
+}
+
+// --- Planning one knot, steady state ---
+void planKnot(benchmark::State& state, Method method) {
+  PlannerSettings settings = paperExample().planner;
+  settings.method = method;
+  // The three-segment blocks plan on-line only with n known: a path longer than the run.
+  const bool needsN = method == Method::Block434 || method == Method::Block353;
+  OnlinePlanner<double> planner(settings, needsN ? std::optional<int>(1 << 30) : std::nullopt);
+  // Joint values from a table, times 20 ms apart.
+  std::vector<std::array<double, kJoints>> q(1024);
+  for (size_t k = 0; k < q.size(); ++k)
+    q[k] = {std::sin(0.01 * static_cast<double>(k)), std::cos(0.013 * static_cast<double>(k))};
+  long k = 0;
+  const auto pushOne = [&] {
+    planner.push({0.02 * static_cast<double>(k), q[static_cast<size_t>(k) & 1023]});
+    ++k;
+    while (planner.hasPiece()) benchmark::DoNotOptimize(planner.popPiece());
+  };
+  for (int i = 0; i < 64; ++i) pushOne();  // past the start blocks
+  for (auto _ : state) pushOne();
+  state.SetItemsProcessed(state.iterations());
+}
+
+// --- Compare-all ---
+// The paper example, or a taught wave of `knots` vertices (knots at the vertices, 20 ms each).
+Scenario compareScenario(int knots) {
+  Scenario s = paperExample();
+  if (knots == 0) return s;
+  std::vector<Vec2> points;
+  for (int k = 0; k < knots; ++k) {
+    const double u = static_cast<double>(k) / (knots - 1);
+    points.push_back({0.45 + 0.02 * std::sin(40 * kPi * u), 0.25 - 0.5 * u});
+  }
+  s.path.type = PathSpec::Type::Polyline;
+  s.path.points = points;
+  s.knots.mode = KnotSpec::Mode::Vertices;
+  s.timing.mode = TimingSpec::Mode::Equal;
+  s.timing.segmentTime = 0.02;
+  return s;
+}
+
+void compareAll(benchmark::State& state) {
+  const int knots = static_cast<int>(state.range(0));
+  const Scenario scenario = compareScenario(knots);
+  const std::vector<Method> methods = everyMethod();
+  int segments = 0;
+  for (auto _ : state) {
+    const PreparedScenario prepared = prepare(scenario);
+    const std::vector<MethodOutcome> outcomes = compareMethods(prepared, methods);
+    for (const MethodOutcome& o : outcomes)
+      if (!o.result) state.SkipWithError(("method failed: " + o.error).c_str());
+    segments = prepared.knots.segments();
+    benchmark::DoNotOptimize(outcomes);
+  }
+  state.counters["knots"] = segments + 1;
+  state.counters["s_per_knot"] = benchmark::Counter(
+      segments + 1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// --- Streaming memory: a fresh process per size ---
+std::string selfPath() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
+
+// Runs argv as a child process with standard output to /dev/null; returns its peak RSS [KiB].
+long childPeakRss(const std::vector<std::string>& argv) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
+    execv(args[0], args.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return -1;
+  return usage.ru_maxrss;
+}
+
+void streamMemory(benchmark::State& state) {
+  const std::string knots = std::to_string(state.range(0));
+  const std::string cli = std::filesystem::path(selfPath()).parent_path() / "trajlab-cli";
+  const std::string scenario = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+  long inProcess = 0, viaCli = 0;
+  for (auto _ : state) {
+    inProcess = childPeakRss({selfPath(), "--stream-child", knots});
+    viaCli = std::filesystem::exists(cli)
+                 ? childPeakRss({cli, "plan", scenario, "--stream", "--out", "-", "--set",
+                                 "knots.segments=" + knots})
+                 : -1;
+  }
+  if (inProcess < 0) state.SkipWithError("the streaming child failed");
+  state.counters["stream_rss_KiB"] = static_cast<double>(inProcess);
+  state.counters["cli_rss_KiB"] = static_cast<double>(viaCli);
+}
+
+// The child: stream the paper example with n segments, discarding the samples.
+int streamChild(int segments) {
+  Scenario s = paperExample();
+  s.knots.segments = segments;
+  double sum = 0;
+  streamPlan(s, std::nullopt, [&](const Sample& sample) { sum += sample.q[0]; });
+  return std::isfinite(sum) ? 0 : 1;
+}
+
+void registerAll() {
+  for (const MethodInfo& info : allMethods()) {
+    benchmark::RegisterBenchmark(("Evaluate/" + std::string(info.id)).c_str(), evaluateMethod,
+                                 info.method);
+  }
+  benchmark::RegisterBenchmark("Evaluate/bare-horner-cubic", [](benchmark::State& state) {
+    const std::vector<double> times = servoTimes(0, 0.5, 0.0001);
+    CubicBaseline b;
+    JointState s;
+    for (auto _ : state)
+      for (double t : times) {
+        hornerCubic(b, t, s);
+        benchmark::DoNotOptimize(s);
+      }
+    state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(times.size()));
+  });
+  for (const MethodInfo& info : allMethods()) {
+    if (info.method == Method::GlobalSpline) continue;  // holds the path: not an on-line method
+    benchmark::RegisterBenchmark(("PlanKnot/" + std::string(info.id)).c_str(), planKnot,
+                                 info.method);
+  }
+  benchmark::RegisterBenchmark("CompareAll", compareAll)
+      ->Arg(0)
+      ->Arg(100)
+      ->Arg(1000)
+      ->Arg(10000)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("StreamMemory", streamMemory)
+      ->Arg(10000)
+      ->Arg(1000000)
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+}  // namespace trajlab
+
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--stream-child") == 0)
+    return trajlab::streamChild(std::atoi(argv[2]));
+  trajlab::registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,1 @@
+trajlab_gtest(stream_tests stream_test.cpp)
