@@ -188,13 +188,9 @@ void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool o
   for (int i = 0; i < n; ++i) {
     const Sample& s = samples[i];
     t[i] = s.t;
-    // Joint error against the IK of the desired point, on the branch the motion is on.
-    Joints desiredQ = Joints::Constant(qQNaN());
-    try {
-      desiredQ = plans.prepared.robot.inverse(s.desired, s.q[0]);
-    } catch (const std::exception&) {
-      // The desired point is outside the workspace here: no joint error to show.
-    }
+    // Joint error against the desired joints IK(p_d(t)), which the core computes once per scenario
+    // on the same servo grid as every method's samples (the metrics' definition).
+    const Joints& desiredQ = plans.prepared.reference.q[i];
     for (int j = 0; j < 2; ++j) {
       values[Position][j][i] = radToDeg(s.q[j]);
       values[Velocity][j][i] = radToDeg(s.dq[j]);
