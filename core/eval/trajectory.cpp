@@ -122,15 +122,21 @@ std::vector<double> Trajectory::sampleTimes(double servoPeriod) const {
 std::vector<JointState> Trajectory::statesAt(const std::vector<double>& ascendingTimes) const {
   std::vector<JointState> states;
   states.reserve(ascendingTimes.size());
-  size_t i = 0;
+  int i = 0;
   for (double t : ascendingTimes) {
-    requireInside(t);
-    // Walk forward to the last piece starting at or before t.
-    if (i > 0 && t < pieces_[i].t0) i = static_cast<size_t>(pieceAt(t));
-    while (i + 1 < pieces_.size() && pieces_[i + 1].t0 <= t) ++i;
+    i = pieceFrom(i, t);
     states.push_back(stateOf(pieces_[i], t - pieces_[i].t0));
   }
   return states;
+}
+
+int Trajectory::pieceFrom(int hint, double t) const {
+  requireInside(t);
+  // Walk forward to the last piece starting at or before t (a search when t is before the hint).
+  size_t i = static_cast<size_t>(hint);
+  if (i >= pieces_.size() || (i > 0 && t < pieces_[i].t0)) return pieceAt(t);
+  while (i + 1 < pieces_.size() && pieces_[i + 1].t0 <= t) ++i;
+  return static_cast<int>(i);
 }
 
 }  // namespace trajlab

@@ -51,6 +51,9 @@ class Trajectory {
   std::vector<double> sampleTimes(double servoPeriod) const;
   // States at ascending times, walking the pieces once (as at()).
   std::vector<JointState> statesAt(const std::vector<double>& ascendingTimes) const;
+  // Index of the piece that at(t) evaluates, searched forward from piece `hint` (the answer for an
+  // earlier time), so that ascending queries walk the pieces once. Throws Error as at() does.
+  int pieceFrom(int hint, double t) const;
 
  private:
   int pieceAt(double t) const;  // index of the piece holding t, right-continuous

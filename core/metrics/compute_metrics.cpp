@@ -43,11 +43,14 @@ Metrics computeMetrics(const PreparedScenario& prepared, const Trajectory& traje
   const KnotSet& knots = prepared.knots;
   const Reference& ref = prepared.reference;
 
-  // Sample-based measures: path errors (both definitions) and the means.
+  // Sample-based measures: path errors (both definitions) and the means. The nearest path point
+  // is searched from the previous sample's.
+  double nearS = 0;
   for (size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[k];
     accumulate(m.cartesianError, (s.tool - s.desired).norm());
-    const Path::Nearest near = prepared.path.nearest(s.tool);
+    const Path::Nearest near = prepared.path.nearest(s.tool, nearS);
+    nearS = near.s;
     accumulate(m.geometricCartesianError, near.distance);
     const Joints nearQ = prepared.robot.inverse(near.point, s.q[0]);
     for (int j = 0; j < kJoints; ++j) {

@@ -86,6 +86,31 @@ void Path::buildPolyline() {
   for (size_t i = 1; i < vertices_.size(); ++i)
     cumulative_.push_back(cumulative_.back() + (vertices_[i] - vertices_[i - 1]).norm());
   length_ = cumulative_.back();
+  boxes_.clear();
+  buildBoxes(0, static_cast<int>(vertices_.size()) - 1);
+}
+
+int Path::buildBoxes(int first, int last) {
+  // Segments per leaf: below this a scan is cheaper than descending.
+  constexpr int kLeafSegments = 8;
+  const int index = static_cast<int>(boxes_.size());
+  Box box;
+  box.first = first;
+  box.last = last;
+  box.lo = box.hi = vertices_[first];
+  for (int i = first + 1; i <= last; ++i) {
+    box.lo = box.lo.cwiseMin(vertices_[i]);
+    box.hi = box.hi.cwiseMax(vertices_[i]);
+  }
+  boxes_.push_back(box);
+  if (last - first > kLeafSegments) {
+    const int middle = first + (last - first) / 2;
+    const int left = buildBoxes(first, middle);
+    const int right = buildBoxes(middle, last);
+    boxes_[index].left = left;
+    boxes_[index].right = right;
+  }
+  return index;
 }
 
 int Path::segmentAt(double s) const {
@@ -119,34 +144,83 @@ Vec2 Path::tangentAt(double s) const {
 }
 
 Path::Nearest Path::nearest(const Vec2& p) const {
+  return kind_ == Kind::Arc ? nearestOnArc(p) : nearestOnPolyline(p, 0);
+}
+
+Path::Nearest Path::nearest(const Vec2& p, double nearS) const {
+  return kind_ == Kind::Arc ? nearestOnArc(p) : nearestOnPolyline(p, segmentAt(nearS));
+}
+
+Path::Nearest Path::nearestOnArc(const Vec2& p) const {
   Nearest best;
-  if (kind_ == Kind::Arc) {
-    // Angle of p along the sweep, clamped into the arc.
-    const Vec2 d = p - center_;
-    double a = std::atan2(d.y(), d.x()) - start_;
-    const double dir = sweep_ > 0 ? 1.0 : -1.0;
-    a = std::fmod(dir * a, 2 * kPi);
-    if (a < 0) a += 2 * kPi;
-    const double span = std::abs(sweep_);
-    if (a > span) a = (a - span < 2 * kPi - a) ? span : 0.0;  // past the end: the closer end
-    best.s = radius_ * a;
-    best.point = pointAt(best.s);
-    best.distance = (p - best.point).norm();
-    return best;
-  }
-  // Polyline: project on every segment, keep the closest.
+  // Angle of p along the sweep, clamped into the arc.
+  const Vec2 d = p - center_;
+  double a = std::atan2(d.y(), d.x()) - start_;
+  const double dir = sweep_ > 0 ? 1.0 : -1.0;
+  a = std::fmod(dir * a, 2 * kPi);
+  if (a < 0) a += 2 * kPi;
+  const double span = std::abs(sweep_);
+  if (a > span) a = (a - span < 2 * kPi - a) ? span : 0.0;  // past the end: the closer end
+  best.s = radius_ * a;
+  best.point = pointAt(best.s);
+  best.distance = (p - best.point).norm();
+  return best;
+}
+
+// The closest projection on a segment, the first such segment on a tie (as a scan of every
+// segment in order finds it), from the seed segment on, visiting the nearer box first and
+// skipping the boxes that cannot hold a closer point.
+Path::Nearest Path::nearestOnPolyline(const Vec2& p, int seed) const {
+  Nearest best;
   best.distance = INFINITY;
-  for (size_t i = 0; i + 1 < vertices_.size(); ++i) {
+  int bestSegment = -1;
+  // Projection on segment i; kept when closer, or as close and earlier.
+  const auto consider = [&](int i) {
     const Vec2 a = vertices_[i], ab = vertices_[i + 1] - a;
     const double len2 = ab.squaredNorm();
     const double u = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
     const Vec2 q = a + u * ab;
     const double dist = (p - q).norm();
-    if (dist < best.distance) {
+    if (dist < best.distance || (dist == best.distance && i < bestSegment)) {
       best.distance = dist;
       best.point = q;
       best.s = cumulative_[i] + u * std::sqrt(len2);
+      bestSegment = i;
     }
+  };
+  consider(seed);
+  // Squared distance from p to a box [m²]; a box is skipped when farther than the best distance
+  // by more than rounding can explain.
+  const auto boxDistance2 = [&](const Box& box) {
+    return (box.lo - p).cwiseMax(p - box.hi).cwiseMax(0.0).squaredNorm();
+  };
+  constexpr double kMargin = 1e-9;  // [m]
+  const auto skip = [&](double distance2) {
+    const double bound = best.distance + kMargin;
+    return distance2 > bound * bound;
+  };
+  struct Visit {
+    int box;
+    double distance2;  // [m²]
+  };
+  Visit stack[64];
+  int depth = 0;
+  stack[depth++] = {0, boxDistance2(boxes_[0])};
+  while (depth > 0) {
+    const Visit visit = stack[--depth];
+    if (skip(visit.distance2)) continue;
+    const Box& box = boxes_[visit.box];
+    if (box.left >= 0) {
+      // The nearer child next, the other after it.
+      const Visit left{box.left, boxDistance2(boxes_[box.left])};
+      const Visit right{box.right, boxDistance2(boxes_[box.right])};
+      const bool leftFirst = left.distance2 <= right.distance2;
+      stack[depth++] = leftFirst ? right : left;
+      stack[depth++] = leftFirst ? left : right;
+      continue;
+    }
+    for (int i = box.first; i < box.last; ++i)
+      if (i != seed) consider(i);
   }
   return best;
 }

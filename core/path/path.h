@@ -34,6 +34,9 @@ class Path {
     double distance = 0;  // distance from the query point [m]
   };
   Nearest nearest(const Vec2& p) const;
+  // The same point, found faster when it is near arc length `nearS` [m] (e.g. the answer for the
+  // previous of a sequence of close points): the search starts from the path there.
+  Nearest nearest(const Vec2& p, double nearS) const;
 
   // Polyline and freehand: the (processed) vertices and their arc lengths. Arc: empty.
   const std::vector<Vec2>& vertices() const { return vertices_; }
@@ -46,6 +49,21 @@ class Path {
   Path() = default;
   void buildPolyline();
   int segmentAt(double s) const;  // polyline segment containing s
+  int buildBoxes(int first, int last);  // the tree node over segments first … last − 1
+  Nearest nearestOnArc(const Vec2& p) const;
+  // Polyline: the nearest point, the search seeded with segment `seed` (any segment).
+  Nearest nearestOnPolyline(const Vec2& p, int seed) const;
+
+  // nearest() on a polyline: a binary tree of bounding boxes over ranges of consecutive segments,
+  // so that a query visits about log(segments) boxes instead of every segment.
+  struct Box {
+    Vec2 lo, hi;           // corners of the box holding the segments' vertices [m]
+    int first = 0;         // first segment
+    int last = 0;          // one past the last segment
+    int left = -1;         // child nodes (−1: a leaf, its segments are scanned)
+    int right = -1;
+  };
+  std::vector<Box> boxes_;  // boxes_[0] is the root
 
   Kind kind_ = Kind::Polyline;
   double length_ = 0;

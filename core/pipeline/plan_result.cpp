@@ -1,8 +1,12 @@
 #include "pipeline/plan_result.h"
 
 #include <cmath>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "common/error.h"
+#include "eval/evaluate_piece.h"
 #include "metrics/compute_metrics.h"
 #include "plan/batch.h"
 
@@ -12,6 +16,20 @@ namespace {
 
 // Points checked along the path between knots, so that a chord through the base is refused.
 constexpr int kReachChecks = 512;
+
+// Keeps freed memory in the process for reuse. A compare-all (on every GUI edit) allocates and
+// frees megabytes of samples; glibc would give them back to the system on each free and fault
+// them in again on the next run, which took more than half of the compare-all time here.
+void keepFreedMemory() {
+#ifdef __GLIBC__
+  static const bool once = [] {
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);   // blocks up to 64 MiB from the heap [bytes]
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);  // free heap kept up to 512 MiB [bytes]
+    return true;
+  }();
+  (void)once;
+#endif
+}
 
 Reference buildReference(const KnotSet& knots, const Path& path, const Scara& robot, double dt) {
   Reference ref;
@@ -52,6 +70,7 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
 }
 
 PreparedScenario prepare(const Scenario& scenario) {
+  keepFreedMemory();
   checkServoPeriod(scenario.servoPeriod);
   Scara robot(scenario.robot.params());
   Path path = scenario.path.build();
@@ -66,16 +85,19 @@ PreparedScenario prepare(const Scenario& scenario) {
 
 std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared, const Trajectory& trajectory) {
   const Reference& ref = prepared.reference;
-  const std::vector<JointState> states = trajectory.statesAt(ref.t);
   std::vector<Sample> samples(ref.t.size());
+  // Walk the pieces once; position, velocity and acceleration only (statesAt's values).
+  int piece = 0;
   for (size_t k = 0; k < ref.t.size(); ++k) {
     Sample& s = samples[k];
-    const JointState& state = states[k];
     s.t = ref.t[k];
-    s.q = state.q;
-    s.dq = state.dq;
-    s.ddq = state.ddq;
-    s.tool = prepared.robot.forward(state.q);
+    piece = trajectory.pieceFrom(piece, s.t);
+    const Piece<double>& p = trajectory.pieces()[piece];
+    const PieceValue<double> v = evaluatePiece<double, 2>(p, s.t - p.t0);
+    s.q = {v.q[0], v.q[1]};
+    s.dq = {v.dq[0], v.dq[1]};
+    s.ddq = {v.ddq[0], v.ddq[1]};
+    s.tool = prepared.robot.forward(s.q);
     s.desired = ref.point[k];
   }
   return samples;

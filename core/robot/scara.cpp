@@ -54,10 +54,12 @@ bool Scara::solve(const Vec2& p, double nearTheta1, Joints& q, std::string& reas
     return false;
   }
 
-  // Elbow angle on the chosen branch, from the law of cosines.
+  // Elbow angle on the chosen branch, from the law of cosines; its sine from the cosine (no
+  // sin/cos of the angle needed below).
   double c2 = (r * r - l1 * l1 - l2 * l2) / (2 * l1 * l2);
   c2 = std::clamp(c2, -1.0, 1.0);
   const double theta2 = params_.elbow * std::acos(c2);
+  const double s2 = params_.elbow * std::sqrt(1 - c2 * c2);
   const JointLimit& lim2 = params_.limits[1];
   if (theta2 < lim2.lo || theta2 > lim2.hi) {
     reason = "point " + pointText(p) + " needs θ2 = " + fmt(radToDeg(theta2)) +
@@ -66,8 +68,9 @@ bool Scara::solve(const Vec2& p, double nearTheta1, Joints& q, std::string& reas
   }
 
   // Shoulder angle, then the 2π representative within the limit that is closest to nearTheta1.
-  double theta1 = std::atan2(p.y(), p.x()) -
-                  std::atan2(l2 * std::sin(theta2), l1 + l2 * std::cos(theta2));
+  // θ1 = atan2(y, x) − atan2(k2, k1), as one atan2 of the rotated point.
+  const double k1 = l1 + l2 * c2, k2 = l2 * s2;
+  double theta1 = std::atan2(p.y() * k1 - p.x() * k2, p.x() * k1 + p.y() * k2);
   theta1 += 2 * kPi * std::round((nearTheta1 - theta1) / (2 * kPi));
   const JointLimit& lim1 = params_.limits[0];
   if (theta1 < lim1.lo || theta1 > lim1.hi) {
