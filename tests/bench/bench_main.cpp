@@ -47,6 +47,7 @@ inline void hornerCubic(const CubicBaseline& b, double tau, JointState& s) {
 // Seconds per sample of the bare cubic over the same times.
 double hornerSecondsPerSample(const std::vector<double>& times, int rounds) {
   CubicBaseline b;
+  benchmark::DoNotOptimize(b);  // coefficients from memory, as a planner's: not folded in
   JointState s;
   const auto start = std::chrono::steady_clock::now();
   for (int r = 0; r < rounds; ++r)
@@ -202,6 +203,7 @@ void registerAll() {
   benchmark::RegisterBenchmark("Evaluate/bare-horner-cubic", [](benchmark::State& state) {
     const std::vector<double> times = servoTimes(0, 0.5, 0.0001);
     CubicBaseline b;
+    benchmark::DoNotOptimize(b);
     JointState s;
     for (auto _ : state)
       for (double t : times) {
