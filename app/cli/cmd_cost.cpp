@@ -147,9 +147,25 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
       << "per shortest\nsegment of " << num(1e3 * shortest, 1) << " ms) plus one servo step (both joints) "
       << "every " << num(1e3 * scenario.servoPeriod, 3) << " ms.\n\n";
   times.print(out);
-  out << "\nTrajLab evaluates by Horner's rule: a cubic costs 3m + 3a per joint and step (plus one\n"
-         "shared subtraction for the local time), the paper's power form 6m + 3a. Its planning\n"
-         "counts include building the local-time coefficients of every piece.\n";
+  out << "\nWhere TrajLab counts less than the paper:\n"
+         "- evaluation by Horner's rule: a cubic costs 3m + 3a per joint and step, the paper's\n"
+         "  power form 6m + 3a;\n"
+         "- divisions: each segment's 1/T is computed once when its knot arrives and shared by\n"
+         "  both joints and every later use; the velocity system is factorised once for both\n"
+         "  joints (one division per unknown). Only LSPB keeps 3 divisions per joint and segment,\n"
+         "  so that it ends exactly at rest (core/plan/lspb.h): still fewer than the paper's 5.\n"
+         "Where TrajLab counts more, and why:\n"
+         "- additions in planning (e.g. 3-3…3 35/2 per segment for both joints against the\n"
+         "  paper's 2 × 6): TrajLab starts from absolute knot times and joint values, so every\n"
+         "  segment first costs T = t_k − t_k−1 and Δ per joint, which the paper's counts seem to\n"
+         "  leave out; and it writes every piece in local time τ in seconds (coefficient k = C_k/T^k),\n"
+         "  which costs the slope Δ/T and a few subtractions more than the normalised form;\n"
+         "- one addition per evaluation step, τ = t − t0, shared by the joints: the paper\n"
+         "  evaluates at a given normalised u;\n"
+         "- linear interpolation: the paper prints 1a per segment and no evaluation term at all;\n"
+         "  TrajLab computes T, 1/T and the slope (the joint velocity) per segment, then 1m + 1a\n"
+         "  per joint and step.\n"
+         "All counts are of the code TrajLab runs; `trajlab-cli cost --json` gives them exactly.\n";
   return kOk;
 }
 
