@@ -1,22 +1,43 @@
 #include "pipeline/compare.h"
 
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
 #include "common/error.h"
 
 namespace trajlab {
 
+namespace {
+
+// Plans one method; an Error becomes the outcome's message.
+MethodOutcome outcomeOf(const PreparedScenario& prepared, Method method) {
+  MethodOutcome outcome{method, std::nullopt, ""};
+  try {
+    outcome.result = planMethod(prepared, method);
+  } catch (const Error& e) {
+    outcome.error = e.what();
+  }
+  return outcome;
+}
+
+}  // namespace
+
 std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
                                           const std::vector<Method>& methods) {
-  std::vector<MethodOutcome> outcomes;
-  outcomes.reserve(methods.size());
-  for (Method method : methods) {
-    MethodOutcome outcome{method, std::nullopt, ""};
-    try {
-      outcome.result = planMethod(prepared, method);
-    } catch (const Error& e) {
-      outcome.error = e.what();
-    }
-    outcomes.push_back(std::move(outcome));
-  }
+  // The methods are independent: one worker per core takes the next method not yet taken. Each
+  // outcome is computed by the same code as on one thread, so the results do not depend on it.
+  std::vector<MethodOutcome> outcomes(methods.size(), MethodOutcome{Method::Linear, std::nullopt, ""});
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t i = next++; i < methods.size(); i = next++) outcomes[i] = outcomeOf(prepared, methods[i]);
+  };
+  const size_t workers =
+      std::min<size_t>(methods.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> helpers;
+  for (size_t w = 1; w < workers; ++w) helpers.emplace_back(work);
+  work();
+  for (std::thread& t : helpers) t.join();
   return outcomes;
 }
 
