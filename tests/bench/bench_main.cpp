@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
@@ -149,10 +150,13 @@ void compareAll(benchmark::State& state) {
 }
 
 // --- Streaming memory: a fresh process per size ---
+// A child's ru_maxrss includes the RSS of the process it was forked from (Linux keeps the larger
+// at exec), and this process grows over the benchmarks. So a fresh, small copy of this binary
+// (--peak-rss) forks the measured command and reports its peak.
 std::string selfPath() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
 
-// Runs argv as a child process with standard output to /dev/null; returns its peak RSS [KiB].
-long childPeakRss(const std::vector<std::string>& argv) {
+// Runs argv with standard output to /dev/null; returns its peak RSS [KiB], −1 when it failed.
+long directPeakRss(const std::vector<std::string>& argv) {
   const pid_t pid = fork();
   if (pid == 0) {
     std::vector<char*> args;
@@ -167,6 +171,17 @@ long childPeakRss(const std::vector<std::string>& argv) {
   if (wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     return -1;
   return usage.ru_maxrss;
+}
+
+// Peak RSS [KiB] of argv, measured by a fresh copy of this binary.
+long childPeakRss(const std::vector<std::string>& argv) {
+  std::string command = "'" + selfPath() + "' --peak-rss";
+  for (const std::string& a : argv) command += " '" + a + "'";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return -1;
+  long kib = -1;
+  if (fscanf(pipe, "%ld", &kib) != 1) kib = -1;
+  return pclose(pipe) == 0 ? kib : -1;
 }
 
 void streamMemory(benchmark::State& state) {
@@ -236,6 +251,10 @@ void registerAll() {
 int main(int argc, char** argv) {
   if (argc == 3 && std::strcmp(argv[1], "--stream-child") == 0)
     return trajlab::streamChild(std::atoi(argv[2]));
+  if (argc > 2 && std::strcmp(argv[1], "--peak-rss") == 0) {
+    std::printf("%ld\n", trajlab::directPeakRss(std::vector<std::string>(argv + 2, argv + argc)));
+    return 0;
+  }
   trajlab::registerAll();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
