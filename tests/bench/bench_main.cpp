@@ -232,11 +232,15 @@ void registerAll() {
     benchmark::RegisterBenchmark(("PlanKnot/" + std::string(info.id)).c_str(), planKnot,
                                  info.method);
   }
+  // Wall time (the methods run on one worker per core); at least 3 runs, so that the first run's
+  // page faults on fresh sample memory do not dominate the 10 000-knot figure.
   benchmark::RegisterBenchmark("CompareAll", compareAll)
       ->Arg(0)
       ->Arg(100)
       ->Arg(1000)
       ->Arg(10000)
+      ->UseRealTime()
+      ->MinTime(2.0)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("StreamMemory", streamMemory)
       ->Arg(10000)
