@@ -26,25 +26,18 @@ LspbTiming<T> lspbTiming(T tf, T tb) {
   return {tb, rest, rest - tb, tb * T(0.5), tb + tb};
 }
 
+// The three parts' coefficients, written in place: blendIn for 0 ≤ τ ≤ tb (from (p0, v0) to the
+// linear-part velocity V), linear for 0 ≤ τ ≤ tf − 2tb (at V; unused when tb = tf/2, BBPB),
+// blendOut for 0 ≤ τ ≤ tb (from V to (p1, v1)). p0, p1 [rad], delta = p1 − p0 [rad];
+// v0, v1 [rad/s]. Returns V [rad/s].
 template <class T>
-struct LspbParts {
-  T linearVelocity{};        // V [rad/s]
-  Coefficients<T> blendIn;   // 0 ≤ τ ≤ tb: from (p0, v0) to velocity V
-  Coefficients<T> linear;    // 0 ≤ τ ≤ tf − 2tb: at velocity V (absent when tb = tf/2, BBPB)
-  Coefficients<T> blendOut;  // 0 ≤ τ ≤ tb: from velocity V to (p1, v1)
-};
-
-// p0, p1 [rad], delta = p1 − p0 [rad]; v0, v1 [rad/s].
-template <class T>
-LspbParts<T> lspbParts(const LspbTiming<T>& timing, T p0, T delta, T v0, T p1, T v1) {
-  LspbParts<T> parts;
+T lspbParts(const LspbTiming<T>& timing, T p0, T delta, T v0, T p1, T v1, Coefficients<T>& blendIn,
+            Coefficients<T>& linear, Coefficients<T>& blendOut) {
   const T V = (delta - (v0 + v1) * timing.halfBlend) / timing.rest;
-  parts.linearVelocity = V;
-  parts.blendIn = {p0, v0, (V - v0) / timing.twoTb, T(0), T(0), T(0)};
-  parts.linear = linePolynomial(p0 + (v0 + V) * timing.halfBlend, V);
-  parts.blendOut = {p1 - (v1 + V) * timing.halfBlend, V, (v1 - V) / timing.twoTb,
-                    T(0), T(0), T(0)};
-  return parts;
+  blendIn = {p0, v0, (V - v0) / timing.twoTb, T(0), T(0), T(0)};
+  linear = linePolynomial(p0 + (v0 + V) * timing.halfBlend, V);
+  blendOut = {p1 - (v1 + V) * timing.halfBlend, V, (v1 - V) / timing.twoTb, T(0), T(0), T(0)};
+  return V;
 }
 
 }  // namespace trajlab

@@ -111,6 +111,8 @@ class OnlinePlanner {
   bool stepThreeSegment();
 
   // --- Emission ---
+  // Appends a piece (coefficients zero) and returns it; or appends one with coefficients c.
+  Piece<T>& emit(int segment, T t0, T duration, int degree, bool endsAtKnot);
   void emit(int segment, T t0, T duration, int degree,
             const std::array<Coefficients<T>, kJoints>& c, bool endsAtKnot);
   void emitLine(int s);
@@ -467,16 +469,21 @@ bool OnlinePlanner<T>::stepThreeSegment() {
 
 // --- Emission ---
 template <class T>
-void OnlinePlanner<T>::emit(int segment, T t0, T duration, int degree,
-                            const std::array<Coefficients<T>, kJoints>& c, bool endsAtKnot) {
+Piece<T>& OnlinePlanner<T>::emit(int segment, T t0, T duration, int degree, bool endsAtKnot) {
   Piece<T>& piece = out_.emplace_back();
   piece.t0 = t0;
   piece.duration = duration;
   piece.degree = degree;
-  piece.c = c;
   piece.segment = segment;
   piece.block = block_;
   piece.endsAtKnot = endsAtKnot;
+  return piece;
+}
+
+template <class T>
+void OnlinePlanner<T>::emit(int segment, T t0, T duration, int degree,
+                            const std::array<Coefficients<T>, kJoints>& c, bool endsAtKnot) {
+  emit(segment, t0, duration, degree, endsAtKnot).c = c;
 }
 
 template <class T>
@@ -492,17 +499,17 @@ void OnlinePlanner<T>::emitLspb(int s, const Values& v0, const Values& v1, T tb)
   const Segment<T>& seg = segment(s + 1);
   const T t0 = knot(s).t;
   const LspbTiming<T> timing = lspbTiming(seg.duration, tb);
-  std::array<Coefficients<T>, kJoints> in, linear, out;
-  for (int j = 0; j < kJoints; ++j) {
-    const LspbParts<T> parts =
-        lspbParts(timing, knot(s).q[j], seg.delta[j], v0[j], knot(s + 1).q[j], v1[j]);
-    in[j] = parts.blendIn;
-    linear[j] = parts.linear;
-    out[j] = parts.blendOut;
-  }
-  emit(s, t0, tb, 2, in, false);
-  if (T(0) < timing.linearTime) emit(s, t0 + tb, timing.linearTime, 1, linear, false);
-  emit(s, t0 + timing.rest, tb, 2, out, true);
+  // The pieces first, their coefficients then written in place (the linear part's into a spare
+  // when there is none, BBPB).
+  const bool hasLinear = T(0) < timing.linearTime;
+  out_.reserve(out_.size() + 3);
+  Piece<T>& in = emit(s, t0, tb, 2, false);
+  std::array<Coefficients<T>, kJoints> spare;
+  auto& linear = hasLinear ? emit(s, t0 + tb, timing.linearTime, 1, false).c : spare;
+  Piece<T>& out = emit(s, t0 + timing.rest, tb, 2, true);
+  for (int j = 0; j < kJoints; ++j)
+    lspbParts(timing, knot(s).q[j], seg.delta[j], v0[j], knot(s + 1).q[j], v1[j], in.c[j],
+              linear[j], out.c[j]);
 }
 
 template <class T>

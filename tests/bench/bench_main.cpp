@@ -1,6 +1,7 @@
 // trajlab-bench: how fast TrajLab is on this machine, as ratios to a bare baseline and per knot.
-//   Evaluate/<method>   one servo sample (2 joints, q, q̇, q̈) walking the pieces; counter
-//                       vs_horner = time per sample / a bare Horner cubic's (target ≤ 2)
+//   Evaluate/<method>   one servo sample (2 joints, q, q̇, q̈) walking the pieces of the paper
+//                       example; counter vs_horner = its time / a bare Horner cubic's, timed
+//                       alternately in the same loop (target ≤ 2)
 //   PlanKnot/<method>   pushing one knot into the on-line planner, steady state (target < 100 ns)
 //   CompareAll/<knots>  prepare + every method planned, sampled at 1 ms, all metrics; the paper
 //                       example (8 segments, target < 5 ms) and taught paths of 100 … 10 000 knots
@@ -45,30 +46,30 @@ inline void hornerCubic(const CubicBaseline& b, double tau, JointState& s) {
   }
 }
 
-// Seconds per sample of the bare cubic over the same times.
-double hornerSecondsPerSample(const std::vector<double>& times, int rounds) {
-  CubicBaseline b;
-  benchmark::DoNotOptimize(b);  // coefficients from memory, as a planner's: not folded in
+// One pass of the bare cubic over the times.
+void hornerPass(const CubicBaseline& b, const std::vector<double>& times) {
   JointState s;
-  const auto start = std::chrono::steady_clock::now();
-  for (int r = 0; r < rounds; ++r)
-    for (double t : times) {
-      hornerCubic(b, t, s);
-      benchmark::DoNotOptimize(s);
-    }
-  const std::chrono::duration<double> d = std::chrono::steady_clock::now() - start;
-  return d.count() / (static_cast<double>(times.size()) * rounds);
+  for (double t : times) {
+    hornerCubic(b, t, s);
+    benchmark::DoNotOptimize(s);
+  }
 }
 
+// Each iteration times one pass of the method's evaluation and then one of the bare cubic over the
+// same times, so that the ratio holds while the shared machine's speed drifts.
 void evaluateMethod(benchmark::State& state, Method method) {
   const PreparedScenario prepared = prepare(paperExample());
   PlannerSettings settings = prepared.scenario.planner;
   settings.method = method;
   const std::vector<Piece<double>> pieces = planBatch(settings, prepared.jointKnots);
   const std::vector<double>& times = prepared.reference.t;
+  CubicBaseline b;
+  benchmark::DoNotOptimize(b);  // coefficients from memory, as a planner's: not folded in
+  using Clock = std::chrono::steady_clock;
+  Clock::duration methodTime{}, hornerTime{};
   JointState s;
-  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
+    const Clock::time_point start = Clock::now();
     // Walk the pieces as the servo loop does: the current piece, the next when its start is due.
     size_t i = 0;
     for (double t : times) {
@@ -79,16 +80,16 @@ void evaluateMethod(benchmark::State& state, Method method) {
       s.ddq = {v.ddq[0], v.ddq[1]};
       benchmark::DoNotOptimize(s);
     }
+    const Clock::time_point middle = Clock::now();
+    hornerPass(b, times);
+    methodTime += middle - start;
+    hornerTime += Clock::now() - middle;
   }
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-  // The bare cubic right after, over the same times as often.
-  const auto rounds = static_cast<int>(std::max<benchmark::IterationCount>(state.iterations(), 1));
-  const double samples = static_cast<double>(times.size()) * static_cast<double>(rounds);
-  const double horner = hornerSecondsPerSample(times, rounds);
-  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(times.size()));
-  state.counters["ns_per_sample"] = 1e9 * elapsed.count() / samples;
-  state.counters["horner_ns"] = 1e9 * horner;
-  state.counters["vs_horner"] = elapsed.count() / samples / horner;
+  const double samples = static_cast<double>(times.size()) * static_cast<double>(state.iterations());
+  state.counters["ns_per_sample"] = std::chrono::duration<double, std::nano>(methodTime).count() / samples;
+  state.counters["horner_ns"] = std::chrono::duration<double, std::nano>(hornerTime).count() / samples;
+  state.counters["vs_horner"] = std::chrono::duration<double>(methodTime).count() /
+                                std::chrono::duration<double>(hornerTime).count();
 }
 
 // --- Planning one knot, steady state ---
@@ -216,15 +217,10 @@ void registerAll() {
                                  info.method);
   }
   benchmark::RegisterBenchmark("Evaluate/bare-horner-cubic", [](benchmark::State& state) {
-    const std::vector<double> times = servoTimes(0, 0.5, 0.0001);
+    const std::vector<double> times = prepare(paperExample()).reference.t;
     CubicBaseline b;
     benchmark::DoNotOptimize(b);
-    JointState s;
-    for (auto _ : state)
-      for (double t : times) {
-        hornerCubic(b, t, s);
-        benchmark::DoNotOptimize(s);
-      }
+    for (auto _ : state) hornerPass(b, times);
     state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(times.size()));
   });
   for (const MethodInfo& info : allMethods()) {
