@@ -1,9 +1,6 @@
 // trajlab-cli plan: plan one method and write the sampled trajectory (.csv or .json), or stream it
 // (plan and sample on-line, the path never stored) as CSV.
 
-#include <fstream>
-#include <iostream>
-
 #include "cli/command.h"
 #include "common/error.h"
 #include "common/file_io.h"
@@ -15,22 +12,19 @@ namespace trajlab::cli {
 
 namespace {
 
-// --stream: rows written as they are sampled, to FILE.csv or to standard output for "-".
+// --stream: rows written as they are sampled, to FILE.csv (atomically) or to standard output ("-").
 int runStream(const Scenario& scenario, std::optional<Method> method, const std::string& file,
               std::ostream& out) {
-  if (file != "-" && fileExtension(file) != ".csv")
-    throw UsageError("--stream writes CSV: --out must be FILE.csv or -, got " + file);
-  StreamSummary summary;
   if (file == "-") {
-    summary = streamTrajectoryCsv(scenario, method, std::cout);
-    std::cout.flush();
+    streamTrajectoryCsv(scenario, method, out);
+    out.flush();
     return kOk;
   }
-  std::ofstream stream(file, std::ios::binary | std::ios::trunc);
-  if (!stream) throw Error("cannot write " + file);
-  summary = streamTrajectoryCsv(scenario, method, stream);
-  stream.close();
-  if (!stream) throw Error("cannot write " + file);
+  if (fileExtension(file) != ".csv")
+    throw UsageError("--stream writes CSV: --out must be FILE.csv or -, got " + file);
+  AtomicFileWriter writer(file);
+  const StreamSummary summary = streamTrajectoryCsv(scenario, method, writer.stream());
+  writer.commit();
   out << file << ": " << summary.samples << " samples, " << summary.pieces << " pieces of "
       << methodInfo(method ? *method : scenario.planner.method).name << " over "
       << summary.segments << " knot segments (streamed)\n";
@@ -68,7 +62,7 @@ Command planCommand() {
           "one, the pieces sampled as they come and the CSV rows written at once (to FILE.csv, or\n"
           "to standard output for --out -), so memory stays flat however many knots there are\n"
           "(e.g. --set knots.segments=1000000). The rows equal those of the CSV written without\n"
-          "--stream; a file is written in place, not atomically.\n",
+          "--stream; the file is written atomically too.\n",
           {{"--method", "--out"}, {"--stream"}},
           runPlan};
 }

@@ -9,6 +9,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <streambuf>
+#include <vector>
 
 #include "common/error.h"
 
@@ -23,40 +25,78 @@ std::string readFile(const std::string& file) {
   return text.str();
 }
 
-void writeFileAtomically(const std::string& file, const std::string& text) {
-  // A unique temporary file beside the target, so that the rename stays on one file system.
-  std::string tmp = file + ".tmp-XXXXXX";
-  const int fd = mkstemp(tmp.data());
-  if (fd < 0) throw Error("cannot write " + file + ": " + std::strerror(errno));
+// A buffered stream onto a file descriptor that remembers the first write error.
+class AtomicFileWriter::Buffer : public std::streambuf {
+ public:
+  explicit Buffer(int fd) : fd_(fd), data_(1 << 16) { setp(data_.data(), data_.data() + data_.size()); }
+  int fd() const { return fd_; }
+  int error() const { return error_; }
 
-  // Write everything, flush it to disk, then move it into place.
-  const char* data = text.data();
-  size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string reason = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw Error("cannot write " + file + ": " + reason);
+ protected:
+  int_type overflow(int_type c) override {
+    if (!flushBuffer()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) sputc(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return flushBuffer() ? 0 : -1; }
+
+ private:
+  bool flushBuffer() {
+    const char* data = pbase();
+    size_t left = static_cast<size_t>(pptr() - pbase());
+    while (left > 0 && error_ == 0) {
+      const ssize_t n = ::write(fd_, data, left);
+      if (n < 0) {
+        if (errno != EINTR) error_ = errno;
+        continue;
+      }
+      data += n;
+      left -= static_cast<size_t>(n);
     }
-    data += n;
-    left -= static_cast<size_t>(n);
+    setp(data_.data(), data_.data() + data_.size());
+    return error_ == 0;
   }
+  int fd_;
+  int error_ = 0;
+  std::vector<char> data_;
+};
+
+AtomicFileWriter::AtomicFileWriter(const std::string& file) : file_(file) {
+  // A unique temporary file beside the target, so that the rename stays on one file system.
+  temporary_ = file + ".tmp-XXXXXX";
+  const int fd = mkstemp(temporary_.data());
+  if (fd < 0) throw Error("cannot write " + file + ": " + std::strerror(errno));
   fchmod(fd, 0644);
-  const bool synced = ::fsync(fd) == 0;
-  const std::string syncError = synced ? "" : std::strerror(errno);
-  if (::close(fd) != 0 || !synced) {
-    const std::string reason = synced ? std::strerror(errno) : syncError;
-    ::unlink(tmp.c_str());
-    throw Error("cannot write " + file + ": " + reason);
+  buffer_ = std::make_unique<Buffer>(fd);
+  stream_ = std::make_unique<std::ostream>(buffer_.get());
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (committed_) return;
+  ::close(buffer_->fd());
+  ::unlink(temporary_.c_str());
+}
+
+std::ostream& AtomicFileWriter::stream() { return *stream_; }
+
+void AtomicFileWriter::commit() {
+  // Everything written, on disk, then moved into place; any failure keeps the old file.
+  stream_->flush();
+  int error = buffer_->error();
+  if (error == 0 && ::fsync(buffer_->fd()) != 0) error = errno;
+  if (::close(buffer_->fd()) != 0 && error == 0) error = errno;
+  if (error == 0 && std::rename(temporary_.c_str(), file_.c_str()) != 0) error = errno;
+  committed_ = true;
+  if (error != 0) {
+    ::unlink(temporary_.c_str());
+    throw Error("cannot write " + file_ + ": " + std::strerror(error));
   }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw Error("cannot write " + file + ": " + reason);
-  }
+}
+
+void writeFileAtomically(const std::string& file, const std::string& text) {
+  AtomicFileWriter writer(file);
+  writer.stream().write(text.data(), static_cast<std::streamsize>(text.size()));
+  writer.commit();
 }
 
 std::string fileExtension(const std::string& file) {

@@ -1,6 +1,8 @@
 #pragma once
 // Whole-file reads and atomic writes: a failed write never leaves a half-written file behind.
 
+#include <memory>
+#include <ostream>
 #include <string>
 
 namespace trajlab {
@@ -8,8 +10,30 @@ namespace trajlab {
 // Reads a whole file. Throws Error "cannot read FILE: reason".
 std::string readFile(const std::string& file);
 
-// Writes `text` to a temporary file in the same folder, flushes it, then renames it over `file`.
-// Throws Error "cannot write FILE: reason"; the old file is then untouched.
+// A file written through a temporary file in the same folder, moved over `file` only by commit():
+// until then (and when anything fails) the old file is untouched. For files written piece by piece,
+// such as a streamed trajectory.
+class AtomicFileWriter {
+ public:
+  // Creates the temporary file. Throws Error "cannot write FILE: reason".
+  explicit AtomicFileWriter(const std::string& file);
+  ~AtomicFileWriter();  // removes the temporary file unless committed
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  std::ostream& stream();
+  // Flushes, syncs to disk and renames into place. Throws Error "cannot write FILE: reason".
+  void commit();
+
+ private:
+  class Buffer;
+  std::string file_, temporary_;
+  std::unique_ptr<Buffer> buffer_;
+  std::unique_ptr<std::ostream> stream_;
+  bool committed_ = false;
+};
+
+// Writes `text` to `file` atomically (an AtomicFileWriter, committed).
 void writeFileAtomically(const std::string& file, const std::string& text);
 
 // The extension of a file name with its dot (".json"), or "" when there is none.

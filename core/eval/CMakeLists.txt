@@ -1,1 +1,1 @@
-target_sources(trajlab_core PRIVATE trajectory.cpp)
+target_sources(trajlab_core PRIVATE trajectory.cpp servo_sampler.cpp)

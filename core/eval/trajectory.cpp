@@ -101,42 +101,4 @@ std::vector<double> Trajectory::breakTimes() const {
   return times;
 }
 
-std::vector<double> servoTimes(double t0, double tn, double servoPeriod) {
-  if (!(servoPeriod > 0))
-    throw Error("servo_period = " + fmt(servoPeriod) + " s must be positive");
-  std::vector<double> times;
-  times.reserve(static_cast<size_t>((tn - t0) / servoPeriod) + 2);
-  for (long k = 0;; ++k) {
-    const double t = t0 + static_cast<double>(k) * servoPeriod;
-    if (t >= tn - 1e-9 * servoPeriod) break;
-    times.push_back(t);
-  }
-  times.push_back(tn);
-  return times;
-}
-
-std::vector<double> Trajectory::sampleTimes(double servoPeriod) const {
-  return servoTimes(startTime(), endTime(), servoPeriod);
-}
-
-std::vector<JointState> Trajectory::statesAt(const std::vector<double>& ascendingTimes) const {
-  std::vector<JointState> states;
-  states.reserve(ascendingTimes.size());
-  int i = 0;
-  for (double t : ascendingTimes) {
-    i = pieceFrom(i, t);
-    states.push_back(stateOf(pieces_[i], t - pieces_[i].t0));
-  }
-  return states;
-}
-
-int Trajectory::pieceFrom(int hint, double t) const {
-  requireInside(t);
-  // Walk forward to the last piece starting at or before t (a search when t is before the hint).
-  size_t i = static_cast<size_t>(hint);
-  if (i >= pieces_.size() || (i > 0 && t < pieces_[i].t0)) return pieceAt(t);
-  while (i + 1 < pieces_.size() && pieces_[i + 1].t0 <= t) ++i;
-  return static_cast<int>(i);
-}
-
 }  // namespace trajlab

@@ -46,23 +46,11 @@ class Trajectory {
   // All piece boundaries, t_0 … t_n with every interior break [s].
   std::vector<double> breakTimes() const;
 
-  // Servo grid t_k = t_0 + k·dt while before t_n, then t_n itself (a grid point within 1e-9·dt of
-  // t_n is replaced by t_n). Throws Error for dt ≤ 0.
-  std::vector<double> sampleTimes(double servoPeriod) const;
-  // States at ascending times, walking the pieces once (as at()).
-  std::vector<JointState> statesAt(const std::vector<double>& ascendingTimes) const;
-  // Index of the piece that at(t) evaluates, searched forward from piece `hint` (the answer for an
-  // earlier time), so that ascending queries walk the pieces once. Throws Error as at() does.
-  int pieceFrom(int hint, double t) const;
-
  private:
   int pieceAt(double t) const;  // index of the piece holding t, right-continuous
   void requireInside(double t) const;
   void requireNonEmpty() const;
   std::vector<Piece<double>> pieces_;
 };
-
-// The servo grid from t0 to tn [s], as Trajectory::sampleTimes (shared with the desired motion).
-std::vector<double> servoTimes(double t0, double tn, double servoPeriod);
 
 }  // namespace trajlab

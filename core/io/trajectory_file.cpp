@@ -10,18 +10,20 @@ namespace trajlab {
 
 using json = nlohmann::ordered_json;
 
-std::string trajectoryCsv(const PlanResult& result) {
-  std::string text = "t,q1,q2,dq1,dq2,ddq1,ddq2,x,y\n";
-  text.reserve(result.samples.size() * 160);
-  for (const Sample& s : result.samples) {
-    const double row[] = {s.t,      s.q[0],   s.q[1],      s.dq[0],     s.dq[1],
-                          s.ddq[0], s.ddq[1], s.tool.x(), s.tool.y()};
-    for (size_t c = 0; c < std::size(row); ++c) {
-      if (c) text += ',';
-      text += exactNumber(row[c]);
-    }
-    text += '\n';
+void appendCsvRow(std::string& text, const Sample& s) {
+  const double row[] = {s.t,      s.q[0],   s.q[1],     s.dq[0],   s.dq[1],
+                        s.ddq[0], s.ddq[1], s.tool.x(), s.tool.y()};
+  for (size_t c = 0; c < std::size(row); ++c) {
+    if (c) text += ',';
+    text += exactNumber(row[c]);
   }
+  text += '\n';
+}
+
+std::string trajectoryCsv(const PlanResult& result) {
+  std::string text = kTrajectoryCsvHeader;
+  text.reserve(result.samples.size() * 160);
+  for (const Sample& s : result.samples) appendCsvRow(text, s);
   return text;
 }
 

@@ -29,13 +29,11 @@ struct KnotSet {
 };
 
 // Arc lengths of the knots on `path` under `spec` (n + 1 values from 0 to the length).
-// Throws Error naming the key, the value and the rule.
+// Throws Error naming the key, the value and the rule. (KnotStream::arcLength, collected.)
 std::vector<double> knotArcLengths(const Path& path, const KnotSpec& spec);
 
-// Segment durations [s] for the given segment lengths [m].
-std::vector<double> segmentDurations(const std::vector<double>& lengths, const TimingSpec& timing);
-
-// Knots, times and joint values; every knot is checked against the workspace (Error names the knot).
+// Knots, times and joint values; every knot is checked against the workspace (Error names the
+// knot). A KnotStream, collected.
 KnotSet buildKnots(const Path& path, const KnotSpec& spec, const TimingSpec& timing,
                    const Scara& robot);
 

@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "eval/evaluate_piece.h"
+#include "eval/servo_sampler.h"
 #include "metrics/compute_metrics.h"
 #include "plan/batch.h"
 
@@ -83,23 +84,30 @@ PreparedScenario prepare(const Scenario& scenario) {
           std::move(reference)};
 }
 
+Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot) {
+  // Position, velocity and acceleration only, then the tool point.
+  const PieceValue<double> v = evaluatePiece<double, 2>(piece, t - piece.t0);
+  Sample s;
+  s.t = t;
+  s.q = {v.q[0], v.q[1]};
+  s.dq = {v.dq[0], v.dq[1]};
+  s.ddq = {v.ddq[0], v.ddq[1]};
+  s.tool = robot.forward(s.q);
+  return s;
+}
+
 std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared, const Trajectory& trajectory) {
+  // The pieces through the servo sampler: the grid of the reference, sample for sample.
   const Reference& ref = prepared.reference;
-  std::vector<Sample> samples(ref.t.size());
-  // Walk the pieces once; position, velocity and acceleration only (statesAt's values).
-  int piece = 0;
-  for (size_t k = 0; k < ref.t.size(); ++k) {
-    Sample& s = samples[k];
-    s.t = ref.t[k];
-    piece = trajectory.pieceFrom(piece, s.t);
-    const Piece<double>& p = trajectory.pieces()[piece];
-    const PieceValue<double> v = evaluatePiece<double, 2>(p, s.t - p.t0);
-    s.q = {v.q[0], v.q[1]};
-    s.dq = {v.dq[0], v.dq[1]};
-    s.ddq = {v.ddq[0], v.ddq[1]};
-    s.tool = prepared.robot.forward(s.q);
-    s.desired = ref.point[k];
-  }
+  std::vector<Sample> samples;
+  samples.reserve(ref.t.size());
+  const auto emit = [&](double t, const Piece<double>& piece) {
+    samples.push_back(sampleOf(piece, t, prepared.robot));
+    samples.back().desired = ref.point[samples.size() - 1];
+  };
+  ServoSampler sampler(prepared.knots.time.front(), prepared.scenario.servoPeriod);
+  for (const Piece<double>& piece : trajectory.pieces()) sampler.add(piece, emit);
+  sampler.finish(prepared.knots.time.back(), emit);
   return samples;
 }
 

@@ -69,6 +69,9 @@ struct PlanResult {
 // method cannot run on these knots (too few, bad settings).
 PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method = {});
 
+// One sample of a piece at time t [s], with FK (desired point left at zero).
+Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot);
+
 // Samples a trajectory at the servo period with FK and the desired point.
 std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared, const Trajectory& trajectory);
 

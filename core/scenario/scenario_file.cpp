@@ -6,7 +6,7 @@
 #include <set>
 
 #include "common/file_io.h"
-#include "knots/knot_set.h"
+#include "knots/knot_stream.h"
 #include "path/path.h"
 
 namespace trajlab {
@@ -320,10 +320,12 @@ std::vector<std::string> checkScenario(const Scenario& s) {
   std::optional<Path> path;
   check([&] { robot.emplace(s.robot.params()); });
   check([&] { path.emplace(s.path.build()); });
-  check([&] { segmentDurations({1.0}, s.timing); });
+  check([&] { checkTiming(s.timing); });
   if (robot && path) {
+    // Every knot reachable, made one at a time (a 10⁶-knot scenario is checked in flat memory).
     check([&] {
-      const KnotSet knots = buildKnots(*path, s.knots, s.timing, *robot);
+      KnotStream knots(*path, s.knots, s.timing, *robot);
+      while (!knots.done()) knots.next();
       validate(s.planner, knots.segments());
     });
   }

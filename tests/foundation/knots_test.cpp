@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "knots/knot_set.h"
+#include "knots/knot_stream.h"
 #include "path/path.h"
 #include "robot/scara.h"
 #include "scenario/scenario.h"
@@ -88,21 +89,51 @@ TEST(Knots, BadKnotSpecsAreRejected) {
 }
 
 TEST(Timing, SpeedDurationAndEqualModes) {
-  const std::vector<double> lengths{0.1, 0.3, 0.1};
-  const auto speed = segmentDurations(lengths, {TimingSpec::Mode::Speed, 0.2, 0, 0});
-  EXPECT_DOUBLE_EQ(speed[0], 0.5);
-  EXPECT_DOUBLE_EQ(speed[1], 1.5);
-  const auto duration = segmentDurations(lengths, {TimingSpec::Mode::Duration, 0, 2.0, 0});
-  EXPECT_NEAR(duration[0] + duration[1] + duration[2], 2.0, 1e-15);
-  EXPECT_NEAR(duration[1] / duration[0], 3.0, 1e-14);
-  const auto equal = segmentDurations(lengths, {TimingSpec::Mode::Equal, 0, 0, 0.25});
-  EXPECT_EQ(equal, (std::vector<double>{0.25, 0.25, 0.25}));
+  const TimingSpec speed{TimingSpec::Mode::Speed, 0.2, 0, 0};
+  EXPECT_DOUBLE_EQ(segmentDuration(0.1, 0.5, speed), 0.5);
+  EXPECT_DOUBLE_EQ(segmentDuration(0.3, 0.5, speed), 1.5);
+  const TimingSpec duration{TimingSpec::Mode::Duration, 0, 2.0, 0};
+  const double lengths[] = {0.1, 0.3, 0.1};
+  double sum = 0;
+  for (double l : lengths) sum += segmentDuration(l, 0.5, duration);
+  EXPECT_NEAR(sum, 2.0, 1e-15);
+  EXPECT_NEAR(segmentDuration(0.3, 0.5, duration) / segmentDuration(0.1, 0.5, duration), 3.0, 1e-14);
+  const TimingSpec equal{TimingSpec::Mode::Equal, 0, 0, 0.25};
+  EXPECT_EQ(segmentDuration(0.3, 0.5, equal), 0.25);
   try {
-    segmentDurations(lengths, {TimingSpec::Mode::Speed, -1, 0, 0});
+    checkTiming({TimingSpec::Mode::Speed, -1, 0, 0});
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "timing.speed = -1 must be positive [m/s]");
   }
+}
+
+TEST(Knots, TimesAddTheSegmentDurationsFromZero) {
+  const Path line = Path::polyline({{0.4, 0.2}, {0.4, -0.2}});
+  const Scara robot(paperExample().robot.params());
+  const KnotSet k = buildKnots(line, {KnotSpec::Mode::Segments, 5, 2}, {TimingSpec::Mode::Duration, 0, 3.0, 0}, robot);
+  EXPECT_EQ(k.time.front(), 0.0);
+  EXPECT_NEAR(k.time.back(), 3.0, 1e-15);
+  for (int i = 0; i < 5; ++i)
+    EXPECT_NEAR(k.segmentDuration(i), 3.0 * k.segmentLength(i) / 0.4, 1e-15) << i;
+}
+
+TEST(Knots, StreamMakesTheKnotsOneByOneAsBuildKnotsCollectsThem) {
+  const Scenario s = paperExample();
+  const Path path = s.path.build();
+  const Scara robot(s.robot.params());
+  KnotStream stream(path, s.knots, s.timing, robot);
+  const KnotSet all = buildKnots(path, s.knots, s.timing, robot);
+  ASSERT_EQ(stream.segments(), 8);
+  for (int k = 0; k <= 8; ++k) {
+    ASSERT_FALSE(stream.done());
+    const Knot knot = stream.next();
+    EXPECT_EQ(knot.index, k);
+    EXPECT_EQ(knot.time, all.time[k]);
+    EXPECT_EQ(knot.q, all.q[k]);
+  }
+  EXPECT_TRUE(stream.done());
+  EXPECT_THROW(stream.next(), Error);
 }
 
 TEST(Knots, PaperExampleKnotSetTimesPointsAndJoints) {

@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "eval/evaluate_piece.h"
+#include "eval/servo_sampler.h"
 #include "eval/trajectory.h"
 
 namespace trajlab {
@@ -74,7 +75,7 @@ TEST(Trajectory, OutOfRangeIsAnError) {
   EXPECT_EQ(message([&] { tr.at(1.9); }), "time 1.9 s is outside the trajectory [2, 3.5] s");
   EXPECT_EQ(message([&] { tr.at(3.6); }), "time 3.6 s is outside the trajectory [2, 3.5] s");
   EXPECT_EQ(message([&] { tr.leftLimit(2.0); }), "left limit at 2 s is outside (2, 3.5] s");
-  EXPECT_EQ(message([&] { tr.sampleTimes(0); }), "servo_period = 0 s must be positive");
+  EXPECT_EQ(message([&] { servoTimes(2, 3.5, 0); }), "servo_period = 0 s must be positive");
   EXPECT_EQ(message([] { Trajectory bad(std::vector<Piece<double>>{}); }), "a trajectory needs at least one piece");
   auto gap = twoPieces();
   gap[1].t0 = 3.1;
@@ -84,21 +85,32 @@ TEST(Trajectory, OutOfRangeIsAnError) {
 }
 
 TEST(Trajectory, ServoGridEndsAtTheEnd) {
-  const Trajectory tr(twoPieces());
-  const auto times = tr.sampleTimes(0.4);
+  const auto times = servoTimes(2, 3.5, 0.4);
   EXPECT_EQ(times, (std::vector<double>{2, 2.4, 2.8, 2.0 + 3 * 0.4, 3.5}));
   // On the grid: t_n is not repeated.
-  const auto even = tr.sampleTimes(0.5);
-  EXPECT_EQ(even, (std::vector<double>{2, 2.5, 3, 3.5}));
-  const auto fine = tr.sampleTimes(0.001);
+  EXPECT_EQ(servoTimes(2, 3.5, 0.5), (std::vector<double>{2, 2.5, 3, 3.5}));
+  const auto fine = servoTimes(2, 3.5, 0.001);
   EXPECT_EQ(fine.size(), 1501u);
   EXPECT_EQ(fine.back(), 3.5);
-  // Sequential states equal random-access ones.
-  const auto states = tr.statesAt(fine);
-  for (size_t i = 0; i < fine.size(); i += 37) {
-    EXPECT_EQ(states[i].q, tr.at(fine[i]).q);
-    EXPECT_EQ(states[i].ddq, tr.at(fine[i]).ddq);
-  }
+}
+
+TEST(Trajectory, ServoSamplerEvaluatesTheRightPieceAtEveryGridTime) {
+  // Fed piece by piece, the sampler visits servoTimes and picks the piece at() picks.
+  const Trajectory tr(twoPieces());
+  const auto fine = servoTimes(2, 3.5, 0.001);
+  ServoSampler sampler(2, 0.001);
+  size_t k = 0;
+  const auto check = [&](double t, const Piece<double>& piece) {
+    ASSERT_LT(k, fine.size());
+    EXPECT_EQ(t, fine[k]);
+    const PieceValue<double> v = evaluatePiece(piece, t - piece.t0);
+    EXPECT_EQ(v.q[0], tr.at(t).q[0]) << t;
+    EXPECT_EQ(v.ddq[1], tr.at(t).ddq[1]) << t;
+    ++k;
+  };
+  for (const Piece<double>& p : tr.pieces()) sampler.add(p, check);
+  sampler.finish(3.5, check);
+  EXPECT_EQ(k, fine.size());
 }
 
 }  // namespace

@@ -62,27 +62,6 @@ TEST(Stream, EqualsTheBatchCsvOnOtherScenarios) {
   }
 }
 
-// The knot stream makes buildKnots' knots: same arc lengths and times, bit for bit.
-TEST(Stream, KnotStreamEqualsBuildKnots) {
-  Scenario s = paperExample();
-  s.knots.segments = 37;
-  for (TimingSpec::Mode mode :
-       {TimingSpec::Mode::Speed, TimingSpec::Mode::Duration, TimingSpec::Mode::Equal}) {
-    s.timing.mode = mode;
-    const Path path = s.path.build();
-    const KnotSet knots = buildKnots(path, s.knots, s.timing, Scara(s.robot.params()));
-    KnotStream stream(path, s.knots, s.timing);
-    ASSERT_EQ(stream.segments(), knots.segments());
-    EXPECT_EQ(stream.endTime(), knots.time.back());
-    for (int k = 0; k <= knots.segments(); ++k) {
-      const KnotStream::Place place = stream.next();
-      EXPECT_EQ(place.arcLength, knots.arcLength[k]) << k;
-      EXPECT_EQ(place.time, knots.time[k]) << k;
-    }
-  }
-}
-
-// Bad settings give the stored pipeline's messages.
 TEST(Stream, ErrorsAreThoseOfThePipeline) {
   Scenario s = paperExample();
   s.knots.segments = 0;

@@ -1,0 +1,96 @@
+#include "knots/knot_stream.h"
+
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+#include "path/path.h"
+#include "robot/scara.h"
+
+namespace trajlab {
+
+namespace {
+
+void requirePositive(double value, const char* key, const char* unit) {
+  if (!(value > 0) || !std::isfinite(value))
+    throw Error(std::string(key) + " = " + fmt(value) + " must be positive [" + unit + "]");
+}
+
+}  // namespace
+
+void checkTiming(const TimingSpec& timing) {
+  switch (timing.mode) {
+    case TimingSpec::Mode::Speed: return requirePositive(timing.speed, "timing.speed", "m/s");
+    case TimingSpec::Mode::Duration: return requirePositive(timing.duration, "timing.duration", "s");
+    case TimingSpec::Mode::Equal:
+      return requirePositive(timing.segmentTime, "timing.segment_time", "s");
+  }
+}
+
+double segmentDuration(double length, double pathLength, const TimingSpec& timing) {
+  switch (timing.mode) {
+    case TimingSpec::Mode::Speed: return length / timing.speed;
+    case TimingSpec::Mode::Duration: return timing.duration * (length / pathLength);
+    case TimingSpec::Mode::Equal: break;
+  }
+  return timing.segmentTime;
+}
+
+KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(path), spec_(spec) {
+  if (spec.mode == KnotSpec::Mode::Vertices) {
+    // Taught points: the polyline's own vertices.
+    if (path.kind() != Path::Kind::Polyline)
+      throw Error("knots.mode = \"vertices\" needs a polyline path, the path is " +
+                  std::string(path.kind() == Path::Kind::Arc ? "an arc" : "freehand"));
+    n_ = static_cast<int>(path.vertices().size()) - 1;
+    return;
+  }
+  // n segments: d/s, d, …, d, d/s with d = L / (n − 2 + 2/s); n = 1 is the whole path.
+  n_ = spec.segments;
+  if (n_ < 1) throw Error("knots.segments = " + std::to_string(n_) + " must be at least 1");
+  if (!(spec.s >= 1) || !std::isfinite(spec.s))
+    throw Error("knots.s = " + fmt(spec.s) + " must be at least 1");
+  if (n_ > 1) {
+    d_ = path.length() / (n_ - 2 + 2 / spec.s);
+    end_ = d_ / spec.s;
+  }
+}
+
+double KnotPlacement::arcLength(int k) const {
+  if (spec_.mode == KnotSpec::Mode::Vertices) return path_.vertexArcLengths()[k];
+  if (k == 0) return 0;
+  if (k == n_) return path_.length();
+  return end_ + (k - 1) * d_;
+}
+
+KnotStream::KnotStream(const Path& path, const KnotSpec& spec, const TimingSpec& timing,
+                       const Scara& robot)
+    : path_(path), robot_(robot), placement_(path, spec), timing_(timing) {
+  checkTiming(timing);
+}
+
+Knot KnotStream::next() {
+  if (done())
+    throw Error("knot " + std::to_string(k_) + " asked of a path of " +
+                std::to_string(segments()) + " segments");
+  // Place and time: t_k = t_{k−1} + T_{k−1}, from t_0 = 0.
+  Knot knot;
+  knot.index = k_;
+  knot.arcLength = placement_.arcLength(k_);
+  if (k_ > 0)
+    knot.time = previous_.time +
+                segmentDuration(knot.arcLength - previous_.arcLength, path_.length(), timing_);
+  knot.point = path_.pointAt(knot.arcLength);
+
+  // Joint values, θ1 unwrapped from the previous knot.
+  try {
+    knot.q = robot_.inverse(knot.point, k_ > 0 ? previous_.q[0] : 0.0);
+  } catch (const Error& e) {
+    throw Error("knot " + std::to_string(k_) + ": " + e.what());
+  }
+  previous_ = knot;
+  ++k_;
+  return knot;
+}
+
+}  // namespace trajlab

@@ -1,0 +1,62 @@
+#pragma once
+// The knots of a path one at a time, each made only when asked for: arc length, time, point and
+// joint values. The one implementation of knot placement and timing: buildKnots collects it, the
+// streaming planner consumes it knot by knot (memory independent of the knot count).
+
+#include "common/vec2.h"
+#include "knots/knot_spec.h"
+
+namespace trajlab {
+
+class Path;
+class Scara;
+
+struct Knot {
+  int index = 0;        // k
+  double arcLength = 0;  // s_k along the path [m]
+  double time = 0;       // t_k [s], t_0 = 0
+  Vec2 point = Vec2::Zero();  // P_k
+  Joints q = Joints::Zero();  // IK of P_k on the robot's branch, θ1 unwrapped from P_{k−1} [rad]
+};
+
+// Where the knots are: arc length of knot k in closed form (no IK, nothing stored).
+class KnotPlacement {
+ public:
+  // Throws Error naming the key, the value and the rule for bad knot settings. `path` must outlive it.
+  KnotPlacement(const Path& path, const KnotSpec& spec);
+  int segments() const { return n_; }  // n
+  double arcLength(int k) const;       // s_k [m], k = 0 … n
+
+ private:
+  const Path& path_;
+  KnotSpec spec_;
+  int n_ = 0;
+  double d_ = 0, end_ = 0;  // interior and end segment lengths (Segments mode) [m]
+};
+
+class KnotStream {
+ public:
+  // Throws Error naming the key, the value and the rule for bad knot or timing settings. The path
+  // and the robot must outlive the stream.
+  KnotStream(const Path& path, const KnotSpec& spec, const TimingSpec& timing, const Scara& robot);
+
+  int segments() const { return placement_.segments(); }  // n
+  bool done() const { return k_ > segments(); }
+  // Knot k = 0, 1, …, n in turn. Throws Error "knot k: …" when the robot cannot reach it.
+  Knot next();
+
+ private:
+  const Path& path_;
+  const Scara& robot_;
+  KnotPlacement placement_;
+  TimingSpec timing_;
+  int k_ = 0;  // the next knot
+  Knot previous_;
+};
+
+// Duration [s] of a segment of `length` [m] on a path of `pathLength` [m] (timing not checked).
+double segmentDuration(double length, double pathLength, const TimingSpec& timing);
+// Throws Error "timing.speed = -1 must be positive [m/s]" (and likewise) for bad timing.
+void checkTiming(const TimingSpec& timing);
+
+}  // namespace trajlab
