@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <thread>
 
 #include "common/error.h"
@@ -29,8 +30,15 @@ std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
   // outcome is computed by the same code as on one thread, so the results do not depend on it.
   std::vector<MethodOutcome> outcomes(methods.size(), MethodOutcome{Method::Linear, std::nullopt, ""});
   std::atomic<size_t> next{0};
+  std::vector<std::exception_ptr> failures(methods.size());  // anything but an Error, rethrown below
   const auto work = [&] {
-    for (size_t i = next++; i < methods.size(); i = next++) outcomes[i] = outcomeOf(prepared, methods[i]);
+    for (size_t i = next++; i < methods.size(); i = next++) {
+      try {
+        outcomes[i] = outcomeOf(prepared, methods[i]);
+      } catch (...) {
+        failures[i] = std::current_exception();
+      }
+    }
   };
   const size_t workers =
       std::min<size_t>(methods.size(), std::max(1u, std::thread::hardware_concurrency()));
@@ -38,6 +46,8 @@ std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
   for (size_t w = 1; w < workers; ++w) helpers.emplace_back(work);
   work();
   for (std::thread& t : helpers) t.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   return outcomes;
 }
 
