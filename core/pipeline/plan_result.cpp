@@ -53,6 +53,14 @@ void checkServoPeriod(double servoPeriod) {
     throw Error("servo_period = " + fmt(servoPeriod) + " must be positive [s]");
 }
 
+void checkStoredSamples(double duration, double servoPeriod) {
+  const double samples = std::floor(duration / servoPeriod) + 2;
+  if (samples > kMaxStoredSamples)
+    throw Error("servo_period = " + fmt(servoPeriod) + " s over a " + fmt(duration) + " s path gives " +
+                fmt(samples) + " samples per method, more than the " + fmt(kMaxStoredSamples) +
+                " TrajLab stores (raise the servo period, or stream: trajlab-cli plan --stream)");
+}
+
 void checkPathReachable(const Path& path, const Scara& robot) {
   for (int k = 0; k <= kReachChecks; ++k) {
     const double s = path.length() * k / kReachChecks;
@@ -77,6 +85,7 @@ PreparedScenario prepare(const Scenario& scenario) {
   Path path = scenario.path.build();
   checkPathReachable(path, robot);
   KnotSet knots = buildKnots(path, scenario.knots, scenario.timing, robot);
+  checkStoredSamples(knots.duration(), scenario.servoPeriod);
 
   std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
   Reference reference = buildReference(knots, path, robot, scenario.servoPeriod);

@@ -48,10 +48,15 @@ struct PreparedScenario {
 // The planner's input from a knot set: knot times and joint values.
 std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
 
-// The checks prepare() makes before any knot is built, in this order: a positive, finite servo
-// period [s]; a path the robot reaches everywhere (checked at 513 points, so that a chord through
-// the base is refused). Each throws Error naming the value and the rule.
+// The checks prepare() makes, in this order: a positive, finite servo period [s]; a path the robot
+// reaches everywhere (checked at 513 points, so that a chord through the base is refused); then,
+// once the knots are built, no more samples than it stores. Each throws Error naming the value and
+// the rule.
 void checkServoPeriod(double servoPeriod);
+// The stored pipeline keeps every sample of every method: at most kMaxStoredSamples per method
+// (about 90 MB each); streaming has no such limit. Throws Error naming the servo period and the count.
+constexpr double kMaxStoredSamples = 1e6;
+void checkStoredSamples(double duration, double servoPeriod);
 void checkPathReachable(const Path& path, const Scara& robot);
 
 // Builds robot, path and knots; throws Error (the first problem) when the scenario is bad.

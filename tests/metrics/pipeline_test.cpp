@@ -53,5 +53,19 @@ TEST(Pipeline, PathLeavingTheWorkspaceBetweenKnotsIsRefused) {
   }
 }
 
+TEST(Pipeline, TooManySamplesToStoreAreRefusedBeforeAnyIsMade) {
+  Scenario s = paperExample();
+  s.servoPeriod = 1e-6;  // 3.17 s at 1 µs: 3.2 million samples per method
+  try {
+    prepare(s);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "servo_period = 1e-06 s over a 3.17127 s path gives 3.17127e+06 samples per method, "
+                 "more than the 1e+06 TrajLab stores (raise the servo period, or stream: "
+                 "trajlab-cli plan --stream)");
+  }
+}
+
 }  // namespace
 }  // namespace trajlab
