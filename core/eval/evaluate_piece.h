@@ -22,20 +22,23 @@ template <class T, int Derivatives = 3>
 PieceValue<T> evaluatePiece(const Piece<T>& piece, T tau) {
   static_assert(Derivatives >= 0 && Derivatives <= 3, "derivatives 0 … 3");
   PieceValue<T> value;
-  for (int j = 0; j < kJoints; ++j) {
-    const auto& c = piece.c[j];
-    // p_k are the Taylor coefficients f^(k)(τ)/k! being accumulated.
-    T p0 = c[piece.degree], p1 = T(0), p2 = T(0), p3 = T(0);
-    for (int k = piece.degree - 1; k >= 0; --k) {
-      if constexpr (Derivatives >= 3) p3 = p3 * tau + p2;
-      if constexpr (Derivatives >= 2) p2 = p2 * tau + p1;
-      if constexpr (Derivatives >= 1) p1 = p1 * tau + p0;
-      p0 = p0 * tau + c[k];
+  // p_k[j] are the Taylor coefficients f_j^(k)(τ)/k! being accumulated; the joints' chains are
+  // independent, so they advance side by side (the processor overlaps them).
+  std::array<T, kJoints> p0, p1{}, p2{}, p3{};
+  for (int j = 0; j < kJoints; ++j) p0[j] = piece.c[j][piece.degree];
+  for (int k = piece.degree - 1; k >= 0; --k) {
+    for (int j = 0; j < kJoints; ++j) {
+      if constexpr (Derivatives >= 3) p3[j] = p3[j] * tau + p2[j];
+      if constexpr (Derivatives >= 2) p2[j] = p2[j] * tau + p1[j];
+      if constexpr (Derivatives >= 1) p1[j] = p1[j] * tau + p0[j];
+      p0[j] = p0[j] * tau + piece.c[j][k];
     }
-    value.q[j] = p0;
-    if constexpr (Derivatives >= 1) value.dq[j] = p1;
-    if constexpr (Derivatives >= 2) value.ddq[j] = T(2) * p2;
-    if constexpr (Derivatives >= 3) value.dddq[j] = T(6) * p3;
+  }
+  for (int j = 0; j < kJoints; ++j) {
+    value.q[j] = p0[j];
+    if constexpr (Derivatives >= 1) value.dq[j] = p1[j];
+    if constexpr (Derivatives >= 2) value.ddq[j] = T(2) * p2[j];
+    if constexpr (Derivatives >= 3) value.dddq[j] = T(6) * p3[j];
   }
   return value;
 }
