@@ -101,7 +101,11 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The project (a child) still signals while QWidget destroys the children, when this window's
+  // own part is already gone (its undo stack reports "clean" as it dies): stop listening first.
+  disconnect(project_, nullptr, this, nullptr);
+}
 
 void MainWindow::setDialogs(std::unique_ptr<Dialogs> dialogs) { dialogs_ = std::move(dialogs); }
 
