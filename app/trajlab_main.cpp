@@ -12,7 +12,8 @@
 #include "timeline.h"
 
 int main(int argc, char** argv) {
-  QApplication::setHighDpiScaleFactorRoundingPolicy(Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
+  QApplication::setHighDpiScaleFactorRoundingPolicy(
+      Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
   QApplication app(argc, argv);
   QApplication::setOrganizationName("TrajLab");
   QApplication::setApplicationName("TrajLab");
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("TrajLab: on-line trajectory planners for a 2-axis SCARA");
   parser.addHelpOption();
   parser.addVersionOption();
-  const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.", "OUT.png");
+  const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.",
+                                      "OUT.png");
   const QCommandLineOption time("time", "Put the time cursor at SECONDS.", "SECONDS");
   parser.addOption(screenshot);
   parser.addOption(time);
@@ -37,7 +39,8 @@ int main(int argc, char** argv) {
   if (!files.isEmpty() && !window.openFile(files.first()) && shooting) return 1;
 
   if (shooting) {
-    // Let the layout settle, place the time cursor (--time, else the file's, else mid-motion), grab.
+    // Let the layout settle, place the time cursor (--time, else the file's, else mid-motion),
+    // grab.
     window.planning()->waitForIdle();
     QApplication::processEvents();
     const auto plans = window.planning()->current();
@@ -48,7 +51,8 @@ int main(int argc, char** argv) {
     QTimer::singleShot(200, &app, [&] {
       const QImage image = window.grab().toImage();
       const bool ok = !image.isNull() && image.save(parser.value(screenshot));
-      if (!ok) std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(parser.value(screenshot)));
+      if (!ok)
+        std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(parser.value(screenshot)));
       app.exit(ok ? 0 : 1);
     });
     return app.exec();

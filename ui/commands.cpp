@@ -14,11 +14,17 @@ ScenarioEditCommand::ScenarioEditCommand(Project* project, const QString& text, 
   lastEdit_.start();
 }
 
-void ScenarioEditCommand::undo() { project_->apply(before_); }
-void ScenarioEditCommand::redo() { project_->apply(after_); }
+void ScenarioEditCommand::undo() {
+  project_->apply(before_);
+}
+void ScenarioEditCommand::redo() {
+  project_->apply(after_);
+}
 
 // All mergeable edits share one id; mergeWith tells them apart by key and time.
-int ScenarioEditCommand::id() const { return mergeKey_.isEmpty() ? -1 : 1; }
+int ScenarioEditCommand::id() const {
+  return mergeKey_.isEmpty() ? -1 : 1;
+}
 
 bool ScenarioEditCommand::mergeWith(const QUndoCommand* other) {
   const auto* next = static_cast<const ScenarioEditCommand*>(other);

@@ -1,6 +1,7 @@
 #pragma once
 // The one undoable edit: the scenario before and after. Scenarios are small values, so a full copy
-// keeps every edit (drawing, dragging, any parameter) exact to undo without per-field command types.
+// keeps every edit (drawing, dragging, any parameter) exact to undo without per-field command
+// types.
 
 #include <QElapsedTimer>
 #include <QUndoCommand>

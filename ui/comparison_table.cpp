@@ -18,7 +18,21 @@ namespace {
 
 constexpr double kCm = 100.0;
 
-enum Column { Show, Name, ErrMax, ErrMean, CartMax, CartMean, VelMax, AccMax, AccMean, Impulses, Smooth, About, ColumnCount };
+enum Column {
+  Show,
+  Name,
+  ErrMax,
+  ErrMean,
+  CartMax,
+  CartMean,
+  VelMax,
+  AccMax,
+  AccMean,
+  Impulses,
+  Smooth,
+  About,
+  ColumnCount
+};
 
 QTableWidgetItem* number(double v, int decimals) {
   auto* item = new QTableWidgetItem(QString::number(v, 'f', decimals));
@@ -29,25 +43,32 @@ QTableWidgetItem* number(double v, int decimals) {
 }  // namespace
 
 ComparisonTable::ComparisonTable(QWidget* parent)
-    : QWidget(parent), joint_(new QComboBox(this)), definition_(new QComboBox(this)), table_(new QTableWidget(this)) {
+    : QWidget(parent),
+      joint_(new QComboBox(this)),
+      definition_(new QComboBox(this)),
+      table_(new QTableWidget(this)) {
   joint_->addItems({tr("joint θ1"), tr("joint θ2 (the paper's)")});
   joint_->setCurrentIndex(1);
   joint_->setToolTip(tr("Which joint's errors, velocities and accelerations the table shows"));
-  definition_->addItems({tr("time-synchronous error (the paper's)"), tr("geometric error (distance to the path)")});
-  definition_->setToolTip(tr("Time-synchronous: against the desired point moving along the path through the "
-                             "knot times.\nGeometric: against the nearest point of the path."));
+  definition_->addItems(
+      {tr("time-synchronous error (the paper's)"), tr("geometric error (distance to the path)")});
+  definition_->setToolTip(
+      tr("Time-synchronous: against the desired point moving along the path through the "
+         "knot times.\nGeometric: against the nearest point of the path."));
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Table 2 for"), this));
   controls->addWidget(joint_);
   controls->addWidget(definition_);
   controls->addStretch(1);
-  controls->addWidget(new QLabel(tr("✓ = overlay on canvas and plots · double-click = make current"), this));
+  controls->addWidget(
+      new QLabel(tr("✓ = overlay on canvas and plots · double-click = make current"), this));
 
   table_->setColumnCount(ColumnCount);
-  table_->setHorizontalHeaderLabels({tr("show"), tr("method"), tr("path err\nmax [°]"), tr("path err\nmean [°]"),
-                                     tr("Cartesian\nmax [cm]"), tr("Cartesian\nmean [cm]"), tr("max |θ̇|\n[°/s]"),
-                                     tr("max |θ̈|\n[°/s²]"), tr("mean |θ̈| incl. δ\n[°/s²]"), tr("impulses\nδ"),
-                                     tr("weakest\nknot"), tr("about the method")});
+  table_->setHorizontalHeaderLabels(
+      {tr("show"), tr("method"), tr("path err\nmax [°]"), tr("path err\nmean [°]"),
+       tr("Cartesian\nmax [cm]"), tr("Cartesian\nmean [cm]"), tr("max |θ̇|\n[°/s]"),
+       tr("max |θ̈|\n[°/s²]"), tr("mean |θ̈| incl. δ\n[°/s²]"), tr("impulses\nδ"),
+       tr("weakest\nknot"), tr("about the method")});
   table_->verticalHeader()->hide();
   table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -115,8 +136,9 @@ void ComparisonTable::refill() {
     f.setBold(o.method == current_);
     nameItem->setFont(f);
     table_->setItem(row, Name, nameItem);
-    auto* about = new QTableWidgetItem(methodSummary(o.method) +
-                                       (methodInfo(o.method).inPaper ? QString() : tr(" (beyond the paper)")));
+    auto* about = new QTableWidgetItem(methodSummary(o.method) + (methodInfo(o.method).inPaper
+                                                                      ? QString()
+                                                                      : tr(" (beyond the paper)")));
     about->setForeground(QColor(90, 90, 100));
     table_->setItem(row, About, about);
     if (!o.result) {

@@ -87,7 +87,8 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   });
   connect(plots_, &PlotPanel::timeRequested, timeline_, &Timeline::setTime);
   connect(canvas_, &WorkspaceCanvas::cursorMoved, cursorLabel_, &QLabel::setText);
-  connect(canvas_, &WorkspaceCanvas::message, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  connect(canvas_, &WorkspaceCanvas::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
 
   resize(1440, 900);
   if (options_.useSettings) {
@@ -107,12 +108,15 @@ MainWindow::~MainWindow() {
   disconnect(project_, nullptr, this, nullptr);
 }
 
-void MainWindow::setDialogs(std::unique_ptr<Dialogs> dialogs) { dialogs_ = std::move(dialogs); }
+void MainWindow::setDialogs(std::unique_ptr<Dialogs> dialogs) {
+  dialogs_ = std::move(dialogs);
+}
 
 // --- Layout ---
 
 void MainWindow::buildDocks() {
-  auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+  auto dock = [this](const QString& title, const QString& name, QWidget* content,
+                     Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
     d->setWidget(content);
@@ -126,7 +130,8 @@ void MainWindow::buildDocks() {
   scroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
   dock(tr("Parameters"), "parameters", scroll, Qt::LeftDockWidgetArea);
   QDockWidget* plots = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
-  QDockWidget* table = dock(tr("Table 2: methods compared"), "comparison", comparison_, Qt::BottomDockWidgetArea);
+  QDockWidget* table =
+      dock(tr("Table 2: methods compared"), "comparison", comparison_, Qt::BottomDockWidgetArea);
   resizeDocks({plots}, {600}, Qt::Horizontal);
   resizeDocks({table}, {230}, Qt::Vertical);
 
@@ -147,20 +152,26 @@ void MainWindow::buildActions() {
 
   // File.
   QMenu* file = menuBar()->addMenu(tr("&File"));
-  action(file, tr("&New"), QKeySequence::New, &MainWindow::newProject)->setIcon(icon(QStyle::SP_FileIcon));
-  action(file, tr("&Open…"), QKeySequence::Open, &MainWindow::openDialog)->setIcon(icon(QStyle::SP_DialogOpenButton));
+  action(file, tr("&New"), QKeySequence::New, &MainWindow::newProject)
+      ->setIcon(icon(QStyle::SP_FileIcon));
+  action(file, tr("&Open…"), QKeySequence::Open, &MainWindow::openDialog)
+      ->setIcon(icon(QStyle::SP_DialogOpenButton));
   file->addMenu(buildRecentMenu());
   QMenu* examples = file->addMenu(tr("Open &example"));
-  for (const QFileInfo& f : QDir(TRAJLAB_RESOURCE_DIR "/scenarios").entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+  for (const QFileInfo& f :
+       QDir(TRAJLAB_RESOURCE_DIR "/scenarios").entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
     const QString path = f.absoluteFilePath();
     examples->addAction(f.completeBaseName(), this, [this, path] { openFile(path); });
   }
-  action(file, tr("&Save"), QKeySequence::Save, &MainWindow::save)->setIcon(icon(QStyle::SP_DialogSaveButton));
+  action(file, tr("&Save"), QKeySequence::Save, &MainWindow::save)
+      ->setIcon(icon(QStyle::SP_DialogSaveButton));
   action(file, tr("Save &as…"), QKeySequence::SaveAs, &MainWindow::saveAs);
   file->addSeparator();
-  action(file, tr("Export &trajectory (CSV/JSON)…"), QKeySequence(tr("Ctrl+E")), &MainWindow::exportTrajectory);
+  action(file, tr("Export &trajectory (CSV/JSON)…"), QKeySequence(tr("Ctrl+E")),
+         &MainWindow::exportTrajectory);
   action(file, tr("Export &comparison table…"), QKeySequence(), &MainWindow::exportComparison);
-  action(file, tr("Export &plots (PNG/PDF/SVG)…"), QKeySequence(tr("Ctrl+Shift+E")), &MainWindow::exportPlots);
+  action(file, tr("Export &plots (PNG/PDF/SVG)…"), QKeySequence(tr("Ctrl+Shift+E")),
+         &MainWindow::exportPlots);
   action(file, tr("Export ca&nvas (PNG/PDF/SVG)…"), QKeySequence(), &MainWindow::exportCanvas);
   file->addSeparator();
   action(file, tr("&Quit"), QKeySequence::Quit, &QWidget::close);
@@ -192,12 +203,16 @@ void MainWindow::buildActions() {
     QString text, key, tip;
   };
   const ToolEntry entries[] = {
-      {WorkspaceCanvas::Tool::Select, ToolIcon::Select, tr("&Select"), "V", tr("Select and drag knots or vertices (V)")},
-      {WorkspaceCanvas::Tool::Line, ToolIcon::Line, tr("&Line"), "L", tr("Draw a line: drag, or click twice (L)")},
-      {WorkspaceCanvas::Tool::Polyline, ToolIcon::Polyline, tr("&Polyline"),
-       "P", tr("Draw a polyline: click the points, double-click or Enter to end (P)")},
-      {WorkspaceCanvas::Tool::Arc, ToolIcon::Arc, tr("&Arc"), "A", tr("Draw an arc: click the centre, the start, then the end (A)")},
-      {WorkspaceCanvas::Tool::Freehand, ToolIcon::Freehand, tr("&Freehand"), "D", tr("Draw freehand: drag (D)")},
+      {WorkspaceCanvas::Tool::Select, ToolIcon::Select, tr("&Select"), "V",
+       tr("Select and drag knots or vertices (V)")},
+      {WorkspaceCanvas::Tool::Line, ToolIcon::Line, tr("&Line"), "L",
+       tr("Draw a line: drag, or click twice (L)")},
+      {WorkspaceCanvas::Tool::Polyline, ToolIcon::Polyline, tr("&Polyline"), "P",
+       tr("Draw a polyline: click the points, double-click or Enter to end (P)")},
+      {WorkspaceCanvas::Tool::Arc, ToolIcon::Arc, tr("&Arc"), "A",
+       tr("Draw an arc: click the centre, the start, then the end (A)")},
+      {WorkspaceCanvas::Tool::Freehand, ToolIcon::Freehand, tr("&Freehand"), "D",
+       tr("Draw freehand: drag (D)")},
   };
   QToolBar* bar = addToolBar(tr("Tools"));
   bar->setObjectName("tools");
@@ -221,11 +236,13 @@ void MainWindow::buildActions() {
 
   // View.
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  QAction* fit = action(view, tr("&Fit path"), QKeySequence(tr("F")), [this] { canvas_->fitToView(); });
+  QAction* fit =
+      action(view, tr("&Fit path"), QKeySequence(tr("F")), [this] { canvas_->fitToView(); });
   fit->setIcon(toolIcon(ToolIcon::Fit));
   fit->setToolTip(tr("Fit the path and the arm into the canvas (F)"));
   bar->addAction(fit);
-  action(view, tr("Fit the whole &workspace"), QKeySequence(tr("Shift+F")), [this] { canvas_->fitToWorkspace(); });
+  action(view, tr("Fit the whole &workspace"), QKeySequence(tr("Shift+F")),
+         [this] { canvas_->fitToWorkspace(); });
   action(view, tr("Zoom &in"), QKeySequence::ZoomIn, [this] { canvas_->zoomBy(1.25); });
   action(view, tr("Zoom &out"), QKeySequence::ZoomOut, [this] { canvas_->zoomBy(0.8); });
   action(view, tr("&Reset plot view"), QKeySequence(tr("R")), [this] { plots_->resetView(); });
@@ -236,8 +253,9 @@ void MainWindow::buildActions() {
   errorGain_->setRange(1, 100);
   errorGain_->setValue(static_cast<int>(canvas_->errorGain()));
   errorGain_->setPrefix(tr("path error ×"));
-  errorGain_->setToolTip(tr("Magnification of the tool's deviation from the desired point on the canvas "
-                            "(×1 … ×100), so that sub-millimetre errors become visible"));
+  errorGain_->setToolTip(
+      tr("Magnification of the tool's deviation from the desired point on the canvas "
+         "(×1 … ×100), so that sub-millimetre errors become visible"));
   connect(errorGain_, &QSpinBox::valueChanged, canvas_, &WorkspaceCanvas::setErrorGain);
   bar->addSeparator();
   bar->addWidget(errorGain_);
@@ -263,20 +281,25 @@ void MainWindow::buildActions() {
 
   // Playback.
   QMenu* play = menuBar()->addMenu(tr("P&layback"));
-  action(play, tr("&Play / pause"), QKeySequence(Qt::Key_Space), [this] { timeline_->togglePlaying(); });
-  action(play, tr("P&revious knot"), QKeySequence(Qt::Key_PageUp), [this] { timeline_->stepKnot(-1); });
-  action(play, tr("&Next knot"), QKeySequence(Qt::Key_PageDown), [this] { timeline_->stepKnot(+1); });
+  action(play, tr("&Play / pause"), QKeySequence(Qt::Key_Space),
+         [this] { timeline_->togglePlaying(); });
+  action(play, tr("P&revious knot"), QKeySequence(Qt::Key_PageUp),
+         [this] { timeline_->stepKnot(-1); });
+  action(play, tr("&Next knot"), QKeySequence(Qt::Key_PageDown),
+         [this] { timeline_->stepKnot(+1); });
   action(play, tr("&Start"), QKeySequence(Qt::Key_Home), [this] { timeline_->setTime(-1e300); });
   action(play, tr("&End"), QKeySequence(Qt::Key_End), [this] { timeline_->setTime(1e300); });
 
   // Help.
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   action(help, tr("&About TrajLab"), QKeySequence(), [this] {
-    QMessageBox::about(this, tr("About TrajLab"),
-                       tr("<b>TrajLab %1</b><p>On-line trajectory planners of Cho, Suh, Lim, Yang and Im (1989) on "
-                          "a 2-axis SCARA: draw a path, tune the knots, s, block size and blend time, and see the "
-                          "joint motion and the path error at once.</p>")
-                           .arg(QApplication::applicationVersion()));
+    QMessageBox::about(
+        this, tr("About TrajLab"),
+        tr("<b>TrajLab %1</b><p>On-line trajectory planners of Cho, Suh, Lim, Yang and Im (1989) "
+           "on "
+           "a 2-axis SCARA: draw a path, tune the knots, s, block size and blend time, and see the "
+           "joint motion and the path error at once.</p>")
+            .arg(QApplication::applicationVersion()));
   });
 }
 
@@ -285,7 +308,8 @@ QMenu* MainWindow::buildRecentMenu() {
   connect(menu, &QMenu::aboutToShow, this, [this, menu] {
     menu->clear();
     const QStringList files = QSettings().value("recentFiles").toStringList();
-    for (const QString& f : files) menu->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); })->setToolTip(f);
+    for (const QString& f : files)
+      menu->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); })->setToolTip(f);
     if (files.isEmpty()) menu->addAction(tr("(none)"))->setEnabled(false);
   });
   return menu;
@@ -318,7 +342,8 @@ void MainWindow::showPlans() {
   canvas_->setTime(timeline_->time());
   for (QAction* a : methodActions_->actions())
     a->setChecked(a->data().toInt() == static_cast<int>(project_->scenario().planner.method));
-  planLabel_->setText(tr("planned %1 methods in %2 ms").arg(plans->table.size()).arg(plans->elapsedMs, 0, 'f', 1));
+  planLabel_->setText(
+      tr("planned %1 methods in %2 ms").arg(plans->table.size()).arg(plans->elapsedMs, 0, 'f', 1));
 }
 
 void MainWindow::updateTitle() {
@@ -357,9 +382,12 @@ void MainWindow::showError(const QString& title, const QString& text) {
 bool MainWindow::maybeSave() {
   if (!project_->isDirty()) return true;
   switch (dialogs_->askSaveChanges(this, project_->displayName())) {
-    case Dialogs::SaveChoice::Save: return save();
-    case Dialogs::SaveChoice::Discard: return true;
-    case Dialogs::SaveChoice::Cancel: break;
+    case Dialogs::SaveChoice::Save:
+      return save();
+    case Dialogs::SaveChoice::Discard:
+      return true;
+    case Dialogs::SaveChoice::Cancel:
+      break;
   }
   return false;
 }
@@ -371,7 +399,8 @@ void MainWindow::newProject() {
 }
 
 void MainWindow::openDialog() {
-  const QString file = dialogs_->openFileName(this, tr("Open scenario"), lastDir(), tr(kProjectFilter));
+  const QString file =
+      dialogs_->openFileName(this, tr("Open scenario"), lastDir(), tr(kProjectFilter));
   if (!file.isEmpty()) openFile(file);
 }
 
@@ -380,7 +409,8 @@ bool MainWindow::openFile(const QString& file) {
   try {
     project_->load(file);
   } catch (const std::exception& e) {  // ScenarioError lists every problem, one a line
-    showError(tr("Cannot open %1").arg(QFileInfo(file).fileName()), QString::fromStdString(e.what()));
+    showError(tr("Cannot open %1").arg(QFileInfo(file).fileName()),
+              QString::fromStdString(e.what()));
     return false;
   }
   applyViewState(viewStateFromJson(project_->scenario().viewJson));
@@ -390,11 +420,16 @@ bool MainWindow::openFile(const QString& file) {
   return true;
 }
 
-bool MainWindow::save() { return project_->fileName().isEmpty() ? saveAs() : saveTo(project_->fileName()); }
+bool MainWindow::save() {
+  return project_->fileName().isEmpty() ? saveAs() : saveTo(project_->fileName());
+}
 
 bool MainWindow::saveAs() {
-  const QString suggestion = project_->fileName().isEmpty() ? QDir(lastDir()).filePath("scenario.json") : project_->fileName();
-  const QString file = dialogs_->saveFileName(this, tr("Save scenario"), suggestion, tr(kProjectFilter));
+  const QString suggestion = project_->fileName().isEmpty()
+                                 ? QDir(lastDir()).filePath("scenario.json")
+                                 : project_->fileName();
+  const QString file =
+      dialogs_->saveFileName(this, tr("Save scenario"), suggestion, tr(kProjectFilter));
   return !file.isEmpty() && saveTo(file);
 }
 
@@ -402,7 +437,8 @@ bool MainWindow::saveTo(const QString& file) {
   try {
     project_->save(file, viewStateToJson(viewState()));
   } catch (const std::exception& e) {
-    showError(tr("Cannot save %1").arg(QFileInfo(file).fileName()), QString::fromStdString(e.what()));
+    showError(tr("Cannot save %1").arg(QFileInfo(file).fileName()),
+              QString::fromStdString(e.what()));
     return false;
   }
   addRecentFile(project_->fileName());
@@ -416,9 +452,11 @@ bool MainWindow::saveTo(const QString& file) {
 void MainWindow::exportTrajectory() {
   const auto plans = planning_->current();
   if (!plans || !planning_->error().isEmpty())
-    return showError(tr("Nothing to export"), tr("The current scenario is not planned: %1").arg(planning_->error()));
-  const QString file = dialogs_->saveFileName(this, tr("Export trajectory"), QDir(lastDir()).filePath("trajectory.csv"),
-                                              tr("CSV samples (*.csv);;JSON pieces and samples (*.json)"));
+    return showError(tr("Nothing to export"),
+                     tr("The current scenario is not planned: %1").arg(planning_->error()));
+  const QString file = dialogs_->saveFileName(
+      this, tr("Export trajectory"), QDir(lastDir()).filePath("trajectory.csv"),
+      tr("CSV samples (*.csv);;JSON pieces and samples (*.json)"));
   if (file.isEmpty()) return;
   try {
     saveTrajectory(file.toStdString(), plans->prepared, plans->main);
@@ -432,8 +470,10 @@ void MainWindow::exportTrajectory() {
 void MainWindow::exportComparison() {
   const auto plans = planning_->current();
   if (!plans || !planning_->error().isEmpty())
-    return showError(tr("Nothing to export"), tr("The current scenario is not planned: %1").arg(planning_->error()));
-  const QString file = dialogs_->saveFileName(this, tr("Export comparison"), QDir(lastDir()).filePath("comparison.csv"),
+    return showError(tr("Nothing to export"),
+                     tr("The current scenario is not planned: %1").arg(planning_->error()));
+  const QString file = dialogs_->saveFileName(this, tr("Export comparison"),
+                                              QDir(lastDir()).filePath("comparison.csv"),
                                               tr("CSV table (*.csv);;JSON (*.json)"));
   if (file.isEmpty()) return;
   try {
@@ -446,7 +486,8 @@ void MainWindow::exportComparison() {
 }
 
 void MainWindow::exportPlots() {
-  const QString file = dialogs_->saveFileName(this, tr("Export plots"), QDir(lastDir()).filePath("plots.png"), tr(kImageFilter));
+  const QString file = dialogs_->saveFileName(
+      this, tr("Export plots"), QDir(lastDir()).filePath("plots.png"), tr(kImageFilter));
   if (file.isEmpty()) return;
   try {
     plots_->exportTo(file);
@@ -458,7 +499,8 @@ void MainWindow::exportPlots() {
 }
 
 void MainWindow::exportCanvas() {
-  const QString file = dialogs_->saveFileName(this, tr("Export canvas"), QDir(lastDir()).filePath("workspace.png"), tr(kImageFilter));
+  const QString file = dialogs_->saveFileName(
+      this, tr("Export canvas"), QDir(lastDir()).filePath("workspace.png"), tr(kImageFilter));
   if (file.isEmpty()) return;
   try {
     exportImage(file, canvas_->size(), [this](QPaintDevice& device, bool) {
@@ -485,7 +527,8 @@ void MainWindow::addRecentFile(const QString& file) {
 }
 
 QString MainWindow::lastDir() const {
-  return options_.useSettings ? QSettings().value("lastDir", QDir::homePath()).toString() : QDir::homePath();
+  return options_.useSettings ? QSettings().value("lastDir", QDir::homePath()).toString()
+                              : QDir::homePath();
 }
 
 void MainWindow::rememberDir(const QString& file) {

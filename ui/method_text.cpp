@@ -3,11 +3,19 @@
 namespace trajlab {
 
 namespace {
-QString text(std::string_view s) { return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size())); }
+QString text(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
 }  // namespace
 
-QString methodName(Method method) { return text(methodInfo(method).name); }
-QString methodId(Method method) { return text(methodInfo(method).id); }
-QString methodSummary(Method method) { return text(methodInfo(method).summary); }
+QString methodName(Method method) {
+  return text(methodInfo(method).name);
+}
+QString methodId(Method method) {
+  return text(methodInfo(method).id);
+}
+QString methodSummary(Method method) {
+  return text(methodInfo(method).summary);
+}
 
 }  // namespace trajlab

@@ -10,7 +10,8 @@
 
 namespace trajlab {
 
-NumberField::NumberField(double min, double max, int decimals, const QString& suffix, QWidget* parent)
+NumberField::NumberField(double min, double max, int decimals, const QString& suffix,
+                         QWidget* parent)
     : QWidget(parent),
       spin_(new QDoubleSpinBox(this)),
       slider_(new QSlider(Qt::Horizontal, this)),
@@ -62,7 +63,9 @@ int NumberField::sliderPosition(double value) const {
   return static_cast<int>(std::lround((value - spin_->minimum()) / span * slider_->maximum()));
 }
 
-double NumberField::value() const { return spin_->value(); }
+double NumberField::value() const {
+  return spin_->value();
+}
 
 void NumberField::setValue(double value) {
   const QSignalBlocker blockSpin(spin_);
@@ -76,6 +79,8 @@ void NumberField::setMessage(const QString& text) {
   message_->setVisible(!text.isEmpty());
 }
 
-QString NumberField::message() const { return message_->text(); }
+QString NumberField::message() const {
+  return message_->text();
+}
 
 }  // namespace trajlab

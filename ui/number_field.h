@@ -13,10 +13,11 @@ namespace trajlab {
 class NumberField : public QWidget {
   Q_OBJECT
  public:
-  NumberField(double min, double max, int decimals, const QString& suffix, QWidget* parent = nullptr);
+  NumberField(double min, double max, int decimals, const QString& suffix,
+              QWidget* parent = nullptr);
 
   double value() const;
-  void setValue(double value);  // programmatic: emits nothing
+  void setValue(double value);           // programmatic: emits nothing
   void setMessage(const QString& text);  // "" hides it
   QString message() const;
   QDoubleSpinBox* spinBox() const { return spin_; }

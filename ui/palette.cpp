@@ -15,6 +15,8 @@ QColor methodColor(Method method) {
   return colors[static_cast<size_t>(method) % colors.size()];
 }
 
-QColor jointColor(int joint) { return joint == 0 ? QColor(0x1f, 0x77, 0xb4) : QColor(0xd9, 0x5f, 0x02); }
+QColor jointColor(int joint) {
+  return joint == 0 ? QColor(0x1f, 0x77, 0xb4) : QColor(0xd9, 0x5f, 0x02);
+}
 
 }  // namespace trajlab

@@ -26,7 +26,9 @@ constexpr double kMs = 1000.0;
 bool usesBlendRatio(Method m) {
   return m == Method::Lspb || m == Method::LspbCubic || m == Method::LspbOverlapped;
 }
-bool usesAlpha(Method m) { return m == Method::LspbCubic || m == Method::LspbOverlapped; }
+bool usesAlpha(Method m) {
+  return m == Method::LspbCubic || m == Method::LspbOverlapped;
+}
 
 QLabel* messageLabel(QWidget* parent) {
   auto* label = new QLabel(parent);
@@ -38,9 +40,12 @@ QLabel* messageLabel(QWidget* parent) {
 
 QString pathKindName(PathSpec::Type type) {
   switch (type) {
-    case PathSpec::Type::Arc: return QObject::tr("Arc");
-    case PathSpec::Type::Freehand: return QObject::tr("Freehand");
-    case PathSpec::Type::Polyline: break;
+    case PathSpec::Type::Arc:
+      return QObject::tr("Arc");
+    case PathSpec::Type::Freehand:
+      return QObject::tr("Freehand");
+    case PathSpec::Type::Polyline:
+      break;
   }
   return QObject::tr("Polyline");
 }
@@ -49,7 +54,8 @@ QString pathKindName(PathSpec::Type type) {
 
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent), problem_(messageLabel(this)) {
   problem_->setStyleSheet(
-      "color: #b00020; background: #fdecee; border: 1px solid #e8a0a8; border-radius: 3px; padding: 4px;");
+      "color: #b00020; background: #fdecee; border: 1px solid #e8a0a8; border-radius: 3px; "
+      "padding: 4px;");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
   layout->addWidget(problem_);
@@ -68,7 +74,8 @@ QWidget* ParameterPanel::buildPlannerGroup() {
   auto* box = new QGroupBox(tr("Planner"), this);
   auto* form = new QFormLayout(box);
   method_ = new QComboBox(box);
-  method_->setToolTip(tr("Planning method, in the paper's notation (Ctrl+1 … Ctrl+9 pick the first nine)"));
+  method_->setToolTip(
+      tr("Planning method, in the paper's notation (Ctrl+1 … Ctrl+9 pick the first nine)"));
   // The paper's methods first, then the extensions under a separator.
   bool extensions = false;
   for (const MethodInfo& info : allMethods()) {
@@ -76,8 +83,7 @@ QWidget* ParameterPanel::buildPlannerGroup() {
       method_->insertSeparator(method_->count());
       extensions = true;
     }
-    method_->addItem(methodName(info.method),
-                     static_cast<int>(info.method));
+    method_->addItem(methodName(info.method), static_cast<int>(info.method));
     method_->setItemData(method_->count() - 1,
                          tr("%1 — %2\nneeds at least %3 knot segment(s)%4")
                              .arg(methodId(info.method), methodSummary(info.method))
@@ -96,14 +102,17 @@ QWidget* ParameterPanel::buildPlannerGroup() {
   });
 
   block_ = new NumberField(1, 32, 0, QString(), box);
-  block_->setToolTip(tr("Block size m of the spline-block method: m = 2 is 3-3…3, m = n the global spline"));
-  bind(block_, "block", tr("block size"), [](Scenario& s, double v) { s.planner.blockSize = static_cast<int>(v); });
+  block_->setToolTip(
+      tr("Block size m of the spline-block method: m = 2 is 3-3…3, m = n the global spline"));
+  bind(block_, "block", tr("block size"),
+       [](Scenario& s, double v) { s.planner.blockSize = static_cast<int>(v); });
   blend_ = new NumberField(0.01, 0.5, 3, QString(), box);
   blend_->setToolTip(tr("Blend ratio r = tb/tf of the LSPB segments (BBPB is r = 0.5)"));
   bind(blend_, "blend", tr("blend ratio"), [](Scenario& s, double v) { s.planner.blendRatio = v; });
 
   useAlpha_ = new QCheckBox(tr("set start/stop α"), box);
-  useAlpha_->setToolTip(tr("Mixed LSPB methods: choose the blend time from a start/stop acceleration α instead of r"));
+  useAlpha_->setToolTip(tr(
+      "Mixed LSPB methods: choose the blend time from a start/stop acceleration α instead of r"));
   alpha_ = new NumberField(10, 20000, 0, tr(" °/s²"), box);
   alpha_->setToolTip(tr("Start/stop acceleration α of the LSPB end segments"));
   bind(alpha_, "alpha", tr("α"), [](Scenario& s, double v) { s.planner.alpha = degToRad(v); });
@@ -132,19 +141,23 @@ QWidget* ParameterPanel::buildKnotsGroup() {
   knotMode_ = new QComboBox(box);
   knotMode_->addItem(tr("n segments, ends ÷ s"));
   knotMode_->addItem(tr("at path vertices"));
-  knotMode_->setToolTip(tr("Knots evenly along the path with the two end segments s times shorter, "
-                           "or one knot at every vertex of a polyline (taught points)"));
+  knotMode_->setToolTip(
+      tr("Knots evenly along the path with the two end segments s times shorter, "
+         "or one knot at every vertex of a polyline (taught points)"));
   connect(knotMode_, &QComboBox::activated, this, [this](int index) {
     Scenario s = scenario_;
     s.knots.mode = index == 0 ? KnotSpec::Mode::Segments : KnotSpec::Mode::Vertices;
     emit edited(s, tr("Knots %1").arg(knotMode_->itemText(index)), {});
   });
   segments_ = new NumberField(1, 64, 0, QString(), box);
-  segments_->setToolTip(tr("Number of knot segments n (n + 1 knots P0 … Pn; the paper's example has 8)"));
-  bind(segments_, "segments", tr("n"), [](Scenario& s, double v) { s.knots.segments = static_cast<int>(v); });
+  segments_->setToolTip(
+      tr("Number of knot segments n (n + 1 knots P0 … Pn; the paper's example has 8)"));
+  bind(segments_, "segments", tr("n"),
+       [](Scenario& s, double v) { s.knots.segments = static_cast<int>(v); });
   s_ = new NumberField(1, 10, 2, QString(), box);
-  s_->setToolTip(tr("End-segment factor s ≥ 1: the first and last segments are s times shorter "
-                    "than the interior ones (the paper's example: 2.97)"));
+  s_->setToolTip(
+      tr("End-segment factor s ≥ 1: the first and last segments are s times shorter "
+         "than the interior ones (the paper's example: 2.97)"));
   bind(s_, "s", tr("s"), [](Scenario& s, double v) { s.knots.s = v; });
   form->addRow(tr("Placement"), knotMode_);
   form->addRow(tr("Segments n"), segments_);
@@ -171,7 +184,8 @@ QWidget* ParameterPanel::buildTimingGroup() {
   bind(duration_, "duration", tr("duration"), [](Scenario& s, double v) { s.timing.duration = v; });
   segmentTime_ = new NumberField(0.005, 5, 3, tr(" s"), box);
   segmentTime_->setToolTip(tr("Every knot segment takes this long"));
-  bind(segmentTime_, "segment_time", tr("segment time"), [](Scenario& s, double v) { s.timing.segmentTime = v; });
+  bind(segmentTime_, "segment_time", tr("segment time"),
+       [](Scenario& s, double v) { s.timing.segmentTime = v; });
   servo_ = new NumberField(0.1, 50, 2, tr(" ms"), box);
   servo_->setToolTip(tr("Servo period: the sampling interval of the trajectory (the paper: 1 ms)"));
   bind(servo_, "servo", tr("servo period"), [](Scenario& s, double v) { s.servoPeriod = v / kMs; });
@@ -219,8 +233,9 @@ QWidget* ParameterPanel::buildRobotGroup() {
       connect(spin, &QDoubleSpinBox::valueChanged, this, [this, j, side](double v) {
         Scenario s = scenario_;
         s.robot.jointLimitsDeg[j][side] = v;
-        emit edited(s, tr("θ%1 %2 limit %3°").arg(j + 1).arg(side == 0 ? tr("lower") : tr("upper")).arg(v),
-                 QString("limit%1%2").arg(j).arg(side));
+        emit edited(
+            s, tr("θ%1 %2 limit %3°").arg(j + 1).arg(side == 0 ? tr("lower") : tr("upper")).arg(v),
+            QString("limit%1%2").arg(j).arg(side));
       });
     }
   }
@@ -238,7 +253,8 @@ QWidget* ParameterPanel::buildPathGroup() {
   pathInfo_->setWordWrap(true);
   smoothing_ = new NumberField(0, 5, 2, tr(" cm"), box);
   smoothing_->setToolTip(tr("Freehand strokes: standard deviation of the Gaussian smoothing"));
-  bind(smoothing_, "smoothing", tr("smoothing"), [](Scenario& s, double v) { s.path.smoothing = v / kCm; });
+  bind(smoothing_, "smoothing", tr("smoothing"),
+       [](Scenario& s, double v) { s.path.smoothing = v / kCm; });
   form->addRow(pathInfo_);
   form->addRow(tr("Smoothing"), smoothing_);
   return box;

@@ -35,7 +35,9 @@ std::shared_ptr<const PlanSet> computePlanSet(const PlanRequest& request) {
   return set;
 }
 
-Planning::Planning(QObject* parent) : QObject(parent) { pool_.setMaxThreadCount(1); }
+Planning::Planning(QObject* parent) : QObject(parent) {
+  pool_.setMaxThreadCount(1);
+}
 
 Planning::~Planning() {
   generation_ += 1;  // whatever still runs is stale

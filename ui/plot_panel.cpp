@@ -1,11 +1,11 @@
 #include "plot_panel.h"
 #include "method_text.h"
 
+#include <qcustomplot.h>
 #include <QToolTip>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <qcustomplot.h>
 
 #include "image_export.h"
 #include "palette.h"
@@ -19,20 +19,26 @@ constexpr double kCm = 100.0;
 const char* kMarksLayer = "marks";  // knot lines and block shading, under the curves
 
 QString jointName(int joint) {
-  return joint == PlotPanel::kCartesian ? QObject::tr("Cartesian") : QObject::tr("θ%1").arg(joint + 1);
+  return joint == PlotPanel::kCartesian ? QObject::tr("Cartesian")
+                                        : QObject::tr("θ%1").arg(joint + 1);
 }
 
 QString rowUnit(int row, int joint) {
   switch (row) {
-    case PlotPanel::Position: return "°";
-    case PlotPanel::Velocity: return "°/s";
-    case PlotPanel::Acceleration: return "°/s²";
-    default: return joint == PlotPanel::kCartesian ? "cm" : "°";
+    case PlotPanel::Position:
+      return "°";
+    case PlotPanel::Velocity:
+      return "°/s";
+    case PlotPanel::Acceleration:
+      return "°/s²";
+    default:
+      return joint == PlotPanel::kCartesian ? "cm" : "°";
   }
 }
 
 // A vertical line at time t across the whole height of `rect`.
-QCPItemLine* verticalLine(QCustomPlot* plot, QCPAxisRect* rect, double t, const QPen& pen, const QString& layer) {
+QCPItemLine* verticalLine(QCustomPlot* plot, QCPAxisRect* rect, double t, const QPen& pen,
+                          const QString& layer) {
   auto* line = new QCPItemLine(plot);
   for (QCPItemPosition* end : {line->start, line->end}) {
     end->setAxisRect(rect);
@@ -129,7 +135,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   legend_->setRowSpacing(0);
   legend_->setColumnSpacing(12);
 
-  // Mouse: drag pans, wheel zooms time, double-click resets, click sets the time, hover shows values.
+  // Mouse: drag pans, wheel zooms time, double-click resets, click sets the time, hover shows
+  // values.
   connect(plot_, &QCustomPlot::mousePress, this, [this](QMouseEvent* e) { pressAt_ = e->pos(); });
   connect(plot_, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
     if ((e->pos() - pressAt_).manhattanLength() > 3) {
@@ -153,8 +160,9 @@ QCPGraph* PlotPanel::graph(Row row, Method method, int joint) const {
 // --- Data ---
 
 void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
-  const bool sameDuration = plans_ && plans &&
-                            std::abs(plans_->main.metrics.duration - plans->main.metrics.duration) < 1e-12;
+  const bool sameDuration =
+      plans_ && plans &&
+      std::abs(plans_->main.metrics.duration - plans->main.metrics.duration) < 1e-12;
   plans_ = std::move(plans);
   plot_->clearGraphs();
   plot_->clearItems();
@@ -208,7 +216,8 @@ void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool o
       g->setData(t, values[r][j], true);
       QPen pen(overlay ? methodColor(m) : (j == kCartesian ? QColor(60, 60, 60) : jointColor(j)));
       pen.setWidthF(overlay && main ? 2.2 : 1.4);
-      pen.setStyle(j == 0 ? Qt::SolidLine : (j == 1 ? (overlay ? Qt::DashLine : Qt::SolidLine) : Qt::DotLine));
+      pen.setStyle(j == 0 ? Qt::SolidLine
+                          : (j == 1 ? (overlay ? Qt::DashLine : Qt::SolidLine) : Qt::DotLine));
       g->setPen(pen);
       graphs_[{r, static_cast<int>(m), j}] = g;
       // Legend: joints for one method; methods when overlaid.
@@ -238,7 +247,8 @@ void PlotPanel::addMarks(const PlanSet& plans) {
   }
   for (const auto& [block, span] : blocks)
     if (block % 2 == 1)
-      for (QCPAxisRect* rect : rows_) band(plot_, rect, span.first, span.second, QColor(0, 0, 0, 14));
+      for (QCPAxisRect* rect : rows_)
+        band(plot_, rect, span.first, span.second, QColor(0, 0, 0, 14));
 
   const auto& knotTimes = plans.prepared.knots.time;
   const int n = static_cast<int>(knotTimes.size()) - 1;
@@ -247,11 +257,13 @@ void PlotPanel::addMarks(const PlanSet& plans) {
   small.setPointSizeF(small.pointSizeF() * 0.8);
   for (int k = 0; k <= n; ++k) {
     for (QCPAxisRect* rect : rows_)
-      verticalLine(plot_, rect, knotTimes[k], QPen(QColor(120, 120, 130), 0, Qt::DotLine), kMarksLayer);
+      verticalLine(plot_, rect, knotTimes[k], QPen(QColor(120, 120, 130), 0, Qt::DotLine),
+                   kMarksLayer);
     if (k % labelEvery != 0) continue;
     auto* label = new QCPItemText(plot_);
     label->position->setAxisRect(rows_[Position]);
-    label->position->setAxes(rows_[Position]->axis(QCPAxis::atBottom), rows_[Position]->axis(QCPAxis::atLeft));
+    label->position->setAxes(rows_[Position]->axis(QCPAxis::atBottom),
+                             rows_[Position]->axis(QCPAxis::atLeft));
     label->position->setTypeX(QCPItemPosition::ptPlotCoords);
     label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
     label->position->setCoords(knotTimes[k], 0);
@@ -266,7 +278,8 @@ void PlotPanel::addMarks(const PlanSet& plans) {
   // Impulses of the current method: arrows scaled so that the largest reaches ~90 % of the
   // finite acceleration's extent (or a fixed height when the finite part is zero, as for Linear).
   double maxAcc = 0, maxJump = 0;
-  for (const Sample& s : main.samples) maxAcc = std::max({maxAcc, std::abs(s.ddq[0]), std::abs(s.ddq[1])});
+  for (const Sample& s : main.samples)
+    maxAcc = std::max({maxAcc, std::abs(s.ddq[0]), std::abs(s.ddq[1])});
   for (const auto& jm : main.metrics.joints)
     for (const Impulse& imp : jm.impulses) maxJump = std::max(maxJump, std::abs(imp.dv));
   impulseExtent_ = 0;
@@ -293,7 +306,8 @@ void PlotPanel::addMarks(const PlanSet& plans) {
       text->position->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
       text->position->setCoords(imp.t, tip);
       const bool late = imp.t > 0.5 * (main.samples.front().t + main.samples.back().t);
-      text->setPositionAlignment((tip >= 0 ? Qt::AlignBottom : Qt::AlignTop) | (late ? Qt::AlignRight : Qt::AlignLeft));
+      text->setPositionAlignment((tip >= 0 ? Qt::AlignBottom : Qt::AlignTop) |
+                                 (late ? Qt::AlignRight : Qt::AlignLeft));
       text->setText(QString("δ %1°/s").arg(radToDeg(imp.dv), 0, 'f', 1));
       text->setFont(small);
       text->setColor(jointColor(j));

@@ -37,7 +37,8 @@ class PlotPanel : public QWidget {
   // Exports the stacked plots (PNG/PDF/SVG by extension); throws Error.
   void exportTo(const QString& file) const;
 
-  // The plotted series of one method: joint 0/1, or kCartesian in the PathError row. Null if not shown.
+  // The plotted series of one method: joint 0/1, or kCartesian in the PathError row. Null if not
+  // shown.
   QCPGraph* graph(Row row, Method method, int joint) const;
   QCustomPlot* plot() const { return plot_; }
 

@@ -22,7 +22,8 @@ class Project : public QObject {
   QUndoStack* undoStack() { return &undo_; }
 
   // Replaces the scenario through an undoable command. Consecutive edits with the same non-empty
-  // `mergeKey` (one drag, one slider) within a short time become one undo step. No-op edits are dropped.
+  // `mergeKey` (one drag, one slider) within a short time become one undo step. No-op edits are
+  // dropped.
   void edit(const Scenario& after, const QString& text, const QString& mergeKey = {});
   // A fresh project (New): clears the history.
   void reset(const Scenario& scenario, const QString& fileName = {});

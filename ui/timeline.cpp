@@ -67,7 +67,9 @@ void Timeline::setRange(double t0, double t1) {
   showTime();
 }
 
-void Timeline::setKnotTimes(std::vector<double> times) { knots_ = std::move(times); }
+void Timeline::setKnotTimes(std::vector<double> times) {
+  knots_ = std::move(times);
+}
 
 void Timeline::setTime(double t) {
   t = std::clamp(t, t0_, t1_);
@@ -85,7 +87,9 @@ void Timeline::showTime() {
   label_->setText(tr("t = %1 s / %2 s").arg(time_, 0, 'f', 3).arg(t1_, 0, 'f', 3));
 }
 
-double Timeline::speedFactor() const { return speed_->currentData().toDouble(); }
+double Timeline::speedFactor() const {
+  return speed_->currentData().toDouble();
+}
 
 void Timeline::setPlaying(bool on) {
   if (on == playing()) return;

@@ -75,7 +75,8 @@ QIcon toolIcon(ToolIcon which) {
       break;
     case ToolIcon::Fit:
       p.setPen(QPen(ink, 2.2, Qt::SolidLine, Qt::RoundCap));
-      for (auto [x, y, dx, dy] : {std::array<double, 4>{4, 4, 1, 1}, {28, 4, -1, 1}, {4, 28, 1, -1}, {28, 28, -1, -1}}) {
+      for (auto [x, y, dx, dy] :
+           {std::array<double, 4>{4, 4, 1, 1}, {28, 4, -1, 1}, {4, 28, 1, -1}, {28, 28, -1, -1}}) {
         p.drawLine(QPointF(x, y), QPointF(x + 7 * dx, y));
         p.drawLine(QPointF(x, y), QPointF(x, y + 7 * dy));
       }

@@ -21,18 +21,25 @@ constexpr double kHitRadiusPx = 8;
 constexpr int kWorkspaceImageSize = 320;  // pixels per side of the reachability image
 constexpr int kReachSamples = 64;         // samples per drawn segment checked for reachability
 
-QString cm(double m) { return QString::number(m * kCm, 'f', 1); }
+QString cm(double m) {
+  return QString::number(m * kCm, 'f', 1);
+}
 // Grid labels: as few digits as the grid step needs.
-QString gridLabel(double m, double step) { return QString::number(m * kCm, 'f', step >= 0.01 ? 0 : 1); }
+QString gridLabel(double m, double step) {
+  return QString::number(m * kCm, 'f', step >= 0.01 ? 0 : 1);
+}
 
 // Points along the segment a→b, both ends included.
 std::vector<Vec2> along(const Vec2& a, const Vec2& b) {
   std::vector<Vec2> points;
-  for (int i = 0; i <= kReachSamples; ++i) points.push_back(a + (b - a) * (double(i) / kReachSamples));
+  for (int i = 0; i <= kReachSamples; ++i)
+    points.push_back(a + (b - a) * (double(i) / kReachSamples));
   return points;
 }
 
-double angleOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+double angleOf(const Vec2& v) {
+  return std::atan2(v.y(), v.x());
+}
 
 // The arc spec's point at angle `deg` [deg].
 Vec2 arcPoint(const PathSpec& arc, double deg) {
@@ -47,15 +54,17 @@ WorkspaceCanvas::WorkspaceCanvas(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 280);
   setAttribute(Qt::WA_OpaquePaintEvent);
-  setToolTip(tr("Workspace (top view). Wheel: zoom · right/middle drag: pan · F: fit\n"
-                "Select tool: drag knots or vertices, Delete removes a vertex"));
+  setToolTip(
+      tr("Workspace (top view). Wheel: zoom · right/middle drag: pan · F: fit\n"
+         "Select tool: drag knots or vertices, Delete removes a vertex"));
   rebuildWorkspaceImage();
 }
 
 // --- Inputs ---
 
 void WorkspaceCanvas::setScenario(const Scenario& scenario) {
-  const bool robotChanged = scenario.robot.l1 != scenario_.robot.l1 || scenario.robot.l2 != scenario_.robot.l2 ||
+  const bool robotChanged = scenario.robot.l1 != scenario_.robot.l1 ||
+                            scenario.robot.l2 != scenario_.robot.l2 ||
                             scenario.robot.elbow != scenario_.robot.elbow ||
                             scenario.robot.jointLimitsDeg != scenario_.robot.jointLimitsDeg;
   scenario_ = scenario;
@@ -132,11 +141,13 @@ void WorkspaceCanvas::zoomBy(double factor) {
 }
 
 QPointF WorkspaceCanvas::toScreen(const Vec2& p) const {
-  return {width() / 2.0 + (p.x() - center_.x()) * scale_, height() / 2.0 - (p.y() - center_.y()) * scale_};
+  return {width() / 2.0 + (p.x() - center_.x()) * scale_,
+          height() / 2.0 - (p.y() - center_.y()) * scale_};
 }
 
 Vec2 WorkspaceCanvas::toWorld(const QPointF& p) const {
-  return {center_.x() + (p.x() - width() / 2.0) / scale_, center_.y() - (p.y() - height() / 2.0) / scale_};
+  return {center_.x() + (p.x() - width() / 2.0) / scale_,
+          center_.y() - (p.y() - height() / 2.0) / scale_};
 }
 
 double WorkspaceCanvas::gridStep() const {
@@ -156,7 +167,8 @@ void WorkspaceCanvas::rebuildWorkspaceImage() {
   const Scara robot(scenario_.robot.params());
   workspaceHalfSize_ = robot.outerRadius() * 1.02;
   const double inner = robot.innerRadius(), outer = robot.outerRadius();
-  workspaceImage_ = QImage(kWorkspaceImageSize, kWorkspaceImageSize, QImage::Format_ARGB32_Premultiplied);
+  workspaceImage_ =
+      QImage(kWorkspaceImageSize, kWorkspaceImageSize, QImage::Format_ARGB32_Premultiplied);
   const QRgb reachable = qPremultiply(qRgba(214, 232, 248, 255));
   const QRgb limited = qPremultiply(qRgba(236, 222, 200, 255));
   for (int row = 0; row < kWorkspaceImageSize; ++row) {
@@ -270,7 +282,8 @@ void WorkspaceCanvas::paintPath(QPainter& p) const {
   }
 }
 
-// Tool path of each shown method, its deviation from the desired point magnified: p_d + k·(p − p_d).
+// Tool path of each shown method, its deviation from the desired point magnified: p_d + k·(p −
+// p_d).
 void WorkspaceCanvas::paintToolPaths(QPainter& p) const {
   if (!plans_) return;
   auto draw = [&](const PlanResult& result, double width) {
@@ -302,7 +315,8 @@ void WorkspaceCanvas::paintKnots(QPainter& p) const {
   for (const Vec2& q : knots.point) centroid += q / static_cast<double>(knots.point.size());
   for (int k = 0; k <= n; ++k) {
     const QPointF c = toScreen(knots.point[k]);
-    const bool highlighted = hover_ == Handle{Handle::Knot, k} || selected_ == Handle{Handle::Knot, k};
+    const bool highlighted =
+        hover_ == Handle{Handle::Knot, k} || selected_ == Handle{Handle::Knot, k};
     p.setPen(QPen(QColor(20, 20, 20), highlighted ? 2.0 : 1.2));
     p.setBrush(highlighted ? QColor(255, 210, 80) : QColor(255, 255, 255));
     p.drawEllipse(c, 4.5, 4.5);
@@ -456,7 +470,8 @@ void WorkspaceCanvas::paintOverlayText(QPainter& p) const {
     for (size_t i = 0; i < rows.size(); ++i) {
       const double y = box.top() + 4 + lineH * (i + 1) + fm.ascent();
       p.setPen(QPen(methodColor(rows[i].first), rows[i].second ? 2.5 : 1.5));
-      p.drawLine(QPointF(box.left() + 8, y - fm.ascent() / 2.0 + 1), QPointF(box.left() + 28, y - fm.ascent() / 2.0 + 1));
+      p.drawLine(QPointF(box.left() + 8, y - fm.ascent() / 2.0 + 1),
+                 QPointF(box.left() + 28, y - fm.ascent() / 2.0 + 1));
       p.setPen(QColor(40, 40, 40));
       QFont f = font();
       f.setBold(rows[i].second);
@@ -470,10 +485,12 @@ void WorkspaceCanvas::paintOverlayText(QPainter& p) const {
   const QPointF end(width() - 16, height() - 24);
   p.setPen(QPen(QColor(40, 40, 40), 2));
   p.drawLine(end - QPointF(bar * scale_, 0), end);
-  p.drawText(QRectF(end.x() - bar * scale_, end.y() + 2, bar * scale_, fm.height()), Qt::AlignCenter,
-             tr("%1 cm").arg(bar * kCm));
+  p.drawText(QRectF(end.x() - bar * scale_, end.y() + 2, bar * scale_, fm.height()),
+             Qt::AlignCenter, tr("%1 cm").arg(bar * kCm));
   // Snap indicator.
-  if (snap_) p.drawText(QPointF(width() - 16 - bar * scale_ - 90, end.y() + 4 + fm.ascent() / 2.0), tr("snap %1 cm").arg(gridStep() * kCm));
+  if (snap_)
+    p.drawText(QPointF(width() - 16 - bar * scale_ - 90, end.y() + 4 + fm.ascent() / 2.0),
+               tr("snap %1 cm").arg(gridStep() * kCm));
 }
 
 // --- Editing helpers ---
@@ -493,7 +510,8 @@ QString WorkspaceCanvas::whyUnreachableAlong(const std::vector<Vec2>& points) co
   for (const Vec2& q : points) {
     const std::string reason = robot.unreachableReason(q);
     if (!reason.empty())
-      return tr("the path would pass (%1, %2) cm: %3").arg(cm(q.x()), cm(q.y()), QString::fromStdString(reason));
+      return tr("the path would pass (%1, %2) cm: %3")
+          .arg(cm(q.x()), cm(q.y()), QString::fromStdString(reason));
   }
   return {};
 }
@@ -506,11 +524,14 @@ std::vector<Vec2> WorkspaceCanvas::handlePoints(Handle::Kind kind) const {
     case Handle::Vertex:
       return path.type == PathSpec::Type::Polyline ? path.points : std::vector<Vec2>{};
     case Handle::ArcCenter:
-      return path.type == PathSpec::Type::Arc ? std::vector<Vec2>{path.center} : std::vector<Vec2>{};
+      return path.type == PathSpec::Type::Arc ? std::vector<Vec2>{path.center}
+                                              : std::vector<Vec2>{};
     case Handle::ArcStart:
-      return path.type == PathSpec::Type::Arc ? std::vector<Vec2>{arcPoint(path, path.startDeg)} : std::vector<Vec2>{};
+      return path.type == PathSpec::Type::Arc ? std::vector<Vec2>{arcPoint(path, path.startDeg)}
+                                              : std::vector<Vec2>{};
     case Handle::ArcEnd:
-      return path.type == PathSpec::Type::Arc ? std::vector<Vec2>{arcPoint(path, path.endDeg)} : std::vector<Vec2>{};
+      return path.type == PathSpec::Type::Arc ? std::vector<Vec2>{arcPoint(path, path.endDeg)}
+                                              : std::vector<Vec2>{};
     case Handle::None:
       break;
   }
@@ -519,7 +540,8 @@ std::vector<Vec2> WorkspaceCanvas::handlePoints(Handle::Kind kind) const {
 
 // The path's own handles first (they define it), then the knots.
 WorkspaceCanvas::Handle WorkspaceCanvas::handleAt(const QPointF& screen) const {
-  for (Handle::Kind kind : {Handle::Vertex, Handle::ArcCenter, Handle::ArcStart, Handle::ArcEnd, Handle::Knot}) {
+  for (Handle::Kind kind :
+       {Handle::Vertex, Handle::ArcCenter, Handle::ArcStart, Handle::ArcEnd, Handle::Knot}) {
     const auto points = handlePoints(kind);
     for (int i = 0; i < static_cast<int>(points.size()); ++i)
       if (QLineF(toScreen(points[i]), screen).length() <= kHitRadiusPx) return {kind, i};
@@ -538,7 +560,8 @@ void WorkspaceCanvas::emitPath(const PathSpec& path, const QString& text) {
   Scenario s = scenario_;
   s.path = path;
   // Lines, arcs and strokes are divided by n and s; vertex knots only make sense on polylines.
-  if (path.type != PathSpec::Type::Polyline || path.points.size() == 2) s.knots.mode = KnotSpec::Mode::Segments;
+  if (path.type != PathSpec::Type::Polyline || path.points.size() == 2)
+    s.knots.mode = KnotSpec::Mode::Segments;
   emit edited(s, text, {});
 }
 
@@ -573,9 +596,10 @@ void WorkspaceCanvas::dragHandleTo(const Vec2& p) {
       s.path.points[dragging_.index] = p;
       s.knots.mode = KnotSpec::Mode::Vertices;
       text = tr("Move knot P%1").arg(dragging_.index);
-      emit message(tr("Knot P%1 moved: the path is now the polyline through the knots, with a knot at "
-                      "every vertex (undo with Ctrl+Z)")
-                       .arg(dragging_.index));
+      emit message(
+          tr("Knot P%1 moved: the path is now the polyline through the knots, with a knot at "
+             "every vertex (undo with Ctrl+Z)")
+              .arg(dragging_.index));
       dragging_.kind = Handle::Vertex;
       break;
     }
@@ -595,14 +619,16 @@ void WorkspaceCanvas::dragHandleTo(const Vec2& p) {
 
 void WorkspaceCanvas::deleteSelection() {
   if (selected_.kind == Handle::Vertex) {
-    if (scenario_.path.points.size() <= 2) return emit message(tr("A path needs at least two vertices"));
+    if (scenario_.path.points.size() <= 2)
+      return emit message(tr("A path needs at least two vertices"));
     Scenario s = scenario_;
     s.path.points.erase(s.path.points.begin() + selected_.index);
     selected_ = {};
     emit edited(s, tr("Delete vertex"), {});
   } else if (selected_.kind == Handle::Knot) {
-    emit message(tr("Knots are placed by n and s: lower n to remove knots, or drag a knot to make the "
-                    "knots the path's vertices"));
+    emit message(
+        tr("Knots are placed by n and s: lower n to remove knots, or drag a knot to make the "
+           "knots the path's vertices"));
   }
 }
 
@@ -685,7 +711,8 @@ void WorkspaceCanvas::mousePressEvent(QMouseEvent* event) {
         arc.startDeg = radToDeg(angleOf(drawing_[1] - drawing_[0]));
         arc.endDeg = arc.startDeg + radToDeg(arcSweep_);
         arc.ccw = arcSweep_ > 0;
-        if (std::abs(arcSweep_) < 1e-3) return refuse(tr("Move around the centre to sweep the arc"), event->position());
+        if (std::abs(arcSweep_) < 1e-3)
+          return refuse(tr("Move around the centre to sweep the arc"), event->position());
         try {
           const QString alongWhy = whyUnreachableAlong(arc.build().sampled(kReachSamples * 2));
           if (!alongWhy.isEmpty()) return refuse(alongWhy, event->position());
@@ -782,7 +809,8 @@ void WorkspaceCanvas::mouseReleaseEvent(QMouseEvent* event) {
     PathSpec stroke;
     stroke.type = PathSpec::Type::Freehand;
     stroke.points = drawing_;
-    stroke.smoothing = scenario_.path.type == PathSpec::Type::Freehand ? scenario_.path.smoothing : PathSpec{}.smoothing;
+    stroke.smoothing = scenario_.path.type == PathSpec::Type::Freehand ? scenario_.path.smoothing
+                                                                       : PathSpec{}.smoothing;
     cancelDrawing();
     emitPath(stroke, tr("Draw freehand stroke"));
   } else if (tool_ == Tool::Freehand) {
@@ -808,7 +836,9 @@ void WorkspaceCanvas::wheelEvent(QWheelEvent* event) {
 
 void WorkspaceCanvas::keyPressEvent(QKeyEvent* event) {
   switch (event->key()) {
-    case Qt::Key_Escape: cancelDrawing(); break;
+    case Qt::Key_Escape:
+      cancelDrawing();
+      break;
     case Qt::Key_Return:
     case Qt::Key_Enter:
       if (tool_ == Tool::Polyline) finishPolyline();
@@ -819,7 +849,8 @@ void WorkspaceCanvas::keyPressEvent(QKeyEvent* event) {
         update();
       }
       break;
-    default: QWidget::keyPressEvent(event);
+    default:
+      QWidget::keyPressEvent(event);
   }
 }
 

@@ -110,7 +110,7 @@ class WorkspaceCanvas : public QWidget {
   enum class AutoFit { None, View, Workspace };
   AutoFit autoFit_ = AutoFit::View;  // refit on resize and new paths until the user zooms or pans
 
-  QImage workspaceImage_;  // reachable area, classified by the core's kinematics
+  QImage workspaceImage_;         // reachable area, classified by the core's kinematics
   double workspaceHalfSize_ = 1;  // the image covers [−h, h]² [m]
 
   // Interaction state.

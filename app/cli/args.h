@@ -32,7 +32,8 @@ struct Args {
   int intValue(const std::string& option, int fallback) const;  // UsageError if not an integer
 };
 
-// Parses argv[first…]; "--opt=value" and "--opt value" both work. --set and --help are always known.
+// Parses argv[first…]; "--opt=value" and "--opt value" both work. --set and --help are always
+// known.
 Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec);
 
 }  // namespace trajlab::cli

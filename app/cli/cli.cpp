@@ -11,7 +11,8 @@ namespace {
 void overview(std::ostream& out) {
   out << "usage: trajlab-cli COMMAND [ARGS] [--set key.path=value]...\n\n"
          "TrajLab's command line: the same core as the GUI.\n\ncommands:\n";
-  for (const Command& c : commands()) out << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << "\n";
+  for (const Command& c : commands())
+    out << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << "\n";
   out << "\n'trajlab-cli COMMAND --help' explains one command.\n"
          "Exit status: 0 ok, 1 bad input, 2 usage error.\n";
 }
@@ -20,7 +21,7 @@ void overview(std::ostream& out) {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {knotsCommand(), validateCommand(), planCommand(),
-                                               compareCommand(), costCommand()};
+                                            compareCommand(), costCommand()};
   return list;
 }
 

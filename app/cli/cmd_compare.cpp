@@ -114,7 +114,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     const Metrics& m = o.result->metrics;
     const JointMetrics& jm = m.joints[j];
     std::string continuity;
-    for (Continuity c : m.continuity) continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
+    for (Continuity c : m.continuity)
+      continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
     extra.add({std::string(methodInfo(o.method).name), num(radToDeg(jm.geometricPathError.max), 3),
                num(100 * m.geometricCartesianError.max, 3),
                num(radToDeg(jm.geometricPathError.mean), 3),
@@ -130,17 +131,21 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
 Command compareCommand() {
   std::string ids;
   for (const MethodInfo& info : allMethods())
-    ids += "  " + std::string(info.id) + std::string(26 - info.id.size(), ' ') + std::string(info.name) + "\n";
-  return {"compare", "compare planning methods side by side (the paper's Table 2)",
-          "usage: trajlab-cli compare SCENARIO [--json] [--joint 1|2] [--methods a,b,…] [--paper]\n"
-          "                           [--set key.path=value]...\n\n"
-          "Plans SCENARIO with every method (or those listed) and prints a Table-2-like table for\n"
-          "one joint (default θ2, as the paper): path error (time-synchronous, the paper's), max and\n"
-          "mean velocity and acceleration; then geometric path error, jerk, impulses, continuity.\n"
-          "--paper puts the paper's own Table 2 values under TrajLab's (joint θ2).\n"
-          "--json prints every joint and both error definitions (deg, cm, s).\n\nmethods:\n" + ids,
-          {{"--joint", "--methods"}, {"--json", "--paper"}},
-          runCompare};
+    ids += "  " + std::string(info.id) + std::string(26 - info.id.size(), ' ') +
+           std::string(info.name) + "\n";
+  return {
+      "compare",
+      "compare planning methods side by side (the paper's Table 2)",
+      "usage: trajlab-cli compare SCENARIO [--json] [--joint 1|2] [--methods a,b,…] [--paper]\n"
+      "                           [--set key.path=value]...\n\n"
+      "Plans SCENARIO with every method (or those listed) and prints a Table-2-like table for\n"
+      "one joint (default θ2, as the paper): path error (time-synchronous, the paper's), max and\n"
+      "mean velocity and acceleration; then geometric path error, jerk, impulses, continuity.\n"
+      "--paper puts the paper's own Table 2 values under TrajLab's (joint θ2).\n"
+      "--json prints every joint and both error definitions (deg, cm, s).\n\nmethods:\n" +
+          ids,
+      {{"--joint", "--methods"}, {"--json", "--paper"}},
+      runCompare};
 }
 
 }  // namespace trajlab::cli

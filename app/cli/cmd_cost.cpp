@@ -16,7 +16,8 @@ namespace trajlab::cli {
 namespace {
 
 std::string countsText(const OpCounts& c) {
-  std::string s = std::to_string(c.add) + "a " + std::to_string(c.mul) + "m " + std::to_string(c.div) + "d";
+  std::string s =
+      std::to_string(c.add) + "a " + std::to_string(c.mul) + "m " + std::to_string(c.div) + "d";
   if (c.sqrt) s += " " + std::to_string(c.sqrt) + "t";
   return s;
 }
@@ -33,16 +34,16 @@ nlohmann::ordered_json linearJson(const LinearCount& c) {
 }
 
 nlohmann::ordered_json formulaJson(const CostFormula& f) {
-  return {{"text", f.text()},      {"add", linearJson(f.add)}, {"mul", linearJson(f.mul)},
+  return {{"text", f.text()},         {"add", linearJson(f.add)},   {"mul", linearJson(f.mul)},
           {"div", linearJson(f.div)}, {"sqrt", linearJson(f.sqrt)}, {"cmp", linearJson(f.cmp)}};
 }
 
 // What the 1989 controller could afford: CPU load of planning and servo evaluation, both joints.
 struct Verdict {
-  double planPerSegment_s;  // planning one segment, both joints, on the MC68000 [s]
-  double evalStep_s;        // one servo evaluation, both joints [s]
-  double shortestSegment_s; // the scenario's shortest segment [s]
-  double servoPeriod_s;     // [s]
+  double planPerSegment_s;   // planning one segment, both joints, on the MC68000 [s]
+  double evalStep_s;         // one servo evaluation, both joints [s]
+  double shortestSegment_s;  // the scenario's shortest segment [s]
+  double servoPeriod_s;      // [s]
   double load() const { return planPerSegment_s / shortestSegment_s + evalStep_s / servoPeriod_s; }
   bool affordable() const { return load() <= 1.0; }
   // Shortest servo period at which the load stays at 100 % [s].
@@ -52,12 +53,14 @@ struct Verdict {
 int runCost(const Args& args, std::ostream& out, std::ostream&) {
   // The knots come from a scenario (default: the paper's example) with n segments.
   Scenario scenario = args.positional.empty() ? paperExample() : scenarioArgument(args);
-  if (args.positional.empty() && !args.sets.empty()) scenario = parseScenario(scenarioToJson(scenario), "paper example", args.sets);
+  if (args.positional.empty() && !args.sets.empty())
+    scenario = parseScenario(scenarioToJson(scenario), "paper example", args.sets);
   const int n = args.intValue("--segments", scenario.knots.segments);
   const int h = args.intValue("--h", 10);
   if (n < 1) throw UsageError("--segments must be at least 1");
   if (h < 1) throw UsageError("--h must be at least 1");
-  if (args.has("--all") && args.has("--method")) throw UsageError("--method and --all exclude each other");
+  if (args.has("--all") && args.has("--method"))
+    throw UsageError("--method and --all exclude each other");
   const Scara robot(scenario.robot.params());
   const Path path = scenario.path.build();
   const KnotSource knots = [&](int segments) {
@@ -83,8 +86,8 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
 
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   Table formulas({"method", "TrajLab (both joints, counted)", "paper Table 1 (one joint)"});
-  Table times({"method", "TrajLab", "paper ×2", "MC68000 [ms]", "paper ×2 [ms]",
-               "plan/seg [ms]", "servo step [µs]", "CPU load", "real-time"});
+  Table times({"method", "TrajLab", "paper ×2", "MC68000 [ms]", "paper ×2 [ms]", "plan/seg [ms]",
+               "servo step [µs]", "CPU load", "real-time"});
   for (Method method : methods) {
     PlannerSettings settings = scenario.planner;
     settings.method = method;
@@ -112,25 +115,27 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
                num(1e3 * verdict.planPerSegment_s, 3), num(1e6 * verdict.evalStep_s, 1), load,
                verdict.affordable() ? "yes" : "NO"});
 
-    json.push_back({{"id", std::string(info.id)},
-                    {"name", name},
-                    {"segments", n},
-                    {"evaluations_per_segment", h},
-                    {"both_joints", {{"planning", countsJson(cost.planning)},
-                                   {"evaluation", countsJson(cost.evaluation)}}},
-                    {"formula", formulaJson(cost.formula)},
-                    {"linear_in_n", cost.linearInN},
-                    {"paper_formula", paper ? formulaJson(*paper) : nlohmann::ordered_json()},
-                    {"mc68000_s", mc68000Seconds(total)},
-                    {"paper_two_joints_mc68000_s", paper ? nlohmann::ordered_json(mc68000Seconds(*paperCounts))
-                                              : nlohmann::ordered_json()},
-                    {"realtime", {{"plan_per_segment_both_joints_s", verdict.planPerSegment_s},
-                                  {"servo_step_both_joints_s", verdict.evalStep_s},
-                                  {"shortest_segment_s", shortest},
-                                  {"servo_period_s", scenario.servoPeriod},
-                                  {"cpu_load", verdict.load()},
-                                  {"affordable", verdict.affordable()},
-                                  {"fastest_servo_period_s", verdict.fastestServo()}}}});
+    json.push_back(
+        {{"id", std::string(info.id)},
+         {"name", name},
+         {"segments", n},
+         {"evaluations_per_segment", h},
+         {"both_joints",
+          {{"planning", countsJson(cost.planning)}, {"evaluation", countsJson(cost.evaluation)}}},
+         {"formula", formulaJson(cost.formula)},
+         {"linear_in_n", cost.linearInN},
+         {"paper_formula", paper ? formulaJson(*paper) : nlohmann::ordered_json()},
+         {"mc68000_s", mc68000Seconds(total)},
+         {"paper_two_joints_mc68000_s",
+          paper ? nlohmann::ordered_json(mc68000Seconds(*paperCounts)) : nlohmann::ordered_json()},
+         {"realtime",
+          {{"plan_per_segment_both_joints_s", verdict.planPerSegment_s},
+           {"servo_step_both_joints_s", verdict.evalStep_s},
+           {"shortest_segment_s", shortest},
+           {"servo_period_s", scenario.servoPeriod},
+           {"cpu_load", verdict.load()},
+           {"affordable", verdict.affordable()},
+           {"fastest_servo_period_s", verdict.fastestServo()}}}});
   }
   if (args.has("--json")) {
     out << nlohmann::ordered_json{{"methods", json}}.dump(2) << "\n";
@@ -139,12 +144,16 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
 
   out << "Computation cost of both joints, counted by running TrajLab's own planner and evaluator\n"
          "on a counting number type (a: add/sub, m: mul, d: div, t: sqrt; comparisons not shown).\n"
-         "n segments, h evaluations of the joint positions per segment (the dearest piece of each).\n"
+         "n segments, h evaluations of the joint positions per segment (the dearest piece of "
+         "each).\n"
          "The paper's Table 1 counts one joint; the time comparison uses twice its counts.\n\n";
   formulas.print(out);
-  out << "\nAt n = " << n << ", h = " << h << " on the 8 MHz MC68000 (ADD 4, MUL 70, DIV 158 clocks of "
-      << "125 ns;\nsqrt taken as " << kSqrtClocks << " clocks). Real-time: CPU load of planning (both joints, "
-      << "per shortest\nsegment of " << num(1e3 * shortest, 1) << " ms) plus one servo step (both joints) "
+  out << "\nAt n = " << n << ", h = " << h
+      << " on the 8 MHz MC68000 (ADD 4, MUL 70, DIV 158 clocks of "
+      << "125 ns;\nsqrt taken as " << kSqrtClocks
+      << " clocks). Real-time: CPU load of planning (both joints, "
+      << "per shortest\nsegment of " << num(1e3 * shortest, 1)
+      << " ms) plus one servo step (both joints) "
       << "every " << num(1e3 * scenario.servoPeriod, 3) << " ms.\n\n";
   times.print(out);
   out << "\nWhere TrajLab counts less than the paper:\n"
@@ -158,7 +167,8 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
          "- additions in planning (e.g. 3-3…3 35/2 per segment for both joints against the\n"
          "  paper's 2 × 6): TrajLab starts from absolute knot times and joint values, so every\n"
          "  segment first costs T = t_k − t_k−1 and Δ per joint, which the paper's counts seem to\n"
-         "  leave out; and it writes every piece in local time τ in seconds (coefficient k = C_k/T^k),\n"
+         "  leave out; and it writes every piece in local time τ in seconds (coefficient k = "
+         "C_k/T^k),\n"
          "  which costs the slope Δ/T and a few subtractions more than the normalised form;\n"
          "- one addition per evaluation step, τ = t − t0, shared by the joints: the paper\n"
          "  evaluates at a given normalised u;\n"
@@ -172,17 +182,19 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
 }  // namespace
 
 Command costCommand() {
-  return {"cost", "operation counts (the paper's Table 1), MC68000 time, real-time verdict",
-          "usage: trajlab-cli cost [SCENARIO] [--method ID | --all] [--segments n] [--h h] [--json]\n"
-          "                        [--set key.path=value]...\n\n"
-          "Counts the additions, multiplications and divisions TrajLab's planner and evaluator do,\n"
-          "by running the same code on a counting number type, fits the paper's formula in n and h,\n"
-          "shows the paper's Table 1 formula beside it, and estimates the time on the paper's 8 MHz\n"
-          "MC68000 with a real-time verdict (CPU load of planning + servo evaluation, both joints).\n"
-          "SCENARIO (default: the paper's example) gives the knots and timing; --segments sets n\n"
-          "(default: the scenario's), --h the evaluations per segment (default 10).\n",
-          {{"--method", "--segments", "--h"}, {"--all", "--json"}},
-          runCost};
+  return {
+      "cost",
+      "operation counts (the paper's Table 1), MC68000 time, real-time verdict",
+      "usage: trajlab-cli cost [SCENARIO] [--method ID | --all] [--segments n] [--h h] [--json]\n"
+      "                        [--set key.path=value]...\n\n"
+      "Counts the additions, multiplications and divisions TrajLab's planner and evaluator do,\n"
+      "by running the same code on a counting number type, fits the paper's formula in n and h,\n"
+      "shows the paper's Table 1 formula beside it, and estimates the time on the paper's 8 MHz\n"
+      "MC68000 with a real-time verdict (CPU load of planning + servo evaluation, both joints).\n"
+      "SCENARIO (default: the paper's example) gives the knots and timing; --segments sets n\n"
+      "(default: the scenario's), --h the evaluations per segment (default 10).\n",
+      {{"--method", "--segments", "--h"}, {"--all", "--json"}},
+      runCost};
 }
 
 }  // namespace trajlab::cli

@@ -29,7 +29,8 @@ int runKnots(const Args& args, std::ostream& out, std::ostream&) {
                             {"q", {knots.q[k][0], knots.q[k][1]}}});
     j["segments"] = nlohmann::ordered_json::array();
     for (int i = 0; i < n; ++i)
-      j["segments"].push_back({{"length", knots.segmentLength(i)}, {"duration", knots.segmentDuration(i)}});
+      j["segments"].push_back(
+          {{"length", knots.segmentLength(i)}, {"duration", knots.segmentDuration(i)}});
     out << j.dump(2) << "\n";
     return kOk;
   }
@@ -47,9 +48,10 @@ int runKnots(const Args& args, std::ostream& out, std::ostream&) {
   const double interior = n >= 3 ? knots.segmentLength(1) : knots.segmentLength(0);
   Table segments({"segment", "length [m]", "duration [s]", "interior/length"});
   for (int i = 0; i < n; ++i)
-    segments.add({std::to_string(i + 1) + " (P" + std::to_string(i) + "→P" + std::to_string(i + 1) + ")",
-                  num(knots.segmentLength(i), 6), num(knots.segmentDuration(i), 6),
-                  num(interior / knots.segmentLength(i), 4)});
+    segments.add(
+        {std::to_string(i + 1) + " (P" + std::to_string(i) + "→P" + std::to_string(i + 1) + ")",
+         num(knots.segmentLength(i), 6), num(knots.segmentDuration(i), 6),
+         num(interior / knots.segmentLength(i), 4)});
   segments.print(out);
   return kOk;
 }
@@ -57,11 +59,13 @@ int runKnots(const Args& args, std::ostream& out, std::ostream&) {
 }  // namespace
 
 Command knotsCommand() {
-  return {"knots", "print the knots of a scenario (time, x, y, θ1, θ2)",
+  return {"knots",
+          "print the knots of a scenario (time, x, y, θ1, θ2)",
           "usage: trajlab-cli knots SCENARIO [--json] [--set key.path=value]...\n\n"
           "Prints the knots P0…Pn of SCENARIO: index, time [s], x, y [m], θ1, θ2 [deg],\n"
           "then every segment's length and duration. With --json, SI units:\n"
-          "{\"knots\": [{\"t\", \"x\", \"y\", \"q\": [q1, q2]}, …], \"segments\": [{\"length\", \"duration\"}, …]}\n"
+          "{\"knots\": [{\"t\", \"x\", \"y\", \"q\": [q1, q2]}, …], \"segments\": [{\"length\", "
+          "\"duration\"}, …]}\n"
           "--set knots.s=3 (for example) overrides a scenario value.\n",
           {{}, {"--json"}},
           runKnots};

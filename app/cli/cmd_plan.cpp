@@ -26,8 +26,8 @@ int runStream(const Scenario& scenario, std::optional<Method> method, const std:
   const StreamSummary summary = streamTrajectoryCsv(scenario, method, writer.stream());
   writer.commit();
   out << file << ": " << summary.samples << " samples, " << summary.pieces << " pieces of "
-      << methodInfo(method ? *method : scenario.planner.method).name << " over "
-      << summary.segments << " knot segments (streamed)\n";
+      << methodInfo(method ? *method : scenario.planner.method).name << " over " << summary.segments
+      << " knot segments (streamed)\n";
   return kOk;
 }
 
@@ -49,7 +49,8 @@ int runPlan(const Args& args, std::ostream& out, std::ostream&) {
 }  // namespace
 
 Command planCommand() {
-  return {"plan", "plan one method and write the sampled trajectory",
+  return {"plan",
+          "plan one method and write the sampled trajectory",
           "usage: trajlab-cli plan SCENARIO [--method ID] --out FILE [--stream]\n"
           "                        [--set key.path=value]...\n\n"
           "Plans SCENARIO with its own method (or ID) and writes the trajectory:\n"

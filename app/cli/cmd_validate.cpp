@@ -22,7 +22,8 @@ int runValidate(const Args& args, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 Command validateCommand() {
-  return {"validate", "check a scenario file: ok, or every problem found",
+  return {"validate",
+          "check a scenario file: ok, or every problem found",
           "usage: trajlab-cli validate SCENARIO [--set key.path=value]...\n\n"
           "Reads SCENARIO and checks its form (types, unknown keys) and meaning (ranges,\n"
           "reachable knots, enough knots for the planner). Prints ok, or every problem found.\n",

@@ -28,7 +28,9 @@ std::string readFile(const std::string& file) {
 // A buffered stream onto a file descriptor that remembers the first write error.
 class AtomicFileWriter::Buffer : public std::streambuf {
  public:
-  explicit Buffer(int fd) : fd_(fd), data_(1 << 16) { setp(data_.data(), data_.data() + data_.size()); }
+  explicit Buffer(int fd) : fd_(fd), data_(1 << 16) {
+    setp(data_.data(), data_.data() + data_.size());
+  }
   int fd() const { return fd_; }
   int error() const { return error_; }
 
@@ -77,7 +79,9 @@ AtomicFileWriter::~AtomicFileWriter() {
   ::unlink(temporary_.c_str());
 }
 
-std::ostream& AtomicFileWriter::stream() { return *stream_; }
+std::ostream& AtomicFileWriter::stream() {
+  return *stream_;
+}
 
 void AtomicFileWriter::commit() {
   // Everything written, on disk, then moved into place; any failure keeps the old file.

@@ -5,8 +5,9 @@
 namespace trajlab {
 
 std::int64_t LinearCount::at(std::int64_t n, std::int64_t h) const {
-  const double v = (perSegment + perSegmentPerEval * static_cast<double>(h)) * static_cast<double>(n) +
-                   constant + constantPerEval * static_cast<double>(h);
+  const double v =
+      (perSegment + perSegmentPerEval * static_cast<double>(h)) * static_cast<double>(n) +
+      constant + constantPerEval * static_cast<double>(h);
   return std::llround(v);
 }
 
@@ -35,7 +36,8 @@ std::string term(double value, const char* unit, bool first) {
   // A fraction carries its unit in the numerator: "25h/3".
   const std::string r = rational(mag);
   const size_t slash = r.find('/');
-  return slash == std::string::npos ? s + r + unit : s + r.substr(0, slash) + unit + r.substr(slash);
+  return slash == std::string::npos ? s + r + unit
+                                    : s + r.substr(0, slash) + unit + r.substr(slash);
 }
 
 // "A+Bh" (or "A", "Bh", "0").
@@ -45,7 +47,9 @@ std::string sum(double a, double b) {
   return s.empty() ? "0" : s;
 }
 
-bool hasConstants(const LinearCount& c) { return c.constant != 0 || c.constantPerEval != 0; }
+bool hasConstants(const LinearCount& c) {
+  return c.constant != 0 || c.constantPerEval != 0;
+}
 
 }  // namespace
 
@@ -62,7 +66,8 @@ OpCounts CostFormula::at(std::int64_t n, std::int64_t h) const {
 std::string CostFormula::text() const {
   const std::pair<const LinearCount*, const char*> ops[] = {
       {&add, "a"}, {&mul, "m"}, {&div, "d"}, {&sqrt, "t"}};
-  const bool constants = hasConstants(add) || hasConstants(mul) || hasConstants(div) || hasConstants(sqrt);
+  const bool constants =
+      hasConstants(add) || hasConstants(mul) || hasConstants(div) || hasConstants(sqrt);
   std::string s;
   for (const auto& [count, unit] : ops) {
     if (count->perSegment == 0 && count->perSegmentPerEval == 0 && !hasConstants(*count)) continue;
@@ -119,7 +124,8 @@ std::optional<CostFormula> paperTable1(Method method) {
 }
 
 std::int64_t mc68000Clocks(const OpCounts& c) {
-  return (c.add + c.cmp) * kAddClocks + c.mul * kMulClocks + c.div * kDivClocks + c.sqrt * kSqrtClocks;
+  return (c.add + c.cmp) * kAddClocks + c.mul * kMulClocks + c.div * kDivClocks +
+         c.sqrt * kSqrtClocks;
 }
 
 double mc68000Seconds(const OpCounts& counts) {

@@ -36,7 +36,8 @@ LinearCount fit(const std::int64_t (&values)[4], bool& exact) {
 
 }  // namespace
 
-OpCounts countPlanning(const PlannerSettings& settings, const std::vector<JointKnot<double>>& knots) {
+OpCounts countPlanning(const PlannerSettings& settings,
+                       const std::vector<JointKnot<double>>& knots) {
   const std::vector<JointKnot<Counted>> input = counted(knots);
   return countOperations([&] { planBatch(settings, input); });
 }

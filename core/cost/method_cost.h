@@ -37,8 +37,10 @@ constexpr int kFitSegments[] = {8, 14, 20, 26};
 MethodCost measureCost(const PlannerSettings& settings, int segments, int evaluations,
                        const KnotSource& knots);
 
-// Both-joint counts of planning all of `knots`, and of one evaluation of each segment's dearest piece.
-OpCounts countPlanning(const PlannerSettings& settings, const std::vector<JointKnot<double>>& knots);
+// Both-joint counts of planning all of `knots`, and of one evaluation of each segment's dearest
+// piece.
+OpCounts countPlanning(const PlannerSettings& settings,
+                       const std::vector<JointKnot<double>>& knots);
 OpCounts countEvaluationPerStep(const PlannerSettings& settings,
                                 const std::vector<JointKnot<double>>& knots);
 

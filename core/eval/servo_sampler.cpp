@@ -5,8 +5,7 @@
 namespace trajlab {
 
 ServoSampler::ServoSampler(double t0, double servoPeriod) : t0_(t0), dt_(servoPeriod) {
-  if (!(servoPeriod > 0))
-    throw Error("servo_period = " + fmt(servoPeriod) + " s must be positive");
+  if (!(servoPeriod > 0)) throw Error("servo_period = " + fmt(servoPeriod) + " s must be positive");
 }
 
 std::vector<double> servoTimes(double t0, double tn, double servoPeriod) {

@@ -24,7 +24,9 @@ JointState stateOf(const Piece<double>& piece, double tau) {
   return s;
 }
 
-double endOf(const Piece<double>& piece) { return piece.t0 + piece.duration; }
+double endOf(const Piece<double>& piece) {
+  return piece.t0 + piece.duration;
+}
 
 }  // namespace
 

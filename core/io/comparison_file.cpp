@@ -16,7 +16,8 @@ constexpr double kCmPerM = 100.0;
 
 json jointJson(const JointMetrics& jm) {
   json impulses = json::array();
-  for (const Impulse& i : jm.impulses) impulses.push_back({{"t", i.t}, {"dv_deg_s", radToDeg(i.dv)}});
+  for (const Impulse& i : jm.impulses)
+    impulses.push_back({{"t", i.t}, {"dv_deg_s", radToDeg(i.dv)}});
   return {{"max_path_error_deg", radToDeg(jm.pathError.max)},
           {"mean_path_error_deg", radToDeg(jm.pathError.mean)},
           {"max_vel_deg_s", radToDeg(jm.maxVel)},
@@ -67,7 +68,8 @@ std::string comparisonCsv(const std::vector<MethodOutcome>& outcomes) {
       "id,name,joint,duration_s,max_path_error_deg,max_path_error_cm,mean_path_error_deg,"
       "mean_path_error_cm,geometric_max_path_error_deg,geometric_max_path_error_cm,"
       "geometric_mean_path_error_deg,geometric_mean_path_error_cm,max_vel_deg_s,mean_vel_deg_s,"
-      "max_acc_deg_s2,mean_acc_deg_s2,mean_acc_incl_impulses_deg_s2,impulses,max_jerk_deg_s3,error\n";
+      "max_acc_deg_s2,mean_acc_deg_s2,mean_acc_incl_impulses_deg_s2,impulses,max_jerk_deg_s3,"
+      "error\n";
   for (const MethodOutcome& o : outcomes) {
     const MethodInfo& info = methodInfo(o.method);
     const std::string head = std::string(info.id) + ",\"" + std::string(info.name) + "\",";

@@ -19,9 +19,11 @@ struct KnotSet {
   std::vector<Joints> q;          // IK of P_k on the robot's elbow branch, θ1 unwrapped [rad]
 
   int segments() const { return static_cast<int>(time.size()) - 1; }  // n
-  double duration() const { return time.back() - time.front(); }     // [s]
-  double segmentLength(int i) const { return arcLength[i + 1] - arcLength[i]; }  // segment i (0-based) [m]
-  double segmentDuration(int i) const { return time[i + 1] - time[i]; }          // [s]
+  double duration() const { return time.back() - time.front(); }      // [s]
+  double segmentLength(int i) const {
+    return arcLength[i + 1] - arcLength[i];
+  }                                                                      // segment i (0-based) [m]
+  double segmentDuration(int i) const { return time[i + 1] - time[i]; }  // [s]
 
   // The time-synchronous desired motion (the paper's reference): arc length piecewise linear in
   // time through the knot times; t is clamped to [t_0, t_n].

@@ -20,8 +20,10 @@ void requirePositive(double value, const char* key, const char* unit) {
 
 void checkTiming(const TimingSpec& timing) {
   switch (timing.mode) {
-    case TimingSpec::Mode::Speed: return requirePositive(timing.speed, "timing.speed", "m/s");
-    case TimingSpec::Mode::Duration: return requirePositive(timing.duration, "timing.duration", "s");
+    case TimingSpec::Mode::Speed:
+      return requirePositive(timing.speed, "timing.speed", "m/s");
+    case TimingSpec::Mode::Duration:
+      return requirePositive(timing.duration, "timing.duration", "s");
     case TimingSpec::Mode::Equal:
       return requirePositive(timing.segmentTime, "timing.segment_time", "s");
   }
@@ -29,9 +31,12 @@ void checkTiming(const TimingSpec& timing) {
 
 double segmentDuration(double length, double pathLength, const TimingSpec& timing) {
   switch (timing.mode) {
-    case TimingSpec::Mode::Speed: return length / timing.speed;
-    case TimingSpec::Mode::Duration: return timing.duration * (length / pathLength);
-    case TimingSpec::Mode::Equal: break;
+    case TimingSpec::Mode::Speed:
+      return length / timing.speed;
+    case TimingSpec::Mode::Duration:
+      return timing.duration * (length / pathLength);
+    case TimingSpec::Mode::Equal:
+      break;
   }
   return timing.segmentTime;
 }
@@ -71,8 +76,8 @@ KnotStream::KnotStream(const Path& path, const KnotSpec& spec, const TimingSpec&
 
 Knot KnotStream::next() {
   if (done())
-    throw Error("knot " + std::to_string(k_) + " asked of a path of " +
-                std::to_string(segments()) + " segments");
+    throw Error("knot " + std::to_string(k_) + " asked of a path of " + std::to_string(segments()) +
+                " segments");
   // Place and time: t_k = t_{k−1} + T_{k−1}, from t_0 = 0.
   Knot knot;
   knot.index = k_;

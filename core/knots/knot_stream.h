@@ -12,9 +12,9 @@ class Path;
 class Scara;
 
 struct Knot {
-  int index = 0;        // k
-  double arcLength = 0;  // s_k along the path [m]
-  double time = 0;       // t_k [s], t_0 = 0
+  int index = 0;              // k
+  double arcLength = 0;       // s_k along the path [m]
+  double time = 0;            // t_k [s], t_0 = 0
   Vec2 point = Vec2::Zero();  // P_k
   Joints q = Joints::Zero();  // IK of P_k on the robot's branch, θ1 unwrapped from P_{k−1} [rad]
 };
@@ -22,7 +22,8 @@ struct Knot {
 // Where the knots are: arc length of knot k in closed form (no IK, nothing stored).
 class KnotPlacement {
  public:
-  // Throws Error naming the key, the value and the rule for bad knot settings. `path` must outlive it.
+  // Throws Error naming the key, the value and the rule for bad knot settings. `path` must outlive
+  // it.
   KnotPlacement(const Path& path, const KnotSpec& spec);
   int segments() const { return n_; }  // n
   double arcLength(int k) const;       // s_k [m], k = 0 … n

@@ -11,7 +11,8 @@ namespace trajlab {
 namespace {
 
 // Coefficients of the r-th derivative of joint j's polynomial in a piece.
-std::array<double, kMaxDegree + 1> derivative(const Piece<double>& piece, int j, int r, int& degree) {
+std::array<double, kMaxDegree + 1> derivative(const Piece<double>& piece, int j, int r,
+                                              int& degree) {
   std::array<double, kMaxDegree + 1> d{};
   degree = std::max(0, piece.degree - r);
   for (int k = r; k <= piece.degree; ++k) {

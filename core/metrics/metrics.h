@@ -23,15 +23,15 @@ struct Impulse {
 };
 
 struct JointMetrics {
-  ErrorStats pathError;           // time-synchronous |q_j(t) − IK(p_d(t))_j| [rad]
-  ErrorStats geometricPathError;  // |q_j(t) − IK(nearest path point to FK(q(t)))_j| [rad]
-  double maxVel = 0;              // max |q̇_j| over the pieces (exact extreme) [rad/s]
-  double meanVel = 0;             // time average of |q̇_j| over the servo samples [rad/s]
-  double maxAcc = 0;              // max |q̈_j| of the finite part, left limits included [rad/s²]
-  double meanAcc = 0;             // time average of |q̈_j| (finite part) [rad/s²]
+  ErrorStats pathError;            // time-synchronous |q_j(t) − IK(p_d(t))_j| [rad]
+  ErrorStats geometricPathError;   // |q_j(t) − IK(nearest path point to FK(q(t)))_j| [rad]
+  double maxVel = 0;               // max |q̇_j| over the pieces (exact extreme) [rad/s]
+  double meanVel = 0;              // time average of |q̇_j| over the servo samples [rad/s]
+  double maxAcc = 0;               // max |q̈_j| of the finite part, left limits included [rad/s²]
+  double meanAcc = 0;              // time average of |q̈_j| (finite part) [rad/s²]
   double meanAccInclImpulses = 0;  // meanAcc + Σ|Δv| / duration (the paper's column) [rad/s²]
-  std::vector<Impulse> impulses;  // velocity jumps, in time order
-  double maxJerk = 0;             // max |d³q_j/dt³| of the finite part [rad/s³]
+  std::vector<Impulse> impulses;   // velocity jumps, in time order
+  double maxJerk = 0;              // max |d³q_j/dt³| of the finite part [rad/s³]
 };
 
 // Smoothness reached at a knot: C0 (position only), C1 (and velocity), C2 (and acceleration).

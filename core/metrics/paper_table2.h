@@ -10,12 +10,12 @@
 namespace trajlab {
 
 struct PaperRow {
-  double maxPathErrorDeg;   // max path error, joint space [deg]
-  double maxPathErrorCm;    // max path error, Cartesian space [cm]
-  double meanPathErrorDeg;  // mean path error, joint space [deg]
-  double meanPathErrorCm;   // mean path error, Cartesian space [cm]
-  double maxVelDegS;        // max joint velocity [deg/s]
-  double meanVelDegS;       // mean joint velocity [deg/s]
+  double maxPathErrorDeg;              // max path error, joint space [deg]
+  double maxPathErrorCm;               // max path error, Cartesian space [cm]
+  double meanPathErrorDeg;             // mean path error, joint space [deg]
+  double meanPathErrorCm;              // mean path error, Cartesian space [cm]
+  double maxVelDegS;                   // max joint velocity [deg/s]
+  double meanVelDegS;                  // mean joint velocity [deg/s]
   std::optional<double> maxAccDegS2;   // max joint acceleration [deg/s²]; empty: δ(t)
   std::optional<double> meanAccDegS2;  // mean joint acceleration [deg/s²]; empty: δ(t)
 };

@@ -14,8 +14,8 @@ class Path {
 
   // ≥ 2 points, no two consecutive ones equal. A "line" is a 2-point polyline.
   static Path polyline(std::vector<Vec2> points);
-  // Circle of `radius` [m] around `center`, from `startAngle` to `endAngle` [rad], counter-clockwise
-  // when `ccw`. The sweep is taken modulo one turn into (0, 2π].
+  // Circle of `radius` [m] around `center`, from `startAngle` to `endAngle` [rad],
+  // counter-clockwise when `ccw`. The sweep is taken modulo one turn into (0, 2π].
   static Path arc(const Vec2& center, double radius, double startAngle, double endAngle, bool ccw);
   // A stroke as drawn with a mouse: resampled every kFreehandSpacing along its arc length, then
   // smoothed by a Gaussian of standard deviation `smoothing` [m] (0: none); the ends stay fixed.
@@ -29,8 +29,8 @@ class Path {
   Vec2 tangentAt(double s) const;  // unit tangent in the direction of travel
 
   struct Nearest {
-    double s = 0;      // arc length of the nearest path point [m]
-    Vec2 point;        // the nearest path point
+    double s = 0;         // arc length of the nearest path point [m]
+    Vec2 point;           // the nearest path point
     double distance = 0;  // distance from the query point [m]
   };
   Nearest nearest(const Vec2& p) const;
@@ -48,7 +48,7 @@ class Path {
  private:
   Path() = default;
   void buildPolyline();
-  int segmentAt(double s) const;  // polyline segment containing s
+  int segmentAt(double s) const;        // polyline segment containing s
   int buildBoxes(int first, int last);  // the tree node over segments first … last − 1
   Nearest nearestOnArc(const Vec2& p) const;
   // Polyline: the nearest point, the search seeded with segment `seed` (any segment).
@@ -57,10 +57,10 @@ class Path {
   // nearest() on a polyline: a binary tree of bounding boxes over ranges of consecutive segments,
   // so that a query visits about log(segments) boxes instead of every segment.
   struct Box {
-    Vec2 lo, hi;           // corners of the box holding the segments' vertices [m]
-    int first = 0;         // first segment
-    int last = 0;          // one past the last segment
-    int left = -1;         // child nodes (−1: a leaf, its segments are scanned)
+    Vec2 lo, hi;    // corners of the box holding the segments' vertices [m]
+    int first = 0;  // first segment
+    int last = 0;   // one past the last segment
+    int left = -1;  // child nodes (−1: a leaf, its segments are scanned)
     int right = -1;
   };
   std::vector<Box> boxes_;  // boxes_[0] is the root

@@ -56,8 +56,9 @@ void checkServoPeriod(double servoPeriod) {
 void checkStoredSamples(double duration, double servoPeriod) {
   const double samples = std::floor(duration / servoPeriod) + 2;
   if (samples > kMaxStoredSamples)
-    throw Error("servo_period = " + fmt(servoPeriod) + " s over a " + fmt(duration) + " s path gives " +
-                fmt(samples) + " samples per method, more than the " + fmt(kMaxStoredSamples) +
+    throw Error("servo_period = " + fmt(servoPeriod) + " s over a " + fmt(duration) +
+                " s path gives " + fmt(samples) + " samples per method, more than the " +
+                fmt(kMaxStoredSamples) +
                 " TrajLab stores (raise the servo period, or stream: trajlab-cli plan --stream)");
 }
 
@@ -89,8 +90,8 @@ PreparedScenario prepare(const Scenario& scenario) {
 
   std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
   Reference reference = buildReference(knots, path, robot, scenario.servoPeriod);
-  return {scenario, std::move(robot), std::move(path), std::move(knots), std::move(jointKnots),
-          std::move(reference)};
+  return {scenario,         std::move(robot),      std::move(path),
+          std::move(knots), std::move(jointKnots), std::move(reference)};
 }
 
 Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot) {
@@ -105,7 +106,8 @@ Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot) {
   return s;
 }
 
-std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared, const Trajectory& trajectory) {
+std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared,
+                                     const Trajectory& trajectory) {
   // The pieces through the servo sampler: the grid of the reference, sample for sample.
   const Reference& ref = prepared.reference;
   std::vector<Sample> samples;

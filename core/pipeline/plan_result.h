@@ -19,7 +19,7 @@ namespace trajlab {
 
 // One servo sample of a planned trajectory.
 struct Sample {
-  double t = 0;  // [s]
+  double t = 0;                 // [s]
   Joints q = Joints::Zero();    // [rad]
   Joints dq = Joints::Zero();   // [rad/s]
   Joints ddq = Joints::Zero();  // [rad/s²] (finite part)
@@ -30,9 +30,9 @@ struct Sample {
 // The time-synchronous desired motion at the servo times, shared by every method (all methods
 // start at t_0 and end at t_n, so they share the sample grid).
 struct Reference {
-  std::vector<double> t;     // servo times t_k = t_0 + k·dt, plus t_n [s]
-  std::vector<Vec2> point;   // p_d(t_k): arc length piecewise linear in time through the knots [m]
-  std::vector<Joints> q;     // IK(p_d(t_k)) on the robot's branch, θ1 unwrapped [rad]
+  std::vector<double> t;    // servo times t_k = t_0 + k·dt, plus t_n [s]
+  std::vector<Vec2> point;  // p_d(t_k): arc length piecewise linear in time through the knots [m]
+  std::vector<Joints> q;    // IK(p_d(t_k)) on the robot's branch, θ1 unwrapped [rad]
 };
 
 // What is computed once per scenario and shared by every method.
@@ -54,7 +54,8 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
 // the rule.
 void checkServoPeriod(double servoPeriod);
 // The stored pipeline keeps every sample of every method: at most kMaxStoredSamples per method
-// (about 90 MB each); streaming has no such limit. Throws Error naming the servo period and the count.
+// (about 90 MB each); streaming has no such limit. Throws Error naming the servo period and the
+// count.
 constexpr double kMaxStoredSamples = 1e6;
 void checkStoredSamples(double duration, double servoPeriod);
 void checkPathReachable(const Path& path, const Scara& robot);
@@ -78,6 +79,7 @@ PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> me
 Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot);
 
 // Samples a trajectory at the servo period with FK and the desired point.
-std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared, const Trajectory& trajectory);
+std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared,
+                                     const Trajectory& trajectory);
 
 }  // namespace trajlab

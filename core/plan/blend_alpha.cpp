@@ -37,8 +37,8 @@ void throwAlphaTooSmall(double alpha, double tf, std::array<double, kJoints> del
   for (double tb : candidates)
     if (tb > 0 && tb <= half) least = std::min(least, peak(tb));
   throw Error("planner.alpha = " + fmt(alpha) + " is too small for the " + std::string(segment) +
-              " segment: blends of at most tf/2 = " + fmt(half) + " s need at least " +
-              fmt(least) + " [rad/s^2]");
+              " segment: blends of at most tf/2 = " + fmt(half) + " s need at least " + fmt(least) +
+              " [rad/s^2]");
 }
 
 }  // namespace trajlab

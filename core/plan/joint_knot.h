@@ -9,8 +9,8 @@ constexpr int kJoints = 2;  // the SCARA's two axes; every joint is planned inde
 
 template <class T>
 struct JointKnot {
-  T t{};                        // knot time [s]
-  std::array<T, kJoints> q{};   // joint values at the knot [rad]
+  T t{};                       // knot time [s]
+  std::array<T, kJoints> q{};  // joint values at the knot [rad]
 };
 
 }  // namespace trajlab

@@ -12,11 +12,11 @@ namespace trajlab {
 // sample is exactly at rest (a CLI test checks it bit for bit); a reciprocal leaves ~1e-17 rad/s.
 template <class T>
 struct LspbTiming {
-  T tb{};             // blend time [s]
-  T rest{};           // tf − tb, where the blend out starts [s]
-  T linearTime{};     // tf − 2tb, the linear part's duration (0 for BBPB) [s]
-  T halfBlend{};      // tb/2 [s]
-  T twoTb{};          // 2tb [s]
+  T tb{};          // blend time [s]
+  T rest{};        // tf − tb, where the blend out starts [s]
+  T linearTime{};  // tf − 2tb, the linear part's duration (0 for BBPB) [s]
+  T halfBlend{};   // tb/2 [s]
+  T twoTb{};       // 2tb [s]
 };
 
 // tf, tb [s].

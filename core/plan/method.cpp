@@ -8,8 +8,7 @@ namespace trajlab {
 const std::vector<MethodInfo>& allMethods() {
   static const std::vector<MethodInfo> methods = {
       {Method::Linear, "linear", "Linear interpolation",
-       "straight lines between knots; velocity jumps at every knot",
-       1, true},
+       "straight lines between knots; velocity jumps at every knot", 1, true},
       {Method::Cubic, "cubic", "3-3…3",
        "cubic blocks of 2 segments; averaged velocity at block ends; C2 inside blocks", 1, true},
       {Method::CubicQuarticEnds, "cubic-quartic-ends", "4-3…4",
@@ -20,8 +19,8 @@ const std::vector<MethodInfo>& allMethods() {
       {Method::OverlappedQuarticEnds, "overlapped-quartic-ends", "4-3-2(3)…4",
        "3-2(3)…3 with quartic first and last segments at zero end acceleration", 2, true},
       {Method::Block434, "block-434", "4-3-4…",
-       "blocks of quartic, cubic, quartic; averaged velocity and zero acceleration at block ends", 3,
-       true},
+       "blocks of quartic, cubic, quartic; averaged velocity and zero acceleration at block ends",
+       3, true},
       {Method::Block353, "block-353", "3-5-3…",
        "blocks of cubic, quintic, cubic; averaged velocity and zero acceleration at block ends", 3,
        true},

@@ -29,11 +29,11 @@ enum class Method {
 
 struct MethodInfo {
   Method method;
-  std::string_view id;    // "lspb+cubic"
-  std::string_view name;  // the paper's notation, "LSPB + 3-3…3"
+  std::string_view id;       // "lspb+cubic"
+  std::string_view name;     // the paper's notation, "LSPB + 3-3…3"
   std::string_view summary;  // one line for tooltips and --help
-  int minSegments;        // fewest knot segments n the method accepts
-  bool inPaper;           // false for spline-block and global-spline
+  int minSegments;           // fewest knot segments n the method accepts
+  bool inPaper;              // false for spline-block and global-spline
 };
 
 // Every method, in the order of the paper's Table 2 followed by the extensions.
@@ -45,14 +45,16 @@ Method methodFromId(std::string_view id);
 // What a user tunes about the planner (scenario key "planner").
 struct PlannerSettings {
   Method method = Method::LinearOverlapped;
-  double blendRatio = 0.25;     // r = tb/tf of the LSPB family, in (0, 0.5]
-  std::optional<double> alpha;  // start/stop acceleration of the LSPB ends of the mixed methods [rad/s²], > 0
-  int blockSize = 2;            // m of spline-block, ≥ 1
+  double blendRatio = 0.25;  // r = tb/tf of the LSPB family, in (0, 0.5]
+  std::optional<double>
+      alpha;  // start/stop acceleration of the LSPB ends of the mixed methods [rad/s²], > 0
+  int blockSize = 2;  // m of spline-block, ≥ 1
 };
 
 // Throws Error naming the bad setting, its value and its range:
-//   "planner.blend_ratio = 0.7 is out of range (0, 0.5]", "planner.block_size = 0 must be at least 1",
-//   "planner.alpha = -1 must be positive [rad/s^2]". Every setting is checked, whatever the method.
+//   "planner.blend_ratio = 0.7 is out of range (0, 0.5]", "planner.block_size = 0 must be at least
+//   1", "planner.alpha = -1 must be positive [rad/s^2]". Every setting is checked, whatever the
+//   method.
 void validateSettings(const PlannerSettings& settings);
 // validateSettings, then the knot segment count n against the method's minimum:
 //   "method 'block-434' needs at least 3 knot segments, got 2".

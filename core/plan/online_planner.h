@@ -99,7 +99,7 @@ class OnlinePlanner {
   // Whether n ≤ k, once that is known.
   std::optional<bool> endsBy(int k) const;
   const Values& slope(int k) const { return segment(k).slope; }  // m_k [rad/s]
-  Values averaged(int k) const;                                   // eq. 11 at P_k [rad/s]
+  Values averaged(int k) const;                                  // eq. 11 at P_k [rad/s]
 
   // --- One block per call; false when the window does not allow it yet ---
   bool step();
@@ -162,21 +162,31 @@ OnlinePlanner<T>::OnlinePlanner(const PlannerSettings& settings, std::optional<i
   n_ = expected_;
   // Family, block size, ends.
   switch (settings.method) {
-    case Method::Linear: family_ = Family::Linear; break;
+    case Method::Linear:
+      family_ = Family::Linear;
+      break;
     case Method::Lspb:
-    case Method::Bbpb: family_ = Family::Lspb; break;
+    case Method::Bbpb:
+      family_ = Family::Lspb;
+      break;
     case Method::Cubic:
     case Method::CubicQuarticEnds:
     case Method::SplineBlock:
     case Method::GlobalSpline:
     case Method::LinearCubic:
-    case Method::LspbCubic: family_ = Family::SplineBlock; break;
+    case Method::LspbCubic:
+      family_ = Family::SplineBlock;
+      break;
     case Method::Overlapped:
     case Method::OverlappedQuarticEnds:
     case Method::LinearOverlapped:
-    case Method::LspbOverlapped: family_ = Family::Overlapped; break;
+    case Method::LspbOverlapped:
+      family_ = Family::Overlapped;
+      break;
     case Method::Block434:
-    case Method::Block353: family_ = Family::ThreeSegment; break;
+    case Method::Block353:
+      family_ = Family::ThreeSegment;
+      break;
   }
   const Method m = settings.method;
   m_ = m == Method::SplineBlock    ? settings.blockSize
@@ -192,9 +202,12 @@ int OnlinePlanner<T>::lookahead() const {
   switch (settings_.method) {
     case Method::Linear:
     case Method::Overlapped:
-    case Method::GlobalSpline: return 0;
-    case Method::LinearCubic: return 2;
-    default: return 1;
+    case Method::GlobalSpline:
+      return 0;
+    case Method::LinearCubic:
+      return 2;
+    default:
+      return 1;
   }
 }
 
@@ -202,10 +215,14 @@ template <class T>
 int OnlinePlanner<T>::blockSize() const {
   switch (family_) {
     case Family::Linear:
-    case Family::Lspb: return 1;
-    case Family::Overlapped: return 2;
-    case Family::ThreeSegment: return 3;
-    case Family::SplineBlock: break;
+    case Family::Lspb:
+      return 1;
+    case Family::Overlapped:
+      return 2;
+    case Family::ThreeSegment:
+      return 3;
+    case Family::SplineBlock:
+      break;
   }
   return settings_.method == Method::GlobalSpline ? 0 : m_;
 }
@@ -215,8 +232,8 @@ template <class T>
 void OnlinePlanner<T>::push(const JointKnot<T>& k) {
   if (finished_) throw Error("knot " + std::to_string(pushed_) + " pushed after finish()");
   if (expected_ && pushed_ > *expected_)
-    throw Error("knot " + std::to_string(pushed_) + " is beyond the " +
-                std::to_string(*expected_) + " knot segments the planner was given");
+    throw Error("knot " + std::to_string(pushed_) + " is beyond the " + std::to_string(*expected_) +
+                " knot segments the planner was given");
   if (pushed_ > 0) {
     const JointKnot<T>& previous = window_.back().knot;
     if (!(previous.t < k.t))
@@ -237,8 +254,8 @@ void OnlinePlanner<T>::finish() {
   if (finished_) throw Error("finish() called twice");
   const int segments = pushed_ > 0 ? pushed_ - 1 : 0;
   if (expected_ && segments != *expected_)
-    throw Error("the planner was given " + std::to_string(*expected_) +
-                " knot segments, got " + std::to_string(segments));
+    throw Error("the planner was given " + std::to_string(*expected_) + " knot segments, got " +
+                std::to_string(segments));
   validate(settings_, segments);
   finished_ = true;
   n_ = segments;
@@ -282,11 +299,16 @@ bool OnlinePlanner<T>::step() {
   if (n_ && start_ >= *n_) return false;
   if (!has(start_ + 1)) return false;
   switch (family_) {
-    case Family::Linear: return stepLinear();
-    case Family::Lspb: return stepLspb();
-    case Family::SplineBlock: return stepSplineBlock();
-    case Family::Overlapped: return stepOverlapped();
-    case Family::ThreeSegment: return stepThreeSegment();
+    case Family::Linear:
+      return stepLinear();
+    case Family::Lspb:
+      return stepLspb();
+    case Family::SplineBlock:
+      return stepSplineBlock();
+    case Family::Overlapped:
+      return stepOverlapped();
+    case Family::ThreeSegment:
+      return stepThreeSegment();
   }
   return false;
 }
@@ -387,8 +409,8 @@ bool OnlinePlanner<T>::stepOverlapped() {
       if (!shortPath) return false;
       if (!*shortPath) {
         if (!has(3)) return false;
-        advance(2, planVelocityBlock(0, {3, K::QuarticRestStart, K::Quadratic}, Values{},
-                                     Values{}, 2));
+        advance(
+            2, planVelocityBlock(0, {3, K::QuarticRestStart, K::Quadratic}, Values{}, Values{}, 2));
         return true;
       }
       const int n = *n_;
@@ -531,7 +553,8 @@ auto OnlinePlanner<T>::planVelocityBlock(int s, const BlockShape& shape, const V
     const SegmentKind kind = shape.kind(i);
     const Segment<T>& seg = segment(s + i + 1);
     std::array<Coefficients<T>, kJoints> c;
-    if (kind == SegmentKind::Quadratic) throw Error("internal: a quadratic look-ahead segment emitted");
+    if (kind == SegmentKind::Quadratic)
+      throw Error("internal: a quadratic look-ahead segment emitted");
     if (kind == SegmentKind::Cubic) {
       const auto inv = inversePowers<2>(seg.inverse);
       for (int j = 0; j < kJoints; ++j)

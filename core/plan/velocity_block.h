@@ -60,9 +60,9 @@ class VelocityBlock {
   static Row leftEnd(SegmentKind kind);     // the segment before the knot, at its end
   static Row rightStart(SegmentKind kind);  // the segment after the knot, at its start
 
-  std::vector<T> sub_, diag_, sup_, inverseDiag_;    // the factorised matrix, times only
-  std::vector<T> rowLeft_, rowRight_;                // a/T of the two segments of each row
-  std::array<std::vector<T>, kJoints> rhs_, v_;      // per joint
+  std::vector<T> sub_, diag_, sup_, inverseDiag_;  // the factorised matrix, times only
+  std::vector<T> rowLeft_, rowRight_;              // a/T of the two segments of each row
+  std::array<std::vector<T>, kJoints> rhs_, v_;    // per joint
 };
 
 template <class T>
@@ -115,7 +115,8 @@ void VelocityBlock<T>::solve(std::span<const HeldKnot<T>> knots, const BlockShap
     std::vector<T>& v = v_[j];
     rhs.resize(unknowns);
     for (int r = 1; r <= unknowns; ++r)
-      rhs[r - 1] = rowLeft_[r - 1] * knots[r].in.slope[j] + rowRight_[r - 1] * knots[r + 1].in.slope[j];
+      rhs[r - 1] =
+          rowLeft_[r - 1] * knots[r].in.slope[j] + rowRight_[r - 1] * knots[r + 1].in.slope[j];
     rhs[0] = rhs[0] - sub_[0] * v[0];
     if (!openEnd) rhs[unknowns - 1] = rhs[unknowns - 1] - sup_[unknowns - 1] * v[segments];
     for (int r = 1; r < unknowns; ++r) rhs[r] = rhs[r] - sub_[r] * rhs[r - 1];

@@ -33,8 +33,12 @@ Scara::Scara(const ScaraParams& params) : params_(params) {
   }
 }
 
-double Scara::innerRadius() const { return std::abs(params_.l1 - params_.l2); }
-double Scara::outerRadius() const { return params_.l1 + params_.l2; }
+double Scara::innerRadius() const {
+  return std::abs(params_.l1 - params_.l2);
+}
+double Scara::outerRadius() const {
+  return params_.l1 + params_.l2;
+}
 
 Vec2 Scara::forward(const Joints& q) const {
   const double a = q[0], b = q[0] + q[1];
@@ -83,8 +87,8 @@ bool Scara::solve(const Vec2& p, double nearTheta1, Joints& q, std::string& reas
                " deg, outside the joint 1 limit " + limitText(lim1);
       return false;
     }
-    theta1 = (upOk && (!downOk || std::abs(up - nearTheta1) < std::abs(down - nearTheta1))) ? up
-                                                                                              : down;
+    theta1 =
+        (upOk && (!downOk || std::abs(up - nearTheta1) < std::abs(down - nearTheta1))) ? up : down;
   }
   q = {theta1, theta2};
   return true;

@@ -1,6 +1,6 @@
 #pragma once
-// The 2-link planar SCARA: link lengths, elbow branch, joint limits; forward and inverse kinematics,
-// Jacobian, singularity measure and reachable workspace.
+// The 2-link planar SCARA: link lengths, elbow branch, joint limits; forward and inverse
+// kinematics, Jacobian, singularity measure and reachable workspace.
 
 #include <array>
 #include <string>
@@ -19,7 +19,8 @@ struct ScaraParams {
   double l1 = 0.294;  // upper arm length, base to elbow [m]
   double l2 = 0.362;  // forearm length, elbow to tool [m]
   int elbow = 1;      // IK branch: 1 gives θ2 ∈ [0, π], −1 gives θ2 ∈ [−π, 0]
-  std::array<JointLimit, 2> limits{{{degToRad(-180), degToRad(180)}, {degToRad(-180), degToRad(180)}}};
+  std::array<JointLimit, 2> limits{
+      {{degToRad(-180), degToRad(180)}, {degToRad(-180), degToRad(180)}}};
 };
 
 class Scara {
@@ -46,7 +47,8 @@ class Scara {
   // |det J| = l1·l2·|sin θ2| [m²]: zero at the fully stretched or folded arm.
   double manipulability(const Joints& q) const;
 
-  // Inverse kinematics of a whole sequence, θ1 unwrapped so that consecutive solutions are continuous.
+  // Inverse kinematics of a whole sequence, θ1 unwrapped so that consecutive solutions are
+  // continuous.
   std::vector<Joints> inverseAlong(const std::vector<Vec2>& points) const;
 
  private:

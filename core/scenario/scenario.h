@@ -19,7 +19,8 @@ struct RobotSpec {
   double l1 = 0.294;  // [m]
   double l2 = 0.362;  // [m]
   int elbow = 1;      // 1: θ2 ∈ [0, π]; −1: θ2 ∈ [−π, 0]
-  std::array<std::array<double, 2>, 2> jointLimitsDeg{{{-360, 360}, {-180, 180}}};  // [[lo, hi] θ1, θ2] [deg]
+  std::array<std::array<double, 2>, 2> jointLimitsDeg{
+      {{-360, 360}, {-180, 180}}};  // [[lo, hi] θ1, θ2] [deg]
 
   ScaraParams params() const;  // in SI
 };
@@ -27,7 +28,7 @@ struct RobotSpec {
 struct PathSpec {
   enum class Type { Polyline, Arc, Freehand };
   Type type = Type::Polyline;
-  std::vector<Vec2> points;  // Polyline, Freehand [m]
+  std::vector<Vec2> points;    // Polyline, Freehand [m]
   Vec2 center = Vec2::Zero();  // Arc [m]
   double radius = 0.1;         // Arc [m]
   double startDeg = 0;         // Arc [deg]

@@ -191,8 +191,9 @@ class Reader {
   }
 
   void scenario(const json& j, Scenario& s) {
-    if (!object(j, "", {"trajlab", "name", "robot", "path", "knots", "timing", "planner",
-                        "servo_period", "view"}))
+    if (!object(j, "",
+                {"trajlab", "name", "robot", "path", "knots", "timing", "planner", "servo_period",
+                 "view"}))
       return;
     if (!j.contains("trajlab"))
       missing("trajlab (the file format version, 1)");
@@ -344,9 +345,12 @@ std::string scenarioToJson(const Scenario& s) {
   json path;
   switch (s.path.type) {
     case PathSpec::Type::Arc:
-      path = {{"type", "arc"},         {"center", pointJson(s.path.center)},
-              {"radius", s.path.radius}, {"start_deg", s.path.startDeg},
-              {"end_deg", s.path.endDeg}, {"ccw", s.path.ccw}};
+      path = {{"type", "arc"},
+              {"center", pointJson(s.path.center)},
+              {"radius", s.path.radius},
+              {"start_deg", s.path.startDeg},
+              {"end_deg", s.path.endDeg},
+              {"ccw", s.path.ccw}};
       break;
     case PathSpec::Type::Polyline:
     case PathSpec::Type::Freehand: {

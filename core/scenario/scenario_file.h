@@ -28,7 +28,8 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
 
 // The file text (2-space indented JSON, doubles in shortest round-trip form).
 std::string scenarioToJson(const Scenario& scenario);
-// Atomic save: writes FILE.tmp-XXXX beside FILE, then renames. Throws Error naming the file and why.
+// Atomic save: writes FILE.tmp-XXXX beside FILE, then renames. Throws Error naming the file and
+// why.
 void saveScenario(const std::string& file, const Scenario& scenario);
 
 // Checks that go beyond the file's form: the path can be built, the knots are reachable, the

@@ -85,9 +85,12 @@ void evaluateMethod(benchmark::State& state, Method method) {
     methodTime += middle - start;
     hornerTime += Clock::now() - middle;
   }
-  const double samples = static_cast<double>(times.size()) * static_cast<double>(state.iterations());
-  state.counters["ns_per_sample"] = std::chrono::duration<double, std::nano>(methodTime).count() / samples;
-  state.counters["horner_ns"] = std::chrono::duration<double, std::nano>(hornerTime).count() / samples;
+  const double samples =
+      static_cast<double>(times.size()) * static_cast<double>(state.iterations());
+  state.counters["ns_per_sample"] =
+      std::chrono::duration<double, std::nano>(methodTime).count() / samples;
+  state.counters["horner_ns"] =
+      std::chrono::duration<double, std::nano>(hornerTime).count() / samples;
   state.counters["vs_horner"] = std::chrono::duration<double>(methodTime).count() /
                                 std::chrono::duration<double>(hornerTime).count();
 }
@@ -154,7 +157,9 @@ void compareAll(benchmark::State& state) {
 // A child's ru_maxrss includes the RSS of the process it was forked from (Linux keeps the larger
 // at exec), and this process grows over the benchmarks. So a fresh, small copy of this binary
 // (--peak-rss) forks the measured command and reports its peak.
-std::string selfPath() { return std::filesystem::read_symlink("/proc/self/exe").string(); }
+std::string selfPath() {
+  return std::filesystem::read_symlink("/proc/self/exe").string();
+}
 
 // Runs argv with standard output to /dev/null; returns its peak RSS [KiB], −1 when it failed.
 long directPeakRss(const std::vector<std::string>& argv) {

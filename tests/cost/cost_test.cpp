@@ -53,7 +53,10 @@ TEST(Counted, CountsEachOperationOnce) {
   Counted c = a;
   EXPECT_EQ(countOperations([&] { c += b, c -= b, c *= b, c /= b; }), ops(2, 1, 1));
   // Constants, copies and conversions are free; the values are the double results.
-  EXPECT_EQ(countOperations([&] { Counted d(1.5), e = d; (void)static_cast<double>(e); }),
+  EXPECT_EQ(countOperations([&] {
+              Counted d(1.5), e = d;
+              (void)static_cast<double>(e);
+            }),
             OpCounts{});
   EXPECT_EQ((a * b + a / b).value(), 3.0 * 2.0 + 3.0 / 2.0);
 }

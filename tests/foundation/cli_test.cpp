@@ -71,7 +71,7 @@ TEST(Cli, ValidateSaysOkOrListsEveryProblem) {
   const Result bad = cli({"validate", kPaper, "--set", "knots.s=0", "--set", "robot.elbow=\"up\""});
   EXPECT_EQ(bad.code, 1);
   EXPECT_EQ(bad.err, kPaper + ": robot.elbow = \"up\": must be an integer\n" + kPaper +
-                        ": knots.s = 0 must be at least 1\n2 problems found\n");
+                         ": knots.s = 0 must be at least 1\n2 problems found\n");
 }
 
 TEST(Cli, ExitCodesForUsageAndBadInput) {
@@ -138,7 +138,8 @@ TEST(Cli, PlanJsonHoldsKnotsPiecesAndSamples) {
   EXPECT_EQ(j["pieces"][2]["block"], 1);
   EXPECT_EQ(j["samples"]["t"].size(), 3173u);
   // The first coefficient of each piece is the knot's joint value.
-  EXPECT_EQ(j["pieces"][3]["coefficients"][1][0].get<double>(), j["knots"][3]["q"][1].get<double>());
+  EXPECT_EQ(j["pieces"][3]["coefficients"][1][0].get<double>(),
+            j["knots"][3]["q"][1].get<double>());
   std::filesystem::remove(out);
 }
 
@@ -152,7 +153,8 @@ TEST(Cli, PlanRefusesAnUnknownFormatAndWritesNothing) {
   EXPECT_EQ(cli({"plan", kPaper}).code, 2);  // no --out
   const Result unknown = cli({"plan", kPaper, "--method", "nope", "--out", tempFile("x.csv")});
   EXPECT_EQ(unknown.code, 1);
-  EXPECT_EQ(unknown.err.rfind("unknown planner method 'nope' (known: linear, ", 0), 0u) << unknown.err;
+  EXPECT_EQ(unknown.err.rfind("unknown planner method 'nope' (known: linear, ", 0), 0u)
+      << unknown.err;
 }
 
 TEST(Cli, CompareJsonHasEveryMethodBothErrorDefinitionsAndEveryJoint) {
@@ -167,9 +169,9 @@ TEST(Cli, CompareJsonHasEveryMethodBothErrorDefinitionsAndEveryJoint) {
     ASSERT_EQ(m["joints"].size(), 2u);
     ASSERT_EQ(m["geometric"]["joints"].size(), 2u);
     EXPECT_EQ(m["continuity"].size(), 9u);
-    for (const char* key : {"max_path_error_deg", "mean_path_error_deg", "max_vel_deg_s", "mean_vel_deg_s",
-                            "max_acc_deg_s2", "mean_acc_deg_s2", "mean_acc_incl_impulses_deg_s2",
-                            "impulses", "max_jerk_deg_s3"})
+    for (const char* key : {"max_path_error_deg", "mean_path_error_deg", "max_vel_deg_s",
+                            "mean_vel_deg_s", "max_acc_deg_s2", "mean_acc_deg_s2",
+                            "mean_acc_incl_impulses_deg_s2", "impulses", "max_jerk_deg_s3"})
       EXPECT_TRUE(m["joints"][1].contains(key)) << key;
   }
   // Linear interpolation: impulses at all 9 knots, an impulsive mean acceleration.

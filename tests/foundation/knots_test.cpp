@@ -48,7 +48,8 @@ TEST(Knots, EndSegmentsAreSTimesShorterOnLinesArcsAndPolylines) {
 TEST(Knots, PaperExampleLengths) {
   // L = 0.574 m, n = 8, s = 2.97: d = L / (6 + 2/2.97).
   const Path line = Path::polyline({{0.496, 0.276}, {0.496, -0.298}});
-  const std::vector<double> l = lengthsOf(knotArcLengths(line, {KnotSpec::Mode::Segments, 8, 2.97}));
+  const std::vector<double> l =
+      lengthsOf(knotArcLengths(line, {KnotSpec::Mode::Segments, 8, 2.97}));
   const double d = 0.574 / (6 + 2 / 2.97);
   EXPECT_NEAR(l[1], d, 1e-15);
   EXPECT_NEAR(l[0], d / 2.97, 1e-15);
@@ -58,7 +59,8 @@ TEST(Knots, PaperExampleLengths) {
 TEST(Knots, OneAndTwoSegments) {
   const Path line = Path::polyline({{0, 0}, {1, 0}});
   EXPECT_EQ(knotArcLengths(line, {KnotSpec::Mode::Segments, 1, 3}), (std::vector<double>{0, 1}));
-  EXPECT_EQ(knotArcLengths(line, {KnotSpec::Mode::Segments, 2, 3}), (std::vector<double>{0, 0.5, 1}));
+  EXPECT_EQ(knotArcLengths(line, {KnotSpec::Mode::Segments, 2, 3}),
+            (std::vector<double>{0, 0.5, 1}));
 }
 
 TEST(Knots, VerticesModeUsesThePolylinesOwnPoints) {
@@ -97,7 +99,8 @@ TEST(Timing, SpeedDurationAndEqualModes) {
   double sum = 0;
   for (double l : lengths) sum += segmentDuration(l, 0.5, duration);
   EXPECT_NEAR(sum, 2.0, 1e-15);
-  EXPECT_NEAR(segmentDuration(0.3, 0.5, duration) / segmentDuration(0.1, 0.5, duration), 3.0, 1e-14);
+  EXPECT_NEAR(segmentDuration(0.3, 0.5, duration) / segmentDuration(0.1, 0.5, duration), 3.0,
+              1e-14);
   const TimingSpec equal{TimingSpec::Mode::Equal, 0, 0, 0.25};
   EXPECT_EQ(segmentDuration(0.3, 0.5, equal), 0.25);
   try {
@@ -111,7 +114,8 @@ TEST(Timing, SpeedDurationAndEqualModes) {
 TEST(Knots, TimesAddTheSegmentDurationsFromZero) {
   const Path line = Path::polyline({{0.4, 0.2}, {0.4, -0.2}});
   const Scara robot(paperExample().robot.params());
-  const KnotSet k = buildKnots(line, {KnotSpec::Mode::Segments, 5, 2}, {TimingSpec::Mode::Duration, 0, 3.0, 0}, robot);
+  const KnotSet k = buildKnots(line, {KnotSpec::Mode::Segments, 5, 2},
+                               {TimingSpec::Mode::Duration, 0, 3.0, 0}, robot);
   EXPECT_EQ(k.time.front(), 0.0);
   EXPECT_NEAR(k.time.back(), 3.0, 1e-15);
   for (int i = 0; i < 5; ++i)

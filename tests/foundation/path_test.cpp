@@ -60,7 +60,8 @@ TEST(Path, ArcNearestInsideAndBeyondTheEnds) {
 
 TEST(Path, FreehandKeepsItsEndsAndStaysCloseToAStraightStroke) {
   std::vector<Vec2> raw;
-  for (int i = 0; i <= 100; ++i) raw.emplace_back(0.001 * i, 0.0005 * ((i % 2) ? 1 : -1));  // zig-zag
+  for (int i = 0; i <= 100; ++i)
+    raw.emplace_back(0.001 * i, 0.0005 * ((i % 2) ? 1 : -1));  // zig-zag
   raw.push_back(raw.back());  // a repeated mouse sample is dropped, not an error
   const Path smooth = Path::freehand(raw, 0.005);
   EXPECT_EQ(smooth.kind(), Path::Kind::Freehand);

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <Eigen/LU>
+#include <cmath>
 #include <random>
 
 #include "common/error.h"
@@ -34,7 +34,8 @@ TEST(Scara, ForwardOfInverseIsIdentityOnRandomReachablePointsForBothBranches) {
   std::mt19937 rng(20261212);
   for (int elbow : {1, -1}) {
     const Scara robot(paperArm(elbow));
-    std::uniform_real_distribution<double> radius(robot.innerRadius() + 1e-6, robot.outerRadius() - 1e-6);
+    std::uniform_real_distribution<double> radius(robot.innerRadius() + 1e-6,
+                                                  robot.outerRadius() - 1e-6);
     std::uniform_real_distribution<double> angle(-kPi, kPi);
     for (int i = 0; i < 2000; ++i) {
       const double r = radius(rng), a = angle(rng);
@@ -69,8 +70,8 @@ TEST(Scara, UnwrapKeepsTheta1ContinuousAlongAPathCrossingPi) {
 
 TEST(Scara, WorkspaceBoundaryIsReachableAndJustOutsideIsNot) {
   const Scara robot(paperArm(1));
-  EXPECT_TRUE(robot.reachable({0.656, 0.0}));                  // fully stretched
-  EXPECT_TRUE(robot.reachable({0.068, 0.0}));                  // fully folded
+  EXPECT_TRUE(robot.reachable({0.656, 0.0}));  // fully stretched
+  EXPECT_TRUE(robot.reachable({0.068, 0.0}));  // fully folded
   EXPECT_FALSE(robot.reachable({0.656 + 1e-9, 0.0}));
   EXPECT_FALSE(robot.reachable({0.068 - 1e-9, 0.0}));
   const Joints stretched = robot.inverse({0.0, 0.656});

@@ -19,9 +19,10 @@ std::string resource(const std::string& name) {
 }
 
 fs::path tempDir() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("trajlab-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                        "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("trajlab-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -32,7 +33,8 @@ TEST(Scenario, PaperExampleFileEqualsTheBuiltInExample) {
 }
 
 TEST(Scenario, EveryShippedScenarioLoadsAndRoundTripsExactly) {
-  for (const auto& entry : fs::directory_iterator(std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios")) {
+  for (const auto& entry :
+       fs::directory_iterator(std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios")) {
     const Scenario a = loadScenario(entry.path().string());
     const std::string text = scenarioToJson(a);
     const Scenario b = parseScenario(text, "again");
@@ -55,7 +57,8 @@ TEST(Scenario, AwkwardDoublesAndViewStateRoundTripBitForBit) {
 
 TEST(Scenario, MissingOptionalKeysTakeDefaults) {
   const Scenario s = parseScenario(
-      R"({"trajlab": 1, "path": {"type": "polyline", "points": [[0.4, 0.1], [0.4, -0.1]]}})", "min");
+      R"({"trajlab": 1, "path": {"type": "polyline", "points": [[0.4, 0.1], [0.4, -0.1]]}})",
+      "min");
   EXPECT_EQ(s.name, "untitled");
   EXPECT_EQ(s.robot.l1, 0.294);
   EXPECT_EQ(s.knots.segments, 8);
@@ -90,7 +93,9 @@ struct BadCase {
   std::string message;   // the exact first problem, after "FILE: "
 };
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.what; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.what;
+}
 
 class BadScenario : public ::testing::TestWithParam<BadCase> {};
 
@@ -115,21 +120,25 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCase{"s below 1", "knots.s=0.5", "knots.s = 0.5 must be at least 1"},
         BadCase{"s not a number", "knots.s=\"big\"", "knots.s = \"big\": must be a number"},
-        BadCase{"segments not an integer", "knots.segments=2.5", "knots.segments = 2.5: must be an integer"},
+        BadCase{"segments not an integer", "knots.segments=2.5",
+                "knots.segments = 2.5: must be an integer"},
         BadCase{"zero segments", "knots.segments=0", "knots.segments = 0 must be at least 1"},
         BadCase{"typo key", "knots.ss=2", "knots.ss: unknown key (known: mode, s, segments)"},
-        BadCase{"typo top key", "servo_periode=0.001",
-                "servo_periode: unknown key (known: knots, name, path, planner, robot, servo_period, "
-                "timing, trajlab, view)"},
+        BadCase{
+            "typo top key", "servo_periode=0.001",
+            "servo_periode: unknown key (known: knots, name, path, planner, robot, servo_period, "
+            "timing, trajlab, view)"},
         BadCase{"bad mode", "knots.mode=\"every\"",
                 "knots.mode = \"every\": must be one of \"segments\", \"vertices\""},
         BadCase{"negative l1", "robot.l1=-0.3", "robot.l1 = -0.3 must be positive [m]"},
         BadCase{"elbow 0", "robot.elbow=0", "robot.elbow = 0 must be 1 or -1"},
         BadCase{"bad limits", "robot.joint_limits_deg=[1,2]",
-                "robot.joint_limits_deg = [1,2]: must be [[lo, hi], [lo, hi]] in degrees for θ1 and θ2"},
-        BadCase{"unreachable point", "path.points.1=[0.496,-0.44]",
-                "knot 8: point (0.496, -0.44) m is at radius 0.663035 m, outside the reachable annulus "
-                "0.068 m ≤ r ≤ 0.656 m"},
+                "robot.joint_limits_deg = [1,2]: must be [[lo, hi], [lo, hi]] in degrees for θ1 "
+                "and θ2"},
+        BadCase{
+            "unreachable point", "path.points.1=[0.496,-0.44]",
+            "knot 8: point (0.496, -0.44) m is at radius 0.663035 m, outside the reachable annulus "
+            "0.068 m ≤ r ≤ 0.656 m"},
         BadCase{"one point", "path.points=[[0.4,0.1]]",
                 "path.points has 1 point(s): a polyline needs at least 2"},
         BadCase{"bad point", "path.points.0=[0.4]",
@@ -139,12 +148,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"arc key on a polyline", "path.radius=0.1",
                 "path.radius: unknown key (known: points, type)"},
         BadCase{"zero speed", "timing.speed=0", "timing.speed = 0 must be positive [m/s]"},
-        BadCase{"bad servo period", "servo_period=-0.001", "servo_period = -0.001 must be positive [s]"},
-        BadCase{"unknown method", "planner.method=\"spline\"",
-                "planner.method: unknown planner method 'spline' (known: linear, cubic, "
-                "cubic-quartic-ends, overlapped, overlapped-quartic-ends, block-434, block-353, lspb, "
-                "bbpb, lspb+cubic, lspb+overlapped, linear+cubic, linear+overlapped, spline-block, "
-                "global-spline)"},
+        BadCase{"bad servo period", "servo_period=-0.001",
+                "servo_period = -0.001 must be positive [s]"},
+        BadCase{
+            "unknown method", "planner.method=\"spline\"",
+            "planner.method: unknown planner method 'spline' (known: linear, cubic, "
+            "cubic-quartic-ends, overlapped, overlapped-quartic-ends, block-434, block-353, lspb, "
+            "bbpb, lspb+cubic, lspb+overlapped, linear+cubic, linear+overlapped, spline-block, "
+            "global-spline)"},
         BadCase{"format version", "trajlab=2", "trajlab = 2: this TrajLab reads format version 1"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string name = info.param.what;

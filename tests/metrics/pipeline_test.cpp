@@ -16,7 +16,8 @@ TEST(Pipeline, EveryMethodRunsOnThePaperExampleAndHitsTheKnots) {
     EXPECT_EQ(r.samples.size(), prepared.reference.t.size());
     for (int k = 0; k <= prepared.knots.segments(); ++k) {
       const JointState s = r.trajectory.at(prepared.knots.time[k]);
-      EXPECT_NEAR((s.q - prepared.knots.q[k]).norm(), 0, 1e-12) << methodInfo(o.method).id << " knot " << k;
+      EXPECT_NEAR((s.q - prepared.knots.q[k]).norm(), 0, 1e-12)
+          << methodInfo(o.method).id << " knot " << k;
     }
   }
 }
@@ -60,10 +61,11 @@ TEST(Pipeline, TooManySamplesToStoreAreRefusedBeforeAnyIsMade) {
     prepare(s);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(),
-                 "servo_period = 1e-06 s over a 3.17127 s path gives 3.17127e+06 samples per method, "
-                 "more than the 1e+06 TrajLab stores (raise the servo period, or stream: "
-                 "trajlab-cli plan --stream)");
+    EXPECT_STREQ(
+        e.what(),
+        "servo_period = 1e-06 s over a 3.17127 s path gives 3.17127e+06 samples per method, "
+        "more than the 1e+06 TrajLab stores (raise the servo period, or stream: "
+        "trajlab-cli plan --stream)");
   }
 }
 

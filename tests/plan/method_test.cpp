@@ -106,9 +106,8 @@ TEST(Validate, MinimumSegmentsPerMethod) {
     // Batch and on-line planning enforce it with the same words.
     const auto shape = test::shapes()[1];
     const auto tooFew = test::makeKnots(shape, std::max(info.minSegments - 1, 1), 1.0);
-    const auto knots = info.minSegments == 1
-                           ? std::vector<JointKnot<double>>{tooFew.front()}
-                           : tooFew;
+    const auto knots =
+        info.minSegments == 1 ? std::vector<JointKnot<double>>{tooFew.front()} : tooFew;
     EXPECT_EQ(errorOf([&] { planBatch(s, knots); }), expected);
     EXPECT_EQ(errorOf([&] {
                 OnlinePlanner<double> planner(s);
@@ -142,9 +141,13 @@ TEST(OnlinePlannerInput, KnotTimesMustIncrease) {
   planner.push({0.0, {0, 0}});
   planner.push({0.2, {1, 0}});
   planner.push({0.6, {2, 0}});
-  EXPECT_EQ(errorOf([&] { planner.push({0.5, {3, 0}}); }),
+  EXPECT_EQ(errorOf([&] {
+              planner.push({0.5, {3, 0}});
+            }),
             "knot 3: time 0.5 s is not after the previous knot's 0.6 s");
-  EXPECT_EQ(errorOf([&] { planner.push({0.6, {3, 0}}); }),
+  EXPECT_EQ(errorOf([&] {
+              planner.push({0.6, {3, 0}});
+            }),
             "knot 3: time 0.6 s is not after the previous knot's 0.6 s");
 }
 
@@ -156,8 +159,7 @@ TEST(OnlinePlannerInput, GivenSegmentCountIsChecked) {
   OnlinePlanner<double> planner(s, 4);
   const auto knots = test::makeKnots(test::shapes()[0], 3, 1.0);
   for (const auto& k : knots) planner.push(k);
-  EXPECT_EQ(errorOf([&] { planner.finish(); }),
-            "the planner was given 4 knot segments, got 3");
+  EXPECT_EQ(errorOf([&] { planner.finish(); }), "the planner was given 4 knot segments, got 3");
 }
 
 }  // namespace

@@ -18,21 +18,28 @@ using test::expectWellFormed;
 // acceleration jump, 2 C2.
 int expectedClass(Method method, int n, int k) {
   switch (method) {
-    case Method::Linear: return 0;
+    case Method::Linear:
+      return 0;
     case Method::Lspb:
     case Method::Bbpb:
     case Method::Overlapped:
     case Method::LspbOverlapped:
-    case Method::LinearOverlapped: return 1;
+    case Method::LinearOverlapped:
+      return 1;
     case Method::Cubic:
-    case Method::CubicQuarticEnds: return k % 2 == 0 ? 1 : 2;
-    case Method::SplineBlock: return k % 3 == 0 ? 1 : 2;  // the tests use m = 3
+    case Method::CubicQuarticEnds:
+      return k % 2 == 0 ? 1 : 2;
+    case Method::SplineBlock:
+      return k % 3 == 0 ? 1 : 2;  // the tests use m = 3
     case Method::GlobalSpline:
     case Method::Block434:
-    case Method::Block353: return 2;
-    case Method::OverlappedQuarticEnds: return n <= 3 || k == 1 || k == n - 1 ? 2 : 1;
+    case Method::Block353:
+      return 2;
+    case Method::OverlappedQuarticEnds:
+      return n <= 3 || k == 1 || k == n - 1 ? 2 : 1;
     case Method::LspbCubic:
-    case Method::LinearCubic: return k == 1 || k == n - 1 || (k - 1) % 2 == 0 ? 1 : 2;
+    case Method::LinearCubic:
+      return k == 1 || k == n - 1 || (k - 1) % 2 == 0 ? 1 : 2;
   }
   return 0;
 }
@@ -110,8 +117,8 @@ TEST(PlannerProperties, EveryMethodOnEveryKnotSet) {
     for (const test::Shape& shape : test::shapes()) {
       for (double s : {1.0, 2.0, 3.0}) {
         for (int n = info.minSegments; n <= 40; ++n) {
-          SCOPED_TRACE(std::string(info.id) + " on " + shape.name + ", s = " +
-                       std::to_string(s) + ", n = " + std::to_string(n));
+          SCOPED_TRACE(std::string(info.id) + " on " + shape.name + ", s = " + std::to_string(s) +
+                       ", n = " + std::to_string(n));
           checkMethod(info.method, test::makeKnots(shape, n, s), shape.name == "curved");
           if (testing::Test::HasFailure()) return;
         }

@@ -109,13 +109,14 @@ TEST(PlannerValues, CubicFollowsEquations10And11) {
     auto v = [&](int k) { return knotVelocity(tr, knots, k, j); };
     EXPECT_EQ(v(0), 0);
     EXPECT_NEAR(v(6), 0, 1e-12);
-    for (int k : {2, 4}) EXPECT_NEAR(v(k), (slope(knots, k, j) + slope(knots, k + 1, j)) / 2, 1e-12);
+    for (int k : {2, 4})
+      EXPECT_NEAR(v(k), (slope(knots, k, j) + slope(knots, k + 1, j)) / 2, 1e-12);
     for (int b : {1, 3, 5}) {
       const double ta = knots[b].t - knots[b - 1].t, tb = knots[b + 1].t - knots[b].t;
       const double qa = knots[b - 1].q[j], qb = knots[b].q[j], qc = knots[b + 1].q[j];
-      const double eq10 = (3 * (tb / ta) * (qb - qa) + 3 * (ta / tb) * (qc - qb) - v(b - 1) * tb -
-                           v(b + 1) * ta) /
-                          (2 * (ta + tb));
+      const double eq10 =
+          (3 * (tb / ta) * (qb - qa) + 3 * (ta / tb) * (qc - qb) - v(b - 1) * tb - v(b + 1) * ta) /
+          (2 * (ta + tb));
       EXPECT_NEAR(v(b), eq10, 1e-12) << "knot " << b;
     }
   }
@@ -154,8 +155,8 @@ TEST(PlannerValues, QuarticEndBlocks) {
     auto d = [&](int i) { return knots[i].q[j] - knots[i - 1].q[j]; };
     const double v2 = (slope(knots, 2, j) + slope(knots, 3, j)) / 2;
     EXPECT_NEAR(knotVelocity(tr, knots, 2, j), v2, 1e-12);
-    const double v1 = (3 * (T(0) / T(1)) * d(2) + 6 * (T(1) / T(0)) * d(1) - T(0) * v2) /
-                      (2 * T(0) + 3 * T(1));
+    const double v1 =
+        (3 * (T(0) / T(1)) * d(2) + 6 * (T(1) / T(0)) * d(1) - T(0) * v2) / (2 * T(0) + 3 * T(1));
     EXPECT_NEAR(knotVelocity(tr, knots, 1, j), v1, 1e-12);
     const double ta = T(2), tb = T(3);
     const double v3 = (3 * (tb / ta) * d(3) + 6 * (ta / tb) * d(4) - tb * v2) / (3 * ta + 2 * tb);
@@ -288,10 +289,9 @@ TEST(PlannerValues, AlphaRuleRandomised) {
     std::vector<JointKnot<double>> knots = {{0, {0, 0}}};
     const int n = 2 + trial % 9;
     for (int k = 1; k <= n; ++k)
-      knots.push_back({knots.back().t + dt(rng),
-                       {knots.back().q[0] + dq(rng), knots.back().q[1] + dq(rng)}});
-    PlannerSettings s =
-        settingsFor(trial % 2 ? Method::LspbCubic : Method::LspbOverlapped);
+      knots.push_back(
+          {knots.back().t + dt(rng), {knots.back().q[0] + dq(rng), knots.back().q[1] + dq(rng)}});
+    PlannerSettings s = settingsFor(trial % 2 ? Method::LspbCubic : Method::LspbOverlapped);
     s.alpha = alpha(rng);
     std::vector<Piece<double>> pieces;
     try {

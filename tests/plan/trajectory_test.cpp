@@ -32,8 +32,8 @@ TEST(EvaluatePiece, DerivativesByHorner) {
   const Piece<double> p = twoPieces()[0];
   const double t = 0.3;
   const PieceValue<double> v = evaluatePiece(p, t);
-  EXPECT_DOUBLE_EQ(v.q[0], 1 + 2 * t + 3 * t * t - t * t * t + 0.5 * std::pow(t, 4) +
-                               0.25 * std::pow(t, 5));
+  EXPECT_DOUBLE_EQ(
+      v.q[0], 1 + 2 * t + 3 * t * t - t * t * t + 0.5 * std::pow(t, 4) + 0.25 * std::pow(t, 5));
   EXPECT_DOUBLE_EQ(v.dq[0], 2 + 6 * t - 3 * t * t + 2 * t * t * t + 1.25 * std::pow(t, 4));
   EXPECT_DOUBLE_EQ(v.ddq[0], 6 - 6 * t + 6 * t * t + 5 * t * t * t);
   EXPECT_DOUBLE_EQ(v.dddq[0], -6 + 12 * t + 15 * t * t);
@@ -76,7 +76,8 @@ TEST(Trajectory, OutOfRangeIsAnError) {
   EXPECT_EQ(message([&] { tr.at(3.6); }), "time 3.6 s is outside the trajectory [2, 3.5] s");
   EXPECT_EQ(message([&] { tr.leftLimit(2.0); }), "left limit at 2 s is outside (2, 3.5] s");
   EXPECT_EQ(message([&] { servoTimes(2, 3.5, 0); }), "servo_period = 0 s must be positive");
-  EXPECT_EQ(message([] { Trajectory bad(std::vector<Piece<double>>{}); }), "a trajectory needs at least one piece");
+  EXPECT_EQ(message([] { Trajectory bad(std::vector<Piece<double>>{}); }),
+            "a trajectory needs at least one piece");
   auto gap = twoPieces();
   gap[1].t0 = 3.1;
   EXPECT_EQ(message([&] { Trajectory bad(gap); }),

@@ -36,7 +36,8 @@ TEST(Stream, EqualsTheBatchCsvOnThePaperExample) {
   }
 }
 
-// Other paths and timings: an arc, taught vertices, duration and equal timing, a short servo period.
+// Other paths and timings: an arc, taught vertices, duration and equal timing, a short servo
+// period.
 TEST(Stream, EqualsTheBatchCsvOnOtherScenarios) {
   std::vector<Scenario> scenarios = {resource("arc-half-circle.json"),
                                      resource("polyline-corner.json")};

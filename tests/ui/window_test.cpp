@@ -1,6 +1,8 @@
 // The TrajLab window driven like a user: mouse on the canvas, values in the panel, files.
 // Every check compares what the GUI shows with what the core computes for the same scenario.
 
+#include <gtest/gtest.h>
+#include <qcustomplot.h>
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -12,8 +14,6 @@
 #include <QTest>
 #include <QTimer>
 #include <QUndoStack>
-#include <gtest/gtest.h>
-#include <qcustomplot.h>
 
 #include "common/error.h"
 #include "dialogs.h"
@@ -24,8 +24,8 @@
 #include "path/path.h"
 #include "planning.h"
 #include "plot_panel.h"
-#include "timeline.h"
 #include "project.h"
+#include "timeline.h"
 #include "workspace_canvas.h"
 
 namespace trajlab {
@@ -36,13 +36,19 @@ struct RecordingDialogs : Dialogs {
   std::vector<QString> errors;
   SaveChoice answer = SaveChoice::Discard;
   int asked = 0;
-  void error(QWidget*, const QString& title, const QString& text) override { errors.push_back(title + "\n" + text); }
+  void error(QWidget*, const QString& title, const QString& text) override {
+    errors.push_back(title + "\n" + text);
+  }
   SaveChoice askSaveChanges(QWidget*, const QString&) override {
     ++asked;
     return answer;
   }
-  QString openFileName(QWidget*, const QString&, const QString&, const QString&) override { return {}; }
-  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override { return {}; }
+  QString openFileName(QWidget*, const QString&, const QString&, const QString&) override {
+    return {};
+  }
+  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override {
+    return {};
+  }
 };
 
 std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
@@ -68,7 +74,8 @@ QByteArray readFile(const QString& name) {
 }
 
 // A mouse event with the buttons held, as a drag sends them.
-void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons held) {
+void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button,
+           Qt::MouseButtons held) {
   QMouseEvent event(type, at, w->mapToGlobal(at), button, held, Qt::NoModifier);
   QApplication::sendEvent(w, &event);
 }
@@ -97,7 +104,8 @@ class WindowTest : public ::testing::Test {
     settle();
   }
 
-  // Every curve of the current method equals the core's samples of the same scenario, in display units.
+  // Every curve of the current method equals the core's samples of the same scenario, in display
+  // units.
   void expectPlotsMatchCore() {
     const PreparedScenario prepared = prepare(project()->scenario());
     const PlanResult expected = planMethod(prepared);
@@ -113,16 +121,20 @@ class WindowTest : public ::testing::Test {
         for (const Sample& s : expected.samples) {
           const double value = r == 0 ? s.q[j] : (r == 1 ? s.dq[j] : s.ddq[j]);
           ASSERT_DOUBLE_EQ(it->key, s.t);
-          ASSERT_DOUBLE_EQ(it->value, radToDeg(value)) << "row " << r << " joint " << j << " t " << s.t;
+          ASSERT_DOUBLE_EQ(it->value, radToDeg(value))
+              << "row " << r << " joint " << j << " t " << s.t;
           ++it;
         }
       }
     }
-    const QCPGraph* cartesian = window->plots()->graph(PlotPanel::PathError, m, PlotPanel::kCartesian);
+    const QCPGraph* cartesian =
+        window->plots()->graph(PlotPanel::PathError, m, PlotPanel::kCartesian);
     ASSERT_NE(cartesian, nullptr);
     auto it = cartesian->data()->constBegin();
-    for (const Sample& s : expected.samples) ASSERT_DOUBLE_EQ((it++)->value, (s.tool - s.desired).norm() * 100);
-    ASSERT_EQ(shown().prepared.knots.point.size(), expected.samples.empty() ? 0 : prepared.knots.point.size());
+    for (const Sample& s : expected.samples)
+      ASSERT_DOUBLE_EQ((it++)->value, (s.tool - s.desired).norm() * 100);
+    ASSERT_EQ(shown().prepared.knots.point.size(),
+              expected.samples.empty() ? 0 : prepared.knots.point.size());
   }
 
   std::unique_ptr<MainWindow> window;
@@ -154,7 +166,8 @@ TEST_F(WindowTest, DrawingALineGivesTheCoresKnots) {
   ASSERT_EQ(s.path.points.size(), 2u);
   EXPECT_EQ(s.path.points[0], wa);
   EXPECT_EQ(s.path.points[1], wb);
-  const KnotSet expected = buildKnots(Path::polyline({wa, wb}), s.knots, s.timing, Scara(s.robot.params()));
+  const KnotSet expected =
+      buildKnots(Path::polyline({wa, wb}), s.knots, s.timing, Scara(s.robot.params()));
   const KnotSet& knots = shown().prepared.knots;
   ASSERT_EQ(knots.point.size(), 9u);
   for (size_t k = 0; k < knots.point.size(); ++k) {
@@ -169,7 +182,8 @@ TEST_F(WindowTest, DrawingALineGivesTheCoresKnots) {
 TEST_F(WindowTest, DrawingAPolylineEndsOnDoubleClick) {
   WorkspaceCanvas* canvas = window->canvas();
   canvas->setTool(WorkspaceCanvas::Tool::Polyline);
-  const QPoint p[3] = {canvas->toScreen(Vec2(0.45, 0.2)).toPoint(), canvas->toScreen(Vec2(0.30, 0.0)).toPoint(),
+  const QPoint p[3] = {canvas->toScreen(Vec2(0.45, 0.2)).toPoint(),
+                       canvas->toScreen(Vec2(0.30, 0.0)).toPoint(),
                        canvas->toScreen(Vec2(0.45, -0.2)).toPoint()};
   QTest::mouseClick(canvas, Qt::LeftButton, {}, p[0]);
   QTest::mouseClick(canvas, Qt::LeftButton, {}, p[1]);
@@ -251,7 +265,8 @@ TEST_F(WindowTest, AnInvalidCombinationIsExplainedAndKeepsTheLastResult) {
   ASSERT_TRUE(window->planning()->error().isEmpty());
   setSpin(window->parameters()->segmentsField(), 2);
   EXPECT_EQ(project()->scenario().knots.segments, 2);
-  EXPECT_TRUE(window->planning()->error().contains("needs at least")) << window->planning()->error().toStdString();
+  EXPECT_TRUE(window->planning()->error().contains("needs at least"))
+      << window->planning()->error().toStdString();
   EXPECT_FALSE(window->parameters()->segmentsField()->message().isEmpty());
   EXPECT_EQ(shown().prepared.knots.segments(), 8);  // the last valid result stays
   EXPECT_EQ(shown().main.settings.method, Method::Block434);
@@ -319,8 +334,9 @@ TEST_F(WindowTest, ABadFileGivesAnErrorAndLeavesTheProjectUntouched) {
   setSpin(window->parameters()->sField(), 2.5);
   const Scenario before = project()->scenario();
   const int steps = project()->undoStack()->count();
-  for (const QByteArray& text : {QByteArray("{ not json"),
-                                 QByteArray(R"({"trajlab": 1, "path": {"type": "polyline", "points": [[0.4, 0.1]]},
+  for (const QByteArray& text :
+       {QByteArray("{ not json"),
+        QByteArray(R"({"trajlab": 1, "path": {"type": "polyline", "points": [[0.4, 0.1]]},
                                                "knots": {"segments": 0}})")}) {
     const QString bad = dir.filePath("bad.json");
     writeFile(bad, text);
