@@ -90,16 +90,20 @@ JointState Trajectory::leftLimit(double t) const {
 }
 
 // --- Times ---
+// Boundaries as at() sees them: an interior break is where the next piece starts.
 std::vector<double> Trajectory::knotTimes() const {
   std::vector<double> times = {startTime()};
-  for (const Piece<double>& p : pieces_)
-    if (p.endsAtKnot) times.push_back(endOf(p));
+  for (size_t i = 0; i < pieces_.size(); ++i)
+    if (pieces_[i].endsAtKnot)
+      times.push_back(i + 1 < pieces_.size() ? pieces_[i + 1].t0 : endTime());
   return times;
 }
 
 std::vector<double> Trajectory::breakTimes() const {
-  std::vector<double> times = {startTime()};
-  for (const Piece<double>& p : pieces_) times.push_back(endOf(p));
+  std::vector<double> times;
+  times.reserve(pieces_.size() + 1);
+  for (const Piece<double>& p : pieces_) times.push_back(p.t0);
+  times.push_back(endTime());
   return times;
 }
 

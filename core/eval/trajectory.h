@@ -41,9 +41,10 @@ class Trajectory {
   // wherever the pieces are smooth.
   JointState leftLimit(double t) const;
 
-  // Knot times t_0 … t_n [s] (piece ends that are knots, LSPB blend breaks excluded).
+  // Knot times t_0 … t_n [s] (piece ends that are knots, LSPB blend breaks excluded). Interior
+  // ones are the next piece's start, where at() changes piece.
   std::vector<double> knotTimes() const;
-  // All piece boundaries, t_0 … t_n with every interior break [s].
+  // All piece boundaries, t_0 … t_n with every interior break (the next piece's start) [s].
   std::vector<double> breakTimes() const;
 
  private:

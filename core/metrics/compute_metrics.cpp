@@ -84,10 +84,7 @@ Metrics computeMetrics(const PreparedScenario& prepared, const Trajectory& traje
   }
 
   // Jumps at every break, with the robot at rest before t_0 and after t_n.
-  const double t0 = trajectory.startTime(), tn = trajectory.endTime();
-  std::vector<double> breaks{t0};
-  for (size_t i = 1; i < pieces.size(); ++i) breaks.push_back(pieces[i].t0);
-  breaks.push_back(tn);
+  const std::vector<double> breaks = trajectory.breakTimes();
   for (size_t b = 0; b < breaks.size(); ++b) {
     const double t = breaks[b];
     const JointState before = b == 0 ? JointState{} : trajectory.leftLimit(t);
