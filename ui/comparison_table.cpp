@@ -1,5 +1,6 @@
 #include "comparison_table.h"
 #include "method_text.h"
+#include "plan/method.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -130,7 +131,8 @@ void ComparisonTable::refill() {
     show->setData(Qt::UserRole, static_cast<int>(o.method));
     show->setData(Qt::DecorationRole, methodColor(o.method));
     table_->setItem(row, Show, show);
-    auto* nameItem = new QTableWidgetItem(methodName(o.method));
+    auto* nameItem = new QTableWidgetItem(
+        o.result ? QString::fromStdString(methodLabel(o.result->settings)) : methodName(o.method));
     nameItem->setToolTip(methodId(o.method));
     QFont f = table_->font();
     f.setBold(o.method == current_);

@@ -67,7 +67,7 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     const double ours[] = {radToDeg(jm.pathError.max),  100 * m.cartesianError.max,
                            radToDeg(jm.pathError.mean), 100 * m.cartesianError.mean,
                            radToDeg(jm.maxVel),         radToDeg(jm.meanVel)};
-    table.add({std::string(info.name), num(ours[0], 3), num(ours[1], 3), num(ours[2], 3),
+    table.add({methodLabel(o.result->settings), num(ours[0], 3), num(ours[1], 3), num(ours[2], 3),
                num(ours[3], 3), num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
                num(radToDeg(jm.meanAccInclImpulses), 2)});
     const std::optional<PaperRow> row = paperTable2(o.method);
@@ -116,7 +116,7 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     std::string continuity;
     for (Continuity c : m.continuity)
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
-    extra.add({std::string(methodInfo(o.method).name), num(radToDeg(jm.geometricPathError.max), 3),
+    extra.add({methodLabel(o.result->settings), num(radToDeg(jm.geometricPathError.max), 3),
                num(100 * m.geometricCartesianError.max, 3),
                num(radToDeg(jm.geometricPathError.mean), 3),
                num(100 * m.geometricCartesianError.mean, 3), num(radToDeg(jm.maxJerk), 0),

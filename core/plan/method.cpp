@@ -59,6 +59,14 @@ Method methodFromId(std::string_view id) {
   throw Error("unknown planner method '" + std::string(id) + "' (known: " + known + ")");
 }
 
+std::string methodLabel(const PlannerSettings& settings) {
+  const std::string name(methodInfo(settings.method).name);
+  if (settings.method != Method::SplineBlock) return name;
+  const size_t m = name.find("(m)");
+  return name.substr(0, m) + "(m = " + std::to_string(settings.blockSize) + ")" +
+         name.substr(m + 3);
+}
+
 // --- Settings and knot count ---
 void validateSettings(const PlannerSettings& settings) {
   const double r = settings.blendRatio;

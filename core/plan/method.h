@@ -51,6 +51,9 @@ struct PlannerSettings {
   int blockSize = 2;  // m of spline-block, ≥ 1
 };
 
+// The method's name with its tunable filled in where the name has one: "Spline block (m = 3)".
+std::string methodLabel(const PlannerSettings& settings);
+
 // Throws Error naming the bad setting, its value and its range:
 //   "planner.blend_ratio = 0.7 is out of range (0, 0.5]", "planner.block_size = 0 must be at least
 //   1", "planner.alpha = -1 must be positive [rad/s^2]". Every setting is checked, whatever the

@@ -162,5 +162,14 @@ TEST(OnlinePlannerInput, GivenSegmentCountIsChecked) {
   EXPECT_EQ(errorOf([&] { planner.finish(); }), "the planner was given 4 knot segments, got 3");
 }
 
+TEST(Method, LabelFillsInTheBlockSize) {
+  PlannerSettings settings;
+  settings.method = Method::SplineBlock;
+  settings.blockSize = 3;
+  EXPECT_EQ(methodLabel(settings), "Spline block (m = 3)");
+  settings.method = Method::LspbCubic;
+  EXPECT_EQ(methodLabel(settings), "LSPB + 3-3…3");
+}
+
 }  // namespace
 }  // namespace trajlab
