@@ -59,7 +59,7 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   for (const MethodOutcome& o : outcomes) {
     const MethodInfo& info = methodInfo(o.method);
     if (!o.result) {
-      table.add({std::string(info.name), "(" + o.error + ")"});
+      table.add({std::string(info.name), "cannot run (below)"});
       continue;
     }
     const Metrics& m = o.result->metrics;
@@ -97,6 +97,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     table.add(cellsText);
   }
   table.print(out);
+  for (const MethodOutcome& o : outcomes)
+    if (!o.result) out << methodInfo(o.method).name << " cannot run: " << o.error << "\n";
   if (paper && joint == 2 && cells > 0)
     out << "\nAgreement with the paper's Table 2: " << agree5 << " of " << cells
         << " numeric cells within 5 %, " << agree15 << " within 15 %.\n"
