@@ -63,18 +63,15 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
     throw UsageError("--method and --all exclude each other");
   const Scara robot(scenario.robot.params());
   const Path path = scenario.path.build();
-  const KnotSource knots = [&](int segments) {
+  // The scenario's path cut into any number of segments (its s and timing kept).
+  const auto knotSetOf = [&](int segments) {
     KnotSpec spec = scenario.knots;
     spec.mode = KnotSpec::Mode::Segments;
     spec.segments = segments;
-    return jointKnotsOf(buildKnots(path, spec, scenario.timing, robot));
-  };
-  const KnotSet actual = [&] {
-    KnotSpec spec = scenario.knots;
-    spec.mode = KnotSpec::Mode::Segments;
-    spec.segments = n;
     return buildKnots(path, spec, scenario.timing, robot);
-  }();
+  };
+  const KnotSource knots = [&](int segments) { return jointKnotsOf(knotSetOf(segments)); };
+  const KnotSet actual = knotSetOf(n);
   double shortest = actual.segmentDuration(0);
   for (int i = 1; i < n; ++i) shortest = std::min(shortest, actual.segmentDuration(i));
 
