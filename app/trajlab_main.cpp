@@ -6,7 +6,9 @@
 #include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
 
+#include "dialogs.h"
 #include "main_window.h"
 #include "planning.h"
 #include "timeline.h"
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
 
   // Screenshots use the default layout, not the user's remembered one.
   trajlab::MainWindow window(trajlab::MainWindow::Options{.useSettings = !shooting});
+  if (shooting) window.setDialogs(std::make_unique<trajlab::UnattendedDialogs>());
   window.show();
   if (!files.isEmpty() && !window.openFile(files.first()) && shooting) return 1;
 

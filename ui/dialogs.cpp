@@ -1,5 +1,7 @@
 #include "dialogs.h"
 
+#include <cstdio>
+
 #include <QFileDialog>
 #include <QMessageBox>
 
@@ -29,6 +31,10 @@ QString Dialogs::openFileName(QWidget* parent, const QString& title, const QStri
 QString Dialogs::saveFileName(QWidget* parent, const QString& title, const QString& suggestion,
                               const QString& filter) {
   return QFileDialog::getSaveFileName(parent, title, suggestion, filter);
+}
+
+void UnattendedDialogs::error(QWidget*, const QString& title, const QString& text) {
+  std::fprintf(stderr, "trajlab: %s: %s\n", qPrintable(title), qPrintable(text));
 }
 
 }  // namespace trajlab

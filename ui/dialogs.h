@@ -23,4 +23,18 @@ class Dialogs {
                                const QString& filter);
 };
 
+// For runs without a person at the screen (trajlab --screenshot): errors go to standard error,
+// nothing is asked (changes are discarded, no file is chosen).
+class UnattendedDialogs : public Dialogs {
+ public:
+  void error(QWidget* parent, const QString& title, const QString& text) override;
+  SaveChoice askSaveChanges(QWidget*, const QString&) override { return SaveChoice::Discard; }
+  QString openFileName(QWidget*, const QString&, const QString&, const QString&) override {
+    return {};
+  }
+  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override {
+    return {};
+  }
+};
+
 }  // namespace trajlab

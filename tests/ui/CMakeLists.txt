@@ -9,3 +9,11 @@ add_test(NAME ui.screenshot
   COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot.png
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
 set_tests_properties(ui.screenshot PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# Regression: `trajlab --screenshot` with a bad file used to wait forever on an error dialog; it
+# must say why on stderr and exit 1.
+add_test(NAME ui.screenshot_bad_file_exits
+  COMMAND $<TARGET_FILE:trajlab> --screenshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png
+          ${CMAKE_CURRENT_BINARY_DIR}/no-such-scenario.json)
+set_tests_properties(ui.screenshot_bad_file_exits PROPERTIES
+  TIMEOUT 30 WILL_FAIL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
