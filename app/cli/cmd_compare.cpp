@@ -15,10 +15,18 @@ namespace {
 
 std::vector<Method> methodList(const Args& args) {
   if (!args.has("--methods")) return everyMethod();
+  // Comma-separated ids; an empty one (",," or a trailing comma) is a usage error, not skipped.
+  const std::string list = args.value("--methods");
   std::vector<Method> methods;
-  std::stringstream list(args.value("--methods"));
-  for (std::string id; std::getline(list, id, ',');) methods.push_back(methodFromId(id));
-  return methods;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = list.find(',', start);
+    const std::string id = list.substr(start, comma == std::string::npos ? comma : comma - start);
+    if (id.empty()) throw UsageError("--methods '" + list + "': empty method id (ids: --help)");
+    methods.push_back(methodFromId(id));
+    if (comma == std::string::npos) return methods;
+    start = comma + 1;
+  }
 }
 
 // "δ(t)" when the joint has velocity jumps, else the number.

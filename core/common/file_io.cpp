@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <streambuf>
@@ -17,6 +18,9 @@
 namespace trajlab {
 
 std::string readFile(const std::string& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw Error("cannot read " + file + ": it is a folder");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error("cannot read " + file + ": " + std::strerror(errno));
   std::ostringstream text;

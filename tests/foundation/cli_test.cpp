@@ -81,6 +81,14 @@ TEST(Cli, ExitCodesForUsageAndBadInput) {
   EXPECT_EQ(noFile.code, 2);
   EXPECT_EQ(noFile.err.rfind("trajlab-cli knots: missing SCENARIO file\n", 0), 0u) << noFile.err;
   EXPECT_EQ(cli({"knots", kPaper, "--bogus"}).code, 2);
+  const Result folder = cli({"knots", "/tmp"});
+  EXPECT_EQ(folder.code, 1);
+  EXPECT_EQ(folder.err, "cannot read /tmp: it is a folder\n");
+  EXPECT_EQ(cli({"compare", kPaper, "--methods", ""}).code, 2);
+  const Result trailing = cli({"compare", kPaper, "--methods", "lspb,"});
+  EXPECT_EQ(trailing.code, 2);
+  EXPECT_EQ(trailing.err.rfind("trajlab-cli compare: --methods 'lspb,': empty method id", 0), 0u)
+      << trailing.err;
   const Result missing = cli({"knots", "/nonexistent.json"});
   EXPECT_EQ(missing.code, 1);
   EXPECT_EQ(missing.err, "cannot read /nonexistent.json: No such file or directory\n");
