@@ -369,7 +369,7 @@ void PlotPanel::showValuesAt(QMouseEvent* event) {
       if (it == g->data()->constEnd()) continue;
       text += QString("\n%1 %2: %3 %4")
                   .arg(methodName(static_cast<Method>(method)), jointName(joint))
-                  .arg(it->value, 0, 'g', 5)
+                  .arg(it->value, 0, 'f', 3)
                   .arg(rowUnit(r, joint));
     }
     QToolTip::showText(event->globalPosition().toPoint(), text, plot_);
