@@ -449,69 +449,59 @@ bool MainWindow::saveTo(const QString& file) {
 
 // --- Exports ---
 
-void MainWindow::exportTrajectory() {
-  const auto plans = planning_->current();
-  if (!plans || !planning_->error().isEmpty())
-    return showError(tr("Nothing to export"),
-                     tr("The current scenario is not planned: %1").arg(planning_->error()));
-  const QString file = dialogs_->saveFileName(
-      this, tr("Export trajectory"), QDir(lastDir()).filePath("trajectory.csv"),
-      tr("CSV samples (*.csv);;JSON pieces and samples (*.json)"));
+// Asks for a file name, writes it with `write`, then remembers the folder and reports; a failed
+// write says why and leaves nothing half-written (the writers are atomic).
+void MainWindow::exportFile(const QString& what, const QString& suggestion, const QString& filter,
+                            const std::function<void(const QString&)>& write) {
+  const QString file = dialogs_->saveFileName(this, tr("Export %1").arg(what),
+                                              QDir(lastDir()).filePath(suggestion), filter);
   if (file.isEmpty()) return;
   try {
-    saveTrajectory(file.toStdString(), plans->prepared, plans->main);
+    write(file);
     rememberDir(file);
     statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
   } catch (const std::exception& e) {
-    showError(tr("Cannot export the trajectory"), QString::fromStdString(e.what()));
+    showError(tr("Cannot export the %1").arg(what), QString::fromStdString(e.what()));
   }
+}
+
+// The current plans, or an error to the user when there are none to export.
+std::shared_ptr<const PlanSet> MainWindow::plansToExport() {
+  const auto plans = planning_->current();
+  if (plans && planning_->error().isEmpty()) return plans;
+  showError(tr("Nothing to export"),
+            tr("The current scenario is not planned: %1").arg(planning_->error()));
+  return nullptr;
+}
+
+void MainWindow::exportTrajectory() {
+  const auto plans = plansToExport();
+  if (!plans) return;
+  exportFile(tr("trajectory"), "trajectory.csv",
+             tr("CSV samples (*.csv);;JSON pieces and samples (*.json)"), [&](const QString& file) {
+               saveTrajectory(file.toStdString(), plans->prepared, plans->main);
+             });
 }
 
 void MainWindow::exportComparison() {
-  const auto plans = planning_->current();
-  if (!plans || !planning_->error().isEmpty())
-    return showError(tr("Nothing to export"),
-                     tr("The current scenario is not planned: %1").arg(planning_->error()));
-  const QString file = dialogs_->saveFileName(this, tr("Export comparison"),
-                                              QDir(lastDir()).filePath("comparison.csv"),
-                                              tr("CSV table (*.csv);;JSON (*.json)"));
-  if (file.isEmpty()) return;
-  try {
-    saveComparison(file.toStdString(), plans->table);
-    rememberDir(file);
-    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
-  } catch (const std::exception& e) {
-    showError(tr("Cannot export the comparison"), QString::fromStdString(e.what()));
-  }
+  const auto plans = plansToExport();
+  if (!plans) return;
+  exportFile(tr("comparison"), "comparison.csv", tr("CSV table (*.csv);;JSON (*.json)"),
+             [&](const QString& file) { saveComparison(file.toStdString(), plans->table); });
 }
 
 void MainWindow::exportPlots() {
-  const QString file = dialogs_->saveFileName(
-      this, tr("Export plots"), QDir(lastDir()).filePath("plots.png"), tr(kImageFilter));
-  if (file.isEmpty()) return;
-  try {
-    plots_->exportTo(file);
-    rememberDir(file);
-    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
-  } catch (const std::exception& e) {
-    showError(tr("Cannot export the plots"), QString::fromStdString(e.what()));
-  }
+  exportFile(tr("plots"), "plots.png", tr(kImageFilter),
+             [this](const QString& file) { plots_->exportTo(file); });
 }
 
 void MainWindow::exportCanvas() {
-  const QString file = dialogs_->saveFileName(
-      this, tr("Export canvas"), QDir(lastDir()).filePath("workspace.png"), tr(kImageFilter));
-  if (file.isEmpty()) return;
-  try {
+  exportFile(tr("canvas"), "workspace.png", tr(kImageFilter), [this](const QString& file) {
     exportImage(file, canvas_->size(), [this](QPaintDevice& device, bool) {
       QPainter painter(&device);
       canvas_->render(&painter);
     });
-    rememberDir(file);
-    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
-  } catch (const std::exception& e) {
-    showError(tr("Cannot export the canvas"), QString::fromStdString(e.what()));
-  }
+  });
 }
 
 // --- Settings ---

@@ -4,6 +4,7 @@
 // re-planning, and wires every view to them. Docks leave room for more views (a 3D view later).
 
 #include <QMainWindow>
+#include <functional>
 #include <memory>
 
 #include "view_state.h"
@@ -20,6 +21,7 @@ class ComparisonTable;
 class Dialogs;
 class ParameterPanel;
 class Planning;
+struct PlanSet;
 class PlotPanel;
 class Project;
 class Timeline;
@@ -74,6 +76,9 @@ class MainWindow : public QMainWindow {
   void exportComparison();
   void exportPlots();
   void exportCanvas();
+  void exportFile(const QString& what, const QString& suggestion, const QString& filter,
+                  const std::function<void(const QString&)>& write);
+  std::shared_ptr<const PlanSet> plansToExport();
   void addRecentFile(const QString& file);
   QString lastDir() const;
   void rememberDir(const QString& file);
