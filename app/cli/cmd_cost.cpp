@@ -88,7 +88,6 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
   for (Method method : methods) {
     PlannerSettings settings = scenario.planner;
     settings.method = method;
-    validate(settings, n);
     const MethodCost cost = measureCost(settings, n, h, knots);
     const std::optional<CostFormula> paper = paperTable1(method);
     const MethodInfo& info = methodInfo(method);

@@ -125,9 +125,8 @@ std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared,
 PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method) {
   PlannerSettings settings = prepared.scenario.planner;
   if (method) settings.method = *method;
-  validate(settings, prepared.knots.segments());
 
-  // Plan, sample, measure: one way, each step a value.
+  // Plan (the planner checks the settings against the knot count), sample, measure.
   Trajectory trajectory(planBatch(settings, prepared.jointKnots));
   std::vector<Sample> samples = sampleTrajectory(prepared, trajectory);
   Metrics metrics = computeMetrics(prepared, trajectory, samples);

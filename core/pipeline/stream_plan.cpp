@@ -18,11 +18,11 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
   PlannerSettings settings = scenario.planner;
   if (method) settings.method = *method;
   const int n = knots.segments();
-  validate(settings, n);
 
-  // Knot in, pieces out, samples out: nothing kept but the planner's window.
-  StreamSummary summary{n, 0, 0};
+  // Knot in, pieces out, samples out: nothing kept but the planner's window. The planner checks
+  // the settings against n before any knot is made.
   OnlinePlanner<double> planner(settings, n);
+  StreamSummary summary{n, 0, 0};
   ServoSampler sampler(0.0, scenario.servoPeriod);
   const auto emit = [&](double t, const Piece<double>& piece) {
     onSample(sampleOf(piece, t, robot));
