@@ -8,12 +8,14 @@
 #include <cstdio>
 #include <memory>
 
+#include "common/memory_policy.h"
 #include "dialogs.h"
 #include "main_window.h"
 #include "planning.h"
 #include "timeline.h"
 
 int main(int argc, char** argv) {
+  trajlab::keepFreedMemory();
   QApplication::setHighDpiScaleFactorRoundingPolicy(
       Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
   QApplication app(argc, argv);

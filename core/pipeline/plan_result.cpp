@@ -1,9 +1,6 @@
 #include "pipeline/plan_result.h"
 
 #include <cmath>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 #include "common/error.h"
 #include "eval/evaluate_piece.h"
@@ -17,20 +14,6 @@ namespace {
 
 // Points checked along the path between knots, so that a chord through the base is refused.
 constexpr int kReachChecks = 512;
-
-// Keeps freed memory in the process for reuse. A compare-all (on every GUI edit) allocates and
-// frees megabytes of samples; glibc would give them back to the system on each free and fault
-// them in again on the next run, which took more than half of the compare-all time here.
-void keepFreedMemory() {
-#ifdef __GLIBC__
-  static const bool once = [] {
-    mallopt(M_MMAP_THRESHOLD, 64 << 20);   // blocks up to 64 MiB from the heap [bytes]
-    mallopt(M_TRIM_THRESHOLD, 512 << 20);  // free heap kept up to 512 MiB [bytes]
-    return true;
-  }();
-  (void)once;
-#endif
-}
 
 Reference buildReference(const KnotSet& knots, const Path& path, const Scara& robot, double dt) {
   Reference ref;
@@ -80,7 +63,6 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
 }
 
 PreparedScenario prepare(const Scenario& scenario) {
-  keepFreedMemory();
   checkServoPeriod(scenario.servoPeriod);
   Scara robot(scenario.robot.params());
   Path path = scenario.path.build();

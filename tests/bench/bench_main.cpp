@@ -11,9 +11,11 @@
 // Run: ./trajlab.sh bench [--benchmark_filter=REGEX] [--benchmark_repetitions=N].
 
 #include <benchmark/benchmark.h>
+
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "common/memory_policy.h"
 
 #include <chrono>
 #include <cmath>
@@ -260,6 +262,7 @@ int main(int argc, char** argv) {
     std::printf("%ld\n", trajlab::directPeakRss(std::vector<std::string>(argv + 2, argv + argc)));
     return 0;
   }
+  trajlab::keepFreedMemory();  // as the programs do
   trajlab::registerAll();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -1,0 +1,18 @@
+#include "common/memory_policy.h"
+
+#include <cstdlib>  // defines __GLIBC__ on glibc systems
+
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+namespace trajlab {
+
+void keepFreedMemory() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);   // blocks up to 64 MiB from the heap [bytes]
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);  // free heap kept up to 512 MiB [bytes]
+#endif
+}
+
+}  // namespace trajlab
