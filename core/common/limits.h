@@ -1,0 +1,35 @@
+#pragma once
+// What TrajLab accepts: every count a file, a --set or the window can set is bounded here, so that
+// everything accepted plans in seconds and bounded memory on a laptop, and everything beyond is
+// refused with a message that names the limit. The README's "Limits" table lists these values;
+// the GUI's controls take the same ranges.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace trajlab::limits {
+
+// Files read (scenario files): regular files only, at most this size [bytes].
+constexpr std::size_t kMaxInputFileBytes = 16u << 20;  // 16 MiB
+// JSON nesting (objects and arrays inside each other), checked before the parser runs.
+constexpr int kMaxJsonDepth = 32;
+
+// Knot segments n (knots.segments, and the vertices of a taught polyline).
+constexpr int kMaxSegments = 100'000;
+// Points of a polyline or freehand stroke as written, and of a freehand stroke once resampled
+// every 2 mm (so a freehand stroke is at most 200 m long).
+constexpr int kMaxPathPoints = 100'000;
+// Freehand smoothing: Gaussian standard deviation [m].
+constexpr double kMaxSmoothing = 0.1;
+// Link lengths l1, l2 [m]; path coordinates and radii are bounded by the reach they must lie in.
+constexpr double kMaxLinkLength = 10.0;
+
+// Servo samples stored per method by the stored pipeline (GUI, compare, plan): about 90 MB each.
+constexpr double kMaxStoredSamples = 1e6;
+// Servo samples one streamed run (plan --stream) may write: about 2 GB of CSV.
+constexpr double kMaxStreamedSamples = 1e7;
+
+// Segments of a Table 1 cost count (cost --segments).
+constexpr int kMaxCostSegments = 10'000;
+
+}  // namespace trajlab::limits
