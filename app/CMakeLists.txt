@@ -9,5 +9,5 @@ add_executable(trajlab-cli cli_main.cpp)
 target_link_libraries(trajlab-cli PRIVATE trajlab_cli trajlab_warnings)
 
 # The GUI: a thin main over the widgets library.
-add_executable(trajlab trajlab_main.cpp)
+add_executable(trajlab trajlab_main.cpp last_resort_application.cpp)
 target_link_libraries(trajlab PRIVATE trajlab_ui trajlab_warnings)

@@ -3,9 +3,14 @@
 #include <iostream>
 
 #include "cli/cli.h"
+#include "common/last_resort.h"
+#include "common/live_temporaries.h"
 #include "common/memory_policy.h"
 
 int main(int argc, char** argv) {
-  trajlab::keepFreedMemory();
-  return trajlab::cli::run({argv + 1, argv + argc}, std::cout, std::cerr);
+  return trajlab::runWithLastResort("trajlab-cli", std::cerr, [&] {
+    trajlab::keepFreedMemory();
+    trajlab::removeTemporariesOnSignal();
+    return trajlab::cli::run({argv + 1, argv + argc}, std::cout, std::cerr);
+  });
 }

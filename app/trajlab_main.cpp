@@ -2,23 +2,29 @@
 //   trajlab [FILE]                          opens FILE (default: the paper's example)
 //   trajlab --screenshot OUT.png [FILE]     renders the window after loading, writes OUT.png, exits
 
-#include <QApplication>
 #include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
+#include <iostream>
 #include <memory>
 
+#include "common/last_resort.h"
+#include "common/live_temporaries.h"
 #include "common/memory_policy.h"
 #include "dialogs.h"
+#include "last_resort_application.h"
 #include "main_window.h"
 #include "planning.h"
 #include "timeline.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int runGui(int& argc, char** argv) {
   trajlab::keepFreedMemory();
+  trajlab::removeTemporariesOnSignal();
   QApplication::setHighDpiScaleFactorRoundingPolicy(
       Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
-  QApplication app(argc, argv);
+  trajlab::LastResortApplication app(argc, argv);
   QApplication::setOrganizationName("TrajLab");
   QApplication::setApplicationName("TrajLab");
   QApplication::setApplicationVersion("0.1.0");
@@ -36,6 +42,7 @@ int main(int argc, char** argv) {
   parser.process(app);
   const QStringList files = parser.positionalArguments();
   const bool shooting = parser.isSet(screenshot);
+  app.setInteractive(!shooting);
 
   // Screenshots use the default layout, not the user's remembered one.
   trajlab::MainWindow window(trajlab::MainWindow::Options{.useSettings = !shooting});
@@ -64,4 +71,10 @@ int main(int argc, char** argv) {
   }
   if (parser.isSet(time)) window.timeline()->setTime(parser.value(time).toDouble());
   return app.exec();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return trajlab::runWithLastResort("trajlab", std::cerr, [&] { return runGui(argc, argv); });
 }

@@ -2,6 +2,7 @@
 
 #include "cli/command.h"
 #include "common/error.h"
+#include "common/last_resort.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab::cli {
@@ -42,20 +43,24 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
   }
   for (const Command& command : commands()) {
     if (command.name != argv[0]) continue;
-    try {
-      const Args args = parseArgs({argv.begin() + 1, argv.end()}, command.options);
-      if (args.help) {
-        out << command.usage;
-        return kOk;
+    // Usage errors exit 2, bad input 1, and anything else (a bug, memory exhausted) 1 as well,
+    // with a last-resort message.
+    return runWithLastResort("trajlab-cli " + command.name, err, [&] {
+      try {
+        const Args args = parseArgs({argv.begin() + 1, argv.end()}, command.options);
+        if (args.help) {
+          out << command.usage;
+          return int{kOk};
+        }
+        return command.run(args, out, err);
+      } catch (const UsageError& e) {
+        err << "trajlab-cli " << command.name << ": " << e.what() << "\n\n" << command.usage;
+        return int{kUsage};
+      } catch (const Error& e) {
+        err << e.what() << "\n";
+        return int{kBadInput};
       }
-      return command.run(args, out, err);
-    } catch (const UsageError& e) {
-      err << "trajlab-cli " << command.name << ": " << e.what() << "\n\n" << command.usage;
-      return kUsage;
-    } catch (const Error& e) {
-      err << e.what() << "\n";
-      return kBadInput;
-    }
+    });
   }
   err << "trajlab-cli: unknown command '" << argv[0] << "'\n\n";
   overview(err);

@@ -9,7 +9,8 @@ namespace trajlab::cli {
 
 enum ExitCode { kOk = 0, kBadInput = 1, kUsage = 2 };
 
-// argv without the program name: {"knots", "file.json", "--json"}.
+// argv without the program name: {"knots", "file.json", "--json"}. Never throws: an exception no
+// command expected ends in "trajlab-cli COMMAND: stopped by …" (common/last_resort.h) and 1.
 int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err);
 
 }  // namespace trajlab::cli

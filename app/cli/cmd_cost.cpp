@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/table.h"
+#include "common/limits.h"
 #include "cost/method_cost.h"
 #include "knots/knot_set.h"
 #include "path/path.h"
@@ -57,7 +58,10 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
     scenario = parseScenario(scenarioToJson(scenario), "paper example", args.sets);
   const int n = args.intValue("--segments", scenario.knots.segments);
   const int h = args.intValue("--h", 10);
-  if (n < 1) throw UsageError("--segments must be at least 1");
+  if (n < 1 || n > limits::kMaxCostSegments)
+    throw UsageError((args.has("--segments") ? "--segments " : "knots.segments (no --segments) ") +
+                     std::to_string(n) + " is out of range: a cost count takes 1 to " +
+                     std::to_string(limits::kMaxCostSegments) + " segments");
   if (h < 1) throw UsageError("--h must be at least 1");
   if (args.has("--all") && args.has("--method"))
     throw UsageError("--method and --all exclude each other");
@@ -188,7 +192,9 @@ Command costCommand() {
       "shows the paper's Table 1 formula beside it, and estimates the time on the paper's 8 MHz\n"
       "MC68000 with a real-time verdict (CPU load of planning + servo evaluation, both joints).\n"
       "SCENARIO (default: the paper's example) gives the knots and timing; --segments sets n\n"
-      "(default: the scenario's), --h the evaluations per segment (default 10).\n",
+      "(default: the scenario's; at most " +
+          std::to_string(limits::kMaxCostSegments) +
+          "), --h the evaluations per segment (default 10).\n",
       {{"--method", "--segments", "--h"}, {"--all", "--json"}},
       runCost};
 }

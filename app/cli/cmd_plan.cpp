@@ -1,9 +1,12 @@
 // trajlab-cli plan: plan one method and write the sampled trajectory (.csv or .json), or stream it
 // (plan and sample on-line, the path never stored) as CSV.
 
+#include <cstring>
+
 #include "cli/command.h"
 #include "common/error.h"
 #include "common/file_io.h"
+#include "common/limits.h"
 #include "io/trajectory_file.h"
 #include "pipeline/plan_result.h"
 #include "pipeline/stream_plan.h"
@@ -13,17 +16,25 @@ namespace trajlab::cli {
 namespace {
 
 // --stream: rows written as they are sampled, to FILE.csv (atomically) or to standard output ("-").
+// Everything that can be refused is refused before the first row: the size is bounded (and must
+// fit in the file system), and standard output, which cannot be withdrawn, gets its rows only
+// after the whole stream has been planned and checked once.
 int runStream(const Scenario& scenario, std::optional<Method> method, const std::string& file,
               std::ostream& out) {
   if (file == "-") {
-    streamTrajectoryCsv(scenario, method, out);
+    streamTrajectoryCsv(scenario, method, out, "standard output", StreamOutput::Final);
     out.flush();
     return kOk;
   }
   if (fileExtension(file) != ".csv")
     throw UsageError("--stream writes CSV: --out must be FILE.csv or -, got " + file);
+  const StreamSize size = checkStream(scenario, method, file);
   AtomicFileWriter writer(file);
-  const StreamSummary summary = streamTrajectoryCsv(scenario, method, writer.stream());
+  writer.requireSpace(
+      std::strlen(kTrajectoryCsvHeader) + size.samples * kMaxTrajectoryCsvRowBytes,
+      fmt(size.samples) + " samples of at most " + fmt(kMaxTrajectoryCsvRowBytes) + " bytes");
+  const StreamSummary summary =
+      streamTrajectoryCsv(scenario, method, writer.stream(), file, StreamOutput::Withdrawable);
   writer.commit();
   out << file << ": " << summary.samples << " samples, " << summary.pieces << " pieces of "
       << methodInfo(method ? *method : scenario.planner.method).name << " over " << summary.segments
@@ -49,23 +60,27 @@ int runPlan(const Args& args, std::ostream& out, std::ostream&) {
 }  // namespace
 
 Command planCommand() {
-  return {"plan",
-          "plan one method and write the sampled trajectory",
-          "usage: trajlab-cli plan SCENARIO [--method ID] --out FILE [--stream]\n"
-          "                        [--set key.path=value]...\n\n"
-          "Plans SCENARIO with its own method (or ID) and writes the trajectory:\n"
-          "  FILE.csv   header t,q1,q2,dq1,dq2,ddq1,ddq2,x,y; one row per servo sample; SI units;\n"
-          "             full double precision\n"
-          "  FILE.json  the knots, the pieces (t0, duration, coefficients of τ^k per joint) and\n"
-          "             the samples\n"
-          "The file is written atomically. Method ids: trajlab-cli compare --help.\n\n"
-          "--stream plans and samples on-line without storing the path: the knots are made one by\n"
-          "one, the pieces sampled as they come and the CSV rows written at once (to FILE.csv, or\n"
-          "to standard output for --out -), so memory stays flat however many knots there are\n"
-          "(e.g. --set knots.segments=1000000). The rows equal those of the CSV written without\n"
-          "--stream; the file is written atomically too.\n",
-          {{"--method", "--out"}, {"--stream"}},
-          runPlan};
+  return {
+      "plan",
+      "plan one method and write the sampled trajectory",
+      "usage: trajlab-cli plan SCENARIO [--method ID] --out FILE [--stream]\n"
+      "                        [--set key.path=value]...\n\n"
+      "Plans SCENARIO with its own method (or ID) and writes the trajectory:\n"
+      "  FILE.csv   header t,q1,q2,dq1,dq2,ddq1,ddq2,x,y; one row per servo sample; SI units;\n"
+      "             full double precision\n"
+      "  FILE.json  the knots, the pieces (t0, duration, coefficients of τ^k per joint) and\n"
+      "             the samples\n"
+      "The file is written atomically. Method ids: trajlab-cli compare --help.\n\n"
+      "--stream plans and samples on-line without storing the path: the knots are made one by\n"
+      "one, the pieces sampled as they come and the CSV rows written at once (to FILE.csv, or\n"
+      "to standard output for --out -), so memory stays flat however many knots there are\n"
+      "(e.g. --set knots.segments=1000000). The rows equal those of the CSV written without\n"
+      "--stream; the file is written atomically too. Before its first row, a stream is refused\n"
+      "when it would exceed " +
+          fmt(limits::kMaxStreamedSamples) +
+          " samples or the free space of the file's file system.\n",
+      {{"--method", "--out"}, {"--stream"}},
+      runPlan};
 }
 
 }  // namespace trajlab::cli

@@ -1,1 +1,2 @@
-target_sources(trajlab_core PRIVATE error.cpp file_io.cpp memory_policy.cpp)
+target_sources(trajlab_core PRIVATE error.cpp file_io.cpp last_resort.cpp live_temporaries.cpp
+                                    memory_policy.cpp)

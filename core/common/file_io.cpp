@@ -2,13 +2,17 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <random>
 #include <sstream>
 #include <streambuf>
 #include <vector>
@@ -67,12 +71,79 @@ class AtomicFileWriter::Buffer : public std::streambuf {
   std::vector<char> data_;
 };
 
+namespace {
+
+// Bytes of the file name kept in the temporary's name: short enough that a name of up to NAME_MAX
+// (255) bytes still has a temporary name, long enough to tell whose temporary it is.
+constexpr size_t kTemporaryPrefixBytes = 16;
+constexpr int kTemporaryAttempts = 100;
+
+// "dir/.<at most 16 bytes of the name, cut at a UTF-8 character boundary>.tmp-" for dir/name.
+std::string temporaryStem(const std::string& file) {
+  const size_t slash = file.find_last_of('/');
+  const size_t nameStart = slash == std::string::npos ? 0 : slash + 1;
+  size_t cut = std::min(file.size(), nameStart + kTemporaryPrefixBytes);
+  while (cut > nameStart && cut < file.size() &&
+         (static_cast<unsigned char>(file[cut]) & 0xC0) == 0x80)
+    --cut;
+  return file.substr(0, nameStart) + "." + file.substr(nameStart, cut - nameStart) + ".tmp-";
+}
+
+// Six random letters and digits.
+std::string randomSuffix() {
+  static constexpr char kChars[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
+  thread_local std::mt19937_64 random{std::random_device{}()};
+  std::uniform_int_distribution<size_t> pick(0, sizeof kChars - 2);
+  std::string suffix(6, ' ');
+  for (char& c : suffix) c = kChars[pick(random)];
+  return suffix;
+}
+
+// Creates a new temporary file beside `file` (the rename stays on one file system) with the mode
+// any program gives a new file (0666 & ~umask, applied by open) and returns its descriptor.
+int createTemporary(const std::string& file, std::string& temporary) {
+  const std::string stem = temporaryStem(file);
+  for (int attempt = 0; attempt < kTemporaryAttempts; ++attempt) {
+    temporary = stem + randomSuffix();
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) return fd;
+    if (errno != EEXIST) break;
+  }
+  throw Error("cannot write " + file + ": " + std::strerror(errno));
+}
+
+// An existing file keeps its permission bits (rwx for user, group and others) when replaced.
+void keepPermissions(const std::string& file, int fd) {
+  struct stat existing {};
+  if (::stat(file.c_str(), &existing) != 0 || !S_ISREG(existing.st_mode)) return;
+  if (::fchmod(fd, existing.st_mode & 0777) != 0)
+    throw Error("cannot write " + file + ": " + std::strerror(errno));
+}
+
+// "2.25 GB", "512 kB", "12 bytes" (decimal units, 3 significant digits).
+std::string byteCount(double bytes) {
+  static constexpr const char* kUnits[] = {"kB", "MB", "GB", "TB", "PB", "EB"};
+  if (bytes < 1e3) return fmt(bytes) + " bytes";
+  int unit = 0;
+  for (bytes /= 1e3; bytes >= 1e3 && unit + 1 < static_cast<int>(std::size(kUnits)); ++unit)
+    bytes /= 1e3;
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g %s", bytes, kUnits[unit]);
+  return text;
+}
+
+}  // namespace
+
 AtomicFileWriter::AtomicFileWriter(const std::string& file) : file_(file) {
-  // A unique temporary file beside the target, so that the rename stays on one file system.
-  temporary_ = file + ".tmp-XXXXXX";
-  const int fd = mkstemp(temporary_.data());
-  if (fd < 0) throw Error("cannot write " + file + ": " + std::strerror(errno));
-  fchmod(fd, 0644);
+  const int fd = createTemporary(file, temporary_);
+  try {
+    live_.emplace(temporary_, file);
+    keepPermissions(file, fd);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temporary_.c_str());
+    throw;
+  }
   buffer_ = std::make_unique<Buffer>(fd);
   stream_ = std::make_unique<std::ostream>(buffer_.get());
 }
@@ -87,6 +158,16 @@ std::ostream& AtomicFileWriter::stream() {
   return *stream_;
 }
 
+void AtomicFileWriter::requireSpace(double bytes, const std::string& what) const {
+  struct statvfs fileSystem {};
+  if (::fstatvfs(buffer_->fd(), &fileSystem) != 0) return;  // unknown: write() still reports ENOSPC
+  const double free =
+      static_cast<double>(fileSystem.f_bavail) * static_cast<double>(fileSystem.f_frsize);
+  if (bytes > free)
+    throw Error("cannot write " + file_ + ": " + what + " need up to " + byteCount(bytes) +
+                ", more than the " + byteCount(free) + " free on its file system");
+}
+
 void AtomicFileWriter::commit() {
   // Everything written, on disk, then moved into place; any failure keeps the old file.
   stream_->flush();
@@ -95,10 +176,9 @@ void AtomicFileWriter::commit() {
   if (::close(buffer_->fd()) != 0 && error == 0) error = errno;
   if (error == 0 && std::rename(temporary_.c_str(), file_.c_str()) != 0) error = errno;
   committed_ = true;
-  if (error != 0) {
-    ::unlink(temporary_.c_str());
-    throw Error("cannot write " + file_ + ": " + std::strerror(error));
-  }
+  if (error != 0) ::unlink(temporary_.c_str());
+  live_.reset();  // after the rename or the removal: until then a signal removes the temporary
+  if (error != 0) throw Error("cannot write " + file_ + ": " + std::strerror(error));
 }
 
 void writeFileAtomically(const std::string& file, const std::string& text) {

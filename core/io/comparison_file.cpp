@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "io/finite_values.h"
 #include "io/number_text.h"
 
 namespace trajlab {
@@ -29,37 +30,40 @@ json jointJson(const JointMetrics& jm) {
           {"max_jerk_deg_s3", radToDeg(jm.maxJerk)}};
 }
 
+// One method's entry of the JSON file, every number checked finite.
+json methodJson(const MethodOutcome& o) {
+  const MethodInfo& info = methodInfo(o.method);
+  json entry = {{"id", std::string(info.id)}, {"name", std::string(info.name)}};
+  if (!o.result) {
+    entry["error"] = o.error;
+    return entry;
+  }
+  const Metrics& m = o.result->metrics;
+  entry["duration_s"] = m.duration;
+  entry["max_path_error_cm"] = kCmPerM * m.cartesianError.max;
+  entry["mean_path_error_cm"] = kCmPerM * m.cartesianError.mean;
+  json geometricJoints = json::array();
+  for (const JointMetrics& jm : m.joints)
+    geometricJoints.push_back({{"max_path_error_deg", radToDeg(jm.geometricPathError.max)},
+                               {"mean_path_error_deg", radToDeg(jm.geometricPathError.mean)}});
+  entry["geometric"] = {{"max_path_error_cm", kCmPerM * m.geometricCartesianError.max},
+                        {"mean_path_error_cm", kCmPerM * m.geometricCartesianError.mean},
+                        {"joints", geometricJoints}};
+  json joints = json::array();
+  for (const JointMetrics& jm : m.joints) joints.push_back(jointJson(jm));
+  entry["joints"] = joints;
+  json continuity = json::array();
+  for (Continuity c : m.continuity) continuity.push_back(continuityName(c));
+  entry["continuity"] = continuity;
+  requireFiniteJson(entry, info.id);
+  return entry;
+}
+
 }  // namespace
 
 std::string comparisonJson(const std::vector<MethodOutcome>& outcomes) {
   json methods = json::array();
-  for (const MethodOutcome& o : outcomes) {
-    const MethodInfo& info = methodInfo(o.method);
-    json entry = {{"id", std::string(info.id)}, {"name", std::string(info.name)}};
-    if (!o.result) {
-      entry["error"] = o.error;
-      methods.push_back(entry);
-      continue;
-    }
-    const Metrics& m = o.result->metrics;
-    entry["duration_s"] = m.duration;
-    entry["max_path_error_cm"] = kCmPerM * m.cartesianError.max;
-    entry["mean_path_error_cm"] = kCmPerM * m.cartesianError.mean;
-    json geometricJoints = json::array();
-    for (const JointMetrics& jm : m.joints)
-      geometricJoints.push_back({{"max_path_error_deg", radToDeg(jm.geometricPathError.max)},
-                                 {"mean_path_error_deg", radToDeg(jm.geometricPathError.mean)}});
-    entry["geometric"] = {{"max_path_error_cm", kCmPerM * m.geometricCartesianError.max},
-                          {"mean_path_error_cm", kCmPerM * m.geometricCartesianError.mean},
-                          {"joints", geometricJoints}};
-    json joints = json::array();
-    for (const JointMetrics& jm : m.joints) joints.push_back(jointJson(jm));
-    entry["joints"] = joints;
-    json continuity = json::array();
-    for (Continuity c : m.continuity) continuity.push_back(continuityName(c));
-    entry["continuity"] = continuity;
-    methods.push_back(entry);
-  }
+  for (const MethodOutcome& o : outcomes) methods.push_back(methodJson(o));
   return json{{"methods", methods}}.dump(2) + "\n";
 }
 
@@ -80,6 +84,7 @@ std::string comparisonCsv(const std::vector<MethodOutcome>& outcomes) {
       text += head + ",,,,,,,,,,,,,,,,,\"" + quoted + "\"\n";
       continue;
     }
+    methodJson(o);  // every number finite (the CSV holds the same ones)
     const Metrics& m = o.result->metrics;
     for (int j = 0; j < kJoints; ++j) {
       const JointMetrics& jm = m.joints[j];

@@ -9,6 +9,9 @@
 
 namespace trajlab {
 
+// The file's text. Throws Error "lspb: joints[0].max_acc_deg_s2 = nan is not finite; TrajLab writes
+// finite numbers only" (io/finite_values.h) when a method's metrics hold a NaN or an infinity (the
+// column is named by its JSON path in both formats).
 std::string comparisonJson(const std::vector<MethodOutcome>& outcomes);
 std::string comparisonCsv(const std::vector<MethodOutcome>& outcomes);
 // By extension (.json or .csv), atomically.

@@ -1,26 +1,45 @@
 #include "io/trajectory_file.h"
 
+#include <array>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "io/finite_values.h"
 #include "io/number_text.h"
 
 namespace trajlab {
 
 using json = nlohmann::ordered_json;
 
+namespace {
+
+// A sample's row, in the order of the CSV header's columns.
+constexpr const char* kColumns[] = {"t", "q1", "q2", "dq1", "dq2", "ddq1", "ddq2", "x", "y"};
+std::array<double, std::size(kColumns)> rowOf(const Sample& s) {
+  return {s.t, s.q[0], s.q[1], s.dq[0], s.dq[1], s.ddq[0], s.ddq[1], s.tool.x(), s.tool.y()};
+}
+
+}  // namespace
+
 void appendCsvRow(std::string& text, const Sample& s) {
-  const double row[] = {s.t,      s.q[0],   s.q[1],     s.dq[0],   s.dq[1],
-                        s.ddq[0], s.ddq[1], s.tool.x(), s.tool.y()};
-  for (size_t c = 0; c < std::size(row); ++c) {
+  const auto row = rowOf(s);
+  for (size_t c = 0; c < row.size(); ++c) {
     if (c) text += ',';
     text += exactNumber(row[c]);
   }
   text += '\n';
 }
 
+void requireFiniteSample(const Sample& sample, Method method) {
+  const auto row = rowOf(sample);
+  for (size_t c = 0; c < row.size(); ++c)
+    requireFinite(row[c], methodInfo(method).id, kColumns[c], sample.t);
+}
+
 std::string trajectoryCsv(const PlanResult& result) {
+  for (const Sample& s : result.samples) requireFiniteSample(s, result.settings.method);
   std::string text = kTrajectoryCsvHeader;
   text.reserve(result.samples.size() * 160);
   for (const Sample& s : result.samples) appendCsvRow(text, s);
@@ -28,6 +47,8 @@ std::string trajectoryCsv(const PlanResult& result) {
 }
 
 std::string trajectoryJson(const PreparedScenario& prepared, const PlanResult& result) {
+  const std::string_view method = methodInfo(result.settings.method).id;
+  for (const Sample& s : result.samples) requireFiniteSample(s, result.settings.method);
   json root;
   root["scenario"] = prepared.scenario.name;
   root["method"] = std::string(methodInfo(result.settings.method).id);
@@ -57,6 +78,7 @@ std::string trajectoryJson(const PreparedScenario& prepared, const PlanResult& r
                       {"coefficients", coefficients}});
   }
   root["pieces"] = pieces;
+  requireFiniteJson(root, method);  // the knots and pieces; the samples are checked above
 
   // Samples, column by column.
   json samples;

@@ -1,5 +1,9 @@
 #include "pipeline/stream_plan.h"
 
+#include <cmath>
+
+#include "common/error.h"
+#include "common/limits.h"
 #include "eval/servo_sampler.h"
 #include "io/trajectory_file.h"
 #include "knots/knot_stream.h"
@@ -7,25 +11,62 @@
 
 namespace trajlab {
 
-StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
-                         const std::function<void(const Sample&)>& onSample) {
+namespace {
+
+// What checkStream finds and streamPlan uses.
+struct StreamSetup {
+  Scara robot;
+  Path path;
+  PlannerSettings settings;
+  StreamSize size;
+};
+
+StreamSetup setUp(const Scenario& scenario, std::optional<Method> method,
+                  const std::string& target) {
   // The checks prepare() makes, in its order.
   checkServoPeriod(scenario.servoPeriod);
-  const Scara robot(scenario.robot.params());
-  const Path path = scenario.path.build();
-  checkPathReachable(path, robot);
-  KnotStream knots(path, scenario.knots, scenario.timing, robot);
-  PlannerSettings settings = scenario.planner;
-  if (method) settings.method = *method;
+  StreamSetup setup{Scara(scenario.robot.params()), scenario.path.build(), scenario.planner, {}};
+  if (method) setup.settings.method = *method;
+  checkPathReachable(setup.path, setup.robot);
+  const KnotPlacement placement(setup.path, scenario.knots);
+  checkTiming(scenario.timing);
+
+  // t_n as KnotStream makes it, t_k = t_{k−1} + T_{k−1}, without the IK.
+  const int n = placement.segments();
+  double tn = 0;
+  for (int k = 1; k <= n; ++k)
+    tn += segmentDuration(placement.arcLength(k) - placement.arcLength(k - 1), setup.path.length(),
+                          scenario.timing);
+  setup.size = {n, tn, std::floor(tn / scenario.servoPeriod) + 2};
+  if (!(setup.size.samples <= limits::kMaxStreamedSamples))
+    throw Error("cannot stream to " + target + ": servo_period = " + fmt(scenario.servoPeriod) +
+                " s over a " + fmt(tn) + " s motion gives " + fmt(setup.size.samples) +
+                " samples, more than the limit of " + fmt(limits::kMaxStreamedSamples) +
+                " samples per stream (raise the servo period, or shorten the motion)");
+  validate(setup.settings, n);
+  return setup;
+}
+
+}  // namespace
+
+StreamSize checkStream(const Scenario& scenario, std::optional<Method> method,
+                       const std::string& target) {
+  return setUp(scenario, method, target).size;
+}
+
+StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
+                         const std::string& target,
+                         const std::function<void(const Sample&)>& onSample) {
+  const StreamSetup setup = setUp(scenario, method, target);
+  KnotStream knots(setup.path, scenario.knots, scenario.timing, setup.robot);
   const int n = knots.segments();
 
-  // Knot in, pieces out, samples out: nothing kept but the planner's window. The planner checks
-  // the settings against n before any knot is made.
-  OnlinePlanner<double> planner(settings, n);
+  // Knot in, pieces out, samples out: nothing kept but the planner's window.
+  OnlinePlanner<double> planner(setup.settings, n);
   StreamSummary summary{n, 0, 0};
   ServoSampler sampler(0.0, scenario.servoPeriod);
   const auto emit = [&](double t, const Piece<double>& piece) {
-    onSample(sampleOf(piece, t, robot));
+    onSample(sampleOf(piece, t, setup.robot));
     ++summary.samples;
   };
   const auto drain = [&] {
@@ -45,10 +86,15 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
 }
 
 StreamSummary streamTrajectoryCsv(const Scenario& scenario, std::optional<Method> method,
-                                  std::ostream& out) {
+                                  std::ostream& out, const std::string& target,
+                                  StreamOutput output) {
+  const Method used = method ? *method : scenario.planner.method;
+  const auto check = [&](const Sample& s) { requireFiniteSample(s, used); };
+  if (output == StreamOutput::Final) streamPlan(scenario, method, target, check);
   out << kTrajectoryCsvHeader;
   std::string row;
-  return streamPlan(scenario, method, [&](const Sample& s) {
+  return streamPlan(scenario, method, target, [&](const Sample& s) {
+    check(s);
     row.clear();
     appendCsvRow(row, s);
     out.write(row.data(), static_cast<std::streamsize>(row.size()));

@@ -3,30 +3,60 @@
 // pushed into the on-line planner, and each finished piece goes through the servo sampler as soon
 // as it comes out. Memory does not grow with the number of knots (but for global-spline, which
 // holds the path by definition). The samples are bit for bit those of prepare() + planMethod():
-// the same knot stream, planner, sampler and sample function run in both.
+// the same knot stream, planner, sampler and sample function run in both. A stream is bounded:
+// its size is known from the knot times before the first knot is made, and more than
+// limits::kMaxStreamedSamples samples are refused.
 
 #include <functional>
 #include <optional>
 #include <ostream>
+#include <string>
 
 #include "pipeline/plan_result.h"
 
 namespace trajlab {
 
+// What a stream will produce, known before planning.
+struct StreamSize {
+  int segments = 0;     // n
+  double duration = 0;  // t_n [s]
+  double samples = 0;   // servo samples, at most floor(t_n / servo period) + 2
+};
+
+// What a stream produced.
 struct StreamSummary {
   int segments = 0;  // n
   long pieces = 0;   // pieces planned
   long samples = 0;  // servo samples produced
 };
 
+// The checks streamPlan makes before its first knot, in prepare()'s order (servo period, reach,
+// knots, timing), then the size, from the knot times alone (no IK, no planning), and the planner's
+// settings against n. Throws Error as prepare() and planMethod() do, and beyond
+// limits::kMaxStreamedSamples "cannot stream to TARGET: servo_period = 0.001 s over a 5.74e+08 s
+// motion gives 5.74e+11 samples, more than the limit of 1e+07 samples per stream (…)", where
+// `target` names where the samples go (the file, or "standard output").
+StreamSize checkStream(const Scenario& scenario, std::optional<Method> method,
+                       const std::string& target);
+
 // Plans `scenario` with its own method (or `method`) on-line and hands every servo sample to
-// `onSample` in time order (Sample::desired is not computed: zero). Throws Error as prepare() and
-// planMethod() do.
+// `onSample` in time order (Sample::desired is not computed: zero). Makes checkStream's checks
+// first; afterwards only a knot the robot cannot reach is refused (Error, as prepare() says it).
 StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
+                         const std::string& target,
                          const std::function<void(const Sample&)>& onSample);
 
-// streamPlan writing the trajectory CSV (exactly trajectoryCsv's text) to `out` row by row.
+// What happens to a stream's output when something is refused after the first row.
+enum class StreamOutput {
+  Withdrawable,  // a file written atomically: a refusal midway leaves nothing behind
+  Final,         // standard output: the whole stream is first planned and checked without
+                 // writing, so that every refusal comes before the first byte
+};
+
+// streamPlan writing the trajectory CSV (exactly trajectoryCsv's text) to `out` row by row, each
+// sample checked finite (requireFiniteSample) before it is written.
 StreamSummary streamTrajectoryCsv(const Scenario& scenario, std::optional<Method> method,
-                                  std::ostream& out);
+                                  std::ostream& out, const std::string& target,
+                                  StreamOutput output);
 
 }  // namespace trajlab

@@ -15,6 +15,7 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "common/last_resort.h"
 #include "common/memory_policy.h"
 
 #include <chrono>
@@ -22,6 +23,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -214,7 +216,7 @@ int streamChild(int segments) {
   Scenario s = paperExample();
   s.knots.segments = segments;
   double sum = 0;
-  streamPlan(s, std::nullopt, [&](const Sample& sample) { sum += sample.q[0]; });
+  streamPlan(s, std::nullopt, "the benchmark", [&](const Sample& sample) { sum += sample.q[0]; });
   return std::isfinite(sum) ? 0 : 1;
 }
 
@@ -256,17 +258,19 @@ void registerAll() {
 }  // namespace trajlab
 
 int main(int argc, char** argv) {
-  if (argc == 3 && std::strcmp(argv[1], "--stream-child") == 0)
-    return trajlab::streamChild(std::atoi(argv[2]));
-  if (argc > 2 && std::strcmp(argv[1], "--peak-rss") == 0) {
-    std::printf("%ld\n", trajlab::directPeakRss(std::vector<std::string>(argv + 2, argv + argc)));
+  return trajlab::runWithLastResort("trajlab-bench", std::cerr, [&] {
+    if (argc == 3 && std::strcmp(argv[1], "--stream-child") == 0)
+      return trajlab::streamChild(std::atoi(argv[2]));
+    if (argc > 2 && std::strcmp(argv[1], "--peak-rss") == 0) {
+      std::printf("%ld\n", trajlab::directPeakRss(std::vector<std::string>(argv + 2, argv + argc)));
+      return 0;
+    }
+    trajlab::keepFreedMemory();  // as the programs do
+    trajlab::registerAll();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
     return 0;
-  }
-  trajlab::keepFreedMemory();  // as the programs do
-  trajlab::registerAll();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  });
 }

@@ -18,7 +18,7 @@ std::string batchCsv(const Scenario& scenario, Method method) {
 
 std::string streamedCsv(const Scenario& scenario, Method method) {
   std::ostringstream out;
-  streamTrajectoryCsv(scenario, method, out);
+  streamTrajectoryCsv(scenario, method, out, "a test", StreamOutput::Final);
   return out.str();
 }
 
@@ -74,7 +74,7 @@ TEST(Stream, ErrorsAreThoseOfThePipeline) {
     }
     return std::string();
   };
-  const auto stream = [&] { streamPlan(s, std::nullopt, [](const Sample&) {}); };
+  const auto stream = [&] { streamPlan(s, std::nullopt, "a test", [](const Sample&) {}); };
   const auto batch = [&] { planMethod(prepare(s)); };
   EXPECT_EQ(message(stream), "knots.segments = 0 must be at least 1");
   EXPECT_EQ(message(stream), message(batch));
