@@ -183,6 +183,23 @@ TEST(PaperTable1, TranscribedAsPrinted) {
 }
 
 // --- trajlab-cli cost --json ---
+// cost --segments 2000000000 aborted (bad_alloc): beyond limits::kMaxCostSegments is a usage error.
+TEST(CostCli, SegmentsBeyondTheLimitAreRefused) {
+  for (const std::string n : {"2000000000", "10001", "0"}) {
+    std::ostringstream out, err;
+    EXPECT_EQ(cli::run({"cost", "--segments", n}, out, err), 2);
+    EXPECT_EQ(err.str().rfind("trajlab-cli cost: --segments " + n +
+                                  " is out of range: a cost count takes 1 to 10000 segments\n\n",
+                              0),
+              0u)
+        << err.str();
+    EXPECT_EQ(out.str(), "");
+  }
+  std::ostringstream out, err;
+  EXPECT_EQ(cli::run({"cost", "--json", "--segments", "10000", "--method", "linear"}, out, err), 0)
+      << err.str();
+}
+
 TEST(CostCli, JsonHasEveryMethodWithCountsFormulaAndVerdict) {
   std::ostringstream out, err;
   ASSERT_EQ(cli::run({"cost", "--json", "--segments", "8", "--h", "10"}, out, err), 0) << err.str();

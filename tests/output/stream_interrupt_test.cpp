@@ -1,0 +1,70 @@
+// SIGINT / SIGTERM during trajlab-cli plan --stream: the temporary file is removed and the program
+// ends by the signal (it used to leave a temporary of up to gigabytes behind). The program runs in
+// a child process; the test waits for its temporary to appear, then sends the signal.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "test_folder.h"
+
+namespace trajlab {
+namespace {
+
+const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+
+// Starts trajlab-cli streaming about 3 million samples into `file`.
+pid_t startLongStream(const std::string& file) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(TRAJLAB_CLI, TRAJLAB_CLI, "plan", kPaper.c_str(), "--stream", "--out", file.c_str(),
+            "--set", "timing.speed=0.0002", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Whether the child is still running.
+bool running(pid_t pid) {
+  int status = 0;
+  return ::waitpid(pid, &status, WNOHANG) == 0;
+}
+
+void expectSignalRemovesTemporary(int signal) {
+  const TestFolder folder;
+  const std::string file = folder.file("long.csv");
+  const pid_t pid = startLongStream(file);
+  ASSERT_GT(pid, 0);
+  // Wait (no time limit of the test's own: ctest's applies) until the temporary holds rows.
+  bool writing = false;
+  while (!writing && running(pid)) {
+    for (const std::string& name : folder.names())
+      writing = writing || (name.rfind(".long.csv.tmp-", 0) == 0 &&
+                            std::filesystem::file_size(folder.file(name)) > 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(writing) << "the stream ended before it could be interrupted";
+  ASSERT_EQ(::kill(pid, signal), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "status " << status;
+  if (WIFSIGNALED(status)) {
+    EXPECT_EQ(WTERMSIG(status), signal);
+  }
+  EXPECT_TRUE(folder.names().empty());  // neither the temporary nor the file
+}
+
+TEST(StreamInterrupt, StreamRemovesTemporaryOnSigint) {
+  expectSignalRemovesTemporary(SIGINT);
+}
+
+TEST(StreamInterrupt, StreamRemovesTemporaryOnSigterm) {
+  expectSignalRemovesTemporary(SIGTERM);
+}
+
+}  // namespace
+}  // namespace trajlab

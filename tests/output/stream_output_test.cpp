@@ -1,0 +1,90 @@
+// plan --stream is bounded and refuses before its first row: the sample cap, and for standard
+// output every check (the whole stream planned once without writing).
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "cli/cli.h"
+#include "common/error.h"
+#include "pipeline/stream_plan.h"
+#include "test_folder.h"
+
+namespace trajlab {
+namespace {
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result cli(const std::vector<std::string>& argv) {
+  std::ostringstream out, err;
+  const int code = cli::run(argv, out, err);
+  return {code, out.str(), err.str()};
+}
+
+const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+
+// At 1e-9 m/s the stream wrote 300 MB/s forever (one run filled a disk with 78 GB).
+TEST(StreamOutput, StreamRefusesSpeed1eMinus9BeforeWriting) {
+  const TestFolder folder;
+  const std::string file = folder.file("slow.csv");
+  const Result r = cli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=1e-9"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "cannot stream to " + file +
+                       ": servo_period = 0.001 s over a 5.74e+08 s motion gives 5.74e+11 samples, "
+                       "more than the limit of 1e+07 samples per stream (raise the servo period, "
+                       "or shorten the motion)\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(folder.names().empty());
+}
+
+TEST(StreamOutput, StandardOutputGetsNothingWhenTheStreamIsRefused) {
+  const Result capped =
+      cli({"plan", kPaper, "--stream", "--out", "-", "--set", "timing.speed=1e-9"});
+  EXPECT_EQ(capped.code, 1);
+  EXPECT_EQ(capped.out, "");
+  EXPECT_EQ(capped.err.rfind("cannot stream to standard output: servo_period = 0.001 s over", 0),
+            0u)
+      << capped.err;
+  // The CSV header used to come out before the refusal.
+  const Result planner = cli(
+      {"plan", kPaper, "--stream", "--out", "-", "--method", "4-3-4", "--set", "knots.segments=2"});
+  EXPECT_EQ(planner.code, 1);
+  EXPECT_EQ(planner.out, "");
+  EXPECT_NE(planner.err, "");
+}
+
+// Standard output cannot be withdrawn: a knot the robot cannot reach (between the points where
+// the path's reach is checked before planning) is found before the first byte.
+TEST(StreamOutput, StandardOutputGetsNothingWhenAKnotIsRefusedMidway) {
+  Scenario s = paperExample();
+  // Vertex 3 is 0.05 mm out of reach: rows for the first three segments would come out first.
+  s.path.points = {{0.3, -0.3}, {0.4, -0.2}, {0.5, -0.1}, {0.65605, 0.0}, {0.3, 0.2}};
+  s.knots.mode = KnotSpec::Mode::Vertices;
+  std::ostringstream out;
+  std::string message;
+  try {
+    streamTrajectoryCsv(s, Method::Linear, out, "standard output", StreamOutput::Final);
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message,
+            "knot 3: point (0.65605, 0) m is at radius 0.65605 m, outside the reachable "
+            "annulus 0.068 m ≤ r ≤ 0.656 m");
+  EXPECT_EQ(out.str(), "");
+}
+
+TEST(StreamOutput, CheckStreamCountsTheSamplesOfTheStream) {
+  const StreamSize size = checkStream(paperExample(), std::nullopt, "a test");
+  EXPECT_EQ(size.segments, 8);
+  EXPECT_NEAR(size.duration, 0.574 / 0.181, 1e-12);
+  EXPECT_EQ(size.samples, 3173);  // 0, 1, …, 3171 ms and t_n (the bound floor(t_n/dt) + 2)
+  long streamed = 0;
+  streamPlan(paperExample(), std::nullopt, "a test", [&](const Sample&) { ++streamed; });
+  EXPECT_EQ(streamed, 3173);
+}
+
+}  // namespace
+}  // namespace trajlab
