@@ -30,9 +30,9 @@ int runStream(const Scenario& scenario, std::optional<Method> method, const std:
     throw UsageError("--stream writes CSV: --out must be FILE.csv or -, got " + file);
   const StreamSize size = checkStream(scenario, method, file);
   AtomicFileWriter writer(file);
-  writer.requireSpace(
-      std::strlen(kTrajectoryCsvHeader) + size.samples * kMaxTrajectoryCsvRowBytes,
-      fmt(size.samples) + " samples of at most " + fmt(kMaxTrajectoryCsvRowBytes) + " bytes");
+  writer.requireSpace(std::strlen(kTrajectoryCsvHeader) + size.samples * kMaxTrajectoryCsvRowBytes,
+                      std::to_string(size.samples) + " samples of at most " +
+                          fmt(kMaxTrajectoryCsvRowBytes) + " bytes");
   const StreamSummary summary =
       streamTrajectoryCsv(scenario, method, writer.stream(), file, StreamOutput::Withdrawable);
   writer.commit();

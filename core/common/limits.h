@@ -26,7 +26,9 @@ constexpr double kMaxLinkLength = 10.0;
 
 // Servo samples stored per method by the stored pipeline (GUI, compare, plan): about 90 MB each.
 constexpr double kMaxStoredSamples = 1e6;
-// Servo samples one streamed run (plan --stream) may write: about 2 GB of CSV.
+// Servo samples one streamed run (plan --stream) may write: about 1.8 GB of CSV (at most 225 bytes
+// a row), written in about 10 s here. Counted from the knot times before the first knot; a file
+// must also fit in the free space of its file system.
 constexpr double kMaxStreamedSamples = 1e7;
 
 // Segments of a Table 1 cost count (cost --segments).

@@ -13,6 +13,11 @@ namespace trajlab {
 
 namespace {
 
+// A count exactly ("10000002"), however large ("5.74e+300" beyond 10^15).
+std::string countText(double count) {
+  return count < 1e15 ? std::to_string(static_cast<long long>(count)) : fmt(count);
+}
+
 // What checkStream finds and streamPlan uses.
 struct StreamSetup {
   Scara robot;
@@ -37,12 +42,13 @@ StreamSetup setUp(const Scenario& scenario, std::optional<Method> method,
   for (int k = 1; k <= n; ++k)
     tn += segmentDuration(placement.arcLength(k) - placement.arcLength(k - 1), setup.path.length(),
                           scenario.timing);
-  setup.size = {n, tn, std::floor(tn / scenario.servoPeriod) + 2};
-  if (!(setup.size.samples <= limits::kMaxStreamedSamples))
+  const double samples = std::floor(tn / scenario.servoPeriod) + 2;
+  if (!(samples <= limits::kMaxStreamedSamples))
     throw Error("cannot stream to " + target + ": servo_period = " + fmt(scenario.servoPeriod) +
-                " s over a " + fmt(tn) + " s motion gives " + fmt(setup.size.samples) +
-                " samples, more than the limit of " + fmt(limits::kMaxStreamedSamples) +
+                " s over a " + fmt(tn) + " s motion gives " + countText(samples) +
+                " samples, more than the limit of " + countText(limits::kMaxStreamedSamples) +
                 " samples per stream (raise the servo period, or shorten the motion)");
+  setup.size = {n, tn, static_cast<long>(samples)};
   validate(setup.settings, n);
   return setup;
 }

@@ -20,7 +20,7 @@ namespace trajlab {
 struct StreamSize {
   int segments = 0;     // n
   double duration = 0;  // t_n [s]
-  double samples = 0;   // servo samples, at most floor(t_n / servo period) + 2
+  long samples = 0;     // servo samples, at most: floor(t_n / servo period) + 2
 };
 
 // What a stream produced.
@@ -34,7 +34,7 @@ struct StreamSummary {
 // knots, timing), then the size, from the knot times alone (no IK, no planning), and the planner's
 // settings against n. Throws Error as prepare() and planMethod() do, and beyond
 // limits::kMaxStreamedSamples "cannot stream to TARGET: servo_period = 0.001 s over a 5.74e+08 s
-// motion gives 5.74e+11 samples, more than the limit of 1e+07 samples per stream (…)", where
+// motion gives 574000000002 samples, more than the limit of 10000000 samples per stream (…)", where
 // `target` names where the samples go (the file, or "standard output").
 StreamSize checkStream(const Scenario& scenario, std::optional<Method> method,
                        const std::string& target);

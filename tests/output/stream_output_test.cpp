@@ -33,11 +33,19 @@ TEST(StreamOutput, StreamRefusesSpeed1eMinus9BeforeWriting) {
   const Result r = cli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=1e-9"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "cannot stream to " + file +
-                       ": servo_period = 0.001 s over a 5.74e+08 s motion gives 5.74e+11 samples, "
-                       "more than the limit of 1e+07 samples per stream (raise the servo period, "
-                       "or shorten the motion)\n");
+                       ": servo_period = 0.001 s over a 5.74e+08 s motion gives 574000000002 "
+                       "samples, more than the limit of 10000000 samples per stream (raise the "
+                       "servo period, or shorten the motion)\n");
   EXPECT_EQ(r.out, "");
   EXPECT_TRUE(folder.names().empty());
+  // Just over the limit the counts are exact (not "1e+07 samples, more than the limit of 1e+07").
+  const Result over =
+      cli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=0.0000574"});
+  EXPECT_EQ(over.code, 1);
+  EXPECT_EQ(over.err, "cannot stream to " + file +
+                          ": servo_period = 0.001 s over a 10000 s motion gives 10000002 "
+                          "samples, more than the limit of 10000000 samples per stream (raise "
+                          "the servo period, or shorten the motion)\n");
 }
 
 TEST(StreamOutput, StandardOutputGetsNothingWhenTheStreamIsRefused) {
