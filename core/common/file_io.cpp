@@ -103,13 +103,14 @@ std::string randomSuffix() {
 // any program gives a new file (0666 & ~umask, applied by open) and returns its descriptor.
 int createTemporary(const std::string& file, std::string& temporary) {
   const std::string stem = temporaryStem(file);
-  for (int attempt = 0; attempt < kTemporaryAttempts; ++attempt) {
+  int error = EEXIST;
+  for (int attempt = 0; attempt < kTemporaryAttempts && error == EEXIST; ++attempt) {
     temporary = stem + randomSuffix();
     const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) return fd;
-    if (errno != EEXIST) break;
+    error = errno;
   }
-  throw Error("cannot write " + file + ": " + std::strerror(errno));
+  throw Error("cannot write " + file + ": " + std::strerror(error));
 }
 
 // An existing file keeps its permission bits (rwx for user, group and others) when replaced.

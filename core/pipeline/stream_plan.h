@@ -41,7 +41,8 @@ StreamSize checkStream(const Scenario& scenario, std::optional<Method> method,
 
 // Plans `scenario` with its own method (or `method`) on-line and hands every servo sample to
 // `onSample` in time order (Sample::desired is not computed: zero). Makes checkStream's checks
-// first; afterwards only a knot the robot cannot reach is refused (Error, as prepare() says it).
+// first; afterwards only what depends on each knot itself can be refused (a knot the robot cannot
+// reach: Error, as prepare() says it), and whatever `onSample` throws.
 StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
                          const std::string& target,
                          const std::function<void(const Sample&)>& onSample);
