@@ -11,6 +11,7 @@ target_compile_definitions(trajlab_core PUBLIC
 add_subdirectory(common)
 add_subdirectory(robot)
 add_subdirectory(path)
+add_subdirectory(joint_path)
 add_subdirectory(knots)
 add_subdirectory(scenario)
 add_subdirectory(plan)

@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/table.h"
+#include "common/message_text.h"
 #include "io/comparison_file.h"
 #include "metrics/paper_table2.h"
 #include "pipeline/compare.h"
@@ -41,12 +42,21 @@ std::string deviation(double ours, double paper) {
   return buf;
 }
 
+// The joint a row shows: 0 or 1, or for --joint worse the one with the larger maximum
+// time-synchronous path error.
+int shownJoint(int joint, const Metrics& m) {
+  if (joint != 0) return joint - 1;
+  return m.joints[0].pathError.max > m.joints[1].pathError.max ? 0 : 1;
+}
+
 int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   const Scenario scenario = scenarioArgument(args);
-  const int joint = args.intValue("--joint", 2);
-  if (joint != 1 && joint != 2) throw UsageError("--joint must be 1 or 2");
+  // 1, 2, or 0 for "worse".
+  const std::string jointText = args.value("--joint", "2");
+  const int joint = jointText == "worse" ? 0 : jointText == "1" ? 1 : jointText == "2" ? 2 : -1;
+  if (joint < 0) throw UsageError("--joint " + jointText + ": must be 1, 2 or worse");
   const std::vector<Method> methods = methodList(args);
-  const PreparedScenario prepared = prepare(scenario);
+  const PreparedScenario prepared = onScenario(args, [&] { return prepare(scenario); });
   const std::vector<MethodOutcome> outcomes = compareMethods(prepared, methods);
 
   if (args.has("--json")) {
@@ -54,11 +64,13 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     return kOk;
   }
   const bool paper = args.has("--paper");
-  const int j = joint - 1;
 
   // Table 2: the paper's time-synchronous path error, velocity and acceleration.
-  out << scenario.name << ": " << prepared.knots.segments() << " segments, s = " << scenario.knots.s
-      << ", " << num(prepared.knots.duration(), 4) << " s, joint θ" << joint
+  out << printable(scenario.name, 200) << ": " << prepared.knots.segments()
+      << " segments, s = " << scenario.knots.s << ", " << num(prepared.knots.duration(), 4)
+      << " s, "
+      << (joint == 0 ? std::string("per method the joint with the larger path error")
+                     : "joint θ" + std::to_string(joint))
       << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"
          "velocity jumps (impulses); the mean includes them as Σ|Δv|/duration.\n\n";
   Table table({"method", "max err [deg]", "max err [cm]", "mean err [deg]", "mean err [cm]",
@@ -71,11 +83,14 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
       continue;
     }
     const Metrics& m = o.result->metrics;
+    const int j = shownJoint(joint, m);
     const JointMetrics& jm = m.joints[j];
     const double ours[] = {radToDeg(jm.pathError.max),  100 * m.cartesianError.max,
                            radToDeg(jm.pathError.mean), 100 * m.cartesianError.mean,
                            radToDeg(jm.maxVel),         radToDeg(jm.meanVel)};
-    table.add({methodLabel(o.result->settings), num(ours[0], 3), num(ours[1], 3), num(ours[2], 3),
+    const std::string label = methodLabel(o.result->settings) +
+                              (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "");
+    table.add({label, num(ours[0], 3), num(ours[1], 3), num(ours[2], 3),
                num(ours[3], 3), num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
                num(radToDeg(jm.meanAccInclImpulses), 2)});
     const std::optional<PaperRow> row = paperTable2(o.method);
@@ -107,6 +122,24 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   table.print(out);
   for (const MethodOutcome& o : outcomes)
     if (!o.result) out << methodInfo(o.method).name << " cannot run: " << o.error << "\n";
+  // The joint not shown may be the one that strays: say so.
+  if (joint != 0) {
+    const int shown = joint - 1, other = 1 - shown;
+    int larger = 0, planned = 0;
+    double worst = 0;
+    for (const MethodOutcome& o : outcomes) {
+      if (!o.result) continue;
+      ++planned;
+      const Metrics& m = o.result->metrics;
+      if (m.joints[other].pathError.max <= m.joints[shown].pathError.max) continue;
+      ++larger;
+      worst = std::max(worst, m.joints[other].pathError.max);
+    }
+    if (larger > 0)
+      out << "\nNote: θ" << other + 1 << ", not shown, has the larger path error for " << larger
+          << " of " << planned << " methods (up to " << num(radToDeg(worst), 3)
+          << " deg): --joint " << other + 1 << " or --joint worse shows it.\n";
+  }
   if (paper && joint == 2 && cells > 0)
     out << "\nAgreement with the paper's Table 2: " << agree5 << " of " << cells
         << " numeric cells within 5 %, " << agree15 << " within 15 %.\n"
@@ -122,11 +155,14 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   for (const MethodOutcome& o : outcomes) {
     if (!o.result) continue;
     const Metrics& m = o.result->metrics;
+    const int j = shownJoint(joint, m);
     const JointMetrics& jm = m.joints[j];
     std::string continuity;
     for (Continuity c : m.continuity)
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
-    extra.add({methodLabel(o.result->settings), num(radToDeg(jm.geometricPathError.max), 3),
+    extra.add({methodLabel(o.result->settings) +
+                   (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
+               num(radToDeg(jm.geometricPathError.max), 3),
                num(100 * m.geometricCartesianError.max, 3),
                num(radToDeg(jm.geometricPathError.mean), 3),
                num(100 * m.geometricCartesianError.mean, 3), num(radToDeg(jm.maxJerk), 0),
@@ -146,10 +182,13 @@ Command compareCommand() {
   return {
       "compare",
       "compare planning methods side by side (the paper's Table 2)",
-      "usage: trajlab-cli compare SCENARIO [--json] [--joint 1|2] [--methods a,b,…] [--paper]\n"
+      "usage: trajlab-cli compare SCENARIO [--json] [--joint 1|2|worse] [--methods a,b,…]\n"
+      "                           [--paper]\n"
       "                           [--set key.path=value]...\n\n"
       "Plans SCENARIO with every method (or those listed) and prints a Table-2-like table for\n"
-      "one joint (default θ2, as the paper): path error (time-synchronous, the paper's), max and\n"
+      "one joint (default θ2, as the paper; worse: per method the joint with the larger\n"
+      "path error, named beside the method; a note says when the joint not shown has the larger\n"
+      "error): path error (time-synchronous, the paper's), max and\n"
       "mean velocity and acceleration; then geometric path error, jerk, impulses, continuity.\n"
       "--paper puts the paper's own Table 2 values under TrajLab's (joint θ2).\n"
       "--json prints every joint and both error definitions (deg, cm, s).\n\nmethods:\n" +

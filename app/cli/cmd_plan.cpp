@@ -37,8 +37,8 @@ int runPlan(const Args& args, std::ostream& out, std::ostream&) {
   std::optional<Method> method;
   if (args.has("--method")) method = methodFromId(args.value("--method"));
   if (args.has("--stream")) return runStream(scenario, method, args.value("--out"), out);
-  const PreparedScenario prepared = prepare(scenario);
-  const PlanResult result = planMethod(prepared, method);
+  const PreparedScenario prepared = onScenario(args, [&] { return prepare(scenario); });
+  const PlanResult result = onScenario(args, [&] { return planMethod(prepared, method); });
   saveTrajectory(args.value("--out"), prepared, result);
   out << args.value("--out") << ": " << result.samples.size() << " samples, "
       << result.trajectory.pieces().size() << " pieces of "

@@ -1,6 +1,8 @@
 // trajlab-cli validate: ok, or every problem found in a scenario.
 
 #include "cli/command.h"
+#include "common/message_text.h"
+#include "pipeline/plan_result.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab::cli {
@@ -8,15 +10,24 @@ namespace trajlab::cli {
 namespace {
 
 int runValidate(const Args& args, std::ostream& out, std::ostream& err) {
+  // The file's own checks, then those of planning it (plan, compare and the window make both):
+  // ok means it plans.
+  std::vector<std::string> problems;
   try {
     const Scenario scenario = scenarioArgument(args);
-    out << args.positional[0] << ": ok (" << scenario.name << ")\n";
-    return kOk;
+    for (const std::string& problem : planningProblems(scenario))
+      problems.push_back(printable(args.positional[0], 200) + ": " + problem);
+    if (problems.empty()) {
+      out << printable(args.positional[0], 200) << ": ok (" << printable(scenario.name, 200)
+          << ")\n";
+      return kOk;
+    }
   } catch (const ScenarioError& e) {
-    for (const auto& problem : e.problems()) err << problem << "\n";
-    err << e.problems().size() << " problem" << (e.problems().size() == 1 ? "" : "s") << " found\n";
-    return kBadInput;
+    problems = e.problems();
   }
+  for (const auto& problem : problems) err << problem << "\n";
+  err << problems.size() << " problem" << (problems.size() == 1 ? "" : "s") << " found\n";
+  return kBadInput;
 }
 
 }  // namespace
@@ -26,7 +37,9 @@ Command validateCommand() {
           "check a scenario file: ok, or every problem found",
           "usage: trajlab-cli validate SCENARIO [--set key.path=value]...\n\n"
           "Reads SCENARIO and checks its form (types, unknown keys) and meaning (ranges,\n"
-          "reachable knots, enough knots for the planner). Prints ok, or every problem found.\n",
+          "a path the robot follows within reach and joint limits, enough knots for the planner,\n"
+          "no more samples than TrajLab stores): exactly the checks of plan and compare, so ok\n"
+          "means it plans. Prints ok, or every problem found.\n",
           {},
           runValidate};
 }

@@ -7,6 +7,8 @@
 
 #include "cli/args.h"
 #include "cli/cli.h"
+#include "common/error.h"
+#include "common/message_text.h"
 #include "scenario/scenario.h"
 
 namespace trajlab::cli {
@@ -25,6 +27,17 @@ const std::vector<Command>& commands();
 // The scenario named by the first positional argument, with the --set overrides applied.
 // Throws UsageError when no file is given, ScenarioError when it is bad.
 Scenario scenarioArgument(const Args& args);
+
+// Runs `step` (planning the scenario of `args`) so that an Error it throws names the scenario
+// file in front, as every error found while loading does.
+template <class Step>
+auto onScenario(const Args& args, Step&& step) -> decltype(step()) {
+  try {
+    return step();
+  } catch (const Error& e) {
+    throw Error(printable(args.positional.at(0), 200) + ": " + e.what());
+  }
+}
 
 // The individual commands (each in its own file).
 Command knotsCommand();

@@ -1,1 +1,1 @@
-target_sources(trajlab_core PRIVATE error.cpp file_io.cpp memory_policy.cpp)
+target_sources(trajlab_core PRIVATE error.cpp file_io.cpp memory_policy.cpp message_text.cpp)

@@ -10,4 +10,8 @@ std::string fmt(double value) {
   return buf;
 }
 
+std::string integerRangeRule(long long lo, long long hi) {
+  return "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+}
+
 }  // namespace trajlab

@@ -15,4 +15,7 @@ class Error : public std::runtime_error {
 // Formats a double with up to 6 significant digits for messages ("0.5", "1e-07").
 std::string fmt(double value);
 
+// The rule of an integer setting: "must be an integer from 1 to 100000".
+std::string integerRangeRule(long long lo, long long hi);
+
 }  // namespace trajlab

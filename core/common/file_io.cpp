@@ -14,19 +14,55 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "common/message_text.h"
 
 namespace trajlab {
 
 std::string readFile(const std::string& file) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec))
-    throw Error("cannot read " + file + ": it is a folder");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error("cannot read " + file + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error("cannot read " + file + ": read error");
-  return text.str();
+  // Opened without blocking (a FIFO or a device would wait or never end), then only a regular
+  // file of bounded size is read.
+  const auto fail = [&](const std::string& why) {
+    return Error("cannot read " + printable(file, 200) + ": " + why);
+  };
+  const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw fail(std::strerror(errno));
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) {
+    const int error = errno;
+    ::close(fd);
+    throw fail(std::strerror(error));
+  }
+  if (!S_ISREG(info.st_mode)) {
+    ::close(fd);
+    throw fail(S_ISDIR(info.st_mode) ? "it is a folder" : "it is not a regular file");
+  }
+  if (static_cast<unsigned long long>(info.st_size) > limits::kMaxInputFileBytes) {
+    ::close(fd);
+    throw fail("it has " + std::to_string(info.st_size) + " bytes, more than the " +
+               std::to_string(limits::kMaxInputFileBytes) + " TrajLab reads");
+  }
+  // Read to the end, but never past the limit (the file may grow while it is read).
+  std::string text;
+  char buffer[1 << 16];
+  while (true) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      throw fail(std::strerror(error));
+    }
+    if (n == 0) break;
+    text.append(buffer, static_cast<size_t>(n));
+    if (text.size() > limits::kMaxInputFileBytes) {
+      ::close(fd);
+      throw fail("it has more than the " + std::to_string(limits::kMaxInputFileBytes) +
+                 " bytes TrajLab reads");
+    }
+  }
+  ::close(fd);
+  return text;
 }
 
 // A buffered stream onto a file descriptor that remembers the first write error.

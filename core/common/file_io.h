@@ -7,7 +7,8 @@
 
 namespace trajlab {
 
-// Reads a whole file. Throws Error "cannot read FILE: reason".
+// Reads a whole regular file of at most limits::kMaxInputFileBytes, without ever blocking (FIFOs,
+// devices and folders are refused). Throws Error "cannot read FILE: reason".
 std::string readFile(const std::string& file);
 
 // A file written through a temporary file in the same folder, moved over `file` only by commit():

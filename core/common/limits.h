@@ -21,8 +21,18 @@ constexpr int kMaxSegments = 100'000;
 constexpr int kMaxPathPoints = 100'000;
 // Freehand smoothing: Gaussian standard deviation [m].
 constexpr double kMaxSmoothing = 0.1;
-// Link lengths l1, l2 [m]; path coordinates and radii are bounded by the reach they must lie in.
+// Link lengths l1, l2 [m].
 constexpr double kMaxLinkLength = 10.0;
+// Path coordinates and arc radii, in absolute value [m] (the reach refuses most of them anyway;
+// this keeps every length the path computes finite).
+constexpr double kMaxCoordinate = 1000.0;
+// Angles a file sets (arc start and end, joint limits), in absolute value [deg]: 100 turns.
+constexpr double kMaxAngleDeg = 36000.0;
+
+// Start/stop acceleration α of the mixed methods' LSPB end segments [rad/s²].
+constexpr double kMaxAlpha = 1e6;
+// Shortest knot segment, in time [s]: shorter ones (e.g. from a huge s or speed) are refused.
+constexpr double kMinSegmentDuration = 1e-6;
 
 // Servo samples stored per method by the stored pipeline (GUI, compare, plan): about 90 MB each.
 constexpr double kMaxStoredSamples = 1e6;

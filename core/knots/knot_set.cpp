@@ -25,9 +25,9 @@ std::vector<double> knotArcLengths(const Path& path, const KnotSpec& spec) {
   return s;
 }
 
-KnotSet buildKnots(const Path& path, const KnotSpec& spec, const TimingSpec& timing,
-                   const Scara& robot) {
-  KnotStream stream(path, spec, timing, robot);
+namespace {
+
+KnotSet collect(KnotStream& stream) {
   KnotSet knots;
   const size_t count = static_cast<size_t>(stream.segments()) + 1;
   knots.arcLength.reserve(count);
@@ -42,6 +42,19 @@ KnotSet buildKnots(const Path& path, const KnotSpec& spec, const TimingSpec& tim
     knots.q.push_back(k.q);
   }
   return knots;
+}
+
+}  // namespace
+
+KnotSet buildKnots(const Path& path, const KnotSpec& spec, const TimingSpec& timing,
+                   const Scara& robot) {
+  KnotStream stream(path, spec, timing, robot);
+  return collect(stream);
+}
+
+KnotSet buildKnots(const JointPath& jointPath, const KnotSpec& spec, const TimingSpec& timing) {
+  KnotStream stream(jointPath, spec, timing);
+  return collect(stream);
 }
 
 }  // namespace trajlab

@@ -9,6 +9,7 @@
 
 namespace trajlab {
 
+class JointPath;
 class Path;
 class Scara;
 
@@ -38,5 +39,6 @@ std::vector<double> knotArcLengths(const Path& path, const KnotSpec& spec);
 // knot). A KnotStream, collected.
 KnotSet buildKnots(const Path& path, const KnotSpec& spec, const TimingSpec& timing,
                    const Scara& robot);
+KnotSet buildKnots(const JointPath& jointPath, const KnotSpec& spec, const TimingSpec& timing);
 
 }  // namespace trajlab

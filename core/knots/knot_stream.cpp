@@ -4,6 +4,8 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "joint_path/joint_path.h"
 #include "path/path.h"
 #include "robot/scara.h"
 
@@ -29,6 +31,10 @@ void checkTiming(const TimingSpec& timing) {
   }
 }
 
+void checkServoPeriod(double servoPeriod) {
+  requirePositive(servoPeriod, "servo_period", "s");
+}
+
 double segmentDuration(double length, double pathLength, const TimingSpec& timing) {
   switch (timing.mode) {
     case TimingSpec::Mode::Speed:
@@ -52,7 +58,9 @@ KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(pat
   }
   // n segments: d/s, d, …, d, d/s with d = L / (n − 2 + 2/s); n = 1 is the whole path.
   n_ = spec.segments;
-  if (n_ < 1) throw Error("knots.segments = " + std::to_string(n_) + " must be at least 1");
+  if (n_ < 1 || n_ > limits::kMaxSegments)
+    throw Error("knots.segments = " + std::to_string(n_) + " " +
+                integerRangeRule(1, limits::kMaxSegments));
   if (!(spec.s >= 1) || !std::isfinite(spec.s))
     throw Error("knots.s = " + fmt(spec.s) + " must be at least 1");
   if (n_ > 1) {
@@ -68,11 +76,25 @@ double KnotPlacement::arcLength(int k) const {
   return end_ + (k - 1) * d_;
 }
 
-KnotStream::KnotStream(const Path& path, const KnotSpec& spec, const TimingSpec& timing,
-                       const Scara& robot)
-    : path_(path), robot_(robot), placement_(path, spec), timing_(timing) {
+KnotStream::KnotStream(const JointPath& jointPath, const KnotSpec& spec, const TimingSpec& timing)
+    : jointPath_(jointPath),
+      path_(jointPath.path()),
+      placement_(jointPath.path(), spec),
+      timing_(timing) {
   checkTiming(timing);
 }
+
+KnotStream::KnotStream(const Path& path, const KnotSpec& spec, const TimingSpec& timing,
+                       const Scara& robot)
+    : own_(std::make_unique<JointPath>(path, robot)),
+      jointPath_(*own_),
+      path_(own_->path()),
+      placement_(own_->path(), spec),
+      timing_(timing) {
+  checkTiming(timing);
+}
+
+KnotStream::~KnotStream() = default;
 
 Knot KnotStream::next() {
   if (done())
@@ -82,14 +104,21 @@ Knot KnotStream::next() {
   Knot knot;
   knot.index = k_;
   knot.arcLength = placement_.arcLength(k_);
-  if (k_ > 0)
-    knot.time = previous_.time +
-                segmentDuration(knot.arcLength - previous_.arcLength, path_.length(), timing_);
+  if (k_ > 0) {
+    const double T =
+        segmentDuration(knot.arcLength - previous_.arcLength, path_.length(), timing_);
+    if (!(T >= limits::kMinSegmentDuration))
+      throw Error("knots: segment " + std::to_string(k_) + " (P" + std::to_string(k_ - 1) +
+                  " to P" + std::to_string(k_) + ") would last " + fmt(T) +
+                  " s, less than the " + fmt(limits::kMinSegmentDuration) +
+                  " s TrajLab plans (fewer segments, a smaller knots.s or a lower speed)");
+    knot.time = previous_.time + T;
+  }
   knot.point = path_.pointAt(knot.arcLength);
 
-  // Joint values, θ1 unwrapped from the previous knot.
+  // Joint values: the joint path's, θ1 continuous along the path.
   try {
-    knot.q = robot_.inverse(knot.point, k_ > 0 ? previous_.q[0] : 0.0);
+    knot.q = jointPath_.at(knot.arcLength);
   } catch (const Error& e) {
     throw Error("knot " + std::to_string(k_) + ": " + e.what());
   }

@@ -3,11 +3,14 @@
 // joint values. The one implementation of knot placement and timing: buildKnots collects it, the
 // streaming planner consumes it knot by knot (memory independent of the knot count).
 
+#include <memory>
+
 #include "common/vec2.h"
 #include "knots/knot_spec.h"
 
 namespace trajlab {
 
+class JointPath;
 class Path;
 class Scara;
 
@@ -16,7 +19,7 @@ struct Knot {
   double arcLength = 0;       // s_k along the path [m]
   double time = 0;            // t_k [s], t_0 = 0
   Vec2 point = Vec2::Zero();  // P_k
-  Joints q = Joints::Zero();  // IK of P_k on the robot's branch, θ1 unwrapped from P_{k−1} [rad]
+  Joints q = Joints::Zero();  // the joint path at s_k: θ1 continuous along the path [rad]
 };
 
 // Where the knots are: arc length of knot k in closed form (no IK, nothing stored).
@@ -37,18 +40,24 @@ class KnotPlacement {
 
 class KnotStream {
  public:
-  // Throws Error naming the key, the value and the rule for bad knot or timing settings. The path
-  // and the robot must outlive the stream.
+  // Throws Error naming the key, the value and the rule for bad knot or timing settings. The
+  // joint path must outlive the stream.
+  KnotStream(const JointPath& jointPath, const KnotSpec& spec, const TimingSpec& timing);
+  // The same on a joint path of its own (which checks the whole path against reach and limits).
   KnotStream(const Path& path, const KnotSpec& spec, const TimingSpec& timing, const Scara& robot);
+  ~KnotStream();
 
   int segments() const { return placement_.segments(); }  // n
   bool done() const { return k_ > segments(); }
-  // Knot k = 0, 1, …, n in turn. Throws Error "knot k: …" when the robot cannot reach it.
+  // Knot k = 0, 1, …, n in turn. Throws Error "knot k: …" when the robot cannot reach it, and
+  // "knots: segment k …" when the segment ending there lasts less than
+  // limits::kMinSegmentDuration.
   Knot next();
 
  private:
+  std::unique_ptr<JointPath> own_;  // the convenience constructor's joint path
+  const JointPath& jointPath_;
   const Path& path_;
-  const Scara& robot_;
   KnotPlacement placement_;
   TimingSpec timing_;
   int k_ = 0;  // the next knot
@@ -59,5 +68,8 @@ class KnotStream {
 double segmentDuration(double length, double pathLength, const TimingSpec& timing);
 // Throws Error "timing.speed = -1 must be positive [m/s]" (and likewise) for bad timing.
 void checkTiming(const TimingSpec& timing);
+// Throws Error "servo_period = 0 must be positive [s]" unless the servo period is positive and
+// finite.
+void checkServoPeriod(double servoPeriod);
 
 }  // namespace trajlab

@@ -53,7 +53,7 @@ Metrics computeMetrics(const PreparedScenario& prepared, const Trajectory& traje
     const Path::Nearest near = prepared.path.nearest(s.tool, nearS);
     nearS = near.s;
     accumulate(m.geometricCartesianError, near.distance);
-    const Joints nearQ = prepared.robot.inverse(near.point, s.q[0]);
+    const Joints nearQ = prepared.jointPath.at(near.s);
     for (int j = 0; j < kJoints; ++j) {
       JointMetrics& jm = m.joints[j];
       accumulate(jm.pathError, std::abs(s.q[j] - ref.q[k][j]));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/error.h"
+#include "common/limits.h"
 
 namespace trajlab {
 
@@ -13,9 +14,14 @@ Path Path::polyline(std::vector<Vec2> points) {
   if (points.size() < 2)
     throw Error("path.points has " + std::to_string(points.size()) +
                 " point(s): a polyline needs at least 2");
+  if (points.size() > static_cast<size_t>(limits::kMaxPathPoints))
+    throw Error("path.points has " + std::to_string(points.size()) + " points, more than the " +
+                std::to_string(limits::kMaxPathPoints) + " TrajLab takes");
   for (size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite())
-      throw Error("path.points[" + std::to_string(i) + "] is not a finite point");
+    if (!(points[i].cwiseAbs().maxCoeff() <= limits::kMaxCoordinate))
+      throw Error("path.points[" + std::to_string(i) + "] = (" + fmt(points[i].x()) + ", " +
+                  fmt(points[i].y()) + ") must have coordinates within ±" +
+                  fmt(limits::kMaxCoordinate) + " m");
     if (i > 0 && points[i] == points[i - 1])
       throw Error("path.points[" + std::to_string(i) + "] = (" + fmt(points[i].x()) + ", " +
                   fmt(points[i].y()) + ") repeats the previous point: segments must have length");
@@ -28,9 +34,16 @@ Path Path::polyline(std::vector<Vec2> points) {
 }
 
 Path Path::arc(const Vec2& center, double radius, double startAngle, double endAngle, bool ccw) {
-  if (!(radius > 0)) throw Error("path.radius = " + fmt(radius) + " must be positive [m]");
-  if (!center.allFinite() || !std::isfinite(startAngle) || !std::isfinite(endAngle))
-    throw Error("path: arc centre and angles must be finite");
+  if (!(radius > 0 && radius <= limits::kMaxCoordinate))
+    throw Error("path.radius = " + fmt(radius) + " must be positive and at most " +
+                fmt(limits::kMaxCoordinate) + " [m]");
+  if (!(center.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate))
+    throw Error("path.center = (" + fmt(center.x()) + ", " + fmt(center.y()) +
+                ") must have coordinates within ±" + fmt(limits::kMaxCoordinate) + " m");
+  for (const auto& [key, angle] : {std::pair{"path.start_deg", startAngle}, {"path.end_deg", endAngle}})
+    if (!(std::abs(angle) <= degToRad(limits::kMaxAngleDeg)))
+      throw Error(std::string(key) + " = " + fmt(radToDeg(angle)) + " must lie within ±" +
+                  fmt(limits::kMaxAngleDeg) + " [deg]");
   // Sweep modulo one turn, into (0, 2π]: equal start and end angles mean a full circle.
   double sweep = ccw ? endAngle - startAngle : startAngle - endAngle;
   sweep = std::fmod(sweep, 2 * kPi);
@@ -46,16 +59,23 @@ Path Path::arc(const Vec2& center, double radius, double startAngle, double endA
 }
 
 Path Path::freehand(const std::vector<Vec2>& raw, double smoothing) {
-  if (!(smoothing >= 0) || !std::isfinite(smoothing))
-    throw Error("path.smoothing = " + fmt(smoothing) + " must be at least 0 [m]");
+  if (!(smoothing >= 0 && smoothing <= limits::kMaxSmoothing))
+    throw Error("path.smoothing = " + fmt(smoothing) + " must be from 0 to " +
+                fmt(limits::kMaxSmoothing) + " [m]");
   // Drop repeated points (a mouse reports the same pixel many times).
   std::vector<Vec2> points;
   for (const Vec2& p : raw)
     if (points.empty() || p != points.back()) points.push_back(p);
   const Path stroke = polyline(points);
 
-  // Resample evenly by arc length.
-  const int n = std::max(1, static_cast<int>(std::ceil(stroke.length() / kFreehandSpacing)));
+  // Resample evenly by arc length, into no more points than TrajLab takes.
+  const double count = std::ceil(stroke.length() / kFreehandSpacing);
+  if (!(count < limits::kMaxPathPoints))
+    throw Error("path: the freehand stroke is " + fmt(stroke.length()) + " m long; resampled every " +
+                fmt(1000 * kFreehandSpacing) + " mm that is " + fmt(count + 1) +
+                " points, more than the " + std::to_string(limits::kMaxPathPoints) +
+                " TrajLab takes");
+  const int n = std::max(1, static_cast<int>(count));
   std::vector<Vec2> even = stroke.sampled(n);
 
   // Gaussian smoothing over arc length with a window symmetric about each point, so the ends stay.

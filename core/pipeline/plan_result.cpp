@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "knots/knot_stream.h"
 #include "eval/evaluate_piece.h"
 #include "eval/servo_sampler.h"
 #include "metrics/compute_metrics.h"
@@ -12,46 +14,44 @@ namespace trajlab {
 
 namespace {
 
-// Points checked along the path between knots, so that a chord through the base is refused.
-constexpr int kReachChecks = 512;
-
-Reference buildReference(const KnotSet& knots, const Path& path, const Scara& robot, double dt) {
+Reference buildReference(const KnotSet& knots, const JointPath& jointPath, double dt) {
   Reference ref;
   ref.t = servoTimes(knots.time.front(), knots.time.back(), dt);
   ref.point.reserve(ref.t.size());
   ref.q.reserve(ref.t.size());
-  double near = knots.q.front()[0];
   for (double t : ref.t) {
-    ref.point.push_back(path.pointAt(knots.desiredArcLength(t)));
-    ref.q.push_back(robot.inverse(ref.point.back(), near));
-    near = ref.q.back()[0];
+    const double s = knots.desiredArcLength(t);
+    ref.point.push_back(jointPath.path().pointAt(s));
+    ref.q.push_back(jointPath.at(s));
   }
   return ref;
 }
 
 }  // namespace
 
-void checkServoPeriod(double servoPeriod) {
-  if (!(servoPeriod > 0) || !std::isfinite(servoPeriod))
-    throw Error("servo_period = " + fmt(servoPeriod) + " must be positive [s]");
-}
-
 void checkStoredSamples(double duration, double servoPeriod) {
   const double samples = std::floor(duration / servoPeriod) + 2;
-  if (samples > kMaxStoredSamples)
+  if (samples > limits::kMaxStoredSamples)
     throw Error("servo_period = " + fmt(servoPeriod) + " s over a " + fmt(duration) +
                 " s path gives " + fmt(samples) + " samples per method, more than the " +
-                fmt(kMaxStoredSamples) +
+                fmt(limits::kMaxStoredSamples) +
                 " TrajLab stores (raise the servo period, or stream: trajlab-cli plan --stream)");
 }
 
-void checkPathReachable(const Path& path, const Scara& robot) {
-  for (int k = 0; k <= kReachChecks; ++k) {
-    const double s = path.length() * k / kReachChecks;
-    const std::string reason = robot.unreachableReason(path.pointAt(s));
-    if (!reason.empty())
-      throw Error("path at s = " + fmt(s) + " m of " + fmt(path.length()) + " m: " + reason);
+std::vector<std::string> planningProblems(const Scenario& scenario) {
+  // The checks of prepare() in its order, then the knot count of the scenario's method.
+  try {
+    checkServoPeriod(scenario.servoPeriod);
+    KnotStream knots(scenario.path.build(), scenario.knots, scenario.timing,
+                     Scara(scenario.robot.params()));
+    double duration = 0;
+    while (!knots.done()) duration = knots.next().time;
+    checkStoredSamples(duration, scenario.servoPeriod);
+    validate(scenario.planner, knots.segments());
+  } catch (const Error& e) {
+    return {e.what()};
   }
+  return {};
 }
 
 std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
@@ -66,13 +66,13 @@ PreparedScenario prepare(const Scenario& scenario) {
   checkServoPeriod(scenario.servoPeriod);
   Scara robot(scenario.robot.params());
   Path path = scenario.path.build();
-  checkPathReachable(path, robot);
-  KnotSet knots = buildKnots(path, scenario.knots, scenario.timing, robot);
+  JointPath jointPath(path, robot);
+  KnotSet knots = buildKnots(jointPath, scenario.knots, scenario.timing);
   checkStoredSamples(knots.duration(), scenario.servoPeriod);
 
   std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
-  Reference reference = buildReference(knots, path, robot, scenario.servoPeriod);
-  return {scenario,         std::move(robot),      std::move(path),
+  Reference reference = buildReference(knots, jointPath, scenario.servoPeriod);
+  return {scenario,         std::move(robot),      std::move(path),      std::move(jointPath),
           std::move(knots), std::move(jointKnots), std::move(reference)};
 }
 

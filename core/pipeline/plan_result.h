@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "eval/trajectory.h"
+#include "joint_path/joint_path.h"
 #include "knots/knot_set.h"
 #include "metrics/metrics.h"
 #include "path/path.h"
@@ -32,7 +33,7 @@ struct Sample {
 struct Reference {
   std::vector<double> t;    // servo times t_k = t_0 + k·dt, plus t_n [s]
   std::vector<Vec2> point;  // p_d(t_k): arc length piecewise linear in time through the knots [m]
-  std::vector<Joints> q;    // IK(p_d(t_k)) on the robot's branch, θ1 unwrapped [rad]
+  std::vector<Joints> q;    // the joint path at p_d(t_k): θ1 continuous along the path [rad]
 };
 
 // What is computed once per scenario and shared by every method.
@@ -40,6 +41,7 @@ struct PreparedScenario {
   Scenario scenario;
   Scara robot;
   Path path;
+  JointPath jointPath;  // the path in joint space, checked against reach and limits everywhere
   KnotSet knots;
   std::vector<JointKnot<double>> jointKnots;  // the planner's input
   Reference reference;
@@ -49,16 +51,16 @@ struct PreparedScenario {
 std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
 
 // The checks prepare() makes, in this order: a positive, finite servo period [s]; a path the robot
-// reaches everywhere (checked at 513 points, so that a chord through the base is refused); then,
-// once the knots are built, no more samples than it stores. Each throws Error naming the value and
-// the rule.
-void checkServoPeriod(double servoPeriod);
-// The stored pipeline keeps every sample of every method: at most kMaxStoredSamples per method
-// (about 90 MB each); streaming has no such limit. Throws Error naming the servo period and the
-// count.
-constexpr double kMaxStoredSamples = 1e6;
+// follows within reach and joint limits everywhere (JointPath); the knots; then no more samples
+// than it stores. Each throws Error naming the value and the rule.
+// The stored pipeline keeps every sample of every method: at most limits::kMaxStoredSamples per
+// method; streaming has no such limit. Throws Error naming the servo period and the count.
 void checkStoredSamples(double duration, double servoPeriod);
-void checkPathReachable(const Path& path, const Scara& robot);
+
+// Every problem prepare() and planMethod() (the scenario's own method) would refuse the scenario
+// for, found without planning: what `validate` reports beyond the file's own checks. Empty: it
+// plans.
+std::vector<std::string> planningProblems(const Scenario& scenario);
 
 // Builds robot, path and knots; throws Error (the first problem) when the scenario is bad.
 PreparedScenario prepare(const Scenario& scenario);

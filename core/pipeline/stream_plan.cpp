@@ -12,9 +12,8 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
   // The checks prepare() makes, in its order.
   checkServoPeriod(scenario.servoPeriod);
   const Scara robot(scenario.robot.params());
-  const Path path = scenario.path.build();
-  checkPathReachable(path, robot);
-  KnotStream knots(path, scenario.knots, scenario.timing, robot);
+  const JointPath jointPath(scenario.path.build(), robot);
+  KnotStream knots(jointPath, scenario.knots, scenario.timing);
   PlannerSettings settings = scenario.planner;
   if (method) settings.method = *method;
   const int n = knots.segments();

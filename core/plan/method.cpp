@@ -1,6 +1,8 @@
 #include "plan/method.h"
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "common/message_text.h"
 
 namespace trajlab {
 
@@ -56,7 +58,7 @@ Method methodFromId(std::string_view id) {
     if (info.id == id) return info.method;
     known += (known.empty() ? "" : ", ") + std::string(info.id);
   }
-  throw Error("unknown planner method '" + std::string(id) + "' (known: " + known + ")");
+  throw Error("unknown planner method '" + printable(id) + "' (known: " + known + ")");
 }
 
 std::string methodLabel(const PlannerSettings& settings) {
@@ -72,11 +74,12 @@ void validateSettings(const PlannerSettings& settings) {
   const double r = settings.blendRatio;
   if (!(r > 0 && r <= 0.5))
     throw Error("planner.blend_ratio = " + fmt(r) + " is out of range (0, 0.5]");
-  if (settings.alpha && !(*settings.alpha > 0))
-    throw Error("planner.alpha = " + fmt(*settings.alpha) + " must be positive [rad/s^2]");
-  if (settings.blockSize < 1)
-    throw Error("planner.block_size = " + std::to_string(settings.blockSize) +
-                " must be at least 1");
+  if (settings.alpha && !(*settings.alpha > 0 && *settings.alpha <= limits::kMaxAlpha))
+    throw Error("planner.alpha = " + fmt(*settings.alpha) + " must be positive and at most " +
+                fmt(limits::kMaxAlpha) + " [rad/s^2]");
+  if (settings.blockSize < 1 || settings.blockSize > limits::kMaxSegments)
+    throw Error("planner.block_size = " + std::to_string(settings.blockSize) + " " +
+                integerRangeRule(1, limits::kMaxSegments));
 }
 
 void validate(const PlannerSettings& settings, int segments) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/limits.h"
 
 namespace trajlab {
 
@@ -21,12 +22,18 @@ std::string limitText(const JointLimit& limit) {
 
 Scara::Scara(const ScaraParams& params) : params_(params) {
   // Reject a robot that cannot exist before anything is computed with it.
-  if (!(params.l1 > 0)) throw Error("robot.l1 = " + fmt(params.l1) + " must be positive [m]");
-  if (!(params.l2 > 0)) throw Error("robot.l2 = " + fmt(params.l2) + " must be positive [m]");
+  for (const auto& [key, length] : {std::pair{"robot.l1", params.l1}, {"robot.l2", params.l2}})
+    if (!(length > 0 && length <= limits::kMaxLinkLength))
+      throw Error(std::string(key) + " = " + fmt(length) + " must be positive and at most " +
+                  fmt(limits::kMaxLinkLength) + " [m]");
   if (params.elbow != 1 && params.elbow != -1)
     throw Error("robot.elbow = " + std::to_string(params.elbow) + " must be 1 or -1");
   for (int j = 0; j < 2; ++j) {
     const JointLimit& lim = params.limits[j];
+    const double most = degToRad(limits::kMaxAngleDeg);
+    if (!(std::abs(lim.lo) <= most && std::abs(lim.hi) <= most))
+      throw Error("robot.joint_limits_deg[" + std::to_string(j) + "] = " + limitText(lim) +
+                  ": limits must lie within ±" + fmt(limits::kMaxAngleDeg) + " deg");
     if (!(lim.lo <= lim.hi))
       throw Error("robot.joint_limits_deg[" + std::to_string(j) + "] = " + limitText(lim) +
                   ": the lower limit must not exceed the upper one");
@@ -46,13 +53,13 @@ Vec2 Scara::forward(const Joints& q) const {
           params_.l1 * std::sin(a) + params_.l2 * std::sin(b)};
 }
 
-bool Scara::solve(const Vec2& p, double nearTheta1, Joints& q, std::string& reason) const {
+bool Scara::branch(const Vec2& p, double nearTheta1, Joints& q, std::string& reason) const {
   const double l1 = params_.l1, l2 = params_.l2;
   const double r = p.norm();
 
   // Radial reach: the annulus |l1 − l2| ≤ r ≤ l1 + l2 (with a little rounding slack).
   const double slack = 1e-12 * (l1 + l2);
-  if (r > outerRadius() + slack || r < innerRadius() - slack) {
+  if (!(r <= outerRadius() + slack && r >= innerRadius() - slack)) {
     reason = "point " + pointText(p) + " is at radius " + fmt(r) + " m, outside the reachable " +
              "annulus " + fmt(innerRadius()) + " m ≤ r ≤ " + fmt(outerRadius()) + " m";
     return false;
@@ -71,41 +78,39 @@ bool Scara::solve(const Vec2& p, double nearTheta1, Joints& q, std::string& reas
     return false;
   }
 
-  // Shoulder angle, then the 2π representative within the limit that is closest to nearTheta1.
+  // Shoulder angle, the 2π representative closest to nearTheta1.
   // θ1 = atan2(y, x) − atan2(k2, k1), as one atan2 of the rotated point.
   const double k1 = l1 + l2 * c2, k2 = l2 * s2;
   double theta1 = std::atan2(p.y() * k1 - p.x() * k2, p.x() * k1 + p.y() * k2);
   theta1 += 2 * kPi * std::round((nearTheta1 - theta1) / (2 * kPi));
-  const JointLimit& lim1 = params_.limits[0];
-  if (theta1 < lim1.lo || theta1 > lim1.hi) {
-    // The closest turn is outside the limit: try the neighbouring turns.
-    const double up = theta1 + 2 * kPi, down = theta1 - 2 * kPi;
-    const bool upOk = up >= lim1.lo && up <= lim1.hi;
-    const bool downOk = down >= lim1.lo && down <= lim1.hi;
-    if (!upOk && !downOk) {
-      reason = "point " + pointText(p) + " needs θ1 = " + fmt(radToDeg(theta1)) +
-               " deg, outside the joint 1 limit " + limitText(lim1);
-      return false;
-    }
-    theta1 =
-        (upOk && (!downOk || std::abs(up - nearTheta1) < std::abs(down - nearTheta1))) ? up : down;
-  }
   q = {theta1, theta2};
   return true;
+}
+
+std::string Scara::theta1LimitReason(const Vec2& p, double theta1) const {
+  const JointLimit& lim1 = params_.limits[0];
+  if (theta1 >= lim1.lo && theta1 <= lim1.hi) return "";
+  return "point " + pointText(p) + " needs θ1 = " + fmt(radToDeg(theta1)) +
+         " deg, outside the joint 1 limit " + limitText(lim1);
 }
 
 Joints Scara::inverse(const Vec2& p, double nearTheta1) const {
   Joints q;
   std::string reason;
-  if (!solve(p, nearTheta1, q, reason)) throw Error(reason);
+  if (!branch(p, nearTheta1, q, reason)) throw Error(reason);
+  reason = theta1LimitReason(p, q[0]);
+  if (!reason.empty()) throw Error(reason);
   return q;
 }
 
 std::string Scara::unreachableReason(const Vec2& p) const {
+  // Reachable when some turn of θ1 lies within its limit.
   Joints q;
   std::string reason;
-  solve(p, 0.0, q, reason);
-  return reason;
+  if (!branch(p, 0.0, q, reason)) return reason;
+  const JointLimit& lim1 = params_.limits[0];
+  const double lowest = q[0] + 2 * kPi * std::ceil((lim1.lo - q[0]) / (2 * kPi));
+  return lowest <= lim1.hi ? "" : theta1LimitReason(p, q[0]);
 }
 
 Eigen::Matrix2d Scara::jacobian(const Joints& q) const {

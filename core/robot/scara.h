@@ -25,7 +25,8 @@ struct ScaraParams {
 
 class Scara {
  public:
-  // Throws Error when a length is not positive, the elbow is not ±1 or a limit has lo > hi.
+  // Throws Error when a length is not in (0, limits::kMaxLinkLength], the elbow is not ±1, or a
+  // limit is beyond ±limits::kMaxAngleDeg or has lo > hi.
   explicit Scara(const ScaraParams& params);
 
   const ScaraParams& params() const { return params_; }
@@ -34,11 +35,16 @@ class Scara {
 
   // Tool point of joint angles q [rad].
   Vec2 forward(const Joints& q) const;
-  // Joint angles on the configured elbow branch. θ1 is the representative within the θ1 limit
-  // closest to `nearTheta1` (unwrapping along a path). Throws Error naming the point, the reachable
-  // radii and the limit that fails when the point cannot be reached.
+  // Joint angles on the configured elbow branch, θ1 the 2π representative closest to `nearTheta1`
+  // (no other turn is tried: along a path, which turn θ1 is on is JointPath's choice). Throws
+  // Error naming the point, the reachable radii or the limit that fails.
   Joints inverse(const Vec2& p, double nearTheta1 = 0.0) const;
-  // Same, without throwing: returns an empty string when reachable, else the reason.
+  // The same without the θ1 limit, and without throwing: false with the reason when the point is
+  // out of reach or needs θ2 beyond its limit.
+  bool branch(const Vec2& p, double nearTheta1, Joints& q, std::string& reason) const;
+  // "" when θ1 = `theta1` [rad] is within its limit, else the reason naming the point `p`.
+  std::string theta1LimitReason(const Vec2& p, double theta1) const;
+  // Whether some turn of θ1 reaches p within the limits: "" when it does, else the reason.
   std::string unreachableReason(const Vec2& p) const;
   bool reachable(const Vec2& p) const { return unreachableReason(p).empty(); }
 
@@ -52,7 +58,6 @@ class Scara {
   std::vector<Joints> inverseAlong(const std::vector<Vec2>& points) const;
 
  private:
-  bool solve(const Vec2& p, double nearTheta1, Joints& q, std::string& reason) const;
   ScaraParams params_;
 };
 

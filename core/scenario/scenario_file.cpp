@@ -6,14 +6,19 @@
 #include <set>
 
 #include "common/file_io.h"
+#include "common/limits.h"
+#include "common/message_text.h"
 #include "knots/knot_stream.h"
 #include "path/path.h"
+#include "scenario/strict_json.h"
 
 namespace trajlab {
 
-using json = nlohmann::ordered_json;
-
 namespace {
+
+// At most this many problems are listed; the rest are counted (a file of a million bad points
+// gets a readable answer).
+constexpr std::size_t kMaxProblems = 20;
 
 std::string joined(const std::vector<std::string>& lines) {
   std::string text;
@@ -21,67 +26,69 @@ std::string joined(const std::vector<std::string>& lines) {
   return text;
 }
 
-// Short text of a JSON value for messages.
-std::string shown(const json& value) {
-  std::string text = value.dump();
-  return text.size() > 60 ? text.substr(0, 57) + "..." : text;
-}
-
 // Reads the JSON tree into a Scenario, recording every problem with its JSON path.
 class Reader {
  public:
   explicit Reader(std::vector<std::string>& problems) : problems_(problems) {}
 
-  void problem(const std::string& where, const json& value, const std::string& rule) {
-    problems_.push_back(where + " = " + shown(value) + ": " + rule);
+  void problem(const std::string& where, const Json& value, const std::string& rule) {
+    problems_.push_back(where + " = " + shownJson(value) + ": " + rule);
   }
   void missing(const std::string& where) { problems_.push_back(where + " is missing"); }
 
   // An object whose keys must all be known.
-  bool object(const json& j, const std::string& where, const std::set<std::string>& known) {
+  bool object(const Json& j, const std::string& where, const std::set<std::string>& known) {
     if (!j.is_object()) {
-      problem(where, j, "must be an object");
+      problem(where.empty() ? "the file" : where, j, "must be an object");
       return false;
     }
     for (const auto& [key, value] : j.items()) {
       if (!known.count(key)) {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        problems_.push_back(join(where, key) + ": unknown key (known: " + list + ")");
+        problems_.push_back(printable(jsonPath(where, key), 80) + ": unknown key (known: " + list +
+                            ")");
       }
     }
     return true;
   }
 
-  static std::string join(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-
-  void number(const json& obj, const std::string& key, const std::string& where, double& out) {
+  void number(const Json& obj, const std::string& key, const std::string& where, double& out) {
     if (!obj.contains(key)) return;
-    const json& v = obj[key];
-    if (!v.is_number()) return problem(join(where, key), v, "must be a number");
+    const Json& v = obj[key];
+    if (!v.is_number()) return problem(jsonPath(where, key), v, "must be a number");
     out = v.get<double>();
   }
-  void integer(const json& obj, const std::string& key, const std::string& where, int& out) {
+  // An integer within [lo, hi]; beyond it, `rule` (default: the range) is the message. Values are
+  // compared as written (no wrapping to int).
+  void integer(const Json& obj, const std::string& key, const std::string& where, int& out,
+               long long lo, long long hi, const std::string& rule = "") {
     if (!obj.contains(key)) return;
-    const json& v = obj[key];
-    if (!v.is_number_integer()) return problem(join(where, key), v, "must be an integer");
-    out = v.get<int>();
+    const Json& v = obj[key];
+    if (!v.is_number_integer()) return problem(jsonPath(where, key), v, "must be an integer");
+    const bool inRange =
+        v.is_number_unsigned()
+            ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi) &&
+                  static_cast<long long>(v.get<unsigned long long>()) >= lo
+            : v.get<long long>() >= lo && v.get<long long>() <= hi;
+    if (!inRange)
+      return problems_.push_back(jsonPath(where, key) + " = " + shownJson(v) + " " +
+                                 (rule.empty() ? integerRangeRule(lo, hi) : rule));
+    out = static_cast<int>(v.get<long long>());
   }
-  void boolean(const json& obj, const std::string& key, const std::string& where, bool& out) {
+  void boolean(const Json& obj, const std::string& key, const std::string& where, bool& out) {
     if (!obj.contains(key)) return;
-    const json& v = obj[key];
-    if (!v.is_boolean()) return problem(join(where, key), v, "must be true or false");
+    const Json& v = obj[key];
+    if (!v.is_boolean()) return problem(jsonPath(where, key), v, "must be true or false");
     out = v.get<bool>();
   }
-  void text(const json& obj, const std::string& key, const std::string& where, std::string& out) {
+  void text(const Json& obj, const std::string& key, const std::string& where, std::string& out) {
     if (!obj.contains(key)) return;
-    const json& v = obj[key];
-    if (!v.is_string()) return problem(join(where, key), v, "must be a string");
+    const Json& v = obj[key];
+    if (!v.is_string()) return problem(jsonPath(where, key), v, "must be a string");
     out = v.get<std::string>();
   }
-  bool point(const json& v, const std::string& where, Vec2& out) {
+  bool point(const Json& v, const std::string& where, Vec2& out) {
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
       problem(where, v, "must be a point [x, y] of two numbers [m]");
       return false;
@@ -90,11 +97,11 @@ class Reader {
     return true;
   }
   // One of a fixed set of names; returns the index or −1.
-  int choice(const json& obj, const std::string& key, const std::string& where,
+  int choice(const Json& obj, const std::string& key, const std::string& where,
              const std::vector<std::string>& names) {
-    const std::string at = join(where, key);
+    const std::string at = jsonPath(where, key);
     if (!obj.contains(key)) return -1;
-    const json& v = obj[key];
+    const Json& v = obj[key];
     for (size_t i = 0; i < names.size(); ++i)
       if (v.is_string() && v.get<std::string>() == names[i]) return static_cast<int>(i);
     std::string list;
@@ -103,14 +110,14 @@ class Reader {
     return -2;
   }
 
-  void robot(const json& j, RobotSpec& r) {
+  void robot(const Json& j, RobotSpec& r) {
     if (!object(j, "robot", {"l1", "l2", "elbow", "joint_limits_deg"})) return;
     number(j, "l1", "robot", r.l1);
     number(j, "l2", "robot", r.l2);
-    integer(j, "elbow", "robot", r.elbow);
+    integer(j, "elbow", "robot", r.elbow, -1, 1, "must be 1 or -1");
     if (!j.contains("joint_limits_deg")) return;
-    const json& lim = j["joint_limits_deg"];
-    const auto pair = [](const json& v) {
+    const Json& lim = j["joint_limits_deg"];
+    const auto pair = [](const Json& v) {
       return v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number();
     };
     if (!lim.is_array() || lim.size() != 2 || !pair(lim[0]) || !pair(lim[1]))
@@ -120,7 +127,21 @@ class Reader {
       for (int k = 0; k < 2; ++k) r.jointLimitsDeg[i][k] = lim[i][k].get<double>();
   }
 
-  void path(const json& j, PathSpec& p) {
+  void points(const Json& j, std::vector<Vec2>& out) {
+    if (!j.contains("points")) return missing("path.points");
+    const Json& pts = j["points"];
+    if (!pts.is_array()) return problem("path.points", pts, "must be an array of [x, y] points");
+    if (pts.size() > static_cast<size_t>(limits::kMaxPathPoints))
+      return problem("path.points", pts,
+                     "TrajLab takes at most " + std::to_string(limits::kMaxPathPoints) + " points");
+    out.clear();
+    for (size_t i = 0; i < pts.size(); ++i) {
+      Vec2 v;
+      if (point(pts[i], "path.points[" + std::to_string(i) + "]", v)) out.push_back(v);
+    }
+  }
+
+  void path(const Json& j, PathSpec& p) {
     if (!j.is_object()) return problem("path", j, "must be an object");
     const int type = choice(j, "type", "path", {"polyline", "arc", "freehand"});
     if (type == -1) return missing("path.type");
@@ -143,25 +164,18 @@ class Reader {
     } else {
       object(j, "path", {"type", "points"});
     }
-    if (!j.contains("points")) return missing("path.points");
-    const json& pts = j["points"];
-    if (!pts.is_array()) return problem("path.points", pts, "must be an array of [x, y] points");
-    p.points.clear();
-    for (size_t i = 0; i < pts.size(); ++i) {
-      Vec2 v;
-      if (point(pts[i], "path.points[" + std::to_string(i) + "]", v)) p.points.push_back(v);
-    }
+    points(j, p.points);
   }
 
-  void knots(const json& j, KnotSpec& k) {
+  void knots(const Json& j, KnotSpec& k) {
     if (!object(j, "knots", {"mode", "segments", "s"})) return;
     const int mode = choice(j, "mode", "knots", {"segments", "vertices"});
     if (mode >= 0) k.mode = static_cast<KnotSpec::Mode>(mode);
-    integer(j, "segments", "knots", k.segments);
+    integer(j, "segments", "knots", k.segments, 1, limits::kMaxSegments);
     number(j, "s", "knots", k.s);
   }
 
-  void timing(const json& j, TimingSpec& t) {
+  void timing(const Json& j, TimingSpec& t) {
     if (!object(j, "timing", {"mode", "speed", "duration", "segment_time"})) return;
     const int mode = choice(j, "mode", "timing", {"speed", "duration", "equal"});
     if (mode >= 0) t.mode = static_cast<TimingSpec::Mode>(mode);
@@ -170,15 +184,18 @@ class Reader {
     number(j, "segment_time", "timing", t.segmentTime);
   }
 
-  void planner(const json& j, PlannerSettings& p) {
+  void planner(const Json& j, PlannerSettings& p) {
     if (!object(j, "planner", {"method", "blend_ratio", "alpha", "block_size"})) return;
-    std::string id;
-    text(j, "method", "planner", id);
-    if (!id.empty()) {
-      try {
-        p.method = methodFromId(id);
-      } catch (const Error& e) {
-        problems_.push_back(std::string("planner.method: ") + e.what());
+    if (j.contains("method")) {
+      const Json& v = j["method"];
+      if (!v.is_string()) {
+        problem("planner.method", v, "must be a string (a method id)");
+      } else {
+        try {
+          p.method = methodFromId(v.get<std::string>());
+        } catch (const Error& e) {
+          problems_.push_back(std::string("planner.method: ") + e.what());
+        }
       }
     }
     number(j, "blend_ratio", "planner", p.blendRatio);
@@ -187,10 +204,10 @@ class Reader {
       number(j, "alpha", "planner", alpha);
       p.alpha = alpha;
     }
-    integer(j, "block_size", "planner", p.blockSize);
+    integer(j, "block_size", "planner", p.blockSize, 1, limits::kMaxSegments);
   }
 
-  void scenario(const json& j, Scenario& s) {
+  void scenario(const Json& j, Scenario& s) {
     if (!object(j, "",
                 {"trajlab", "name", "robot", "path", "knots", "timing", "planner", "servo_period",
                  "view"}))
@@ -221,33 +238,51 @@ class Reader {
   std::vector<std::string>& problems_;
 };
 
-// Applies one "key.path=value" override to the JSON tree (value parsed as JSON, else a string).
-void applyOverride(json& root, const std::string& setting) {
+// A --set value: JSON when it is JSON, else the text as a string. JSON that breaks a rule (too
+// deep, a number beyond double range) is an error, not a string.
+Json overrideValue(const std::string& setting, const std::string& valueText) {
+  try {
+    return parseStrictJson(valueText);
+  } catch (const JsonError& e) {
+    if (e.kind() == JsonError::Kind::Rule)
+      throw Error("--set " + printable(setting) + ": " + e.what());
+  }
+  if (!isValidUtf8(valueText))
+    throw Error("--set " + printable(setting) + ": the value is not valid UTF-8 text");
+  return valueText;
+}
+
+// Applies one "key.path=value" override to the JSON tree.
+void applyOverride(Json& root, const std::string& setting) {
   const size_t eq = setting.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw Error("--set " + setting + ": expected key.path=value");
-  const std::string key = setting.substr(0, eq), valueText = setting.substr(eq + 1);
-  json value = json::parse(valueText, nullptr, false);
-  if (value.is_discarded()) value = valueText;
+    throw Error("--set " + printable(setting) + ": expected key.path=value");
+  const std::string key = setting.substr(0, eq);
+  if (!isValidUtf8(key))
+    throw Error("--set " + printable(setting) + ": the key is not valid UTF-8 text");
+  const Json value = overrideValue(setting, setting.substr(eq + 1));
 
-  json* node = &root;
+  Json* node = &root;
   size_t start = 0;
   while (true) {
     const size_t dot = key.find('.', start);
     const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-    if (part.empty()) throw Error("--set " + setting + ": empty part in key '" + key + "'");
+    if (part.empty())
+      throw Error("--set " + printable(setting) + ": empty part in key '" + printable(key) + "'");
     const bool index = part.find_first_not_of("0123456789") == std::string::npos;
     if (index && node->is_array()) {
-      const size_t i = std::stoul(part);
-      if (i >= node->size())
-        throw Error("--set " + setting + ": index " + part + " is past the end (size " +
-                    std::to_string(node->size()) + ")");
-      node = &(*node)[i];
+      // Compared as text first, so that an index of any length is refused, never converted.
+      const std::string size = std::to_string(node->size());
+      const std::string digits = part.substr(std::min(part.find_first_not_of('0'), part.size() - 1));
+      if (digits.size() > size.size() || (digits.size() == size.size() && digits >= size))
+        throw Error("--set " + printable(setting) + ": index " + printable(part) +
+                    " is past the end (size " + size + ")");
+      node = &(*node)[std::stoul(digits)];
     } else if (node->is_object() || node->is_null()) {
       node = &(*node)[part];
     } else {
-      throw Error("--set " + setting + ": '" + key.substr(0, start ? start - 1 : 0) +
-                  "' is not an object");
+      throw Error("--set " + printable(setting) + ": '" +
+                  printable(key.substr(0, start ? start - 1 : 0)) + "' is not an object");
     }
     if (dot == std::string::npos) break;
     start = dot + 1;
@@ -255,9 +290,22 @@ void applyOverride(json& root, const std::string& setting) {
   *node = value;
 }
 
+// Every message once, in order, with the source in front; at most kMaxProblems of them.
 std::vector<std::string> prefixed(const std::string& source, const std::vector<std::string>& list) {
   std::vector<std::string> out;
-  for (const auto& line : list) out.push_back(source + ": " + line);
+  std::set<std::string> seen;
+  size_t more = 0;
+  for (const auto& line : list) {
+    if (!seen.insert(line).second) continue;
+    if (out.size() == kMaxProblems) {
+      ++more;
+      continue;
+    }
+    out.push_back(source + ": " + line);
+  }
+  if (more > 0)
+    out.push_back(source + ": … and " + std::to_string(more) + " more problem" +
+                  (more == 1 ? "" : "s"));
   return out;
 }
 
@@ -269,11 +317,11 @@ ScenarioError::ScenarioError(std::vector<std::string> problems)
 Scenario parseScenario(const std::string& text, const std::string& source,
                        const std::vector<std::string>& overrides) {
   // Syntax first: a file that is not JSON has nothing more to say.
-  json root;
+  Json root;
   try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ScenarioError({source + ": not valid JSON: " + e.what()});
+    root = parseStrictJson(text);
+  } catch (const JsonError& e) {
+    throw ScenarioError({source + ": " + e.what()});
   }
   for (const auto& setting : overrides) {
     try {
@@ -315,34 +363,35 @@ std::vector<std::string> checkScenario(const Scenario& s) {
       return false;
     }
   };
-  if (!(s.servoPeriod > 0) || !std::isfinite(s.servoPeriod))
-    problems.push_back("servo_period = " + fmt(s.servoPeriod) + " must be positive [s]");
+  check([&] { checkServoPeriod(s.servoPeriod); });
+  check([&] { validateSettings(s.planner); });
   std::optional<Scara> robot;
   std::optional<Path> path;
   check([&] { robot.emplace(s.robot.params()); });
   check([&] { path.emplace(s.path.build()); });
-  check([&] { checkTiming(s.timing); });
-  if (robot && path) {
-    // Every knot reachable, made one at a time (a 10⁶-knot scenario is checked in flat memory).
-    check([&] {
-      KnotStream knots(*path, s.knots, s.timing, *robot);
-      while (!knots.done()) knots.next();
-      validate(s.planner, knots.segments());
-    });
+  if (!robot || !path) {
+    check([&] { checkTiming(s.timing); });
+    return problems;
   }
+  // The path within reach and limits everywhere, every knot made one at a time (a 10⁵-knot
+  // scenario is checked in flat memory).
+  check([&] {
+    KnotStream knots(*path, s.knots, s.timing, *robot);
+    while (!knots.done()) knots.next();
+  });
   return problems;
 }
 
 std::string scenarioToJson(const Scenario& s) {
-  json root = json::object();
+  Json root = Json::object();
   root["trajlab"] = 1;
   root["name"] = s.name;
   root["robot"] = {{"l1", s.robot.l1},
                    {"l2", s.robot.l2},
                    {"elbow", s.robot.elbow},
                    {"joint_limits_deg", s.robot.jointLimitsDeg}};
-  const auto pointJson = [](const Vec2& p) { return json::array({p.x(), p.y()}); };
-  json path;
+  const auto pointJson = [](const Vec2& p) { return Json::array({p.x(), p.y()}); };
+  Json path;
   switch (s.path.type) {
     case PathSpec::Type::Arc:
       path = {{"type", "arc"},
@@ -354,7 +403,7 @@ std::string scenarioToJson(const Scenario& s) {
       break;
     case PathSpec::Type::Polyline:
     case PathSpec::Type::Freehand: {
-      json points = json::array();
+      Json points = Json::array();
       for (const Vec2& p : s.path.points) points.push_back(pointJson(p));
       path = {{"type", s.path.type == PathSpec::Type::Polyline ? "polyline" : "freehand"},
               {"points", points}};
@@ -371,13 +420,13 @@ std::string scenarioToJson(const Scenario& s) {
                     {"speed", s.timing.speed},
                     {"duration", s.timing.duration},
                     {"segment_time", s.timing.segmentTime}};
-  json planner = {{"method", std::string(methodInfo(s.planner.method).id)},
+  Json planner = {{"method", std::string(methodInfo(s.planner.method).id)},
                   {"blend_ratio", s.planner.blendRatio},
                   {"block_size", s.planner.blockSize}};
   if (s.planner.alpha) planner["alpha"] = *s.planner.alpha;
   root["planner"] = planner;
   root["servo_period"] = s.servoPeriod;
-  if (!s.viewJson.empty()) root["view"] = json::parse(s.viewJson);
+  if (!s.viewJson.empty()) root["view"] = Json::parse(s.viewJson);
   return root.dump(2) + "\n";
 }
 

@@ -32,8 +32,11 @@ std::string scenarioToJson(const Scenario& scenario);
 // why.
 void saveScenario(const std::string& file, const Scenario& scenario);
 
-// Checks that go beyond the file's form: the path can be built, the knots are reachable, the
-// planner settings fit the knot count. Returns every problem found (empty: ok).
+// Checks that go beyond the file's form: the settings are in range, the path can be built and the
+// robot follows it within reach and joint limits, every knot can be made. Returns every problem
+// found (empty: ok). Whether the scenario's own method fits its knot count, and whether the stored
+// pipeline takes its sample count, are the planning checks (pipeline/plan_result.h:
+// planningProblems), so that `compare` plans every method that can run.
 std::vector<std::string> checkScenario(const Scenario& scenario);
 
 }  // namespace trajlab

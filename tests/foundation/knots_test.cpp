@@ -86,7 +86,7 @@ TEST(Knots, BadKnotSpecsAreRejected) {
     knotArcLengths(line, {KnotSpec::Mode::Segments, 0, 1});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "knots.segments = 0 must be at least 1");
+    EXPECT_STREQ(e.what(), "knots.segments = 0 must be an integer from 1 to 100000");
   }
 }
 
@@ -158,7 +158,7 @@ TEST(Knots, PaperExampleKnotSetTimesPointsAndJoints) {
   EXPECT_NEAR(knots.desiredArcLength(mid), 0.5 * (knots.arcLength[3] + knots.arcLength[4]), 1e-15);
 }
 
-TEST(Knots, UnreachableKnotIsNamed) {
+TEST(Knots, PathLeavingTheReachIsRefusedWhereItLeaves) {
   const Scara robot(paperExample().robot.params());
   const Path line = Path::polyline({{0.5, 0.0}, {0.7, 0.0}});
   try {
@@ -166,8 +166,8 @@ TEST(Knots, UnreachableKnotIsNamed) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(),
-                 "knot 2: point (0.7, 0) m is at radius 0.7 m, outside the reachable annulus "
-                 "0.068 m ≤ r ≤ 0.656 m");
+                 "path at s = 0.156 m of 0.2 m: leaves the reachable annulus 0.068 m ≤ r ≤ "
+                 "0.656 m at point (0.656, 0) m");
   }
 }
 

@@ -93,13 +93,13 @@ TEST(Path, BadPathsAreRejectedWithTheRule) {
     Path::arc({0, 0}, 0, 0, 1, true);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "path.radius = 0 must be positive [m]");
+    EXPECT_STREQ(e.what(), "path.radius = 0 must be positive and at most 1000 [m]");
   }
   try {
     Path::freehand({{0, 0}, {1, 0}}, -1);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "path.smoothing = -1 must be at least 0 [m]");
+    EXPECT_STREQ(e.what(), "path.smoothing = -1 must be from 0 to 0.1 [m]");
   }
 }
 

@@ -122,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"s not a number", "knots.s=\"big\"", "knots.s = \"big\": must be a number"},
         BadCase{"segments not an integer", "knots.segments=2.5",
                 "knots.segments = 2.5: must be an integer"},
-        BadCase{"zero segments", "knots.segments=0", "knots.segments = 0 must be at least 1"},
+        BadCase{"zero segments", "knots.segments=0", "knots.segments = 0 must be an integer from 1 to 100000"},
         BadCase{"typo key", "knots.ss=2", "knots.ss: unknown key (known: mode, s, segments)"},
         BadCase{
             "typo top key", "servo_periode=0.001",
@@ -130,15 +130,15 @@ INSTANTIATE_TEST_SUITE_P(
             "timing, trajlab, view)"},
         BadCase{"bad mode", "knots.mode=\"every\"",
                 "knots.mode = \"every\": must be one of \"segments\", \"vertices\""},
-        BadCase{"negative l1", "robot.l1=-0.3", "robot.l1 = -0.3 must be positive [m]"},
+        BadCase{"negative l1", "robot.l1=-0.3", "robot.l1 = -0.3 must be positive and at most 10 [m]"},
         BadCase{"elbow 0", "robot.elbow=0", "robot.elbow = 0 must be 1 or -1"},
         BadCase{"bad limits", "robot.joint_limits_deg=[1,2]",
                 "robot.joint_limits_deg = [1,2]: must be [[lo, hi], [lo, hi]] in degrees for θ1 "
                 "and θ2"},
         BadCase{
             "unreachable point", "path.points.1=[0.496,-0.44]",
-            "knot 8: point (0.496, -0.44) m is at radius 0.663035 m, outside the reachable annulus "
-            "0.068 m ≤ r ≤ 0.656 m"},
+            "path at s = 0.705325 m of 0.716 m: leaves the reachable annulus 0.068 m ≤ r ≤ 0.656 m "
+            "at point (0.496, -0.429325) m"},
         BadCase{"one point", "path.points=[[0.4,0.1]]",
                 "path.points has 1 point(s): a polyline needs at least 2"},
         BadCase{"bad point", "path.points.0=[0.4]",

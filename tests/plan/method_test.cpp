@@ -82,15 +82,15 @@ TEST(Validate, BadSettingsNameKeyValueAndRange) {
   s.blendRatio = 0.5;
   EXPECT_EQ(errorOf([&] { validate(s, 8); }), "");
   s.alpha = -1;
-  EXPECT_EQ(errorOf([&] { validate(s, 8); }), "planner.alpha = -1 must be positive [rad/s^2]");
+  EXPECT_EQ(errorOf([&] { validate(s, 8); }), "planner.alpha = -1 must be positive and at most 1e+06 [rad/s^2]");
   s.alpha = 0;
-  EXPECT_EQ(errorOf([&] { validateSettings(s); }), "planner.alpha = 0 must be positive [rad/s^2]");
+  EXPECT_EQ(errorOf([&] { validateSettings(s); }), "planner.alpha = 0 must be positive and at most 1e+06 [rad/s^2]");
   s.alpha = 3;
   s.blockSize = 0;
-  EXPECT_EQ(errorOf([&] { validate(s, 8); }), "planner.block_size = 0 must be at least 1");
+  EXPECT_EQ(errorOf([&] { validate(s, 8); }), "planner.block_size = 0 must be an integer from 1 to 100000");
   // The planner refuses the same settings on construction.
   EXPECT_EQ(errorOf([&] { OnlinePlanner<double> planner(s); }),
-            "planner.block_size = 0 must be at least 1");
+            "planner.block_size = 0 must be an integer from 1 to 100000");
 }
 
 TEST(Validate, MinimumSegmentsPerMethod) {
