@@ -20,8 +20,7 @@ std::string countText(double count) {
 
 // What checkStream finds and streamPlan uses.
 struct StreamSetup {
-  Scara robot;
-  Path path;
+  JointPath jointPath;  // the path with its robot, checked against reach and limits everywhere
   PlannerSettings settings;
   StreamSize size;
 };
@@ -30,17 +29,18 @@ StreamSetup setUp(const Scenario& scenario, std::optional<Method> method,
                   const std::string& target) {
   // The checks prepare() makes, in its order.
   checkServoPeriod(scenario.servoPeriod);
-  StreamSetup setup{Scara(scenario.robot.params()), scenario.path.build(), scenario.planner, {}};
+  const Scara robot(scenario.robot.params());
+  StreamSetup setup{JointPath(scenario.path.build(), robot), scenario.planner, {}};
   if (method) setup.settings.method = *method;
-  checkPathReachable(setup.path, setup.robot);
-  const KnotPlacement placement(setup.path, scenario.knots);
+  const Path& path = setup.jointPath.path();
+  const KnotPlacement placement(path, scenario.knots);
   checkTiming(scenario.timing);
 
   // t_n as KnotStream makes it, t_k = t_{k−1} + T_{k−1}, without the IK.
   const int n = placement.segments();
   double tn = 0;
   for (int k = 1; k <= n; ++k)
-    tn += segmentDuration(placement.arcLength(k) - placement.arcLength(k - 1), setup.path.length(),
+    tn += segmentDuration(placement.arcLength(k) - placement.arcLength(k - 1), path.length(),
                           scenario.timing);
   const double samples = std::floor(tn / scenario.servoPeriod) + 2;
   if (!(samples <= limits::kMaxStreamedSamples))
@@ -64,7 +64,7 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
                          const std::string& target,
                          const std::function<void(const Sample&)>& onSample) {
   const StreamSetup setup = setUp(scenario, method, target);
-  KnotStream knots(setup.path, scenario.knots, scenario.timing, setup.robot);
+  KnotStream knots(setup.jointPath, scenario.knots, scenario.timing);
   const int n = knots.segments();
 
   // Knot in, pieces out, samples out: nothing kept but the planner's window.
@@ -72,7 +72,7 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
   StreamSummary summary{n, 0, 0};
   ServoSampler sampler(0.0, scenario.servoPeriod);
   const auto emit = [&](double t, const Piece<double>& piece) {
-    onSample(sampleOf(piece, t, setup.robot));
+    onSample(sampleOf(piece, t, setup.jointPath.robot()));
     ++summary.samples;
   };
   const auto drain = [&] {

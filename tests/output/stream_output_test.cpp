@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "cli/cli.h"
@@ -65,23 +66,36 @@ TEST(StreamOutput, StandardOutputGetsNothingWhenTheStreamIsRefused) {
 }
 
 // Standard output cannot be withdrawn: a knot the robot cannot reach (between the points where
-// the path's reach is checked before planning) is found before the first byte.
+// the path is checked before planning) is found before the first byte.
 TEST(StreamOutput, StandardOutputGetsNothingWhenAKnotIsRefusedMidway) {
   Scenario s = paperExample();
   // Vertex 3 is 0.05 mm out of reach: rows for the first three segments would come out first.
   s.path.points = {{0.3, -0.3}, {0.4, -0.2}, {0.5, -0.1}, {0.65605, 0.0}, {0.3, 0.2}};
   s.knots.mode = KnotSpec::Mode::Vertices;
-  std::ostringstream out;
-  std::string message;
+  const auto stream = [&](StreamOutput output, std::ostream& out) {
+    try {
+      streamTrajectoryCsv(s, Method::Linear, out, "standard output", output);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // The case refuses midway: a withdrawable output has rows by then.
+  std::ostringstream withdrawable;
+  const std::string midway = stream(StreamOutput::Withdrawable, withdrawable);
+  ASSERT_EQ(midway.rfind("knot 3: ", 0), 0u) << midway;
+  const std::string rows = withdrawable.str();
+  ASSERT_GT(std::count(rows.begin(), rows.end(), '\n'), 100);
+  // The final one gets nothing, and the same refusal as the stored pipeline's.
+  std::ostringstream final;
+  EXPECT_EQ(stream(StreamOutput::Final, final), midway);
+  EXPECT_EQ(final.str(), "");
   try {
-    streamTrajectoryCsv(s, Method::Linear, out, "standard output", StreamOutput::Final);
+    planMethod(prepare(s), Method::Linear);
+    ADD_FAILURE() << "the stored pipeline planned it";
   } catch (const Error& e) {
-    message = e.what();
+    EXPECT_EQ(e.what(), midway);
   }
-  EXPECT_EQ(message,
-            "knot 3: point (0.65605, 0) m is at radius 0.65605 m, outside the reachable "
-            "annulus 0.068 m ≤ r ≤ 0.656 m");
-  EXPECT_EQ(out.str(), "");
 }
 
 TEST(StreamOutput, CheckStreamCountsTheSamplesOfTheStream) {
