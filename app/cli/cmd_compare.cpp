@@ -88,10 +88,10 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     const double ours[] = {radToDeg(jm.pathError.max),  100 * m.cartesianError.max,
                            radToDeg(jm.pathError.mean), 100 * m.cartesianError.mean,
                            radToDeg(jm.maxVel),         radToDeg(jm.meanVel)};
-    const std::string label = methodLabel(o.result->settings) +
-                              (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "");
-    table.add({label, num(ours[0], 3), num(ours[1], 3), num(ours[2], 3),
-               num(ours[3], 3), num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
+    const std::string label =
+        methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "");
+    table.add({label, num(ours[0], 3), num(ours[1], 3), num(ours[2], 3), num(ours[3], 3),
+               num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
                num(radToDeg(jm.meanAccInclImpulses), 2)});
     const std::optional<PaperRow> row = paperTable2(o.method);
     if (!paper || !row || joint != 2) continue;
@@ -137,8 +137,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     }
     if (larger > 0)
       out << "\nNote: θ" << other + 1 << ", not shown, has the larger path error for " << larger
-          << " of " << planned << " methods (up to " << num(radToDeg(worst), 3)
-          << " deg): --joint " << other + 1 << " or --joint worse shows it.\n";
+          << " of " << planned << " methods (up to " << num(radToDeg(worst), 3) << " deg): --joint "
+          << other + 1 << " or --joint worse shows it.\n";
   }
   if (paper && joint == 2 && cells > 0)
     out << "\nAgreement with the paper's Table 2: " << agree5 << " of " << cells
@@ -160,13 +160,11 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     std::string continuity;
     for (Continuity c : m.continuity)
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
-    extra.add({methodLabel(o.result->settings) +
-                   (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
-               num(radToDeg(jm.geometricPathError.max), 3),
-               num(100 * m.geometricCartesianError.max, 3),
-               num(radToDeg(jm.geometricPathError.mean), 3),
-               num(100 * m.geometricCartesianError.mean, 3), num(radToDeg(jm.maxJerk), 0),
-               std::to_string(jm.impulses.size()), continuity});
+    extra.add(
+        {methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
+         num(radToDeg(jm.geometricPathError.max), 3), num(100 * m.geometricCartesianError.max, 3),
+         num(radToDeg(jm.geometricPathError.mean), 3), num(100 * m.geometricCartesianError.mean, 3),
+         num(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulses.size()), continuity});
   }
   extra.print(out);
   return kOk;

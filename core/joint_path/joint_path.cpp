@@ -21,8 +21,7 @@ std::string degText(double rad) {
 
 }  // namespace
 
-JointPath::JointPath(Path path, Scara robot)
-    : path_(std::move(path)), robot_(std::move(robot)) {
+JointPath::JointPath(Path path, Scara robot) : path_(std::move(path)), robot_(std::move(robot)) {
   // Walk the path, θ1 unwrapped from sample to sample (the principal value at the start).
   const double length = path_.length();
   const int steps = std::max(512, static_cast<int>(std::ceil(length / kStep)));
@@ -42,12 +41,11 @@ JointPath::JointPath(Path path, Scara robot)
     const Vec2 p = path_.pointAt(bad);
     const double r = p.norm();
     const JointLimit& lim2 = robot_.params().limits[1];
-    const std::string left =
-        r > robot_.outerRadius() || r < robot_.innerRadius()
-            ? "the reachable annulus " + fmt(robot_.innerRadius()) + " m ≤ r ≤ " +
-                  fmt(robot_.outerRadius()) + " m"
-            : "the joint 2 limit [" + fmt(radToDeg(lim2.lo)) + ", " + fmt(radToDeg(lim2.hi)) +
-                  "] deg";
+    const std::string left = r > robot_.outerRadius() || r < robot_.innerRadius()
+                                 ? "the reachable annulus " + fmt(robot_.innerRadius()) +
+                                       " m ≤ r ≤ " + fmt(robot_.outerRadius()) + " m"
+                                 : "the joint 2 limit [" + fmt(radToDeg(lim2.lo)) + ", " +
+                                       fmt(radToDeg(lim2.hi)) + "] deg";
     throw Error(where(bad) + ": leaves " + left + " at point (" + fmt(p.x()) + ", " + fmt(p.y()) +
                 ") m");
   };

@@ -105,12 +105,11 @@ Knot KnotStream::next() {
   knot.index = k_;
   knot.arcLength = placement_.arcLength(k_);
   if (k_ > 0) {
-    const double T =
-        segmentDuration(knot.arcLength - previous_.arcLength, path_.length(), timing_);
+    const double T = segmentDuration(knot.arcLength - previous_.arcLength, path_.length(), timing_);
     if (!(T >= limits::kMinSegmentDuration))
       throw Error("knots: segment " + std::to_string(k_) + " (P" + std::to_string(k_ - 1) +
-                  " to P" + std::to_string(k_) + ") would last " + fmt(T) +
-                  " s, less than the " + fmt(limits::kMinSegmentDuration) +
+                  " to P" + std::to_string(k_) + ") would last " + fmt(T) + " s, less than the " +
+                  fmt(limits::kMinSegmentDuration) +
                   " s TrajLab plans (fewer segments, a smaller knots.s or a lower speed)");
     knot.time = previous_.time + T;
   }

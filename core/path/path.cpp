@@ -40,7 +40,8 @@ Path Path::arc(const Vec2& center, double radius, double startAngle, double endA
   if (!(center.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate))
     throw Error("path.center = (" + fmt(center.x()) + ", " + fmt(center.y()) +
                 ") must have coordinates within ±" + fmt(limits::kMaxCoordinate) + " m");
-  for (const auto& [key, angle] : {std::pair{"path.start_deg", startAngle}, {"path.end_deg", endAngle}})
+  for (const auto& [key, angle] :
+       {std::pair{"path.start_deg", startAngle}, {"path.end_deg", endAngle}})
     if (!(std::abs(angle) <= degToRad(limits::kMaxAngleDeg)))
       throw Error(std::string(key) + " = " + fmt(radToDeg(angle)) + " must lie within ±" +
                   fmt(limits::kMaxAngleDeg) + " [deg]");
@@ -71,10 +72,10 @@ Path Path::freehand(const std::vector<Vec2>& raw, double smoothing) {
   // Resample evenly by arc length, into no more points than TrajLab takes.
   const double count = std::ceil(stroke.length() / kFreehandSpacing);
   if (!(count < limits::kMaxPathPoints))
-    throw Error("path: the freehand stroke is " + fmt(stroke.length()) + " m long; resampled every " +
-                fmt(1000 * kFreehandSpacing) + " mm that is " + fmt(count + 1) +
-                " points, more than the " + std::to_string(limits::kMaxPathPoints) +
-                " TrajLab takes");
+    throw Error("path: the freehand stroke is " + fmt(stroke.length()) +
+                " m long; resampled every " + fmt(1000 * kFreehandSpacing) + " mm that is " +
+                fmt(count + 1) + " points, more than the " +
+                std::to_string(limits::kMaxPathPoints) + " TrajLab takes");
   const int n = std::max(1, static_cast<int>(count));
   std::vector<Vec2> even = stroke.sampled(n);
 

@@ -4,9 +4,9 @@
 
 #include "common/error.h"
 #include "common/limits.h"
-#include "knots/knot_stream.h"
 #include "eval/evaluate_piece.h"
 #include "eval/servo_sampler.h"
+#include "knots/knot_stream.h"
 #include "metrics/compute_metrics.h"
 #include "plan/batch.h"
 
@@ -72,7 +72,7 @@ PreparedScenario prepare(const Scenario& scenario) {
 
   std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
   Reference reference = buildReference(knots, jointPath, scenario.servoPeriod);
-  return {scenario,         std::move(robot),      std::move(path),      std::move(jointPath),
+  return {scenario,         std::move(robot),      std::move(path),     std::move(jointPath),
           std::move(knots), std::move(jointKnots), std::move(reference)};
 }
 

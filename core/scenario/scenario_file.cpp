@@ -66,11 +66,10 @@ class Reader {
     if (!obj.contains(key)) return;
     const Json& v = obj[key];
     if (!v.is_number_integer()) return problem(jsonPath(where, key), v, "must be an integer");
-    const bool inRange =
-        v.is_number_unsigned()
-            ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi) &&
-                  static_cast<long long>(v.get<unsigned long long>()) >= lo
-            : v.get<long long>() >= lo && v.get<long long>() <= hi;
+    const bool inRange = v.is_number_unsigned()
+                             ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi) &&
+                                   static_cast<long long>(v.get<unsigned long long>()) >= lo
+                             : v.get<long long>() >= lo && v.get<long long>() <= hi;
     if (!inRange)
       return problems_.push_back(jsonPath(where, key) + " = " + shownJson(v) + " " +
                                  (rule.empty() ? integerRangeRule(lo, hi) : rule));
@@ -218,10 +217,12 @@ class Reader {
       problem("trajlab", j["trajlab"], "this TrajLab reads format version 1");
     text(j, "name", "", s.name);
     if (j.contains("robot")) robot(j["robot"], s.robot);
+    const size_t before = problems_.size();
     if (j.contains("path"))
       path(j["path"], s.path);
     else
       missing("path");
+    pathUsable_ = problems_.size() == before;
     if (j.contains("knots")) knots(j["knots"], s.knots);
     if (j.contains("timing")) timing(j["timing"], s.timing);
     if (j.contains("planner")) planner(j["planner"], s.planner);
@@ -234,8 +235,12 @@ class Reader {
     }
   }
 
+  // Whether the path was read without a problem (its default, no points, is not a path).
+  bool pathUsable() const { return pathUsable_; }
+
  private:
   std::vector<std::string>& problems_;
+  bool pathUsable_ = true;
 };
 
 // A --set value: JSON when it is JSON, else the text as a string. JSON that breaks a rule (too
@@ -273,7 +278,8 @@ void applyOverride(Json& root, const std::string& setting) {
     if (index && node->is_array()) {
       // Compared as text first, so that an index of any length is refused, never converted.
       const std::string size = std::to_string(node->size());
-      const std::string digits = part.substr(std::min(part.find_first_not_of('0'), part.size() - 1));
+      const std::string digits =
+          part.substr(std::min(part.find_first_not_of('0'), part.size() - 1));
       if (digits.size() > size.size() || (digits.size() == size.size() && digits >= size))
         throw Error("--set " + printable(setting) + ": index " + printable(part) +
                     " is past the end (size " + size + ")");
@@ -311,6 +317,10 @@ std::vector<std::string> prefixed(const std::string& source, const std::vector<s
 
 }  // namespace
 
+namespace {
+std::vector<std::string> meaningProblems(const Scenario& s, bool pathUsable);
+}  // namespace
+
 ScenarioError::ScenarioError(std::vector<std::string> problems)
     : Error(joined(problems)), problems_(std::move(problems)) {}
 
@@ -334,10 +344,11 @@ Scenario parseScenario(const std::string& text, const std::string& source,
   // Form (types, unknown keys), then meaning (ranges, reach, planner fit).
   Scenario scenario;
   std::vector<std::string> problems;
-  Reader(problems).scenario(root, scenario);
+  Reader reader(problems);
+  reader.scenario(root, scenario);
   // A value with a form problem keeps its (valid) default, so the meaning checks still report
-  // every other problem without knock-on errors.
-  for (const std::string& p : checkScenario(scenario)) problems.push_back(p);
+  // every other problem without knock-on errors; a path with one is not checked further.
+  for (const std::string& p : meaningProblems(scenario, reader.pathUsable())) problems.push_back(p);
   if (!problems.empty()) throw ScenarioError(prefixed(source, problems));
   return scenario;
 }
@@ -353,6 +364,12 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
 }
 
 std::vector<std::string> checkScenario(const Scenario& s) {
+  return meaningProblems(s, true);
+}
+
+namespace {
+
+std::vector<std::string> meaningProblems(const Scenario& s, bool pathUsable) {
   std::vector<std::string> problems;
   const auto check = [&](auto&& step) {
     try {
@@ -368,7 +385,7 @@ std::vector<std::string> checkScenario(const Scenario& s) {
   std::optional<Scara> robot;
   std::optional<Path> path;
   check([&] { robot.emplace(s.robot.params()); });
-  check([&] { path.emplace(s.path.build()); });
+  if (pathUsable) check([&] { path.emplace(s.path.build()); });
   if (!robot || !path) {
     check([&] { checkTiming(s.timing); });
     return problems;
@@ -381,6 +398,8 @@ std::vector<std::string> checkScenario(const Scenario& s) {
   });
   return problems;
 }
+
+}  // namespace
 
 std::string scenarioToJson(const Scenario& s) {
   Json root = Json::object();

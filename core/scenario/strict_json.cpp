@@ -40,9 +40,9 @@ void checkDepth(std::string_view text) {
       inString = true;
     } else if (c == '[' || c == '{') {
       if (++depth > limits::kMaxJsonDepth)
-        throw JsonError(JsonError::Kind::Rule,
-                        "nested deeper than " + std::to_string(limits::kMaxJsonDepth) +
-                            " levels (" + position(text, i) + ")");
+        throw JsonError(JsonError::Kind::Rule, "nested deeper than " +
+                                                   std::to_string(limits::kMaxJsonDepth) +
+                                                   " levels (" + position(text, i) + ")");
     } else if (c == ']' || c == '}') {
       --depth;
     }
@@ -111,8 +111,8 @@ class PathTracker {
 // nlohmann's message without its "[json.exception.parse_error.101] parse error at " prefix.
 std::string plainMessage(const std::string& what) {
   std::string text = what;
-  if (const std::size_t close = text.find("] "); text.rfind("[json.exception.", 0) == 0 &&
-                                                close != std::string::npos)
+  if (const std::size_t close = text.find("] ");
+      text.rfind("[json.exception.", 0) == 0 && close != std::string::npos)
     text = text.substr(close + 2);
   if (text.rfind("parse error at ", 0) == 0) text = text.substr(15);
   return printable(text, 200);

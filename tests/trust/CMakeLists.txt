@@ -1,0 +1,4 @@
+# Trust: every input ends in a result or a clear refusal (issue 8's classes, one test each, plus a
+# seeded mutation run of the loader).
+trajlab_gtest(trust_tests bad_input_test.cpp joint_path_test.cpp mutation_test.cpp)
+target_link_libraries(trust_tests PRIVATE trajlab_cli)

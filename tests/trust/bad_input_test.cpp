@@ -1,0 +1,303 @@
+// The bad-input suite: each class of input that crashed, hung, was accepted silently or was told
+// unclearly, with the exact message and exit status trajlab-cli gives it now. Tests are named after
+// what broke.
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/cli.h"
+
+namespace trajlab {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result cli(const std::vector<std::string>& argv) {
+  std::ostringstream out, err;
+  const int code = cli::run(argv, out, err);
+  return {code, out.str(), err.str()};
+}
+
+// A scratch folder per test, removed afterwards.
+class BadInput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("trajlab-bad-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path file = dir_ / name;
+    std::ofstream(file, std::ios::binary) << text;
+    return file.string();
+  }
+  std::string paperWith(const std::string& name, const std::string& from, const std::string& to) {
+    std::ifstream in(kPaper);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    return write(name, text);
+  }
+  fs::path dir_;
+};
+
+// --- numbers and integers ---
+
+TEST_F(BadInput, NumberBeyondDoubleRangeAbortedEverySubcommand) {
+  const std::string file = paperWith("big.json", "0.294", "1e400");
+  for (const char* command : {"knots", "validate", "compare"}) {
+    const Result r = cli({command, file});
+    EXPECT_EQ(r.code, 1) << command;
+    EXPECT_EQ(r.err, file + ": robot.l1 = 1e400: the number is beyond the range of a double " +
+                         "(±1.8e308)\n" +
+                         (std::string(command) == "validate" ? "1 problem found\n" : ""))
+        << command;
+  }
+}
+
+TEST_F(BadInput, IntegersWrappedInsteadOfBeingRefused) {
+  const struct {
+    const char* set;
+    const char* message;
+  } cases[] = {
+      {"knots.segments=4294967304",
+       "knots.segments = 4294967304 must be an integer from 1 to 100000"},
+      {"knots.segments=-2147483649",
+       "knots.segments = -2147483649 must be an integer from 1 to 100000"},
+      {"knots.segments=18446744073709551615",
+       "knots.segments = 18446744073709551615 must be an integer from 1 to 100000"},
+      {"robot.elbow=4294967297", "robot.elbow = 4294967297 must be 1 or -1"},
+      {"planner.block_size=9223372036854775807",
+       "planner.block_size = 9223372036854775807 must be an integer from 1 to 100000"},
+      {"knots.segments=2.5", "knots.segments = 2.5: must be an integer"},
+  };
+  for (const auto& c : cases) {
+    const Result r = cli({"validate", kPaper, "--set", c.set});
+    EXPECT_EQ(r.code, 1) << c.set;
+    EXPECT_EQ(r.err, kPaper + ": " + c.message + "\n1 problem found\n") << c.set;
+  }
+}
+
+TEST_F(BadInput, HugeSmoothingSegfaultedAndHugeCoordinatesMadeNaNKnots) {
+  Result r = cli({"compare", kPaper, "--set",
+                  R"(path={"type":"freehand","points":[[0.4,0.1],[0.5,0.1]],"smoothing":1e7})"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": path.smoothing = 1e+07 must be from 0 to 0.1 [m]\n");
+  r = cli({"compare", kPaper, "--set", "path.points.0=[1.7976e308,0.1]"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": path.points[0] = (1.7976e+308, 0.1) must have coordinates within " +
+                       "±1000 m\n");
+}
+
+// --- structure ---
+
+TEST_F(BadInput, DeepNestingOverflowedTheStack) {
+  const std::string deep = std::string(50000, '[') + std::string(50000, ']');
+  const std::string file = write("deep.json", R"({"trajlab": 1, "view": )" + deep + "}");
+  Result r = cli({"validate", file});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, file + ": nested deeper than 32 levels (line 1, column 55)\n1 problem found\n");
+  r = cli({"validate", kPaper, "--set", "view=" + deep});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "--set view=" + std::string(55, '[') +
+                       "…: nested deeper than 32 levels (line 1, column 33)\n1 problem found\n");
+  EXPECT_LT(r.err.size(), 200u);  // the value is never printed whole
+}
+
+TEST_F(BadInput, DuplicateKeyWasTakenSilently) {
+  const std::string file =
+      paperWith("dup.json", R"("servo_period")", R"("servo_period": 1, "servo_period")");
+  const Result r = cli({"validate", file});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, file + ": servo_period: the key appears twice in one object\n1 problem found\n");
+}
+
+TEST_F(BadInput, EmptyMethodMeantTheDefault) {
+  const Result r = cli({"validate", kPaper, "--set", R"(planner.method="")"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find(" (known")),
+            kPaper + ": planner.method: unknown planner method ''");
+}
+
+TEST_F(BadInput, SyntaxErrorShowedLibraryInternals) {
+  const std::string file = write("broken.json", "{\"trajlab\": 1,\n  \"name\": \xff}");
+  const Result r = cli({"validate", file});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind(file + ": not valid JSON: line 2, column 11: syntax error", 0), 0u)
+      << r.err;
+}
+
+// --- --set ---
+
+TEST_F(BadInput, SetIndexBeyondUnsignedLongAborted) {
+  const Result r = cli({"validate", kPaper, "--set", "path.points.99999999999999999999=1"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err,
+            "--set path.points.99999999999999999999=1: index 99999999999999999999 is past the end "
+            "(size 2)\n1 problem found\n");
+}
+
+TEST_F(BadInput, SetValueOrKeyWithByteFFAborted) {
+  Result r = cli({"validate", kPaper, "--set", "name=ab\xff"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "--set name=ab\\xFF: the value is not valid UTF-8 text\n1 problem found\n");
+  r = cli({"validate", kPaper, "--set", "na\xffme=1"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "--set na\\xFFme=1: the key is not valid UTF-8 text\n1 problem found\n");
+  r = cli({"validate", kPaper, "--set", "robot.l1=1e400"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err,
+            "--set robot.l1=1e400: the value = 1e400: the number is beyond the range of a double "
+            "(±1.8e308)\n1 problem found\n");
+}
+
+// --- files ---
+
+TEST_F(BadInput, DevicesFifosAndHugeFilesReadForeverOrBlocked) {
+  const std::string fifo = (dir_ / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string huge = (dir_ / "huge.json").string();
+  { std::ofstream(huge) << " "; }
+  fs::resize_file(huge, (16u << 20) + 1);  // sparse: no disk used
+  const struct {
+    std::string file, why;
+  } cases[] = {{"/dev/zero", "it is not a regular file"},
+               {"/dev/urandom", "it is not a regular file"},
+               {fifo, "it is not a regular file"},
+               {dir_.string(), "it is a folder"},
+               {huge, "it has 16777217 bytes, more than the 16777216 TrajLab reads"},
+               {(dir_ / "missing.json").string(), "No such file or directory"}};
+  for (const auto& c : cases) {
+    const Result r = cli({"validate", c.file});
+    EXPECT_EQ(r.code, 1) << c.file;
+    EXPECT_EQ(r.err, "cannot read " + c.file + ": " + c.why + "\n1 problem found\n");
+  }
+}
+
+// --- work bounds ---
+
+TEST_F(BadInput, TenMillionKnotsTookMinutesAndGigabytes) {
+  const Result r = cli({"compare", kPaper, "--set", "knots.segments=10000000"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": knots.segments = 10000000 must be an integer from 1 to 100000\n");
+}
+
+TEST_F(BadInput, TooManyPointsAreRefusedBeforeTheyAreRead) {
+  std::string points;
+  for (int i = 0; i <= 100000; ++i) points += std::string(i ? "," : "") + "[0.4,0.1]";
+  const std::string file = write(
+      "many.json", R"({"trajlab": 1, "path": {"type": "polyline", "points": [)" + points + "]}}");
+  const Result r = cli({"validate", file});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, file + ": path.points = an array of 100001: TrajLab takes at most 100000 " +
+                       "points\n1 problem found\n");
+}
+
+TEST_F(BadInput, LongFreehandStrokeTookMinutes) {
+  // A stroke zig-zagging 2 000 times across the workspace: about 400 m, 200 000 resampled points.
+  std::string points;
+  for (int i = 0; i < 2000; ++i)
+    points += std::string(i ? "," : "") + (i % 2 ? "[0.5,0.1]" : "[0.3,0.1]");
+  const Result r =
+      cli({"validate", kPaper, "--set", R"(path={"type":"freehand","points":[)" + points + "]}"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err,
+            kPaper + ": path: the freehand stroke is 399.8 m long; resampled every 2 mm " +
+                "that is 199901 points, more than the 100000 TrajLab takes\n1 problem found\n");
+}
+
+TEST_F(BadInput, TinyEndSegmentsFromAHugeSWouldOverflowThePlanner) {
+  const Result r = cli({"compare", kPaper, "--set", "knots.s=1e300"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": knots: segment 1 (P0 to P1) would last 5.28545e-301 s, less than " +
+                       "the 1e-06 s TrajLab plans (fewer segments, a smaller knots.s or a lower " +
+                       "speed)\n");
+}
+
+TEST_F(BadInput, HugeAlphaWasCalledTooSmall) {
+  const Result r = cli({"validate", kPaper, "--set", "planner.alpha=1e300"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": planner.alpha = 1e+300 must be positive and at most 1e+06 " +
+                       "[rad/s^2]\n1 problem found\n");
+}
+
+// --- validate means it plans ---
+
+TEST_F(BadInput, ZeroSpeedWasReportedTwice) {
+  const Result r = cli({"validate", kPaper, "--set", "timing.speed=0"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": timing.speed = 0 must be positive [m/s]\n1 problem found\n");
+}
+
+TEST_F(BadInput, ValidatePassedAPathLeavingTheWorkspaceBetweenKnots) {
+  // Both knots reachable, the chord through the base is not.
+  const Result r = cli({"validate", kPaper, "--set", "path.points=[[0.3,0.01],[-0.3,0.01]]",
+                        "--set", "knots.segments=1"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": path at s = 0.232739 m of 0.6 m: leaves the reachable annulus " +
+                       "0.068 m ≤ r ≤ 0.656 m at point (0.0672607, 0.01) m\n1 problem found\n");
+}
+
+TEST_F(BadInput, ValidatePassedMoreSamplesThanPlanStores) {
+  const Result r = cli({"validate", kPaper, "--set", "servo_period=1e-7"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper + ": servo_period = 1e-07 s over a 3.17127 s path gives 3.17127e+07 " +
+                       "samples per method, more than the 1e+06 TrajLab stores (raise the servo " +
+                       "period, or stream: trajlab-cli plan --stream)\n1 problem found\n");
+  EXPECT_EQ(
+      cli({"plan", kPaper, "--set", "servo_period=1e-7", "--out", (dir_ / "x.csv").string()}).err,
+      r.err.substr(0, r.err.find("\n1 problem")) + "\n");
+}
+
+TEST_F(BadInput, CompareRefusedEverythingWhenTheScenariosOwnMethodCannotRun) {
+  const std::vector<std::string> sets = {"--set", R"(planner.method="block-434")", "--set",
+                                         "knots.segments=2"};
+  std::vector<std::string> compare = {"compare", kPaper, "--json"};
+  compare.insert(compare.end(), sets.begin(), sets.end());
+  const Result r = cli(compare);
+  ASSERT_EQ(r.code, 0) << r.err;
+  int planned = 0;
+  std::vector<std::string> refused;
+  const nlohmann::json comparison = nlohmann::json::parse(r.out);
+  for (const auto& method : comparison["methods"]) {
+    if (method.contains("error"))
+      refused.push_back(method["id"].get<std::string>() + ": " +
+                        method["error"].get<std::string>());
+    else
+      planned += method.contains("duration_s");
+  }
+  EXPECT_EQ(planned, 11);
+  EXPECT_EQ(refused,
+            (std::vector<std::string>{
+                "block-434: method 'block-434' needs at least 3 knot segments, got 2",
+                "block-353: method 'block-353' needs at least 3 knot segments, got 2",
+                "linear+cubic: method 'linear+cubic' needs at least 3 knot segments, got 2",
+                "linear+overlapped: method 'linear+overlapped' needs at least 3 knot "
+                "segments, got 2"}));
+  // validate and plan still refuse the scenario's own method.
+  std::vector<std::string> validate = {"validate", kPaper};
+  validate.insert(validate.end(), sets.begin(), sets.end());
+  EXPECT_EQ(
+      cli(validate).err,
+      kPaper + ": method 'block-434' needs at least 3 knot segments, got 2\n1 problem found\n");
+}
+
+}  // namespace
+}  // namespace trajlab
