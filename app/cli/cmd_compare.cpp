@@ -1,5 +1,6 @@
 // trajlab-cli compare: every method side by side, as the paper's Table 2 (and more).
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -23,8 +24,13 @@ std::vector<Method> methodList(const Args& args) {
   while (true) {
     const size_t comma = list.find(',', start);
     const std::string id = list.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (id.empty()) throw UsageError("--methods '" + list + "': empty method id (ids: --help)");
-    methods.push_back(methodFromId(id));
+    if (id.empty())
+      throw UsageError("--methods '" + printable(list) + "': empty method id (ids: --help)");
+    const Method method = methodFromId(id);
+    if (std::find(methods.begin(), methods.end(), method) != methods.end())
+      throw UsageError("--methods '" + printable(list) + "': " + printable(id) +
+                       " is listed twice");
+    methods.push_back(method);
     if (comma == std::string::npos) return methods;
     start = comma + 1;
   }

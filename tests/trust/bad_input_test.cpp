@@ -299,5 +299,14 @@ TEST_F(BadInput, CompareRefusedEverythingWhenTheScenariosOwnMethodCannotRun) {
       kPaper + ": method 'block-434' needs at least 3 knot segments, got 2\n1 problem found\n");
 }
 
+TEST_F(BadInput, MethodsListRepeatedWithoutBoundPlannedEachRepeat) {
+  std::string list = "linear";
+  for (int i = 0; i < 1000; ++i) list += ",linear";
+  const Result r = cli({"compare", kPaper, "--methods", list});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "trajlab-cli compare: --methods '" + list.substr(0, 60) + "…': linear is listed twice");
+}
+
 }  // namespace
 }  // namespace trajlab
