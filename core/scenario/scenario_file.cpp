@@ -318,7 +318,25 @@ std::vector<std::string> prefixed(const std::string& source, const std::vector<s
 }  // namespace
 
 namespace {
+
 std::vector<std::string> meaningProblems(const Scenario& s, bool pathUsable);
+
+// A file is only written when it reads back: every number finite (JSON has no NaN or infinity;
+// they would be written as null) and every text valid UTF-8. Throws Error naming the key.
+void requireWritable(const Json& value, const std::string& where) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>()))
+    throw Error("cannot save: " + where + " = " + fmt(value.get<double>()) +
+                " is not a finite number");
+  if (value.is_string() && !isValidUtf8(value.get_ref<const std::string&>()))
+    throw Error("cannot save: " + where + " = \"" + printable(value.get<std::string>()) +
+                "\" is not valid UTF-8 text");
+  if (value.is_array())
+    for (size_t i = 0; i < value.size(); ++i)
+      requireWritable(value[i], where + "[" + std::to_string(i) + "]");
+  if (value.is_object())
+    for (const auto& [key, item] : value.items()) requireWritable(item, jsonPath(where, key));
+}
+
 }  // namespace
 
 ScenarioError::ScenarioError(std::vector<std::string> problems)
@@ -446,6 +464,7 @@ std::string scenarioToJson(const Scenario& s) {
   root["planner"] = planner;
   root["servo_period"] = s.servoPeriod;
   if (!s.viewJson.empty()) root["view"] = Json::parse(s.viewJson);
+  requireWritable(root, "");
   return root.dump(2) + "\n";
 }
 

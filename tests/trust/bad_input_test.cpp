@@ -6,12 +6,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/cli.h"
+#include "scenario/scenario_file.h"
 
 namespace trajlab {
 namespace {
@@ -306,6 +308,23 @@ TEST_F(BadInput, MethodsListRepeatedWithoutBoundPlannedEachRepeat) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             "trajlab-cli compare: --methods '" + list.substr(0, 60) + "…': linear is listed twice");
+}
+
+TEST_F(BadInput, SaveWroteNaNAsNullAndTheFileNeverReadBack) {
+  Scenario s = paperExample();
+  s.timing.duration = std::nan("");
+  const std::string file = (dir_ / "nan.json").string();
+  try {
+    saveScenario(file, s);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "cannot save: timing.duration = nan is not a finite number");
+  }
+  EXPECT_FALSE(fs::exists(file));
+  s = paperExample();
+  s.name = "bad \xff name";
+  EXPECT_THROW(saveScenario(file, s), Error);
+  EXPECT_FALSE(fs::exists(file));
 }
 
 }  // namespace
