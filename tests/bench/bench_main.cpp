@@ -245,9 +245,10 @@ void registerAll() {
       ->UseRealTime()
       ->MinTime(2.0)
       ->Unit(benchmark::kMillisecond);
+  // 10³ and 10⁵ knots (limits::kMaxSegments, the most a scenario may have): flat means alike.
   benchmark::RegisterBenchmark("StreamMemory", streamMemory)
-      ->Arg(10000)
-      ->Arg(1000000)
+      ->Arg(1000)
+      ->Arg(100000)
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
 }
