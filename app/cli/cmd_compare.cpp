@@ -1,5 +1,6 @@
 // trajlab-cli compare: every method side by side, as the paper's Table 2 (and more).
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -23,8 +24,13 @@ std::vector<Method> methodList(const Args& args) {
   while (true) {
     const size_t comma = list.find(',', start);
     const std::string id = list.substr(start, comma == std::string::npos ? comma : comma - start);
-    if (id.empty()) throw UsageError("--methods '" + list + "': empty method id (ids: --help)");
-    methods.push_back(methodFromId(id));
+    if (id.empty())
+      throw UsageError("--methods '" + printable(list) + "': empty method id (ids: --help)");
+    const Method method = methodFromId(id);
+    if (std::find(methods.begin(), methods.end(), method) != methods.end())
+      throw UsageError("--methods '" + printable(list) + "': " + printable(id) +
+                       " is listed twice");
+    methods.push_back(method);
     if (comma == std::string::npos) return methods;
     start = comma + 1;
   }
@@ -88,10 +94,10 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     const double ours[] = {radToDeg(jm.pathError.max),  100 * m.cartesianError.max,
                            radToDeg(jm.pathError.mean), 100 * m.cartesianError.mean,
                            radToDeg(jm.maxVel),         radToDeg(jm.meanVel)};
-    const std::string label = methodLabel(o.result->settings) +
-                              (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "");
-    table.add({label, num(ours[0], 3), num(ours[1], 3), num(ours[2], 3),
-               num(ours[3], 3), num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
+    const std::string label =
+        methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "");
+    table.add({label, num(ours[0], 3), num(ours[1], 3), num(ours[2], 3), num(ours[3], 3),
+               num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
                num(radToDeg(jm.meanAccInclImpulses), 2)});
     const std::optional<PaperRow> row = paperTable2(o.method);
     if (!paper || !row || joint != 2) continue;
@@ -137,8 +143,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     }
     if (larger > 0)
       out << "\nNote: θ" << other + 1 << ", not shown, has the larger path error for " << larger
-          << " of " << planned << " methods (up to " << num(radToDeg(worst), 3)
-          << " deg): --joint " << other + 1 << " or --joint worse shows it.\n";
+          << " of " << planned << " methods (up to " << num(radToDeg(worst), 3) << " deg): --joint "
+          << other + 1 << " or --joint worse shows it.\n";
   }
   if (paper && joint == 2 && cells > 0)
     out << "\nAgreement with the paper's Table 2: " << agree5 << " of " << cells
@@ -160,13 +166,11 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     std::string continuity;
     for (Continuity c : m.continuity)
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
-    extra.add({methodLabel(o.result->settings) +
-                   (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
-               num(radToDeg(jm.geometricPathError.max), 3),
-               num(100 * m.geometricCartesianError.max, 3),
-               num(radToDeg(jm.geometricPathError.mean), 3),
-               num(100 * m.geometricCartesianError.mean, 3), num(radToDeg(jm.maxJerk), 0),
-               std::to_string(jm.impulses.size()), continuity});
+    extra.add(
+        {methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
+         num(radToDeg(jm.geometricPathError.max), 3), num(100 * m.geometricCartesianError.max, 3),
+         num(radToDeg(jm.geometricPathError.mean), 3), num(100 * m.geometricCartesianError.mean, 3),
+         num(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulses.size()), continuity});
   }
   extra.print(out);
   return kOk;
