@@ -18,23 +18,27 @@ namespace {
 // --stream: rows written as they are sampled, to FILE.csv (atomically) or to standard output ("-").
 // Everything that can be refused is refused before the first row: the size is bounded (and must
 // fit in the file system), and standard output, which cannot be withdrawn, gets its rows only
-// after the whole stream has been planned and checked once.
-int runStream(const Scenario& scenario, std::optional<Method> method, const std::string& file,
+// after the whole stream has been planned and checked once. What the scenario causes names it.
+int runStream(const Args& args, const Scenario& scenario, std::optional<Method> method,
               std::ostream& out) {
+  const std::string file = args.value("--out");
   if (file == "-") {
-    streamTrajectoryCsv(scenario, method, out, "standard output", StreamOutput::Final);
+    onScenario(args, [&] {
+      return streamTrajectoryCsv(scenario, method, out, "standard output", StreamOutput::Final);
+    });
     out.flush();
     return kOk;
   }
   if (fileExtension(file) != ".csv")
     throw UsageError("--stream writes CSV: --out must be FILE.csv or -, got " + file);
-  const StreamSize size = checkStream(scenario, method, file);
+  const StreamSize size = onScenario(args, [&] { return checkStream(scenario, method, file); });
   AtomicFileWriter writer(file);
   writer.requireSpace(std::strlen(kTrajectoryCsvHeader) + size.samples * kMaxTrajectoryCsvRowBytes,
                       std::to_string(size.samples) + " samples of at most " +
                           fmt(kMaxTrajectoryCsvRowBytes) + " bytes");
-  const StreamSummary summary =
-      streamTrajectoryCsv(scenario, method, writer.stream(), file, StreamOutput::Withdrawable);
+  const StreamSummary summary = onScenario(args, [&] {
+    return streamTrajectoryCsv(scenario, method, writer.stream(), file, StreamOutput::Withdrawable);
+  });
   writer.commit();
   out << file << ": " << summary.samples << " samples, " << summary.pieces << " pieces of "
       << methodInfo(method ? *method : scenario.planner.method).name << " over " << summary.segments
@@ -47,7 +51,7 @@ int runPlan(const Args& args, std::ostream& out, std::ostream&) {
   if (!args.has("--out")) throw UsageError("missing --out FILE (.csv or .json)");
   std::optional<Method> method;
   if (args.has("--method")) method = methodFromId(args.value("--method"));
-  if (args.has("--stream")) return runStream(scenario, method, args.value("--out"), out);
+  if (args.has("--stream")) return runStream(args, scenario, method, out);
   const PreparedScenario prepared = onScenario(args, [&] { return prepare(scenario); });
   const PlanResult result = onScenario(args, [&] { return planMethod(prepared, method); });
   saveTrajectory(args.value("--out"), prepared, result);

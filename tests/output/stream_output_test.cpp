@@ -33,7 +33,7 @@ TEST(StreamOutput, StreamRefusesSpeed1eMinus9BeforeWriting) {
   const std::string file = folder.file("slow.csv");
   const Result r = cli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=1e-9"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, "cannot stream to " + file +
+  EXPECT_EQ(r.err, kPaper + ": cannot stream to " + file +
                        ": servo_period = 0.001 s over a 5.74e+08 s motion gives 574000000002 "
                        "samples, more than the limit of 10000000 samples per stream (raise the "
                        "servo period, or shorten the motion)\n");
@@ -43,7 +43,7 @@ TEST(StreamOutput, StreamRefusesSpeed1eMinus9BeforeWriting) {
   const Result over =
       cli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=0.0000574"});
   EXPECT_EQ(over.code, 1);
-  EXPECT_EQ(over.err, "cannot stream to " + file +
+  EXPECT_EQ(over.err, kPaper + ": cannot stream to " + file +
                           ": servo_period = 0.001 s over a 10000 s motion gives 10000002 "
                           "samples, more than the limit of 10000000 samples per stream (raise "
                           "the servo period, or shorten the motion)\n");
@@ -54,8 +54,9 @@ TEST(StreamOutput, StandardOutputGetsNothingWhenTheStreamIsRefused) {
       cli({"plan", kPaper, "--stream", "--out", "-", "--set", "timing.speed=1e-9"});
   EXPECT_EQ(capped.code, 1);
   EXPECT_EQ(capped.out, "");
-  EXPECT_EQ(capped.err.rfind("cannot stream to standard output: servo_period = 0.001 s over", 0),
-            0u)
+  EXPECT_EQ(
+      capped.err.rfind(kPaper + ": cannot stream to standard output: servo_period = 0.001 s", 0),
+      0u)
       << capped.err;
   // The CSV header used to come out before the refusal.
   const Result planner = cli(
