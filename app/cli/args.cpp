@@ -1,5 +1,9 @@
 #include "cli/args.h"
 
+#include <charconv>
+
+#include "common/message_text.h"
+
 namespace trajlab::cli {
 
 std::string Args::value(const std::string& option, const std::string& fallback) const {
@@ -7,19 +11,21 @@ std::string Args::value(const std::string& option, const std::string& fallback) 
   return it == values.end() ? fallback : it->second;
 }
 
-int Args::intValue(const std::string& option, int fallback) const {
+int Args::intValue(const std::string& option, int fallback, int lo, int hi) const {
   const auto it = values.find(option);
   if (it == values.end()) return fallback;
-  size_t used = 0;
-  int v = 0;
-  try {
-    v = std::stoi(it->second, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != it->second.size())
-    throw UsageError(option + " " + it->second + ": expected an integer");
-  return v;
+  // An optional sign and digits only, then the value however long (as written in messages).
+  const std::string_view text = it->second;
+  const std::string_view digits = text.substr(!text.empty() && text[0] == '+' ? 1 : 0);
+  const size_t first = !digits.empty() && digits[0] == '-' ? 1 : 0;
+  if (digits.size() == first || digits.find_first_not_of("0123456789", first) != digits.npos)
+    throw UsageError(option + " " + printable(text) + ": expected an integer");
+  long long v = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (error == std::errc::result_out_of_range || v < lo || v > hi)
+    throw UsageError(option + " " + printable(text) + " is out of range: " + std::to_string(lo) +
+                     " to " + std::to_string(hi));
+  return static_cast<int>(v);
 }
 
 Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec) {

@@ -29,7 +29,9 @@ struct Args {
 
   bool has(const std::string& option) const { return values.count(option) || flags.count(option); }
   std::string value(const std::string& option, const std::string& fallback = "") const;
-  int intValue(const std::string& option, int fallback) const;  // UsageError if not an integer
+  // The integer value of `option` (`fallback` when it is not given, taken as it is). UsageError
+  // "--h x: expected an integer", "--segments 2000000000 is out of range: 1 to 10000".
+  int intValue(const std::string& option, int fallback, int lo, int hi) const;
 };
 
 // Parses argv[first…]; "--opt=value" and "--opt value" both work. --set and --help are always

@@ -1,6 +1,7 @@
 // trajlab-cli cost: the paper's Table 1 (operation counts) from TrajLab's own code, the MC68000
 // time estimate and a real-time verdict.
 
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
@@ -56,13 +57,12 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
   Scenario scenario = args.positional.empty() ? paperExample() : scenarioArgument(args);
   if (args.positional.empty() && !args.sets.empty())
     scenario = parseScenario(scenarioToJson(scenario), "paper example", args.sets);
-  const int n = args.intValue("--segments", scenario.knots.segments);
-  const int h = args.intValue("--h", 10);
-  if (n < 1 || n > limits::kMaxCostSegments)
-    throw UsageError((args.has("--segments") ? "--segments " : "knots.segments (no --segments) ") +
-                     std::to_string(n) + " is out of range: a cost count takes 1 to " +
-                     std::to_string(limits::kMaxCostSegments) + " segments");
-  if (h < 1) throw UsageError("--h must be at least 1");
+  const int n = args.intValue("--segments", scenario.knots.segments, 1, limits::kMaxCostSegments);
+  if (n > limits::kMaxCostSegments)
+    throw UsageError("the scenario's knots.segments = " + std::to_string(n) +
+                     " is more than a cost count takes (" +
+                     std::to_string(limits::kMaxCostSegments) + "): give --segments");
+  const int h = args.intValue("--h", 10, 1, std::numeric_limits<int>::max());
   if (args.has("--all") && args.has("--method"))
     throw UsageError("--method and --all exclude each other");
   const Scara robot(scenario.robot.params());

@@ -183,18 +183,26 @@ TEST(PaperTable1, TranscribedAsPrinted) {
 }
 
 // --- trajlab-cli cost --json ---
-// cost --segments 2000000000 aborted (bad_alloc): beyond limits::kMaxCostSegments is a usage error.
+// cost --segments 2000000000 aborted (bad_alloc): beyond limits::kMaxCostSegments is a usage error
+// naming the option, the value as written and the range.
 TEST(CostCli, SegmentsBeyondTheLimitAreRefused) {
-  for (const std::string n : {"2000000000", "10001", "0"}) {
+  const auto refusal = [](const std::vector<std::string>& argv) {
     std::ostringstream out, err;
-    EXPECT_EQ(cli::run({"cost", "--segments", n}, out, err), 2);
-    EXPECT_EQ(err.str().rfind("trajlab-cli cost: --segments " + n +
-                                  " is out of range: a cost count takes 1 to 10000 segments\n\n",
-                              0),
-              0u)
-        << err.str();
+    EXPECT_EQ(cli::run(argv, out, err), 2);
     EXPECT_EQ(out.str(), "");
-  }
+    const std::string text = err.str();
+    return text.substr(0, text.find('\n'));
+  };
+  for (const std::string n : {"2000000000", "10001", "0", "-5", "99999999999999999999999"})
+    EXPECT_EQ(refusal({"cost", "--segments", n}),
+              "trajlab-cli cost: --segments " + n + " is out of range: 1 to 10000");
+  EXPECT_EQ(refusal({"cost", "--segments", "12x"}),
+            "trajlab-cli cost: --segments 12x: expected an integer");
+  EXPECT_EQ(refusal({"cost", "--h", "0"}),
+            "trajlab-cli cost: --h 0 is out of range: 1 to 2147483647");
+  EXPECT_EQ(refusal({"cost", "--set", "knots.segments=20000"}),
+            "trajlab-cli cost: the scenario's knots.segments = 20000 is more than a cost count "
+            "takes (10000): give --segments");
   std::ostringstream out, err;
   EXPECT_EQ(cli::run({"cost", "--json", "--segments", "10000", "--method", "linear"}, out, err), 0)
       << err.str();
