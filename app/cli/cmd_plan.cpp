@@ -78,11 +78,13 @@ Command planCommand() {
       "--stream plans and samples on-line without storing the path: the knots are made one by\n"
       "one, the pieces sampled as they come and the CSV rows written at once (to FILE.csv, or\n"
       "to standard output for --out -), so memory stays flat however many knots there are\n"
-      "(e.g. --set knots.segments=1000000). The rows equal those of the CSV written without\n"
-      "--stream; the file is written atomically too. Before its first row, a stream is refused\n"
-      "when it would exceed " +
-          fmt(limits::kMaxStreamedSamples) +
-          " samples or the free space of the file's file system.\n",
+      "(e.g. --set knots.segments=100000). The rows equal those of the CSV written without\n"
+      "--stream; the file is written atomically too. Everything that can be refused is refused\n"
+      "before the first row: more than " +
+          std::to_string(static_cast<long>(limits::kMaxStreamedSamples)) +
+          " samples, more than the free space of the file's\n"
+          "file system (at 225 bytes a row), and for --out - whatever planning finds (the stream\n"
+          "is planned once without writing first).\n",
       {{"--method", "--out"}, {"--stream"}},
       runPlan};
 }
