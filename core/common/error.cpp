@@ -10,6 +10,10 @@ std::string fmt(double value) {
   return buf;
 }
 
+std::string countText(double count) {
+  return count < 1e15 ? std::to_string(static_cast<long long>(count)) : fmt(count);
+}
+
 std::string integerRangeRule(long long lo, long long hi) {
   return "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
 }

@@ -15,6 +15,9 @@ class Error : public std::runtime_error {
 // Formats a double with up to 6 significant digits for messages ("0.5", "1e-07").
 std::string fmt(double value);
 
+// A count exactly ("10000002"), however large ("5.74e+300" beyond 10^15).
+std::string countText(double count);
+
 // The rule of an integer setting: "must be an integer from 1 to 100000".
 std::string integerRangeRule(long long lo, long long hi);
 

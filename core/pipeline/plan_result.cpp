@@ -33,8 +33,8 @@ void checkStoredSamples(double duration, double servoPeriod) {
   const double samples = std::floor(duration / servoPeriod) + 2;
   if (samples > limits::kMaxStoredSamples)
     throw Error("servo_period = " + fmt(servoPeriod) + " s over a " + fmt(duration) +
-                " s path gives " + fmt(samples) + " samples per method, more than the " +
-                fmt(limits::kMaxStoredSamples) +
+                " s path gives " + countText(samples) + " samples per method, more than the " +
+                countText(limits::kMaxStoredSamples) +
                 " TrajLab stores (raise the servo period, or stream: trajlab-cli plan --stream)");
 }
 

@@ -13,11 +13,6 @@ namespace trajlab {
 
 namespace {
 
-// A count exactly ("10000002"), however large ("5.74e+300" beyond 10^15).
-std::string countText(double count) {
-  return count < 1e15 ? std::to_string(static_cast<long long>(count)) : fmt(count);
-}
-
 // What checkStream finds and streamPlan uses.
 struct StreamSetup {
   JointPath jointPath;  // the path with its robot, checked against reach and limits everywhere

@@ -28,8 +28,9 @@ Scenario loadScenario(const std::string& file, const std::vector<std::string>& o
 
 // The file text (2-space indented JSON, doubles in shortest round-trip form).
 std::string scenarioToJson(const Scenario& scenario);
-// Atomic save: writes FILE.tmp-XXXX beside FILE, then renames. Throws Error naming the file and
-// why.
+// Atomic save (AtomicFileWriter: a short temporary beside FILE, renamed over it; the old file's
+// permissions kept). Refuses a non-finite number or invalid UTF-8 text, naming the key. Throws
+// Error naming the file and why.
 void saveScenario(const std::string& file, const Scenario& scenario);
 
 // Checks that go beyond the file's form: the settings are in range, the path can be built and the

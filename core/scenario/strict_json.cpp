@@ -68,10 +68,8 @@ class PathTracker {
     using Event = Json::parse_event_t;
     switch (event) {
       case Event::object_start:
-        frames_.push_back({false});
-        break;
       case Event::array_start:
-        frames_.push_back({true});
+        frames_.emplace_back().isArray = event == Event::array_start;
         break;
       case Event::key: {
         Frame& f = frames_.back();

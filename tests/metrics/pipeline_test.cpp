@@ -63,8 +63,8 @@ TEST(Pipeline, TooManySamplesToStoreAreRefusedBeforeAnyIsMade) {
   } catch (const Error& e) {
     EXPECT_STREQ(
         e.what(),
-        "servo_period = 1e-06 s over a 3.17127 s path gives 3.17127e+06 samples per method, "
-        "more than the 1e+06 TrajLab stores (raise the servo period, or stream: "
+        "servo_period = 1e-06 s over a 3.17127 s path gives 3171272 samples per method, "
+        "more than the 1000000 TrajLab stores (raise the servo period, or stream: "
         "trajlab-cli plan --stream)");
   }
 }

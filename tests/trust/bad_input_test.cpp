@@ -260,8 +260,8 @@ TEST_F(BadInput, ValidatePassedAPathLeavingTheWorkspaceBetweenKnots) {
 TEST_F(BadInput, ValidatePassedMoreSamplesThanPlanStores) {
   const Result r = cli({"validate", kPaper, "--set", "servo_period=1e-7"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, kPaper + ": servo_period = 1e-07 s over a 3.17127 s path gives 3.17127e+07 " +
-                       "samples per method, more than the 1e+06 TrajLab stores (raise the servo " +
+  EXPECT_EQ(r.err, kPaper + ": servo_period = 1e-07 s over a 3.17127 s path gives 31712709 " +
+                       "samples per method, more than the 1000000 TrajLab stores (raise the servo " +
                        "period, or stream: trajlab-cli plan --stream)\n1 problem found\n");
   EXPECT_EQ(
       cli({"plan", kPaper, "--set", "servo_period=1e-7", "--out", (dir_ / "x.csv").string()}).err,
