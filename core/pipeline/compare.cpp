@@ -25,18 +25,21 @@ MethodOutcome outcomeOf(const PreparedScenario& prepared, Method method) {
 }  // namespace
 
 std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
-                                          const std::vector<Method>& methods) {
+                                          const std::vector<Method>& methods,
+                                          const CancelToken* token) {
   // The methods are independent: one worker per core takes the next method not yet taken. Each
   // outcome is computed by the same code as on one thread, so the results do not depend on it.
   std::vector<MethodOutcome> outcomes(methods.size(),
                                       MethodOutcome{Method::Linear, std::nullopt, ""});
-  std::atomic<size_t> next{0};
+  std::atomic<size_t> next{0}, done{0};
   std::vector<std::exception_ptr> failures(
       methods.size());  // anything but an Error, rethrown below
   const auto work = [&] {
     for (size_t i = next++; i < methods.size(); i = next++) {
       try {
+        if (token) token->check();
         outcomes[i] = outcomeOf(prepared, methods[i]);
+        if (token) token->report(static_cast<double>(++done) / methods.size());
       } catch (...) {
         failures[i] = std::current_exception();
       }

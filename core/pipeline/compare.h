@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/cancel_token.h"
 #include "pipeline/plan_result.h"
 
 namespace trajlab {
@@ -16,8 +17,11 @@ struct MethodOutcome {
 };
 
 // Plans, samples and measures each method; a method that cannot run gets its error, not a throw.
+// With a token: it is checked before each method (throws Cancelled once cancelled, after the
+// methods under way have finished) and hears the fraction of methods done after each one.
 std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
-                                          const std::vector<Method>& methods);
+                                          const std::vector<Method>& methods,
+                                          const CancelToken* token = nullptr);
 
 // All methods of allMethods(), in table order.
 std::vector<Method> everyMethod();
