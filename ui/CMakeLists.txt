@@ -8,11 +8,14 @@ add_library(trajlab_ui STATIC
   number_field.cpp
   method_text.cpp
   palette.cpp
+  paper_table.cpp
   parameter_panel.cpp
   planning.cpp
+  playback_keys.cpp
   plot_panel.cpp
   image_export.cpp
   project.cpp
+  quick_start.cpp
   timeline.cpp
   tool_icons.cpp
   view_state.cpp

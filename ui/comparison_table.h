@@ -1,28 +1,42 @@
 #pragma once
 // The paper's Table 2 for the current scenario, live: every method's path errors, velocities,
-// accelerations, impulses and continuity, for a chosen joint and error definition. The first
-// column picks the methods overlaid on the canvas and the plots; double-click makes a row current.
+// accelerations, impulses, continuity and joint limits, for a chosen joint (or the worse of the
+// two) and error definition. Sortable by any column; the best value of each column is
+// highlighted; a method that cannot run says why in its row. The first column picks the methods
+// overlaid on the canvas and the plots; double-click makes a row current. On the paper's example
+// the paper's own Table 2 is shown beside it.
 
 #include <QWidget>
+#include <memory>
 #include <set>
 #include <vector>
 
-#include "pipeline/compare.h"
+#include "planning.h"
 
 class QComboBox;
+class QLabel;
 class QTableWidget;
 
 namespace trajlab {
 
+class PaperTable;
+
 class ComparisonTable : public QWidget {
   Q_OBJECT
  public:
+  enum JointChoice { Joint1, Joint2, WorseJoint };
+
   explicit ComparisonTable(QWidget* parent = nullptr);
 
-  void setOutcomes(const std::vector<MethodOutcome>& outcomes, Method current);
+  // The newest table; `staleReason` non-empty: the newest scenario could not be planned at all,
+  // so these are the last valid scenario's values (shown greyed, with the reason).
+  void setTable(std::shared_ptr<const PlanTable> table, const QString& staleReason = {});
   std::vector<Method> overlay() const;  // in table order
   void setOverlay(const std::vector<Method>& methods);
+  void setJoint(JointChoice joint);
   QTableWidget* table() const { return table_; }
+  PaperTable* paperTable() const { return paper_; }
+  QString note() const;  // the line under the table (stale data, the joint not shown)
 
  signals:
   void overlayChanged();
@@ -31,12 +45,17 @@ class ComparisonTable : public QWidget {
  private:
   void refill();
 
-  std::vector<MethodOutcome> outcomes_;
-  Method current_ = Method::Linear;
+  std::shared_ptr<const PlanTable> data_;
+  QString stale_;
+  Method shownCurrent_ = Method::Linear;  // the current method the view last scrolled to
+  int sortColumn_ = -1;                   // -1: table order
+  Qt::SortOrder sortOrder_ = Qt::AscendingOrder;
   std::set<Method> overlay_;
   QComboBox* joint_;
   QComboBox* definition_;
   QTableWidget* table_;
+  QLabel* note_;
+  PaperTable* paper_;
 };
 
 }  // namespace trajlab

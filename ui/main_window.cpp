@@ -13,6 +13,8 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
@@ -28,8 +30,10 @@
 #include "io/trajectory_file.h"
 #include "parameter_panel.h"
 #include "planning.h"
+#include "playback_keys.h"
 #include "plot_panel.h"
 #include "project.h"
+#include "quick_start.h"
 #include "timeline.h"
 #include "tool_icons.h"
 #include "workspace_canvas.h"
@@ -40,6 +44,20 @@ namespace {
 
 constexpr int kMaxRecentFiles = 8;
 const char* kProjectFilter = "TrajLab scenario (*.json);;All files (*)";
+
+// The platform's keys for a standard action plus `extra`, each once (a key listed twice is an
+// ambiguous shortcut, which Qt then ignores: Ctrl+Shift+Z is the platform's Redo on Linux).
+QList<QKeySequence> keysFor(QKeySequence::StandardKey key, const QString& extra) {
+  QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+  const QKeySequence mine(extra);
+  if (!keys.contains(mine)) keys.prepend(mine);
+  return keys;
+}
+
+// The built-in examples' folder is not where the user keeps files: not remembered, not offered.
+bool isExampleDir(const QString& dir) {
+  return QDir(dir).canonicalPath() == QDir(TRAJLAB_RESOURCE_DIR "/scenarios").canonicalPath();
+}
 
 }  // namespace
 
@@ -55,7 +73,9 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       comparison_(new ComparisonTable),
       timeline_(new Timeline),
       cursorLabel_(new QLabel(this)),
-      planLabel_(new QLabel(this)) {
+      planLabel_(new QLabel(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)) {
   setCentralWidget(canvas_);
   setAcceptDrops(true);
   setDockNestingEnabled(true);
@@ -63,6 +83,25 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   buildActions();
   statusBar()->addPermanentWidget(cursorLabel_);
   statusBar()->addPermanentWidget(planLabel_);
+  // A plan in the background: its progress and Cancel, in the status bar while it runs.
+  progress_->setRange(0, 100);
+  progress_->setMaximumWidth(160);
+  progress_->setFormat(tr("planning %p%"));
+  progress_->hide();
+  cancel_->setToolTip(tr("Stop planning this scenario; the last valid result stays on screen"));
+  cancel_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  connect(cancel_, &QPushButton::clicked, planning_, &Planning::cancel);
+  connect(planning_, &Planning::progress, this,
+          [this](double f) { progress_->setValue(static_cast<int>(f * 100)); });
+  connect(planning_, &Planning::busyChanged, this, [this](bool busy) {
+    progress_->setVisible(busy);
+    cancel_->setVisible(busy);
+    if (busy) planLabel_->setText(tr("planning in the background…"));
+  });
+  // Space, Home, End, PageUp/PageDown drive the timeline whenever no text is being edited.
+  qApp->installEventFilter(new PlaybackKeys(this));
 
   // Data flow: edits → project → re-plan → every view.
   connect(canvas_, &WorkspaceCanvas::edited, project_, &Project::edit);
@@ -95,7 +134,9 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     const QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
+    lastDir_ = settings.value("lastDir", QDir::homePath()).toString();
   }
+  if (lastDir_.isEmpty() || isExampleDir(lastDir_)) lastDir_ = QDir::homePath();
   canvas_->setScenario(project_->scenario());
   parameters_->setScenario(project_->scenario());
   replan();
@@ -165,7 +206,8 @@ void MainWindow::buildActions() {
   }
   action(file, tr("&Save"), QKeySequence::Save, &MainWindow::save)
       ->setIcon(icon(QStyle::SP_DialogSaveButton));
-  action(file, tr("Save &as…"), QKeySequence::SaveAs, &MainWindow::saveAs);
+  action(file, tr("Save &as…"), QKeySequence(), &MainWindow::saveAs)
+      ->setShortcuts(keysFor(QKeySequence::SaveAs, tr("Ctrl+Shift+S")));
   file->addSeparator();
   action(file, tr("Export &trajectory (CSV/JSON)…"), QKeySequence(tr("Ctrl+E")),
          &MainWindow::exportTrajectory);
@@ -182,7 +224,7 @@ void MainWindow::buildActions() {
   undo->setShortcut(QKeySequence::Undo);
   undo->setIcon(icon(QStyle::SP_ArrowBack));
   QAction* redo = project_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+  redo->setShortcuts(keysFor(QKeySequence::Redo, tr("Ctrl+Shift+Z")));
   redo->setIcon(icon(QStyle::SP_ArrowForward));
   edit->addAction(undo);
   edit->addAction(redo);
@@ -292,6 +334,12 @@ void MainWindow::buildActions() {
 
   // Help.
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  action(help, tr("&Quick start"), QKeySequence::HelpContents, [this] {
+    QMessageBox box(QMessageBox::NoIcon, tr("TrajLab quick start"), quickStartHtml(),
+                    QMessageBox::Close, this);
+    box.setTextFormat(Qt::RichText);
+    box.exec();
+  });
   action(help, tr("&About TrajLab"), QKeySequence(), [this] {
     QMessageBox::about(
         this, tr("About TrajLab"),
@@ -318,7 +366,7 @@ QMenu* MainWindow::buildRecentMenu() {
 // --- Planning and views ---
 
 void MainWindow::replan() {
-  planning_->request({project_->scenario(), comparison_->overlay(), true});
+  planning_->request({project_->scenario(), comparison_->overlay()});
 }
 
 void MainWindow::showPlans() {
@@ -331,10 +379,13 @@ void MainWindow::showPlans() {
     parameters_->showProblem(error);
     statusBar()->showMessage(tr("Not planned: %1").arg(error), 8000);
   }
+  // Table 2 always shows the newest scenario's methods, or says its values are stale.
+  comparison_->setTable(planning_->table(), planning_->tableIsStale() ? error : QString());
   if (!plans || plans.get() == shownPlans_) return;
   shownPlans_ = plans.get();
   plots_->setPlans(plans);
-  comparison_->setOutcomes(plans->table, plans->main.settings.method);
+  const auto& joints = plans->main.metrics.joints;
+  parameters_->setSuggestedAlpha(std::max(joints[0].maxAcc, joints[1].maxAcc));
   const KnotSet& knots = plans->prepared.knots;
   timeline_->setKnotTimes(knots.time);
   timeline_->setRange(knots.time.front(), knots.time.back());
@@ -342,8 +393,7 @@ void MainWindow::showPlans() {
   canvas_->setTime(timeline_->time());
   for (QAction* a : methodActions_->actions())
     a->setChecked(a->data().toInt() == static_cast<int>(project_->scenario().planner.method));
-  planLabel_->setText(
-      tr("planned %1 methods in %2 ms").arg(plans->table.size()).arg(plans->elapsedMs, 0, 'f', 1));
+  planLabel_->setText(tr("planned in %1 ms").arg(planning_->lastElapsedMs(), 0, 'f', 1));
 }
 
 void MainWindow::updateTitle() {
@@ -487,7 +537,9 @@ void MainWindow::exportComparison() {
   const auto plans = plansToExport();
   if (!plans) return;
   exportFile(tr("comparison"), "comparison.csv", tr("CSV table (*.csv);;JSON (*.json)"),
-             [&](const QString& file) { saveComparison(file.toStdString(), plans->table); });
+             [this](const QString& file) {
+               saveComparison(file.toStdString(), planning_->table()->outcomes);
+             });
 }
 
 void MainWindow::exportPlots() {
@@ -517,12 +569,14 @@ void MainWindow::addRecentFile(const QString& file) {
 }
 
 QString MainWindow::lastDir() const {
-  return options_.useSettings ? QSettings().value("lastDir", QDir::homePath()).toString()
-                              : QDir::homePath();
+  return lastDir_;
 }
 
 void MainWindow::rememberDir(const QString& file) {
-  if (options_.useSettings) QSettings().setValue("lastDir", QFileInfo(file).absolutePath());
+  const QString dir = QFileInfo(file).absolutePath();
+  if (isExampleDir(dir)) return;
+  lastDir_ = dir;
+  if (options_.useSettings) QSettings().setValue("lastDir", dir);
 }
 
 // --- Window events ---

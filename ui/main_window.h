@@ -13,6 +13,8 @@ class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QProgressBar;
+class QPushButton;
 class QSpinBox;
 
 namespace trajlab {
@@ -53,6 +55,7 @@ class MainWindow : public QMainWindow {
   ComparisonTable* comparison() const { return comparison_; }
   Timeline* timeline() const { return timeline_; }
 
+  QString lastDir() const;  // where the next file dialog opens
   ViewState viewState() const;
   void applyViewState(const ViewState& view);
 
@@ -80,7 +83,6 @@ class MainWindow : public QMainWindow {
                   const std::function<void(const QString&)>& write);
   std::shared_ptr<const PlanSet> plansToExport();
   void addRecentFile(const QString& file);
-  QString lastDir() const;
   void rememberDir(const QString& file);
   void showError(const QString& title, const QString& text);
 
@@ -97,6 +99,9 @@ class MainWindow : public QMainWindow {
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
   QLabel* planLabel_;
+  QProgressBar* progress_;
+  QPushButton* cancel_;
+  QString lastDir_;  // where file dialogs open (never the built-in examples' folder)
   const void* shownPlans_ = nullptr;  // the plan set the views show, to skip redundant redraws
 };
 

@@ -12,6 +12,7 @@
 #include <QStandardItemModel>
 #include <QVBoxLayout>
 
+#include "common/limits.h"
 #include "number_field.h"
 #include "path/path.h"
 
@@ -58,12 +59,12 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent), problem_(mess
       "padding: 4px;");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(6, 6, 6, 6);
-  layout->addWidget(problem_);
   layout->addWidget(buildPlannerGroup());
   layout->addWidget(buildKnotsGroup());
   layout->addWidget(buildTimingGroup());
   layout->addWidget(buildRobotGroup());
   layout->addWidget(buildPathGroup());
+  layout->addWidget(problem_);  // last, so that it pushes no control down when it appears
   layout->addStretch(1);
   setScenario(scenario_);
 }
@@ -92,6 +93,10 @@ QWidget* ParameterPanel::buildPlannerGroup() {
                          Qt::ToolTipRole);
   }
   methodMessage_ = messageLabel(box);
+  // Reserved: two lines, shown or not, so that the controls below do not jump.
+  methodMessage_->setMinimumHeight(2 * methodMessage_->fontMetrics().lineSpacing());
+  methodMessage_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  methodMessage_->show();
   methodSummary_ = new QLabel(box);
   methodSummary_->setWordWrap(true);
   methodSummary_->setStyleSheet("color: palette(mid);");
@@ -101,25 +106,30 @@ QWidget* ParameterPanel::buildPlannerGroup() {
     emit edited(s, tr("Method %1").arg(method_->itemText(index)), {});
   });
 
-  block_ = new NumberField(1, 32, 0, QString(), box);
+  block_ = new NumberField(tr("m"), 1, limits::kMaxSegments, 0, QString(), box);
+  block_->setSliderRange(1, 32);
   block_->setToolTip(
       tr("Block size m of the spline-block method: m = 2 is 3-3…3, m = n the global spline"));
   bind(block_, "block", tr("block size"),
        [](Scenario& s, double v) { s.planner.blockSize = static_cast<int>(v); });
-  blend_ = new NumberField(0.01, 0.5, 3, QString(), box);
+  blend_ = new NumberField(tr("tb/tf"), 0.001, 0.5, 3, QString(), box);  // the core: (0, 0.5]
+  blend_->setSliderRange(0.01, 0.5);
   blend_->setToolTip(tr("Blend ratio r = tb/tf of the LSPB segments (BBPB is r = 0.5)"));
   bind(blend_, "blend", tr("blend ratio"), [](Scenario& s, double v) { s.planner.blendRatio = v; });
 
   useAlpha_ = new QCheckBox(tr("set start/stop α"), box);
   useAlpha_->setToolTip(tr(
       "Mixed LSPB methods: choose the blend time from a start/stop acceleration α instead of r"));
-  alpha_ = new NumberField(10, 20000, 0, tr(" °/s²"), box);
+  alpha_ = new NumberField(tr("α"), 0.1, 1e7, 1, tr(" °/s²"), box);
+  alpha_->setSliderRange(10, 100000, true);
   alpha_->setToolTip(tr("Start/stop acceleration α of the LSPB end segments"));
   bind(alpha_, "alpha", tr("α"), [](Scenario& s, double v) { s.planner.alpha = degToRad(v); });
   connect(useAlpha_, &QCheckBox::toggled, this, [this](bool on) {
     Scenario s = scenario_;
+    // The default: the largest acceleration of the current plan, which its blends reach, so that
+    // the start/stop blends can be planned with it (a smaller α may need blends over tf/2).
     if (on)
-      s.planner.alpha = degToRad(alpha_->value());
+      s.planner.alpha = suggestedAlpha_ > 0 ? suggestedAlpha_ : degToRad(alpha_->value());
     else
       s.planner.alpha.reset();
     emit edited(s, on ? tr("Use start/stop α") : tr("Blend time from r"), {});
@@ -149,12 +159,14 @@ QWidget* ParameterPanel::buildKnotsGroup() {
     s.knots.mode = index == 0 ? KnotSpec::Mode::Segments : KnotSpec::Mode::Vertices;
     emit edited(s, tr("Knots %1").arg(knotMode_->itemText(index)), {});
   });
-  segments_ = new NumberField(1, 64, 0, QString(), box);
+  segments_ = new NumberField(tr("n"), 1, limits::kMaxSegments, 0, QString(), box);
+  segments_->setSliderRange(1, limits::kMaxSegments, true);
   segments_->setToolTip(
       tr("Number of knot segments n (n + 1 knots P0 … Pn; the paper's example has 8)"));
   bind(segments_, "segments", tr("n"),
        [](Scenario& s, double v) { s.knots.segments = static_cast<int>(v); });
-  s_ = new NumberField(1, 10, 2, QString(), box);
+  s_ = new NumberField(tr("s"), 1, 1e6, 2, QString(), box);
+  s_->setSliderRange(1, 10);
   s_->setToolTip(
       tr("End-segment factor s ≥ 1: the first and last segments are s times shorter "
          "than the interior ones (the paper's example: 2.97)"));
@@ -176,17 +188,21 @@ QWidget* ParameterPanel::buildTimingGroup() {
     s.timing.mode = static_cast<TimingSpec::Mode>(index);
     emit edited(s, tr("Timing: %1").arg(timingMode_->itemText(index)), {});
   });
-  speed_ = new NumberField(0.5, 100, 1, tr(" cm/s"), box);
+  speed_ = new NumberField(tr("speed"), 0.01, 1e6, 2, tr(" cm/s"), box);
+  speed_->setSliderRange(0.5, 100);
   speed_->setToolTip(tr("Constant Cartesian tool speed along the path"));
   bind(speed_, "speed", tr("speed"), [](Scenario& s, double v) { s.timing.speed = v / kCm; });
-  duration_ = new NumberField(0.05, 60, 2, tr(" s"), box);
+  duration_ = new NumberField(tr("duration"), 0.01, 1e5, 2, tr(" s"), box);
+  duration_->setSliderRange(0.05, 60);
   duration_->setToolTip(tr("Time for the whole path at constant speed"));
   bind(duration_, "duration", tr("duration"), [](Scenario& s, double v) { s.timing.duration = v; });
-  segmentTime_ = new NumberField(0.005, 5, 3, tr(" s"), box);
+  segmentTime_ = new NumberField(tr("segment time"), 0.001, 1e4, 3, tr(" s"), box);
+  segmentTime_->setSliderRange(0.005, 5);
   segmentTime_->setToolTip(tr("Every knot segment takes this long"));
   bind(segmentTime_, "segment_time", tr("segment time"),
        [](Scenario& s, double v) { s.timing.segmentTime = v; });
-  servo_ = new NumberField(0.1, 50, 2, tr(" ms"), box);
+  servo_ = new NumberField(tr("servo period"), 0.01, 1e5, 2, tr(" ms"), box);
+  servo_->setSliderRange(0.1, 50);
   servo_->setToolTip(tr("Servo period: the sampling interval of the trajectory (the paper: 1 ms)"));
   bind(servo_, "servo", tr("servo period"), [](Scenario& s, double v) { s.servoPeriod = v / kMs; });
   form->addRow(tr("Mode"), timingMode_);
@@ -200,10 +216,12 @@ QWidget* ParameterPanel::buildTimingGroup() {
 QWidget* ParameterPanel::buildRobotGroup() {
   auto* box = new QGroupBox(tr("Robot"), this);
   auto* form = new QFormLayout(box);
-  l1_ = new NumberField(1, 100, 1, tr(" cm"), box);
+  l1_ = new NumberField(tr("l1"), 0.1, limits::kMaxLinkLength * kCm, 1, tr(" cm"), box);
+  l1_->setSliderRange(1, 100);
   l1_->setToolTip(tr("Upper arm length l1, base to elbow"));
   bind(l1_, "l1", tr("l1"), [](Scenario& s, double v) { s.robot.l1 = v / kCm; });
-  l2_ = new NumberField(1, 100, 1, tr(" cm"), box);
+  l2_ = new NumberField(tr("l2"), 0.1, limits::kMaxLinkLength * kCm, 1, tr(" cm"), box);
+  l2_->setSliderRange(1, 100);
   l2_->setToolTip(tr("Forearm length l2, elbow to tool"));
   bind(l2_, "l2", tr("l2"), [](Scenario& s, double v) { s.robot.l2 = v / kCm; });
   elbow_ = new QComboBox(box);
@@ -251,7 +269,8 @@ QWidget* ParameterPanel::buildPathGroup() {
   auto* form = new QFormLayout(box);
   pathInfo_ = new QLabel(box);
   pathInfo_->setWordWrap(true);
-  smoothing_ = new NumberField(0, 5, 2, tr(" cm"), box);
+  smoothing_ = new NumberField(tr("smoothing"), 0, limits::kMaxSmoothing * kCm, 2, tr(" cm"), box);
+  smoothing_->setSliderRange(0, 5);
   smoothing_->setToolTip(tr("Freehand strokes: standard deviation of the Gaussian smoothing"));
   bind(smoothing_, "smoothing", tr("smoothing"),
        [](Scenario& s, double v) { s.path.smoothing = v / kCm; });
@@ -285,10 +304,21 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
     const QSignalBlocker block(useAlpha_);
     useAlpha_->setChecked(p.alpha.has_value());
   }
-  if (p.alpha) alpha_->setValue(radToDeg(*p.alpha));
+  if (p.alpha)
+    alpha_->setValue(radToDeg(*p.alpha));
+  else if (suggestedAlpha_ > 0)
+    alpha_->setValue(radToDeg(suggestedAlpha_));
   {
     const QSignalBlocker block(knotMode_);
     knotMode_->setCurrentIndex(scenario.knots.mode == KnotSpec::Mode::Segments ? 0 : 1);
+  }
+  // Knots at the vertices apply to polylines only (arcs have none; a freehand stroke's are its
+  // resampling).
+  if (auto* model = qobject_cast<QStandardItemModel*>(knotMode_->model())) {
+    QStandardItem* vertices = model->item(1);
+    const bool polyline = scenario.path.type == PathSpec::Type::Polyline;
+    vertices->setEnabled(polyline || scenario.knots.mode == KnotSpec::Mode::Vertices);
+    vertices->setToolTip(polyline ? QString() : tr("Only a polyline has vertices to put knots at"));
   }
   segments_->setValue(scenario.knots.segments);
   s_->setValue(scenario.knots.s);
@@ -346,6 +376,11 @@ void ParameterPanel::updateEnabled() {
 
 // --- Problems: routed by what the core's message names ---
 
+void ParameterPanel::setSuggestedAlpha(double alpha) {
+  suggestedAlpha_ = alpha;
+  if (!scenario_.planner.alpha && alpha > 0) alpha_->setValue(radToDeg(alpha));
+}
+
 void ParameterPanel::showProblem(const QString& message) {
   clearProblems();
   if (message.startsWith("planner.blend_ratio"))
@@ -356,7 +391,6 @@ void ParameterPanel::showProblem(const QString& message) {
     alpha_->setMessage(message);
   else if (message.contains("needs at least")) {
     methodMessage_->setText(message);
-    methodMessage_->show();
     segments_->setMessage(tr("too few for this method"));
   } else {
     problem_->setText(tr("Not planned — showing the last valid result:\n%1").arg(message));
@@ -367,7 +401,7 @@ void ParameterPanel::showProblem(const QString& message) {
 void ParameterPanel::clearProblems() {
   problem_->hide();
   problem_->clear();
-  methodMessage_->hide();
+  methodMessage_->clear();
   for (NumberField* f : {block_, blend_, alpha_, segments_}) f->setMessage({});
 }
 

@@ -25,6 +25,9 @@ class ParameterPanel : public QWidget {
   // Shows why the scenario cannot be planned, beside the control concerned (or on top).
   void showProblem(const QString& message);
   void clearProblems();
+  // The default start/stop α offered when "set start/stop α" is ticked [rad/s²]: the current
+  // plan's largest joint acceleration (≤ 0: none planned).
+  void setSuggestedAlpha(double alpha);
 
   // The controls, for tests and for the main window's shortcuts.
   QComboBox* methodBox() const { return method_; }
@@ -32,6 +35,9 @@ class ParameterPanel : public QWidget {
   NumberField* sField() const { return s_; }
   NumberField* blendField() const { return blend_; }
   NumberField* blockField() const { return block_; }
+  NumberField* alphaField() const { return alpha_; }
+  QCheckBox* alphaBox() const { return useAlpha_; }
+  QComboBox* knotModeBox() const { return knotMode_; }
 
  signals:
   void edited(const trajlab::Scenario& scenario, const QString& text, const QString& mergeKey);
@@ -48,6 +54,7 @@ class ParameterPanel : public QWidget {
   void updateEnabled();
 
   Scenario scenario_;
+  double suggestedAlpha_ = 0;
   QLabel* problem_;
   QComboBox* method_;
   QLabel* methodMessage_;

@@ -3,91 +3,179 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <algorithm>
+#include <cmath>
 
 #include "common/error.h"
+#include "path/path.h"
 
 namespace trajlab {
 
-std::shared_ptr<const PlanSet> computePlanSet(const PlanRequest& request) {
-  QElapsedTimer clock;
-  clock.start();
-  auto set = std::make_shared<PlanSet>(prepare(request.scenario));
-  const Method own = request.scenario.planner.method;
-  std::vector<Method> others;
-  for (Method m : request.overlay)
-    if (m != own) others.push_back(m);
+namespace {
 
-  if (request.table) {
-    set->table = compareMethods(set->prepared, everyMethod());
-    for (const MethodOutcome& outcome : set->table) {
-      if (outcome.method == own) {
-        if (!outcome.result) throw Error(outcome.error);
-        set->main = *outcome.result;
-      } else if (std::find(others.begin(), others.end(), outcome.method) != others.end()) {
-        set->overlays.push_back(outcome);
-      }
-    }
-  } else {
-    set->main = planMethod(set->prepared);
-    set->overlays = compareMethods(set->prepared, others);
-  }
-  set->elapsedMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
-  return set;
+// Before the first plan: a conservative wall time per unit of plannedWork() [ms] (the paper example
+// measures about 1e-4 on this project's machine).
+constexpr double kInitialMsPerWork = 1e-3;
+// Background threads: the newest request never waits behind a cancelled one still finishing.
+constexpr int kWorkerThreads = 4;
+
+// The paper's Table 2 applies when everything but the planner is the Fig. 6 example's.
+bool isPaperExample(const Scenario& scenario) {
+  const Scenario paper = paperExample();
+  Scenario same = scenario;
+  same.name = paper.name;
+  same.planner = paper.planner;
+  same.viewJson = paper.viewJson;
+  return same == paper;
 }
 
-Planning::Planning(QObject* parent) : QObject(parent) {
-  pool_.setMaxThreadCount(1);
+}  // namespace
+
+double plannedWork(const Scenario& scenario) {
+  try {
+    const Path path = scenario.path.build();
+    const double knots = scenario.knots.mode == KnotSpec::Mode::Vertices
+                             ? static_cast<double>(path.vertices().size())
+                             : static_cast<double>(scenario.knots.segments) + 1;
+    double duration = 0;
+    switch (scenario.timing.mode) {
+      case TimingSpec::Mode::Speed:
+        duration = path.length() / scenario.timing.speed;
+        break;
+      case TimingSpec::Mode::Duration:
+        duration = scenario.timing.duration;
+        break;
+      case TimingSpec::Mode::Equal:
+        duration = (knots - 1) * scenario.timing.segmentTime;
+        break;
+    }
+    const double work = duration / scenario.servoPeriod + knots;
+    return std::isfinite(work) && work > 0 ? work : 0;
+  } catch (const std::exception&) {
+    return 0;  // a bad path: prepare() refuses it at once
+  }
+}
+
+PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token) {
+  QElapsedTimer clock;
+  clock.start();
+  PlanAttempt attempt;
+  auto set = std::make_shared<PlanSet>(prepare(request.scenario));
+  if (token) token->check();
+  auto table = std::make_shared<PlanTable>();
+  table->own = request.scenario.planner.method;
+  table->limitsDeg = request.scenario.robot.jointLimitsDeg;
+  table->paperExample = isPaperExample(request.scenario);
+  table->outcomes = compareMethods(set->prepared, everyMethod(), token);
+  for (const MethodOutcome& outcome : table->outcomes) {
+    if (outcome.method == table->own) {
+      if (outcome.result)
+        set->main = *outcome.result;
+      else
+        attempt.error = QString::fromStdString(outcome.error);
+    } else if (std::find(request.overlay.begin(), request.overlay.end(), outcome.method) !=
+               request.overlay.end()) {
+      set->overlays.push_back(outcome);
+    }
+  }
+  if (attempt.error.isEmpty()) attempt.plans = std::move(set);
+  attempt.table = std::move(table);
+  attempt.elapsedMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+  return attempt;
+}
+
+Planning::Planning(QObject* parent) : QObject(parent), msPerWork_(kInitialMsPerWork) {
+  pool_.setMaxThreadCount(kWorkerThreads);
 }
 
 Planning::~Planning() {
   generation_ += 1;  // whatever still runs is stale
+  if (running_) running_->cancel();
   pool_.waitForDone();
 }
 
+void Planning::cancel() {
+  if (!running_) return;
+  running_->cancel();
+  running_.reset();
+  generation_ += 1;  // its result, if it still comes, is dropped
+  error_ = tr("planning cancelled — showing the last valid result");
+  setBusy(false);
+  emit updated();
+}
+
 void Planning::request(const PlanRequest& request) {
+  if (running_) running_->cancel();  // overtaken
+  running_.reset();
   const unsigned generation = ++generation_;
-  // Fast enough: plan right here, the views update in the same event.
-  if (lastElapsedMs_ < kSyncBudgetMs && pending_ == 0) {
+  const double work = plannedWork(request.scenario);
+  // Predicted fast enough: plan right here, the views update in the same event.
+  if (work * msPerWork_ < kSyncBudgetMs) {
+    setBusy(false);
+    PlanAttempt attempt;
     try {
-      deliver(computePlanSet(request), {});
+      attempt = computePlanSet(request);
     } catch (const std::exception& e) {
-      deliver(nullptr, QString::fromStdString(e.what()));
+      attempt.error = QString::fromStdString(e.what());
     }
+    if (attempt.table) msPerWork_ = attempt.elapsedMs / std::max(1.0, work);
+    deliver(attempt);
     return;
   }
-  // Slow: on the worker; a request overtaken by a newer one is skipped before it starts.
+  // Slow: in the background, with progress and a token that a newer request or Cancel trips.
+  auto token = std::make_shared<CancelToken>([this, generation](double fraction) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, fraction] {
+          if (generation == generation_) emit progress(fraction);
+        },
+        Qt::QueuedConnection);
+  });
+  running_ = token;
   ++pending_;
-  pool_.start([this, request, generation] {
-    std::shared_ptr<const PlanSet> set;
-    QString error;
-    if (generation == generation_) {
-      try {
-        set = computePlanSet(request);
-      } catch (const std::exception& e) {
-        error = QString::fromStdString(e.what());
-      }
+  setBusy(true);
+  emit progress(0);
+  pool_.start([this, request, generation, token, work] {
+    PlanAttempt attempt;
+    bool cancelled = false;
+    try {
+      token->check();
+      attempt = computePlanSet(request, token.get());
+    } catch (const Cancelled&) {
+      cancelled = true;
+    } catch (const std::exception& e) {
+      attempt.error = QString::fromStdString(e.what());
     }
     // Back in the GUI thread (the destructor waits for the pool, so `this` is alive here; an
     // event still queued when it is destroyed is dropped with it).
     QMetaObject::invokeMethod(
         this,
-        [this, generation, set, error] {
+        [this, generation, attempt, cancelled, work] {
           --pending_;
-          if (generation == generation_) deliver(set, error);
+          if (cancelled || generation != generation_) return;
+          running_.reset();
+          if (attempt.table) msPerWork_ = attempt.elapsedMs / std::max(1.0, work);
+          setBusy(false);
+          deliver(attempt);
         },
         Qt::QueuedConnection);
   });
 }
 
-void Planning::deliver(std::shared_ptr<const PlanSet> set, const QString& error) {
-  if (set) {
-    current_ = std::move(set);
-    lastElapsedMs_ = current_->elapsedMs;
-    error_.clear();
-  } else {
-    error_ = error;
+void Planning::deliver(const PlanAttempt& attempt) {
+  if (attempt.plans) {
+    current_ = attempt.plans;
+    lastElapsedMs_ = attempt.elapsedMs;
   }
+  if (attempt.table) table_ = attempt.table;
+  tableStale_ = !attempt.table;
+  error_ = attempt.error;
   emit updated();
+}
+
+void Planning::setBusy(bool busy) {
+  if (busy == busy_) return;
+  busy_ = busy;
+  emit busyChanged(busy);
 }
 
 void Planning::waitForIdle() {

@@ -1,11 +1,14 @@
 #pragma once
-// Re-planning on every change: scenario → prepare → the scenario's method, the overlay methods and
-// (when asked) every method for the comparison table. A request that failed keeps the last valid
-// result on screen and reports why. Runs in the GUI thread while a plan takes less than a frame,
-// else on a worker thread, where only the newest request is carried out.
+// Re-planning on every change: scenario → prepare → every method that can run (Table 2), the
+// scenario's own method and the overlay methods among them. A request whose own method cannot run
+// keeps the last valid plans on screen and reports why, while Table 2 shows what every other
+// method gives on the new scenario. Small plans run in the GUI thread; a plan predicted to take
+// longer than a frame runs in the background, reports its progress and can be cancelled. A newer
+// request cancels the one under way.
 
 #include <QObject>
 #include <QThreadPool>
+#include <array>
 #include <atomic>
 #include <memory>
 #include <vector>
@@ -14,20 +17,35 @@
 
 namespace trajlab {
 
-// One consistent set of results, shared read-only by every view.
+// One consistent set of results of the scenario's own method, shared read-only by every view.
 struct PlanSet {
   explicit PlanSet(PreparedScenario p) : prepared(std::move(p)) {}
   PreparedScenario prepared;
   PlanResult main;                      // the scenario's own method
   std::vector<MethodOutcome> overlays;  // the other methods picked for the overlay
-  std::vector<MethodOutcome> table;     // every method (empty unless the table was asked for)
-  double elapsedMs = 0;                 // wall time of this plan
+};
+
+// Table 2 of one scenario: every method, planned or with the reason it cannot run.
+struct PlanTable {
+  std::vector<MethodOutcome> outcomes;
+  Method own = Method::Linear;                       // the scenario's own method
+  std::array<std::array<double, 2>, 2> limitsDeg{};  // the robot's [[lo, hi] θ1, θ2] [deg]
+  bool paperExample =
+      false;  // the scenario is the paper's Fig. 6 example (robot, path, knots, timing)
 };
 
 struct PlanRequest {
   Scenario scenario;
   std::vector<Method> overlay;  // methods to show besides the scenario's own
-  bool table = false;           // also plan every method for the comparison table
+};
+
+// What one request gave. `table` is null when the scenario itself is bad (prepare failed); `plans`
+// is null when the scenario's own method cannot run, and `error` says why.
+struct PlanAttempt {
+  std::shared_ptr<const PlanSet> plans;
+  std::shared_ptr<const PlanTable> table;
+  QString error;
+  double elapsedMs = 0;  // wall time
 };
 
 class Planning : public QObject {
@@ -37,30 +55,50 @@ class Planning : public QObject {
   ~Planning() override;
 
   void request(const PlanRequest& request);
-  // The last valid result (null before the first success).
+  // Stops the background plan under way (the last valid result stays; error() says so).
+  void cancel();
+  // The last valid plans (null before the first success).
   std::shared_ptr<const PlanSet> current() const { return current_; }
+  // Table 2 of the newest scenario that could be prepared; stale when the newest could not be.
+  std::shared_ptr<const PlanTable> table() const { return table_; }
+  bool tableIsStale() const { return tableStale_; }
   // Why the newest request failed, or "" when it succeeded.
   const QString& error() const { return error_; }
-  // Blocks until the worker is idle and its result delivered (tests, screenshots).
+  bool busy() const { return busy_; }  // a background plan for the newest request is under way
+  double lastElapsedMs() const { return lastElapsedMs_; }
+  // Blocks until every worker is idle and the newest result delivered (tests, screenshots).
   void waitForIdle();
 
-  static constexpr double kSyncBudgetMs = 12;  // plans faster than this run in the GUI thread
+  static constexpr double kSyncBudgetMs = 12;  // plans predicted faster than this run right here
 
  signals:
-  void updated();  // new result, or the newest request failed
+  void updated();                  // new result, or the newest request failed
+  void progress(double fraction);  // of the background plan under way, in [0, 1]
+  void busyChanged(bool busy);
 
  private:
-  void deliver(std::shared_ptr<const PlanSet> set, const QString& error);
+  void deliver(const PlanAttempt& attempt);
+  void setBusy(bool busy);
 
   std::shared_ptr<const PlanSet> current_;
+  std::shared_ptr<const PlanTable> table_;
+  bool tableStale_ = false;
   QString error_;
   double lastElapsedMs_ = 0;
+  double msPerWork_;  // learned from the last plan: wall time per unit of plannedWork()
   std::atomic<unsigned> generation_{0};
+  std::shared_ptr<CancelToken> running_;  // the newest background request's token
+  bool busy_ = false;
   int pending_ = 0;
   QThreadPool pool_;
 };
 
-// The pure computation behind a request; throws Error when the scenario's method cannot be planned.
-std::shared_ptr<const PlanSet> computePlanSet(const PlanRequest& request);
+// The pure computation behind a request. Throws Error when the scenario cannot be prepared and
+// Cancelled when `token` is cancelled; a method that cannot run is an outcome, not a throw.
+PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token = nullptr);
+
+// A cheap estimate of the work a request asks for (servo samples plus knots over every method),
+// from which the planner predicts whether it fits in the GUI thread.
+double plannedWork(const Scenario& scenario);
 
 }  // namespace trajlab

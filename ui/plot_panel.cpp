@@ -17,6 +17,11 @@ namespace {
 
 constexpr double kCm = 100.0;
 const char* kMarksLayer = "marks";  // knot lines and block shading, under the curves
+// Marks drawn at most, whatever the knot count (a file may have 100 000 knots).
+constexpr int kMaxKnotLines = 200;
+constexpr int kMaxBands = 100;
+constexpr int kMaxImpulseLabels = 8;
+constexpr double kLegendColumnPx = 190;  // width of one legend column
 
 QString jointName(int joint) {
   return joint == PlotPanel::kCartesian ? QObject::tr("Cartesian")
@@ -169,6 +174,9 @@ void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
   legend_->clearItems();
   graphs_.clear();
   for (QCPItemLine*& c : cursor_) c = nullptr;
+  limitLines_.clear();
+  impulseLabels_.clear();
+  impulseArrows_ = 0;
   if (!plans_) return plot_->replot();
 
   const bool overlay = std::any_of(plans_->overlays.begin(), plans_->overlays.end(),
@@ -245,20 +253,23 @@ void PlotPanel::addMarks(const PlanSet& plans) {
     it->second.first = std::min(it->second.first, piece.t0);
     it->second.second = std::max(it->second.second, piece.t0 + piece.duration);
   }
-  for (const auto& [block, span] : blocks)
-    if (block % 2 == 1)
-      for (QCPAxisRect* rect : rows_)
-        band(plot_, rect, span.first, span.second, QColor(0, 0, 0, 14));
+  if (blocks.size() <= 2 * kMaxBands)
+    for (const auto& [block, span] : blocks)
+      if (block % 2 == 1)
+        for (QCPAxisRect* rect : rows_)
+          band(plot_, rect, span.first, span.second, QColor(0, 0, 0, 14));
 
   const auto& knotTimes = plans.prepared.knots.time;
   const int n = static_cast<int>(knotTimes.size()) - 1;
+  const int lineEvery = std::max(1, (n + kMaxKnotLines - 1) / kMaxKnotLines);
   const int labelEvery = std::max(1, (n + 24) / 25);
   QFont small = font();
   small.setPointSizeF(small.pointSizeF() * 0.8);
   for (int k = 0; k <= n; ++k) {
-    for (QCPAxisRect* rect : rows_)
-      verticalLine(plot_, rect, knotTimes[k], QPen(QColor(120, 120, 130), 0, Qt::DotLine),
-                   kMarksLayer);
+    if (k % lineEvery == 0 || k == n)
+      for (QCPAxisRect* rect : rows_)
+        verticalLine(plot_, rect, knotTimes[k], QPen(QColor(120, 120, 130), 0, Qt::DotLine),
+                     kMarksLayer);
     if (k % labelEvery != 0) continue;
     auto* label = new QCPItemText(plot_);
     label->position->setAxisRect(rows_[Position]);
@@ -275,44 +286,130 @@ void PlotPanel::addMarks(const PlanSet& plans) {
     label->setLayer(kMarksLayer);
   }
 
-  // Impulses of the current method: arrows scaled so that the largest reaches ~90 % of the
-  // finite acceleration's extent (or a fixed height when the finite part is zero, as for Linear).
+  addLimits(plans, small);
+  addImpulses(plans, small);
+}
+
+// The joint limits in the position row: a dashed line per limit, and the limits in words (the
+// lines are off screen when the motion stays far from them).
+void PlotPanel::addLimits(const PlanSet& plans, const QFont& small) {
+  QCPAxisRect* pos = rows_[Position];
+  limitLines_.clear();
+  const auto& limits = plans.prepared.scenario.robot.jointLimitsDeg;
+  for (int j = 0; j < 2; ++j) {
+    for (double deg : limits[j]) {
+      auto* line = new QCPItemStraightLine(plot_);
+      line->point1->setAxes(pos->axis(QCPAxis::atBottom), pos->axis(QCPAxis::atLeft));
+      line->point2->setAxes(pos->axis(QCPAxis::atBottom), pos->axis(QCPAxis::atLeft));
+      line->point1->setCoords(0, deg);
+      line->point2->setCoords(1, deg);
+      line->setClipAxisRect(pos);
+      line->setPen(QPen(jointColor(j), 1.2, Qt::DashDotLine));
+      line->setLayer(kMarksLayer);
+      limitLines_.push_back({j, deg});
+    }
+  }
+  auto* text = new QCPItemText(plot_);
+  text->position->setAxisRect(pos);
+  text->position->setType(QCPItemPosition::ptAxisRectRatio);
+  text->position->setCoords(1, 0);
+  text->setPositionAlignment(Qt::AlignTop | Qt::AlignRight);
+  text->setPadding(QMargins(4, 2, 4, 2));
+  text->setText(tr("limits θ1 [%1°, %2°] · θ2 [%3°, %4°] (dash-dot)")
+                    .arg(limits[0][0])
+                    .arg(limits[0][1])
+                    .arg(limits[1][0])
+                    .arg(limits[1][1]));
+  text->setFont(small);
+  text->setColor(QColor(90, 90, 100));
+  text->setClipToAxisRect(false);
+  text->setLayer(kMarksLayer);
+}
+
+// Velocity jumps as arrows in the acceleration row, for the current method and the overlaid ones
+// (one scale for all: the largest reaches ~90 % of the finite acceleration's extent, or a fixed
+// height when the finite part is zero, as for Linear). The current method's largest jumps are
+// labelled, as many as fit without overlapping each other or the axes.
+void PlotPanel::addImpulses(const PlanSet& plans, const QFont& small) {
+  std::vector<const PlanResult*> shown{&plans.main};
+  for (const MethodOutcome& o : plans.overlays)
+    if (o.result) shown.push_back(&*o.result);
+  const bool overlay = shown.size() > 1;
   double maxAcc = 0, maxJump = 0;
-  for (const Sample& s : main.samples)
-    maxAcc = std::max({maxAcc, std::abs(s.ddq[0]), std::abs(s.ddq[1])});
-  for (const auto& jm : main.metrics.joints)
-    for (const Impulse& imp : jm.impulses) maxJump = std::max(maxJump, std::abs(imp.dv));
+  for (const PlanResult* r : shown) {
+    for (const Sample& s : r->samples)
+      maxAcc = std::max({maxAcc, std::abs(s.ddq[0]), std::abs(s.ddq[1])});
+    for (const auto& jm : r->metrics.joints)
+      for (const Impulse& imp : jm.impulses) maxJump = std::max(maxJump, std::abs(imp.dv));
+  }
   impulseExtent_ = 0;
+  impulseArrows_ = 0;
+  impulseLabels_.clear();
   if (maxJump <= 0) return;
   const double height = maxAcc > 1e-9 ? 0.9 * radToDeg(maxAcc) : 100.0;
   const double perJump = height / radToDeg(maxJump);
   QCPAxisRect* acc = rows_[Acceleration];
-  for (int j = 0; j < 2; ++j) {
-    for (const Impulse& imp : main.metrics.joints[j].impulses) {
-      const double tip = radToDeg(imp.dv) * perJump;
-      auto* arrow = new QCPItemLine(plot_);
-      arrow->setClipAxisRect(acc);
-      for (QCPItemPosition* end : {arrow->start, arrow->end}) {
-        end->setAxisRect(acc);
-        end->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
+  for (const PlanResult* r : shown) {
+    const bool main = r == &plans.main;
+    for (int j = 0; j < 2; ++j) {
+      for (const Impulse& imp : r->metrics.joints[j].impulses) {
+        const double tip = radToDeg(imp.dv) * perJump;
+        auto* arrow = new QCPItemLine(plot_);
+        arrow->setClipAxisRect(acc);
+        for (QCPItemPosition* end : {arrow->start, arrow->end}) {
+          end->setAxisRect(acc);
+          end->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
+        }
+        arrow->start->setCoords(imp.t, 0);
+        arrow->end->setCoords(imp.t, tip);
+        arrow->setHead(QCPLineEnding(QCPLineEnding::esSpikeArrow, main ? 7 : 5, main ? 9 : 7));
+        QPen pen(overlay ? methodColor(r->settings.method) : jointColor(j), main ? 1.6 : 1.1);
+        if (overlay && j == 1) pen.setStyle(Qt::DashLine);
+        arrow->setPen(pen);
+        ++impulseArrows_;
+        impulseExtent_ = std::max(impulseExtent_, std::abs(tip));
       }
-      arrow->start->setCoords(imp.t, 0);
-      arrow->end->setCoords(imp.t, tip);
-      arrow->setHead(QCPLineEnding(QCPLineEnding::esSpikeArrow, 7, 9));
-      arrow->setPen(QPen(jointColor(j), 1.6));
-      auto* text = new QCPItemText(plot_);
-      text->setClipAxisRect(acc);
-      text->position->setAxisRect(acc);
-      text->position->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
-      text->position->setCoords(imp.t, tip);
-      const bool late = imp.t > 0.5 * (main.samples.front().t + main.samples.back().t);
-      text->setPositionAlignment((tip >= 0 ? Qt::AlignBottom : Qt::AlignTop) |
-                                 (late ? Qt::AlignRight : Qt::AlignLeft));
-      text->setText(QString("δ %1°/s").arg(radToDeg(imp.dv), 0, 'f', 1));
-      text->setFont(small);
-      text->setColor(jointColor(j));
-      impulseExtent_ = std::max(impulseExtent_, std::abs(tip));
     }
+  }
+  // Labels: the current method's largest jumps first; one is dropped when it comes closer than a
+  // label's width to one already placed on the same side of zero. Inside the plot, clear of the
+  // axes: left of the arrow in the later half, right of it in the earlier half.
+  struct Jump {
+    int joint;
+    Impulse impulse;
+  };
+  std::vector<Jump> jumps;
+  for (int j = 0; j < 2; ++j)
+    for (const Impulse& imp : plans.main.metrics.joints[j].impulses) jumps.push_back({j, imp});
+  std::sort(jumps.begin(), jumps.end(), [](const Jump& a, const Jump& b) {
+    return std::abs(a.impulse.dv) > std::abs(b.impulse.dv);
+  });
+  const double t0 = plans.main.samples.front().t, t1 = plans.main.samples.back().t;
+  const double minGap = (t1 - t0) / kMaxImpulseLabels;
+  std::vector<Jump> placed;
+  for (const Jump& jump : jumps) {
+    if (static_cast<int>(placed.size()) == kMaxImpulseLabels) break;
+    const bool up = jump.impulse.dv >= 0;
+    const bool clash = std::any_of(placed.begin(), placed.end(), [&](const Jump& other) {
+      return (other.impulse.dv >= 0) == up && std::abs(other.impulse.t - jump.impulse.t) < minGap;
+    });
+    if (clash) continue;
+    placed.push_back(jump);
+    const double tip = radToDeg(jump.impulse.dv) * perJump;
+    auto* text = new QCPItemText(plot_);
+    text->setClipAxisRect(acc);
+    text->position->setAxisRect(acc);
+    text->position->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
+    text->position->setCoords(jump.impulse.t, tip);
+    const bool late = jump.impulse.t > 0.5 * (t0 + t1);
+    text->setPositionAlignment((up ? Qt::AlignBottom : Qt::AlignTop) |
+                               (late ? Qt::AlignRight : Qt::AlignLeft));
+    text->setPadding(QMargins(6, 1, 6, 1));
+    text->setText(
+        QString("δ θ%1 %2°/s").arg(jump.joint + 1).arg(radToDeg(jump.impulse.dv), 0, 'f', 1));
+    text->setFont(small);
+    text->setColor(jointColor(jump.joint));
+    impulseLabels_.push_back(text->text());
   }
 }
 
@@ -376,6 +473,12 @@ void PlotPanel::showValuesAt(QMouseEvent* event) {
     return;
   }
   QToolTip::hideText();
+}
+
+void PlotPanel::resizeEvent(QResizeEvent* event) {
+  // As many legend columns as fit, so that no entry is cut at narrow widths.
+  legend_->setWrap(std::max(1, static_cast<int>(width() / kLegendColumnPx)));
+  QWidget::resizeEvent(event);
 }
 
 void PlotPanel::exportTo(const QString& file) const {

@@ -3,10 +3,13 @@
 // acceleration and path error against time, with knot lines, block shading, impulse arrows (δ)
 // and the time cursor. Several methods overlay in their colours with a legend.
 
+#include <QStringList>
 #include <QWidget>
 #include <map>
 #include <memory>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include "plan/method.h"
 
@@ -41,6 +44,14 @@ class PlotPanel : public QWidget {
   // shown.
   QCPGraph* graph(Row row, Method method, int joint) const;
   QCustomPlot* plot() const { return plot_; }
+  // What is drawn, for tests: the joint-limit lines (joint, value [deg]) in the position row, the
+  // number of δ arrows (every shown method) and the δ labels.
+  const std::vector<std::pair<int, double>>& limitLines() const { return limitLines_; }
+  int impulseArrows() const { return impulseArrows_; }
+  const QStringList& impulseLabels() const { return impulseLabels_; }
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
 
  signals:
   void timeRequested(double t);  // the user clicked a time
@@ -48,6 +59,8 @@ class PlotPanel : public QWidget {
  private:
   void addMethod(const PlanResult& result, const PlanSet& plans, bool overlay);
   void addMarks(const PlanSet& plans);
+  void addLimits(const PlanSet& plans, const QFont& small);
+  void addImpulses(const PlanSet& plans, const QFont& small);
   void fitRows(bool keepTime);
   void showValuesAt(QMouseEvent* event);
 
@@ -58,6 +71,9 @@ class PlotPanel : public QWidget {
   QCPItemLine* cursor_[RowCount] = {};
   std::map<std::tuple<int, int, int>, QCPGraph*> graphs_;  // (row, method, joint)
   std::shared_ptr<const PlanSet> plans_;
+  std::vector<std::pair<int, double>> limitLines_;
+  int impulseArrows_ = 0;
+  QStringList impulseLabels_;
   double impulseExtent_ = 0;  // |y| reached by the δ arrows in the acceleration row [deg/s²]
   double time_ = 0;
   bool userZoomed_ = false;
