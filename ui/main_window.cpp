@@ -15,6 +15,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
@@ -134,6 +135,8 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     const QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
+    plotsShare_ = settings.value("window/plotsShare", plotsShare_).toDouble();
+    tableShare_ = settings.value("window/tableShare", tableShare_).toDouble();
     lastDir_ = settings.value("lastDir", QDir::homePath()).toString();
   }
   if (lastDir_.isEmpty() || isExampleDir(lastDir_)) lastDir_ = QDir::homePath();
@@ -170,11 +173,15 @@ void MainWindow::buildDocks() {
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
   dock(tr("Parameters"), "parameters", scroll, Qt::LeftDockWidgetArea);
-  QDockWidget* plots = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
-  QDockWidget* table =
+  plotsDock_ = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
+  tableDock_ =
       dock(tr("Table 2: methods compared"), "comparison", comparison_, Qt::BottomDockWidgetArea);
-  resizeDocks({plots}, {600}, Qt::Horizontal);
-  resizeDocks({table}, {230}, Qt::Vertical);
+  resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
+  resizeDocks({tableDock_}, {230}, Qt::Vertical);
+  plotsShare_ = 600.0 / 1440;
+  tableShare_ = 230.0 / 900;
+  plotsDock_->installEventFilter(this);
+  tableDock_->installEventFilter(this);
 
   auto* bar = new QToolBar(tr("Timeline"), this);
   bar->setObjectName("timeline");
@@ -456,14 +463,15 @@ void MainWindow::openDialog() {
 
 bool MainWindow::openFile(const QString& file) {
   if (!maybeSave()) return false;
+  ViewState view;
   try {
-    project_->load(file);
+    view = project_->load(file);
   } catch (const std::exception& e) {  // ScenarioError lists every problem, one a line
     showError(tr("Cannot open %1").arg(QFileInfo(file).fileName()),
               QString::fromStdString(e.what()));
     return false;
   }
-  applyViewState(viewStateFromJson(project_->scenario().viewJson));
+  applyViewState(view);
   addRecentFile(project_->fileName());
   rememberDir(file);
   statusBar()->showMessage(tr("Opened %1").arg(project_->fileName()), 4000);
@@ -587,8 +595,31 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
+    settings.setValue("window/plotsShare", plotsShare_);
+    settings.setValue("window/tableShare", tableShare_);
   }
   event->accept();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  lastWindowSize_ = event->size();
+  if (!isVisible()) return;
+  // Give the docks their share back (a small window squeezed them to their minimum).
+  restoringDocks_ = true;
+  resizeDocks({plotsDock_}, {static_cast<int>(plotsShare_ * width())}, Qt::Horizontal);
+  resizeDocks({tableDock_}, {static_cast<int>(tableShare_ * height())}, Qt::Vertical);
+  restoringDocks_ = false;
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // A dock resized while the window keeps its size (a separator moved, the layout restored or
+  // first shown) sets its share; one resized by the window's own resize does not.
+  if (event->type() == QEvent::Resize && !restoringDocks_ && size() == lastWindowSize_) {
+    if (watched == plotsDock_) plotsShare_ = static_cast<double>(plotsDock_->width()) / width();
+    if (watched == tableDock_) tableShare_ = static_cast<double>(tableDock_->height()) / height();
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

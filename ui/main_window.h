@@ -61,6 +61,8 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -101,7 +103,14 @@ class MainWindow : public QMainWindow {
   QLabel* planLabel_;
   QProgressBar* progress_;
   QPushButton* cancel_;
-  QString lastDir_;  // where file dialogs open (never the built-in examples' folder)
+  QString lastDir_;
+  // The docks' shares of the window, kept while the window is squeezed and given back when it
+  // grows; a separator the user drags sets them.
+  QDockWidget* plotsDock_ = nullptr;
+  QDockWidget* tableDock_ = nullptr;
+  double plotsShare_ = 0, tableShare_ = 0;
+  bool restoringDocks_ = false;
+  QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)
   const void* shownPlans_ = nullptr;  // the plan set the views show, to skip redundant redraws
 };
 

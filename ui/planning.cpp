@@ -97,6 +97,7 @@ void Planning::cancel() {
   if (!running_) return;
   running_->cancel();
   running_.reset();
+  last_.reset();     // the same request again plans
   generation_ += 1;  // its result, if it still comes, is dropped
   error_ = tr("planning cancelled — showing the last valid result");
   setBusy(false);
@@ -104,6 +105,10 @@ void Planning::cancel() {
 }
 
 void Planning::request(const PlanRequest& request) {
+  // The same request again (a view change re-plans what is planned): nothing to do, unless the
+  // last one was cancelled.
+  if (last_ && last_->scenario == request.scenario && last_->overlay == request.overlay) return;
+  last_ = request;
   if (running_) running_->cancel();  // overtaken
   running_.reset();
   const unsigned generation = ++generation_;
@@ -117,7 +122,7 @@ void Planning::request(const PlanRequest& request) {
     } catch (const std::exception& e) {
       attempt.error = QString::fromStdString(e.what());
     }
-    if (attempt.table) msPerWork_ = attempt.elapsedMs / std::max(1.0, work);
+    if (attempt.table) learn(attempt.elapsedMs, work);
     deliver(attempt);
     return;
   }
@@ -153,7 +158,7 @@ void Planning::request(const PlanRequest& request) {
           --pending_;
           if (cancelled || generation != generation_) return;
           running_.reset();
-          if (attempt.table) msPerWork_ = attempt.elapsedMs / std::max(1.0, work);
+          if (attempt.table) learn(attempt.elapsedMs, work);
           setBusy(false);
           deliver(attempt);
         },
@@ -170,6 +175,12 @@ void Planning::deliver(const PlanAttempt& attempt) {
   tableStale_ = !attempt.table;
   error_ = attempt.error;
   emit updated();
+}
+
+void Planning::learn(double elapsedMs, double work) {
+  // Averaged, so that one plan slowed down by a cancelled one still finishing does not send the
+  // next small plan to the background.
+  msPerWork_ = 0.5 * (msPerWork_ + elapsedMs / std::max(1.0, work));
 }
 
 void Planning::setBusy(bool busy) {

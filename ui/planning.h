@@ -11,6 +11,7 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "pipeline/compare.h"
@@ -69,7 +70,8 @@ class Planning : public QObject {
   // Blocks until every worker is idle and the newest result delivered (tests, screenshots).
   void waitForIdle();
 
-  static constexpr double kSyncBudgetMs = 12;  // plans predicted faster than this run right here
+  // Plans predicted faster than this run right here (the paper example takes 3 … 12 ms).
+  static constexpr double kSyncBudgetMs = 30;
 
  signals:
   void updated();                  // new result, or the newest request failed
@@ -79,7 +81,9 @@ class Planning : public QObject {
  private:
   void deliver(const PlanAttempt& attempt);
   void setBusy(bool busy);
+  void learn(double elapsedMs, double work);
 
+  std::optional<PlanRequest> last_;  // the newest request
   std::shared_ptr<const PlanSet> current_;
   std::shared_ptr<const PlanTable> table_;
   bool tableStale_ = false;

@@ -3,6 +3,7 @@
 #include <QFileInfo>
 
 #include "commands.h"
+#include "common/error.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab {
@@ -28,9 +29,16 @@ void Project::reset(const Scenario& scenario, const QString& fileName) {
   emit fileStateChanged();
 }
 
-void Project::load(const QString& file) {
+ViewState Project::load(const QString& file) {
   const Scenario loaded = loadScenario(file.toStdString());
+  ViewState view;
+  try {
+    view = viewStateFromJson(loaded.viewJson);
+  } catch (const Error& e) {
+    throw Error(file.toStdString() + ": " + e.what());
+  }
   reset(loaded, QFileInfo(file).absoluteFilePath());
+  return view;
 }
 
 void Project::save(const QString& file, const std::string& viewJson) {

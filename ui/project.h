@@ -7,6 +7,7 @@
 #include <QUndoStack>
 
 #include "scenario/scenario.h"
+#include "view_state.h"
 
 namespace trajlab {
 
@@ -27,8 +28,9 @@ class Project : public QObject {
   void edit(const Scenario& after, const QString& text, const QString& mergeKey = {});
   // A fresh project (New): clears the history.
   void reset(const Scenario& scenario, const QString& fileName = {});
-  // Reads FILE; throws Error (ScenarioError lists every problem) and then changes nothing.
-  void load(const QString& file);
+  // Reads FILE and returns its view state; throws Error (ScenarioError lists every problem; a bad
+  // view names its key) and then changes nothing.
+  ViewState load(const QString& file);
   // Writes the scenario with `viewJson` as its view state to FILE (atomic); throws Error and then
   // changes nothing. On success FILE becomes the project's file and the project is clean.
   void save(const QString& file, const std::string& viewJson);

@@ -1,7 +1,9 @@
 #pragma once
 // The GUI's view state as saved in a project file (scenario key "view"): canvas centre and zoom,
-// error magnification, overlaid methods, time cursor. Reading is lenient: what is missing or
-// not understood keeps its default, so a file from another version still opens.
+// error magnification, overlaid methods, time cursor. Missing keys keep their defaults, unknown
+// keys and method ids this version does not know are skipped (a file from another version still
+// opens), but a value of the wrong type, not finite or outside its range below is refused with an
+// Error that names the key, the value and the range: the canvas loops over what these set.
 
 #include <optional>
 #include <string>
@@ -20,7 +22,16 @@ struct ViewState {
   double time = 0;                   // time cursor [s]
 };
 
+// The ranges a file's view may take.
+constexpr double kMaxViewCenterM = 1000;     // |x|, |y| of canvas_center_m [m]
+constexpr double kMinViewScalePxPerM = 20;   // canvas_scale_px_per_m, as the canvas zooms
+constexpr double kMaxViewScalePxPerM = 2e5;  //
+constexpr double kMinErrorGain = 1;          // error_gain
+constexpr double kMaxErrorGain = 100;        //
+constexpr double kMaxViewTimeS = 1e6;        // |time_s| [s]
+
 std::string viewStateToJson(const ViewState& view);
+// Throws Error "view.KEY = VALUE must be …" for a value it refuses.
 ViewState viewStateFromJson(const std::string& json);
 
 }  // namespace trajlab

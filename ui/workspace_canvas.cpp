@@ -11,6 +11,7 @@
 
 #include "palette.h"
 #include "planning.h"
+#include "view_state.h"
 
 namespace trajlab {
 
@@ -103,8 +104,9 @@ void WorkspaceCanvas::setErrorGain(double gain) {
 // --- View ---
 
 void WorkspaceCanvas::setView(const Vec2& center, double pxPerM) {
-  center_ = center;
-  scale_ = std::clamp(pxPerM, 20.0, 200000.0);
+  center_ = center.cwiseMax(Vec2(-kMaxViewCenterM, -kMaxViewCenterM))
+                .cwiseMin(Vec2(kMaxViewCenterM, kMaxViewCenterM));
+  scale_ = std::clamp(pxPerM, kMinViewScalePxPerM, kMaxViewScalePxPerM);
   autoFit_ = AutoFit::None;
   update();
 }
@@ -225,10 +227,15 @@ void WorkspaceCanvas::paintGrid(QPainter& p) const {
   const QPen minor(QColor(0, 0, 0, snap_ ? 30 : 16), 0), major(QColor(0, 0, 0, 40), 0);
   p.setFont(QFont(font().family(), std::max(7, font().pointSize() - 2)));
   // Vertical then horizontal lines; every fifth is major and labelled in cm.
+  // The loop counts lines, not coordinates, and stops at what the widget can show: far from the
+  // origin k + 1 == k in double, and a coordinate loop would never end.
+  const int maxLines = std::max(width(), height()) / 4 + 2;
   for (int axis = 0; axis < 2; ++axis) {
     const double from = std::ceil((axis == 0 ? lo.x() : lo.y()) / step);
     const double to = std::floor((axis == 0 ? hi.x() : hi.y()) / step);
-    for (double k = from; k <= to; ++k) {
+    if (!(to - from < maxLines)) continue;  // also when not finite
+    for (int i = 0; i <= static_cast<int>(to - from); ++i) {
+      const double k = from + i;
       const double v = k * step;
       const bool isMajor = std::fmod(std::abs(k), 5.0) < 0.5;
       p.setPen(isMajor ? major : minor);
@@ -313,15 +320,21 @@ void WorkspaceCanvas::paintKnots(QPainter& p) const {
   // Labels go on the side of the path away from the knots' centroid (outside a curve).
   Vec2 centroid = Vec2::Zero();
   for (const Vec2& q : knots.point) centroid += q / static_cast<double>(knots.point.size());
+  // Knots closer on screen than a dot to the last one drawn are skipped, labels closer than a label
+  // to the last label: a file may have 100 000 knots.
+  QPointF lastDot(1e9, 1e9), lastLabel(1e9, 1e9);
   for (int k = 0; k <= n; ++k) {
     const QPointF c = toScreen(knots.point[k]);
     const bool highlighted =
         hover_ == Handle{Handle::Knot, k} || selected_ == Handle{Handle::Knot, k};
+    if (!highlighted && k != n && QLineF(c, lastDot).length() < 6) continue;
+    lastDot = c;
     p.setPen(QPen(QColor(20, 20, 20), highlighted ? 2.0 : 1.2));
     p.setBrush(highlighted ? QColor(255, 210, 80) : QColor(255, 255, 255));
     p.drawEllipse(c, 4.5, 4.5);
     // Label on the left of the direction of travel, when knots are not crowded.
-    if (n <= 40 || k % ((n + 39) / 40) == 0) {
+    if (QLineF(c, lastLabel).length() >= 14) {
+      lastLabel = c;
       const Vec2 t = path.tangentAt(knots.arcLength[k]);
       Vec2 side(-t.y(), t.x());
       if (side.dot(knots.point[k] - centroid) < -1e-9) side = -side;
@@ -370,9 +383,12 @@ void WorkspaceCanvas::paintHandles(QPainter& p) const {
   if (tool_ != Tool::Select) return;
   for (Handle::Kind kind : {Handle::Vertex, Handle::ArcCenter, Handle::ArcStart, Handle::ArcEnd}) {
     const auto points = handlePoints(kind);
+    QPointF last(1e9, 1e9);  // handles closer than this on screen to the last one are skipped
     for (int i = 0; i < static_cast<int>(points.size()); ++i) {
       const QPointF c = toScreen(points[i]);
       const bool highlighted = hover_ == Handle{kind, i} || selected_ == Handle{kind, i};
+      if (!highlighted && QLineF(c, last).length() < 6) continue;
+      last = c;
       p.setPen(QPen(QColor(20, 70, 160), highlighted ? 2.0 : 1.2));
       p.setBrush(highlighted ? QColor(120, 180, 255) : QColor(220, 235, 255));
       if (kind == Handle::ArcCenter) {
@@ -556,9 +572,10 @@ void WorkspaceCanvas::refuse(const QString& reason, const QPointF& at) {
   update();
 }
 
-void WorkspaceCanvas::emitPath(const PathSpec& path, const QString& text) {
+void WorkspaceCanvas::emitPath(const PathSpec& path, const QString& text, const QString& name) {
   Scenario s = scenario_;
   s.path = path;
+  s.name = name.toStdString();  // a new path is a new scenario, no longer the old one's name
   // Lines, arcs and strokes are divided by n and s; vertex knots only make sense on polylines.
   if (path.type != PathSpec::Type::Polyline || path.points.size() == 2)
     s.knots.mode = KnotSpec::Mode::Segments;
@@ -647,7 +664,7 @@ void WorkspaceCanvas::finishPolyline() {
     path.type = PathSpec::Type::Polyline;
     path.points = drawing_;
     drawing_.clear();
-    emitPath(path, tr("Draw polyline (%1 points)").arg(path.points.size()));
+    emitPath(path, tr("Draw polyline (%1 points)").arg(path.points.size()), tr("Drawn polyline"));
   }
   cancelDrawing();
 }
@@ -720,7 +737,7 @@ void WorkspaceCanvas::mousePressEvent(QMouseEvent* event) {
           return refuse(QString::fromStdString(e.what()), event->position());
         }
         cancelDrawing();
-        emitPath(arc, tr("Draw arc"));
+        emitPath(arc, tr("Draw arc"), tr("Drawn arc"));
       }
       break;
   }
@@ -733,8 +750,7 @@ void WorkspaceCanvas::mouseMoveEvent(QMouseEvent* event) {
   updateCursorText(pos);
   if (panning_) {
     const QPointF d = pos - lastMouse_;
-    center_ -= Vec2(d.x(), -d.y()) / scale_;
-    autoFit_ = AutoFit::None;
+    setView(center_ - Vec2(d.x(), -d.y()) / scale_, scale_);
     lastMouse_ = pos;
     update();
     return;
@@ -804,7 +820,7 @@ void WorkspaceCanvas::mouseReleaseEvent(QMouseEvent* event) {
     line.type = PathSpec::Type::Polyline;
     line.points = {drawing_[0], p};
     cancelDrawing();
-    emitPath(line, tr("Draw line"));
+    emitPath(line, tr("Draw line"), tr("Drawn line"));
   } else if (tool_ == Tool::Freehand && drawing_.size() >= 2) {
     PathSpec stroke;
     stroke.type = PathSpec::Type::Freehand;
@@ -812,7 +828,7 @@ void WorkspaceCanvas::mouseReleaseEvent(QMouseEvent* event) {
     stroke.smoothing = scenario_.path.type == PathSpec::Type::Freehand ? scenario_.path.smoothing
                                                                        : PathSpec{}.smoothing;
     cancelDrawing();
-    emitPath(stroke, tr("Draw freehand stroke"));
+    emitPath(stroke, tr("Draw freehand stroke"), tr("Freehand stroke"));
   } else if (tool_ == Tool::Freehand) {
     cancelDrawing();
   }
@@ -827,7 +843,8 @@ void WorkspaceCanvas::wheelEvent(QWheelEvent* event) {
   // Zoom about the point under the cursor.
   const QPointF pos = event->position();
   const Vec2 before = toWorld(pos);
-  scale_ = std::clamp(scale_ * std::pow(1.0015, event->angleDelta().y()), 20.0, 200000.0);
+  scale_ = std::clamp(scale_ * std::pow(1.0015, event->angleDelta().y()), kMinViewScalePxPerM,
+                      kMaxViewScalePxPerM);
   const Vec2 after = toWorld(pos);
   center_ += before - after;
   autoFit_ = AutoFit::None;

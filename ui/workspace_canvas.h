@@ -92,7 +92,8 @@ class WorkspaceCanvas : public QWidget {
   Handle handleAt(const QPointF& screen) const;
   void dragHandleTo(const Vec2& p);
   void finishPolyline();
-  void emitPath(const PathSpec& path, const QString& text);
+  // A newly drawn path: `text` for the undo step, `name` the scenario's new name.
+  void emitPath(const PathSpec& path, const QString& text, const QString& name);
   void refuse(const QString& reason, const QPointF& at);
   void updateCursorText(const QPointF& screen);
   void rebuildWorkspaceImage();

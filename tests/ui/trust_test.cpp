@@ -1,0 +1,484 @@
+// Issue 8, the window: each test is named after what broke, and checks values.
+
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QScrollBar>
+#include <QStandardItemModel>
+#include <QTableWidget>
+#include <cmath>
+
+#include "common/limits.h"
+#include "comparison_table.h"
+#include "paper_table.h"
+#include "quick_start.h"
+#include "view_state.h"
+#include "window_fixture.h"
+
+namespace trajlab {
+namespace {
+
+// Table 2's columns (as ComparisonTable lays them out).
+enum { ShowColumn = 0, NameColumn = 1, ErrMaxColumn = 2, AccMaxColumn = 7 };
+
+class TrustTest : public WindowTest {
+ protected:
+  void activate() {
+    window->activateWindow();
+    QApplication::setActiveWindow(window.get());
+    QApplication::processEvents();
+  }
+  // The row of method m in Table 2 as shown (sorted or not).
+  int rowOf(Method m) {
+    QTableWidget* t = window->comparison()->table();
+    for (int row = 0; row < t->rowCount(); ++row)
+      if (t->item(row, NameColumn)->data(Qt::UserRole).toInt() == static_cast<int>(m)) return row;
+    return -1;
+  }
+  QString cellText(Method m, int column) {
+    return window->comparison()->table()->item(rowOf(m), column)->text();
+  }
+  Scenario withSegments(int n) {
+    Scenario s = project()->scenario();
+    s.knots.segments = n;
+    return s;
+  }
+};
+
+// --- Shortcuts ---
+
+TEST_F(TrustTest, CtrlShiftZRedoesItWasAnAmbiguousShortcut) {
+  setSpin(window->parameters()->sField(), 2.0);
+  project()->undoStack()->undo();
+  settle();
+  ASSERT_EQ(project()->scenario().knots.s, paperExample().knots.s);
+  activate();
+  QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  settle();
+  EXPECT_EQ(project()->scenario().knots.s, 2.0);
+  EXPECT_EQ(project()->undoStack()->index(), 1);
+}
+
+TEST_F(TrustTest, CtrlShiftSOpensSaveAsItDidNothing) {
+  activate();
+  QTest::keyClick(window.get(), Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);
+  ASSERT_EQ(dialogs->saveSuggestions.size(), 1u);
+  EXPECT_TRUE(dialogs->saveSuggestions[0].endsWith("scenario.json"));
+}
+
+TEST_F(TrustTest, NoShortcutIsRegisteredTwice) {
+  std::map<QString, int> uses;
+  for (QAction* a : window->findChildren<QAction*>())
+    for (const QKeySequence& k : a->shortcuts()) ++uses[k.toString()];
+  for (const auto& [key, count] : uses) EXPECT_EQ(count, 1) << key.toStdString();
+}
+
+// --- Playback keys after typing ---
+
+TEST_F(TrustTest, SpaceHomeEndPlayAfterAValueWasTypedItBlankedTheField) {
+  activate();
+  QDoubleSpinBox* spin = window->parameters()->sField()->spinBox();
+  spin->setFocus();
+  spin->selectAll();
+  QTest::keyClicks(spin, "2.5");
+  QTest::keyClick(spin, Qt::Key_Return);
+  settle();
+  ASSERT_EQ(project()->scenario().knots.s, 2.5);
+  ASSERT_TRUE(spin->hasFocus());
+
+  window->timeline()->setTime(1.0);
+  QTest::keyClick(spin, Qt::Key_Home);
+  EXPECT_DOUBLE_EQ(window->timeline()->time(), shown().prepared.knots.time.front());
+  QTest::keyClick(spin, Qt::Key_End);
+  EXPECT_DOUBLE_EQ(window->timeline()->time(), shown().prepared.knots.time.back());
+  QTest::keyClick(spin, Qt::Key_Space);
+  EXPECT_TRUE(window->timeline()->playing());
+  window->timeline()->setPlaying(false);
+  EXPECT_EQ(spin->value(), 2.5);
+  EXPECT_EQ(project()->scenario().knots.s, 2.5);
+}
+
+TEST_F(TrustTest, ASpaceWhileTypingStaysInTheField) {
+  activate();
+  QDoubleSpinBox* spin = window->parameters()->sField()->spinBox();
+  spin->setFocus();
+  spin->selectAll();
+  QTest::keyClicks(spin, "2");
+  QTest::keyClick(spin, Qt::Key_Space);
+  EXPECT_FALSE(window->timeline()->playing());
+}
+
+// --- Ranges of the panel ---
+
+TEST_F(TrustTest, TheKnotCountTakesTheFilesRangeItStoppedAt64) {
+  EXPECT_EQ(window->parameters()->segmentsField()->spinBox()->maximum(), limits::kMaxSegments);
+  project()->edit(withSegments(5000), "n = 5000");
+  settle();
+  EXPECT_EQ(window->parameters()->segmentsField()->value(), 5000);
+  EXPECT_EQ(shown().prepared.knots.segments(), 5000);
+}
+
+TEST_F(TrustTest, ATypedValueOutOfRangeIsRefusedWithAMessageItWasDroppedSilently) {
+  activate();
+  NumberField* field = window->parameters()->segmentsField();
+  QDoubleSpinBox* spin = field->spinBox();
+  spin->setFocus();
+  spin->selectAll();
+  QTest::keyClicks(spin, "200000");
+  QTest::keyClick(spin, Qt::Key_Return);
+  settle();
+  EXPECT_EQ(project()->scenario().knots.segments, 8);
+  EXPECT_EQ(spin->value(), 8);
+  EXPECT_TRUE(field->message().contains("200000")) << field->message().toStdString();
+  EXPECT_TRUE(field->message().contains("100000")) << field->message().toStdString();
+  EXPECT_EQ(project()->undoStack()->count(), 0);
+}
+
+TEST_F(TrustTest, RefusalsUseDisplayUnits) {
+  activate();
+  NumberField* field = window->parameters()->findChildren<NumberField*>()[0];
+  for (NumberField* f : window->parameters()->findChildren<NumberField*>())
+    if (f->spinBox()->suffix() == " ms") field = f;
+  ASSERT_EQ(field->spinBox()->suffix(), " ms");
+  field->spinBox()->setFocus();
+  field->spinBox()->selectAll();
+  QTest::keyClicks(field->spinBox(), "0.001");
+  QTest::keyClick(field->spinBox(), Qt::Key_Return);
+  EXPECT_TRUE(field->message().contains("ms")) << field->message().toStdString();
+  EXPECT_EQ(project()->scenario().servoPeriod, paperExample().servoPeriod);
+}
+
+// --- Impossible choices and defaults ---
+
+TEST_F(TrustTest, KnotsAtVerticesIsDisabledOnAFreehandPathItWasOfferedThenRefused) {
+  Scenario s = project()->scenario();
+  s.path.type = PathSpec::Type::Freehand;
+  s.path.points = {{0.45, 0.2}, {0.46, 0.1}, {0.45, 0.0}, {0.44, -0.1}};
+  project()->edit(s, "freehand");
+  settle();
+  auto* model = qobject_cast<QStandardItemModel*>(window->parameters()->knotModeBox()->model());
+  ASSERT_NE(model, nullptr);
+  EXPECT_FALSE(model->item(1)->isEnabled());
+  project()->undoStack()->undo();
+  settle();
+  EXPECT_TRUE(model->item(1)->isEnabled());
+}
+
+TEST_F(TrustTest, SetStartStopAlphaPlansWithItsDefaultItFailedAtOnce) {
+  pickMethod(Method::LspbCubic);
+  ASSERT_TRUE(window->planning()->error().isEmpty());
+  window->parameters()->alphaBox()->click();
+  settle();
+  ASSERT_TRUE(project()->scenario().planner.alpha.has_value());
+  EXPECT_TRUE(window->planning()->error().isEmpty()) << window->planning()->error().toStdString();
+  EXPECT_EQ(shown().main.settings.alpha, project()->scenario().planner.alpha);
+}
+
+// --- Invalid combination: every method that can run is planned ---
+
+TEST_F(TrustTest, AnInvalidCombinationPlansEveryOtherMethodTable2KeptOldValuesUnmarked) {
+  pickMethod(Method::Block434);
+  setSpin(window->parameters()->segmentsField(), 2);
+  ASSERT_FALSE(window->planning()->error().isEmpty());
+  const auto table = window->planning()->table();
+  ASSERT_TRUE(table);
+  EXPECT_FALSE(window->planning()->tableIsStale());
+  int planned = 0;
+  for (const MethodOutcome& o : table->outcomes) {
+    if (!o.result) continue;
+    ++planned;
+    EXPECT_EQ(o.result->trajectory.pieces().front().t0, 0.0);
+    EXPECT_EQ(o.result->samples.size(), prepare(project()->scenario()).reference.t.size());
+  }
+  const auto expected = compareMethods(prepare(project()->scenario()), everyMethod());
+  int expectedPlanned = 0;
+  for (const MethodOutcome& o : expected) expectedPlanned += o.result.has_value();
+  EXPECT_EQ(planned, expectedPlanned);
+  EXPECT_GT(planned, 0);
+  EXPECT_LT(planned, static_cast<int>(expected.size()));
+  EXPECT_TRUE(cellText(Method::Block434, ErrMaxColumn).contains("needs at least"));
+  EXPECT_FALSE(cellText(Method::Linear, ErrMaxColumn).contains("cannot"));
+  // The canvas and plots keep the last valid plan of the scenario's own method.
+  EXPECT_EQ(shown().prepared.knots.segments(), 8);
+}
+
+TEST_F(TrustTest, ABadScenarioMarksTable2AsStale) {
+  Scenario s = project()->scenario();
+  s.path.points = {{0.01, 0.0}, {0.4, 0.0}};  // through the base: cannot be prepared
+  project()->edit(s, "through the base");
+  settle();
+  EXPECT_TRUE(window->planning()->tableIsStale());
+  EXPECT_TRUE(window->comparison()->note().contains("Not planned"))
+      << window->comparison()->note().toStdString();
+}
+
+// --- Large inputs: background, progress, Cancel, File ▸ New ---
+
+TEST_F(TrustTest, ALargeScenarioPlansInTheBackgroundItFrozeTheWindow) {
+  QSignalSpy progress(window->planning(), &Planning::progress);
+  project()->edit(withSegments(limits::kMaxSegments), "n = 100000");
+  EXPECT_TRUE(window->planning()->busy());  // the edit returned before the plan finished
+  EXPECT_EQ(shown().prepared.knots.segments(), 8);
+  settle();
+  EXPECT_FALSE(window->planning()->busy());
+  EXPECT_EQ(shown().prepared.knots.segments(), limits::kMaxSegments);
+  ASSERT_GE(progress.count(), 2);
+  EXPECT_DOUBLE_EQ(progress.last().first().toDouble(), 1.0);
+}
+
+TEST_F(TrustTest, CancelStopsALargePlanAndKeepsTheLastResult) {
+  project()->edit(withSegments(limits::kMaxSegments), "n = 100000");
+  ASSERT_TRUE(window->planning()->busy());
+  window->planning()->cancel();
+  settle();
+  EXPECT_FALSE(window->planning()->busy());
+  EXPECT_TRUE(window->planning()->error().contains("cancelled"));
+  EXPECT_EQ(shown().prepared.knots.segments(), 8);
+}
+
+TEST_F(TrustTest, FileNewRecoversFromALargePlanItDidNot) {
+  project()->edit(withSegments(limits::kMaxSegments), "n = 100000");
+  ASSERT_TRUE(window->planning()->busy());
+  window->newProject();                      // discards the edit
+  EXPECT_FALSE(window->planning()->busy());  // the paper example plans at once
+  settle();
+  EXPECT_TRUE(project()->scenario() == paperExample());
+  EXPECT_EQ(shown().prepared.knots.segments(), 8);
+  EXPECT_TRUE(window->planning()->error().isEmpty());
+}
+
+// --- The view a file sets ---
+
+TEST_F(TrustTest, AViewCentreOf1e16IsRefusedNamingTheKeyTheGridLoopHung) {
+  const QString file = dir.filePath("far.json");
+  ASSERT_TRUE(window->saveTo(file));
+  QByteArray text = readFile(file);
+  const int at = text.indexOf("\"view\"");
+  ASSERT_GE(at, 0);
+  text = text.left(at) +
+         R"("view": {"canvas_center_m": [1e16, 0], "canvas_scale_px_per_m": 400}})" + "\n";
+  writeFile(file, text);
+  setSpin(window->parameters()->sField(), 2.5);
+  const Scenario before = project()->scenario();
+  EXPECT_FALSE(window->openFile(file));
+  ASSERT_EQ(dialogs->errors.size(), 1u);
+  EXPECT_TRUE(dialogs->errors[0].contains("view.canvas_center_m"))
+      << dialogs->errors[0].toStdString();
+  EXPECT_TRUE(dialogs->errors[0].contains("far.json"));
+  EXPECT_TRUE(project()->scenario() == before);
+}
+
+TEST_F(TrustTest, TheGridIsPaintedFarFromTheOriginItNeverAdvanced) {
+  // Even a centre the canvas itself is asked for (it clamps) paints in bounded time.
+  window->canvas()->setView(Vec2(1e16, -1e16), 400);
+  EXPECT_LE(std::abs(window->canvas()->viewCenter().x()), kMaxViewCenterM);
+  EXPECT_FALSE(window->canvas()->grab().isNull());
+}
+
+TEST(ViewState, EveryNumberIsFiniteAndInRangeElseTheKeyIsNamed) {
+  const std::pair<const char*, const char*> bad[] = {
+      {R"({"canvas_center_m": [1e16, 0], "canvas_scale_px_per_m": 400})", "view.canvas_center_m"},
+      {R"({"canvas_center_m": [0, 0], "canvas_scale_px_per_m": 1e300})",
+       "view.canvas_scale_px_per_m"},
+      {R"({"canvas_center_m": [0, 0]})", "view.canvas_scale_px_per_m"},
+      {R"({"canvas_center_m": "here", "canvas_scale_px_per_m": 400})", "view.canvas_center_m"},
+      {R"({"error_gain": 0})", "view.error_gain"},
+      {R"({"error_gain": "big"})", "view.error_gain"},
+      {R"({"time_s": 1e300})", "view.time_s"},
+      {R"({"overlay": "linear"})", "view.overlay"},
+  };
+  for (const auto& [json, key] : bad) {
+    try {
+      viewStateFromJson(json);
+      ADD_FAILURE() << "accepted " << json;
+    } catch (const Error& e) {
+      EXPECT_TRUE(std::string(e.what()).starts_with(key)) << e.what();
+    }
+  }
+  const ViewState ok = viewStateFromJson(
+      R"({"canvas_center_m": [0.3, -0.1], "canvas_scale_px_per_m": 500, "error_gain": 25,
+          "overlay": ["lspb", "no-such-method"], "time_s": 1.5})");
+  ASSERT_TRUE(ok.canvasCenter);
+  EXPECT_EQ(*ok.canvasCenter, Vec2(0.3, -0.1));
+  EXPECT_EQ(ok.canvasScale, 500);
+  EXPECT_EQ(ok.errorGain, 25);
+  EXPECT_EQ(ok.overlay, std::vector<Method>{Method::Lspb});
+  EXPECT_EQ(ok.time, 1.5);
+}
+
+// --- Plots ---
+
+TEST_F(TrustTest, ThePositionPlotDrawsTheJointLimits) {
+  const auto& limits = project()->scenario().robot.jointLimitsDeg;
+  const std::vector<std::pair<int, double>> expected{
+      {0, limits[0][0]}, {0, limits[0][1]}, {1, limits[1][0]}, {1, limits[1][1]}};
+  EXPECT_EQ(window->plots()->limitLines(), expected);
+  Scenario s = project()->scenario();
+  s.robot.jointLimitsDeg[1] = {-150, 170};
+  project()->edit(s, "limits");
+  settle();
+  EXPECT_EQ(window->plots()->limitLines()[2], std::make_pair(1, -150.0));
+  EXPECT_EQ(window->plots()->limitLines()[3], std::make_pair(1, 170.0));
+}
+
+TEST_F(TrustTest, OverlaidMethodsImpulsesAreDrawnTheyWereNot) {
+  pickMethod(Method::Cubic);  // no velocity jumps of its own
+  ASSERT_EQ(window->plots()->impulseArrows(), 0);
+  window->comparison()->setOverlay({Method::Linear});
+  emit window->comparison()->overlayChanged();
+  settle();
+  const PlanResult linear = planMethod(prepare(project()->scenario()), Method::Linear);
+  const int expected = static_cast<int>(linear.metrics.joints[0].impulses.size() +
+                                        linear.metrics.joints[1].impulses.size());
+  EXPECT_EQ(window->plots()->impulseArrows(), expected);
+}
+
+TEST_F(TrustTest, DeltaLabelsDoNotPileUpTheyOverlapped) {
+  pickMethod(Method::Linear);
+  const auto& joints = shown().main.metrics.joints;
+  const int impulses = static_cast<int>(joints[0].impulses.size() + joints[1].impulses.size());
+  const int labels = window->plots()->impulseLabels().size();
+  EXPECT_GE(labels, 2);
+  EXPECT_LT(labels, impulses);  // 18 arrows, not 18 labels on top of each other
+  EXPECT_EQ(window->plots()->impulseArrows(), impulses);
+}
+
+// --- Table 2 ---
+
+TEST_F(TrustTest, MaxAccelerationOfLinearReadsDeltaItRead0) {
+  EXPECT_EQ(cellText(Method::Linear, AccMaxColumn), "δ(t)");
+  EXPECT_NE(cellText(Method::Cubic, AccMaxColumn), "δ(t)");
+}
+
+TEST_F(TrustTest, TickingAMethodKeepsTheTableWhereItWasItScrolledBack) {
+  window->resize(1000, 700);
+  QApplication::processEvents();
+  QTableWidget* t = window->comparison()->table();
+  QScrollBar* bar = t->verticalScrollBar();
+  ASSERT_GT(bar->maximum(), 0) << "the table must scroll for this test";
+  bar->setValue(bar->maximum());
+  const int row = rowOf(Method::GlobalSpline);
+  t->item(row, ShowColumn)->setCheckState(Qt::Checked);
+  settle();
+  EXPECT_EQ(bar->value(), bar->maximum());
+  EXPECT_EQ(window->comparison()->overlay(), std::vector<Method>{Method::GlobalSpline});
+}
+
+TEST_F(TrustTest, Table2SortsByAColumnAndHighlightsTheBest) {
+  QTableWidget* t = window->comparison()->table();
+  t->horizontalHeader()->sectionClicked(ErrMaxColumn);
+  settle();
+  double previous = -1;
+  int planned = 0;
+  for (int row = 0; row < t->rowCount(); ++row) {
+    bool ok = false;
+    const double v = t->item(row, ErrMaxColumn)->text().toDouble(&ok);
+    if (!ok) continue;
+    EXPECT_GE(v, previous) << "row " << row;
+    previous = v;
+    ++planned;
+  }
+  EXPECT_GT(planned, 10);
+  EXPECT_TRUE(t->item(0, ErrMaxColumn)->font().bold());  // the smallest error, highlighted
+  EXPECT_FALSE(t->item(t->rowCount() - 1, ErrMaxColumn)->font().bold());
+  t->horizontalHeader()->sectionClicked(ErrMaxColumn);  // again: descending
+  settle();
+  EXPECT_TRUE(t->item(planned - 1, ErrMaxColumn)->font().bold());
+}
+
+TEST_F(TrustTest, TheWorseJointShowsTheLargerOfTheTwo) {
+  window->comparison()->setJoint(ComparisonTable::WorseJoint);
+  for (const MethodOutcome& o : window->planning()->table()->outcomes) {
+    const auto& j = o.result->metrics.joints;
+    const double worse = radToDeg(std::max(j[0].pathError.max, j[1].pathError.max));
+    EXPECT_EQ(cellText(o.method, ErrMaxColumn), QString::number(worse, 'f', 3));
+  }
+}
+
+TEST_F(TrustTest, Table2SaysWhenTheJointNotShownIsWorse) {
+  int worse = 0;
+  for (const MethodOutcome& o : window->planning()->table()->outcomes)
+    worse += o.result->metrics.joints[0].pathError.max > o.result->metrics.joints[1].pathError.max;
+  ASSERT_GT(worse, 0);
+  EXPECT_TRUE(window->comparison()->note().contains(QString("θ1, not shown")))
+      << window->comparison()->note().toStdString();
+  EXPECT_TRUE(window->comparison()->note().contains(QString("%1 of").arg(worse)));
+}
+
+TEST_F(TrustTest, ThePapersTable2IsBesideTrajLabsOnThePaperExample) {
+  QWidget* paper = window->comparison()->paperTable()->parentWidget();
+  EXPECT_TRUE(paper->isVisible());
+  setSpin(window->parameters()->sField(), 2.0);
+  EXPECT_FALSE(paper->isVisible());
+  pickMethod(Method::Lspb);
+  project()->undoStack()->undo();  // the method
+  project()->undoStack()->undo();  // s
+  settle();
+  EXPECT_TRUE(paper->isVisible());
+}
+
+// --- Drawing, files, help, layout ---
+
+TEST_F(TrustTest, ANewPathRenamesTheScenarioItKeptTheOldName) {
+  WorkspaceCanvas* canvas = window->canvas();
+  canvas->setTool(WorkspaceCanvas::Tool::Line);
+  const QPoint a = canvas->toScreen(Vec2(0.40, 0.25)).toPoint();
+  const QPoint b = canvas->toScreen(Vec2(0.42, -0.20)).toPoint();
+  QTest::mousePress(canvas, Qt::LeftButton, {}, a);
+  QTest::mouseMove(canvas, b);
+  QTest::mouseRelease(canvas, Qt::LeftButton, {}, b);
+  settle();
+  EXPECT_EQ(project()->scenario().name, "Drawn line");
+  project()->undoStack()->undo();
+  EXPECT_EQ(project()->scenario().name, paperExample().name);
+}
+
+TEST_F(TrustTest, DialogsDoNotOpenInTheExamplesFolderTheExportDialogDid) {
+  const QString example = TRAJLAB_RESOURCE_DIR "/scenarios/paper-fig6.json";
+  ASSERT_TRUE(QFileInfo::exists(example));
+  ASSERT_TRUE(window->openFile(example));
+  const QString examples = QFileInfo(example).absolutePath();
+  EXPECT_NE(QDir(window->lastDir()).canonicalPath(), QDir(examples).canonicalPath());
+  // A folder the user saved to is where the next export opens.
+  ASSERT_TRUE(window->saveTo(dir.filePath("mine.json")));
+  EXPECT_EQ(QDir(window->lastDir()).canonicalPath(), QDir(dir.path()).canonicalPath());
+}
+
+TEST_F(TrustTest, HelpHasAQuickStartNamingEveryToolKey) {
+  const QString text = quickStartHtml();
+  QMenu* tools = nullptr;
+  for (QAction* a : window->menuBar()->actions())
+    if (a->text().remove('&') == "Tools") tools = a->menu();
+  ASSERT_NE(tools, nullptr);
+  ASSERT_GE(tools->actions().size(), 5);
+  for (QAction* a : tools->actions())
+    EXPECT_TRUE(text.contains("<b>" + a->shortcut().toString() + "</b>"))
+        << a->shortcut().toString().toStdString();
+  for (const char* key : {"Space", "PageUp", "Home", "Ctrl+Shift+Z"})
+    EXPECT_TRUE(text.contains(key)) << key;
+}
+
+TEST_F(TrustTest, DockSizesComeBackWhenTheWindowGrowsTheyStayedSqueezed) {
+  QDockWidget* plots = nullptr;
+  QDockWidget* table = nullptr;
+  for (QDockWidget* d : window->findChildren<QDockWidget*>()) {
+    if (d->objectName() == "plots") plots = d;
+    if (d->objectName() == "comparison") table = d;
+  }
+  ASSERT_TRUE(plots && table);
+  const int width = plots->width(), height = table->height();
+  window->resize(window->minimumSizeHint());
+  QApplication::processEvents();
+  ASSERT_LT(plots->width(), width);
+  window->resize(1400, 900);
+  QApplication::processEvents();
+  EXPECT_NEAR(plots->width(), width, 12);
+  EXPECT_NEAR(table->height(), height, 12);
+}
+
+}  // namespace
+}  // namespace trajlab

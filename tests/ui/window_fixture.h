@@ -1,0 +1,148 @@
+#pragma once
+// The window tests' fixture: a MainWindow whose dialogs answer without a person, and helpers that
+// drive it like a user and compare what it shows with what the core computes.
+
+#include <gtest/gtest.h>
+#include <qcustomplot.h>
+#include <QApplication>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+
+#include "common/error.h"
+#include "dialogs.h"
+#include "knots/knot_set.h"
+#include "main_window.h"
+#include "number_field.h"
+#include "parameter_panel.h"
+#include "path/path.h"
+#include "planning.h"
+#include "plot_panel.h"
+#include "project.h"
+#include "timeline.h"
+#include "workspace_canvas.h"
+
+namespace trajlab {
+
+// Answers every question without a person and records the error messages.
+struct RecordingDialogs : Dialogs {
+  std::vector<QString> errors;
+  SaveChoice answer = SaveChoice::Discard;
+  int asked = 0;
+  void error(QWidget*, const QString& title, const QString& text) override {
+    errors.push_back(title + "\n" + text);
+  }
+  SaveChoice askSaveChanges(QWidget*, const QString&) override {
+    ++asked;
+    return answer;
+  }
+  QString openFileName(QWidget*, const QString&, const QString&, const QString&) override {
+    return {};
+  }
+  QString saveFileName(QWidget*, const QString&, const QString& suggestion,
+                       const QString&) override {
+    saveSuggestions.push_back(suggestion);
+    return {};
+  }
+  std::vector<QString> saveSuggestions;
+};
+
+inline std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
+  auto window = std::make_unique<MainWindow>(MainWindow::Options{.useSettings = false});
+  auto recording = std::make_unique<RecordingDialogs>();
+  if (dialogs) *dialogs = recording.get();
+  window->setDialogs(std::move(recording));
+  window->resize(1400, 900);
+  window->show();
+  QApplication::processEvents();
+  return window;
+}
+
+inline void writeFile(const QString& name, const QByteArray& text) {
+  QFile f(name);
+  ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+  f.write(text);
+}
+
+inline QByteArray readFile(const QString& name) {
+  QFile f(name);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// A mouse event with the buttons held, as a drag sends them.
+inline void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButton button,
+                  Qt::MouseButtons held) {
+  QMouseEvent event(type, at, w->mapToGlobal(at), button, held, Qt::NoModifier);
+  QApplication::sendEvent(w, &event);
+}
+
+class WindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window = makeWindow(&dialogs);
+    settle();
+  }
+  void settle() {
+    window->planning()->waitForIdle();
+    QApplication::processEvents();
+  }
+  Project* project() { return window->project(); }
+  const PlanSet& shown() { return *window->planning()->current(); }
+  void setSpin(NumberField* field, double v) {
+    field->spinBox()->setValue(v);
+    settle();
+  }
+  void pickMethod(Method m) {
+    QComboBox* box = window->parameters()->methodBox();
+    const int index = box->findData(static_cast<int>(m));
+    box->setCurrentIndex(index);
+    emit box->activated(index);
+    settle();
+  }
+
+  // Every curve of the current method equals the core's samples of the same scenario, in display
+  // units.
+  void expectPlotsMatchCore() {
+    const PreparedScenario prepared = prepare(project()->scenario());
+    const PlanResult expected = planMethod(prepared);
+    const Method m = project()->scenario().planner.method;
+    for (int j = 0; j < 2; ++j) {
+      const QCPGraph* rows[3] = {window->plots()->graph(PlotPanel::Position, m, j),
+                                 window->plots()->graph(PlotPanel::Velocity, m, j),
+                                 window->plots()->graph(PlotPanel::Acceleration, m, j)};
+      for (int r = 0; r < 3; ++r) {
+        ASSERT_NE(rows[r], nullptr);
+        ASSERT_EQ(rows[r]->data()->size(), static_cast<int>(expected.samples.size()));
+        auto it = rows[r]->data()->constBegin();
+        for (const Sample& s : expected.samples) {
+          const double value = r == 0 ? s.q[j] : (r == 1 ? s.dq[j] : s.ddq[j]);
+          ASSERT_DOUBLE_EQ(it->key, s.t);
+          ASSERT_DOUBLE_EQ(it->value, radToDeg(value))
+              << "row " << r << " joint " << j << " t " << s.t;
+          ++it;
+        }
+      }
+    }
+    const QCPGraph* cartesian =
+        window->plots()->graph(PlotPanel::PathError, m, PlotPanel::kCartesian);
+    ASSERT_NE(cartesian, nullptr);
+    auto it = cartesian->data()->constBegin();
+    for (const Sample& s : expected.samples)
+      ASSERT_DOUBLE_EQ((it++)->value, (s.tool - s.desired).norm() * 100);
+    ASSERT_EQ(shown().prepared.knots.point.size(),
+              expected.samples.empty() ? 0 : prepared.knots.point.size());
+  }
+
+  std::unique_ptr<MainWindow> window;
+  RecordingDialogs* dialogs = nullptr;
+  QTemporaryDir dir;
+};
+
+}  // namespace trajlab
