@@ -379,7 +379,7 @@ void ComparisonTable::refill() {
     if (table_->item(row, Name)->data(kMethodRole).toInt() != static_cast<int>(current)) continue;
     table_->selectionModel()->select(table_->model()->index(row, Name),
                                      QItemSelectionModel::Select | QItemSelectionModel::Rows);
-    if (current != shownCurrent_) table_->scrollToItem(table_->item(row, Name));
+    if (current != shownCurrent_) table_->scrollToItem(table_->item(row, Show));  // keeps ✓ in view
   }
   if (current == shownCurrent_) table_->verticalScrollBar()->setValue(scroll);
   shownCurrent_ = current;

@@ -6,6 +6,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "image_export.h"
 #include "palette.h"
@@ -126,8 +127,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   top->addElement(0, 0, legend_);
   styleNote_ = new QCPTextElement(plot_, QString(), font());
   styleNote_->setTextColor(QColor(90, 90, 100));
-  top->addElement(0, 1, styleNote_);
-  top->setColumnStretchFactor(1, 0.001);
+  top->addElement(1, 0, styleNote_);  // under the legend: both fit at the narrowest width
+  top->setRowSpacing(0);
   legend_->setFillOrder(QCPLayoutGrid::foColumnsFirst);
   legend_->setWrap(4);
   legend_->setMargins(QMargins(4, 2, 4, 2));
@@ -155,6 +156,14 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   connect(plot_, &QCustomPlot::mouseWheel, this, [this] { userZoomed_ = true; });
   connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] { resetView(); });
   connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { showValuesAt(e); });
+  remark_.setSingleShot(true);
+  remark_.setInterval(150);
+  connect(&remark_, &QTimer::timeout, this, [this] {
+    if (!plans_) return;
+    plot_->clearItems();
+    addMarksAndCursor();
+    plot_->replot();
+  });
 }
 
 QCPGraph* PlotPanel::graph(Row row, Method method, int joint) const {
@@ -181,13 +190,11 @@ void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
 
   const bool overlay = std::any_of(plans_->overlays.begin(), plans_->overlays.end(),
                                    [](const MethodOutcome& o) { return o.result.has_value(); });
-  styleNote_->setText(overlay ? tr("— θ1   - - θ2   ··· Cartesian") : QString());
+  overlayNote_ = overlay ? tr("— θ1   - - θ2   ··· Cartesian") : QString();
   for (const MethodOutcome& o : plans_->overlays)
     if (o.result) addMethod(*o.result, *plans_, true);
   addMethod(plans_->main, *plans_, overlay);
-  addMarks(*plans_);
-  for (int r = 0; r < RowCount; ++r)
-    cursor_[r] = verticalLine(plot_, rows_[r], time_, QPen(QColor(210, 0, 40), 1.5), "overlay");
+  addMarksAndCursor();
   fitRows(sameDuration && userZoomed_);
   plot_->replot();
 }
@@ -243,6 +250,12 @@ void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool o
   }
 }
 
+void PlotPanel::addMarksAndCursor() {
+  addMarks(*plans_);
+  for (int r = 0; r < RowCount; ++r)
+    cursor_[r] = verticalLine(plot_, rows_[r], time_, QPen(QColor(210, 0, 40), 1.5), "overlay");
+}
+
 // Knot lines (labelled P_k on top), shading of every other planning block, δ arrows for impulses.
 void PlotPanel::addMarks(const PlanSet& plans) {
   const PlanResult& main = plans.main;
@@ -262,7 +275,11 @@ void PlotPanel::addMarks(const PlanSet& plans) {
   const auto& knotTimes = plans.prepared.knots.time;
   const int n = static_cast<int>(knotTimes.size()) - 1;
   const int lineEvery = std::max(1, (n + kMaxKnotLines - 1) / kMaxKnotLines);
-  const int labelEvery = std::max(1, (n + 24) / 25);
+  // Knot labels no closer than a label's width on screen (the row's width is about the panel's).
+  const double t0 = knotTimes.front(), t1 = knotTimes.back();
+  const double labelPx = QFontMetrics(font()).horizontalAdvance(QString("P%1").arg(n)) + 6;
+  const double labelGap = (t1 - t0) * labelPx / std::max(100, plot_->width() - 90);
+  double lastLabel = -std::numeric_limits<double>::infinity();
   QFont small = font();
   small.setPointSizeF(small.pointSizeF() * 0.8);
   for (int k = 0; k <= n; ++k) {
@@ -270,7 +287,8 @@ void PlotPanel::addMarks(const PlanSet& plans) {
       for (QCPAxisRect* rect : rows_)
         verticalLine(plot_, rect, knotTimes[k], QPen(QColor(120, 120, 130), 0, Qt::DotLine),
                      kMarksLayer);
-    if (k % labelEvery != 0) continue;
+    if (knotTimes[k] - lastLabel < labelGap) continue;
+    lastLabel = knotTimes[k];
     auto* label = new QCPItemText(plot_);
     label->position->setAxisRect(rows_[Position]);
     label->position->setAxes(rows_[Position]->axis(QCPAxis::atBottom),
@@ -309,21 +327,14 @@ void PlotPanel::addLimits(const PlanSet& plans, const QFont& small) {
       limitLines_.push_back({j, deg});
     }
   }
-  auto* text = new QCPItemText(plot_);
-  text->position->setAxisRect(pos);
-  text->position->setType(QCPItemPosition::ptAxisRectRatio);
-  text->position->setCoords(1, 0);
-  text->setPositionAlignment(Qt::AlignTop | Qt::AlignRight);
-  text->setPadding(QMargins(4, 2, 4, 2));
-  text->setText(tr("limits θ1 [%1°, %2°] · θ2 [%3°, %4°] (dash-dot)")
-                    .arg(limits[0][0])
-                    .arg(limits[0][1])
-                    .arg(limits[1][0])
-                    .arg(limits[1][1]));
-  text->setFont(small);
-  text->setColor(QColor(90, 90, 100));
-  text->setClipToAxisRect(false);
-  text->setLayer(kMarksLayer);
+  // Beside the legend, not in the row, where it would cover the knot labels.
+  const QString words = tr("joint limits (dash-dot): θ1 [%1°, %2°] · θ2 [%3°, %4°]")
+                            .arg(limits[0][0])
+                            .arg(limits[0][1])
+                            .arg(limits[1][0])
+                            .arg(limits[1][1]);
+  styleNote_->setText(overlayNote_.isEmpty() ? words : overlayNote_ + "\n" + words);
+  styleNote_->setFont(small);
 }
 
 // Velocity jumps as arrows in the acceleration row, for the current method and the overlaid ones
@@ -428,7 +439,8 @@ void PlotPanel::fitRows(bool keepTime) {
       if (axis->graphs().isEmpty()) continue;
       axis->rescale(true);
       QCPRange range = axis->range();
-      if (r == Acceleration) range.expand(QCPRange(-1.3 * impulseExtent_, 1.3 * impulseExtent_));
+      // Room above and below the δ arrows for their labels.
+      if (r == Acceleration) range.expand(QCPRange(-1.6 * impulseExtent_, 1.6 * impulseExtent_));
       if (r == PathError) range.lower = 0;
       if (range.size() < 1e-9) range = QCPRange(range.center() - 1, range.center() + 1);
       const double pad = 0.08 * range.size();
@@ -479,6 +491,7 @@ void PlotPanel::resizeEvent(QResizeEvent* event) {
   // As many legend columns as fit, so that no entry is cut at narrow widths.
   legend_->setWrap(std::max(1, static_cast<int>(width() / kLegendColumnPx)));
   QWidget::resizeEvent(event);
+  remark_.start();  // the knot labels' spacing depends on the width
 }
 
 void PlotPanel::exportTo(const QString& file) const {

@@ -4,6 +4,7 @@
 // and the time cursor. Several methods overlay in their colours with a legend.
 
 #include <QStringList>
+#include <QTimer>
 #include <QWidget>
 #include <map>
 #include <memory>
@@ -58,6 +59,7 @@ class PlotPanel : public QWidget {
 
  private:
   void addMethod(const PlanResult& result, const PlanSet& plans, bool overlay);
+  void addMarksAndCursor();  // of plans_
   void addMarks(const PlanSet& plans);
   void addLimits(const PlanSet& plans, const QFont& small);
   void addImpulses(const PlanSet& plans, const QFont& small);
@@ -67,7 +69,8 @@ class PlotPanel : public QWidget {
   QCustomPlot* plot_;
   QCPAxisRect* rows_[RowCount];
   QCPLegend* legend_;
-  QCPTextElement* styleNote_;  // explains the line styles when methods are overlaid
+  QCPTextElement* styleNote_;  // the joint limits, and the line styles when methods are overlaid
+  QString overlayNote_;
   QCPItemLine* cursor_[RowCount] = {};
   std::map<std::tuple<int, int, int>, QCPGraph*> graphs_;  // (row, method, joint)
   std::shared_ptr<const PlanSet> plans_;
@@ -78,6 +81,7 @@ class PlotPanel : public QWidget {
   double time_ = 0;
   bool userZoomed_ = false;
   QPoint pressAt_;
+  QTimer remark_;  // after a resize: the marks again, spaced for the new width
 };
 
 }  // namespace trajlab

@@ -480,5 +480,20 @@ TEST_F(TrustTest, DockSizesComeBackWhenTheWindowGrowsTheyStayedSqueezed) {
   EXPECT_NEAR(table->height(), height, 12);
 }
 
+TEST_F(TrustTest, TheLegendFitsAtTheMinimumWindowSizeItWasCut) {
+  window->resize(window->minimumSizeHint());
+  QApplication::processEvents();
+  QCustomPlot* plot = window->plots()->plot();
+  plot->replot();
+  auto* top = qobject_cast<QCPLayoutGrid*>(plot->plotLayout()->element(0, 0));
+  ASSERT_NE(top, nullptr);
+  auto* legend = qobject_cast<QCPLegend*>(top->element(0, 0));
+  ASSERT_NE(legend, nullptr);
+  ASSERT_GE(legend->itemCount(), 3);
+  EXPECT_LE(legend->outerRect().right(), plot->width());
+  for (int i = 0; i < legend->itemCount(); ++i)
+    EXPECT_LE(legend->item(i)->outerRect().right(), plot->width()) << i;
+}
+
 }  // namespace
 }  // namespace trajlab
