@@ -13,6 +13,9 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QResizeEvent>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
@@ -28,8 +31,10 @@
 #include "io/trajectory_file.h"
 #include "parameter_panel.h"
 #include "planning.h"
+#include "playback_keys.h"
 #include "plot_panel.h"
 #include "project.h"
+#include "quick_start.h"
 #include "timeline.h"
 #include "tool_icons.h"
 #include "workspace_canvas.h"
@@ -40,6 +45,20 @@ namespace {
 
 constexpr int kMaxRecentFiles = 8;
 const char* kProjectFilter = "TrajLab scenario (*.json);;All files (*)";
+
+// The platform's keys for a standard action plus `extra`, each once (a key listed twice is an
+// ambiguous shortcut, which Qt then ignores: Ctrl+Shift+Z is the platform's Redo on Linux).
+QList<QKeySequence> keysFor(QKeySequence::StandardKey key, const QString& extra) {
+  QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+  const QKeySequence mine(extra);
+  if (!keys.contains(mine)) keys.prepend(mine);
+  return keys;
+}
+
+// The built-in examples' folder is not where the user keeps files: not remembered, not offered.
+bool isExampleDir(const QString& dir) {
+  return QDir(dir).canonicalPath() == QDir(TRAJLAB_RESOURCE_DIR "/scenarios").canonicalPath();
+}
 
 }  // namespace
 
@@ -55,7 +74,9 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       comparison_(new ComparisonTable),
       timeline_(new Timeline),
       cursorLabel_(new QLabel(this)),
-      planLabel_(new QLabel(this)) {
+      planLabel_(new QLabel(this)),
+      progress_(new QProgressBar(this)),
+      cancel_(new QPushButton(tr("Cancel"), this)) {
   setCentralWidget(canvas_);
   setAcceptDrops(true);
   setDockNestingEnabled(true);
@@ -63,6 +84,25 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   buildActions();
   statusBar()->addPermanentWidget(cursorLabel_);
   statusBar()->addPermanentWidget(planLabel_);
+  // A plan in the background: its progress and Cancel, in the status bar while it runs.
+  progress_->setRange(0, 100);
+  progress_->setMaximumWidth(160);
+  progress_->setFormat(tr("planning %p%"));
+  progress_->hide();
+  cancel_->setToolTip(tr("Stop planning this scenario; the last valid result stays on screen"));
+  cancel_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  connect(cancel_, &QPushButton::clicked, planning_, &Planning::cancel);
+  connect(planning_, &Planning::progress, this,
+          [this](double f) { progress_->setValue(static_cast<int>(f * 100)); });
+  connect(planning_, &Planning::busyChanged, this, [this](bool busy) {
+    progress_->setVisible(busy);
+    cancel_->setVisible(busy);
+    if (busy) planLabel_->setText(tr("planning in the background…"));
+  });
+  // Space, Home, End, PageUp/PageDown drive the timeline whenever no text is being edited.
+  qApp->installEventFilter(new PlaybackKeys(this));
 
   // Data flow: edits → project → re-plan → every view.
   connect(canvas_, &WorkspaceCanvas::edited, project_, &Project::edit);
@@ -95,7 +135,11 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     const QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
+    plotsShare_ = settings.value("window/plotsShare", plotsShare_).toDouble();
+    tableShare_ = settings.value("window/tableShare", tableShare_).toDouble();
+    lastDir_ = settings.value("lastDir", QDir::homePath()).toString();
   }
+  if (lastDir_.isEmpty() || isExampleDir(lastDir_)) lastDir_ = QDir::homePath();
   canvas_->setScenario(project_->scenario());
   parameters_->setScenario(project_->scenario());
   replan();
@@ -129,11 +173,15 @@ void MainWindow::buildDocks() {
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
   dock(tr("Parameters"), "parameters", scroll, Qt::LeftDockWidgetArea);
-  QDockWidget* plots = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
-  QDockWidget* table =
+  plotsDock_ = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
+  tableDock_ =
       dock(tr("Table 2: methods compared"), "comparison", comparison_, Qt::BottomDockWidgetArea);
-  resizeDocks({plots}, {600}, Qt::Horizontal);
-  resizeDocks({table}, {230}, Qt::Vertical);
+  resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
+  resizeDocks({tableDock_}, {230}, Qt::Vertical);
+  plotsShare_ = 600.0 / 1440;
+  tableShare_ = 230.0 / 900;
+  plotsDock_->installEventFilter(this);
+  tableDock_->installEventFilter(this);
 
   auto* bar = new QToolBar(tr("Timeline"), this);
   bar->setObjectName("timeline");
@@ -165,7 +213,8 @@ void MainWindow::buildActions() {
   }
   action(file, tr("&Save"), QKeySequence::Save, &MainWindow::save)
       ->setIcon(icon(QStyle::SP_DialogSaveButton));
-  action(file, tr("Save &as…"), QKeySequence::SaveAs, &MainWindow::saveAs);
+  action(file, tr("Save &as…"), QKeySequence(), &MainWindow::saveAs)
+      ->setShortcuts(keysFor(QKeySequence::SaveAs, tr("Ctrl+Shift+S")));
   file->addSeparator();
   action(file, tr("Export &trajectory (CSV/JSON)…"), QKeySequence(tr("Ctrl+E")),
          &MainWindow::exportTrajectory);
@@ -182,7 +231,7 @@ void MainWindow::buildActions() {
   undo->setShortcut(QKeySequence::Undo);
   undo->setIcon(icon(QStyle::SP_ArrowBack));
   QAction* redo = project_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence::Redo});
+  redo->setShortcuts(keysFor(QKeySequence::Redo, tr("Ctrl+Shift+Z")));
   redo->setIcon(icon(QStyle::SP_ArrowForward));
   edit->addAction(undo);
   edit->addAction(redo);
@@ -292,6 +341,12 @@ void MainWindow::buildActions() {
 
   // Help.
   QMenu* help = menuBar()->addMenu(tr("&Help"));
+  action(help, tr("&Quick start"), QKeySequence::HelpContents, [this] {
+    QMessageBox box(QMessageBox::NoIcon, tr("TrajLab quick start"), quickStartHtml(),
+                    QMessageBox::Close, this);
+    box.setTextFormat(Qt::RichText);
+    box.exec();
+  });
   action(help, tr("&About TrajLab"), QKeySequence(), [this] {
     QMessageBox::about(
         this, tr("About TrajLab"),
@@ -318,7 +373,7 @@ QMenu* MainWindow::buildRecentMenu() {
 // --- Planning and views ---
 
 void MainWindow::replan() {
-  planning_->request({project_->scenario(), comparison_->overlay(), true});
+  planning_->request({project_->scenario(), comparison_->overlay()});
 }
 
 void MainWindow::showPlans() {
@@ -331,10 +386,13 @@ void MainWindow::showPlans() {
     parameters_->showProblem(error);
     statusBar()->showMessage(tr("Not planned: %1").arg(error), 8000);
   }
+  // Table 2 always shows the newest scenario's methods, or says its values are stale.
+  comparison_->setTable(planning_->table(), planning_->tableIsStale() ? error : QString());
   if (!plans || plans.get() == shownPlans_) return;
   shownPlans_ = plans.get();
   plots_->setPlans(plans);
-  comparison_->setOutcomes(plans->table, plans->main.settings.method);
+  const auto& joints = plans->main.metrics.joints;
+  parameters_->setSuggestedAlpha(std::max(joints[0].maxAcc, joints[1].maxAcc));
   const KnotSet& knots = plans->prepared.knots;
   timeline_->setKnotTimes(knots.time);
   timeline_->setRange(knots.time.front(), knots.time.back());
@@ -342,8 +400,7 @@ void MainWindow::showPlans() {
   canvas_->setTime(timeline_->time());
   for (QAction* a : methodActions_->actions())
     a->setChecked(a->data().toInt() == static_cast<int>(project_->scenario().planner.method));
-  planLabel_->setText(
-      tr("planned %1 methods in %2 ms").arg(plans->table.size()).arg(plans->elapsedMs, 0, 'f', 1));
+  planLabel_->setText(tr("planned in %1 ms").arg(planning_->lastElapsedMs(), 0, 'f', 1));
 }
 
 void MainWindow::updateTitle() {
@@ -406,14 +463,15 @@ void MainWindow::openDialog() {
 
 bool MainWindow::openFile(const QString& file) {
   if (!maybeSave()) return false;
+  ViewState view;
   try {
-    project_->load(file);
+    view = project_->load(file);
   } catch (const std::exception& e) {  // ScenarioError lists every problem, one a line
     showError(tr("Cannot open %1").arg(QFileInfo(file).fileName()),
               QString::fromStdString(e.what()));
     return false;
   }
-  applyViewState(viewStateFromJson(project_->scenario().viewJson));
+  applyViewState(view);
   addRecentFile(project_->fileName());
   rememberDir(file);
   statusBar()->showMessage(tr("Opened %1").arg(project_->fileName()), 4000);
@@ -487,7 +545,9 @@ void MainWindow::exportComparison() {
   const auto plans = plansToExport();
   if (!plans) return;
   exportFile(tr("comparison"), "comparison.csv", tr("CSV table (*.csv);;JSON (*.json)"),
-             [&](const QString& file) { saveComparison(file.toStdString(), plans->table); });
+             [this](const QString& file) {
+               saveComparison(file.toStdString(), planning_->table()->outcomes);
+             });
 }
 
 void MainWindow::exportPlots() {
@@ -517,12 +577,14 @@ void MainWindow::addRecentFile(const QString& file) {
 }
 
 QString MainWindow::lastDir() const {
-  return options_.useSettings ? QSettings().value("lastDir", QDir::homePath()).toString()
-                              : QDir::homePath();
+  return lastDir_;
 }
 
 void MainWindow::rememberDir(const QString& file) {
-  if (options_.useSettings) QSettings().setValue("lastDir", QFileInfo(file).absolutePath());
+  const QString dir = QFileInfo(file).absolutePath();
+  if (isExampleDir(dir)) return;
+  lastDir_ = dir;
+  if (options_.useSettings) QSettings().setValue("lastDir", dir);
 }
 
 // --- Window events ---
@@ -533,8 +595,31 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
+    settings.setValue("window/plotsShare", plotsShare_);
+    settings.setValue("window/tableShare", tableShare_);
   }
   event->accept();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  lastWindowSize_ = event->size();
+  if (!isVisible()) return;
+  // Give the docks their share back (a small window squeezed them to their minimum).
+  restoringDocks_ = true;
+  resizeDocks({plotsDock_}, {static_cast<int>(plotsShare_ * width())}, Qt::Horizontal);
+  resizeDocks({tableDock_}, {static_cast<int>(tableShare_ * height())}, Qt::Vertical);
+  restoringDocks_ = false;
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // A dock resized while the window keeps its size (a separator moved, the layout restored or
+  // first shown) sets its share; one resized by the window's own resize does not.
+  if (event->type() == QEvent::Resize && !restoringDocks_ && size() == lastWindowSize_) {
+    if (watched == plotsDock_) plotsShare_ = static_cast<double>(plotsDock_->width()) / width();
+    if (watched == tableDock_) tableShare_ = static_cast<double>(tableDock_->height()) / height();
+  }
+  return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
