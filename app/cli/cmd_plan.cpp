@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "common/limits.h"
+#include "io/streamed_csv.h"
 #include "io/trajectory_file.h"
 #include "pipeline/plan_result.h"
 #include "pipeline/stream_plan.h"

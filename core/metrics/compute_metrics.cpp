@@ -37,12 +37,12 @@ void accumulate(ErrorStats& stats, double value) {
 
 }  // namespace
 
-Metrics computeMetrics(const PreparedScenario& prepared, const Trajectory& trajectory,
+Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajectory,
                        const std::vector<Sample>& samples) {
   Metrics m;
   m.duration = trajectory.duration();
-  const KnotSet& knots = prepared.knots;
-  const Reference& ref = prepared.reference;
+  const KnotSet& knots = desired.knots;
+  const Reference& ref = desired.reference;
 
   // Sample-based measures: path errors (both definitions) and the means. The nearest path point
   // is searched from the previous sample's.
@@ -50,10 +50,10 @@ Metrics computeMetrics(const PreparedScenario& prepared, const Trajectory& traje
   for (size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[k];
     accumulate(m.cartesianError, (s.tool - s.desired).norm());
-    const Path::Nearest near = prepared.path.nearest(s.tool, nearS);
+    const Path::Nearest near = desired.path.nearest(s.tool, nearS);
     nearS = near.s;
     accumulate(m.geometricCartesianError, near.distance);
-    const Joints nearQ = prepared.jointPath.at(near.s);
+    const Joints nearQ = desired.jointPath.at(near.s);
     for (int j = 0; j < kJoints; ++j) {
       JointMetrics& jm = m.joints[j];
       accumulate(jm.pathError, std::abs(s.q[j] - ref.q[k][j]));

@@ -3,13 +3,25 @@
 
 #include <vector>
 
+#include "eval/sample.h"
+#include "eval/trajectory.h"
+#include "joint_path/joint_path.h"
+#include "knots/knot_set.h"
 #include "metrics/metrics.h"
-#include "pipeline/plan_result.h"
 
 namespace trajlab {
 
+// What a trajectory is measured against: the path, its joint values, the knots and the
+// time-synchronous desired motion at the servo times (PreparedScenario::desired()).
+struct DesiredMotion {
+  const Path& path;
+  const JointPath& jointPath;
+  const KnotSet& knots;
+  const Reference& reference;
+};
+
 // `samples` are the trajectory's servo samples (sampleTrajectory); maxima come from the pieces.
-Metrics computeMetrics(const PreparedScenario& prepared, const Trajectory& trajectory,
+Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajectory,
                        const std::vector<Sample>& samples);
 
 // Tolerances below which a jump counts as continuous: velocity [rad/s], acceleration [rad/s²].

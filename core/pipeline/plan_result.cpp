@@ -7,7 +7,6 @@
 #include "eval/evaluate_piece.h"
 #include "eval/servo_sampler.h"
 #include "knots/knot_stream.h"
-#include "metrics/compute_metrics.h"
 #include "plan/batch.h"
 
 namespace trajlab {
@@ -111,7 +110,7 @@ PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> me
   // Plan (the planner checks the settings against the knot count), sample, measure.
   Trajectory trajectory(planBatch(settings, prepared.jointKnots));
   std::vector<Sample> samples = sampleTrajectory(prepared, trajectory);
-  Metrics metrics = computeMetrics(prepared, trajectory, samples);
+  Metrics metrics = computeMetrics(prepared.desired(), trajectory, samples);
   return {settings, std::move(trajectory), std::move(samples), std::move(metrics)};
 }
 

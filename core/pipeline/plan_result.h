@@ -7,34 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "eval/sample.h"
 #include "eval/trajectory.h"
 #include "joint_path/joint_path.h"
 #include "knots/knot_set.h"
-#include "metrics/metrics.h"
+#include "metrics/compute_metrics.h"
 #include "path/path.h"
 #include "plan/method.h"
 #include "robot/scara.h"
 #include "scenario/scenario.h"
 
 namespace trajlab {
-
-// One servo sample of a planned trajectory.
-struct Sample {
-  double t = 0;                 // [s]
-  Joints q = Joints::Zero();    // [rad]
-  Joints dq = Joints::Zero();   // [rad/s]
-  Joints ddq = Joints::Zero();  // [rad/s²] (finite part)
-  Vec2 tool = Vec2::Zero();     // FK(q) [m]
-  Vec2 desired = Vec2::Zero();  // time-synchronous desired point p_d(t) [m]
-};
-
-// The time-synchronous desired motion at the servo times, shared by every method (all methods
-// start at t_0 and end at t_n, so they share the sample grid).
-struct Reference {
-  std::vector<double> t;    // servo times t_k = t_0 + k·dt, plus t_n [s]
-  std::vector<Vec2> point;  // p_d(t_k): arc length piecewise linear in time through the knots [m]
-  std::vector<Joints> q;    // the joint path at p_d(t_k): θ1 continuous along the path [rad]
-};
 
 // What is computed once per scenario and shared by every method.
 struct PreparedScenario {
@@ -45,6 +28,9 @@ struct PreparedScenario {
   KnotSet knots;
   std::vector<JointKnot<double>> jointKnots;  // the planner's input
   Reference reference;
+
+  // What every method's trajectory is measured against (the metrics' view of this).
+  DesiredMotion desired() const { return {path, jointPath, knots, reference}; }
 };
 
 // The planner's input from a knot set: knot times and joint values.

@@ -5,7 +5,6 @@
 #include "common/error.h"
 #include "common/limits.h"
 #include "eval/servo_sampler.h"
-#include "io/trajectory_file.h"
 #include "knots/knot_stream.h"
 #include "plan/online_planner.h"
 
@@ -84,22 +83,6 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
   drain();
   sampler.finish(tn, emit);
   return summary;
-}
-
-StreamSummary streamTrajectoryCsv(const Scenario& scenario, std::optional<Method> method,
-                                  std::ostream& out, const std::string& target,
-                                  StreamOutput output) {
-  const Method used = method ? *method : scenario.planner.method;
-  const auto check = [&](const Sample& s) { requireFiniteSample(s, used); };
-  if (output == StreamOutput::Final) streamPlan(scenario, method, target, check);
-  out << kTrajectoryCsvHeader;
-  std::string row;
-  return streamPlan(scenario, method, target, [&](const Sample& s) {
-    check(s);
-    row.clear();
-    appendCsvRow(row, s);
-    out.write(row.data(), static_cast<std::streamsize>(row.size()));
-  });
 }
 
 }  // namespace trajlab

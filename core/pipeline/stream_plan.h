@@ -47,17 +47,4 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
                          const std::string& target,
                          const std::function<void(const Sample&)>& onSample);
 
-// What happens to a stream's output when something is refused after the first row.
-enum class StreamOutput {
-  Withdrawable,  // a file written atomically: a refusal midway leaves nothing behind
-  Final,         // standard output: the whole stream is first planned and checked without
-                 // writing, so that every refusal comes before the first byte
-};
-
-// streamPlan writing the trajectory CSV (exactly trajectoryCsv's text) to `out` row by row, each
-// sample checked finite (requireFiniteSample) before it is written.
-StreamSummary streamTrajectoryCsv(const Scenario& scenario, std::optional<Method> method,
-                                  std::ostream& out, const std::string& target,
-                                  StreamOutput output);
-
 }  // namespace trajlab

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "metrics/compute_metrics.h"
+#include "pipeline/plan_result.h"
 
 namespace trajlab {
 namespace {

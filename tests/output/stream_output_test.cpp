@@ -8,6 +8,7 @@
 
 #include "cli/cli.h"
 #include "common/error.h"
+#include "io/streamed_csv.h"
 #include "pipeline/stream_plan.h"
 #include "test_folder.h"
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "io/streamed_csv.h"
 #include "io/trajectory_file.h"
 #include "pipeline/stream_plan.h"
 #include "scenario/scenario_file.h"
