@@ -59,7 +59,7 @@ PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token)
   QElapsedTimer clock;
   clock.start();
   PlanAttempt attempt;
-  auto set = std::make_shared<PlanSet>(prepare(request.scenario));
+  auto set = std::make_shared<PlanSet>(prepare(request.scenario, token));
   if (token) token->check();
   auto table = std::make_shared<PlanTable>();
   table->own = request.scenario.planner.method;

@@ -12,10 +12,11 @@ namespace trajlab {
 namespace {
 
 // Plans one method; an Error becomes the outcome's message.
-MethodOutcome outcomeOf(const PreparedScenario& prepared, Method method) {
+MethodOutcome outcomeOf(const PreparedScenario& prepared, Method method,
+                        const CancelToken* token) {
   MethodOutcome outcome{method, std::nullopt, ""};
   try {
-    outcome.result = planMethod(prepared, method);
+    outcome.result = planMethod(prepared, method, token);
   } catch (const Error& e) {
     outcome.error = e.what();
   }
@@ -38,7 +39,7 @@ std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
     for (size_t i = next++; i < methods.size(); i = next++) {
       try {
         if (token) token->check();
-        outcomes[i] = outcomeOf(prepared, methods[i]);
+        outcomes[i] = outcomeOf(prepared, methods[i], token);
         if (token) token->report(static_cast<double>(++done) / methods.size());
       } catch (...) {
         failures[i] = std::current_exception();

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/cancel_token.h"
+#include "common/cancel_token.h"
 #include "pipeline/plan_result.h"
 
 namespace trajlab {

@@ -13,12 +13,17 @@ namespace trajlab {
 
 namespace {
 
-Reference buildReference(const KnotSet& knots, const JointPath& jointPath, double dt) {
+// Samples between two looks at the cancel token.
+constexpr size_t kCancelStride = 1 << 14;
+
+Reference buildReference(const KnotSet& knots, const JointPath& jointPath, double dt,
+                         const CancelToken* token) {
   Reference ref;
   ref.t = servoTimes(knots.time.front(), knots.time.back(), dt);
   ref.point.reserve(ref.t.size());
   ref.q.reserve(ref.t.size());
   for (double t : ref.t) {
+    if (token && ref.q.size() % kCancelStride == 0) token->check();
     const double s = knots.desiredArcLength(t);
     ref.point.push_back(jointPath.path().pointAt(s));
     ref.q.push_back(jointPath.at(s));
@@ -61,16 +66,18 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
   return jointKnots;
 }
 
-PreparedScenario prepare(const Scenario& scenario) {
+PreparedScenario prepare(const Scenario& scenario, const CancelToken* token) {
   checkServoPeriod(scenario.servoPeriod);
   Scara robot(scenario.robot.params());
   Path path = scenario.path.build();
   JointPath jointPath(path, robot);
+  if (token) token->check();
   KnotSet knots = buildKnots(jointPath, scenario.knots, scenario.timing);
+  if (token) token->check();
   checkStoredSamples(knots.duration(), scenario.servoPeriod);
 
   std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
-  Reference reference = buildReference(knots, jointPath, scenario.servoPeriod);
+  Reference reference = buildReference(knots, jointPath, scenario.servoPeriod, token);
   return {scenario,         std::move(robot),      std::move(path),     std::move(jointPath),
           std::move(knots), std::move(jointKnots), std::move(reference)};
 }
@@ -103,13 +110,16 @@ std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared,
   return samples;
 }
 
-PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method) {
+PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method,
+                      const CancelToken* token) {
   PlannerSettings settings = prepared.scenario.planner;
   if (method) settings.method = *method;
 
   // Plan (the planner checks the settings against the knot count), sample, measure.
   Trajectory trajectory(planBatch(settings, prepared.jointKnots));
+  if (token) token->check();
   std::vector<Sample> samples = sampleTrajectory(prepared, trajectory);
+  if (token) token->check();
   Metrics metrics = computeMetrics(prepared.desired(), trajectory, samples);
   return {settings, std::move(trajectory), std::move(samples), std::move(metrics)};
 }

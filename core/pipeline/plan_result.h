@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/cancel_token.h"
 #include "eval/sample.h"
 #include "eval/trajectory.h"
 #include "joint_path/joint_path.h"
@@ -49,7 +50,9 @@ void checkStoredSamples(double duration, double servoPeriod);
 std::vector<std::string> planningProblems(const Scenario& scenario);
 
 // Builds robot, path and knots; throws Error (the first problem) when the scenario is bad.
-PreparedScenario prepare(const Scenario& scenario);
+// With a token, it is checked between the steps and while the reference is built (throws
+// Cancelled once cancelled).
+PreparedScenario prepare(const Scenario& scenario, const CancelToken* token = nullptr);
 
 // Everything TrajLab knows about one method on one scenario.
 struct PlanResult {
@@ -61,7 +64,9 @@ struct PlanResult {
 
 // Plans, samples and measures one method (default: the scenario's own). Throws Error when the
 // method cannot run on these knots (too few, bad settings).
-PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method = {});
+// With a token, it is checked between planning, sampling and measuring.
+PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method = {},
+                      const CancelToken* token = nullptr);
 
 // One sample of a piece at time t [s], with FK (desired point left at zero).
 Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot);

@@ -26,6 +26,20 @@ TEST(CompareCancel, ACancelledTokenStopsTheComparisonWithCancelledNotAnError) {
   }
 }
 
+TEST(CompareCancel, ALargePrepareOrOneMethodStopsInsideItWentOnToTheEnd) {
+  // A cancelled token stops prepare() of a 100 000-knot, million-sample scenario after its joint
+  // path (before the knots and the reference), and one method before it is planned.
+  Scenario big = paperExample();
+  big.knots.segments = 100000;
+  big.timing = {TimingSpec::Mode::Equal, 0, 0, 0.01};
+  big.servoPeriod = 0.001;
+  CancelToken token;
+  token.cancel();
+  EXPECT_THROW(prepare(big, &token), Cancelled);
+  const PreparedScenario prepared = prepare(paperExample());
+  EXPECT_THROW(planMethod(prepared, Method::Cubic, &token), Cancelled);
+}
+
 TEST(CompareCancel, ProgressReportsEveryMethodDoneUpToOne) {
   const PreparedScenario prepared = prepare(paperExample());
   std::mutex mutex;
