@@ -29,6 +29,14 @@ constexpr double kMaxCoordinate = 1000.0;
 // Angles a file sets (arc start and end, joint limits), in absolute value [deg]: 100 turns.
 constexpr double kMaxAngleDeg = 36000.0;
 
+// End-segment factor s (knots.s): end segments at least 10⁻⁶ of the interior ones.
+constexpr double kMaxEndFactor = 1e6;
+// Timing and servo settings, upper bounds (each must also be positive) [m/s], [s].
+constexpr double kMaxSpeed = 1e4;          // timing.speed [m/s]
+constexpr double kMaxDuration = 1e5;       // timing.duration [s]
+constexpr double kMaxSegmentTime = 1e4;    // timing.segment_time [s]
+constexpr double kMaxServoPeriod = 100.0;  // servo_period [s]
+
 // Start/stop acceleration α of the mixed methods' LSPB end segments [rad/s²].
 constexpr double kMaxAlpha = 1e6;
 // Shortest knot segment, in time [s]: shorter ones (e.g. from a huge s or speed) are refused.

@@ -13,9 +13,12 @@ namespace trajlab {
 
 namespace {
 
-void requirePositive(double value, const char* key, const char* unit) {
+void requirePositive(double value, const char* key, const char* unit, double most) {
   if (!(value > 0) || !std::isfinite(value))
     throw Error(std::string(key) + " = " + fmt(value) + " must be positive [" + unit + "]");
+  if (!(value <= most))
+    throw Error(std::string(key) + " = " + fmt(value) + " must be at most " + fmt(most) + " [" +
+                unit + "]");
 }
 
 }  // namespace
@@ -23,16 +26,17 @@ void requirePositive(double value, const char* key, const char* unit) {
 void checkTiming(const TimingSpec& timing) {
   switch (timing.mode) {
     case TimingSpec::Mode::Speed:
-      return requirePositive(timing.speed, "timing.speed", "m/s");
+      return requirePositive(timing.speed, "timing.speed", "m/s", limits::kMaxSpeed);
     case TimingSpec::Mode::Duration:
-      return requirePositive(timing.duration, "timing.duration", "s");
+      return requirePositive(timing.duration, "timing.duration", "s", limits::kMaxDuration);
     case TimingSpec::Mode::Equal:
-      return requirePositive(timing.segmentTime, "timing.segment_time", "s");
+      return requirePositive(timing.segmentTime, "timing.segment_time", "s",
+                             limits::kMaxSegmentTime);
   }
 }
 
 void checkServoPeriod(double servoPeriod) {
-  requirePositive(servoPeriod, "servo_period", "s");
+  requirePositive(servoPeriod, "servo_period", "s", limits::kMaxServoPeriod);
 }
 
 double segmentDuration(double length, double pathLength, const TimingSpec& timing) {
@@ -63,6 +67,8 @@ KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(pat
                 integerRangeRule(1, limits::kMaxSegments));
   if (!(spec.s >= 1) || !std::isfinite(spec.s))
     throw Error("knots.s = " + fmt(spec.s) + " must be at least 1");
+  if (!(spec.s <= limits::kMaxEndFactor))
+    throw Error("knots.s = " + fmt(spec.s) + " must be at most " + fmt(limits::kMaxEndFactor));
   if (n_ > 1) {
     d_ = path.length() / (n_ - 2 + 2 / spec.s);
     end_ = d_ / spec.s;

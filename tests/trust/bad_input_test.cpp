@@ -226,11 +226,14 @@ TEST_F(BadInput, LongFreehandStrokeTookMinutes) {
 }
 
 TEST_F(BadInput, TinyEndSegmentsFromAHugeSWouldOverflowThePlanner) {
-  const Result r = cli({"compare", kPaper, "--set", "knots.s=1e300"});
+  Result r = cli({"compare", kPaper, "--set", "knots.s=1e300"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, kPaper + ": knots: segment 1 (P0 to P1) would last 5.28545e-301 s, less than " +
-                       "the 1e-06 s TrajLab plans (fewer segments, a smaller knots.s or a lower " +
-                       "speed)\n");
+  EXPECT_EQ(r.err, kPaper + ": knots.s = 1e+300 must be at most 1e+06\n");
+  // Within every bound, the end segments would still last picoseconds: refused, not planned.
+  r = cli({"compare", kPaper, "--set", "knots.s=1e6", "--set", "timing.speed=1e4"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find(" s, less")),
+            kPaper + ": knots: segment 1 (P0 to P1) would last 9.56666e-12");
 }
 
 TEST_F(BadInput, HugeAlphaWasCalledTooSmall) {
