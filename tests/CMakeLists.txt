@@ -5,6 +5,7 @@ function(trajlab_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE trajlab_core GTest::gtest GTest::gtest_main trajlab_warnings)
   target_compile_definitions(${name} PRIVATE TRAJLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
 

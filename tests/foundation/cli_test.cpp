@@ -9,26 +9,13 @@
 
 #include "common/file_io.h"
 
-#include "cli/cli.h"
+#include "support/cli_run.h"
 
 namespace trajlab {
 namespace {
 
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result cli(const std::vector<std::string>& argv) {
-  std::ostringstream out, err;
-  const int code = cli::run(argv, out, err);
-  return {code, out.str(), err.str()};
-}
-
-const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
-
 TEST(Cli, KnotsOfThePaperExamplePrintsNineKnotsWithShortEndSegments) {
-  const Result r = cli({"knots", kPaper});
+  const CliResult r = runCli({"knots", kPaper});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("9 knots, 8 segments"), std::string::npos) << r.out;
   // The interior/length column: 2.9700 for the first and last segments, 1.0000 inside.
@@ -40,7 +27,7 @@ TEST(Cli, KnotsOfThePaperExamplePrintsNineKnotsWithShortEndSegments) {
 }
 
 TEST(Cli, KnotsJsonIsInSiUnits) {
-  const Result r = cli({"knots", kPaper, "--json"});
+  const CliResult r = runCli({"knots", kPaper, "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["knots"].size(), 9u);
@@ -57,7 +44,8 @@ TEST(Cli, KnotsJsonIsInSiUnits) {
 }
 
 TEST(Cli, SetOverridesTheScenario) {
-  const Result r = cli({"knots", kPaper, "--json", "--set", "knots.segments=4", "--set=knots.s=1"});
+  const CliResult r =
+      runCli({"knots", kPaper, "--json", "--set", "knots.segments=4", "--set=knots.s=1"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["segments"].size(), 4u);
@@ -65,31 +53,32 @@ TEST(Cli, SetOverridesTheScenario) {
 }
 
 TEST(Cli, ValidateSaysOkOrListsEveryProblem) {
-  const Result ok = cli({"validate", kPaper});
+  const CliResult ok = runCli({"validate", kPaper});
   EXPECT_EQ(ok.code, 0);
   EXPECT_EQ(ok.out, kPaper + ": ok (Paper Fig. 6: straight line x = 0.496 m)\n");
-  const Result bad = cli({"validate", kPaper, "--set", "knots.s=0", "--set", "robot.elbow=\"up\""});
+  const CliResult bad =
+      runCli({"validate", kPaper, "--set", "knots.s=0", "--set", "robot.elbow=\"up\""});
   EXPECT_EQ(bad.code, 1);
   EXPECT_EQ(bad.err, kPaper + ": robot.elbow = \"up\": must be an integer\n" + kPaper +
                          ": knots.s = 0 must be at least 1\n2 problems found\n");
 }
 
 TEST(Cli, ExitCodesForUsageAndBadInput) {
-  EXPECT_EQ(cli({}).code, 2);
-  EXPECT_EQ(cli({"frobnicate"}).code, 2);
-  const Result noFile = cli({"knots"});
+  EXPECT_EQ(runCli({}).code, 2);
+  EXPECT_EQ(runCli({"frobnicate"}).code, 2);
+  const CliResult noFile = runCli({"knots"});
   EXPECT_EQ(noFile.code, 2);
   EXPECT_EQ(noFile.err.rfind("trajlab-cli knots: missing SCENARIO file\n", 0), 0u) << noFile.err;
-  EXPECT_EQ(cli({"knots", kPaper, "--bogus"}).code, 2);
-  const Result folder = cli({"knots", "/tmp"});
+  EXPECT_EQ(runCli({"knots", kPaper, "--bogus"}).code, 2);
+  const CliResult folder = runCli({"knots", "/tmp"});
   EXPECT_EQ(folder.code, 1);
   EXPECT_EQ(folder.err, "cannot read /tmp: it is a folder\n");
-  EXPECT_EQ(cli({"compare", kPaper, "--methods", ""}).code, 2);
-  const Result trailing = cli({"compare", kPaper, "--methods", "lspb,"});
+  EXPECT_EQ(runCli({"compare", kPaper, "--methods", ""}).code, 2);
+  const CliResult trailing = runCli({"compare", kPaper, "--methods", "lspb,"});
   EXPECT_EQ(trailing.code, 2);
   EXPECT_EQ(trailing.err.rfind("trajlab-cli compare: --methods 'lspb,': empty method id", 0), 0u)
       << trailing.err;
-  const Result missing = cli({"knots", "/nonexistent.json"});
+  const CliResult missing = runCli({"knots", "/nonexistent.json"});
   EXPECT_EQ(missing.code, 1);
   EXPECT_EQ(missing.err, "cannot read /nonexistent.json: No such file or directory\n");
 }
@@ -102,7 +91,7 @@ std::string tempFile(const std::string& name) {
 
 TEST(Cli, PlanWritesTheSampledTrajectoryAsCsvWithFullPrecision) {
   const std::string out = tempFile("plan.csv");
-  const Result r = cli({"plan", kPaper, "--method", "lspb", "--out", out});
+  const CliResult r = runCli({"plan", kPaper, "--method", "lspb", "--out", out});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string text = readFile(out);
   std::istringstream lines(text);
@@ -134,7 +123,7 @@ TEST(Cli, PlanWritesTheSampledTrajectoryAsCsvWithFullPrecision) {
 
 TEST(Cli, PlanJsonHoldsKnotsPiecesAndSamples) {
   const std::string out = tempFile("plan.json");
-  const Result r = cli({"plan", kPaper, "--out", out, "--set", "planner.method=\"cubic\""});
+  const CliResult r = runCli({"plan", kPaper, "--out", out, "--set", "planner.method=\"cubic\""});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(readFile(out));
   EXPECT_EQ(j["method"], "cubic");
@@ -154,19 +143,20 @@ TEST(Cli, PlanJsonHoldsKnotsPiecesAndSamples) {
 TEST(Cli, PlanRefusesAnUnknownFormatAndWritesNothing) {
   const std::string out = tempFile("plan.txt");
   std::filesystem::remove(out);
-  const Result r = cli({"plan", kPaper, "--out", out});
+  const CliResult r = runCli({"plan", kPaper, "--out", out});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, out + ": unknown trajectory format '.txt' (use .csv or .json)\n");
   EXPECT_FALSE(std::filesystem::exists(out));
-  EXPECT_EQ(cli({"plan", kPaper}).code, 2);  // no --out
-  const Result unknown = cli({"plan", kPaper, "--method", "nope", "--out", tempFile("x.csv")});
+  EXPECT_EQ(runCli({"plan", kPaper}).code, 2);  // no --out
+  const CliResult unknown =
+      runCli({"plan", kPaper, "--method", "nope", "--out", tempFile("x.csv")});
   EXPECT_EQ(unknown.code, 1);
   EXPECT_EQ(unknown.err.rfind("unknown planner method 'nope' (known: linear, ", 0), 0u)
       << unknown.err;
 }
 
 TEST(Cli, CompareJsonHasEveryMethodBothErrorDefinitionsAndEveryJoint) {
-  const Result r = cli({"compare", kPaper, "--json"});
+  const CliResult r = runCli({"compare", kPaper, "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["methods"].size(), 15u);
@@ -191,20 +181,20 @@ TEST(Cli, CompareJsonHasEveryMethodBothErrorDefinitionsAndEveryJoint) {
 }
 
 TEST(Cli, CompareChosenMethodsJointAndPaperColumns) {
-  const Result two = cli({"compare", kPaper, "--json", "--methods", "lspb,cubic"});
+  const CliResult two = runCli({"compare", kPaper, "--json", "--methods", "lspb,cubic"});
   ASSERT_EQ(two.code, 0) << two.err;
   const auto j = nlohmann::json::parse(two.out);
   ASSERT_EQ(j["methods"].size(), 2u);
   EXPECT_EQ(j["methods"][0]["id"], "lspb");
-  const Result paper = cli({"compare", kPaper, "--paper"});
+  const CliResult paper = runCli({"compare", kPaper, "--paper"});
   ASSERT_EQ(paper.code, 0);
   EXPECT_NE(paper.out.find("paper (ours vs paper)"), std::string::npos);
   EXPECT_NE(paper.out.find("Agreement with the paper's Table 2: "), std::string::npos);
-  EXPECT_EQ(cli({"compare", kPaper, "--joint", "3"}).code, 2);
+  EXPECT_EQ(runCli({"compare", kPaper, "--joint", "3"}).code, 2);
 }
 
 TEST(Cli, CostJsonCountsEveryMethod) {
-  const Result r = cli({"cost", "--json", "--segments", "8", "--h", "10"});
+  const CliResult r = runCli({"cost", "--json", "--segments", "8", "--h", "10"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["methods"].size(), 15u);
@@ -216,10 +206,10 @@ TEST(Cli, CostJsonCountsEveryMethod) {
 }
 
 TEST(Cli, EverySubcommandHasHelp) {
-  const Result overview = cli({"--help"});
+  const CliResult overview = runCli({"--help"});
   EXPECT_EQ(overview.code, 0);
   for (const std::string name : {"knots", "validate", "plan", "compare", "cost"}) {
-    const Result r = cli({name, "--help"});
+    const CliResult r = runCli({name, "--help"});
     EXPECT_EQ(r.code, 0) << name;
     EXPECT_EQ(r.out.rfind("usage: trajlab-cli " + name, 0), 0u) << r.out;
     EXPECT_NE(overview.out.find("  " + name), std::string::npos) << name;

@@ -5,14 +5,14 @@
 #include <sys/stat.h>
 
 #include <cctype>
-#include <functional>
 #include <memory>
 #include <vector>
 
 #include "common/error.h"
 #include "common/file_io.h"
 #include "scenario/scenario_file.h"
-#include "test_folder.h"
+#include "support/error_of.h"
+#include "support/test_folder.h"
 
 namespace trajlab {
 namespace {
@@ -21,15 +21,6 @@ mode_t permissionsOf(const std::string& file) {
   struct stat st {};
   EXPECT_EQ(::stat(file.c_str(), &st), 0) << file;
   return st.st_mode & 07777;
-}
-
-std::string errorOf(const std::function<void()>& run) {
-  try {
-    run();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Saving (the CLI, and the GUI's Ctrl+S through saveScenario) turned an existing 0600 file 0644.

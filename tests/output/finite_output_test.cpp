@@ -5,29 +5,20 @@
 
 #include <cmath>
 #include <filesystem>
-#include <functional>
 #include <limits>
 
 #include "common/error.h"
 #include "io/comparison_file.h"
 #include "io/trajectory_file.h"
 #include "pipeline/compare.h"
-#include "test_folder.h"
+#include "support/error_of.h"
+#include "support/test_folder.h"
 
 namespace trajlab {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string errorOf(const std::function<void()>& run) {
-  try {
-    run();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 const PreparedScenario& paper() {
   static const PreparedScenario prepared = prepare(paperExample());

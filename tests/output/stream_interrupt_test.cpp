@@ -10,7 +10,7 @@
 #include <chrono>
 #include <thread>
 
-#include "test_folder.h"
+#include "support/test_folder.h"
 
 namespace trajlab {
 namespace {

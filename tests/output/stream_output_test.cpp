@@ -6,33 +6,21 @@
 #include <algorithm>
 #include <sstream>
 
-#include "cli/cli.h"
 #include "common/error.h"
 #include "io/streamed_csv.h"
 #include "pipeline/stream_plan.h"
-#include "test_folder.h"
+#include "support/cli_run.h"
+#include "support/test_folder.h"
 
 namespace trajlab {
 namespace {
-
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result cli(const std::vector<std::string>& argv) {
-  std::ostringstream out, err;
-  const int code = cli::run(argv, out, err);
-  return {code, out.str(), err.str()};
-}
-
-const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
 
 // At 1e-9 m/s the stream wrote 300 MB/s forever (one run filled a disk with 78 GB).
 TEST(StreamOutput, StreamRefusesSpeed1eMinus9BeforeWriting) {
   const TestFolder folder;
   const std::string file = folder.file("slow.csv");
-  const Result r = cli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=1e-9"});
+  const CliResult r =
+      runCli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=1e-9"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": cannot stream to " + file +
                        ": servo_period = 0.001 s over a 5.74e+08 s motion gives 574000000002 "
@@ -41,8 +29,8 @@ TEST(StreamOutput, StreamRefusesSpeed1eMinus9BeforeWriting) {
   EXPECT_EQ(r.out, "");
   EXPECT_TRUE(folder.names().empty());
   // Just over the limit the counts are exact (not "1e+07 samples, more than the limit of 1e+07").
-  const Result over =
-      cli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=0.0000574"});
+  const CliResult over =
+      runCli({"plan", kPaper, "--stream", "--out", file, "--set", "timing.speed=0.0000574"});
   EXPECT_EQ(over.code, 1);
   EXPECT_EQ(over.err, kPaper + ": cannot stream to " + file +
                           ": servo_period = 0.001 s over a 10000 s motion gives 10000002 "
@@ -51,8 +39,8 @@ TEST(StreamOutput, StreamRefusesSpeed1eMinus9BeforeWriting) {
 }
 
 TEST(StreamOutput, StandardOutputGetsNothingWhenTheStreamIsRefused) {
-  const Result capped =
-      cli({"plan", kPaper, "--stream", "--out", "-", "--set", "timing.speed=1e-9"});
+  const CliResult capped =
+      runCli({"plan", kPaper, "--stream", "--out", "-", "--set", "timing.speed=1e-9"});
   EXPECT_EQ(capped.code, 1);
   EXPECT_EQ(capped.out, "");
   EXPECT_EQ(
@@ -60,7 +48,7 @@ TEST(StreamOutput, StandardOutputGetsNothingWhenTheStreamIsRefused) {
       0u)
       << capped.err;
   // The CSV header used to come out before the refusal.
-  const Result planner = cli(
+  const CliResult planner = runCli(
       {"plan", kPaper, "--stream", "--out", "-", "--method", "4-3-4", "--set", "knots.segments=2"});
   EXPECT_EQ(planner.code, 1);
   EXPECT_EQ(planner.out, "");

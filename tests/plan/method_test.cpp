@@ -6,21 +6,12 @@
 #include "knot_sets.h"
 #include "plan/batch.h"
 #include "plan/method.h"
+#include "support/error_of.h"
 
 namespace trajlab {
 namespace {
 
 // Runs f and returns the Error message it throws ("" when it does not throw).
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(MethodTable, IdsNamesAndMinimaInPaperOrder) {
   const std::vector<std::string> ids = {"linear",
                                         "cubic",
@@ -82,12 +73,15 @@ TEST(Validate, BadSettingsNameKeyValueAndRange) {
   s.blendRatio = 0.5;
   EXPECT_EQ(errorOf([&] { validate(s, 8); }), "");
   s.alpha = -1;
-  EXPECT_EQ(errorOf([&] { validate(s, 8); }), "planner.alpha = -1 must be positive and at most 1e+06 [rad/s^2]");
+  EXPECT_EQ(errorOf([&] { validate(s, 8); }),
+            "planner.alpha = -1 must be positive and at most 1e+06 [rad/s^2]");
   s.alpha = 0;
-  EXPECT_EQ(errorOf([&] { validateSettings(s); }), "planner.alpha = 0 must be positive and at most 1e+06 [rad/s^2]");
+  EXPECT_EQ(errorOf([&] { validateSettings(s); }),
+            "planner.alpha = 0 must be positive and at most 1e+06 [rad/s^2]");
   s.alpha = 3;
   s.blockSize = 0;
-  EXPECT_EQ(errorOf([&] { validate(s, 8); }), "planner.block_size = 0 must be an integer from 1 to 100000");
+  EXPECT_EQ(errorOf([&] { validate(s, 8); }),
+            "planner.block_size = 0 must be an integer from 1 to 100000");
   // The planner refuses the same settings on construction.
   EXPECT_EQ(errorOf([&] { OnlinePlanner<double> planner(s); }),
             "planner.block_size = 0 must be an integer from 1 to 100000");

@@ -10,28 +10,14 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "cli/cli.h"
 #include "scenario/scenario_file.h"
+#include "support/cli_run.h"
 
 namespace trajlab {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
-
-struct Result {
-  int code;
-  std::string out, err;
-};
-
-Result cli(const std::vector<std::string>& argv) {
-  std::ostringstream out, err;
-  const int code = cli::run(argv, out, err);
-  return {code, out.str(), err.str()};
-}
 
 // A scratch folder per test, removed afterwards.
 class BadInput : public ::testing::Test {
@@ -64,7 +50,7 @@ class BadInput : public ::testing::Test {
 TEST_F(BadInput, NumberBeyondDoubleRangeAbortedEverySubcommand) {
   const std::string file = paperWith("big.json", "0.294", "1e400");
   for (const char* command : {"knots", "validate", "compare"}) {
-    const Result r = cli({command, file});
+    const CliResult r = runCli({command, file});
     EXPECT_EQ(r.code, 1) << command;
     EXPECT_EQ(r.err, file + ": robot.l1 = 1e400: the number is beyond the range of a double " +
                          "(±1.8e308)\n" +
@@ -90,18 +76,19 @@ TEST_F(BadInput, IntegersWrappedInsteadOfBeingRefused) {
       {"knots.segments=2.5", "knots.segments = 2.5: must be an integer"},
   };
   for (const auto& c : cases) {
-    const Result r = cli({"validate", kPaper, "--set", c.set});
+    const CliResult r = runCli({"validate", kPaper, "--set", c.set});
     EXPECT_EQ(r.code, 1) << c.set;
     EXPECT_EQ(r.err, kPaper + ": " + c.message + "\n1 problem found\n") << c.set;
   }
 }
 
 TEST_F(BadInput, HugeSmoothingSegfaultedAndHugeCoordinatesMadeNaNKnots) {
-  Result r = cli({"compare", kPaper, "--set",
-                  R"(path={"type":"freehand","points":[[0.4,0.1],[0.5,0.1]],"smoothing":1e7})"});
+  CliResult r =
+      runCli({"compare", kPaper, "--set",
+              R"(path={"type":"freehand","points":[[0.4,0.1],[0.5,0.1]],"smoothing":1e7})"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": path.smoothing = 1e+07 must be from 0 to 0.1 [m]\n");
-  r = cli({"compare", kPaper, "--set", "path.points.0=[1.7976e308,0.1]"});
+  r = runCli({"compare", kPaper, "--set", "path.points.0=[1.7976e308,0.1]"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": path.points[0] = (1.7976e+308, 0.1) must have coordinates within " +
                        "±1000 m\n");
@@ -112,10 +99,10 @@ TEST_F(BadInput, HugeSmoothingSegfaultedAndHugeCoordinatesMadeNaNKnots) {
 TEST_F(BadInput, DeepNestingOverflowedTheStack) {
   const std::string deep = std::string(50000, '[') + std::string(50000, ']');
   const std::string file = write("deep.json", R"({"trajlab": 1, "view": )" + deep + "}");
-  Result r = cli({"validate", file});
+  CliResult r = runCli({"validate", file});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, file + ": nested deeper than 32 levels (line 1, column 55)\n1 problem found\n");
-  r = cli({"validate", kPaper, "--set", "view=" + deep});
+  r = runCli({"validate", kPaper, "--set", "view=" + deep});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "--set view=" + std::string(55, '[') +
                        "…: nested deeper than 32 levels (line 1, column 33)\n1 problem found\n");
@@ -125,13 +112,13 @@ TEST_F(BadInput, DeepNestingOverflowedTheStack) {
 TEST_F(BadInput, DuplicateKeyWasTakenSilently) {
   const std::string file =
       paperWith("dup.json", R"("servo_period")", R"("servo_period": 1, "servo_period")");
-  const Result r = cli({"validate", file});
+  const CliResult r = runCli({"validate", file});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, file + ": servo_period: the key appears twice in one object\n1 problem found\n");
 }
 
 TEST_F(BadInput, EmptyMethodMeantTheDefault) {
-  const Result r = cli({"validate", kPaper, "--set", R"(planner.method="")"});
+  const CliResult r = runCli({"validate", kPaper, "--set", R"(planner.method="")"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find(" (known")),
             kPaper + ": planner.method: unknown planner method ''");
@@ -139,7 +126,7 @@ TEST_F(BadInput, EmptyMethodMeantTheDefault) {
 
 TEST_F(BadInput, SyntaxErrorShowedLibraryInternals) {
   const std::string file = write("broken.json", "{\"trajlab\": 1,\n  \"name\": \xff}");
-  const Result r = cli({"validate", file});
+  const CliResult r = runCli({"validate", file});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.rfind(file + ": not valid JSON: line 2, column 11: syntax error", 0), 0u)
@@ -149,7 +136,7 @@ TEST_F(BadInput, SyntaxErrorShowedLibraryInternals) {
 // --- --set ---
 
 TEST_F(BadInput, SetIndexBeyondUnsignedLongAborted) {
-  const Result r = cli({"validate", kPaper, "--set", "path.points.99999999999999999999=1"});
+  const CliResult r = runCli({"validate", kPaper, "--set", "path.points.99999999999999999999=1"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err,
             "--set path.points.99999999999999999999=1: index 99999999999999999999 is past the end "
@@ -157,13 +144,13 @@ TEST_F(BadInput, SetIndexBeyondUnsignedLongAborted) {
 }
 
 TEST_F(BadInput, SetValueOrKeyWithByteFFAborted) {
-  Result r = cli({"validate", kPaper, "--set", "name=ab\xff"});
+  CliResult r = runCli({"validate", kPaper, "--set", "name=ab\xff"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "--set name=ab\\xFF: the value is not valid UTF-8 text\n1 problem found\n");
-  r = cli({"validate", kPaper, "--set", "na\xffme=1"});
+  r = runCli({"validate", kPaper, "--set", "na\xffme=1"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "--set na\\xFFme=1: the key is not valid UTF-8 text\n1 problem found\n");
-  r = cli({"validate", kPaper, "--set", "robot.l1=1e400"});
+  r = runCli({"validate", kPaper, "--set", "robot.l1=1e400"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err,
             "--set robot.l1=1e400: the value = 1e400: the number is beyond the range of a double "
@@ -187,7 +174,7 @@ TEST_F(BadInput, DevicesFifosAndHugeFilesReadForeverOrBlocked) {
                {huge, "it has 16777217 bytes, more than the 16777216 TrajLab reads"},
                {(dir_ / "missing.json").string(), "No such file or directory"}};
   for (const auto& c : cases) {
-    const Result r = cli({"validate", c.file});
+    const CliResult r = runCli({"validate", c.file});
     EXPECT_EQ(r.code, 1) << c.file;
     EXPECT_EQ(r.err, "cannot read " + c.file + ": " + c.why + "\n1 problem found\n");
   }
@@ -196,7 +183,7 @@ TEST_F(BadInput, DevicesFifosAndHugeFilesReadForeverOrBlocked) {
 // --- work bounds ---
 
 TEST_F(BadInput, TenMillionKnotsTookMinutesAndGigabytes) {
-  const Result r = cli({"compare", kPaper, "--set", "knots.segments=10000000"});
+  const CliResult r = runCli({"compare", kPaper, "--set", "knots.segments=10000000"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": knots.segments = 10000000 must be an integer from 1 to 100000\n");
 }
@@ -206,7 +193,7 @@ TEST_F(BadInput, TooManyPointsAreRefusedBeforeTheyAreRead) {
   for (int i = 0; i <= 100000; ++i) points += std::string(i ? "," : "") + "[0.4,0.1]";
   const std::string file = write(
       "many.json", R"({"trajlab": 1, "path": {"type": "polyline", "points": [)" + points + "]}}");
-  const Result r = cli({"validate", file});
+  const CliResult r = runCli({"validate", file});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, file + ": path.points = an array of 100001: TrajLab takes at most 100000 " +
                        "points\n1 problem found\n");
@@ -217,8 +204,8 @@ TEST_F(BadInput, LongFreehandStrokeTookMinutes) {
   std::string points;
   for (int i = 0; i < 2000; ++i)
     points += std::string(i ? "," : "") + (i % 2 ? "[0.5,0.1]" : "[0.3,0.1]");
-  const Result r =
-      cli({"validate", kPaper, "--set", R"(path={"type":"freehand","points":[)" + points + "]}"});
+  const CliResult r = runCli(
+      {"validate", kPaper, "--set", R"(path={"type":"freehand","points":[)" + points + "]}"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err,
             kPaper + ": path: the freehand stroke is 399.8 m long; resampled every 2 mm " +
@@ -226,18 +213,18 @@ TEST_F(BadInput, LongFreehandStrokeTookMinutes) {
 }
 
 TEST_F(BadInput, TinyEndSegmentsFromAHugeSWouldOverflowThePlanner) {
-  Result r = cli({"compare", kPaper, "--set", "knots.s=1e300"});
+  CliResult r = runCli({"compare", kPaper, "--set", "knots.s=1e300"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": knots.s = 1e+300 must be at most 1e+06\n");
   // Within every bound, the end segments would still last picoseconds: refused, not planned.
-  r = cli({"compare", kPaper, "--set", "knots.s=1e6", "--set", "timing.speed=1e4"});
+  r = runCli({"compare", kPaper, "--set", "knots.s=1e6", "--set", "timing.speed=1e4"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find(" s, less")),
             kPaper + ": knots: segment 1 (P0 to P1) would last 9.56666e-12");
 }
 
 TEST_F(BadInput, HugeAlphaWasCalledTooSmall) {
-  const Result r = cli({"validate", kPaper, "--set", "planner.alpha=1e300"});
+  const CliResult r = runCli({"validate", kPaper, "--set", "planner.alpha=1e300"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": planner.alpha = 1e+300 must be positive and at most 1e+06 " +
                        "[rad/s^2]\n1 problem found\n");
@@ -246,28 +233,30 @@ TEST_F(BadInput, HugeAlphaWasCalledTooSmall) {
 // --- validate means it plans ---
 
 TEST_F(BadInput, ZeroSpeedWasReportedTwice) {
-  const Result r = cli({"validate", kPaper, "--set", "timing.speed=0"});
+  const CliResult r = runCli({"validate", kPaper, "--set", "timing.speed=0"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": timing.speed = 0 must be positive [m/s]\n1 problem found\n");
 }
 
 TEST_F(BadInput, ValidatePassedAPathLeavingTheWorkspaceBetweenKnots) {
   // Both knots reachable, the chord through the base is not.
-  const Result r = cli({"validate", kPaper, "--set", "path.points=[[0.3,0.01],[-0.3,0.01]]",
-                        "--set", "knots.segments=1"});
+  const CliResult r = runCli({"validate", kPaper, "--set", "path.points=[[0.3,0.01],[-0.3,0.01]]",
+                              "--set", "knots.segments=1"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, kPaper + ": path at s = 0.232739 m of 0.6 m: leaves the reachable annulus " +
                        "0.068 m ≤ r ≤ 0.656 m at point (0.0672607, 0.01) m\n1 problem found\n");
 }
 
 TEST_F(BadInput, ValidatePassedMoreSamplesThanPlanStores) {
-  const Result r = cli({"validate", kPaper, "--set", "servo_period=1e-7"});
+  const CliResult r = runCli({"validate", kPaper, "--set", "servo_period=1e-7"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, kPaper + ": servo_period = 1e-07 s over a 3.17127 s path gives 31712709 " +
-                       "samples per method, more than the 1000000 TrajLab stores (raise the servo " +
-                       "period, or stream: trajlab-cli plan --stream)\n1 problem found\n");
+  EXPECT_EQ(r.err,
+            kPaper + ": servo_period = 1e-07 s over a 3.17127 s path gives 31712709 " +
+                "samples per method, more than the 1000000 TrajLab stores (raise the servo " +
+                "period, or stream: trajlab-cli plan --stream)\n1 problem found\n");
   EXPECT_EQ(
-      cli({"plan", kPaper, "--set", "servo_period=1e-7", "--out", (dir_ / "x.csv").string()}).err,
+      runCli({"plan", kPaper, "--set", "servo_period=1e-7", "--out", (dir_ / "x.csv").string()})
+          .err,
       r.err.substr(0, r.err.find("\n1 problem")) + "\n");
 }
 
@@ -276,7 +265,7 @@ TEST_F(BadInput, CompareRefusedEverythingWhenTheScenariosOwnMethodCannotRun) {
                                          "knots.segments=2"};
   std::vector<std::string> compare = {"compare", kPaper, "--json"};
   compare.insert(compare.end(), sets.begin(), sets.end());
-  const Result r = cli(compare);
+  const CliResult r = runCli(compare);
   ASSERT_EQ(r.code, 0) << r.err;
   int planned = 0;
   std::vector<std::string> refused;
@@ -300,14 +289,14 @@ TEST_F(BadInput, CompareRefusedEverythingWhenTheScenariosOwnMethodCannotRun) {
   std::vector<std::string> validate = {"validate", kPaper};
   validate.insert(validate.end(), sets.begin(), sets.end());
   EXPECT_EQ(
-      cli(validate).err,
+      runCli(validate).err,
       kPaper + ": method 'block-434' needs at least 3 knot segments, got 2\n1 problem found\n");
 }
 
 TEST_F(BadInput, MethodsListRepeatedWithoutBoundPlannedEachRepeat) {
   std::string list = "linear";
   for (int i = 0; i < 1000; ++i) list += ",linear";
-  const Result r = cli({"compare", kPaper, "--methods", list});
+  const CliResult r = runCli({"compare", kPaper, "--methods", list});
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             "trajlab-cli compare: --methods '" + list.substr(0, 60) + "…': linear is listed twice");

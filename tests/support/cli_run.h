@@ -1,0 +1,27 @@
+#pragma once
+// trajlab-cli run in-process for tests: its exit status and what it printed.
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/cli.h"
+
+namespace trajlab {
+
+struct CliResult {
+  int code;         // exit status
+  std::string out;  // standard output
+  std::string err;  // standard error
+};
+
+inline CliResult runCli(const std::vector<std::string>& argv) {
+  std::ostringstream out, err;
+  const int code = cli::run(argv, out, err);
+  return {code, out.str(), err.str()};
+}
+
+// The paper's example, the scenario most tests start from.
+inline const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+
+}  // namespace trajlab
