@@ -11,11 +11,11 @@
 #include "common/last_resort.h"
 #include "common/live_temporaries.h"
 #include "common/memory_policy.h"
-#include "dialogs.h"
 #include "last_resort_application.h"
-#include "main_window.h"
-#include "planning.h"
-#include "timeline.h"
+#include "project/planning.h"
+#include "timeline/timeline.h"
+#include "window/dialogs.h"
+#include "window/main_window.h"
 
 namespace {
 

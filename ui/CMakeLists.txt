@@ -1,25 +1,27 @@
 # trajlab_ui: widgets, canvas, plots, panels. Calls core; no planning math here.
+# One folder per part of the window (see README.md); includes are relative to ui/
+# ("canvas/workspace_canvas.h"), like core's.
 set(CMAKE_AUTOMOC ON)
 add_library(trajlab_ui STATIC
-  commands.cpp
-  comparison_table.cpp
-  dialogs.cpp
-  main_window.cpp
-  number_field.cpp
-  method_text.cpp
-  palette.cpp
-  paper_table.cpp
-  parameter_panel.cpp
-  planning.cpp
-  playback_keys.cpp
-  plot_panel.cpp
-  image_export.cpp
-  project.cpp
-  quick_start.cpp
-  timeline.cpp
-  tool_icons.cpp
-  view_state.cpp
-  workspace_canvas.cpp)
+  window/dialogs.cpp
+  window/main_window.cpp
+  window/quick_start.cpp
+  project/commands.cpp
+  project/planning.cpp
+  project/project.cpp
+  project/view_state.cpp
+  canvas/tool_icons.cpp
+  canvas/workspace_canvas.cpp
+  plots/plot_panel.cpp
+  compare/comparison_table.cpp
+  compare/paper_table.cpp
+  parameters/number_field.cpp
+  parameters/parameter_panel.cpp
+  timeline/playback_keys.cpp
+  timeline/timeline.cpp
+  shared/image_export.cpp
+  shared/method_text.cpp
+  shared/palette.cpp)
 target_include_directories(trajlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_ui
   PUBLIC trajlab_core Qt6::Widgets

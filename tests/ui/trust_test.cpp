@@ -13,10 +13,10 @@
 #include <cmath>
 
 #include "common/limits.h"
-#include "comparison_table.h"
-#include "paper_table.h"
-#include "quick_start.h"
-#include "view_state.h"
+#include "compare/comparison_table.h"
+#include "compare/paper_table.h"
+#include "project/view_state.h"
+#include "window/quick_start.h"
 #include "window_fixture.h"
 
 namespace trajlab {

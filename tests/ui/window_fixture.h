@@ -16,18 +16,18 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include "canvas/workspace_canvas.h"
 #include "common/error.h"
-#include "dialogs.h"
 #include "knots/knot_set.h"
-#include "main_window.h"
-#include "number_field.h"
-#include "parameter_panel.h"
+#include "parameters/number_field.h"
+#include "parameters/parameter_panel.h"
 #include "path/path.h"
-#include "planning.h"
-#include "plot_panel.h"
-#include "project.h"
-#include "timeline.h"
-#include "workspace_canvas.h"
+#include "plots/plot_panel.h"
+#include "project/planning.h"
+#include "project/project.h"
+#include "timeline/timeline.h"
+#include "window/dialogs.h"
+#include "window/main_window.h"
 
 namespace trajlab {
 

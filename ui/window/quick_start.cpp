@@ -1,4 +1,4 @@
-#include "quick_start.h"
+#include "window/quick_start.h"
 
 #include <QObject>
 

@@ -1,5 +1,5 @@
-#include "plot_panel.h"
-#include "method_text.h"
+#include "plots/plot_panel.h"
+#include "shared/method_text.h"
 
 #include <qcustomplot.h>
 #include <QToolTip>
@@ -8,9 +8,9 @@
 #include <cmath>
 #include <limits>
 
-#include "image_export.h"
-#include "palette.h"
-#include "planning.h"
+#include "project/planning.h"
+#include "shared/image_export.h"
+#include "shared/palette.h"
 
 namespace trajlab {
 

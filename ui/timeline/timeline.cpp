@@ -1,4 +1,4 @@
-#include "timeline.h"
+#include "timeline/timeline.h"
 
 #include <QCheckBox>
 #include <QComboBox>

@@ -1,5 +1,5 @@
-#include "parameter_panel.h"
-#include "method_text.h"
+#include "parameters/parameter_panel.h"
+#include "shared/method_text.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -13,7 +13,7 @@
 #include <QVBoxLayout>
 
 #include "common/limits.h"
-#include "number_field.h"
+#include "parameters/number_field.h"
 #include "path/path.h"
 
 namespace trajlab {

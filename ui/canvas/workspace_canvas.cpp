@@ -1,5 +1,5 @@
-#include "workspace_canvas.h"
-#include "method_text.h"
+#include "canvas/workspace_canvas.h"
+#include "shared/method_text.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "palette.h"
-#include "planning.h"
-#include "view_state.h"
+#include "project/planning.h"
+#include "project/view_state.h"
+#include "shared/palette.h"
 
 namespace trajlab {
 

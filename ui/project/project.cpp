@@ -1,9 +1,9 @@
-#include "project.h"
+#include "project/project.h"
 
 #include <QFileInfo>
 
-#include "commands.h"
 #include "common/error.h"
+#include "project/commands.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab {

@@ -1,6 +1,6 @@
-#include "commands.h"
+#include "project/commands.h"
 
-#include "project.h"
+#include "project/project.h"
 
 namespace trajlab {
 

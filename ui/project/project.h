@@ -6,8 +6,8 @@
 #include <QString>
 #include <QUndoStack>
 
+#include "project/view_state.h"
 #include "scenario/scenario.h"
-#include "view_state.h"
 
 namespace trajlab {
 

@@ -1,4 +1,4 @@
-#include "planning.h"
+#include "project/planning.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

@@ -1,4 +1,4 @@
-#include "method_text.h"
+#include "shared/method_text.h"
 
 namespace trajlab {
 

@@ -1,5 +1,5 @@
-#include "main_window.h"
-#include "method_text.h"
+#include "window/main_window.h"
+#include "shared/method_text.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -24,20 +24,20 @@
 #include <QToolBar>
 #include <QUndoStack>
 
-#include "comparison_table.h"
-#include "dialogs.h"
-#include "image_export.h"
+#include "canvas/tool_icons.h"
+#include "canvas/workspace_canvas.h"
+#include "compare/comparison_table.h"
 #include "io/comparison_file.h"
 #include "io/trajectory_file.h"
-#include "parameter_panel.h"
-#include "planning.h"
-#include "playback_keys.h"
-#include "plot_panel.h"
-#include "project.h"
-#include "quick_start.h"
-#include "timeline.h"
-#include "tool_icons.h"
-#include "workspace_canvas.h"
+#include "parameters/parameter_panel.h"
+#include "plots/plot_panel.h"
+#include "project/planning.h"
+#include "project/project.h"
+#include "shared/image_export.h"
+#include "timeline/playback_keys.h"
+#include "timeline/timeline.h"
+#include "window/dialogs.h"
+#include "window/quick_start.h"
 
 namespace trajlab {
 

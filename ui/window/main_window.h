@@ -7,7 +7,7 @@
 #include <functional>
 #include <memory>
 
-#include "view_state.h"
+#include "project/view_state.h"
 
 class QActionGroup;
 class QDockWidget;

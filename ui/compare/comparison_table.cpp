@@ -1,6 +1,6 @@
-#include "comparison_table.h"
-#include "method_text.h"
+#include "compare/comparison_table.h"
 #include "plan/method.h"
+#include "shared/method_text.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -15,8 +15,8 @@
 #include <cmath>
 #include <limits>
 
-#include "palette.h"
-#include "paper_table.h"
+#include "compare/paper_table.h"
+#include "shared/palette.h"
 
 namespace trajlab {
 

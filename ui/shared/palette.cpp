@@ -1,4 +1,4 @@
-#include "palette.h"
+#include "shared/palette.h"
 
 #include <array>
 

@@ -1,4 +1,4 @@
-#include "playback_keys.h"
+#include "timeline/playback_keys.h"
 
 #include <QAbstractSpinBox>
 #include <QKeyEvent>

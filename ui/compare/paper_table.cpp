@@ -1,5 +1,5 @@
-#include "paper_table.h"
-#include "method_text.h"
+#include "compare/paper_table.h"
+#include "shared/method_text.h"
 
 #include <QHeaderView>
 

@@ -1,4 +1,4 @@
-#include "number_field.h"
+#include "parameters/number_field.h"
 
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>

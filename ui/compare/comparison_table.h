@@ -11,7 +11,7 @@
 #include <set>
 #include <vector>
 
-#include "planning.h"
+#include "project/planning.h"
 
 class QComboBox;
 class QLabel;

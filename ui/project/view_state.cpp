@@ -1,5 +1,5 @@
-#include "view_state.h"
-#include "method_text.h"
+#include "project/view_state.h"
+#include "shared/method_text.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
