@@ -19,6 +19,7 @@ add_library(trajlab_ui STATIC
   parameters/parameter_panel.cpp
   timeline/playback_keys.cpp
   timeline/timeline.cpp
+  shared/display_units.cpp
   shared/image_export.cpp
   shared/method_text.cpp
   shared/palette.cpp)

@@ -1,5 +1,5 @@
 # GUI tests: widgets driven by QTest events on the offscreen platform (no display needed).
-add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp)
+add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp)
 target_link_libraries(ui_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60

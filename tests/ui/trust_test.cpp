@@ -152,6 +152,19 @@ TEST_F(TrustTest, RefusalsUseDisplayUnits) {
   EXPECT_EQ(project()->scenario().servoPeriod, paperExample().servoPeriod);
 }
 
+TEST_F(TrustTest, ACoreRefusalInTheWindowWasInMetres) {
+  // A chord through the base: the core refuses it in SI, the window says it in cm.
+  Scenario s = project()->scenario();
+  s.path.points = {{0.3, 0.01}, {-0.3, 0.01}};
+  s.knots.segments = 1;
+  project()->edit(s, "chord");
+  settle();
+  const std::string error = window->planning()->error().toStdString();
+  EXPECT_EQ(error,
+            "path at s = 23.2739 cm of 60 cm: leaves the reachable annulus 6.8 cm ≤ r ≤ 65.6 cm "
+            "at point (6.72607, 1) cm");
+}
+
 // --- Impossible choices and defaults ---
 
 TEST_F(TrustTest, KnotsAtVerticesIsDisabledOnAFreehandPathItWasOfferedThenRefused) {

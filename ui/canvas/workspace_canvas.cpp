@@ -11,6 +11,7 @@
 
 #include "project/planning.h"
 #include "project/view_state.h"
+#include "shared/display_units.h"
 #include "shared/palette.h"
 
 namespace trajlab {
@@ -518,7 +519,7 @@ Vec2 WorkspaceCanvas::snapped(const Vec2& p) const {
 }
 
 QString WorkspaceCanvas::whyUnreachable(const Vec2& p) const {
-  return QString::fromStdString(Scara(scenario_.robot.params()).unreachableReason(p));
+  return inDisplayUnits(Scara(scenario_.robot.params()).unreachableReason(p));
 }
 
 QString WorkspaceCanvas::whyUnreachableAlong(const std::vector<Vec2>& points) const {
@@ -527,7 +528,7 @@ QString WorkspaceCanvas::whyUnreachableAlong(const std::vector<Vec2>& points) co
     const std::string reason = robot.unreachableReason(q);
     if (!reason.empty())
       return tr("the path would pass (%1, %2) cm: %3")
-          .arg(cm(q.x()), cm(q.y()), QString::fromStdString(reason));
+          .arg(cm(q.x()), cm(q.y()), inDisplayUnits(reason));
   }
   return {};
 }
@@ -629,7 +630,7 @@ void WorkspaceCanvas::dragHandleTo(const Vec2& p) {
     const QString why = whyUnreachableAlong(path.sampled(kReachSamples * 4));
     if (!why.isEmpty()) return refuse(why, toScreen(p));
   } catch (const std::exception& e) {
-    return refuse(QString::fromStdString(e.what()), toScreen(p));
+    return refuse(inDisplayUnits(e.what()), toScreen(p));
   }
   emit edited(s, text, key);
 }
@@ -734,7 +735,7 @@ void WorkspaceCanvas::mousePressEvent(QMouseEvent* event) {
           const QString alongWhy = whyUnreachableAlong(arc.build().sampled(kReachSamples * 2));
           if (!alongWhy.isEmpty()) return refuse(alongWhy, event->position());
         } catch (const std::exception& e) {
-          return refuse(QString::fromStdString(e.what()), event->position());
+          return refuse(inDisplayUnits(e.what()), event->position());
         }
         cancelDrawing();
         emitPath(arc, tr("Draw arc"), tr("Drawn arc"));

@@ -16,6 +16,7 @@
 #include <limits>
 
 #include "compare/paper_table.h"
+#include "shared/display_units.h"
 #include "shared/palette.h"
 
 namespace trajlab {
@@ -275,7 +276,7 @@ void ComparisonTable::refill() {
     table_->setItem(row, About, about);
     if (!o.result) {
       // Not planned: the reason across the number columns, sorted after every planned row.
-      auto* why = new SortItem(tr("cannot run here: %1").arg(QString::fromStdString(o.error)));
+      auto* why = new SortItem(tr("cannot run here: %1").arg(inDisplayUnits(o.error)));
       why->setForeground(QColor(150, 0, 30));
       why->setToolTip(why->text());
       table_->setItem(row, ErrMax, why);

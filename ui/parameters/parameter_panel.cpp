@@ -15,6 +15,7 @@
 #include "common/limits.h"
 #include "parameters/number_field.h"
 #include "path/path.h"
+#include "shared/display_units.h"
 
 namespace trajlab {
 
@@ -120,7 +121,7 @@ QWidget* ParameterPanel::buildPlannerGroup() {
   useAlpha_ = new QCheckBox(tr("set start/stop α"), box);
   useAlpha_->setToolTip(tr(
       "Mixed LSPB methods: choose the blend time from a start/stop acceleration α instead of r"));
-  alpha_ = new NumberField(tr("α"), 0.1, 1e7, 1, tr(" °/s²"), box);
+  alpha_ = new NumberField(tr("α"), 0.1, radToDeg(limits::kMaxAlpha), 1, tr(" °/s²"), box);
   alpha_->setSliderRange(10, 100000, true);
   alpha_->setToolTip(tr("Start/stop acceleration α of the LSPB end segments"));
   bind(alpha_, "alpha", tr("α"), [](Scenario& s, double v) { s.planner.alpha = degToRad(v); });
@@ -165,7 +166,7 @@ QWidget* ParameterPanel::buildKnotsGroup() {
       tr("Number of knot segments n (n + 1 knots P0 … Pn; the paper's example has 8)"));
   bind(segments_, "segments", tr("n"),
        [](Scenario& s, double v) { s.knots.segments = static_cast<int>(v); });
-  s_ = new NumberField(tr("s"), 1, 1e6, 2, QString(), box);
+  s_ = new NumberField(tr("s"), 1, limits::kMaxEndFactor, 2, QString(), box);
   s_->setSliderRange(1, 10);
   s_->setToolTip(
       tr("End-segment factor s ≥ 1: the first and last segments are s times shorter "
@@ -188,20 +189,22 @@ QWidget* ParameterPanel::buildTimingGroup() {
     s.timing.mode = static_cast<TimingSpec::Mode>(index);
     emit edited(s, tr("Timing: %1").arg(timingMode_->itemText(index)), {});
   });
-  speed_ = new NumberField(tr("speed"), 0.01, 1e6, 2, tr(" cm/s"), box);
+  speed_ = new NumberField(tr("speed"), 0.01, limits::kMaxSpeed * kCm, 2, tr(" cm/s"), box);
   speed_->setSliderRange(0.5, 100);
   speed_->setToolTip(tr("Constant Cartesian tool speed along the path"));
   bind(speed_, "speed", tr("speed"), [](Scenario& s, double v) { s.timing.speed = v / kCm; });
-  duration_ = new NumberField(tr("duration"), 0.01, 1e5, 2, tr(" s"), box);
+  duration_ = new NumberField(tr("duration"), 0.01, limits::kMaxDuration, 2, tr(" s"), box);
   duration_->setSliderRange(0.05, 60);
   duration_->setToolTip(tr("Time for the whole path at constant speed"));
   bind(duration_, "duration", tr("duration"), [](Scenario& s, double v) { s.timing.duration = v; });
-  segmentTime_ = new NumberField(tr("segment time"), 0.001, 1e4, 3, tr(" s"), box);
+  segmentTime_ =
+      new NumberField(tr("segment time"), 0.001, limits::kMaxSegmentTime, 3, tr(" s"), box);
   segmentTime_->setSliderRange(0.005, 5);
   segmentTime_->setToolTip(tr("Every knot segment takes this long"));
   bind(segmentTime_, "segment_time", tr("segment time"),
        [](Scenario& s, double v) { s.timing.segmentTime = v; });
-  servo_ = new NumberField(tr("servo period"), 0.01, 1e5, 2, tr(" ms"), box);
+  servo_ =
+      new NumberField(tr("servo period"), 0.01, limits::kMaxServoPeriod * kMs, 2, tr(" ms"), box);
   servo_->setSliderRange(0.1, 50);
   servo_->setToolTip(tr("Servo period: the sampling interval of the trajectory (the paper: 1 ms)"));
   bind(servo_, "servo", tr("servo period"), [](Scenario& s, double v) { s.servoPeriod = v / kMs; });
@@ -353,7 +356,7 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
     else
       info2 += tr(" · %1 knots").arg(scenario.knots.segments + 1);
   } catch (const std::exception& e) {
-    info2 += " · " + QString::fromStdString(e.what());
+    info2 += " · " + inDisplayUnits(e.what());
   }
   pathInfo_->setText(info2);
   updateEnabled();

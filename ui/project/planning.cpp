@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "path/path.h"
+#include "shared/display_units.h"
 
 namespace trajlab {
 
@@ -71,7 +72,7 @@ PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token)
       if (outcome.result)
         set->main = *outcome.result;
       else
-        attempt.error = QString::fromStdString(outcome.error);
+        attempt.error = inDisplayUnits(outcome.error);
     } else if (std::find(request.overlay.begin(), request.overlay.end(), outcome.method) !=
                request.overlay.end()) {
       set->overlays.push_back(outcome);
@@ -120,7 +121,7 @@ void Planning::request(const PlanRequest& request) {
     try {
       attempt = computePlanSet(request);
     } catch (const std::exception& e) {
-      attempt.error = QString::fromStdString(e.what());
+      attempt.error = inDisplayUnits(e.what());
     }
     if (attempt.table) learn(attempt.elapsedMs, work);
     deliver(attempt);
@@ -148,7 +149,7 @@ void Planning::request(const PlanRequest& request) {
     } catch (const Cancelled&) {
       cancelled = true;
     } catch (const std::exception& e) {
-      attempt.error = QString::fromStdString(e.what());
+      attempt.error = inDisplayUnits(e.what());
     }
     // Back in the GUI thread (the destructor waits for the pool, so `this` is alive here; an
     // event still queued when it is destroyed is dropped with it).

@@ -33,6 +33,7 @@
 #include "plots/plot_panel.h"
 #include "project/planning.h"
 #include "project/project.h"
+#include "shared/display_units.h"
 #include "shared/image_export.h"
 #include "timeline/playback_keys.h"
 #include "timeline/timeline.h"
@@ -467,8 +468,7 @@ bool MainWindow::openFile(const QString& file) {
   try {
     view = project_->load(file);
   } catch (const std::exception& e) {  // ScenarioError lists every problem, one a line
-    showError(tr("Cannot open %1").arg(QFileInfo(file).fileName()),
-              QString::fromStdString(e.what()));
+    showError(tr("Cannot open %1").arg(QFileInfo(file).fileName()), inDisplayUnits(e.what()));
     return false;
   }
   applyViewState(view);
@@ -495,8 +495,7 @@ bool MainWindow::saveTo(const QString& file) {
   try {
     project_->save(file, viewStateToJson(viewState()));
   } catch (const std::exception& e) {
-    showError(tr("Cannot save %1").arg(QFileInfo(file).fileName()),
-              QString::fromStdString(e.what()));
+    showError(tr("Cannot save %1").arg(QFileInfo(file).fileName()), inDisplayUnits(e.what()));
     return false;
   }
   addRecentFile(project_->fileName());
@@ -519,7 +518,7 @@ void MainWindow::exportFile(const QString& what, const QString& suggestion, cons
     rememberDir(file);
     statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
   } catch (const std::exception& e) {
-    showError(tr("Cannot export the %1").arg(what), QString::fromStdString(e.what()));
+    showError(tr("Cannot export the %1").arg(what), inDisplayUnits(e.what()));
   }
 }
 
