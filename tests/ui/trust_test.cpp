@@ -1,9 +1,11 @@
 // Issue 8, the window: each test is named after what broke, and checks values.
 
+#include <sys/stat.h>
 #include <QAbstractSpinBox>
 #include <QAction>
 #include <QCheckBox>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -17,6 +19,7 @@
 #include "compare/paper_table.h"
 #include "project/view_state.h"
 #include "window/quick_start.h"
+
 #include "window_fixture.h"
 
 namespace trajlab {
@@ -163,6 +166,49 @@ TEST_F(TrustTest, ACoreRefusalInTheWindowWasInMetres) {
   EXPECT_EQ(error,
             "path at s = 23.2739 cm of 60 cm: leaves the reachable annulus 6.8 cm ≤ r ≤ 65.6 cm "
             "at point (6.72607, 1) cm");
+}
+
+TEST_F(TrustTest, EveryBadInputClassIsRefusedByTheWindowAndTheProjectIsUntouched) {
+  // The classes of the CLI's bad-input suite, opened in the window: one error naming the file and
+  // the rule, the project as it was.
+  const Scenario before = project()->scenario();
+  const QString paper = QString(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+  const QByteArray text = readFile(paper);
+  const auto with = [&](const char* from, const QByteArray& to) {
+    QByteArray changed = text;
+    return changed.replace(from, to);
+  };
+  const QString fifo = dir.filePath("fifo.json");
+  ASSERT_EQ(::mkfifo(fifo.toLocal8Bit().constData(), 0600), 0);
+  const struct {
+    QByteArray text;  // written to bad.json unless `file` is given
+    QString file;
+    QString expected;
+  } cases[] = {
+      {with("0.294", "1e400"), {}, "robot.l1 = 1e400: the number is beyond the range of a double"},
+      {with("\"segments\": 8", "\"segments\": 4294967304"),
+       {},
+       "knots.segments = 4294967304 must be an integer from 1 to 100000"},
+      {with("\"servo_period\"", "\"servo_period\": 1, \"servo_period\""),
+       {},
+       "servo_period: the key appears twice in one object"},
+      {"{\"trajlab\": 1, \"view\": " + QByteArray(5000, '[') + QByteArray(5000, ']') + "}",
+       {},
+       "nested deeper than 32 levels"},
+      {with("0.294", "-0.294"), {}, "robot.l1 = -29.4 cm must be positive and at most 1000 cm"},
+      {{}, "/dev/zero", "cannot read /dev/zero: it is not a regular file"},
+      {{}, fifo, "it is not a regular file"},
+  };
+  for (const auto& c : cases) {
+    const QString file = c.file.isEmpty() ? dir.filePath("bad.json") : c.file;
+    if (c.file.isEmpty()) writeFile(file, c.text);
+    dialogs->errors.clear();
+    EXPECT_FALSE(window->openFile(file)) << c.expected.toStdString();
+    ASSERT_EQ(dialogs->errors.size(), 1u) << c.expected.toStdString();
+    EXPECT_TRUE(dialogs->errors[0].contains(c.expected)) << dialogs->errors[0].toStdString();
+    EXPECT_TRUE(dialogs->errors[0].contains(QFileInfo(file).fileName()));
+    EXPECT_TRUE(project()->scenario() == before);
+  }
 }
 
 // --- Impossible choices and defaults ---
