@@ -17,7 +17,7 @@ add_library(trajlab_ui STATIC
   compare/paper_table.cpp
   parameters/number_field.cpp
   parameters/parameter_panel.cpp
-  timeline/playback_keys.cpp
+  window/window_keys.cpp
   timeline/timeline.cpp
   shared/display_units.cpp
   shared/image_export.cpp

@@ -105,6 +105,26 @@ TEST_F(TrustTest, SpaceHomeEndPlayAfterAValueWasTypedItBlankedTheField) {
   EXPECT_EQ(project()->scenario().knots.s, 2.5);
 }
 
+TEST_F(TrustTest, CtrlZAfterAValueWasTypedDidNothingUntilTheCanvasWasClicked) {
+  activate();
+  const double before = project()->scenario().knots.s;
+  QDoubleSpinBox* spin = window->parameters()->sField()->spinBox();
+  spin->setFocus();
+  spin->selectAll();
+  QTest::keyClicks(spin, "4.5");
+  QTest::keyClick(spin, Qt::Key_Return);
+  settle();
+  ASSERT_EQ(project()->scenario().knots.s, 4.5);
+  ASSERT_TRUE(spin->hasFocus());
+  QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier);
+  settle();
+  EXPECT_EQ(project()->scenario().knots.s, before);
+  EXPECT_DOUBLE_EQ(spin->value(), before);
+  QTest::keyClick(spin, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  settle();
+  EXPECT_EQ(project()->scenario().knots.s, 4.5);
+}
+
 TEST_F(TrustTest, ASpaceWhileTypingStaysInTheField) {
   activate();
   QDoubleSpinBox* spin = window->parameters()->sField()->spinBox();

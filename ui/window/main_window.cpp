@@ -35,7 +35,7 @@
 #include "project/project.h"
 #include "shared/display_units.h"
 #include "shared/image_export.h"
-#include "timeline/playback_keys.h"
+#include "window/window_keys.h"
 #include "timeline/timeline.h"
 #include "window/dialogs.h"
 #include "window/quick_start.h"
@@ -103,7 +103,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     if (busy) planLabel_->setText(tr("planning in the background…"));
   });
   // Space, Home, End, PageUp/PageDown drive the timeline whenever no text is being edited.
-  qApp->installEventFilter(new PlaybackKeys(this));
+  qApp->installEventFilter(new WindowKeys(this));
 
   // Data flow: edits → project → re-plan → every view.
   connect(canvas_, &WorkspaceCanvas::edited, project_, &Project::edit);

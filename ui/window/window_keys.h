@@ -1,0 +1,23 @@
+#pragma once
+// The window's keys whenever no text is being edited: the timeline's Space, Home, End, PageUp and
+// PageDown, and Undo / Redo (the platform's keys and Ctrl+Shift+Z) of the project. A spin box or
+// line edit that merely has the focus (its value committed with Enter, or never typed in) and any
+// other widget (slider, combo box, table) let the window's shortcut have the key; only a field
+// whose text the user is changing keeps it (its own text undo included).
+
+#include <QObject>
+
+class QKeyEvent;
+
+namespace trajlab {
+
+class WindowKeys : public QObject {
+  Q_OBJECT
+ public:
+  using QObject::QObject;
+  bool eventFilter(QObject* watched, QEvent* event) override;
+  // Whether the key press is one of the window's keys above.
+  static bool isWindowKey(const QKeyEvent& key);
+};
+
+}  // namespace trajlab
