@@ -503,14 +503,7 @@ TEST_F(TrustTest, ThePapersTable2IsBesideTrajLabsOnThePaperExample) {
 // --- Drawing, files, help, layout ---
 
 TEST_F(TrustTest, ANewPathRenamesTheScenarioItKeptTheOldName) {
-  WorkspaceCanvas* canvas = window->canvas();
-  canvas->setTool(WorkspaceCanvas::Tool::Line);
-  const QPoint a = canvas->toScreen(Vec2(0.40, 0.25)).toPoint();
-  const QPoint b = canvas->toScreen(Vec2(0.42, -0.20)).toPoint();
-  QTest::mousePress(canvas, Qt::LeftButton, {}, a);
-  QTest::mouseMove(canvas, b);
-  QTest::mouseRelease(canvas, Qt::LeftButton, {}, b);
-  settle();
+  drawLine(Vec2(0.40, 0.25), Vec2(0.42, -0.20));
   EXPECT_EQ(project()->scenario().name, "Drawn line");
   project()->undoStack()->undo();
   EXPECT_EQ(project()->scenario().name, paperExample().name);

@@ -95,6 +95,16 @@ class WindowTest : public ::testing::Test {
   }
   Project* project() { return window->project(); }
   const PlanSet& shown() { return *window->planning()->current(); }
+  // Draws a line from a to b [m] with the line tool, as a mouse does, and lets it plan.
+  void drawLine(const Vec2& a, const Vec2& b) {
+    WorkspaceCanvas* canvas = window->canvas();
+    canvas->setTool(WorkspaceCanvas::Tool::Line);
+    const QPoint from = canvas->toScreen(a).toPoint(), to = canvas->toScreen(b).toPoint();
+    QTest::mousePress(canvas, Qt::LeftButton, {}, from);
+    QTest::mouseMove(canvas, to);
+    QTest::mouseRelease(canvas, Qt::LeftButton, {}, to);
+    settle();
+  }
   void setSpin(NumberField* field, double v) {
     field->spinBox()->setValue(v);
     settle();

@@ -42,16 +42,19 @@ QString rowUnit(int row, int joint) {
   }
 }
 
+// An item position in `rect`: x a time [s] on its axis, y a fraction of its height (0 at the top).
+void timeAndHeight(QCPItemPosition* position, QCPAxisRect* rect) {
+  position->setAxisRect(rect);
+  position->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+  position->setTypeX(QCPItemPosition::ptPlotCoords);
+  position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+}
+
 // A vertical line at time t across the whole height of `rect`.
 QCPItemLine* verticalLine(QCustomPlot* plot, QCPAxisRect* rect, double t, const QPen& pen,
                           const QString& layer) {
   auto* line = new QCPItemLine(plot);
-  for (QCPItemPosition* end : {line->start, line->end}) {
-    end->setAxisRect(rect);
-    end->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-    end->setTypeX(QCPItemPosition::ptPlotCoords);
-    end->setTypeY(QCPItemPosition::ptAxisRectRatio);
-  }
+  for (QCPItemPosition* end : {line->start, line->end}) timeAndHeight(end, rect);
   line->start->setCoords(t, 0);
   line->end->setCoords(t, 1);
   line->setPen(pen);
@@ -63,12 +66,7 @@ QCPItemLine* verticalLine(QCustomPlot* plot, QCPAxisRect* rect, double t, const 
 // A band from t0 to t1 across the whole height of `rect`.
 void band(QCustomPlot* plot, QCPAxisRect* rect, double t0, double t1, const QBrush& brush) {
   auto* box = new QCPItemRect(plot);
-  for (QCPItemPosition* corner : {box->topLeft, box->bottomRight}) {
-    corner->setAxisRect(rect);
-    corner->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-    corner->setTypeX(QCPItemPosition::ptPlotCoords);
-    corner->setTypeY(QCPItemPosition::ptAxisRectRatio);
-  }
+  for (QCPItemPosition* corner : {box->topLeft, box->bottomRight}) timeAndHeight(corner, rect);
   box->topLeft->setCoords(t0, 0);
   box->bottomRight->setCoords(t1, 1);
   box->setPen(Qt::NoPen);
