@@ -126,21 +126,40 @@ std::string JointPath::where(double s) const {
 }
 
 double JointPath::theta1Guess(double s) const {
-  const auto it = std::upper_bound(s_.begin(), s_.end(), s);
-  if (it == s_.begin()) return theta1_.front();
-  if (it == s_.end()) return theta1_.back();
-  const size_t i = static_cast<size_t>(it - s_.begin()) - 1;
-  const double u = (s - s_[i]) / (s_[i + 1] - s_[i]);
+  std::size_t cursor = 0;
+  return theta1Near(s, cursor);
+}
+
+double JointPath::theta1Near(double s, std::size_t& cursor) const {
+  // From the cursor's interval to the one holding s: a few steps for a sequence of nearby s,
+  // a binary search for a jump.
+  constexpr int kWalk = 32;
+  const std::size_t last = s_.size() - 2;  // the last interval [s_[last], s_[last + 1]]
+  std::size_t i = std::min(cursor, last);
+  int steps = 0;
+  while (i < last && s >= s_[i + 1] && steps < kWalk) ++i, ++steps;
+  while (i > 0 && s < s_[i] && steps < kWalk) --i, ++steps;
+  if (steps == kWalk) {
+    const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+    i = std::min(last, static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s_.begin() - 1, 0)));
+  }
+  cursor = i;
+  const double u = std::clamp((s - s_[i]) / (s_[i + 1] - s_[i]), 0.0, 1.0);
   return theta1_[i] + u * (theta1_[i + 1] - theta1_[i]);
 }
 
 Joints JointPath::at(double s) const {
+  std::size_t cursor = 0;
   s = std::clamp(s, 0.0, path_.length());
-  const Vec2 p = path_.pointAt(s);
+  return at(s, path_.pointAt(s), cursor);
+}
+
+Joints JointPath::at(double s, const Vec2& point, std::size_t& cursor) const {
   Joints q;
   std::string reason;
-  if (!robot_.branch(p, theta1Guess(s), q, reason)) throw Error(where(s) + ": " + reason);
-  reason = robot_.theta1LimitReason(p, q[0]);
+  if (!robot_.branch(point, theta1Near(s, cursor), q, reason))
+    throw Error(where(s) + ": " + reason);
+  reason = robot_.theta1LimitReason(point, q[0]);
   if (!reason.empty()) throw Error(where(s) + ": " + reason);
   return q;
 }

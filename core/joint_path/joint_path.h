@@ -4,6 +4,7 @@
 // never moved a turn to fit a limit), both joints within their limits everywhere. The one place
 // that decides which turn θ1 is on: knots, the reference motion and the geometric error all ask it.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -33,13 +34,18 @@ class JointPath {
   // naming s when that point lies beyond a joint limit (possible only between two walking
   // samples, by less than kMaxJointStep).
   Joints at(double s) const;
+  // The same for a sequence of nearby arc lengths (servo samples): `point` is the path point at s
+  // (already known to the caller), `cursor` remembers where the last lookup ended (start it at 0).
+  Joints at(double s, const Vec2& point, std::size_t& cursor) const;
   // θ1 over the whole path: its lowest and highest value [rad].
   double theta1Min() const { return theta1Min_; }
   double theta1Max() const { return theta1Max_; }
 
  private:
-  // θ1 of the walk at arc length s, linearly between the samples around it [rad].
+  // θ1 of the walk at arc length s, linearly between the samples around it [rad]; the second
+  // form searches from `cursor` and leaves it at the interval found.
   double theta1Guess(double s) const;
+  double theta1Near(double s, std::size_t& cursor) const;
   std::string where(double s) const;  // "path at s = 0.3 m of 0.57 m"
 
   Path path_;

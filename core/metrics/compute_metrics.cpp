@@ -47,13 +47,14 @@ Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajector
   // Sample-based measures: path errors (both definitions) and the means. The nearest path point
   // is searched from the previous sample's.
   double nearS = 0;
+  std::size_t cursor = 0;  // where the joint path's lookup of the last nearest point ended
   for (size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[k];
     accumulate(m.cartesianError, (s.tool - s.desired).norm());
     const Path::Nearest near = desired.path.nearest(s.tool, nearS);
     nearS = near.s;
     accumulate(m.geometricCartesianError, near.distance);
-    const Joints nearQ = desired.jointPath.at(near.s);
+    const Joints nearQ = desired.jointPath.at(near.s, near.point, cursor);
     for (int j = 0; j < kJoints; ++j) {
       JointMetrics& jm = m.joints[j];
       accumulate(jm.pathError, std::abs(s.q[j] - ref.q[k][j]));

@@ -22,11 +22,12 @@ Reference buildReference(const KnotSet& knots, const JointPath& jointPath, doubl
   ref.t = servoTimes(knots.time.front(), knots.time.back(), dt);
   ref.point.reserve(ref.t.size());
   ref.q.reserve(ref.t.size());
+  std::size_t cursor = 0;
   for (double t : ref.t) {
     if (token && ref.q.size() % kCancelStride == 0) token->check();
     const double s = knots.desiredArcLength(t);
     ref.point.push_back(jointPath.path().pointAt(s));
-    ref.q.push_back(jointPath.at(s));
+    ref.q.push_back(jointPath.at(s, ref.point.back(), cursor));
   }
   return ref;
 }
