@@ -16,10 +16,11 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 # --- Dependencies: all from Debian 12 packages (trajlab.sh installs them) ---
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport Test)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(mujoco 2.2.2 REQUIRED)  # only trajlab_ui and the simulation link it
 
 # Warnings for our own code only (imported targets are SYSTEM includes).
 add_library(trajlab_warnings INTERFACE)

@@ -10,7 +10,7 @@ cd "$(dirname "$0")"
 BUILD_DIR=${TRAJLAB_BUILD_DIR:-build}
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
-  qt6-base-dev qt6-serialport-dev qt6-svg-dev libqcustomplot-dev
+  qt6-base-dev libqt6opengl6-dev qt6-serialport-dev qt6-svg-dev libqcustomplot-dev
   libeigen3-dev libmujoco-dev libqhull-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libgl1-mesa-dev socat

@@ -22,8 +22,11 @@ add_library(trajlab_ui STATIC
   shared/display_units.cpp
   shared/image_export.cpp
   shared/method_text.cpp
-  shared/palette.cpp)
+  shared/palette.cpp
+  view3d/gl_support.cpp
+  view3d/mujoco_view.cpp
+  view3d/scene_marks.cpp)
 target_include_directories(trajlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_ui
-  PUBLIC trajlab_core Qt6::Widgets
+  PUBLIC trajlab_core Qt6::Widgets Qt6::OpenGLWidgets mujoco::mujoco
   PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg trajlab_warnings)

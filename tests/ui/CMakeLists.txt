@@ -18,3 +18,11 @@ add_test(NAME ui.screenshot_bad_file_exits
           ${CMAKE_CURRENT_BINARY_DIR}/no-such-scenario.json)
 set_tests_properties(ui.screenshot_bad_file_exits PROPERTIES
   TIMEOUT 30 WILL_FAIL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# OpenGL widget tests (the 3D view): QOpenGLWidget needs the xcb platform under Xvfb, one Xvfb at a
+# time (parallel `xvfb-run -a` races for a display).
+add_executable(ui_gl_tests gl_test_main.cpp mujoco_view_test.cpp)
+target_link_libraries(ui_gl_tests PRIVATE trajlab_ui Qt6::Test GTest::gtest trajlab_warnings)
+add_test(NAME ui.gl
+  COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:ui_gl_tests>)
+set_tests_properties(ui.gl PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
