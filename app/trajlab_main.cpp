@@ -1,6 +1,8 @@
 // trajlab: the GUI's thin main.
 //   trajlab [FILE]                          opens FILE (default: the paper's example)
-//   trajlab --screenshot OUT.png [FILE]     renders the window after loading, writes OUT.png, exits
+//   trajlab --screenshot OUT.png [--view main|3d] [--time T] [FILE]
+//                                           renders the window (or the 3D view alone) at time T
+//                                           after loading, writes OUT.png, exits
 
 #include <QCommandLineParser>
 #include <QTimer>
@@ -14,6 +16,8 @@
 #include "last_resort_application.h"
 #include "project/planning.h"
 #include "timeline/timeline.h"
+#include "view3d/gl_support.h"
+#include "view3d/robot_view.h"
 #include "window/dialogs.h"
 #include "window/main_window.h"
 
@@ -22,6 +26,7 @@ namespace {
 int runGui(int& argc, char** argv) {
   trajlab::keepFreedMemory();
   trajlab::removeTemporariesOnSignal();
+  trajlab::useMujocoGlFormat();  // before the QApplication exists
   QApplication::setHighDpiScaleFactorRoundingPolicy(
       Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
   trajlab::LastResortApplication app(argc, argv);
@@ -36,12 +41,20 @@ int runGui(int& argc, char** argv) {
   const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.",
                                       "OUT.png");
   const QCommandLineOption time("time", "Put the time cursor at SECONDS.", "SECONDS");
+  const QCommandLineOption view("view", "What --screenshot renders: main (the window) or 3d.",
+                                "main|3d", "main");
   parser.addOption(screenshot);
   parser.addOption(time);
+  parser.addOption(view);
   parser.addPositionalArgument("FILE", "Scenario file to open.", "[FILE]");
   parser.process(app);
   const QStringList files = parser.positionalArguments();
   const bool shooting = parser.isSet(screenshot);
+  const QString shot = parser.value(view);
+  if (shot != "main" && shot != "3d") {
+    std::fprintf(stderr, "trajlab: --view takes main or 3d, not %s\n", qPrintable(shot));
+    return 2;
+  }
   app.setInteractive(!shooting);
 
   // Screenshots use the default layout, not the user's remembered one.
@@ -60,8 +73,14 @@ int runGui(int& argc, char** argv) {
       window.timeline()->setTime(parser.value(time).toDouble());
     else if (files.isEmpty() && plans)
       window.timeline()->setTime(0.45 * plans->prepared.knots.duration());
+    if (shot == "3d" && !window.showRobotView()) {
+      std::fprintf(stderr, "trajlab: no 3D view: %s\n",
+                   qPrintable(trajlab::openGlUnavailableReason()));
+      return 1;
+    }
     QTimer::singleShot(200, &app, [&] {
-      const QImage image = window.grab().toImage();
+      const QImage image =
+          shot == "3d" ? window.robotView()->grabImage() : window.grab().toImage();
       const bool ok = !image.isNull() && image.save(parser.value(screenshot));
       if (!ok)
         std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(parser.value(screenshot)));

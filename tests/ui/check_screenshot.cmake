@@ -1,6 +1,6 @@
-# Runs `trajlab --screenshot OUT` and checks that OUT is a PNG of real size.
+# Runs `trajlab --screenshot OUT [ARGS]` and checks that OUT is a PNG of real size.
 file(REMOVE ${OUT})
-execute_process(COMMAND ${TRAJLAB} --screenshot ${OUT} RESULT_VARIABLE rc)
+execute_process(COMMAND ${TRAJLAB} --screenshot ${OUT} ${ARGS} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "trajlab --screenshot exited with ${rc}")
 endif()

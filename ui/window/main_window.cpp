@@ -37,6 +37,7 @@
 #include "shared/image_export.h"
 #include "window/window_keys.h"
 #include "timeline/timeline.h"
+#include "view3d/robot_view.h"
 #include "window/dialogs.h"
 #include "window/quick_start.h"
 
@@ -74,6 +75,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       plots_(new PlotPanel),
       comparison_(new ComparisonTable),
       timeline_(new Timeline),
+      robotView_(new RobotView),
       cursorLabel_(new QLabel(this)),
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -121,10 +123,16 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     s.planner.method = m;
     project_->edit(s, tr("Method %1").arg(methodName(m)));
   });
-  // One time cursor for the canvas, the plots and the timeline.
+  // One time cursor for the canvas, the plots, the 3D view and the timeline.
   connect(timeline_, &Timeline::timeChanged, this, [this](double t) {
     canvas_->setTime(t);
     plots_->setTime(t);
+    robotView_->setTime(t);
+  });
+  // ← / → in the 3D view: one servo period, paused (MuJoCo's simulate steps one step).
+  connect(robotView_, &RobotView::stepRequested, this, [this](int direction) {
+    timeline_->setPlaying(false);
+    timeline_->setTime(timeline_->time() + direction * project_->scenario().servoPeriod);
   });
   connect(plots_, &PlotPanel::timeRequested, timeline_, &Timeline::setTime);
   connect(canvas_, &WorkspaceCanvas::cursorMoved, cursorLabel_, &QLabel::setText);
@@ -177,6 +185,10 @@ void MainWindow::buildDocks() {
   plotsDock_ = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
   tableDock_ =
       dock(tr("Table 2: methods compared"), "comparison", comparison_, Qt::BottomDockWidgetArea);
+  // The 3D view shares the plots' place, as a tab behind them.
+  robotDock_ = dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(plotsDock_, robotDock_);
+  plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
   plotsShare_ = 600.0 / 1440;
@@ -296,6 +308,8 @@ void MainWindow::buildActions() {
   action(view, tr("Zoom &in"), QKeySequence::ZoomIn, [this] { canvas_->zoomBy(1.25); });
   action(view, tr("Zoom &out"), QKeySequence::ZoomOut, [this] { canvas_->zoomBy(0.8); });
   action(view, tr("&Reset plot view"), QKeySequence(tr("R")), [this] { plots_->resetView(); });
+  view->addAction(robotView_->resetViewAction());
+  view->addAction(robotView_->topViewAction());
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
 
@@ -307,6 +321,8 @@ void MainWindow::buildActions() {
       tr("Magnification of the tool's deviation from the desired point on the canvas "
          "(×1 … ×100), so that sub-millimetre errors become visible"));
   connect(errorGain_, &QSpinBox::valueChanged, canvas_, &WorkspaceCanvas::setErrorGain);
+  connect(errorGain_, &QSpinBox::valueChanged, robotView_, &RobotView::setErrorGain);
+  robotView_->setErrorGain(canvas_->errorGain());
   bar->addSeparator();
   bar->addWidget(errorGain_);
 
@@ -392,6 +408,7 @@ void MainWindow::showPlans() {
   if (!plans || plans.get() == shownPlans_) return;
   shownPlans_ = plans.get();
   plots_->setPlans(plans);
+  robotView_->setPlans(plans);
   const auto& joints = plans->main.metrics.joints;
   parameters_->setSuggestedAlpha(std::max(joints[0].maxAcc, joints[1].maxAcc));
   const KnotSet& knots = plans->prepared.knots;
@@ -399,9 +416,17 @@ void MainWindow::showPlans() {
   timeline_->setRange(knots.time.front(), knots.time.back());
   plots_->setTime(timeline_->time());
   canvas_->setTime(timeline_->time());
+  robotView_->setTime(timeline_->time());
   for (QAction* a : methodActions_->actions())
     a->setChecked(a->data().toInt() == static_cast<int>(project_->scenario().planner.method));
   planLabel_->setText(tr("planned in %1 ms").arg(planning_->lastElapsedMs(), 0, 'f', 1));
+}
+
+bool MainWindow::showRobotView() {
+  robotDock_->show();
+  robotDock_->raise();
+  QApplication::processEvents();
+  return robotView_->view() != nullptr;
 }
 
 void MainWindow::updateTitle() {

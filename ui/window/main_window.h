@@ -1,7 +1,7 @@
 #pragma once
 // The TrajLab window: the workspace canvas in the middle, the parameters on the left, the live
-// plots on the right, Table 2 below and the timeline at the bottom. It owns the project and the
-// re-planning, and wires every view to them. Docks leave room for more views (a 3D view later).
+// plots on the right with the 3D view as a tab beside them, Table 2 below and the timeline at the
+// bottom. It owns the project and the re-planning, and wires every view to them.
 
 #include <QMainWindow>
 #include <functional>
@@ -26,6 +26,7 @@ class Planning;
 struct PlanSet;
 class PlotPanel;
 class Project;
+class RobotView;
 class Timeline;
 class WorkspaceCanvas;
 
@@ -54,6 +55,9 @@ class MainWindow : public QMainWindow {
   PlotPanel* plots() const { return plots_; }
   ComparisonTable* comparison() const { return comparison_; }
   Timeline* timeline() const { return timeline_; }
+  RobotView* robotView() const { return robotView_; }
+  // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
+  bool showRobotView();
 
   QString lastDir() const;  // where the next file dialog opens
   ViewState viewState() const;
@@ -97,6 +101,7 @@ class MainWindow : public QMainWindow {
   PlotPanel* plots_;
   ComparisonTable* comparison_;
   Timeline* timeline_;
+  RobotView* robotView_;
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
@@ -108,6 +113,7 @@ class MainWindow : public QMainWindow {
   // grows; a separator the user drags sets them.
   QDockWidget* plotsDock_ = nullptr;
   QDockWidget* tableDock_ = nullptr;
+  QDockWidget* robotDock_ = nullptr;
   double plotsShare_ = 0, tableShare_ = 0;
   bool restoringDocks_ = false;
   QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)

@@ -1,0 +1,126 @@
+// The window's 3D view under Xvfb: it draws the SCARA where the plans put it at the time cursor,
+// and survives resizing and undocking (a new GL context). Also measures its frame rate.
+
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <cmath>
+#include <iostream>
+
+#include "view3d/gl_support.h"
+#include "view3d/mujoco_view.h"
+#include "view3d/robot_view.h"
+#include "window_fixture.h"
+
+namespace trajlab {
+namespace {
+
+class RobotViewTest : public WindowTest {
+ protected:
+  void SetUp() override {
+    ASSERT_EQ(openGlUnavailableReason(), QString()) << "run under Xvfb on the xcb platform";
+    WindowTest::SetUp();
+    ASSERT_TRUE(window->showRobotView());
+    view = window->robotView()->view();
+    ASSERT_NE(view, nullptr);
+    window->robotView()->topViewAction()->trigger();
+    settle();
+  }
+  QDockWidget* robotDock() {
+    for (QDockWidget* d : window->findChildren<QDockWidget*>())
+      if (d->objectName() == "view3d") return d;
+    return nullptr;
+  }
+  // Where the world point (x, y, z) [m] lands in the view's image, looking straight down.
+  QPoint onScreen(const QImage& image, const Vec2& p, double z) {
+    const mjvCamera& c = view->camera();
+    const double fovy = 45 * kPi / 180;  // MuJoCo's default vertical field of view
+    const double scale = image.height() / 2.0 / ((c.distance - (z - c.lookat[2])) * std::tan(fovy / 2));
+    return QPoint(static_cast<int>(image.width() / 2.0 + (p.x() - c.lookat[0]) * scale),
+                  static_cast<int>(image.height() / 2.0 - (p.y() - c.lookat[1]) * scale));
+  }
+  // The middle of link 2 at time t, on screen (its top face, z = 0.395 m in the model).
+  QPoint link2Middle(const QImage& image, double t) {
+    const PlanResult& main = shown().main;
+    const Joints q = main.trajectory.at(t).q;
+    const Scara& robot = shown().prepared.robot;
+    const Vec2 elbow = robot.params().l1 * Vec2(std::cos(q[0]), std::sin(q[0]));
+    return onScreen(image, (elbow + robot.forward(q)) / 2, 0.395);
+  }
+  // The links are orange; the table, the path and the background are grey or dark.
+  static bool orange(const QImage& image, QPoint at) {
+    const QColor c = image.pixelColor(at);
+    return c.red() > 150 && c.red() - c.blue() > 80;
+  }
+  QImage imageAt(double t) {
+    window->timeline()->setTime(t);
+    QApplication::processEvents();
+    return window->robotView()->grabImage();
+  }
+  MujocoView* view = nullptr;
+};
+
+TEST_F(RobotViewTest, DrawsTheLinksWhereThePlanHasThemAndFollowsTheTimeCursor) {
+  const double t0 = shown().main.trajectory.startTime(), t1 = shown().main.trajectory.endTime();
+  const QImage start = imageAt(t0);
+  const QImage end = imageAt(t1);
+  start.save("/tmp/robot_view_start.png");
+  end.save("/tmp/robot_view_end.png");
+  ASSERT_FALSE(start.isNull());
+  EXPECT_TRUE(orange(start, link2Middle(start, t0)));
+  EXPECT_TRUE(orange(end, link2Middle(end, t1)));
+  // Where link 2 was at the start is not orange at the end: the arm moved.
+  EXPECT_FALSE(orange(end, link2Middle(start, t0)));
+  EXPECT_NE(start, end);
+}
+
+TEST_F(RobotViewTest, SurvivesResizeAndUndocking) {
+  const double t = shown().main.trajectory.startTime();
+  window->resize(700, 500);
+  QApplication::processEvents();
+  window->resize(1400, 900);
+  QApplication::processEvents();
+  QImage image = imageAt(t);
+  EXPECT_TRUE(orange(image, link2Middle(image, t)));
+  // Undocked into a window of its own (Qt makes a new GL context), larger than before, and back.
+  QDockWidget* dock = robotDock();
+  ASSERT_NE(dock, nullptr);
+  dock->setFloating(true);
+  dock->resize(1000, 800);
+  QApplication::processEvents();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(dock));
+  image = imageAt(t);
+  EXPECT_TRUE(orange(image, link2Middle(image, t)));
+  dock->setFloating(false);
+  QApplication::processEvents();
+  image = imageAt(t);
+  EXPECT_TRUE(orange(image, link2Middle(image, t)));
+}
+
+TEST_F(RobotViewTest, FrameRateAt900x700) {
+  QDockWidget* dock = robotDock();
+  dock->setFloating(true);
+  QApplication::processEvents();
+  view->resize(900, 700);
+  dock->resize(dock->size() + (QSize(900, 700) - view->size()));
+  QApplication::processEvents();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(dock));
+  window->robotView()->resetViewAction()->trigger();
+  // Playback: every frame a new time, rendered and shown (frameSwapped), for about 3 s.
+  const double t0 = shown().main.trajectory.startTime(), t1 = shown().main.trajectory.endTime();
+  int frames = 0;
+  QObject::connect(view, &QOpenGLWidget::frameSwapped, view, [&] { ++frames; });
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 3000) {
+    window->timeline()->setTime(t0 + std::fmod(clock.elapsed() * 1e-3, t1 - t0));
+    QApplication::processEvents();
+  }
+  const double fps = frames / (clock.elapsed() * 1e-3);
+  std::cout << "3D view at " << view->width() << "x" << view->height() << ": " << fps
+            << " frames/s (last frame " << view->lastFrameMs() << " ms)\n";
+  RecordProperty("fps", std::to_string(fps));
+  EXPECT_GT(fps, 10);  // the target is 30 on an idle machine; this one is shared
+}
+
+}  // namespace
+}  // namespace trajlab

@@ -1,0 +1,211 @@
+#include "view3d/robot_view.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QToolBar>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "project/planning.h"
+#include "shared/palette.h"
+#include "sim/scara_mjcf.h"
+#include "sim/sim_model.h"
+#include "view3d/gl_support.h"
+#include "view3d/mujoco_view.h"
+
+namespace trajlab {
+
+namespace {
+
+// Points drawn per trace and per path at most, and knots marked at most: a file may have 100 000
+// knots and 10⁶ samples a method, the scene holds MujocoView::kMaxGeoms geoms.
+constexpr size_t kMaxTracePoints = 1200;
+constexpr size_t kMaxPathPoints = 600;
+constexpr size_t kMaxKnotMarks = 400;
+constexpr float kGhostAlpha = 0.35f;
+
+Rgba rgbaOf(const QColor& c, float alpha = 1.0f) {
+  return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+          static_cast<float>(c.blueF()), alpha};
+}
+
+// Every `stride`-th of n indices and the last one: at most about `most` of them.
+template <class F>
+void forDecimated(size_t n, size_t most, F&& f) {
+  if (n == 0) return;
+  const size_t stride = std::max<size_t>(1, n / most);
+  for (size_t i = 0; i < n; i += stride) f(i);
+  if ((n - 1) % stride != 0) f(n - 1);
+}
+
+Joints poseAt(const PlanResult& result, double t) {
+  const Trajectory& trajectory = result.trajectory;
+  return trajectory.at(std::clamp(t, trajectory.startTime(), trajectory.endTime())).q;
+}
+
+}  // namespace
+
+// A ghost arm: its own copy of the model, posed by an overlay method.
+struct RobotView::Ghost {
+  const PlanResult* result;  // in plans_
+  SimModel sim;
+  std::vector<Point3> trace;
+};
+
+RobotView::RobotView(QWidget* parent)
+    : QWidget(parent),
+      resetView_(new QAction(tr("Reset 3D view"), this)),
+      topView_(new QAction(tr("3D view from above"), this)) {
+  resetView_->setShortcut(QKeySequence(tr("Shift+R")));
+  resetView_->setToolTip(tr("Look at the robot from the front, slightly above (Shift+R)"));
+  topView_->setShortcut(QKeySequence(tr("T")));
+  topView_->setToolTip(tr("Look straight down on the table, as the canvas does (T)"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  const QString unavailable = openGlUnavailableReason();
+  if (!unavailable.isEmpty()) {
+    auto* note = new QLabel(tr("No 3D view here: %1.").arg(unavailable));
+    note->setAlignment(Qt::AlignCenter);
+    note->setWordWrap(true);
+    layout->addWidget(note);
+    resetView_->setEnabled(false);
+    topView_->setEnabled(false);
+    return;
+  }
+  auto* bar = new QToolBar;
+  bar->addAction(resetView_);
+  bar->addAction(topView_);
+  layout->addWidget(bar);
+  view_ = new MujocoView;
+  layout->addWidget(view_, 1);
+  view_->setDecorator([this](const mjModel& m, const mjvOption& o, mjvScene& s) {
+    decorate(m, o, s);
+  });
+  connect(view_, &MujocoView::stepRequested, this, &RobotView::stepRequested);
+  connect(resetView_, &QAction::triggered, this, [this] { lookFrom(-135, -28); });
+  connect(topView_, &QAction::triggered, this, [this] { lookFrom(90, -89.9); });
+}
+
+RobotView::~RobotView() {
+  // The view renders from the engine data: it lets go of them before they go.
+  if (view_) view_->setModel(nullptr, nullptr);
+}
+
+void RobotView::setPlans(std::shared_ptr<const PlanSet> plans) {
+  plans_ = std::move(plans);
+  if (!view_) return;
+  showModel();
+  buildMarks();
+  updatePose();
+}
+
+void RobotView::setTime(double t) {
+  time_ = t;
+  updatePose();
+}
+
+void RobotView::setErrorGain(double gain) {
+  errorGain_ = gain;
+  buildMarks();
+  if (view_) view_->update();
+}
+
+QImage RobotView::grabImage() {
+  return view_ ? view_->grabFramebuffer() : QImage();
+}
+
+void RobotView::showModel() {
+  // Engine (mj_): a new model only when the robot changed (its MJCF differs).
+  if (!plans_) return;
+  const Scenario& scenario = plans_->prepared.scenario;
+  std::string mjcf = scaraMjcf(scenario);
+  const bool newModel = !sim_ || mjcf != mjcf_;
+  if (newModel) {
+    view_->setModel(nullptr, nullptr);
+    sim_ = std::make_unique<SimModel>(scenario);
+    mjcf_ = std::move(mjcf);
+    view_->setModel(sim_->model(), sim_->data());
+  }
+  // The table's top (the plane named "table", else z = 0) and the tool tip's height (posed).
+  sim_->setPose(poseAt(plans_->main, time_));
+  const mjModel* m = sim_->model();
+  const int table = mj_name2id(m, mjOBJ_GEOM, "table");
+  tableZ_ = table >= 0 ? m->geom_pos[3 * table + 2] : 0;
+  toolZ_ = sim_->data()->site_xpos[3 * sim_->toolSite() + 2];
+  // One copy of the model per overlay method that planned.
+  ghosts_.clear();
+  for (const MethodOutcome& o : plans_->overlays)
+    if (o.result) ghosts_.push_back(std::make_unique<Ghost>(Ghost{&*o.result, sim_->clone(), {}}));
+  if (newModel) lookFrom(-135, -28);
+}
+
+std::vector<Point3> RobotView::traceOf(const PlanResult& result) const {
+  std::vector<Point3> trace;
+  const auto& samples = result.samples;
+  forDecimated(samples.size(), kMaxTracePoints, [&](size_t i) {
+    const Vec2 p = samples[i].desired + errorGain_ * (samples[i].tool - samples[i].desired);
+    trace.push_back({p.x(), p.y(), toolZ_});
+  });
+  return trace;
+}
+
+void RobotView::buildMarks() {
+  path_.clear();
+  knots_.clear();
+  trace_.clear();
+  if (!plans_ || !sim_) return;
+  // On the table, a millimetre above it so that it does not flicker with the surface.
+  const double z = tableZ_ + 0.001;
+  const Path& path = plans_->prepared.path;
+  for (size_t i = 0; i <= kMaxPathPoints; ++i) {
+    const Vec2 p = path.pointAt(path.length() * i / kMaxPathPoints);
+    path_.push_back({p.x(), p.y(), z});
+  }
+  const auto& knots = plans_->prepared.knots.point;
+  forDecimated(knots.size(), kMaxKnotMarks,
+               [&](size_t i) { knots_.push_back({knots[i].x(), knots[i].y(), z}); });
+  trace_ = traceOf(plans_->main);
+  for (auto& ghost : ghosts_) ghost->trace = traceOf(*ghost->result);
+}
+
+void RobotView::updatePose() {
+  if (!view_ || !plans_ || !sim_) return;
+  // Engine (mj_): the current method's pose in the model, each overlay method's in its ghost's
+  // copy (qpos, then mj_forward for the geoms' places).
+  sim_->setPose(poseAt(plans_->main, time_));
+  for (auto& ghost : ghosts_) ghost->sim.setPose(poseAt(*ghost->result, time_));
+  view_->update();
+}
+
+void RobotView::decorate(const mjModel&, const mjvOption& option, mjvScene& scene) {
+  // Abstract scene (mjv_): ghosts, then the path, the knots and the traces.
+  if (!plans_) return;
+  for (auto& ghost : ghosts_)
+    addGhost(*ghost->sim.model(), *ghost->sim.data(), option, scene,
+             rgbaOf(methodColor(ghost->result->settings.method), kGhostAlpha));
+  addPolyline(scene, path_, {0.15f, 0.15f, 0.2f, 1}, 2);
+  for (const Point3& k : knots_) addMarker(scene, k, 0.004, {1, 1, 1, 1});
+  for (auto& ghost : ghosts_)
+    addPolyline(scene, ghost->trace, rgbaOf(methodColor(ghost->result->settings.method)), 1.5);
+  addPolyline(scene, trace_, rgbaOf(methodColor(plans_->main.settings.method)), 2.5);
+}
+
+void RobotView::lookFrom(double azimuth, double elevation) {
+  if (!view_ || !plans_) return;
+  // Abstract camera (mjv_): at the base, far enough to see the whole reach (vertical field of
+  // view 45°, some margin).
+  const ScaraParams& robot = plans_->prepared.robot.params();
+  const double reach = robot.l1 + robot.l2;
+  mjvCamera camera = view_->camera();
+  camera.type = mjCAMERA_FREE;
+  camera.lookat[0] = camera.lookat[1] = 0;
+  camera.lookat[2] = tableZ_;
+  camera.distance = 1.15 * reach / std::tan(22.5 * kPi / 180);
+  camera.azimuth = azimuth;
+  camera.elevation = elevation;
+  view_->setCamera(camera);
+}
+
+}  // namespace trajlab

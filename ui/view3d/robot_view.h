@@ -1,0 +1,71 @@
+#pragma once
+// The 3D dock: the SCARA's MuJoCo model (core/sim) at the time cursor, rendered by MuJoCo, with
+// the desired path on the table, the knots, the planned tool trace of the current method and
+// translucent ghost arms with their own traces for the methods ticked for the overlay. The traces
+// show the path error magnified like the canvas (p_d + k·(p − p_d)). A toolbar resets the camera
+// or looks from above. Without OpenGL (the offscreen platform of the widget tests) the dock says
+// why instead.
+
+#include <QImage>
+#include <QWidget>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "view3d/scene_marks.h"
+
+class QAction;
+
+namespace trajlab {
+
+class MujocoView;
+struct PlanResult;
+struct PlanSet;
+class SimModel;
+
+class RobotView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit RobotView(QWidget* parent = nullptr);
+  ~RobotView() override;
+
+  void setPlans(std::shared_ptr<const PlanSet> plans);
+  void setTime(double t);  // [s]
+  void setErrorGain(double gain);  // the traces' path error magnification, as on the canvas
+
+  // Null when the platform has no OpenGL (then the dock shows why).
+  MujocoView* view() const { return view_; }
+  // The 3D image alone, rendered now; null without OpenGL.
+  QImage grabImage();
+  QAction* resetViewAction() const { return resetView_; }
+  QAction* topViewAction() const { return topView_; }
+
+ signals:
+  void stepRequested(int direction);  // ← / → in the view: one servo period back / on
+
+ private:
+  struct Ghost;
+  void showModel();
+  void buildMarks();
+  void updatePose();
+  void decorate(const mjModel& model, const mjvOption& option, mjvScene& scene);
+  std::vector<Point3> traceOf(const PlanResult& result) const;
+  void lookFrom(double azimuth, double elevation);
+
+  MujocoView* view_ = nullptr;
+  QAction* resetView_;
+  QAction* topView_;
+  std::shared_ptr<const PlanSet> plans_;
+  double time_ = 0;
+  double errorGain_ = 1;
+  // The engine: the model of the plans' robot (its MJCF, to tell when the robot changed), and one
+  // data per ghost.
+  std::unique_ptr<SimModel> sim_;
+  std::string mjcf_;
+  std::vector<std::unique_ptr<Ghost>> ghosts_;
+  // Decorations in the model's world frame [m], made once per plan set.
+  double tableZ_ = 0, toolZ_ = 0;
+  std::vector<Point3> path_, knots_, trace_;
+};
+
+}  // namespace trajlab
