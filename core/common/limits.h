@@ -49,6 +49,25 @@ constexpr double kMaxStoredSamples = 1e6;
 // must also fit in the free space of its file system.
 constexpr double kMaxStreamedSamples = 1e7;
 
+// The simulated robot (robot.dynamics), upper bounds; masses and inertias must be positive, the
+// payload, friction and rotor inertia zero or positive. [kg], [kg·m²], [N·m·s/rad], [N·m].
+constexpr double kMaxMass = 1000.0;            // link masses, payload [kg]
+constexpr double kMaxInertia = 1000.0;         // link inertias about their centre of mass [kg·m²]
+constexpr double kMaxRotorInertia = 1.0;       // motor rotor inertia [kg·m²]
+constexpr double kMaxGearRatio = 10'000.0;     // motor turns per joint turn
+constexpr double kMaxJointDamping = 10'000.0;  // viscous joint friction [N·m·s/rad]
+constexpr double kMaxJointFriction = 10'000.0;  // Coulomb joint friction [N·m]
+constexpr double kMaxTorque = 1e6;              // joint torque limits [N·m]
+// The joint servo (servo): gains zero or positive, pulses zero (none) or positive.
+constexpr double kMaxPositionGain = 1e8;  // servo.kp [N·m/rad]
+constexpr double kMaxVelocityGain = 1e6;  // servo.kd [N·m·s/rad]
+constexpr double kMaxPulsesPerRad = 1e9;  // servo.pulses_per_rad [1/rad]
+// MuJoCo's timestep (servo.timestep) [s], and the most MuJoCo steps one simulated method takes
+// (duration / timestep; about 40 s at this machine's 500 000 steps/s).
+constexpr double kMinTimestep = 1e-5;
+constexpr double kMaxTimestep = 0.01;
+constexpr double kMaxSimulationSteps = 2e7;
+
 // Segments of a Table 1 cost count (cost --segments).
 constexpr int kMaxCostSegments = 10'000;
 

@@ -1,5 +1,6 @@
 #pragma once
-// A scenario holds everything a user sets: robot, path, knots, timing, planner, servo period.
+// A scenario holds everything a user sets: robot (and its dynamics), path, knots, timing, planner,
+// servo period and the simulated servo.
 // It mirrors the JSON file one to one (degrees stay degrees), so that load ∘ save is exact.
 
 #include <array>
@@ -10,6 +11,7 @@
 #include "knots/knot_spec.h"
 #include "plan/method.h"
 #include "robot/scara.h"
+#include "sim/dynamics.h"
 
 namespace trajlab {
 
@@ -21,6 +23,7 @@ struct RobotSpec {
   int elbow = 1;      // 1: θ2 ∈ [0, π]; −1: θ2 ∈ [−π, 0]
   std::array<std::array<double, 2>, 2> jointLimitsDeg{
       {{-360, 360}, {-180, 180}}};  // [[lo, hi] θ1, θ2] [deg]
+  RobotDynamics dynamics;           // masses, friction, motors: what the simulation uses
 
   ScaraParams params() const;  // in SI
 };
@@ -47,6 +50,7 @@ struct Scenario {
   TimingSpec timing;
   PlannerSettings planner;
   double servoPeriod = 0.001;  // [s], > 0
+  ServoSettings servo;         // the simulated joint servo and MuJoCo's timestep
   std::string viewJson;        // the GUI's view state, kept verbatim as JSON text ("" = none)
 };
 

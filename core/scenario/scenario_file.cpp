@@ -10,6 +10,7 @@
 #include "common/message_text.h"
 #include "knots/knot_stream.h"
 #include "path/path.h"
+#include "scenario/sim_checks.h"
 #include "scenario/strict_json.h"
 
 namespace trajlab {
@@ -87,6 +88,15 @@ class Reader {
     if (!v.is_string()) return problem(jsonPath(where, key), v, "must be a string");
     out = v.get<std::string>();
   }
+  // One number per joint: [j1, j2].
+  void pair(const Json& obj, const std::string& key, const std::string& where, JointPair& out,
+            const std::string& unit) {
+    if (!obj.contains(key)) return;
+    const Json& v = obj[key];
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+      return problem(jsonPath(where, key), v, "must be [j1, j2], two numbers [" + unit + "]");
+    out = {v[0].get<double>(), v[1].get<double>()};
+  }
   bool point(const Json& v, const std::string& where, Vec2& out) {
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
       problem(where, v, "must be a point [x, y] of two numbers [m]");
@@ -110,10 +120,11 @@ class Reader {
   }
 
   void robot(const Json& j, RobotSpec& r) {
-    if (!object(j, "robot", {"l1", "l2", "elbow", "joint_limits_deg"})) return;
+    if (!object(j, "robot", {"l1", "l2", "elbow", "joint_limits_deg", "dynamics"})) return;
     number(j, "l1", "robot", r.l1);
     number(j, "l2", "robot", r.l2);
     integer(j, "elbow", "robot", r.elbow, -1, 1, "must be 1 or -1");
+    if (j.contains("dynamics")) dynamics(j["dynamics"], r.dynamics);
     if (!j.contains("joint_limits_deg")) return;
     const Json& lim = j["joint_limits_deg"];
     const auto pair = [](const Json& v) {
@@ -124,6 +135,35 @@ class Reader {
                      "must be [[lo, hi], [lo, hi]] in degrees for θ1 and θ2");
     for (int i = 0; i < 2; ++i)
       for (int k = 0; k < 2; ++k) r.jointLimitsDeg[i][k] = lim[i][k].get<double>();
+  }
+
+  void dynamics(const Json& j, RobotDynamics& d) {
+    const std::string at = "robot.dynamics";
+    if (!object(j, at,
+                {"link_mass", "link_inertia", "payload", "damping", "friction", "rotor_inertia",
+                 "gear_ratio", "torque_limit"}))
+      return;
+    pair(j, "link_mass", at, d.linkMass, "kg");
+    pair(j, "link_inertia", at, d.linkInertia, "kg m^2");
+    number(j, "payload", at, d.payload);
+    pair(j, "damping", at, d.damping, "N m s/rad");
+    pair(j, "friction", at, d.friction, "N m");
+    pair(j, "rotor_inertia", at, d.rotorInertia, "kg m^2");
+    pair(j, "gear_ratio", at, d.gearRatio, "motor turns per joint turn");
+    pair(j, "torque_limit", at, d.torqueLimit, "N m");
+  }
+
+  void servo(const Json& j, ServoSettings& s) {
+    if (!object(j, "servo",
+                {"kp", "kd", "velocity_feedforward", "acceleration_feedforward", "pulses_per_rad",
+                 "timestep"}))
+      return;
+    pair(j, "kp", "servo", s.kp, "N m/rad");
+    pair(j, "kd", "servo", s.kd, "N m s/rad");
+    boolean(j, "velocity_feedforward", "servo", s.velocityFeedForward);
+    boolean(j, "acceleration_feedforward", "servo", s.accelerationFeedForward);
+    number(j, "pulses_per_rad", "servo", s.pulsesPerRad);
+    number(j, "timestep", "servo", s.timestep);
   }
 
   void points(const Json& j, std::vector<Vec2>& out) {
@@ -209,7 +249,7 @@ class Reader {
   void scenario(const Json& j, Scenario& s) {
     if (!object(j, "",
                 {"trajlab", "name", "robot", "path", "knots", "timing", "planner", "servo_period",
-                 "view"}))
+                 "servo", "view"}))
       return;
     if (!j.contains("trajlab"))
       missing("trajlab (the file format version, 1)");
@@ -227,6 +267,7 @@ class Reader {
     if (j.contains("timing")) timing(j["timing"], s.timing);
     if (j.contains("planner")) planner(j["planner"], s.planner);
     number(j, "servo_period", "", s.servoPeriod);
+    if (j.contains("servo")) servo(j["servo"], s.servo);
     if (j.contains("view")) {
       if (j["view"].is_object())
         s.viewJson = j["view"].dump();
@@ -400,6 +441,8 @@ std::vector<std::string> meaningProblems(const Scenario& s, bool pathUsable) {
   };
   check([&] { checkServoPeriod(s.servoPeriod); });
   check([&] { validateSettings(s.planner); });
+  for (const auto& list : {dynamicsProblems(s.robot.dynamics), servoProblems(s.servo)})
+    problems.insert(problems.end(), list.begin(), list.end());
   std::optional<Scara> robot;
   std::optional<Path> path;
   check([&] { robot.emplace(s.robot.params()); });
@@ -423,10 +466,20 @@ std::string scenarioToJson(const Scenario& s) {
   Json root = Json::object();
   root["trajlab"] = 1;
   root["name"] = s.name;
+  const RobotDynamics& d = s.robot.dynamics;
   root["robot"] = {{"l1", s.robot.l1},
                    {"l2", s.robot.l2},
                    {"elbow", s.robot.elbow},
-                   {"joint_limits_deg", s.robot.jointLimitsDeg}};
+                   {"joint_limits_deg", s.robot.jointLimitsDeg},
+                   {"dynamics",
+                    {{"link_mass", d.linkMass},
+                     {"link_inertia", d.linkInertia},
+                     {"payload", d.payload},
+                     {"damping", d.damping},
+                     {"friction", d.friction},
+                     {"rotor_inertia", d.rotorInertia},
+                     {"gear_ratio", d.gearRatio},
+                     {"torque_limit", d.torqueLimit}}}};
   const auto pointJson = [](const Vec2& p) { return Json::array({p.x(), p.y()}); };
   Json path;
   switch (s.path.type) {
@@ -463,6 +516,12 @@ std::string scenarioToJson(const Scenario& s) {
   if (s.planner.alpha) planner["alpha"] = *s.planner.alpha;
   root["planner"] = planner;
   root["servo_period"] = s.servoPeriod;
+  root["servo"] = {{"kp", s.servo.kp},
+                   {"kd", s.servo.kd},
+                   {"velocity_feedforward", s.servo.velocityFeedForward},
+                   {"acceleration_feedforward", s.servo.accelerationFeedForward},
+                   {"pulses_per_rad", s.servo.pulsesPerRad},
+                   {"timestep", s.servo.timestep}};
   if (!s.viewJson.empty()) root["view"] = Json::parse(s.viewJson);
   requireWritable(root, "");
   return root.dump(2) + "\n";

@@ -122,15 +122,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"s not a number", "knots.s=\"big\"", "knots.s = \"big\": must be a number"},
         BadCase{"segments not an integer", "knots.segments=2.5",
                 "knots.segments = 2.5: must be an integer"},
-        BadCase{"zero segments", "knots.segments=0", "knots.segments = 0 must be an integer from 1 to 100000"},
+        BadCase{"zero segments", "knots.segments=0",
+                "knots.segments = 0 must be an integer from 1 to 100000"},
         BadCase{"typo key", "knots.ss=2", "knots.ss: unknown key (known: mode, s, segments)"},
-        BadCase{
-            "typo top key", "servo_periode=0.001",
-            "servo_periode: unknown key (known: knots, name, path, planner, robot, servo_period, "
-            "timing, trajlab, view)"},
+        BadCase{"typo top key", "servo_periode=0.001",
+                "servo_periode: unknown key (known: knots, name, path, planner, robot, servo, "
+                "servo_period, timing, trajlab, view)"},
         BadCase{"bad mode", "knots.mode=\"every\"",
                 "knots.mode = \"every\": must be one of \"segments\", \"vertices\""},
-        BadCase{"negative l1", "robot.l1=-0.3", "robot.l1 = -0.3 must be positive and at most 10 [m]"},
+        BadCase{"negative l1", "robot.l1=-0.3",
+                "robot.l1 = -0.3 must be positive and at most 10 [m]"},
         BadCase{"elbow 0", "robot.elbow=0", "robot.elbow = 0 must be 1 or -1"},
         BadCase{"bad limits", "robot.joint_limits_deg=[1,2]",
                 "robot.joint_limits_deg = [1,2]: must be [[lo, hi], [lo, hi]] in degrees for θ1 "
