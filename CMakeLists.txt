@@ -20,6 +20,7 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(mujoco 2.2.2 REQUIRED)
 
 # Warnings for our own code only (imported targets are SYSTEM includes).
 add_library(trajlab_warnings INTERFACE)
