@@ -28,5 +28,5 @@ add_library(trajlab_ui STATIC
   view3d/scene_marks.cpp)
 target_include_directories(trajlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_ui
-  PUBLIC trajlab_core Qt6::Widgets Qt6::OpenGLWidgets mujoco::mujoco
+  PUBLIC trajlab_core trajlab_sim Qt6::Widgets Qt6::OpenGLWidgets mujoco::mujoco
   PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg trajlab_warnings)
