@@ -79,8 +79,7 @@ int runGui(int& argc, char** argv) {
       return 1;
     }
     QTimer::singleShot(200, &app, [&] {
-      const QImage image =
-          shot == "3d" ? window.robotView()->grabImage() : window.grab().toImage();
+      const QImage image = shot == "3d" ? window.robotView()->grabImage() : window.grab().toImage();
       const bool ok = !image.isNull() && image.save(parser.value(screenshot));
       if (!ok)
         std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(parser.value(screenshot)));

@@ -25,6 +25,7 @@ add_library(trajlab_ui STATIC
   shared/palette.cpp
   view3d/gl_support.cpp
   view3d/mujoco_view.cpp
+  view3d/robot_view.cpp
   view3d/scene_marks.cpp)
 target_include_directories(trajlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_ui

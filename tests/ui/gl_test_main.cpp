@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 #include <QApplication>
 
+#include "sim/mujoco_handlers.h"
 #include "view3d/gl_support.h"
 
 int main(int argc, char** argv) {
   trajlab::useMujocoGlFormat();
+  trajlab::installMujocoHandlers();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("TrajLabTests");
   QApplication::setApplicationName("TrajLabTests");

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "sim/mujoco_handlers.h"
 #include "view3d/gl_support.h"
 #include "view3d/mujoco_view.h"
 
@@ -84,8 +85,9 @@ class MujocoViewTest : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_EQ(openGlUnavailableReason(), QString()) << "run under Xvfb on the xcb platform";
-    mju_user_error = [](const char* msg) { throw std::runtime_error(msg); };
-    mju_user_warning = [](const char* msg) { ADD_FAILURE() << "MuJoCo warning: " << msg; };
+  }
+  void TearDown() override {
+    for (const std::string& w : takeMujocoWarnings()) ADD_FAILURE() << w;
   }
 };
 

@@ -34,7 +34,8 @@ class RobotViewTest : public WindowTest {
   QPoint onScreen(const QImage& image, const Vec2& p, double z) {
     const mjvCamera& c = view->camera();
     const double fovy = 45 * kPi / 180;  // MuJoCo's default vertical field of view
-    const double scale = image.height() / 2.0 / ((c.distance - (z - c.lookat[2])) * std::tan(fovy / 2));
+    const double scale =
+        image.height() / 2.0 / ((c.distance - (z - c.lookat[2])) * std::tan(fovy / 2));
     return QPoint(static_cast<int>(image.width() / 2.0 + (p.x() - c.lookat[0]) * scale),
                   static_cast<int>(image.height() / 2.0 - (p.y() - c.lookat[1]) * scale));
   }
@@ -46,10 +47,11 @@ class RobotViewTest : public WindowTest {
     const Vec2 elbow = robot.params().l1 * Vec2(std::cos(q[0]), std::sin(q[0]));
     return onScreen(image, (elbow + robot.forward(q)) / 2, 0.395);
   }
-  // The links are orange; the table, the path and the background are grey or dark.
+  // The links are orange to yellow; the table is grey, the path dark, the traces in the
+  // methods' colours (the current one's magenta here).
   static bool orange(const QImage& image, QPoint at) {
     const QColor c = image.pixelColor(at);
-    return c.red() > 150 && c.red() - c.blue() > 80;
+    return c.red() > 150 && c.green() > 100 && c.blue() < c.green() - 40;
   }
   QImage imageAt(double t) {
     window->timeline()->setTime(t);
@@ -63,8 +65,10 @@ TEST_F(RobotViewTest, DrawsTheLinksWhereThePlanHasThemAndFollowsTheTimeCursor) {
   const double t0 = shown().main.trajectory.startTime(), t1 = shown().main.trajectory.endTime();
   const QImage start = imageAt(t0);
   const QImage end = imageAt(t1);
-  start.save("/tmp/robot_view_start.png");
-  end.save("/tmp/robot_view_end.png");
+  if (const char* dir = std::getenv("TRAJLAB_TEST_IMAGES")) {  // to look at them
+    start.save(QString(dir) + "/robot_view_start.png");
+    end.save(QString(dir) + "/robot_view_end.png");
+  }
   ASSERT_FALSE(start.isNull());
   EXPECT_TRUE(orange(start, link2Middle(start, t0)));
   EXPECT_TRUE(orange(end, link2Middle(end, t1)));
@@ -112,7 +116,7 @@ TEST_F(RobotViewTest, FrameRateAt900x700) {
   QElapsedTimer clock;
   clock.start();
   while (clock.elapsed() < 3000) {
-    window->timeline()->setTime(t0 + std::fmod(clock.elapsed() * 1e-3, t1 - t0));
+    window->robotView()->setTime(t0 + std::fmod(clock.elapsed() * 1e-3, t1 - t0));
     QApplication::processEvents();
   }
   const double fps = frames / (clock.elapsed() * 1e-3);

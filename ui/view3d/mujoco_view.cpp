@@ -36,6 +36,11 @@ void MujocoView::setModel(mjModel* model, mjData* data) {
   if (model_) {
     mjv_makeScene(model_, &scene_, kMaxGeoms);
     sceneMade_ = true;
+    // Software GL (Mesa's llvmpipe, Xvfb) at 900 × 700: shadows, reflections and 4× MSAA cost
+    // 2× each; without them the view keeps about 30 frames/s on this project's shared machine.
+    scene_.flags[mjRND_SHADOW] = 0;
+    scene_.flags[mjRND_REFLECTION] = 0;
+    model_->vis.quality.offsamples = 0;
   }
   update();
 }

@@ -80,12 +80,11 @@ RobotView::RobotView(QWidget* parent)
   layout->addWidget(bar);
   view_ = new MujocoView;
   layout->addWidget(view_, 1);
-  view_->setDecorator([this](const mjModel& m, const mjvOption& o, mjvScene& s) {
-    decorate(m, o, s);
-  });
+  view_->setDecorator(
+      [this](const mjModel& m, const mjvOption& o, mjvScene& s) { decorate(m, o, s); });
   connect(view_, &MujocoView::stepRequested, this, &RobotView::stepRequested);
-  connect(resetView_, &QAction::triggered, this, [this] { lookFrom(-135, -28); });
-  connect(topView_, &QAction::triggered, this, [this] { lookFrom(90, -89.9); });
+  connect(resetView_, &QAction::triggered, this, &RobotView::resetCamera);
+  connect(topView_, &QAction::triggered, this, &RobotView::topCamera);
 }
 
 RobotView::~RobotView() {
@@ -96,8 +95,9 @@ RobotView::~RobotView() {
 void RobotView::setPlans(std::shared_ptr<const PlanSet> plans) {
   plans_ = std::move(plans);
   if (!view_) return;
-  showModel();
+  const bool newRobot = showModel();
   buildMarks();
+  if (newRobot) resetCamera();
   updatePose();
 }
 
@@ -116,9 +116,9 @@ QImage RobotView::grabImage() {
   return view_ ? view_->grabFramebuffer() : QImage();
 }
 
-void RobotView::showModel() {
+bool RobotView::showModel() {
   // Engine (mj_): a new model only when the robot changed (its MJCF differs).
-  if (!plans_) return;
+  if (!plans_) return false;
   const Scenario& scenario = plans_->prepared.scenario;
   std::string mjcf = scaraMjcf(scenario);
   const bool newModel = !sim_ || mjcf != mjcf_;
@@ -126,6 +126,12 @@ void RobotView::showModel() {
     view_->setModel(nullptr, nullptr);
     sim_ = std::make_unique<SimModel>(scenario);
     mjcf_ = std::move(mjcf);
+    // The camera's headlight, dimmed: with the model's own lights at full strength it washes
+    // the links' colours out when seen from above.
+    for (int c = 0; c < 3; ++c) {
+      sim_->model()->vis.headlight.diffuse[c] = 0.25f;
+      sim_->model()->vis.headlight.specular[c] = 0.1f;
+    }
     view_->setModel(sim_->model(), sim_->data());
   }
   // The table's top (the plane named "table", else z = 0) and the tool tip's height (posed).
@@ -138,7 +144,7 @@ void RobotView::showModel() {
   ghosts_.clear();
   for (const MethodOutcome& o : plans_->overlays)
     if (o.result) ghosts_.push_back(std::make_unique<Ghost>(Ghost{&*o.result, sim_->clone(), {}}));
-  if (newModel) lookFrom(-135, -28);
+  return newModel;
 }
 
 std::vector<Point3> RobotView::traceOf(const PlanResult& result) const {
@@ -159,13 +165,16 @@ void RobotView::buildMarks() {
   // On the table, a millimetre above it so that it does not flicker with the surface.
   const double z = tableZ_ + 0.001;
   const Path& path = plans_->prepared.path;
+  pathCenter_ = Vec2::Zero();
   for (size_t i = 0; i <= kMaxPathPoints; ++i) {
     const Vec2 p = path.pointAt(path.length() * i / kMaxPathPoints);
     path_.push_back({p.x(), p.y(), z});
+    pathCenter_ += p / (kMaxPathPoints + 1);
   }
   const auto& knots = plans_->prepared.knots.point;
-  forDecimated(knots.size(), kMaxKnotMarks,
-               [&](size_t i) { knots_.push_back({knots[i].x(), knots[i].y(), z}); });
+  forDecimated(knots.size(), kMaxKnotMarks, [&](size_t i) {
+    knots_.push_back({knots[i].x(), knots[i].y(), z});
+  });
   trace_ = traceOf(plans_->main);
   for (auto& ghost : ghosts_) ghost->trace = traceOf(*ghost->result);
 }
@@ -186,7 +195,7 @@ void RobotView::decorate(const mjModel&, const mjvOption& option, mjvScene& scen
     addGhost(*ghost->sim.model(), *ghost->sim.data(), option, scene,
              rgbaOf(methodColor(ghost->result->settings.method), kGhostAlpha));
   addPolyline(scene, path_, {0.15f, 0.15f, 0.2f, 1}, 2);
-  for (const Point3& k : knots_) addMarker(scene, k, 0.004, {1, 1, 1, 1});
+  for (const Point3& k : knots_) addMarker(scene, k, 0.006, {1, 1, 1, 1});
   for (auto& ghost : ghosts_)
     addPolyline(scene, ghost->trace, rgbaOf(methodColor(ghost->result->settings.method)), 1.5);
   addPolyline(scene, trace_, rgbaOf(methodColor(plans_->main.settings.method)), 2.5);
@@ -194,18 +203,28 @@ void RobotView::decorate(const mjModel&, const mjvOption& option, mjvScene& scen
 
 void RobotView::lookFrom(double azimuth, double elevation) {
   if (!view_ || !plans_) return;
-  // Abstract camera (mjv_): at the base, far enough to see the whole reach (vertical field of
-  // view 45°, some margin).
-  const ScaraParams& robot = plans_->prepared.robot.params();
-  const double reach = robot.l1 + robot.l2;
+  // Abstract camera (mjv_): far enough to see the whole reach (vertical field of view 45°, some
+  // margin) from above, or half way from the base to the path, nearer, from the side.
+  const double reach = plans_->prepared.robot.outerRadius();
+  const bool above = elevation < -89;
   mjvCamera camera = view_->camera();
   camera.type = mjCAMERA_FREE;
-  camera.lookat[0] = camera.lookat[1] = 0;
-  camera.lookat[2] = tableZ_;
-  camera.distance = 1.15 * reach / std::tan(22.5 * kPi / 180);
+  camera.lookat[0] = above ? 0 : pathCenter_.x() / 2;
+  camera.lookat[1] = above ? 0 : pathCenter_.y() / 2;
+  camera.lookat[2] = above ? tableZ_ : tableZ_ + 0.15;
+  camera.distance = (above ? 1.15 / std::tan(22.5 * kPi / 180) : 2.4) * reach;
   camera.azimuth = azimuth;
   camera.elevation = elevation;
   view_->setCamera(camera);
+}
+
+void RobotView::resetCamera() {
+  // From beyond the path, 35° aside, looking back at the base: the path in front of the arm.
+  lookFrom(radToDeg(std::atan2(pathCenter_.y(), pathCenter_.x())) + 180 + 35, -30);
+}
+
+void RobotView::topCamera() {
+  lookFrom(90, -89.9);  // x to the right, y up: as the canvas
 }
 
 }  // namespace trajlab

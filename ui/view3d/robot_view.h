@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/vec2.h"
 #include "view3d/scene_marks.h"
 
 class QAction;
@@ -30,7 +31,7 @@ class RobotView : public QWidget {
   ~RobotView() override;
 
   void setPlans(std::shared_ptr<const PlanSet> plans);
-  void setTime(double t);  // [s]
+  void setTime(double t);          // [s]
   void setErrorGain(double gain);  // the traces' path error magnification, as on the canvas
 
   // Null when the platform has no OpenGL (then the dock shows why).
@@ -45,12 +46,14 @@ class RobotView : public QWidget {
 
  private:
   struct Ghost;
-  void showModel();
+  bool showModel();  // true when the robot (its model) is new
   void buildMarks();
   void updatePose();
   void decorate(const mjModel& model, const mjvOption& option, mjvScene& scene);
   std::vector<Point3> traceOf(const PlanResult& result) const;
-  void lookFrom(double azimuth, double elevation);
+  void lookFrom(double azimuth, double elevation);  // [deg]
+  void resetCamera();
+  void topCamera();
 
   MujocoView* view_ = nullptr;
   QAction* resetView_;
@@ -66,6 +69,7 @@ class RobotView : public QWidget {
   // Decorations in the model's world frame [m], made once per plan set.
   double tableZ_ = 0, toolZ_ = 0;
   std::vector<Point3> path_, knots_, trace_;
+  Vec2 pathCenter_ = Vec2::Zero();
 };
 
 }  // namespace trajlab

@@ -35,11 +35,11 @@
 #include "project/project.h"
 #include "shared/display_units.h"
 #include "shared/image_export.h"
-#include "window/window_keys.h"
 #include "timeline/timeline.h"
 #include "view3d/robot_view.h"
 #include "window/dialogs.h"
 #include "window/quick_start.h"
+#include "window/window_keys.h"
 
 namespace trajlab {
 
