@@ -35,3 +35,10 @@ add_test(NAME ui.screenshot_3d
           "-DARGS=--view;3d;--time;1.5" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
 set_tests_properties(ui.screenshot_3d PROPERTIES
   TIMEOUT 60 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The same at twice the pixels (high DPI): the viewport, the offscreen buffer and the image follow.
+add_test(NAME ui.gl_high_dpi
+  COMMAND xvfb-run -a -s "-screen 0 2560x1600x24" $<TARGET_FILE:ui_gl_tests>
+          --gtest_filter=-*FrameRate*)
+set_tests_properties(ui.gl_high_dpi PROPERTIES
+  TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")

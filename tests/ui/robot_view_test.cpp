@@ -77,6 +77,22 @@ TEST_F(RobotViewTest, DrawsTheLinksWhereThePlanHasThemAndFollowsTheTimeCursor) {
   EXPECT_NE(start, end);
 }
 
+TEST_F(RobotViewTest, DoubleClickCentresOnTheLinkAndResetComesBack) {
+  const double t = shown().main.trajectory.startTime();
+  const QImage image = imageAt(t);
+  const QPoint at = link2Middle(image, t) / view->devicePixelRatioF();
+  const mjvCamera before = view->camera();
+  QTest::mouseDClick(view, Qt::LeftButton, {}, at);
+  // The look-at point is now on link 2 (its top face, 0.395 m above the table).
+  const mjvCamera& after = view->camera();
+  EXPECT_NEAR(after.lookat[2], 0.395, 0.01);
+  EXPECT_GT(std::hypot(after.lookat[0] - before.lookat[0], after.lookat[1] - before.lookat[1]),
+            0.1);
+  window->robotView()->topViewAction()->trigger();
+  EXPECT_DOUBLE_EQ(view->camera().lookat[0], before.lookat[0]);
+  EXPECT_DOUBLE_EQ(view->camera().lookat[2], before.lookat[2]);
+}
+
 TEST_F(RobotViewTest, SurvivesResizeAndUndocking) {
   const double t = shown().main.trajectory.startTime();
   window->resize(700, 500);
