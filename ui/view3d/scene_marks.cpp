@@ -4,6 +4,8 @@ namespace trajlab {
 
 namespace {
 
+constexpr float kGhostGrowth = 1.06f;
+
 // The next free geom of the scene, initialised as a decoration, or null when the scene is full.
 mjvGeom* newGeom(mjvScene& scene, int type, const mjtNum* size, const mjtNum* pos,
                  const Rgba& color) {
@@ -41,6 +43,9 @@ void addGhost(const mjModel& model, mjData& data, const mjvOption& option, mjvSc
   mjv_addGeoms(&model, &data, &option, nullptr, mjCAT_DYNAMIC, &scene);
   for (int i = first; i < scene.ngeom; ++i) {
     mjvGeom& g = scene.geoms[i];
+    // A little larger than the model's: where the ghost and the model coincide, the ghost is a
+    // shell around it instead of a surface flickering through it.
+    for (float& size : g.size) size *= kGhostGrowth;
     for (int c = 0; c < 3; ++c) g.rgba[c] = 0.4f * g.rgba[c] + 0.6f * tint[c];
     g.rgba[3] = tint[3];
     g.segid = -1;  // not selectable: the ghost is not the model
