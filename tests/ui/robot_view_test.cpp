@@ -93,6 +93,20 @@ TEST_F(RobotViewTest, DoubleClickCentresOnTheLinkAndResetComesBack) {
   EXPECT_DOUBLE_EQ(view->camera().lookat[2], before.lookat[2]);
 }
 
+TEST_F(RobotViewTest, OverlayMethodsAddGhostsAndAnotherMethodRedraws) {
+  const double t = 0.3 * shown().main.trajectory.endTime();
+  const QImage alone = imageAt(t);
+  ViewState state = window->viewState();
+  state.overlay = {Method::Lspb, Method::Cubic};
+  window->applyViewState(state);
+  settle();
+  ASSERT_EQ(shown().overlays.size(), 2u);
+  const QImage ghosts = imageAt(t);
+  EXPECT_NE(ghosts, alone);
+  pickMethod(Method::Linear);
+  EXPECT_NE(imageAt(t), ghosts);
+}
+
 TEST_F(RobotViewTest, SurvivesResizeAndUndocking) {
   const double t = shown().main.trajectory.startTime();
   window->resize(700, 500);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "project/planning.h"
+#include "shared/display_units.h"
 #include "shared/palette.h"
 #include "sim/scara_mjcf.h"
 #include "sim/sim_model.h"
@@ -78,6 +79,10 @@ RobotView::RobotView(QWidget* parent)
   bar->addAction(resetView_);
   bar->addAction(topView_);
   layout->addWidget(bar);
+  problem_ = new QLabel;
+  problem_->setWordWrap(true);
+  problem_->hide();
+  layout->addWidget(problem_);
   view_ = new MujocoView;
   layout->addWidget(view_, 1);
   view_->setDecorator(
@@ -96,6 +101,7 @@ void RobotView::setPlans(std::shared_ptr<const PlanSet> plans) {
   plans_ = std::move(plans);
   if (!view_) return;
   const bool newRobot = showModel();
+  if (sim_) makeGhosts();
   buildMarks();
   if (newRobot) resetCamera();
   updatePose();
@@ -120,20 +126,35 @@ bool RobotView::showModel() {
   // Engine (mj_): a new model only when the robot changed (its MJCF differs).
   if (!plans_) return false;
   const Scenario& scenario = plans_->prepared.scenario;
-  std::string mjcf = scaraMjcf(scenario);
-  const bool newModel = !sim_ || mjcf != mjcf_;
-  if (newModel) {
+  ghosts_.clear();
+  std::string mjcf;
+  try {
+    mjcf = scaraMjcf(scenario);
+    if (sim_ && mjcf == mjcf_) return false;
     view_->setModel(nullptr, nullptr);
+    sim_.reset();
     sim_ = std::make_unique<SimModel>(scenario);
-    mjcf_ = std::move(mjcf);
-    // The camera's headlight, dimmed: with the model's own lights at full strength it washes
-    // the links' colours out when seen from above.
-    for (int c = 0; c < 3; ++c) {
-      sim_->model()->vis.headlight.diffuse[c] = 0.25f;
-      sim_->model()->vis.headlight.specular[c] = 0.1f;
-    }
-    view_->setModel(sim_->model(), sim_->data());
+    problem_->hide();
+  } catch (const std::exception& e) {  // a setting MuJoCo refuses: the dock says which
+    view_->setModel(nullptr, nullptr);
+    sim_.reset();
+    mjcf_.clear();
+    problem_->setText(tr("No 3D model: %1").arg(inDisplayUnits(e.what())));
+    problem_->show();
+    return false;
   }
+  mjcf_ = std::move(mjcf);
+  // The camera's headlight, dimmed: with the model's own lights at full strength it washes
+  // the links' colours out when seen from above.
+  for (int c = 0; c < 3; ++c) {
+    sim_->model()->vis.headlight.diffuse[c] = 0.25f;
+    sim_->model()->vis.headlight.specular[c] = 0.1f;
+  }
+  view_->setModel(sim_->model(), sim_->data());
+  return true;
+}
+
+void RobotView::makeGhosts() {
   // The table's top (the plane named "table", else z = 0) and the tool tip's height (posed).
   sim_->setPose(poseAt(plans_->main, time_));
   const mjModel* m = sim_->model();
@@ -141,10 +162,8 @@ bool RobotView::showModel() {
   tableZ_ = table >= 0 ? m->geom_pos[3 * table + 2] : 0;
   toolZ_ = sim_->data()->site_xpos[3 * sim_->toolSite() + 2];
   // One copy of the model per overlay method that planned.
-  ghosts_.clear();
   for (const MethodOutcome& o : plans_->overlays)
     if (o.result) ghosts_.push_back(std::make_unique<Ghost>(Ghost{&*o.result, sim_->clone(), {}}));
-  return newModel;
 }
 
 std::vector<Point3> RobotView::traceOf(const PlanResult& result) const {

@@ -16,6 +16,7 @@
 #include "view3d/scene_marks.h"
 
 class QAction;
+class QLabel;
 
 namespace trajlab {
 
@@ -46,7 +47,8 @@ class RobotView : public QWidget {
 
  private:
   struct Ghost;
-  bool showModel();  // true when the robot (its model) is new
+  bool showModel();   // true when the robot (its model) is new
+  void makeGhosts();  // the table and tool heights, and one ghost per overlay method
   void buildMarks();
   void updatePose();
   void decorate(const mjModel& model, const mjvOption& option, mjvScene& scene);
@@ -58,6 +60,7 @@ class RobotView : public QWidget {
   MujocoView* view_ = nullptr;
   QAction* resetView_;
   QAction* topView_;
+  QLabel* problem_ = nullptr;  // why there is no model
   std::shared_ptr<const PlanSet> plans_;
   double time_ = 0;
   double errorGain_ = 1;
