@@ -35,17 +35,10 @@ void accumulate(ErrorStats& stats, double value) {
   stats.mean += value;
 }
 
-}  // namespace
-
-Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajectory,
-                       const std::vector<Sample>& samples) {
-  Metrics m;
-  m.duration = trajectory.duration();
-  const KnotSet& knots = desired.knots;
+// The sample-based measures of a motion: path errors (both definitions) and the means. The
+// nearest path point is searched from the previous sample's.
+void measureSamples(const DesiredMotion& desired, const std::vector<Sample>& samples, Metrics& m) {
   const Reference& ref = desired.reference;
-
-  // Sample-based measures: path errors (both definitions) and the means. The nearest path point
-  // is searched from the previous sample's.
   double nearS = 0;
   std::size_t cursor = 0;  // where the joint path's lookup of the last nearest point ended
   for (size_t k = 0; k < samples.size(); ++k) {
@@ -72,6 +65,16 @@ Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajector
     jm.meanVel /= count;
     jm.meanAcc /= count;
   }
+}
+
+}  // namespace
+
+Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajectory,
+                       const std::vector<Sample>& samples) {
+  Metrics m;
+  m.duration = trajectory.duration();
+  const KnotSet& knots = desired.knots;
+  measureSamples(desired, samples, m);
 
   // Exact maxima of the finite parts, piece by piece (closed intervals: left limits included).
   const auto& pieces = trajectory.pieces();
@@ -115,6 +118,31 @@ Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajector
     }
     m.continuity.push_back(c);
   }
+  return m;
+}
+
+Metrics sampledMotionMetrics(const DesiredMotion& desired, const std::vector<Sample>& samples) {
+  Metrics m;
+  m.duration = samples.back().t - samples.front().t;
+  measureSamples(desired, samples, m);
+  // Maxima over the samples; the jerk from the change of the sampled acceleration between
+  // neighbouring samples.
+  for (size_t k = 0; k < samples.size(); ++k) {
+    for (int j = 0; j < kJoints; ++j) {
+      JointMetrics& jm = m.joints[j];
+      jm.maxVel = std::max(jm.maxVel, std::abs(samples[k].dq[j]));
+      jm.maxAcc = std::max(jm.maxAcc, std::abs(samples[k].ddq[j]));
+      if (k > 0) {
+        const double dt = samples[k].t - samples[k - 1].t;
+        if (dt > 0)
+          jm.maxJerk =
+              std::max(jm.maxJerk, std::abs(samples[k].ddq[j] - samples[k - 1].ddq[j]) / dt);
+      }
+    }
+  }
+  // No velocity jumps: the motion's velocity is continuous.
+  for (JointMetrics& jm : m.joints) jm.meanAccInclImpulses = jm.meanAcc;
+  m.continuity.assign(desired.knots.segments() + 1, Continuity::C1);
   return m;
 }
 

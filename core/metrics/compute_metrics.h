@@ -24,6 +24,14 @@ struct DesiredMotion {
 Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajectory,
                        const std::vector<Sample>& samples);
 
+// The same measures of a motion known only by its samples (a simulated or measured one: `samples`
+// at the reference's times, q̈ finite): path errors and means as computeMetrics; the maxima of
+// |q̇|, |q̈| over the samples (no pieces to take exact extremes from) and of |Δq̈| / Δt between
+// neighbouring samples for the jerk; no impulses (the velocity of an integrated motion is
+// continuous), so meanAccInclImpulses = meanAcc, and C1 at every knot (velocity continuous, the
+// acceleration of a sampled servo jumps every period).
+Metrics sampledMotionMetrics(const DesiredMotion& desired, const std::vector<Sample>& samples);
+
 // Tolerances below which a jump counts as continuous: velocity [rad/s], acceleration [rad/s²].
 constexpr double kVelocityJumpTolerance = 1e-9;
 constexpr double kAccelerationJumpTolerance = 1e-7;
