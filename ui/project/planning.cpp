@@ -29,6 +29,31 @@ bool isPaperExample(const Scenario& scenario) {
   return same == paper;
 }
 
+// Runs the shown methods on the simulated SCARA. A simulation MuJoCo or the servo refuses (it
+// diverges, too many steps) leaves that method unsimulated and says why; the plans stay.
+void simulateShown(PlanSet& set, const CancelToken* token) {
+  const auto fail = [&](const std::exception& e) {
+    if (set.simulationError.isEmpty()) set.simulationError = inDisplayUnits(e.what());
+  };
+  try {
+    SimModel sim(set.prepared.scenario);
+    const auto run = [&](const PlanResult& plan) -> std::optional<SimulationResult> {
+      if (token) token->check();
+      try {
+        return simulateServo(sim, set.prepared, plan);
+      } catch (const Error& e) {
+        fail(e);
+        return std::nullopt;
+      }
+    };
+    set.mainSimulated = run(set.main);
+    for (const MethodOutcome& o : set.overlays)
+      set.overlaysSimulated.push_back(o.result ? run(*o.result) : std::nullopt);
+  } catch (const Error& e) {  // the model itself
+    fail(e);
+  }
+}
+
 }  // namespace
 
 double plannedWork(const Scenario& scenario) {
@@ -78,7 +103,10 @@ PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token)
       set->overlays.push_back(outcome);
     }
   }
-  if (attempt.error.isEmpty()) attempt.plans = std::move(set);
+  if (attempt.error.isEmpty()) {
+    simulateShown(*set, token);
+    attempt.plans = std::move(set);
+  }
   attempt.table = std::move(table);
   attempt.elapsedMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
   return attempt;

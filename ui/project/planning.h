@@ -1,10 +1,10 @@
 #pragma once
 // Re-planning on every change: scenario → prepare → every method that can run (Table 2), the
-// scenario's own method and the overlay methods among them. A request whose own method cannot run
-// keeps the last valid plans on screen and reports why, while Table 2 shows what every other
-// method gives on the new scenario. Small plans run in the GUI thread; a plan predicted to take
-// longer than a frame runs in the background, reports its progress and can be cancelled. A newer
-// request cancels the one under way.
+// scenario's own method and the overlay methods among them, which are also simulated. A request
+// whose own method cannot run keeps the last valid plans on screen and reports why, while Table 2
+// shows what every other method gives on the new scenario. Small plans run in the GUI thread; a
+// plan predicted to take longer than a frame runs in the background, reports its progress and can
+// be cancelled. A newer request cancels the one under way.
 
 #include <QObject>
 #include <QThreadPool>
@@ -14,7 +14,10 @@
 #include <optional>
 #include <vector>
 
+#include <QString>
+
 #include "pipeline/compare.h"
+#include "sim/servo_simulation.h"
 
 namespace trajlab {
 
@@ -24,6 +27,11 @@ struct PlanSet {
   PreparedScenario prepared;
   PlanResult main;                      // the scenario's own method
   std::vector<MethodOutcome> overlays;  // the other methods picked for the overlay
+  // The shown methods run on the simulated SCARA (core/sim): the own method's, and one per
+  // overlay in the same order; empty where the simulation failed (simulationError says why).
+  std::optional<SimulationResult> mainSimulated;
+  std::vector<std::optional<SimulationResult>> overlaysSimulated;
+  QString simulationError;
 };
 
 // Table 2 of one scenario: every method, planned or with the reason it cannot run.

@@ -21,10 +21,11 @@ namespace {
 
 // Points drawn per trace and per path at most, and knots marked at most: a file may have 100 000
 // knots and 10⁶ samples a method, the scene holds MujocoView::kMaxGeoms geoms.
-constexpr size_t kMaxTracePoints = 1200;
-constexpr size_t kMaxPathPoints = 600;
+constexpr size_t kMaxTracePoints = 500;
+constexpr size_t kMaxPathPoints = 300;
 constexpr size_t kMaxKnotMarks = 400;
 constexpr float kGhostAlpha = 0.35f;
+constexpr int kActualDarker = 220;  // the simulated trace: the method's colour, this % darker
 
 Rgba rgbaOf(const QColor& c, float alpha = 1.0f) {
   return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
@@ -40,18 +41,30 @@ void forDecimated(size_t n, size_t most, F&& f) {
   if ((n - 1) % stride != 0) f(n - 1);
 }
 
-Joints poseAt(const PlanResult& result, double t) {
-  const Trajectory& trajectory = result.trajectory;
+// The arm at time t: simulated (the sample held at t) when there is a simulation, else planned.
+Joints poseAt(const PlanResult& plan, const SimulationResult* simulated, double t) {
+  if (simulated && !simulated->samples.empty()) {
+    const auto& samples = simulated->samples;
+    auto it = std::upper_bound(samples.begin(), samples.end(), t,
+                               [](double time, const TrackedSample& s) { return time < s.t; });
+    return (it == samples.begin() ? it : it - 1)->q;
+  }
+  const Trajectory& trajectory = plan.trajectory;
   return trajectory.at(std::clamp(t, trajectory.startTime(), trajectory.endTime())).q;
+}
+
+const SimulationResult* orNull(const std::optional<SimulationResult>& s) {
+  return s ? &*s : nullptr;
 }
 
 }  // namespace
 
 // A ghost arm: its own copy of the model, posed by an overlay method.
 struct RobotView::Ghost {
-  const PlanResult* result;  // in plans_
+  const PlanResult* result;           // in plans_
+  const SimulationResult* simulated;  // in plans_, or null
   SimModel sim;
-  std::vector<Point3> trace;
+  std::vector<Point3> trace, actual;  // planned and simulated tool traces
 };
 
 RobotView::RobotView(QWidget* parent)
@@ -156,21 +169,31 @@ bool RobotView::showModel() {
 
 void RobotView::makeGhosts() {
   // The table's top (the plane named "table", else z = 0) and the tool tip's height (posed).
-  sim_->setPose(poseAt(plans_->main, time_));
+  sim_->setPose(poseAt(plans_->main, nullptr, time_));
   const mjModel* m = sim_->model();
   const int table = mj_name2id(m, mjOBJ_GEOM, "table");
   tableZ_ = table >= 0 ? m->geom_pos[3 * table + 2] : 0;
   toolZ_ = sim_->data()->site_xpos[3 * sim_->toolSite() + 2];
   // One copy of the model per overlay method that planned.
-  for (const MethodOutcome& o : plans_->overlays)
-    if (o.result) ghosts_.push_back(std::make_unique<Ghost>(Ghost{&*o.result, sim_->clone(), {}}));
+  for (size_t i = 0; i < plans_->overlays.size(); ++i) {
+    const MethodOutcome& o = plans_->overlays[i];
+    const SimulationResult* simulated =
+        i < plans_->overlaysSimulated.size() ? orNull(plans_->overlaysSimulated[i]) : nullptr;
+    if (o.result)
+      ghosts_.push_back(
+          std::make_unique<Ghost>(Ghost{&*o.result, simulated, sim_->clone(), {}, {}}));
+  }
 }
 
-std::vector<Point3> RobotView::traceOf(const PlanResult& result) const {
+std::vector<Point3> RobotView::traceOf(const PlanResult& plan,
+                                       const SimulationResult* simulated) const {
+  // The simulation has one sample per planned one: the same desired point p_d(t_k).
   std::vector<Point3> trace;
-  const auto& samples = result.samples;
+  const auto& samples = plan.samples;
+  if (simulated && simulated->samples.size() != samples.size()) return trace;
   forDecimated(samples.size(), kMaxTracePoints, [&](size_t i) {
-    const Vec2 p = samples[i].desired + errorGain_ * (samples[i].tool - samples[i].desired);
+    const Vec2& tool = simulated ? simulated->samples[i].tool : samples[i].tool;
+    const Vec2 p = samples[i].desired + errorGain_ * (tool - samples[i].desired);
     trace.push_back({p.x(), p.y(), toolZ_});
   });
   return trace;
@@ -180,6 +203,7 @@ void RobotView::buildMarks() {
   path_.clear();
   knots_.clear();
   trace_.clear();
+  actual_.clear();
   if (!plans_ || !sim_) return;
   // On the table, a millimetre above it so that it does not flicker with the surface.
   const double z = tableZ_ + 0.001;
@@ -194,16 +218,21 @@ void RobotView::buildMarks() {
   forDecimated(knots.size(), kMaxKnotMarks, [&](size_t i) {
     knots_.push_back({knots[i].x(), knots[i].y(), z});
   });
-  trace_ = traceOf(plans_->main);
-  for (auto& ghost : ghosts_) ghost->trace = traceOf(*ghost->result);
+  trace_ = traceOf(plans_->main, nullptr);
+  const SimulationResult* simulated = orNull(plans_->mainSimulated);
+  actual_ = simulated ? traceOf(plans_->main, simulated) : std::vector<Point3>();
+  for (auto& ghost : ghosts_) {
+    ghost->trace = traceOf(*ghost->result, nullptr);
+    if (ghost->simulated) ghost->actual = traceOf(*ghost->result, ghost->simulated);
+  }
 }
 
 void RobotView::updatePose() {
   if (!view_ || !plans_ || !sim_) return;
   // Engine (mj_): the current method's pose in the model, each overlay method's in its ghost's
   // copy (qpos, then mj_forward for the geoms' places).
-  sim_->setPose(poseAt(plans_->main, time_));
-  for (auto& ghost : ghosts_) ghost->sim.setPose(poseAt(*ghost->result, time_));
+  sim_->setPose(poseAt(plans_->main, orNull(plans_->mainSimulated), time_));
+  for (auto& ghost : ghosts_) ghost->sim.setPose(poseAt(*ghost->result, ghost->simulated, time_));
   view_->update();
 }
 
@@ -215,9 +244,15 @@ void RobotView::decorate(const mjModel&, const mjvOption& option, mjvScene& scen
              rgbaOf(methodColor(ghost->result->settings.method), kGhostAlpha));
   addPolyline(scene, path_, {0.15f, 0.15f, 0.2f, 1}, 2);
   for (const Point3& k : knots_) addMarker(scene, k, 0.006, {1, 1, 1, 1});
-  for (auto& ghost : ghosts_)
-    addPolyline(scene, ghost->trace, rgbaOf(methodColor(ghost->result->settings.method)), 1.5);
-  addPolyline(scene, trace_, rgbaOf(methodColor(plans_->main.settings.method)), 2.5);
+  // Planned traces in the method's colour, simulated ones darker.
+  for (auto& ghost : ghosts_) {
+    const QColor color = methodColor(ghost->result->settings.method);
+    addPolyline(scene, ghost->trace, rgbaOf(color), 1.5);
+    addPolyline(scene, ghost->actual, rgbaOf(color.darker(kActualDarker)), 1.5);
+  }
+  const QColor color = methodColor(plans_->main.settings.method);
+  addPolyline(scene, trace_, rgbaOf(color), 2.5);
+  addPolyline(scene, actual_, rgbaOf(color.darker(kActualDarker)), 2.5);
 }
 
 void RobotView::lookFrom(double azimuth, double elevation) {

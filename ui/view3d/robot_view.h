@@ -1,10 +1,11 @@
 #pragma once
 // The 3D dock: the SCARA's MuJoCo model (core/sim) at the time cursor, rendered by MuJoCo, with
-// the desired path on the table, the knots, the planned tool trace of the current method and
-// translucent ghost arms with their own traces for the methods ticked for the overlay. The traces
-// show the path error magnified like the canvas (p_d + k·(p − p_d)). A toolbar resets the camera
-// or looks from above. Without OpenGL (the offscreen platform of the widget tests) the dock says
-// why instead.
+// the desired path on the table, the knots, the planned and simulated tool traces of the current
+// method and translucent ghost arms with their own traces for the methods ticked for the overlay.
+// The arms move as simulated (core/sim's servo run, which planning makes for the shown methods),
+// else as planned. The traces show the path error magnified like the canvas (p_d + k·(p − p_d)). A
+// toolbar resets the camera or looks from above. Without OpenGL (the offscreen platform of the
+// widget tests) the dock says why instead.
 
 #include <QImage>
 #include <QWidget>
@@ -24,6 +25,7 @@ class MujocoView;
 struct PlanResult;
 struct PlanSet;
 class SimModel;
+struct SimulationResult;
 
 class RobotView : public QWidget {
   Q_OBJECT
@@ -52,7 +54,8 @@ class RobotView : public QWidget {
   void buildMarks();
   void updatePose();
   void decorate(const mjModel& model, const mjvOption& option, mjvScene& scene);
-  std::vector<Point3> traceOf(const PlanResult& result) const;
+  // The tool trace, path error magnified: planned, or simulated when `simulated` is given.
+  std::vector<Point3> traceOf(const PlanResult& plan, const SimulationResult* simulated) const;
   void lookFrom(double azimuth, double elevation);  // [deg]
   void resetCamera();
   void topCamera();
@@ -71,7 +74,7 @@ class RobotView : public QWidget {
   std::vector<std::unique_ptr<Ghost>> ghosts_;
   // Decorations in the model's world frame [m], made once per plan set.
   double tableZ_ = 0, toolZ_ = 0;
-  std::vector<Point3> path_, knots_, trace_;
+  std::vector<Point3> path_, knots_, trace_, actual_;  // actual_: the simulated tool trace
   Vec2 pathCenter_ = Vec2::Zero();
 };
 
