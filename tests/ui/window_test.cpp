@@ -257,5 +257,23 @@ TEST_F(WindowTest, PlotsExportAsPngPdfAndSvg) {
   EXPECT_THROW(window->plots()->exportTo(dir.filePath("plots.txt")), Error);
 }
 
+TEST_F(WindowTest, ThePlansShownAreSimulatedInTheBackgroundOneSampleEach) {
+  ViewState state = window->viewState();
+  state.overlay = {Method::Lspb};
+  window->applyViewState(state);
+  settle();
+  const PlanSet& plans = shown();
+  const auto simulation = window->planning()->simulation();
+  ASSERT_TRUE(simulation);
+  EXPECT_EQ(simulation->plans.get(), &plans);
+  EXPECT_TRUE(simulation->error.isEmpty()) << simulation->error.toStdString();
+  ASSERT_TRUE(simulation->main);
+  EXPECT_EQ(simulation->main->samples.size(), plans.main.samples.size());
+  ASSERT_EQ(plans.overlays.size(), 1u);
+  ASSERT_EQ(simulation->overlays.size(), 1u);
+  ASSERT_TRUE(simulation->overlays[0]);
+  EXPECT_EQ(simulation->overlays[0]->samples.size(), plans.overlays[0].result->samples.size());
+}
+
 }  // namespace
 }  // namespace trajlab

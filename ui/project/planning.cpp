@@ -29,31 +29,6 @@ bool isPaperExample(const Scenario& scenario) {
   return same == paper;
 }
 
-// Runs the shown methods on the simulated SCARA. A simulation MuJoCo or the servo refuses (it
-// diverges, too many steps) leaves that method unsimulated and says why; the plans stay.
-void simulateShown(PlanSet& set, const CancelToken* token) {
-  const auto fail = [&](const std::exception& e) {
-    if (set.simulationError.isEmpty()) set.simulationError = inDisplayUnits(e.what());
-  };
-  try {
-    SimModel sim(set.prepared.scenario);
-    const auto run = [&](const PlanResult& plan) -> std::optional<SimulationResult> {
-      if (token) token->check();
-      try {
-        return simulateServo(sim, set.prepared, plan);
-      } catch (const Error& e) {
-        fail(e);
-        return std::nullopt;
-      }
-    };
-    set.mainSimulated = run(set.main);
-    for (const MethodOutcome& o : set.overlays)
-      set.overlaysSimulated.push_back(o.result ? run(*o.result) : std::nullopt);
-  } catch (const Error& e) {  // the model itself
-    fail(e);
-  }
-}
-
 }  // namespace
 
 double plannedWork(const Scenario& scenario) {
@@ -103,13 +78,39 @@ PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token)
       set->overlays.push_back(outcome);
     }
   }
-  if (attempt.error.isEmpty()) {
-    simulateShown(*set, token);
-    attempt.plans = std::move(set);
-  }
+  if (attempt.error.isEmpty()) attempt.plans = std::move(set);
   attempt.table = std::move(table);
   attempt.elapsedMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
   return attempt;
+}
+
+ShownSimulation simulateShown(std::shared_ptr<const PlanSet> set, const CancelToken* token) {
+  ShownSimulation shown;
+  shown.plans = set;
+  const PlanSet& plans = *set;
+  // A simulation MuJoCo or the servo refuses (it diverges, too many steps) leaves that method
+  // unsimulated and says why.
+  const auto fail = [&](const std::exception& e) {
+    if (shown.error.isEmpty()) shown.error = inDisplayUnits(e.what());
+  };
+  try {
+    SimModel sim(plans.prepared.scenario);
+    const auto run = [&](const PlanResult& plan) -> std::optional<SimulationResult> {
+      if (token) token->check();
+      try {
+        return simulateServo(sim, plans.prepared, plan);
+      } catch (const Error& e) {
+        fail(e);
+        return std::nullopt;
+      }
+    };
+    shown.main = run(plans.main);
+    for (const MethodOutcome& o : plans.overlays)
+      shown.overlays.push_back(o.result ? run(*o.result) : std::nullopt);
+  } catch (const Error& e) {  // the model itself
+    fail(e);
+  }
+  return shown;
 }
 
 Planning::Planning(QObject* parent) : QObject(parent), msPerWork_(kInitialMsPerWork) {
@@ -119,6 +120,7 @@ Planning::Planning(QObject* parent) : QObject(parent), msPerWork_(kInitialMsPerW
 Planning::~Planning() {
   generation_ += 1;  // whatever still runs is stale
   if (running_) running_->cancel();
+  if (simulating_) simulating_->cancel();
   pool_.waitForDone();
 }
 
@@ -199,11 +201,37 @@ void Planning::deliver(const PlanAttempt& attempt) {
   if (attempt.plans) {
     current_ = attempt.plans;
     lastElapsedMs_ = attempt.elapsedMs;
+    simulate(current_);
   }
   if (attempt.table) table_ = attempt.table;
   tableStale_ = !attempt.table;
   error_ = attempt.error;
   emit updated();
+}
+
+void Planning::simulate(std::shared_ptr<const PlanSet> plans) {
+  // In the background, always; newer plans cancel it. The plans stay alive while it runs.
+  if (simulating_) simulating_->cancel();
+  auto token = std::make_shared<CancelToken>();
+  simulating_ = token;
+  ++pending_;
+  pool_.start([this, plans, token] {
+    std::shared_ptr<const ShownSimulation> result;
+    try {
+      result = std::make_shared<const ShownSimulation>(simulateShown(plans, token.get()));
+    } catch (const Cancelled&) {
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, plans, result] {
+          --pending_;
+          if (!result || plans != current_) return;
+          simulating_.reset();
+          simulation_ = result;
+          emit simulated();
+        },
+        Qt::QueuedConnection);
+  });
 }
 
 void Planning::learn(double elapsedMs, double work) {

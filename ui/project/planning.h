@@ -1,6 +1,7 @@
 #pragma once
 // Re-planning on every change: scenario → prepare → every method that can run (Table 2), the
-// scenario's own method and the overlay methods among them, which are also simulated. A request
+// scenario's own method and the overlay methods among them; then, always in the background (it
+// takes about 50 ms a method on the paper example), the shown methods are simulated. A request
 // whose own method cannot run keeps the last valid plans on screen and reports why, while Table 2
 // shows what every other method gives on the new scenario. Small plans run in the GUI thread; a
 // plan predicted to take longer than a frame runs in the background, reports its progress and can
@@ -27,11 +28,15 @@ struct PlanSet {
   PreparedScenario prepared;
   PlanResult main;                      // the scenario's own method
   std::vector<MethodOutcome> overlays;  // the other methods picked for the overlay
-  // The shown methods run on the simulated SCARA (core/sim): the own method's, and one per
-  // overlay in the same order; empty where the simulation failed (simulationError says why).
-  std::optional<SimulationResult> mainSimulated;
-  std::vector<std::optional<SimulationResult>> overlaysSimulated;
-  QString simulationError;
+};
+
+// The methods a PlanSet shows, run on the simulated SCARA (core/sim): the own method's, and one
+// per overlay in the same order; empty where the simulation failed (error says why).
+struct ShownSimulation {
+  std::shared_ptr<const PlanSet> plans;  // what was simulated (compare with Planning::current())
+  std::optional<SimulationResult> main;
+  std::vector<std::optional<SimulationResult>> overlays;
+  QString error;
 };
 
 // Table 2 of one scenario: every method, planned or with the reason it cannot run.
@@ -68,6 +73,8 @@ class Planning : public QObject {
   void cancel();
   // The last valid plans (null before the first success).
   std::shared_ptr<const PlanSet> current() const { return current_; }
+  // The simulation of current(), once it is done (null before; for older plans until then).
+  std::shared_ptr<const ShownSimulation> simulation() const { return simulation_; }
   // Table 2 of the newest scenario that could be prepared; stale when the newest could not be.
   std::shared_ptr<const PlanTable> table() const { return table_; }
   bool tableIsStale() const { return tableStale_; }
@@ -75,7 +82,8 @@ class Planning : public QObject {
   const QString& error() const { return error_; }
   bool busy() const { return busy_; }  // a background plan for the newest request is under way
   double lastElapsedMs() const { return lastElapsedMs_; }
-  // Blocks until every worker is idle and the newest result delivered (tests, screenshots).
+  // Blocks until every worker is idle and the newest result (and its simulation) delivered (tests,
+  // screenshots).
   void waitForIdle();
 
   // Plans predicted faster than this run right here (the paper example takes 3 … 12 ms).
@@ -83,11 +91,13 @@ class Planning : public QObject {
 
  signals:
   void updated();                  // new result, or the newest request failed
+  void simulated();                // simulation() is new
   void progress(double fraction);  // of the background plan under way, in [0, 1]
   void busyChanged(bool busy);
 
  private:
   void deliver(const PlanAttempt& attempt);
+  void simulate(std::shared_ptr<const PlanSet> plans);
   void setBusy(bool busy);
   void learn(double elapsedMs, double work);
 
@@ -100,6 +110,8 @@ class Planning : public QObject {
   double msPerWork_;  // learned from the last plan: wall time per unit of plannedWork()
   std::atomic<unsigned> generation_{0};
   std::shared_ptr<CancelToken> running_;  // the newest background request's token
+  std::shared_ptr<const ShownSimulation> simulation_;
+  std::shared_ptr<CancelToken> simulating_;  // the simulation under way's token
   bool busy_ = false;
   int pending_ = 0;
   QThreadPool pool_;
@@ -108,6 +120,11 @@ class Planning : public QObject {
 // The pure computation behind a request. Throws Error when the scenario cannot be prepared and
 // Cancelled when `token` is cancelled; a method that cannot run is an outcome, not a throw.
 PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token = nullptr);
+
+// Runs the methods `plans` shows on the simulated SCARA. Throws Cancelled when `token` is
+// cancelled (checked between methods); a simulation that fails is reported in `error`.
+ShownSimulation simulateShown(std::shared_ptr<const PlanSet> plans,
+                              const CancelToken* token = nullptr);
 
 // A cheap estimate of the work a request asks for (servo samples plus knots over every method),
 // from which the planner predicts whether it fits in the GUI thread.

@@ -112,11 +112,21 @@ RobotView::~RobotView() {
 
 void RobotView::setPlans(std::shared_ptr<const PlanSet> plans) {
   plans_ = std::move(plans);
+  simulation_.reset();  // until the plans' own arrives
   if (!view_) return;
   const bool newRobot = showModel();
   if (sim_) makeGhosts();
   buildMarks();
   if (newRobot) resetCamera();
+  updatePose();
+}
+
+void RobotView::setSimulation(std::shared_ptr<const ShownSimulation> simulation) {
+  if (!simulation || simulation->plans != plans_) return;
+  simulation_ = std::move(simulation);
+  for (size_t i = 0, g = 0; i < plans_->overlays.size() && g < ghosts_.size(); ++i)
+    if (plans_->overlays[i].result) ghosts_[g++]->simulated = orNull(simulation_->overlays[i]);
+  buildMarks();
   updatePose();
 }
 
@@ -175,14 +185,9 @@ void RobotView::makeGhosts() {
   tableZ_ = table >= 0 ? m->geom_pos[3 * table + 2] : 0;
   toolZ_ = sim_->data()->site_xpos[3 * sim_->toolSite() + 2];
   // One copy of the model per overlay method that planned.
-  for (size_t i = 0; i < plans_->overlays.size(); ++i) {
-    const MethodOutcome& o = plans_->overlays[i];
-    const SimulationResult* simulated =
-        i < plans_->overlaysSimulated.size() ? orNull(plans_->overlaysSimulated[i]) : nullptr;
+  for (const MethodOutcome& o : plans_->overlays)
     if (o.result)
-      ghosts_.push_back(
-          std::make_unique<Ghost>(Ghost{&*o.result, simulated, sim_->clone(), {}, {}}));
-  }
+      ghosts_.push_back(std::make_unique<Ghost>(Ghost{&*o.result, nullptr, sim_->clone(), {}, {}}));
 }
 
 std::vector<Point3> RobotView::traceOf(const PlanResult& plan,
@@ -219,7 +224,7 @@ void RobotView::buildMarks() {
     knots_.push_back({knots[i].x(), knots[i].y(), z});
   });
   trace_ = traceOf(plans_->main, nullptr);
-  const SimulationResult* simulated = orNull(plans_->mainSimulated);
+  const SimulationResult* simulated = simulation_ ? orNull(simulation_->main) : nullptr;
   actual_ = simulated ? traceOf(plans_->main, simulated) : std::vector<Point3>();
   for (auto& ghost : ghosts_) {
     ghost->trace = traceOf(*ghost->result, nullptr);
@@ -231,7 +236,7 @@ void RobotView::updatePose() {
   if (!view_ || !plans_ || !sim_) return;
   // Engine (mj_): the current method's pose in the model, each overlay method's in its ghost's
   // copy (qpos, then mj_forward for the geoms' places).
-  sim_->setPose(poseAt(plans_->main, orNull(plans_->mainSimulated), time_));
+  sim_->setPose(poseAt(plans_->main, simulation_ ? orNull(simulation_->main) : nullptr, time_));
   for (auto& ghost : ghosts_) ghost->sim.setPose(poseAt(*ghost->result, ghost->simulated, time_));
   view_->update();
 }

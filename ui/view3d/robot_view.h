@@ -25,6 +25,7 @@ class MujocoView;
 struct PlanResult;
 struct PlanSet;
 class SimModel;
+struct ShownSimulation;
 struct SimulationResult;
 
 class RobotView : public QWidget {
@@ -34,6 +35,8 @@ class RobotView : public QWidget {
   ~RobotView() override;
 
   void setPlans(std::shared_ptr<const PlanSet> plans);
+  // The simulated motion of the plans shown (ignored when it is of other plans).
+  void setSimulation(std::shared_ptr<const ShownSimulation> simulation);
   void setTime(double t);          // [s]
   void setErrorGain(double gain);  // the traces' path error magnification, as on the canvas
 
@@ -65,6 +68,7 @@ class RobotView : public QWidget {
   QAction* topView_;
   QLabel* problem_ = nullptr;  // why there is no model
   std::shared_ptr<const PlanSet> plans_;
+  std::shared_ptr<const ShownSimulation> simulation_;  // of plans_, or null
   double time_ = 0;
   double errorGain_ = 1;
   // The engine: the model of the plans' robot (its MJCF, to tell when the robot changed), and one

@@ -117,6 +117,12 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   });
   connect(project_, &Project::fileStateChanged, this, &MainWindow::updateTitle);
   connect(planning_, &Planning::updated, this, &MainWindow::showPlans);
+  connect(planning_, &Planning::simulated, this, [this] {
+    const auto simulation = planning_->simulation();
+    robotView_->setSimulation(simulation);
+    if (!simulation->error.isEmpty())
+      statusBar()->showMessage(tr("Not simulated: %1").arg(simulation->error), 8000);
+  });
   connect(comparison_, &ComparisonTable::overlayChanged, this, &MainWindow::replan);
   connect(comparison_, &ComparisonTable::methodActivated, this, [this](Method m) {
     Scenario s = project_->scenario();
