@@ -273,6 +273,19 @@ TEST_F(WindowTest, ThePlansShownAreSimulatedInTheBackgroundOneSampleEach) {
   ASSERT_EQ(simulation->overlays.size(), 1u);
   ASSERT_TRUE(simulation->overlays[0]);
   EXPECT_EQ(simulation->overlays[0]->samples.size(), plans.overlays[0].result->samples.size());
+  // The plots show the current method's simulated θ, θ̇ and its tracking error.
+  const auto& tracked = simulation->main->samples;
+  for (int j = 0; j < 2; ++j) {
+    for (PlotPanel::Row row : {PlotPanel::Position, PlotPanel::Velocity, PlotPanel::PathError}) {
+      const QCPGraph* g = window->plots()->simulatedGraph(row, j);
+      ASSERT_NE(g, nullptr);
+      ASSERT_EQ(g->data()->size(), static_cast<int>(tracked.size()));
+    }
+    const QCPGraph* error = window->plots()->simulatedGraph(PlotPanel::PathError, j);
+    const size_t k = tracked.size() / 2;
+    EXPECT_NEAR((error->data()->constBegin() + k)->value,
+                radToDeg(std::abs(tracked[k].q[j] - plans.main.samples[k].q[j])), 1e-9);
+  }
 }
 
 }  // namespace

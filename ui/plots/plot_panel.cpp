@@ -180,6 +180,7 @@ void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
   plot_->clearItems();
   legend_->clearItems();
   graphs_.clear();
+  simulated_.clear();
   for (QCPItemLine*& c : cursor_) c = nullptr;
   limitLines_.clear();
   impulseLabels_.clear();
@@ -246,6 +247,52 @@ void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool o
       }
     }
   }
+}
+
+void PlotPanel::setSimulation(std::shared_ptr<const ShownSimulation> simulation) {
+  for (const auto& [key, g] : simulated_) plot_->removeGraph(g);
+  simulated_.clear();
+  styleNote_->setText(plansNote_);
+  if (!simulation || !plans_ || simulation->plans != plans_ || !simulation->main)
+    return plot_->replot();
+  const auto& tracked = simulation->main->samples;
+  const auto& planned = plans_->main.samples;
+  if (tracked.size() != planned.size()) return plot_->replot();  // one per planned sample
+  const int n = static_cast<int>(tracked.size());
+  QVector<double> t(n);
+  QVector<double> values[RowCount][2];
+  for (int r : {Position, Velocity, PathError})
+    for (auto& v : values[r]) v.resize(n);
+  for (int i = 0; i < n; ++i) {
+    t[i] = tracked[i].t;
+    for (int j = 0; j < 2; ++j) {
+      values[Position][j][i] = radToDeg(tracked[i].q[j]);
+      values[Velocity][j][i] = radToDeg(tracked[i].dq[j]);
+      values[PathError][j][i] = radToDeg(std::abs(tracked[i].q[j] - planned[i].q[j]));
+    }
+  }
+  // Thin and lighter than the planned curves, dash-dot-dotted (the accelerations are left out:
+  // the servo's are spiky at every set-point step and would squeeze the planned ones).
+  for (int r : {Position, Velocity, PathError})
+    for (int j = 0; j < 2; ++j) {
+      QCPGraph* g =
+          plot_->addGraph(rows_[r]->axis(QCPAxis::atBottom), rows_[r]->axis(QCPAxis::atLeft));
+      g->setData(t, values[r][j], true);
+      QPen pen(jointColor(j).lighter(140));
+      pen.setWidthF(1.2);
+      pen.setStyle(Qt::DashDotDotLine);
+      g->setPen(pen);
+      simulated_[{r, j}] = g;
+    }
+  styleNote_->setText(plansNote_ + "\n" +
+                      tr("simulated (lighter, dash-dot-dot): θ, θ̇; error row: |actual − planned|"));
+  fitRows(true);
+  plot_->replot();
+}
+
+QCPGraph* PlotPanel::simulatedGraph(Row row, int joint) const {
+  const auto it = simulated_.find({row, joint});
+  return it == simulated_.end() ? nullptr : it->second;
 }
 
 void PlotPanel::addMarksAndCursor() {
@@ -331,7 +378,8 @@ void PlotPanel::addLimits(const PlanSet& plans, const QFont& small) {
                             .arg(limits[0][1])
                             .arg(limits[1][0])
                             .arg(limits[1][1]);
-  styleNote_->setText(overlayNote_.isEmpty() ? words : overlayNote_ + "\n" + words);
+  plansNote_ = overlayNote_.isEmpty() ? words : overlayNote_ + "\n" + words;
+  styleNote_->setText(plansNote_);
   styleNote_->setFont(small);
 }
 

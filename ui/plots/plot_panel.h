@@ -26,6 +26,7 @@ namespace trajlab {
 
 struct PlanSet;
 struct PlanResult;
+struct ShownSimulation;
 
 class PlotPanel : public QWidget {
   Q_OBJECT
@@ -36,6 +37,13 @@ class PlotPanel : public QWidget {
   explicit PlotPanel(QWidget* parent = nullptr);
 
   void setPlans(std::shared_ptr<const PlanSet> plans);
+  // The simulated motion of the current method over its planned curves: actual θ and θ̇, and in
+  // the path-error row the tracking error |θ_actual − θ_planned| per joint (ignored when it is of
+  // other plans than those shown).
+  void setSimulation(std::shared_ptr<const ShownSimulation> simulation);
+  // The simulated series: row Position/Velocity (actual) or PathError (tracking error), joint 0/1.
+  // Null when not shown.
+  QCPGraph* simulatedGraph(Row row, int joint) const;
   void setTime(double t);  // [s]
   void resetView();        // whole trajectory, every row fitted
   // Exports the stacked plots (PNG/PDF/SVG by extension); throws Error.
@@ -71,9 +79,11 @@ class PlotPanel : public QWidget {
   QCPLegend* legend_;
   QCPTextElement* styleNote_;  // the joint limits, and the line styles when methods are overlaid
   QString overlayNote_;
+  QString plansNote_;  // styleNote_'s text for the plans, without the simulation's line
   QCPItemLine* cursor_[RowCount] = {};
   std::map<std::tuple<int, int, int>, QCPGraph*> graphs_;  // (row, method, joint)
   std::shared_ptr<const PlanSet> plans_;
+  std::map<std::pair<int, int>, QCPGraph*> simulated_;  // (row, joint)
   std::vector<std::pair<int, double>> limitLines_;
   int impulseArrows_ = 0;
   QStringList impulseLabels_;

@@ -120,6 +120,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(planning_, &Planning::simulated, this, [this] {
     const auto simulation = planning_->simulation();
     robotView_->setSimulation(simulation);
+    plots_->setSimulation(simulation);
     if (!simulation->error.isEmpty())
       statusBar()->showMessage(tr("Not simulated: %1").arg(simulation->error), 8000);
   });
