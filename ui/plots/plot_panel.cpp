@@ -252,7 +252,7 @@ void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool o
 void PlotPanel::setSimulation(std::shared_ptr<const ShownSimulation> simulation) {
   for (const auto& [key, g] : simulated_) plot_->removeGraph(g);
   simulated_.clear();
-  styleNote_->setText(plansNote_);
+  showNote();
   if (!simulation || !plans_ || simulation->plans != plans_ || !simulation->main)
     return plot_->replot();
   const auto& tracked = simulation->main->samples;
@@ -284,10 +284,17 @@ void PlotPanel::setSimulation(std::shared_ptr<const ShownSimulation> simulation)
       g->setPen(pen);
       simulated_[{r, j}] = g;
     }
-  styleNote_->setText(plansNote_ + "\n" +
-                      tr("simulated (lighter, dash-dot-dot): θ, θ̇; error row: |actual − planned|"));
+  showNote();
   fitRows(true);
   plot_->replot();
+}
+
+void PlotPanel::showNote() {
+  styleNote_->setText(
+      simulated_.empty()
+          ? plansNote_
+          : plansNote_ + "\n" +
+                tr("simulated (lighter, dash-dot-dot): θ, θ̇; error row: |actual − planned|"));
 }
 
 QCPGraph* PlotPanel::simulatedGraph(Row row, int joint) const {
@@ -379,7 +386,7 @@ void PlotPanel::addLimits(const PlanSet& plans, const QFont& small) {
                             .arg(limits[1][0])
                             .arg(limits[1][1]);
   plansNote_ = overlayNote_.isEmpty() ? words : overlayNote_ + "\n" + words;
-  styleNote_->setText(plansNote_);
+  showNote();
   styleNote_->setFont(small);
 }
 

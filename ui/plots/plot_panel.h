@@ -72,6 +72,7 @@ class PlotPanel : public QWidget {
   void addLimits(const PlanSet& plans, const QFont& small);
   void addImpulses(const PlanSet& plans, const QFont& small);
   void fitRows(bool keepTime);
+  void showNote();  // the plans' note, and a line for the simulated curves when shown
   void showValuesAt(QMouseEvent* event);
 
   QCustomPlot* plot_;
