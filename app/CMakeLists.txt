@@ -1,9 +1,9 @@
 # The command line: a library (so tests can call it) and a thin main.
 add_library(trajlab_cli STATIC
   cli/args.cpp cli/table.cpp cli/cli.cpp cli/cmd_knots.cpp cli/cmd_validate.cpp
-  cli/cmd_plan.cpp cli/cmd_compare.cpp cli/cmd_cost.cpp)
+  cli/cmd_plan.cpp cli/cmd_compare.cpp cli/cmd_simulate.cpp cli/cmd_cost.cpp)
 target_include_directories(trajlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trajlab_cli PUBLIC trajlab_core PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)
+target_link_libraries(trajlab_cli PUBLIC trajlab_core trajlab_sim PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)
 
 add_executable(trajlab-cli cli_main.cpp)
 target_link_libraries(trajlab-cli PRIVATE trajlab_cli trajlab_warnings)

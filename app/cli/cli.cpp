@@ -21,8 +21,8 @@ void overview(std::ostream& out) {
 }  // namespace
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> list = {knotsCommand(), validateCommand(), planCommand(),
-                                            compareCommand(), costCommand()};
+  static const std::vector<Command> list = {knotsCommand(),   validateCommand(), planCommand(),
+                                            compareCommand(), simulateCommand(), costCommand()};
   return list;
 }
 

@@ -45,5 +45,6 @@ Command validateCommand();
 Command planCommand();
 Command compareCommand();
 Command costCommand();
+Command simulateCommand();
 
 }  // namespace trajlab::cli

@@ -38,7 +38,15 @@ json methodJson(const MethodOutcome& o) {
     entry["error"] = o.error;
     return entry;
   }
-  const Metrics& m = o.result->metrics;
+  entry.update(metricsJson(o.result->metrics));
+  requireFiniteJson(entry, info.id);
+  return entry;
+}
+
+}  // namespace
+
+json metricsJson(const Metrics& m) {
+  json entry;
   entry["duration_s"] = m.duration;
   entry["max_path_error_cm"] = kCmPerM * m.cartesianError.max;
   entry["mean_path_error_cm"] = kCmPerM * m.cartesianError.mean;
@@ -55,11 +63,8 @@ json methodJson(const MethodOutcome& o) {
   json continuity = json::array();
   for (Continuity c : m.continuity) continuity.push_back(continuityName(c));
   entry["continuity"] = continuity;
-  requireFiniteJson(entry, info.id);
   return entry;
 }
-
-}  // namespace
 
 std::string comparisonJson(const std::vector<MethodOutcome>& outcomes) {
   json methods = json::array();

@@ -2,12 +2,17 @@
 // The comparison of methods (Table 2) as JSON (as `trajlab-cli compare --json` prints it) and CSV.
 // Units in the files: deg, cm, s, as the paper's table.
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "pipeline/compare.h"
 
 namespace trajlab {
+
+// One method's measures as its row of the JSON file, without id and name: duration_s,
+// max_path_error_cm, mean_path_error_cm, geometric, joints, continuity (numbers not checked).
+nlohmann::ordered_json metricsJson(const Metrics& metrics);
 
 // The file's text. Throws Error "lspb: joints[0].max_acc_deg_s2 = nan is not finite; TrajLab writes
 // finite numbers only" (io/finite_values.h) when a method's metrics hold a NaN or an infinity (the
