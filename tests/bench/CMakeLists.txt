@@ -1,3 +1,3 @@
 # trajlab-bench: Google Benchmark suite (./trajlab.sh bench); not a ctest test.
 add_executable(trajlab-bench bench_main.cpp)
-target_link_libraries(trajlab-bench PRIVATE trajlab_core benchmark::benchmark trajlab_warnings)
+target_link_libraries(trajlab-bench PRIVATE trajlab_core trajlab_sim benchmark::benchmark trajlab_warnings)

@@ -6,11 +6,18 @@
 //   CompareAll/<knots>  prepare + every method planned, sampled at 1 ms, all metrics; the paper
 //                       example (8 segments, target < 5 ms) and taught paths of 100 … 10 000 knots
 //                       (counter s_per_knot: roughly constant when the cost is linear in knots)
+//   SimLoop             simulateServo (LSPB on the paper example: set-points, PD servo, MuJoCo
+//                       steps, tracked metrics) and bare mj_step on the same model for as many
+//                       steps, timed alternately in the same loop; counters sim_steps_s,
+//                       bare_steps_s and vs_bare = sim rate / bare rate (target ≥ 0.9)
+//   SimulateAll         what trajlab-cli simulate --all does on the paper example: prepare, plan
+//                       every method, build the model, simulate each (target < 1 s wall)
 //   StreamMemory/<knots> peak RSS of a fresh process streaming the paper example with that many
 //                       knots (in-process streamPlan, and trajlab-cli plan --stream)
 // Run: ./trajlab.sh bench [--benchmark_filter=REGEX] [--benchmark_repetitions=N].
 
 #include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -31,6 +38,7 @@
 #include "pipeline/compare.h"
 #include "pipeline/stream_plan.h"
 #include "plan/batch.h"
+#include "sim/servo_simulation.h"
 
 namespace trajlab {
 namespace {
@@ -157,6 +165,49 @@ void compareAll(benchmark::State& state) {
       segments + 1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// --- Simulation ---
+void simLoop(benchmark::State& state) {
+  const Scenario scenario = paperExample();
+  const PreparedScenario prepared = prepare(scenario);
+  const PlanResult plan = planMethod(prepared, Method::Lspb);
+  SimModel sim(scenario);
+  double simSeconds = 0, bareSeconds = 0, steps = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const SimulationResult result = simulateServo(sim, prepared, plan);
+    const auto t1 = std::chrono::steady_clock::now();
+    // Bare mj_step on the same model (the timestep simulateServo set), from the same start, a
+    // constant torque.
+    mjModel* m = sim.model();
+    mjData* d = sim.data();
+    mj_resetData(m, d);
+    for (int j = 0; j < 2; ++j) d->qpos[sim.qposAddress(j)] = plan.samples.front().q[j];
+    d->ctrl[sim.actuator(0)] = 1.0;
+    for (long long k = 0; k < result.steps; ++k) mj_step(m, d);
+    const auto t2 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(d->qpos[0]);
+    simSeconds += std::chrono::duration<double>(t1 - t0).count();
+    bareSeconds += std::chrono::duration<double>(t2 - t1).count();
+    steps += static_cast<double>(result.steps);
+  }
+  state.counters["sim_steps_s"] = steps / simSeconds;
+  state.counters["bare_steps_s"] = steps / bareSeconds;
+  state.counters["vs_bare"] = bareSeconds / simSeconds;
+}
+
+void simulateAll(benchmark::State& state) {
+  const Scenario scenario = paperExample();
+  for (auto _ : state) {
+    const PreparedScenario prepared = prepare(scenario);
+    const std::vector<MethodOutcome> outcomes = compareMethods(prepared, everyMethod());
+    SimModel sim(scenario);
+    for (const MethodOutcome& o : outcomes) {
+      if (!o.result) state.SkipWithError(("method failed: " + o.error).c_str());
+      benchmark::DoNotOptimize(simulateServo(sim, prepared, *o.result));
+    }
+  }
+}
+
 // --- Streaming memory: a fresh process per size ---
 // A child's ru_maxrss includes the RSS of the process it was forked from (Linux keeps the larger
 // at exec), and this process grows over the benchmarks. So a fresh, small copy of this binary
@@ -244,6 +295,11 @@ void registerAll() {
       ->Arg(100)
       ->Arg(1000)
       ->Arg(10000)
+      ->UseRealTime()
+      ->MinTime(2.0)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SimLoop", simLoop)->MinTime(2.0)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("SimulateAll", simulateAll)
       ->UseRealTime()
       ->MinTime(2.0)
       ->Unit(benchmark::kMillisecond);
