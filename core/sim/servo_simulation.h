@@ -20,14 +20,16 @@
 
 namespace trajlab {
 
-// One servo sample of the simulated motion, at the plan's sample time.
+// One servo sample of the simulated motion, at the plan's sample time. The commanded velocity and
+// acceleration are the plan's sample itself (PlanResult::samples, same index); the commanded angle
+// differs from it only by the pulse quantisation.
 struct TrackedSample {
   double t = 0;                        // [s]
   Joints qCommanded = Joints::Zero();  // set-point held from t on, after quantisation [rad]
   Joints q = Joints::Zero();           // actual joint angles [rad]
   Joints dq = Joints::Zero();          // actual joint velocities [rad/s]
-  Joints ddq = Joints::Zero();         // actual joint accelerations (mjData qacc) [rad/s²]
-  Joints torque = Joints::Zero();      // motor torque at the joint, applied from t on [N·m]
+  Joints ddq = Joints::Zero();         // actual accelerations in the step from t (qacc) [rad/s²]
+  Joints torque = Joints::Zero();      // motor torque at the joint in the step from t [N·m]
   std::array<bool, 2> saturated{};  // the torque was clamped in some step from t to the next sample
   Vec2 tool = Vec2::Zero();         // actual tool point FK(q) [m]
 };

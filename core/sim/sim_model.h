@@ -38,8 +38,8 @@ class SimModel {
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
 
-  // Addresses of joint j (0: θ1, 1: θ2) in qpos and in qvel/qacc/qfrc/ctrl's dof order; the motor
-  // of joint j is actuator j.
+  // Where joint j (0: θ1, 1: θ2) is: its address in qpos, its dof in qvel/qacc/qfrc_*, and the
+  // actuator (index into ctrl) of its motor.
   int qposAddress(int joint) const { return qposAddress_[joint]; }
   int dofAddress(int joint) const { return dofAddress_[joint]; }
   int actuator(int joint) const { return actuator_[joint]; }
