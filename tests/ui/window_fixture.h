@@ -23,6 +23,7 @@
 #include "parameters/parameter_panel.h"
 #include "path/path.h"
 #include "plots/plot_panel.h"
+#include "shared/palette.h"
 #include "project/planning.h"
 #include "project/project.h"
 #include "timeline/timeline.h"

@@ -286,6 +286,17 @@ TEST_F(WindowTest, ThePlansShownAreSimulatedInTheBackgroundOneSampleEach) {
     EXPECT_NEAR((error->data()->constBegin() + k)->value,
                 radToDeg(std::abs(tracked[k].q[j] - plans.main.samples[k].q[j])), 1e-9);
   }
+  // The overlaid method's tracking error is drawn beside it (it was not: the methods' tracking
+  // could not be compared), θ1 then θ2, in the method's colour.
+  const auto& overlaid = window->plots()->simulatedOverlayGraphs();
+  ASSERT_EQ(overlaid.size(), 2u);
+  const auto& lspb = simulation->overlays[0]->samples;
+  const size_t k = lspb.size() / 3;
+  for (int j = 0; j < 2; ++j)
+    EXPECT_NEAR((overlaid[j]->data()->constBegin() + k)->value,
+                radToDeg(std::abs(lspb[k].q[j] - plans.overlays[0].result->samples[k].q[j])),
+                1e-9);
+  EXPECT_EQ(overlaid[0]->pen().color(), methodColor(Method::Lspb).lighter(140));
 }
 
 }  // namespace

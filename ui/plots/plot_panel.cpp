@@ -181,6 +181,7 @@ void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
   legend_->clearItems();
   graphs_.clear();
   simulated_.clear();
+  simulatedOverlays_.clear();
   for (QCPItemLine*& c : cursor_) c = nullptr;
   limitLines_.clear();
   impulseLabels_.clear();
@@ -251,13 +252,29 @@ void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool o
 
 void PlotPanel::setSimulation(std::shared_ptr<const ShownSimulation> simulation) {
   for (const auto& [key, g] : simulated_) plot_->removeGraph(g);
+  for (QCPGraph* g : simulatedOverlays_) plot_->removeGraph(g);
   simulated_.clear();
+  simulatedOverlays_.clear();
   showNote();
   if (!simulation || !plans_ || simulation->plans != plans_ || !simulation->main)
     return plot_->replot();
-  const auto& tracked = simulation->main->samples;
-  const auto& planned = plans_->main.samples;
-  if (tracked.size() != planned.size()) return plot_->replot();  // one per planned sample
+  // The current method's actual θ, θ̇ and tracking error; each overlaid method's tracking error
+  // beside it, in its colour, so that the methods' tracking can be compared.
+  const bool overlay = !plans_->overlays.empty();
+  addSimulated(*simulation->main, plans_->main, true, overlay);
+  for (size_t i = 0; i < simulation->overlays.size() && i < plans_->overlays.size(); ++i)
+    if (simulation->overlays[i] && plans_->overlays[i].result)
+      addSimulated(*simulation->overlays[i], *plans_->overlays[i].result, false, overlay);
+  showNote();
+  fitRows(true);
+  plot_->replot();
+}
+
+void PlotPanel::addSimulated(const SimulationResult& simulation, const PlanResult& plan,
+                             bool current, bool overlay) {
+  const auto& tracked = simulation.samples;
+  const auto& planned = plan.samples;
+  if (tracked.size() != planned.size()) return;  // one per planned sample
   const int n = static_cast<int>(tracked.size());
   QVector<double> t(n);
   QVector<double> values[RowCount][2];
@@ -272,21 +289,24 @@ void PlotPanel::setSimulation(std::shared_ptr<const ShownSimulation> simulation)
     }
   }
   // Thin and lighter than the planned curves, dash-dot-dotted (the accelerations are left out:
-  // the servo's are spiky at every set-point step and would squeeze the planned ones).
-  for (int r : {Position, Velocity, PathError})
+  // the servo's are spiky at every set-point step and would squeeze the planned ones). Overlaid
+  // methods show their tracking error only.
+  const std::vector<int> rows =
+      current ? std::vector<int>{Position, Velocity, PathError} : std::vector<int>{PathError};
+  for (int r : rows)
     for (int j = 0; j < 2; ++j) {
       QCPGraph* g =
           plot_->addGraph(rows_[r]->axis(QCPAxis::atBottom), rows_[r]->axis(QCPAxis::atLeft));
       g->setData(t, values[r][j], true);
-      QPen pen(jointColor(j).lighter(140));
+      QPen pen((overlay ? methodColor(plan.settings.method) : jointColor(j)).lighter(140));
       pen.setWidthF(1.2);
       pen.setStyle(Qt::DashDotDotLine);
       g->setPen(pen);
-      simulated_[{r, j}] = g;
+      if (current)
+        simulated_[{r, j}] = g;
+      else
+        simulatedOverlays_.push_back(g);
     }
-  showNote();
-  fitRows(true);
-  plot_->replot();
 }
 
 void PlotPanel::showNote() {
@@ -294,7 +314,8 @@ void PlotPanel::showNote() {
       simulated_.empty()
           ? plansNote_
           : plansNote_ + "\n" +
-                tr("simulated (lighter, dash-dot-dot): θ, θ̇; error row: |actual − planned|"));
+                tr("simulated (lighter, dash-dot-dot): θ, θ̇; error row: |actual − planned|, of "
+                   "every method shown"));
 }
 
 QCPGraph* PlotPanel::simulatedGraph(Row row, int joint) const {

@@ -27,6 +27,7 @@ namespace trajlab {
 struct PlanSet;
 struct PlanResult;
 struct ShownSimulation;
+struct SimulationResult;
 
 class PlotPanel : public QWidget {
   Q_OBJECT
@@ -44,6 +45,8 @@ class PlotPanel : public QWidget {
   // The simulated series: row Position/Velocity (actual) or PathError (tracking error), joint 0/1.
   // Null when not shown.
   QCPGraph* simulatedGraph(Row row, int joint) const;
+  // The overlaid methods' simulated tracking-error graphs (two per method: θ1, θ2).
+  const std::vector<QCPGraph*>& simulatedOverlayGraphs() const { return simulatedOverlays_; }
   void setTime(double t);  // [s]
   void resetView();        // whole trajectory, every row fitted
   // Exports the stacked plots (PNG/PDF/SVG by extension); throws Error.
@@ -67,6 +70,10 @@ class PlotPanel : public QWidget {
 
  private:
   void addMethod(const PlanResult& result, const PlanSet& plans, bool overlay);
+  // One method's simulated series: actual θ and θ̇ and the tracking error (`current`), or the
+  // tracking error alone (an overlaid method); coloured by method when `overlay`.
+  void addSimulated(const SimulationResult& simulation, const PlanResult& plan, bool current,
+                    bool overlay);
   void addMarksAndCursor();  // of plans_
   void addMarks(const PlanSet& plans);
   void addLimits(const PlanSet& plans, const QFont& small);
@@ -84,7 +91,8 @@ class PlotPanel : public QWidget {
   QCPItemLine* cursor_[RowCount] = {};
   std::map<std::tuple<int, int, int>, QCPGraph*> graphs_;  // (row, method, joint)
   std::shared_ptr<const PlanSet> plans_;
-  std::map<std::pair<int, int>, QCPGraph*> simulated_;  // (row, joint)
+  std::map<std::pair<int, int>, QCPGraph*> simulated_;  // the current method's, by (row, joint)
+  std::vector<QCPGraph*> simulatedOverlays_;            // the overlaid methods' tracking errors
   std::vector<std::pair<int, double>> limitLines_;
   int impulseArrows_ = 0;
   QStringList impulseLabels_;
