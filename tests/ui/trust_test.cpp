@@ -447,6 +447,27 @@ TEST_F(TrustTest, TickingAMethodKeepsTheTableWhereItWasItScrolledBack) {
   EXPECT_EQ(window->comparison()->overlay(), std::vector<Method>{Method::GlobalSpline});
 }
 
+TEST_F(TrustTest, Table2SwitchesBetweenPlannedAndTrackedValues) {
+  // Every method's tracked Table 2 comes from the simulated SCARA (a second simulation stage).
+  settle();
+  const auto simulation = window->planning()->simulation();
+  ASSERT_TRUE(simulation);
+  ASSERT_EQ(simulation->table, window->planning()->table());
+  ASSERT_EQ(simulation->tracked.size(), 15u);
+  const auto planned = [&] {
+    for (const MethodOutcome& o : window->planning()->table()->outcomes)
+      if (o.method == Method::Cubic) return o.result->metrics.joints[1].pathError.max;
+    return 0.0;
+  }();
+  EXPECT_EQ(cellText(Method::Cubic, ErrMaxColumn), QString::number(radToDeg(planned), 'f', 3));
+  window->comparison()->setValues(ComparisonTable::TrackedValues);
+  const double tracked = simulation->tracked.at(Method::Cubic).joints[1].pathError.max;
+  EXPECT_EQ(cellText(Method::Cubic, ErrMaxColumn), QString::number(radToDeg(tracked), 'f', 3));
+  EXPECT_NE(tracked, planned);
+  window->comparison()->setValues(ComparisonTable::PlannedValues);
+  EXPECT_EQ(cellText(Method::Cubic, ErrMaxColumn), QString::number(radToDeg(planned), 'f', 3));
+}
+
 TEST_F(TrustTest, Table2SortsByAColumnAndHighlightsTheBest) {
   QTableWidget* t = window->comparison()->table();
   t->horizontalHeader()->sectionClicked(ErrMaxColumn);

@@ -116,6 +116,7 @@ ComparisonTable::ComparisonTable(QWidget* parent)
     : QWidget(parent),
       joint_(new QComboBox(this)),
       definition_(new QComboBox(this)),
+      values_(new QComboBox(this)),
       table_(new QTableWidget(this)),
       note_(new QLabel(this)),
       paper_(new PaperTable(this)) {
@@ -129,10 +130,15 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   definition_->setToolTip(
       tr("Time-synchronous: against the desired point moving along the path through the "
          "knot times.\nGeometric: against the nearest point of the path."));
+  values_->addItems({tr("planned"), tr("tracked (simulated SCARA)")});
+  values_->setToolTip(
+      tr("Planned: the planner's trajectory.\nTracked: the motion of the simulated SCARA "
+         "following it under its servo (maxima from the samples; no velocity jumps)."));
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Table 2 for"), this));
   controls->addWidget(joint_);
   controls->addWidget(definition_);
+  controls->addWidget(values_);
   controls->addStretch(1);
   controls->addWidget(new QLabel(
       tr("✓ = overlay · double-click = make current · click a header to sort · best in green"),
@@ -185,6 +191,7 @@ ComparisonTable::ComparisonTable(QWidget* parent)
 
   connect(joint_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
   connect(definition_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
+  connect(values_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (item->column() != Show) return;
     const auto m = static_cast<Method>(item->data(kMethodRole).toInt());
@@ -236,6 +243,15 @@ QString ComparisonTable::note() const {
   return note_->text();
 }
 
+void ComparisonTable::setSimulation(std::shared_ptr<const ShownSimulation> simulation) {
+  simulation_ = std::move(simulation);
+  if (values_->currentIndex() == TrackedValues) refill();
+}
+
+void ComparisonTable::setValues(ValuesChoice values) {
+  values_->setCurrentIndex(values);
+}
+
 void ComparisonTable::refill() {
   const QSignalBlocker block(table_);
   const int scroll = table_->verticalScrollBar()->value();
@@ -249,7 +265,7 @@ void ComparisonTable::refill() {
   const QColor greyed(150, 150, 155);
   table_->setRowCount(static_cast<int>(outcomes.size()));
 
-  QStringList hiddenFails, hiddenWorse;
+  QStringList hiddenFails, hiddenWorse, untracked;
   int planned = 0;
   for (int row = 0; row < static_cast<int>(outcomes.size()); ++row) {
     const MethodOutcome& o = outcomes[row];
@@ -289,7 +305,11 @@ void ComparisonTable::refill() {
       continue;
     }
     ++planned;
-    const Metrics& m = o.result->metrics;
+    // Tracked values where the simulation of this very table has them; planned ones otherwise.
+    const bool tracked = values_->currentIndex() == TrackedValues && simulation_ &&
+                         simulation_->table == data_ && simulation_->tracked.count(o.method);
+    if (values_->currentIndex() == TrackedValues && !tracked) untracked << methodName(o.method);
+    const Metrics& m = tracked ? simulation_->tracked.at(o.method) : o.result->metrics;
     for (int c : {ErrMax, ErrMean, VelMax, AccMax, AccMean, Impulses}) {
       const double v = choice == WorseJoint ? std::max(jointValue(m, c, 0, geometric),
                                                        jointValue(m, c, 1, geometric))
@@ -370,6 +390,8 @@ void ComparisonTable::refill() {
                  .arg(hidden)
                  .arg(hiddenWorse.size())
                  .arg(planned);
+  if (values_->currentIndex() == TrackedValues && !untracked.isEmpty())
+    notes << tr("Not simulated (yet), planned values shown: %1.").arg(untracked.join(", "));
   note_->setText(notes.join(' '));
 
   if (sortColumn_ >= 0) table_->sortItems(sortColumn_, sortOrder_);

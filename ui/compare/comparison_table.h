@@ -2,9 +2,10 @@
 // The paper's Table 2 for the current scenario, live: every method's path errors, velocities,
 // accelerations, impulses, continuity and joint limits, for a chosen joint (or the worse of the
 // two) and error definition. Sortable by any column; the best value of each column is
-// highlighted; a method that cannot run says why in its row. The first column picks the methods
-// overlaid on the canvas and the plots; double-click makes a row current. On the paper's example
-// the paper's own Table 2 is shown beside it.
+// highlighted; a method that cannot run says why in its row. The values are the planned motion's
+// or, once simulated, the tracked motion's (the simulated SCARA under its servo). The first column
+// picks the methods overlaid on the canvas and the plots; double-click makes a row current. On the
+// paper's example the paper's own Table 2 is shown beside it.
 
 #include <QWidget>
 #include <memory>
@@ -31,6 +32,11 @@ class ComparisonTable : public QWidget {
   // The newest table; `staleReason` non-empty: the newest scenario could not be planned at all,
   // so these are the last valid scenario's values (shown greyed, with the reason).
   void setTable(std::shared_ptr<const PlanTable> table, const QString& staleReason = {});
+  // The simulated motion's metrics (Planning::simulation()), shown when the values choice is
+  // "tracked".
+  void setSimulation(std::shared_ptr<const ShownSimulation> simulation);
+  enum ValuesChoice { PlannedValues, TrackedValues };
+  void setValues(ValuesChoice values);
   std::vector<Method> overlay() const;  // in table order
   void setOverlay(const std::vector<Method>& methods);
   void setJoint(JointChoice joint);
@@ -46,6 +52,7 @@ class ComparisonTable : public QWidget {
   void refill();
 
   std::shared_ptr<const PlanTable> data_;
+  std::shared_ptr<const ShownSimulation> simulation_;
   QString stale_;
   Method shownCurrent_ = Method::Linear;  // the current method the view last scrolled to
   int sortColumn_ = -1;                   // -1: table order
@@ -53,6 +60,7 @@ class ComparisonTable : public QWidget {
   std::set<Method> overlay_;
   QComboBox* joint_;
   QComboBox* definition_;
+  QComboBox* values_;  // planned, or tracked by the simulated SCARA
   QTableWidget* table_;
   QLabel* note_;
   PaperTable* paper_;

@@ -113,6 +113,33 @@ ShownSimulation simulateShown(std::shared_ptr<const PlanSet> set, const CancelTo
   return shown;
 }
 
+ShownSimulation simulateTable(const ShownSimulation& shown, std::shared_ptr<const PlanTable> table,
+                              const CancelToken* token) {
+  ShownSimulation full = shown;
+  full.table = table;
+  if (!table || !shown.plans) return full;
+  const PlanSet& plans = *shown.plans;
+  // The shown methods' runs are reused; every other method that was planned is simulated.
+  if (shown.main) full.tracked[plans.main.settings.method] = shown.main->tracked;
+  for (size_t i = 0; i < shown.overlays.size() && i < plans.overlays.size(); ++i)
+    if (shown.overlays[i]) full.tracked[plans.overlays[i].method] = shown.overlays[i]->tracked;
+  try {
+    SimModel sim(plans.prepared.scenario);
+    for (const MethodOutcome& o : table->outcomes) {
+      if (!o.result || full.tracked.count(o.method)) continue;
+      if (token) token->check();
+      try {
+        full.tracked[o.method] = simulateServo(sim, plans.prepared, *o.result).tracked;
+      } catch (const Error& e) {
+        if (full.error.isEmpty()) full.error = inDisplayUnits(e.what());
+      }
+    }
+  } catch (const Error& e) {  // the model itself
+    if (full.error.isEmpty()) full.error = inDisplayUnits(e.what());
+  }
+  return full;
+}
+
 Planning::Planning(QObject* parent) : QObject(parent), msPerWork_(kInitialMsPerWork) {
   pool_.setMaxThreadCount(kWorkerThreads);
 }
@@ -201,7 +228,7 @@ void Planning::deliver(const PlanAttempt& attempt) {
   if (attempt.plans) {
     current_ = attempt.plans;
     lastElapsedMs_ = attempt.elapsedMs;
-    simulate(current_);
+    simulate(current_, attempt.table);
   }
   if (attempt.table) table_ = attempt.table;
   tableStale_ = !attempt.table;
@@ -209,28 +236,37 @@ void Planning::deliver(const PlanAttempt& attempt) {
   emit updated();
 }
 
-void Planning::simulate(std::shared_ptr<const PlanSet> plans) {
-  // In the background, always; newer plans cancel it. The plans stay alive while it runs.
+void Planning::simulate(std::shared_ptr<const PlanSet> plans,
+                        std::shared_ptr<const PlanTable> table) {
+  // In the background, always; newer plans cancel it. The plans stay alive while it runs. First
+  // the shown methods (the 3D view and the plots wait for them), then every other method of the
+  // table (Table 2's tracked values), each delivered as it is done.
   if (simulating_) simulating_->cancel();
   auto token = std::make_shared<CancelToken>();
   simulating_ = token;
   ++pending_;
-  pool_.start([this, plans, token] {
-    std::shared_ptr<const ShownSimulation> result;
+  pool_.start([this, plans, table, token] {
+    const auto deliverStage = [&](std::shared_ptr<const ShownSimulation> result, bool last) {
+      QMetaObject::invokeMethod(
+          this,
+          [this, plans, result, last] {
+            if (last) --pending_;
+            if (!result || plans != current_) return;
+            if (last) simulating_.reset();
+            simulation_ = result;
+            emit simulated();
+          },
+          Qt::QueuedConnection);
+    };
+    std::shared_ptr<const ShownSimulation> shown;
     try {
-      result = std::make_shared<const ShownSimulation>(simulateShown(plans, token.get()));
+      shown = std::make_shared<const ShownSimulation>(simulateShown(plans, token.get()));
+      deliverStage(shown, false);
+      deliverStage(
+          std::make_shared<const ShownSimulation>(simulateTable(*shown, table, token.get())), true);
     } catch (const Cancelled&) {
+      deliverStage(nullptr, true);
     }
-    QMetaObject::invokeMethod(
-        this,
-        [this, plans, result] {
-          --pending_;
-          if (!result || plans != current_) return;
-          simulating_.reset();
-          simulation_ = result;
-          emit simulated();
-        },
-        Qt::QueuedConnection);
   });
 }
 

@@ -11,6 +11,7 @@
 #include <QThreadPool>
 #include <array>
 #include <atomic>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -30,15 +31,6 @@ struct PlanSet {
   std::vector<MethodOutcome> overlays;  // the other methods picked for the overlay
 };
 
-// The methods a PlanSet shows, run on the simulated SCARA (core/sim): the own method's, and one
-// per overlay in the same order; empty where the simulation failed (error says why).
-struct ShownSimulation {
-  std::shared_ptr<const PlanSet> plans;  // what was simulated (compare with Planning::current())
-  std::optional<SimulationResult> main;
-  std::vector<std::optional<SimulationResult>> overlays;
-  QString error;
-};
-
 // Table 2 of one scenario: every method, planned or with the reason it cannot run.
 struct PlanTable {
   std::vector<MethodOutcome> outcomes;
@@ -46,6 +38,19 @@ struct PlanTable {
   std::array<std::array<double, 2>, 2> limitsDeg{};  // the robot's [[lo, hi] θ1, θ2] [deg]
   bool paperExample =
       false;  // the scenario is the paper's Fig. 6 example (robot, path, knots, timing)
+};
+
+// The methods a PlanSet shows, run on the simulated SCARA (core/sim): the own method's, and one
+// per overlay in the same order; empty where the simulation failed (error says why).
+struct ShownSimulation {
+  std::shared_ptr<const PlanSet> plans;  // what was simulated (compare with Planning::current())
+  std::optional<SimulationResult> main;
+  std::vector<std::optional<SimulationResult>> overlays;
+  QString error;
+  // Table 2 of the simulated motion: the tracked metrics of every method of `table` that ran
+  // (filled by a second stage, after the shown methods; empty until then).
+  std::shared_ptr<const PlanTable> table;
+  std::map<Method, Metrics> tracked;
 };
 
 struct PlanRequest {
@@ -97,7 +102,7 @@ class Planning : public QObject {
 
  private:
   void deliver(const PlanAttempt& attempt);
-  void simulate(std::shared_ptr<const PlanSet> plans);
+  void simulate(std::shared_ptr<const PlanSet> plans, std::shared_ptr<const PlanTable> table);
   void setBusy(bool busy);
   void learn(double elapsedMs, double work);
 
@@ -124,6 +129,10 @@ PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token 
 // Runs the methods `plans` shows on the simulated SCARA. Throws Cancelled when `token` is
 // cancelled (checked between methods); a simulation that fails is reported in `error`.
 ShownSimulation simulateShown(std::shared_ptr<const PlanSet> plans,
+                              const CancelToken* token = nullptr);
+// The second stage: `shown` with the tracked metrics of every method of `table` (the shown ones
+// taken from `shown`, the others simulated). Throws Cancelled as simulateShown.
+ShownSimulation simulateTable(const ShownSimulation& shown, std::shared_ptr<const PlanTable> table,
                               const CancelToken* token = nullptr);
 
 // A cheap estimate of the work a request asks for (servo samples plus knots over every method),

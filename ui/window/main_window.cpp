@@ -121,6 +121,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     const auto simulation = planning_->simulation();
     robotView_->setSimulation(simulation);
     plots_->setSimulation(simulation);
+    comparison_->setSimulation(simulation);
     if (!simulation->error.isEmpty())
       statusBar()->showMessage(tr("Not simulated: %1").arg(simulation->error), 8000);
   });
