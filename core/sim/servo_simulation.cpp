@@ -13,6 +13,9 @@ namespace trajlab {
 
 namespace {
 
+// Servo samples between two looks at the cancel token.
+constexpr size_t kCancelStride = 1024;
+
 // The joint servo of one run: gains, limits and the set-point held this servo period.
 class JointServo {
  public:
@@ -99,7 +102,7 @@ double simulationTimestep(const Scenario& scenario) {
 }
 
 SimulationResult simulateServo(SimModel& sim, const PreparedScenario& prepared,
-                               const PlanResult& plan) {
+                               const PlanResult& plan, const CancelToken* token) {
   const Scenario& scenario = prepared.scenario;
   const std::vector<Sample>& planned = plan.samples;
   SimulationResult result;
@@ -122,6 +125,7 @@ SimulationResult simulateServo(SimModel& sim, const PreparedScenario& prepared,
   // Per servo sample: hold its set-point, record the state, then step to the next sample.
   result.samples.resize(planned.size());
   for (size_t k = 0; k < planned.size(); ++k) {
+    if (token && k % kCancelStride == 0) token->check();
     TrackedSample& out = result.samples[k];
     out.t = planned[k].t;
     servo.hold(planned[k]);

@@ -13,6 +13,7 @@
 #include <array>
 #include <vector>
 
+#include "common/cancel_token.h"
 #include "common/vec2.h"
 #include "metrics/metrics.h"
 #include "pipeline/plan_result.h"
@@ -58,7 +59,8 @@ double simulationTimestep(const Scenario& scenario);
 // robot starts at rest at the first sample. Throws Error when the run would take more than
 // limits::kMaxSimulationSteps steps, or when the simulation diverges (naming the time and what to
 // lower).
+// With a token, it is checked every 1024 servo samples (throws Cancelled once cancelled).
 SimulationResult simulateServo(SimModel& sim, const PreparedScenario& prepared,
-                               const PlanResult& plan);
+                               const PlanResult& plan, const CancelToken* token = nullptr);
 
 }  // namespace trajlab

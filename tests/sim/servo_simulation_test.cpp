@@ -32,6 +32,18 @@ Scenario atSpeed(double speed) {
   return s;
 }
 
+TEST(SimServo, ACancelledTokenStopsOneSimulationItRanToItsEnd) {
+  // The window cancels a simulation overtaken by an edit: inside the method, not only between.
+  const Scenario s = paperExample();
+  const PreparedScenario prepared = prepare(s);
+  const PlanResult plan = planMethod(prepared, Method::Cubic);
+  SimModel model(s);
+  CancelToken token;
+  token.cancel();
+  EXPECT_THROW(simulateServo(model, prepared, plan, &token), Cancelled);
+  EXPECT_EQ(simulateServo(model, prepared, plan).samples.size(), plan.samples.size());
+}
+
 TEST(SimServo, StiffServoWithExactFeedForwardTracksASlowTrajectory) {
   Scenario s = atSpeed(0.05);
   s.robot.dynamics.damping = {0, 0};

@@ -98,7 +98,7 @@ ShownSimulation simulateShown(std::shared_ptr<const PlanSet> set, const CancelTo
     const auto run = [&](const PlanResult& plan) -> std::optional<SimulationResult> {
       if (token) token->check();
       try {
-        return simulateServo(sim, plans.prepared, plan);
+        return simulateServo(sim, plans.prepared, plan, token);
       } catch (const Error& e) {
         fail(e);
         return std::nullopt;
@@ -129,7 +129,7 @@ ShownSimulation simulateTable(const ShownSimulation& shown, std::shared_ptr<cons
       if (!o.result || full.tracked.count(o.method)) continue;
       if (token) token->check();
       try {
-        full.tracked[o.method] = simulateServo(sim, plans.prepared, *o.result).tracked;
+        full.tracked[o.method] = simulateServo(sim, plans.prepared, *o.result, token).tracked;
       } catch (const Error& e) {
         if (full.error.isEmpty()) full.error = inDisplayUnits(e.what());
       }
