@@ -20,6 +20,7 @@ add_subdirectory(metrics)
 add_subdirectory(pipeline)
 add_subdirectory(io)
 add_subdirectory(cost)
+add_subdirectory(link)
 
 # trajlab_sim (MuJoCo) is a library of its own on top of trajlab_core.
 add_subdirectory(sim)

@@ -1,0 +1,2 @@
+target_sources(trajlab_core PRIVATE crc16.cpp wire_fields.cpp message_type.cpp frame.cpp messages.cpp
+                                    pulse_quantizer.cpp)

@@ -1,0 +1,305 @@
+#include "link/messages.h"
+
+#include <string>
+
+#include "common/error.h"
+#include "link/message_type.h"
+#include "link/wire_fields.h"
+
+namespace trajlab {
+
+namespace {
+
+std::string indexed(const char* field, std::size_t axis) {
+  return std::string(field) + "[" + std::to_string(axis) + "]";
+}
+
+WireReader reader(std::span<const std::uint8_t> payload, MessageType type) {
+  return WireReader(payload, messageName(type), payloadSize(type).fixed);
+}
+
+void checkEntryCount(MessageType type, std::size_t count, std::size_t most) {
+  if (count < 1 || count > most)
+    throw Error(std::string(messageName(type)) + ": " + std::to_string(count) +
+                " entries, a frame holds 1 to " + std::to_string(most));
+}
+
+// Reads the header of KNOTS or TICKS (first index, count, reserved) and checks the size.
+std::size_t readEntryHeader(WireReader& in, MessageType type, std::uint32_t& first,
+                            std::size_t most) {
+  first = in.u32("first");
+  const std::size_t count = in.u16("count");
+  in.u16("reserved");
+  if (count < 1 || count > most)
+    in.fail("count = " + std::to_string(count) + ", a frame holds 1 to " + std::to_string(most));
+  const PayloadSize size = payloadSize(type);
+  const std::size_t needed = size.fixed + count * size.entry;
+  if (in.size() != needed)
+    in.fail("count = " + std::to_string(count) + " needs " + std::to_string(needed) +
+            " payload bytes, the payload has " + std::to_string(in.size()));
+  return count;
+}
+
+void writeEntryHeader(WireWriter& out, std::uint32_t first, std::size_t count) {
+  out.u32(first);
+  out.u16(static_cast<std::uint16_t>(count));
+  out.u16(0);
+}
+
+template <class Empty>
+Empty decodeEmpty(std::span<const std::uint8_t> payload, MessageType type) {
+  reader(payload, type).finish();
+  return Empty{};
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodePayload(const Hello& message) {
+  WireWriter out;
+  out.u16(message.protocolVersion);
+  out.u8(kAxes);
+  out.u8(0);
+  out.u32(message.timerPeriodUs);
+  out.u32(message.bufferCapacity);
+  for (const AxisInfo& axis : message.axes) {
+    out.f64(axis.pulsesPerRad);
+    out.u32(axis.maxPulseRate);
+    out.u32(axis.maxPulseAccel);
+  }
+  return out.take();
+}
+
+Hello decodeHello(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Hello);
+  Hello message;
+  message.protocolVersion = in.u16("protocol_version");
+  const unsigned axes = in.u8("axes");
+  in.u8("reserved");
+  message.timerPeriodUs = in.u32("timer_period_us");
+  message.bufferCapacity = in.u32("buffer_capacity");
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    message.axes[i].pulsesPerRad = in.f64(indexed("pulses_per_rad", i));
+    message.axes[i].maxPulseRate = in.u32(indexed("max_pulse_rate", i));
+    message.axes[i].maxPulseAccel = in.u32(indexed("max_pulse_accel", i));
+  }
+  in.finish();
+  if (axes != kAxes) in.fail("axes = " + std::to_string(axes) + ", version 1 has 2");
+  if (message.timerPeriodUs == 0) in.fail("timer_period_us = 0, must be at least 1");
+  for (std::size_t i = 0; i < kAxes; ++i)
+    if (message.axes[i].pulsesPerRad <= 0)
+      in.fail(indexed("pulses_per_rad", i) + " = " + fmt(message.axes[i].pulsesPerRad) +
+              ", must be > 0");
+  return message;
+}
+
+std::vector<std::uint8_t> encodePayload(const Config& message) {
+  WireWriter out;
+  out.u8(static_cast<std::uint8_t>(message.mode));
+  out.u8(message.method);
+  out.u8(static_cast<std::uint8_t>(message.space));
+  out.u8(static_cast<std::uint8_t>(message.elbow));
+  out.u16(message.blockSize);
+  out.u16(0);
+  out.u32(message.linkTimeoutMs);
+  out.f64(message.blendRatio);
+  out.f64(message.l1);
+  out.f64(message.l2);
+  for (const AxisConfig& axis : message.axes) {
+    out.i32(axis.startPulses);
+    out.u32(axis.maxPulseRate);
+    out.u32(axis.maxPulseAccel);
+  }
+  return out.take();
+}
+
+Config decodeConfig(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Config);
+  Config message;
+  const unsigned mode = in.u8("mode");
+  message.method = in.u8("method");
+  const unsigned space = in.u8("knot_space");
+  message.elbow = static_cast<std::int8_t>(in.u8("elbow"));
+  message.blockSize = in.u16("block_size");
+  in.u16("reserved");
+  message.linkTimeoutMs = in.u32("link_timeout_ms");
+  message.blendRatio = in.f64("blend_ratio");
+  message.l1 = in.f64("l1");
+  message.l2 = in.f64("l2");
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    message.axes[i].startPulses = in.i32(indexed("start_pulses", i));
+    message.axes[i].maxPulseRate = in.u32(indexed("max_pulse_rate", i));
+    message.axes[i].maxPulseAccel = in.u32(indexed("max_pulse_accel", i));
+  }
+  in.finish();
+  if (mode != 1 && mode != 2)
+    in.fail("mode = " + std::to_string(mode) + " is not 1 (ticks) or 2 (knots)");
+  message.mode = static_cast<StreamMode>(mode);
+  const bool knots = message.mode == StreamMode::Knots;
+  if (knots ? (message.method < 1 || message.method > kMaxMethodCode) : message.method != 0)
+    in.fail("method = " + std::to_string(message.method) +
+            (knots ? " is not a method code (1 to 14)" : " must be 0 in tick mode"));
+  if (space > 1)
+    in.fail("knot_space = " + std::to_string(space) + " is not 0 (joint) or 1 (Cartesian)");
+  message.space = static_cast<KnotSpace>(space);
+  if (message.elbow != 1 && message.elbow != -1)
+    in.fail("elbow = " + std::to_string(message.elbow) + " is not 1 or -1");
+  return message;
+}
+
+std::vector<std::uint8_t> encodePayload(const Knots& message) {
+  checkEntryCount(MessageType::Knots, message.knots.size(), kMaxKnotsPerFrame);
+  WireWriter out;
+  writeEntryHeader(out, message.firstIndex, message.knots.size());
+  for (const Knot& knot : message.knots) {
+    out.f64(knot.time);
+    for (double position : knot.position) out.f64(position);
+  }
+  return out.take();
+}
+
+Knots decodeKnots(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Knots);
+  Knots message;
+  const std::size_t count =
+      readEntryHeader(in, MessageType::Knots, message.firstIndex, kMaxKnotsPerFrame);
+  message.knots.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    message.knots[k].time = in.f64(indexed("time", k));
+    for (std::size_t i = 0; i < kAxes; ++i)
+      message.knots[k].position[i] = in.f64(indexed("position", k) + "[" + std::to_string(i) + "]");
+  }
+  in.finish();
+  return message;
+}
+
+std::vector<std::uint8_t> encodePayload(const Ticks& message) {
+  checkEntryCount(MessageType::Ticks, message.pulses.size(), kMaxTicksPerFrame);
+  WireWriter out;
+  writeEntryHeader(out, message.firstTick, message.pulses.size());
+  for (const auto& period : message.pulses)
+    for (std::int16_t pulses : period) out.i16(pulses);
+  return out.take();
+}
+
+Ticks decodeTicks(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Ticks);
+  Ticks message;
+  const std::size_t count =
+      readEntryHeader(in, MessageType::Ticks, message.firstTick, kMaxTicksPerFrame);
+  message.pulses.resize(count);
+  for (std::size_t k = 0; k < count; ++k)
+    for (std::size_t i = 0; i < kAxes; ++i)
+      message.pulses[k][i] = in.i16(indexed("pulses", k) + "[" + std::to_string(i) + "]");
+  in.finish();
+  return message;
+}
+
+std::vector<std::uint8_t> encodePayload(const Start&) {
+  return {};
+}
+std::vector<std::uint8_t> encodePayload(const Stop&) {
+  return {};
+}
+std::vector<std::uint8_t> encodePayload(const Estop&) {
+  return {};
+}
+Start decodeStart(std::span<const std::uint8_t> payload) {
+  return decodeEmpty<Start>(payload, MessageType::Start);
+}
+Stop decodeStop(std::span<const std::uint8_t> payload) {
+  return decodeEmpty<Stop>(payload, MessageType::Stop);
+}
+Estop decodeEstop(std::span<const std::uint8_t> payload) {
+  return decodeEmpty<Estop>(payload, MessageType::Estop);
+}
+
+std::vector<std::uint8_t> encodePayload(const Status& message) {
+  WireWriter out;
+  out.u8(static_cast<std::uint8_t>(message.state));
+  out.u8(0);
+  out.u16(message.faults);
+  out.u16(message.lastSequence);
+  out.u16(0);
+  out.u32(message.executedTicks);
+  out.u32(message.bufferFill);
+  out.u32(message.bufferFree);
+  for (std::int32_t pulses : message.pulses) out.i32(pulses);
+  return out.take();
+}
+
+Status decodeStatus(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Status);
+  Status message;
+  const unsigned state = in.u8("state");
+  in.u8("reserved");
+  message.faults = in.u16("faults");
+  message.lastSequence = in.u16("last_sequence");
+  in.u16("reserved");
+  message.executedTicks = in.u32("executed_ticks");
+  message.bufferFill = in.u32("buffer_fill");
+  message.bufferFree = in.u32("buffer_free");
+  for (std::size_t i = 0; i < kAxes; ++i) message.pulses[i] = in.i32(indexed("pulses", i));
+  in.finish();
+  if (state > 5) in.fail("state = " + std::to_string(state) + " is no state (0 to 5)");
+  message.state = static_cast<ControllerState>(state);
+  if ((message.faults & ~kFaultsKnown) != 0)
+    in.fail("faults = " + std::to_string(message.faults) + " has bits no fault has (known: 31)");
+  return message;
+}
+
+std::vector<std::uint8_t> encodePayload(const Ack& message) {
+  WireWriter out;
+  out.u16(message.sequence);
+  out.u16(0);
+  out.u32(message.credit);
+  return out.take();
+}
+
+Ack decodeAck(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Ack);
+  Ack message;
+  message.sequence = in.u16("sequence");
+  in.u16("reserved");
+  message.credit = in.u32("credit");
+  in.finish();
+  return message;
+}
+
+std::vector<std::uint8_t> encodePayload(const Nak& message) {
+  WireWriter out;
+  out.u16(message.sequence);
+  out.u8(static_cast<std::uint8_t>(message.reason));
+  out.u8(0);
+  out.u32(message.credit);
+  return out.take();
+}
+
+Nak decodeNak(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Nak);
+  Nak message;
+  message.sequence = in.u16("sequence");
+  const unsigned reason = in.u8("reason");
+  in.u8("reserved");
+  message.credit = in.u32("credit");
+  in.finish();
+  if (reason < 1 || reason > 6)
+    in.fail("reason = " + std::to_string(reason) + " is no reason (1 to 6)");
+  message.reason = static_cast<NakReason>(reason);
+  return message;
+}
+
+std::vector<std::uint8_t> encodePayload(const Heartbeat& message) {
+  WireWriter out;
+  out.u32(message.timeMs);
+  return out.take();
+}
+
+Heartbeat decodeHeartbeat(std::span<const std::uint8_t> payload) {
+  WireReader in = reader(payload, MessageType::Heartbeat);
+  Heartbeat message;
+  message.timeMs = in.u32("time_ms");
+  in.finish();
+  return message;
+}
+
+}  // namespace trajlab

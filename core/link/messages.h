@@ -1,0 +1,191 @@
+#pragma once
+// The messages of the controller protocol, version 1, as typed values, each with the payload it
+// is on the wire (resources/protocol/trajlab-controller-protocol.md, "Messages"). Decoding refuses
+// a payload of the wrong size or a field out of its range with an Error that names the message
+// and the field: "HELLO: payload of 43 bytes ends inside pulse_max_accel[1] (44 bytes expected)".
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace trajlab {
+
+inline constexpr std::uint16_t kProtocolVersion = 1;   // the version this codec speaks
+inline constexpr std::size_t kAxes = 2;                // axes of a version-1 controller
+inline constexpr std::size_t kMaxKnotsPerFrame = 42;   // (1024 − 8) / 24
+inline constexpr std::size_t kMaxTicksPerFrame = 254;  // (1024 − 8) / 4
+inline constexpr std::uint8_t kMaxMethodCode = 14;     // method codes are 1 … 14 (spec table)
+
+// One axis as the controller describes it in HELLO.
+struct AxisInfo {
+  double pulsesPerRad = 0;          // encoder/pulse-generator resolution [pulses/rad]
+  std::uint32_t maxPulseRate = 0;   // fastest pulse rate [pulses/s]
+  std::uint32_t maxPulseAccel = 0;  // largest change of the pulse rate [pulses/s²]
+  bool operator==(const AxisInfo&) const = default;
+};
+
+// HELLO, controller → host: what the controller is.
+struct Hello {
+  std::uint16_t protocolVersion = kProtocolVersion;  // the controller's protocol version
+  std::uint32_t timerPeriodUs = 0;                   // the timer interrupt's period [µs]
+  std::uint32_t bufferCapacity = 0;                  // ring buffer size [entries]
+  std::array<AxisInfo, kAxes> axes{};                // per axis
+  bool operator==(const Hello&) const = default;
+};
+
+// What the host streams.
+enum class StreamMode : std::uint8_t {
+  Ticks = 1,  // pulse counts per timer period (TICKS)
+  Knots = 2,  // timed knots; the controller plans between them (KNOTS)
+};
+
+// What knot positions are.
+enum class KnotSpace : std::uint8_t {
+  Joint = 0,      // joint angles [rad]
+  Cartesian = 1,  // tool positions x, y [m]; the controller solves the inverse kinematics
+};
+
+// One axis as the host configures it.
+struct AxisConfig {
+  std::int32_t startPulses = 0;     // the encoder count the axis is at [pulses]
+  std::uint32_t maxPulseRate = 0;   // the rate the stream stays within [pulses/s]
+  std::uint32_t maxPulseAccel = 0;  // the deceleration of a safe stop [pulses/s²]
+  bool operator==(const AxisConfig&) const = default;
+};
+
+// CONFIG, host → controller: the session's settings.
+struct Config {
+  StreamMode mode = StreamMode::Ticks;  // ticks or knots
+  std::uint8_t method = 0;              // knot mode: method code 1 … 14; tick mode: 0
+  KnotSpace space = KnotSpace::Joint;   // knot mode: what the positions are
+  std::int8_t elbow = 1;                // +1: θ2 ∈ [0, π], −1: θ2 ∈ [−π, 0] (Cartesian)
+  std::uint16_t blockSize = 0;          // knot mode: the planner's block size m [knots]
+  std::uint32_t linkTimeoutMs = 0;      // no frame for this long is a link loss [ms]
+  double blendRatio = 0;                // knot mode: the blend ratio tb/tf [–]
+  double l1 = 0;                        // link 1 length [m] (Cartesian)
+  double l2 = 0;                        // link 2 length [m] (Cartesian)
+  std::array<AxisConfig, kAxes> axes{};  // per axis
+  bool operator==(const Config&) const = default;
+};
+
+// One knot of KNOTS.
+struct Knot {
+  double time = 0;                       // since START [s]
+  std::array<double, kAxes> position{};  // [rad] (joint) or x, y [m] (Cartesian)
+  bool operator==(const Knot&) const = default;
+};
+
+// KNOTS, host → controller: consecutive knots of the run.
+struct Knots {
+  std::uint32_t firstIndex = 0;  // the run's index of knots[0] (0 is the first knot)
+  std::vector<Knot> knots;       // 1 … kMaxKnotsPerFrame knots
+  bool operator==(const Knots&) const = default;
+};
+
+// TICKS, host → controller: pulses of consecutive timer periods.
+struct Ticks {
+  std::uint32_t firstTick = 0;                          // the run's index of pulses[0]
+  std::vector<std::array<std::int16_t, kAxes>> pulses;  // per period, per axis [pulses]
+  bool operator==(const Ticks&) const = default;
+};
+
+// The controller's state.
+enum class ControllerState : std::uint8_t {
+  Idle = 0,        // no session: waiting for CONFIG
+  Configured = 1,  // CONFIG accepted: filling the buffer, waiting for START
+  Running = 2,     // executing the buffer
+  Stopping = 3,    // decelerating after STOP, ESTOP or a fault
+  Stopped = 4,     // at rest after the last entry or STOP
+  Faulted = 5,     // at rest after a fault: START resumes, CONFIG aborts
+};
+
+// Fault bits of STATUS.
+inline constexpr std::uint16_t kFaultUnderrun = 0x0001;   // the buffer ran empty while running
+inline constexpr std::uint16_t kFaultLinkLoss = 0x0002;   // no frame within the link timeout
+inline constexpr std::uint16_t kFaultEstop = 0x0004;      // ESTOP received
+inline constexpr std::uint16_t kFaultAxisLimit = 0x0008;  // an entry beyond an axis limit
+inline constexpr std::uint16_t kFaultPlan = 0x0010;       // knot mode: the planner refused
+inline constexpr std::uint16_t kFaultsKnown = 0x001F;     // every fault bit of version 1
+
+// STATUS, controller → host.
+struct Status {
+  ControllerState state = ControllerState::Idle;  // the state
+  std::uint16_t faults = 0;                       // fault bits since the last CONFIG/START
+  std::uint16_t lastSequence = 0;                 // sequence of the last frame executed whole
+  std::uint32_t executedTicks = 0;                // timer periods executed since CONFIG
+  std::uint32_t bufferFill = 0;                   // entries buffered [entries]
+  std::uint32_t bufferFree = 0;                   // the credit [entries]
+  std::array<std::int32_t, kAxes> pulses{};       // encoder counts [pulses]
+  bool operator==(const Status&) const = default;
+};
+
+// ACK, controller → host: a sequenced frame accepted (or a duplicate recognised).
+struct Ack {
+  std::uint16_t sequence = 0;  // the accepted frame's sequence
+  std::uint32_t credit = 0;    // free buffer space after it [entries]
+  bool operator==(const Ack&) const = default;
+};
+
+// Why a NAK refuses a frame.
+enum class NakReason : std::uint8_t {
+  OutOfSequence = 1,       // not the expected sequence: resend from Nak::sequence
+  BadPayload = 2,          // the payload does not decode
+  NoCredit = 3,            // more entries than the buffer has room for
+  WrongState = 4,          // not allowed in the current state
+  WrongMode = 5,           // KNOTS in tick mode or TICKS in knot mode
+  UnsupportedVersion = 6,  // CONFIG before a HELLO of a version the host speaks
+};
+
+// NAK, controller → host.
+struct Nak {
+  std::uint16_t sequence = 0;                   // the sequence the controller expects next
+  NakReason reason = NakReason::OutOfSequence;  // why
+  std::uint32_t credit = 0;                     // free buffer space [entries]
+  bool operator==(const Nak&) const = default;
+};
+
+// HEARTBEAT, both ways.
+struct Heartbeat {
+  std::uint32_t timeMs = 0;  // the sender's monotonic clock [ms] (wraps)
+  bool operator==(const Heartbeat&) const = default;
+};
+
+// START, STOP, ESTOP: no payload.
+struct Start {
+  bool operator==(const Start&) const = default;
+};
+struct Stop {
+  bool operator==(const Stop&) const = default;
+};
+struct Estop {
+  bool operator==(const Estop&) const = default;
+};
+
+// The payloads. KNOTS and TICKS throw Error "TICKS: 255 entries, a frame holds 1 to 254".
+std::vector<std::uint8_t> encodePayload(const Hello& message);
+std::vector<std::uint8_t> encodePayload(const Config& message);
+std::vector<std::uint8_t> encodePayload(const Knots& message);
+std::vector<std::uint8_t> encodePayload(const Ticks& message);
+std::vector<std::uint8_t> encodePayload(const Start& message);
+std::vector<std::uint8_t> encodePayload(const Stop& message);
+std::vector<std::uint8_t> encodePayload(const Estop& message);
+std::vector<std::uint8_t> encodePayload(const Status& message);
+std::vector<std::uint8_t> encodePayload(const Ack& message);
+std::vector<std::uint8_t> encodePayload(const Nak& message);
+std::vector<std::uint8_t> encodePayload(const Heartbeat& message);
+
+// The messages from their payloads; Error naming the message and the field otherwise.
+Hello decodeHello(std::span<const std::uint8_t> payload);
+Config decodeConfig(std::span<const std::uint8_t> payload);
+Knots decodeKnots(std::span<const std::uint8_t> payload);
+Ticks decodeTicks(std::span<const std::uint8_t> payload);
+Start decodeStart(std::span<const std::uint8_t> payload);
+Stop decodeStop(std::span<const std::uint8_t> payload);
+Estop decodeEstop(std::span<const std::uint8_t> payload);
+Status decodeStatus(std::span<const std::uint8_t> payload);
+Ack decodeAck(std::span<const std::uint8_t> payload);
+Nak decodeNak(std::span<const std::uint8_t> payload);
+Heartbeat decodeHeartbeat(std::span<const std::uint8_t> payload);
+
+}  // namespace trajlab
