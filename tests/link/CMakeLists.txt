@@ -1,0 +1,1 @@
+trajlab_gtest(link_tests crc16_test.cpp frame_test.cpp messages_test.cpp pulse_quantizer_test.cpp)

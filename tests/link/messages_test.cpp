@@ -1,0 +1,166 @@
+// Messages: every one round-trips through its payload and a frame; wrong sizes and fields out of
+// range are refused with the message and the field named.
+
+#include "link/messages.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "link/frame.h"
+
+namespace trajlab {
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+// `message` → payload → frame → bytes → frame → payload → message.
+template <class Message, class Decode>
+void expectRoundTrip(const Message& message, MessageType type, Decode decode) {
+  SCOPED_TRACE(std::string(messageName(type)));
+  const Bytes wire = encodeFrame({type, 42, encodePayload(message)});
+  FrameDecoder decoder;
+  decoder.feed(wire);
+  const auto item = decoder.next();
+  ASSERT_TRUE(item);
+  const Frame& frame = std::get<Frame>(*item);
+  EXPECT_EQ(frame.type, type);
+  EXPECT_EQ(frame.sequence, 42);
+  EXPECT_EQ(decode(frame.payload), message);
+}
+
+template <class Decode>
+std::string refusal(Decode decode, const Bytes& payload) {
+  try {
+    decode(payload);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
+Hello hello() {
+  return {1, 1000, 4096, {{{2546.479, 200000, 4000000}, {1591.549, 150000, 3000000}}}};
+}
+
+Config config() {
+  return {StreamMode::Knots,
+          13,
+          KnotSpace::Cartesian,
+          -1,
+          2,
+          500,
+          0.25,
+          0.294,
+          0.362,
+          {{{-12, 90000, 900000}, {7, 80000, 800000}}}};
+}
+
+TEST(LinkMessages, EveryMessageRoundTrips) {
+  expectRoundTrip(hello(), MessageType::Hello, decodeHello);
+  expectRoundTrip(config(), MessageType::Config, decodeConfig);
+  Knots knots{17, {}};
+  for (int k = 0; k < 42; ++k) knots.knots.push_back({0.1 * k, {0.5 - 0.01 * k, -1e-3 * k}});
+  expectRoundTrip(knots, MessageType::Knots, decodeKnots);
+  Ticks ticks{123456, {}};
+  for (int k = 0; k < 254; ++k)
+    ticks.pulses.push_back(
+        {static_cast<std::int16_t>(k * 129 - 32768), static_cast<std::int16_t>(32767 - k)});
+  expectRoundTrip(ticks, MessageType::Ticks, decodeTicks);
+  expectRoundTrip(Start{}, MessageType::Start, decodeStart);
+  expectRoundTrip(Stop{}, MessageType::Stop, decodeStop);
+  expectRoundTrip(Estop{}, MessageType::Estop, decodeEstop);
+  expectRoundTrip(Status{ControllerState::Faulted,
+                         kFaultUnderrun | kFaultLinkLoss,
+                         65535,
+                         4000000000u,
+                         12,
+                         4084,
+                         {{-2000000000, 123}}},
+                  MessageType::Status, decodeStatus);
+  expectRoundTrip(Ack{65534, 4096}, MessageType::Ack, decodeAck);
+  expectRoundTrip(Nak{9, NakReason::NoCredit, 3}, MessageType::Nak, decodeNak);
+  expectRoundTrip(Heartbeat{0xFFFFFFFFu}, MessageType::Heartbeat, decodeHeartbeat);
+}
+
+TEST(LinkMessages, TheLayoutIsLittleEndian) {
+  EXPECT_EQ(encodePayload(Ack{0x0102, 0x03040506}), (Bytes{2, 1, 0, 0, 6, 5, 4, 3}));
+  const Bytes payload = encodePayload(hello());
+  EXPECT_EQ(payload.size(), 44u);
+  EXPECT_EQ(Bytes(payload.begin(), payload.begin() + 8), (Bytes{1, 0, 2, 0, 0xE8, 3, 0, 0}));
+  EXPECT_EQ(encodePayload(config()).size(), 60u);
+  EXPECT_EQ(encodePayload(Status{}).size(), 28u);
+}
+
+TEST(LinkMessages, WrongSizesNameTheMessageAndTheField) {
+  Bytes payload = encodePayload(hello());
+  payload.pop_back();
+  EXPECT_EQ(refusal(decodeHello, payload),
+            "HELLO: payload of 43 bytes ends inside max_pulse_accel[1] (44 bytes expected)");
+  payload.push_back(0);
+  payload.push_back(0);
+  EXPECT_EQ(refusal(decodeHello, payload),
+            "HELLO: payload of 45 bytes, 1 past the last field (44 bytes expected)");
+  EXPECT_EQ(refusal(decodeStart, Bytes{1}),
+            "START: payload of 1 bytes, 1 past the last field (0 bytes expected)");
+  EXPECT_EQ(refusal(decodeHeartbeat, Bytes{1, 2}),
+            "HEARTBEAT: payload of 2 bytes ends inside time_ms (4 bytes expected)");
+  Bytes ticks = encodePayload(Ticks{0, {{1, 2}, {3, 4}, {5, 6}}});
+  ticks.pop_back();
+  EXPECT_EQ(refusal(decodeTicks, ticks),
+            "TICKS: count = 3 needs 20 payload bytes, the payload has 19");
+  ticks[4] = 0;
+  EXPECT_EQ(refusal(decodeTicks, ticks), "TICKS: count = 0, a frame holds 1 to 254");
+  EXPECT_EQ(refusal(decodeKnots, Bytes{0, 0, 0}),
+            "KNOTS: payload of 3 bytes ends inside first (8 bytes expected)");
+}
+
+TEST(LinkMessages, FieldsOutOfRangeAreRefused) {
+  Hello badHello = hello();
+  badHello.axes[1].pulsesPerRad = 0;
+  EXPECT_EQ(refusal(decodeHello, encodePayload(badHello)),
+            "HELLO: pulses_per_rad[1] = 0, must be > 0");
+  Bytes payload = encodePayload(hello());
+  payload[2] = 3;
+  EXPECT_EQ(refusal(decodeHello, payload), "HELLO: axes = 3, version 1 has 2");
+
+  payload = encodePayload(config());
+  payload[0] = 7;
+  EXPECT_EQ(refusal(decodeConfig, payload), "CONFIG: mode = 7 is not 1 (ticks) or 2 (knots)");
+  payload[0] = 2;
+  payload[1] = 15;
+  EXPECT_EQ(refusal(decodeConfig, payload), "CONFIG: method = 15 is not a method code (1 to 14)");
+  payload[0] = 1;
+  EXPECT_EQ(refusal(decodeConfig, payload), "CONFIG: method = 15 must be 0 in tick mode");
+  Config badConfig = config();
+  badConfig.blendRatio = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusal(decodeConfig, encodePayload(badConfig)),
+            "CONFIG: blend_ratio = nan is not finite");
+
+  payload = encodePayload(Status{});
+  payload[0] = 6;
+  EXPECT_EQ(refusal(decodeStatus, payload), "STATUS: state = 6 is no state (0 to 5)");
+  payload[0] = 0;
+  payload[2] = 0x20;
+  EXPECT_EQ(refusal(decodeStatus, payload),
+            "STATUS: faults = 32 has bits no fault has (known: 31)");
+  EXPECT_EQ(refusal(decodeNak, Bytes{0, 0, 9, 0, 0, 0, 0, 0}),
+            "NAK: reason = 9 is no reason (1 to 6)");
+}
+
+TEST(LinkMessages, EncodeRefusesBatchesAFrameCannotHold) {
+  EXPECT_EQ(refusal(
+                [](const Bytes&) {
+                  return encodePayload(Ticks{0, {}});
+                },
+                {}),
+            "TICKS: 0 entries, a frame holds 1 to 254");
+  EXPECT_EQ(refusal(
+                [](const Bytes&) {
+                  return encodePayload(Knots{0, std::vector<Knot>(43)});
+                },
+                {}),
+            "KNOTS: 43 entries, a frame holds 1 to 42");
+}
+
+}  // namespace
+}  // namespace trajlab
