@@ -2,62 +2,38 @@
 
 namespace trajlab {
 
+namespace {
+
+// Every message type of version 1 in type-byte order (0x01 …): its name and payload size rule.
+struct TypeInfo {
+  std::string_view name;
+  PayloadSize size;
+};
+constexpr TypeInfo kTypes[] = {
+    {"HELLO", {44, 0}}, {"CONFIG", {60, 0}}, {"KNOTS", {8, 24}},    {"TICKS", {8, 4}},
+    {"START", {0, 0}},  {"STOP", {0, 0}},    {"ESTOP", {0, 0}},     {"STATUS", {28, 0}},
+    {"ACK", {8, 0}},    {"NAK", {8, 0}},     {"HEARTBEAT", {4, 0}},
+};
+constexpr std::size_t kTypeCount = sizeof kTypes / sizeof kTypes[0];
+static_assert(kTypeCount == static_cast<std::size_t>(MessageType::Heartbeat));
+
+const TypeInfo& infoOf(MessageType type) {
+  return kTypes[static_cast<std::size_t>(type) - 1];
+}
+
+}  // namespace
+
 std::optional<MessageType> messageTypeOf(std::uint8_t byte) {
-  if (byte < 0x01 || byte > 0x0B) return std::nullopt;
+  if (byte < 0x01 || byte > kTypeCount) return std::nullopt;
   return static_cast<MessageType>(byte);
 }
 
 std::string_view messageName(MessageType type) {
-  switch (type) {
-    case MessageType::Hello:
-      return "HELLO";
-    case MessageType::Config:
-      return "CONFIG";
-    case MessageType::Knots:
-      return "KNOTS";
-    case MessageType::Ticks:
-      return "TICKS";
-    case MessageType::Start:
-      return "START";
-    case MessageType::Stop:
-      return "STOP";
-    case MessageType::Estop:
-      return "ESTOP";
-    case MessageType::Status:
-      return "STATUS";
-    case MessageType::Ack:
-      return "ACK";
-    case MessageType::Nak:
-      return "NAK";
-    case MessageType::Heartbeat:
-      return "HEARTBEAT";
-  }
-  return "?";
+  return infoOf(type).name;
 }
 
 PayloadSize payloadSize(MessageType type) {
-  switch (type) {
-    case MessageType::Hello:
-      return {44, 0};
-    case MessageType::Config:
-      return {60, 0};
-    case MessageType::Knots:
-      return {8, 24};
-    case MessageType::Ticks:
-      return {8, 4};
-    case MessageType::Start:
-    case MessageType::Stop:
-    case MessageType::Estop:
-      return {0, 0};
-    case MessageType::Status:
-      return {28, 0};
-    case MessageType::Ack:
-    case MessageType::Nak:
-      return {8, 0};
-    case MessageType::Heartbeat:
-      return {4, 0};
-  }
-  return {0, 0};
+  return infoOf(type).size;
 }
 
 bool payloadSizeFits(MessageType type, std::size_t length) {
