@@ -4,6 +4,7 @@
 // (right-continuous at breaks). The one sampler: the stored pipeline feeds it a trajectory's
 // pieces, the streaming planner feeds it pieces straight from the on-line planner.
 
+#include <cmath>
 #include <vector>
 
 #include "plan/piece.h"
@@ -43,6 +44,13 @@ class ServoSampler {
   Piece<double> current_;
   bool started_ = false;
 };
+
+// At most how many samples the grid of a `duration` [s] motion has: floor(duration / dt) + 2 (a
+// double, so that an absurd count stays a number to refuse). The one bound the stored and the
+// streamed pipelines check.
+inline double servoSampleBound(double duration, double servoPeriod) {
+  return std::floor(duration / servoPeriod) + 2;
+}
 
 // The grid times alone, from t0 to tn [s] (the desired motion is sampled on them).
 std::vector<double> servoTimes(double t0, double tn, double servoPeriod);

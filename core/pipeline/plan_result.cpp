@@ -35,7 +35,7 @@ Reference buildReference(const KnotSet& knots, const JointPath& jointPath, doubl
 }  // namespace
 
 void checkStoredSamples(double duration, double servoPeriod) {
-  const double samples = std::floor(duration / servoPeriod) + 2;
+  const double samples = servoSampleBound(duration, servoPeriod);
   if (samples > limits::kMaxStoredSamples)
     throw Error("servo_period = " + fmt(servoPeriod) + " s over a " + fmt(duration) +
                 " s path gives " + countText(samples) + " samples per method, more than the " +

@@ -36,7 +36,7 @@ StreamSetup setUp(const Scenario& scenario, std::optional<Method> method,
   for (int k = 1; k <= n; ++k)
     tn += segmentDuration(placement.arcLength(k) - placement.arcLength(k - 1), path.length(),
                           scenario.timing);
-  const double samples = std::floor(tn / scenario.servoPeriod) + 2;
+  const double samples = servoSampleBound(tn, scenario.servoPeriod);
   if (!(samples <= limits::kMaxStreamedSamples))
     throw Error("cannot stream to " + target + ": servo_period = " + fmt(scenario.servoPeriod) +
                 " s over a " + fmt(tn) + " s motion gives " + countText(samples) +
