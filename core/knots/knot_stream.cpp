@@ -82,6 +82,16 @@ double KnotPlacement::arcLength(int k) const {
   return end_ + (k - 1) * d_;
 }
 
+double KnotPlacement::duration(int k, const TimingSpec& timing) const {
+  const double T = segmentDuration(arcLength(k) - arcLength(k - 1), path_.length(), timing);
+  if (!(T >= limits::kMinSegmentDuration))
+    throw Error("knots: segment " + std::to_string(k) + " (P" + std::to_string(k - 1) + " to P" +
+                std::to_string(k) + ") would last " + fmt(T) + " s, less than the " +
+                fmt(limits::kMinSegmentDuration) +
+                " s TrajLab plans (fewer segments, a smaller knots.s or a lower speed)");
+  return T;
+}
+
 KnotStream::KnotStream(const JointPath& jointPath, const KnotSpec& spec, const TimingSpec& timing)
     : jointPath_(jointPath),
       path_(jointPath.path()),
@@ -110,15 +120,7 @@ Knot KnotStream::next() {
   Knot knot;
   knot.index = k_;
   knot.arcLength = placement_.arcLength(k_);
-  if (k_ > 0) {
-    const double T = segmentDuration(knot.arcLength - previous_.arcLength, path_.length(), timing_);
-    if (!(T >= limits::kMinSegmentDuration))
-      throw Error("knots: segment " + std::to_string(k_) + " (P" + std::to_string(k_ - 1) +
-                  " to P" + std::to_string(k_) + ") would last " + fmt(T) + " s, less than the " +
-                  fmt(limits::kMinSegmentDuration) +
-                  " s TrajLab plans (fewer segments, a smaller knots.s or a lower speed)");
-    knot.time = previous_.time + T;
-  }
+  if (k_ > 0) knot.time = previous_.time + placement_.duration(k_, timing_);
   knot.point = path_.pointAt(knot.arcLength);
 
   // Joint values: the joint path's, θ1 continuous along the path.

@@ -30,6 +30,9 @@ class KnotPlacement {
   KnotPlacement(const Path& path, const KnotSpec& spec);
   int segments() const { return n_; }  // n
   double arcLength(int k) const;       // s_k [m], k = 0 … n
+  // T_k of segment k (P_{k−1} to P_k, k = 1 … n) under `timing` [s]. Throws Error "knots:
+  // segment k … would last …" below limits::kMinSegmentDuration.
+  double duration(int k, const TimingSpec& timing) const;
 
  private:
   const Path& path_;

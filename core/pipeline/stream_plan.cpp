@@ -33,9 +33,7 @@ StreamSetup setUp(const Scenario& scenario, std::optional<Method> method,
   // t_n as KnotStream makes it, t_k = t_{k−1} + T_{k−1}, without the IK.
   const int n = placement.segments();
   double tn = 0;
-  for (int k = 1; k <= n; ++k)
-    tn += segmentDuration(placement.arcLength(k) - placement.arcLength(k - 1), path.length(),
-                          scenario.timing);
+  for (int k = 1; k <= n; ++k) tn += placement.duration(k, scenario.timing);
   const double samples = servoSampleBound(tn, scenario.servoPeriod);
   if (!(samples <= limits::kMaxStreamedSamples))
     throw Error("cannot stream to " + target + ": servo_period = " + fmt(scenario.servoPeriod) +
