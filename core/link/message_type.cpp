@@ -10,7 +10,7 @@ struct TypeInfo {
   PayloadSize size;
 };
 constexpr TypeInfo kTypes[] = {
-    {"HELLO", {44, 0}}, {"CONFIG", {60, 0}}, {"KNOTS", {8, 24}},    {"TICKS", {8, 4}},
+    {"HELLO", {44, 0}}, {"CONFIG", {72, 0}}, {"KNOTS", {8, 24}},    {"TICKS", {8, 4}},
     {"START", {0, 0}},  {"STOP", {0, 0}},    {"ESTOP", {0, 0}},     {"STATUS", {28, 0}},
     {"ACK", {8, 0}},    {"NAK", {8, 0}},     {"HEARTBEAT", {4, 0}},
 };

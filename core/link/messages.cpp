@@ -109,6 +109,8 @@ std::vector<std::uint8_t> encodePayload(const Config& message) {
     out.u32(axis.maxPulseRate);
     out.u32(axis.maxPulseAccel);
   }
+  out.f64(message.alpha);
+  out.u32(message.runLength);
   return out.take();
 }
 
@@ -130,6 +132,8 @@ Config decodeConfig(std::span<const std::uint8_t> payload) {
     message.axes[i].maxPulseRate = in.u32(indexed("max_pulse_rate", i));
     message.axes[i].maxPulseAccel = in.u32(indexed("max_pulse_accel", i));
   }
+  message.alpha = in.f64("alpha");
+  message.runLength = in.u32("run_length");
   in.finish();
   if (mode != 1 && mode != 2)
     in.fail("mode = " + std::to_string(mode) + " is not 1 (ticks) or 2 (knots)");
@@ -143,6 +147,11 @@ Config decodeConfig(std::span<const std::uint8_t> payload) {
   message.space = static_cast<KnotSpace>(space);
   if (message.elbow != 1 && message.elbow != -1)
     in.fail("elbow = " + std::to_string(message.elbow) + " is not 1 or -1");
+  if (message.alpha < 0) in.fail("alpha = " + fmt(message.alpha) + " must be 0 or positive");
+  const std::uint32_t fewest = knots ? 2 : 1;
+  if (message.runLength < fewest)
+    in.fail("run_length = " + std::to_string(message.runLength) + " must be at least " +
+            std::to_string(fewest) + (knots ? " knots" : " tick"));
   return message;
 }
 

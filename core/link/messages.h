@@ -66,6 +66,8 @@ struct Config {
   double l1 = 0;                        // link 1 length [m] (Cartesian)
   double l2 = 0;                        // link 2 length [m] (Cartesian)
   std::array<AxisConfig, kAxes> axes{};  // per axis
+  double alpha = 0;             // knot mode: LSPB-end acceleration [rad/s²], 0: by blend_ratio
+  std::uint32_t runLength = 0;  // entries of the run: ticks, or knots (with the start knot)
   bool operator==(const Config&) const = default;
 };
 

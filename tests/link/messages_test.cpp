@@ -52,7 +52,9 @@ Config config() {
           0.25,
           0.294,
           0.362,
-          {{{-12, 90000, 900000}, {7, 80000, 800000}}}};
+          {{{-12, 90000, 900000}, {7, 80000, 800000}}},
+          3.5,
+          31};
 }
 
 TEST(LinkMessages, EveryMessageRoundTrips) {
@@ -87,7 +89,7 @@ TEST(LinkMessages, TheLayoutIsLittleEndian) {
   const Bytes payload = encodePayload(hello());
   EXPECT_EQ(payload.size(), 44u);
   EXPECT_EQ(Bytes(payload.begin(), payload.begin() + 8), (Bytes{1, 0, 2, 0, 0xE8, 3, 0, 0}));
-  EXPECT_EQ(encodePayload(config()).size(), 60u);
+  EXPECT_EQ(encodePayload(config()).size(), 72u);
   EXPECT_EQ(encodePayload(Status{}).size(), 28u);
 }
 
@@ -135,6 +137,14 @@ TEST(LinkMessages, FieldsOutOfRangeAreRefused) {
   badConfig.blendRatio = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(refusal(decodeConfig, encodePayload(badConfig)),
             "CONFIG: blend_ratio = nan is not finite");
+  badConfig = config();
+  badConfig.alpha = -2;
+  EXPECT_EQ(refusal(decodeConfig, encodePayload(badConfig)),
+            "CONFIG: alpha = -2 must be 0 or positive");
+  badConfig = config();
+  badConfig.runLength = 1;
+  EXPECT_EQ(refusal(decodeConfig, encodePayload(badConfig)),
+            "CONFIG: run_length = 1 must be at least 2 knots");
 
   payload = encodePayload(Status{});
   payload[0] = 6;
