@@ -4,9 +4,8 @@
 
 #include "common/error.h"
 #include "common/limits.h"
-#include "eval/servo_sampler.h"
+#include "eval/knot_sampler.h"
 #include "knots/knot_stream.h"
-#include "plan/online_planner.h"
 
 namespace trajlab {
 
@@ -57,29 +56,20 @@ StreamSummary streamPlan(const Scenario& scenario, std::optional<Method> method,
                          const std::function<void(const Sample&)>& onSample) {
   const StreamSetup setup = setUp(scenario, method, target);
   KnotStream knots(setup.jointPath, scenario.knots, scenario.timing);
-  const int n = knots.segments();
 
   // Knot in, pieces out, samples out: nothing kept but the planner's window.
-  OnlinePlanner<double> planner(setup.settings, n);
-  StreamSummary summary{n, 0, 0};
-  ServoSampler sampler(0.0, scenario.servoPeriod);
+  KnotSampler sampler(setup.settings, knots.segments(), scenario.servoPeriod);
+  StreamSummary summary{knots.segments(), 0, 0};
   const auto emit = [&](double t, const Piece<double>& piece) {
     onSample(sampleOf(piece, t, setup.jointPath.robot()));
     ++summary.samples;
   };
-  const auto drain = [&] {
-    for (; planner.hasPiece(); ++summary.pieces) sampler.add(planner.popPiece(), emit);
-  };
-  double tn = 0;
   while (!knots.done()) {
     const Knot k = knots.next();
-    planner.push({k.time, {k.q[0], k.q[1]}});
-    tn = k.time;
-    drain();
+    sampler.push({k.time, {k.q[0], k.q[1]}}, emit);
   }
-  planner.finish();
-  drain();
-  sampler.finish(tn, emit);
+  sampler.finish(emit);
+  summary.pieces = sampler.pieces();
   return summary;
 }
 
