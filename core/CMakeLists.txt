@@ -21,6 +21,8 @@ add_subdirectory(pipeline)
 add_subdirectory(io)
 add_subdirectory(cost)
 add_subdirectory(link)
+add_subdirectory(emulator)
+add_subdirectory(host)
 
 # trajlab_sim (MuJoCo) is a library of its own on top of trajlab_core.
 add_subdirectory(sim)

@@ -228,7 +228,7 @@ std::vector<std::uint8_t> encodePayload(const Status& message) {
   out.u8(0);
   out.u16(message.faults);
   out.u16(message.lastSequence);
-  out.u16(0);
+  out.u16(message.lastAccepted);
   out.u32(message.executedTicks);
   out.u32(message.bufferFill);
   out.u32(message.bufferFree);
@@ -243,7 +243,7 @@ Status decodeStatus(std::span<const std::uint8_t> payload) {
   in.u8("reserved");
   message.faults = in.u16("faults");
   message.lastSequence = in.u16("last_sequence");
-  in.u16("reserved");
+  message.lastAccepted = in.u16("last_accepted");
   message.executedTicks = in.u32("executed_ticks");
   message.bufferFill = in.u32("buffer_fill");
   message.bufferFree = in.u32("buffer_free");

@@ -115,6 +115,7 @@ struct Status {
   ControllerState state = ControllerState::Idle;  // the state
   std::uint16_t faults = 0;                       // fault bits since the last CONFIG/START
   std::uint16_t lastSequence = 0;                 // sequence of the last frame executed whole
+  std::uint16_t lastAccepted = 0;                 // sequence of the last frame accepted
   std::uint32_t executedTicks = 0;                // timer periods executed since CONFIG
   std::uint32_t bufferFill = 0;                   // entries buffered [entries]
   std::uint32_t bufferFree = 0;                   // the credit [entries]

@@ -46,4 +46,15 @@ std::array<std::int64_t, kAxes> PulseQuantizer::step(std::array<double, kAxes> q
   return pulses;
 }
 
+GridTicker::GridTicker(std::array<double, kAxes> pulsesPerRad) : pulsesPerRad_(pulsesPerRad) {
+  PulseQuantizer(pulsesPerRad, {0, 0});  // the check, before the first position
+}
+
+std::optional<std::array<std::int64_t, kAxes>> GridTicker::add(std::array<double, kAxes> q) {
+  if (quantizer_) return quantizer_->step(q);
+  quantizer_.emplace(pulsesPerRad_, q);
+  start_ = quantizer_->count();
+  return std::nullopt;
+}
+
 }  // namespace trajlab

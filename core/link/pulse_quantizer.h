@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 
 #include "link/messages.h"
 
@@ -29,6 +30,26 @@ class PulseQuantizer {
 
   std::array<double, kAxes> pulsesPerRad_;
   std::array<std::int64_t, kAxes> count_{};
+};
+
+// Positions on the timer grid, in time order, into ticks: the first position is where the run
+// starts (it ends no period), each later one ends a period. The one conversion: the host's tick
+// stream and the emulated controller's trajectory CPU both make their ticks with it.
+class GridTicker {
+ public:
+  // `pulsesPerRad` [pulses/rad] per axis, checked as PulseQuantizer does.
+  explicit GridTicker(std::array<double, kAxes> pulsesPerRad);
+
+  // The pulses of the period that ends at `q` [rad], or nothing for the first position.
+  std::optional<std::array<std::int64_t, kAxes>> add(std::array<double, kAxes> q);
+
+  // The commanded count of the first position [pulses], once there is one.
+  const std::optional<std::array<std::int64_t, kAxes>>& startCount() const { return start_; }
+
+ private:
+  std::array<double, kAxes> pulsesPerRad_;
+  std::optional<PulseQuantizer> quantizer_;
+  std::optional<std::array<std::int64_t, kAxes>> start_;
 };
 
 }  // namespace trajlab

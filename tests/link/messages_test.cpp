@@ -74,6 +74,7 @@ TEST(LinkMessages, EveryMessageRoundTrips) {
   expectRoundTrip(Status{ControllerState::Faulted,
                          kFaultUnderrun | kFaultLinkLoss,
                          65535,
+                         65533,
                          4000000000u,
                          12,
                          4084,

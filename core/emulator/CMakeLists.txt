@@ -1,0 +1,1 @@
+target_sources(trajlab_core PRIVATE pulse_generator.cpp trajectory_task.cpp controller.cpp)

@@ -1,0 +1,78 @@
+#include "emulator/trajectory_task.h"
+
+#include "common/error.h"
+#include "eval/evaluate_piece.h"
+#include "link/method_code.h"
+
+namespace trajlab {
+
+namespace {
+
+PlannerSettings plannerSettings(const Config& config) {
+  const std::optional<Method> method = methodOfCode(config.method);
+  if (!method) throw Error("method = " + std::to_string(config.method) + " is no method code");
+  PlannerSettings settings;
+  settings.method = *method;
+  settings.blendRatio = config.blendRatio;
+  if (config.alpha > 0) settings.alpha = config.alpha;
+  settings.blockSize = config.blockSize;
+  return settings;
+}
+
+std::optional<Scara> armOf(const Config& config) {
+  if (config.space != KnotSpace::Cartesian) return std::nullopt;
+  ScaraParams params;
+  params.l1 = config.l1;
+  params.l2 = config.l2;
+  params.elbow = config.elbow;
+  return Scara(params);
+}
+
+std::array<double, kAxes> pulsesPerRad(const Hello& hello) {
+  return {hello.axes[0].pulsesPerRad, hello.axes[1].pulsesPerRad};
+}
+
+}  // namespace
+
+TrajectoryTask::TrajectoryTask(const Config& config, const Hello& hello)
+    : runLength_(config.runLength),
+      arm_(armOf(config)),
+      knots_(hello.bufferCapacity),
+      sampler_(plannerSettings(config), static_cast<int>(config.runLength) - 1,
+               hello.timerPeriodUs * 1e-6),
+      ticker_(pulsesPerRad(hello)),
+      tickWindow_(hello.bufferCapacity) {}
+
+bool TrajectoryTask::acceptKnot(const Knot& knot) {
+  if (knots_.free() == 0) return false;
+  JointKnot<double> joint{knot.time, {knot.position[0], knot.position[1]}};
+  if (arm_) {
+    const Joints q = arm_->inverse({knot.position[0], knot.position[1]}, lastTheta1_);
+    lastTheta1_ = q[0];
+    joint.q = {q[0], q[1]};
+  }
+  return knots_.push(joint);
+}
+
+void TrajectoryTask::run() {
+  // Planned positions on the grid become pulses; the first is where the run starts.
+  const auto emit = [this](double t, const Piece<double>& piece) {
+    const PieceValue<double> value = evaluatePiece<double, 0>(piece, t - piece.t0);
+    if (const auto pulses = ticker_.add({value.q[0], value.q[1]})) ticks_.push_back(*pulses);
+  };
+  while (!finished_ && ticks_.size() < tickWindow_ && !knots_.empty()) {
+    sampler_.push(knots_.front(), emit);
+    knots_.pop();
+    if (++planned_ == runLength_) {
+      sampler_.finish(emit);
+      finished_ = true;
+    }
+  }
+}
+
+void TrajectoryTask::clear() {
+  knots_.clear();
+  ticks_.clear();
+}
+
+}  // namespace trajlab

@@ -1,0 +1,18 @@
+#pragma once
+// The method codes of CONFIG (spec "CONFIG"): 1 … 14 in the order of plan/method.h, every method
+// but global-spline, which is off-line by definition and cannot run on a controller.
+
+#include <cstdint>
+#include <optional>
+
+#include "plan/method.h"
+
+namespace trajlab {
+
+// The code of `method`, or nothing for global-spline.
+std::optional<std::uint8_t> methodCode(Method method);
+
+// The method of `code`, or nothing for a code no method has.
+std::optional<Method> methodOfCode(std::uint8_t code);
+
+}  // namespace trajlab
