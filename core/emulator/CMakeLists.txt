@@ -1,1 +1,2 @@
-target_sources(trajlab_core PRIVATE pulse_generator.cpp trajectory_task.cpp controller.cpp)
+target_sources(trajlab_core PRIVATE pulse_generator.cpp trajectory_task.cpp controller.cpp fault_injector.cpp
+                                    controller_loop.cpp)

@@ -75,6 +75,15 @@ std::string configProblem(const Config& config, const Hello& hello) {
 
 }  // namespace
 
+Hello emulatedHardware() {
+  Hello hello;
+  hello.timerPeriodUs = 1000;
+  hello.bufferCapacity = 4096;
+  const AxisInfo axis{200000 / (2 * M_PI), 240000, 32000000};
+  hello.axes = {axis, axis};
+  return hello;
+}
+
 ControllerEmulator::ControllerEmulator(const Hello& hello,
                                        std::function<void(const std::string&)> log)
     : hello_(hello), log_(std::move(log)) {}

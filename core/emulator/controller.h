@@ -34,6 +34,13 @@ struct ControllerTotals {
   std::uint16_t faultBits = 0;  // every fault bit raised, over all sessions
 };
 
+// The hardware trajlab-ctl-sim emulates unless told otherwise: a 1 ms timer (MC6840), a
+// 4096-entry buffer, and per axis an encoder of 1000 lines read in quadrature through a 50:1
+// gear (200 000 pulses a turn, 31 831 pulses/rad), a PCL-240K's 240 000 pulses/s, and a ramp of
+// 3.2·10⁷ pulses/s² (about 1000 rad/s²: the velocity steps of linear interpolation at the
+// paper's speeds, 0.56 rad/s within one period, stay within it).
+Hello emulatedHardware();
+
 class ControllerEmulator {
  public:
   // A controller of hardware `hello` (timer period, buffer capacity, axes), idle. `log` receives

@@ -1,1 +1,1 @@
-target_sources(trajlab_core PRIVATE)
+target_sources(trajlab_core PRIVATE tick_stream.cpp stream_job.cpp host_session.cpp host_loop.cpp)

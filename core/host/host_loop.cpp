@@ -1,0 +1,94 @@
+#include "host/host_loop.h"
+
+#include <chrono>
+
+#include "common/error.h"
+
+namespace trajlab {
+
+namespace {
+
+std::int64_t nowMs() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+std::vector<Frame> FrameLink::receive(int waitMs) {
+  decoder_.feed(link_.read(waitMs));
+  std::vector<Frame> frames;
+  while (std::optional<DecodedItem> item = decoder_.next()) {
+    if (auto* frame = std::get_if<Frame>(&*item)) {
+      frames.push_back(std::move(*frame));
+    } else {
+      ++rejected_;
+    }
+  }
+  return frames;
+}
+
+void FrameLink::send(const std::vector<Frame>& frames) {
+  std::vector<std::uint8_t> bytes;
+  for (const Frame& frame : frames) {
+    const std::vector<std::uint8_t> encoded = encodeFrame(frame);
+    bytes.insert(bytes.end(), encoded.begin(), encoded.end());
+  }
+  if (!bytes.empty()) link_.write(bytes);
+}
+
+Hello requestHello(FrameLink& link, int timeoutMs) {
+  const std::int64_t start = nowMs();
+  std::int64_t nextHeartbeat = start;
+  while (nowMs() - start < timeoutMs) {
+    if (nowMs() >= nextHeartbeat) {
+      link.send({{MessageType::Heartbeat, 0, encodePayload(Heartbeat{0})}});
+      nextHeartbeat += 100;
+    }
+    for (const Frame& frame : link.receive(20)) {
+      if (frame.type != MessageType::Hello) continue;
+      const Hello hello = decodeHello(frame.payload);
+      if (hello.protocolVersion != kProtocolVersion)
+        throw Error("the controller on " + link.link().name() + " speaks protocol version " +
+                    std::to_string(hello.protocolVersion) + ", TrajLab speaks version " +
+                    std::to_string(kProtocolVersion));
+      return hello;
+    }
+  }
+  throw Error("no HELLO from " + link.link().name() + " within " + fmt(timeoutMs / 1000.0) +
+              " s: is a TrajLab controller there?");
+}
+
+StreamReport runSession(FrameLink& link, HostSession& session,
+                        const std::function<void(const StreamProgress&)>& onProgress,
+                        const std::atomic<int>* stopRequests) {
+  std::int64_t nextProgress = nowMs();
+  int stopsSeen = 0;
+  while (!session.finished()) {
+    // The user's stops: the first a STOP, the next an ESTOP.
+    const int stops = stopRequests ? stopRequests->load() : 0;
+    if (stops > stopsSeen) {
+      stopsSeen = stops;
+      if (stops == 1) {
+        session.requestStop();
+      } else {
+        session.requestEstop();
+      }
+    }
+    try {
+      link.send(session.poll(nowMs()));
+      for (const Frame& frame : link.receive(2)) session.receive(frame, nowMs());
+    } catch (const LinkClosed& e) {
+      session.linkLost(std::string("link lost: ") + e.what(), nowMs());
+    }
+    if (onProgress && nowMs() >= nextProgress) {
+      onProgress(session.progress());
+      nextProgress += 100;
+    }
+  }
+  if (onProgress) onProgress(session.progress());
+  return session.report();
+}
+
+}  // namespace trajlab

@@ -1,0 +1,332 @@
+#include "host/host_session.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+
+namespace trajlab {
+
+namespace {
+
+constexpr int kSilenceMs = 2000;  // nothing from the controller this long: the link is lost [ms]
+constexpr int kRefusalMs = 1000;  // a WrongState refusal STATUS does not explain within this [ms]
+
+const char* nakReasonName(NakReason reason) {
+  switch (reason) {
+    case NakReason::OutOfSequence:
+      return "OutOfSequence";
+    case NakReason::BadPayload:
+      return "BadPayload";
+    case NakReason::NoCredit:
+      return "NoCredit";
+    case NakReason::WrongState:
+      return "WrongState";
+    case NakReason::WrongMode:
+      return "WrongMode";
+    case NakReason::UnsupportedVersion:
+      return "UnsupportedVersion";
+  }
+  return "?";
+}
+
+// The names of the fault bits set in `faults`, in bit order.
+std::vector<std::string> faultNames(std::uint16_t faults) {
+  static const std::pair<std::uint16_t, const char*> kNames[] = {
+      {kFaultUnderrun, "Underrun"}, {kFaultLinkLoss, "LinkLoss"}, {kFaultEstop, "Estop"},
+      {kFaultAxisLimit, "AxisLimit"}, {kFaultPlan, "Plan"}};
+  std::vector<std::string> names;
+  for (const auto& [bit, name] : kNames)
+    if (faults & bit) names.push_back(name);
+  return names;
+}
+
+std::string countsText(const std::array<std::int64_t, kAxes>& counts) {
+  return "[" + std::to_string(counts[0]) + ", " + std::to_string(counts[1]) + "]";
+}
+
+}  // namespace
+
+HostSession::HostSession(StreamJob job, const Hello& hello, HostOptions options,
+                         std::int64_t nowMs)
+    : job_(std::move(job)), hello_(hello), options_(options), startMs_(nowMs), lastHeardMs_(nowMs) {
+  report_.mode = job_.config.mode;
+  report_.expectedPulses = job_.expectedPulses();
+  // The look-ahead in entries: ticks of lookaheadS, or the knots up to lookaheadS and the
+  // planner's window beyond them; never more than the buffer or the run holds.
+  const double dt = hello_.timerPeriodUs * 1e-6;
+  std::size_t lookahead = 0;
+  if (job_.config.mode == StreamMode::Ticks) {
+    lookahead = static_cast<std::size_t>(std::ceil(options_.lookaheadS / dt));
+  } else {
+    while (lookahead < job_.knots.size() && job_.knots[lookahead].time <= options_.lookaheadS)
+      ++lookahead;
+    lookahead += 4;
+  }
+  lookahead_ = std::min({lookahead, job_.entries(), std::size_t{hello_.bufferCapacity}});
+}
+
+// --- Sending ---
+
+void HostSession::transmit(const Frame& frame, std::int64_t nowMs, std::vector<Frame>& out) {
+  out.push_back(frame);
+  ++report_.framesSent;
+  report_.bytesSent += static_cast<long>(kFrameHeaderSize + frame.payload.size() + kFrameTrailerSize);
+  lastSentMs_ = nowMs;
+}
+
+void HostSession::sendNew(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
+                          std::int64_t nowMs, std::vector<Frame>& out) {
+  InFlight flight{{type, sequence_++, std::move(payload)}, nextEntry_, entries, nowMs, 0};
+  nextEntry_ += entries;
+  transmit(flight.frame, nowMs, out);
+  unacked_.push_back(std::move(flight));
+}
+
+Frame HostSession::dataFrame(std::size_t count) {
+  if (job_.config.mode == StreamMode::Ticks) {
+    Ticks ticks{static_cast<std::uint32_t>(nextEntry_), {}};
+    ticks.pulses.assign(job_.ticks.pulses.begin() + nextEntry_,
+                        job_.ticks.pulses.begin() + nextEntry_ + count);
+    return {MessageType::Ticks, 0, encodePayload(ticks)};
+  }
+  Knots knots{static_cast<std::uint32_t>(nextEntry_), {}};
+  knots.knots.assign(job_.knots.begin() + nextEntry_, job_.knots.begin() + nextEntry_ + count);
+  return {MessageType::Knots, 0, encodePayload(knots)};
+}
+
+std::size_t HostSession::entriesInFlight() const {
+  std::size_t entries = 0;
+  for (const InFlight& flight : unacked_) entries += flight.entries;
+  return entries;
+}
+
+std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
+  std::vector<Frame> out;
+  if (finished_) return out;
+  // ESTOP goes out at once, ahead of everything.
+  if (estopRequested_ && !estopSent_) {
+    transmit({MessageType::Estop, static_cast<std::uint16_t>(sequence_ - 1), {}}, nowMs, out);
+    estopSent_ = true;
+  }
+  if (nowMs - lastHeardMs_ > kSilenceMs) {
+    end("link lost: nothing from the controller for " + std::to_string(kSilenceMs / 1000) + " s",
+        nowMs);
+    return out;
+  }
+  if (refusal_ && nowMs - refusedMs_ > kRefusalMs) {
+    end(*refusal_, nowMs);
+    return out;
+  }
+  // A frame unacknowledged too long: the unacknowledged frames again, as they were (go-back-N;
+  // one may have been accepted with its ACK lost: the same number must carry the same entries).
+  if (!unacked_.empty() && nowMs - unacked_.front().sentMs >= options_.ackTimeoutMs) {
+    if (unacked_.front().resends >= options_.maxResends) {
+      end("link lost: " + std::string(messageName(unacked_.front().frame.type)) + " " +
+              std::to_string(unacked_.front().frame.sequence) + " unacknowledged after " +
+              std::to_string(options_.maxResends) + " resends",
+          nowMs);
+      return out;
+    }
+    for (InFlight& flight : unacked_) {
+      ++flight.resends;
+      ++report_.resends;
+      flight.sentMs = nowMs;
+      transmit(flight.frame, nowMs, out);
+    }
+  }
+  // CONFIG first, alone, until it is acknowledged.
+  if (!configured_) {
+    if (unacked_.empty()) sendNew(MessageType::Config, encodePayload(job_.config), 0, nowMs, out);
+    return out;
+  }
+  // Entries within the credit and the window.
+  const std::size_t perFrame =
+      job_.config.mode == StreamMode::Ticks ? kMaxTicksPerFrame : kMaxKnotsPerFrame;
+  while (!stopRequested_ && !refusal_ && nextEntry_ < job_.entries() &&
+         static_cast<int>(unacked_.size()) < options_.window) {
+    const std::size_t inFlight = entriesInFlight();
+    if (credit_ <= inFlight) break;
+    const std::size_t count =
+        std::min({credit_ - inFlight, perFrame, job_.entries() - nextEntry_});
+    Frame frame = dataFrame(count);
+    sendNew(frame.type, std::move(frame.payload), count, nowMs, out);
+  }
+  // START once the look-ahead is buffered; STOP when asked.
+  if (!started_ && !stopRequested_ && nextEntry_ >= lookahead_ &&
+      static_cast<int>(unacked_.size()) < options_.window) {
+    sendNew(MessageType::Start, {}, 0, nowMs, out);
+    started_ = true;
+  }
+  if (stopRequested_ && !stopSent_ && !estopRequested_) {
+    sendNew(MessageType::Stop, {}, 0, nowMs, out);
+    stopSent_ = true;
+  }
+  // A heartbeat when there was nothing else to say for a quarter of the link timeout.
+  const std::int64_t quiet = std::max<std::int64_t>(1, job_.config.linkTimeoutMs / 4);
+  if (out.empty() && nowMs - lastSentMs_ >= quiet)
+    transmit({MessageType::Heartbeat, static_cast<std::uint16_t>(sequence_ - 1),
+              encodePayload(Heartbeat{static_cast<std::uint32_t>(nowMs)})},
+             nowMs, out);
+  return out;
+}
+
+// --- Receiving ---
+
+bool HostSession::acknowledge(std::uint16_t sequence) {
+  const auto found = std::find_if(unacked_.begin(), unacked_.end(), [&](const InFlight& flight) {
+    return flight.frame.sequence == sequence;
+  });
+  if (found == unacked_.end()) return false;
+  for (auto it = unacked_.begin(); it <= found; ++it) {
+    if (it->frame.type == MessageType::Config) configured_ = true;
+    if (rewoundTo_ == it->frame.sequence) rewoundTo_.reset();
+  }
+  unacked_.erase(unacked_.begin(), found + 1);
+  return true;
+}
+
+void HostSession::rewind(std::uint16_t sequence) {
+  const auto found = std::find_if(unacked_.begin(), unacked_.end(), [&](const InFlight& flight) {
+    return flight.frame.sequence == sequence;
+  });
+  if (found == unacked_.end()) return;
+  rewoundTo_ = sequence;
+  // Everything from `sequence` on is rebuilt and sent again by poll().
+  report_.resends += static_cast<long>(unacked_.end() - found);
+  nextEntry_ = found->firstEntry;
+  sequence_ = sequence;
+  for (auto it = found; it != unacked_.end(); ++it) {
+    if (it->frame.type == MessageType::Start) started_ = false;
+    if (it->frame.type == MessageType::Stop) stopSent_ = false;
+  }
+  if (found->frame.type == MessageType::Config) {
+    unacked_.clear();  // CONFIG itself is sent again by poll()
+    return;
+  }
+  unacked_.erase(found, unacked_.end());
+}
+
+void HostSession::receive(const Frame& frame, std::int64_t nowMs) {
+  if (finished_) return;
+  lastHeardMs_ = nowMs;
+  try {
+    switch (frame.type) {
+      case MessageType::Ack: {
+        const Ack ack = decodeAck(frame.payload);
+        if (acknowledge(ack.sequence)) credit_ = ack.credit;
+        break;
+      }
+      case MessageType::Nak:
+        onNak(decodeNak(frame.payload), nowMs);
+        break;
+      case MessageType::Status:
+        onStatus(decodeStatus(frame.payload), nowMs);
+        break;
+      default:
+        break;  // HELLO and HEARTBEAT: the link is alive
+    }
+  } catch (const Error& e) {
+    end(std::string("the controller sent a bad ") + std::string(messageName(frame.type)) + ": " +
+            e.what(),
+        nowMs);
+  }
+}
+
+void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
+  ++report_.naks;
+  switch (nak.reason) {
+    case NakReason::OutOfSequence:
+    case NakReason::NoCredit:
+      // What precedes the expected number was accepted; the rest is sent again within the credit
+      // (once: the NAKs of frames sent before the rewind name the same number).
+      acknowledge(static_cast<std::uint16_t>(nak.sequence - 1));
+      if (rewoundTo_ == nak.sequence) return;
+      credit_ = nak.credit;
+      rewind(nak.sequence);
+      return;
+    case NakReason::WrongState:
+      // After a fault the controller refuses entries: its STATUS tells which fault.
+      if (!refusal_) {
+        refusal_ = "the controller refused frame " + std::to_string(nak.sequence) + ": WrongState";
+        refusedMs_ = nowMs;
+      }
+      return;
+    default:
+      end("the controller refused frame " + std::to_string(nak.sequence) + ": " +
+              nakReasonName(nak.reason) + " (its log says why)",
+          nowMs);
+  }
+}
+
+void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
+  if (!configured_) return;  // a STATUS of the session before ours
+  status_ = status;
+  for (std::size_t i = 0; i < kAxes; ++i) report_.controllerPulses[i] = status.pulses[i];
+  // STATUS is a cumulative acknowledgement: a lost ACK need not be resent for.
+  if (acknowledge(status.lastAccepted) || unacked_.empty()) credit_ = status.bufferFree;
+
+  if (status.state == ControllerState::Faulted) {
+    report_.faults = faultNames(status.faults);
+    if (status.faults & kFaultUnderrun) ++report_.underruns;
+    std::string names;
+    for (const std::string& name : report_.faults) names += (names.empty() ? "" : ", ") + name;
+    end("the controller stopped safely after a fault: " + (names.empty() ? "none" : names) +
+            ", at tick " + std::to_string(status.executedTicks) + " of " +
+            std::to_string(job_.ticks.pulses.size()) + "; encoder at " +
+            countsText(report_.controllerPulses) + ", the plan ends at " +
+            countsText(report_.expectedPulses),
+        nowMs);
+    return;
+  }
+  if (status.state != ControllerState::Stopped) return;
+  if (nextEntry_ < job_.entries() || !unacked_.empty()) {
+    end("stopped at tick " + std::to_string(status.executedTicks) + " of " +
+            std::to_string(job_.ticks.pulses.size()) + " (STOP); encoder at " +
+            countsText(report_.controllerPulses),
+        nowMs);
+    return;
+  }
+  if (report_.controllerPulses != report_.expectedPulses) {
+    end("the controller ended at " + countsText(report_.controllerPulses) +
+            " pulses, the plan at " + countsText(report_.expectedPulses),
+        nowMs);
+    return;
+  }
+  report_.ok = true;
+  end("", nowMs);
+}
+
+void HostSession::linkLost(const std::string& why, std::int64_t nowMs) { end(why, nowMs); }
+
+void HostSession::requestStop() { stopRequested_ = true; }
+
+void HostSession::requestEstop() {
+  stopRequested_ = true;
+  estopRequested_ = true;
+}
+
+void HostSession::end(const std::string& error, std::int64_t nowMs) {
+  if (finished_) return;
+  finished_ = true;
+  report_.error = error;
+  report_.durationS = (nowMs - startMs_) * 1e-3;
+}
+
+StreamProgress HostSession::progress() const {
+  StreamProgress p;
+  p.entriesSent = nextEntry_;
+  p.entries = job_.entries();
+  p.ticks = job_.ticks.pulses.size();
+  p.bufferCapacity = hello_.bufferCapacity;
+  p.resends = report_.resends;
+  if (status_) {
+    p.state = status_->state;
+    p.executedTicks = status_->executedTicks;
+    p.bufferFill = status_->bufferFill;
+    p.pulses = status_->pulses;
+  }
+  return p;
+}
+
+}  // namespace trajlab

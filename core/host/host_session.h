@@ -1,0 +1,128 @@
+#pragma once
+// The host's side of a session, as a state machine with no clock and no I/O of its own (the link
+// driver, host_loop.h, feeds it what arrives and the time, and sends what it gives): CONFIG, then
+// the entries in frames within the controller's credit and at most `window` unacknowledged, START
+// once the look-ahead is buffered, resends on NAK or timeout (go-back-N), and the end: the
+// controller at rest with the expected encoder counts (ok), or a safe stop with its faults.
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host/stream_job.h"
+#include "link/frame.h"
+#include "link/messages.h"
+
+namespace trajlab {
+
+struct HostOptions {
+  double lookaheadS = 0.5;     // kept buffered ahead of execution, and before START [s]
+  int ackTimeoutMs = 200;      // a frame unacknowledged this long is resent [ms]
+  int maxResends = 10;         // resends of one frame before the link counts as lost
+  int window = 8;              // most frames unacknowledged at once
+  int finishTimeoutMs = 5000;  // after the last entry, the controller must report the end [ms]
+};
+
+// What a stream did: the report `stream --json` prints.
+struct StreamReport {
+  bool ok = false;                                     // ended at rest at the expected counts
+  StreamMode mode = StreamMode::Ticks;                 // ticks or knots
+  std::array<std::int64_t, kAxes> expectedPulses{};    // [pulses]
+  std::array<std::int64_t, kAxes> controllerPulses{};  // the controller's last STATUS [pulses]
+  long framesSent = 0;                                 // frames, resends included
+  long bytesSent = 0;                                  // [bytes]
+  long resends = 0;                                    // frames sent again
+  long naks = 0;                                       // NAKs received
+  long underruns = 0;                                  // Underrun faults
+  std::vector<std::string> faults;                     // "Underrun", "LinkLoss", …
+  std::string error;                                   // why it did not end ok ("" when ok)
+  double durationS = 0;                                // first frame to the end [s]
+};
+
+// What a progress line or a gauge shows.
+struct StreamProgress {
+  ControllerState state = ControllerState::Idle;  // the controller's, from its last STATUS
+  std::size_t entriesSent = 0;                    // entries sent at least once
+  std::size_t entries = 0;                        // entries of the run
+  std::uint32_t executedTicks = 0;                // periods the controller executed
+  std::size_t ticks = 0;                          // periods of the run
+  std::uint32_t bufferFill = 0;                   // [entries]
+  std::uint32_t bufferCapacity = 0;               // [entries]
+  std::array<std::int32_t, kAxes> pulses{};       // the controller's encoder counts [pulses]
+  long resends = 0;                               // frames sent again
+};
+
+class HostSession {
+ public:
+  // A session streaming `job` to the controller `hello`; `nowMs` [ms] is the driver's clock.
+  HostSession(StreamJob job, const Hello& hello, HostOptions options, std::int64_t nowMs);
+
+  // A good frame from the controller.
+  void receive(const Frame& frame, std::int64_t nowMs);
+  // The frames to send now: new ones within credit and window, resends, START, heartbeats.
+  std::vector<Frame> poll(std::int64_t nowMs);
+  // The link is gone: the session ends with `why`.
+  void linkLost(const std::string& why, std::int64_t nowMs);
+  // The user stops (STOP: controlled deceleration) or stops at once (ESTOP).
+  void requestStop();
+  void requestEstop();
+
+  bool finished() const { return finished_; }
+  const StreamReport& report() const { return report_; }
+  StreamProgress progress() const;
+
+ private:
+  // A sequenced frame sent and not yet acknowledged.
+  struct InFlight {
+    Frame frame;
+    std::size_t firstEntry;  // the run index of its first entry
+    std::size_t entries;     // entries it holds
+    std::int64_t sentMs;     // when last sent [ms]
+    int resends;             // times sent again
+  };
+
+  void sendNew(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
+               std::int64_t nowMs, std::vector<Frame>& out);
+  void transmit(const Frame& frame, std::int64_t nowMs, std::vector<Frame>& out);
+  // The frames up to and including `sequence` are accepted (false when it is not in flight).
+  bool acknowledge(std::uint16_t sequence);
+  // The controller expects `sequence` next: everything from it on is unaccepted and is sent
+  // again, rebuilt from its entries (safe: none of it was accepted).
+  void rewind(std::uint16_t sequence);
+  std::size_t entriesInFlight() const;
+  void onNak(const Nak& nak, std::int64_t nowMs);
+  void onStatus(const Status& status, std::int64_t nowMs);
+  void end(const std::string& error, std::int64_t nowMs);
+  Frame dataFrame(std::size_t count);
+
+  StreamJob job_;
+  Hello hello_;
+  HostOptions options_;
+  StreamReport report_;
+  std::int64_t startMs_;
+  std::uint16_t sequence_ = 0;       // the next sequence number
+  std::deque<InFlight> unacked_;     // sent, not yet acknowledged, in order
+  std::size_t nextEntry_ = 0;        // the run index of the next entry to put in a frame
+  std::uint32_t credit_ = 0;         // free entries after the last acknowledged frame
+  std::size_t lookahead_ = 0;        // entries to buffer before START [entries]
+  bool configured_ = false;          // CONFIG acknowledged
+  bool started_ = false;             // START queued
+  bool stopRequested_ = false;
+  bool estopRequested_ = false;
+  bool estopSent_ = false;
+  bool stopSent_ = false;
+  // The number the last NAK rewound to, until it is acknowledged: later NAKs naming it answer
+  // frames sent before the rewind and are not acted on again.
+  std::optional<std::uint16_t> rewoundTo_;
+  std::optional<std::string> refusal_;      // a NAK WrongState, until STATUS explains it
+  std::int64_t refusedMs_ = 0;              // when [ms]
+  std::int64_t lastSentMs_ = 0;      // the last frame sent [ms]
+  std::int64_t lastHeardMs_ = 0;     // the last frame from the controller [ms]
+  std::optional<Status> status_;     // the controller's last STATUS
+  bool finished_ = false;
+};
+
+}  // namespace trajlab

@@ -1,0 +1,1 @@
+trajlab_gtest(emulator_tests stream_end_to_end_test.cpp)
