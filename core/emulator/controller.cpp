@@ -373,29 +373,39 @@ bool ControllerEmulator::runComplete() const {
 }
 
 void ControllerEmulator::timerInterrupt() {
-  if (state_ == ControllerState::Stopping) {
-    bool rest = true;
-    for (auto& axis : axes_) rest = axis->decelerate() && rest;
-    if (rest) setState(stopTarget_, "at rest");
-    return;
-  }
-  if (state_ != ControllerState::Running) return;
+  // While running, the period executes the next entry; when it cannot (a fault), the period is
+  // the first of the ramp down, so the pulse rate never drops at once.
+  if (state_ == ControllerState::Running && executeEntry()) return;
+  if (state_ != ControllerState::Stopping) return;
+  bool rest = true;
+  for (auto& axis : axes_) rest = axis->decelerate() && rest;
+  if (rest) setState(stopTarget_, "at rest");
+}
+
+bool ControllerEmulator::executeEntry() {
   const TickPulses* entry = nullptr;
   try {
     entry = nextEntry();
   } catch (const Error& e) {
-    return fault(kFaultPlan, e.what());
+    fault(kFaultPlan, e.what());
+    return false;
   }
   if (!entry) {
-    if (runComplete()) return finishRun();
-    return fault(kFaultUnderrun, "buffer empty at tick " + std::to_string(executedTicks_));
+    if (runComplete()) {
+      finishRun();
+      return true;
+    }
+    fault(kFaultUnderrun, "buffer empty at tick " + std::to_string(executedTicks_));
+    return false;
   }
   // An entry beyond an axis limit is not executed.
   for (std::size_t i = 0; i < kAxes; ++i) {
     const std::string reason = axes_[i]->limitReason((*entry)[i]);
-    if (!reason.empty())
-      return fault(kFaultAxisLimit, "axis " + std::to_string(i) + " at tick " +
-                                        std::to_string(executedTicks_) + ": " + reason);
+    if (!reason.empty()) {
+      fault(kFaultAxisLimit, "axis " + std::to_string(i) + " at tick " +
+                                 std::to_string(executedTicks_) + ": " + reason);
+      return false;
+    }
   }
   for (std::size_t i = 0; i < kAxes; ++i) axes_[i]->emit((*entry)[i]);
   popEntry();
@@ -405,6 +415,7 @@ void ControllerEmulator::timerInterrupt() {
   if (runComplete()) finishRun();
   // The host hears of room as soon as half the buffer has drained since it was last told.
   if (credit() >= reportedCredit_ + hello_.bufferCapacity / 2) sendStatus();
+  return true;
 }
 
 void ControllerEmulator::markExecuted() {

@@ -97,6 +97,8 @@ class ControllerEmulator {
   void onEstop();
 
   // Execution.
+  // The period's entry, executed; false when a fault came instead.
+  bool executeEntry();
   const TickPulses* nextEntry();
   void popEntry();
   bool runComplete() const;

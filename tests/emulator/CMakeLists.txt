@@ -1,1 +1,1 @@
-trajlab_gtest(emulator_tests stream_end_to_end_test.cpp)
+trajlab_gtest(emulator_tests controller_test.cpp stream_end_to_end_test.cpp)

@@ -1,0 +1,209 @@
+// The emulated controller's state machine, frame by frame: sequences and duplicates, the NAK
+// reasons, credit, and safe stops whose deceleration stays within the axis limit.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "emulator/controller.h"
+
+namespace trajlab {
+namespace {
+
+class ControllerTest : public ::testing::Test {
+ protected:
+  ControllerTest() : controller_(hardware()) {}
+
+  static Hello hardware() {
+    Hello hello = emulatedHardware();
+    hello.bufferCapacity = 600;
+    return hello;
+  }
+
+  // CONFIG for a tick run of `ticks` periods, numbered `sequence`.
+  void configure(std::uint32_t ticks, std::uint16_t sequence = 100) {
+    Config config;
+    config.mode = StreamMode::Ticks;
+    config.linkTimeoutMs = 500;
+    config.runLength = ticks;
+    for (auto& axis : config.axes) axis = {1000, 240000, 32000000};
+    send({MessageType::Config, sequence, encodePayload(config)});
+  }
+
+  // TICKS from `first`, every period `pulses` on both axes.
+  Frame ticks(std::uint16_t sequence, std::uint32_t first, std::vector<std::int16_t> pulses) {
+    Ticks message{first, {}};
+    for (std::int16_t p : pulses) message.pulses.push_back({p, static_cast<std::int16_t>(-p)});
+    return {MessageType::Ticks, sequence, encodePayload(message)};
+  }
+
+  void send(const Frame& frame) { controller_.receive(frame); }
+
+  // The answers since the last call, ACK and NAK only.
+  std::vector<Frame> answers() {
+    std::vector<Frame> out;
+    for (Frame& frame : controller_.takeOutput())
+      if (frame.type == MessageType::Ack || frame.type == MessageType::Nak) out.push_back(frame);
+    return out;
+  }
+
+  // A ramp from rest up to `top` pulses a period in steps of `step`, `hold` periods at the top.
+  static std::vector<std::int16_t> ramp(int top, int step, int hold) {
+    std::vector<std::int16_t> pulses;
+    for (int p = step; p < top; p += step) pulses.push_back(static_cast<std::int16_t>(p));
+    pulses.insert(pulses.end(), hold, static_cast<std::int16_t>(top));
+    return pulses;
+  }
+
+  ControllerEmulator controller_;
+};
+
+TEST_F(ControllerTest, ADuplicateIsAcknowledgedAndNotExecutedTwice) {
+  configure(1000);
+  ASSERT_EQ(answers().size(), 1u);
+  send(ticks(101, 0, {1, 2, 3}));
+  send(ticks(101, 0, {1, 2, 3}));  // its ACK was lost: sent again
+  const std::vector<Frame> out = answers();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].type, MessageType::Ack);
+  EXPECT_EQ(decodeAck(out[1].payload).sequence, 101);
+  EXPECT_EQ(controller_.status().bufferFill, 3u);
+  EXPECT_EQ(controller_.totals().duplicates, 1);
+}
+
+TEST_F(ControllerTest, EachRefusalIsANakWithItsReasonAndTheExpectedNumber) {
+  configure(10);
+  answers();
+  const auto nakOf = [&](const Frame& frame) {
+    send(frame);
+    const std::vector<Frame> out = answers();
+    EXPECT_EQ(out.size(), 1u);
+    EXPECT_EQ(out.back().type, MessageType::Nak);
+    return decodeNak(out.back().payload);
+  };
+  Nak nak = nakOf(ticks(103, 0, {1}));  // 102 lost
+  EXPECT_EQ(nak.reason, NakReason::OutOfSequence);
+  EXPECT_EQ(nak.sequence, 101);
+  EXPECT_EQ(nakOf(ticks(101, 5, {1})).reason, NakReason::BadPayload);  // not where the run is
+  EXPECT_EQ(nakOf(ticks(101, 0, std::vector<std::int16_t>(11, 1))).reason,
+            NakReason::BadPayload);  // beyond run_length
+  EXPECT_EQ(nakOf({MessageType::Knots, 101, encodePayload(Knots{0, {Knot{}}})}).reason,
+            NakReason::WrongMode);
+  EXPECT_EQ(nakOf({MessageType::Ticks, 101, {1, 2, 3}}).reason, NakReason::BadPayload);
+  // None of it was kept.
+  EXPECT_EQ(controller_.status().bufferFill, 0u);
+}
+
+TEST_F(ControllerTest, MoreEntriesThanTheCreditAreRefusedWhole) {
+  configure(2000);
+  answers();
+  std::uint16_t sequence = 101;
+  for (std::uint32_t first = 0; first < 508; first += 254)
+    send(ticks(sequence++, first, std::vector<std::int16_t>(254, 0)));
+  EXPECT_EQ(controller_.status().bufferFree, 92u);
+  answers();
+  send(ticks(sequence, 508, std::vector<std::int16_t>(100, 0)));
+  const std::vector<Frame> out = answers();
+  ASSERT_EQ(out.size(), 1u);
+  const Nak nak = decodeNak(out[0].payload);
+  EXPECT_EQ(nak.reason, NakReason::NoCredit);
+  EXPECT_EQ(nak.credit, 92u);
+  EXPECT_EQ(controller_.status().bufferFill, 508u);
+}
+
+// Runs the timer until the controller is at rest; the pulses of each period per axis.
+std::vector<std::array<std::int64_t, 2>> runToRest(ControllerEmulator& controller) {
+  std::vector<std::array<std::int64_t, 2>> periods;
+  Status before = controller.status();
+  for (int n = 0; n < 100000 && controller.moving(); ++n) {
+    controller.timerInterrupt();
+    const Status after = controller.status();
+    periods.push_back({after.pulses[0] - before.pulses[0], after.pulses[1] - before.pulses[1]});
+    before = after;
+  }
+  return periods;
+}
+
+// Each period's pulses within `maxChange` of the previous one's (`from` before the first), and
+// the last at rest.
+void expectBoundedSteps(const std::vector<std::array<std::int64_t, 2>>& periods,
+                        std::int64_t maxChange, std::array<std::int64_t, 2> from = {0, 0}) {
+  std::array<std::int64_t, 2> previous = from;
+  for (std::size_t k = 0; k < periods.size(); ++k)
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_LE(std::llabs(periods[k][i] - previous[i]), maxChange) << "period " << k;
+      previous[i] = periods[k][i];
+    }
+  EXPECT_EQ(periods.back()[0], 0);
+  EXPECT_EQ(periods.back()[1], 0);
+}
+
+TEST_F(ControllerTest, AnUnderrunRampsEachAxisDownWithinItsDeceleration) {
+  configure(5000);
+  const std::vector<std::int16_t> pulses = ramp(200, 20, 200);
+  send(ticks(101, 0, pulses));
+  send({MessageType::Start, 102, {}});
+  const std::vector<std::array<std::int64_t, 2>> periods = runToRest(controller_);
+  EXPECT_EQ(controller_.state(), ControllerState::Faulted);
+  EXPECT_EQ(controller_.status().faults, kFaultUnderrun);
+  EXPECT_EQ(controller_.status().executedTicks, pulses.size());
+  // 200 pulses a period brought to rest at 32 pulses a period per period: seven periods, the
+  // first the one that found the buffer empty.
+  EXPECT_EQ(periods.size(), pulses.size() + 7);
+  expectBoundedSteps(periods, pulseLimits(240000, 32000000, 1000).maxChange);
+  EXPECT_EQ(periods[pulses.size()][0], 168);
+}
+
+TEST_F(ControllerTest, ALinkLossWhileRunningIsASafeStop) {
+  configure(5000);
+  send(ticks(101, 0, ramp(200, 20, 200)));
+  send({MessageType::Start, 102, {}});
+  for (int n = 0; n < 100; ++n) controller_.timerInterrupt();
+  controller_.linkLost("no frame for 500 ms");
+  const std::vector<std::array<std::int64_t, 2>> periods = runToRest(controller_);
+  EXPECT_EQ(controller_.status().faults, kFaultLinkLoss);
+  EXPECT_EQ(controller_.state(), ControllerState::Faulted);
+  EXPECT_EQ(periods.size(), 7u);
+  expectBoundedSteps(periods, pulseLimits(240000, 32000000, 1000).maxChange, {200, -200});
+}
+
+TEST_F(ControllerTest, AnEntryBeyondTheAxisLimitIsNotExecuted) {
+  configure(100);
+  send(ticks(101, 0, {10, 20, 60}));  // 20 → 60 is a change of 40 > 33
+  send({MessageType::Start, 102, {}});
+  runToRest(controller_);
+  EXPECT_EQ(controller_.status().faults, kFaultAxisLimit);
+  EXPECT_EQ(controller_.status().executedTicks, 2u);
+  // 10 and 20 executed; the period of 60 is the ramp's first: 20 − 32 is rest.
+  EXPECT_EQ(controller_.status().pulses[0], 1030);
+}
+
+TEST_F(ControllerTest, EstopActsAtOnceWhateverItsNumber) {
+  configure(1000);
+  send(ticks(101, 0, ramp(100, 20, 200)));
+  send({MessageType::Start, 102, {}});
+  for (int n = 0; n < 50; ++n) controller_.timerInterrupt();
+  controller_.takeOutput();
+  send({MessageType::Estop, 7, {}});
+  const std::vector<Frame> out = controller_.takeOutput();
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.back().type, MessageType::Status);
+  EXPECT_EQ(controller_.state(), ControllerState::Stopping);
+  runToRest(controller_);
+  EXPECT_EQ(controller_.state(), ControllerState::Faulted);
+  EXPECT_EQ(controller_.status().faults, kFaultEstop);
+}
+
+TEST_F(ControllerTest, TheRunEndsStoppedAfterItsLastEntry) {
+  configure(6);
+  send(ticks(101, 0, {5, 10, 10, 10, 5, 0}));
+  send({MessageType::Start, 102, {}});
+  runToRest(controller_);
+  EXPECT_EQ(controller_.state(), ControllerState::Stopped);
+  EXPECT_EQ(controller_.status().pulses[0], 1040);
+  EXPECT_EQ(controller_.status().pulses[1], 1000 - 40);
+  EXPECT_EQ(controller_.status().lastSequence, 101);
+}
+
+}  // namespace
+}  // namespace trajlab
