@@ -1,0 +1,1 @@
+trajlab_gtest(host_tests tick_stream_test.cpp)
