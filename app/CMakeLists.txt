@@ -1,9 +1,9 @@
 # The command line: a library (so tests can call it) and a thin main.
 add_library(trajlab_cli STATIC
   cli/args.cpp cli/table.cpp cli/cli.cpp cli/cmd_knots.cpp cli/cmd_validate.cpp
-  cli/cmd_plan.cpp cli/cmd_compare.cpp cli/cmd_simulate.cpp cli/cmd_cost.cpp)
+  cli/cmd_plan.cpp cli/cmd_compare.cpp cli/cmd_simulate.cpp cli/cmd_cost.cpp cli/cmd_stream.cpp)
 target_include_directories(trajlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trajlab_cli PUBLIC trajlab_core trajlab_sim PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)
+target_link_libraries(trajlab_cli PUBLIC trajlab_core trajlab_sim trajlab_transport PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)
 
 add_executable(trajlab-cli cli_main.cpp)
 target_link_libraries(trajlab-cli PRIVATE trajlab_cli trajlab_warnings)
@@ -11,3 +11,7 @@ target_link_libraries(trajlab-cli PRIVATE trajlab_cli trajlab_warnings)
 # The GUI: a thin main over the widgets library.
 add_executable(trajlab trajlab_main.cpp last_resort_application.cpp)
 target_link_libraries(trajlab PRIVATE trajlab_ui trajlab_warnings)
+
+# The controller emulator: a thin main over the emulator core and the transports.
+add_executable(trajlab-ctl-sim ctl_sim_main.cpp)
+target_link_libraries(trajlab-ctl-sim PRIVATE trajlab_core trajlab_transport trajlab_warnings)

@@ -36,6 +36,10 @@ Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec) {
       args.help = true;
       continue;
     }
+    if (arg == "--" && spec.passThrough) {
+      args.rest.assign(argv.begin() + static_cast<long>(i) + 1, argv.end());
+      break;
+    }
     if (arg.rfind("--", 0) != 0 || arg == "--") {
       args.positional.push_back(arg);
       continue;

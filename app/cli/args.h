@@ -18,6 +18,7 @@ class UsageError : public std::runtime_error {
 struct OptionSpec {
   std::set<std::string> withValue;  // "--out", "--method", …
   std::set<std::string> flags;      // "--json", "--paper", …
+  bool passThrough = false;         // "--" ends the options; what follows is Args::rest
 };
 
 struct Args {
@@ -25,6 +26,7 @@ struct Args {
   std::map<std::string, std::string> values;
   std::set<std::string> flags;
   std::vector<std::string> sets;  // --set overrides, in order
+  std::vector<std::string> rest;  // after "--" (OptionSpec::passThrough), as given
   bool help = false;
 
   bool has(const std::string& option) const { return values.count(option) || flags.count(option); }

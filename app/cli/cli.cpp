@@ -15,14 +15,15 @@ void overview(std::ostream& out) {
   for (const Command& c : commands())
     out << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << "\n";
   out << "\n'trajlab-cli COMMAND --help' explains one command.\n"
-         "Exit status: 0 ok, 1 bad input, 2 usage error.\n";
+         "Exit status: 0 ok, 1 bad input, 2 usage error, 3 stream: a safe stop.\n";
 }
 
 }  // namespace
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {knotsCommand(),   validateCommand(), planCommand(),
-                                            compareCommand(), simulateCommand(), costCommand()};
+                                            compareCommand(), simulateCommand(), costCommand(),
+                                            streamCommand()};
   return list;
 }
 

@@ -46,5 +46,6 @@ Command planCommand();
 Command compareCommand();
 Command costCommand();
 Command simulateCommand();
+Command streamCommand();
 
 }  // namespace trajlab::cli

@@ -6,6 +6,7 @@
 #include "joint_path/joint_path.h"
 #include "knots/knot_set.h"
 #include "link/method_code.h"
+#include "pipeline/plan_result.h"
 #include "pipeline/stream_plan.h"
 #include "robot/scara.h"
 
@@ -47,7 +48,12 @@ StreamJob makeStreamJob(const Scenario& scenario, const StreamSettings& settings
   if (!code)
     throw Error("cannot stream: " + std::string(methodInfo(method).id) +
                 " is off-line (it needs the whole path): a controller cannot run it");
-  // The checks stream planning makes, on the controller's timer grid.
+  // What validate refuses is never streamed; then the checks stream planning makes, on the
+  // controller's timer grid.
+  Scenario own = scenario;
+  own.planner.method = method;
+  if (const std::vector<std::string> problems = planningProblems(own); !problems.empty())
+    throw Error(problems.front());
   Scenario onGrid = scenario;
   onGrid.servoPeriod = hello.timerPeriodUs * 1e-6;
   checkStream(onGrid, method, "the controller");
