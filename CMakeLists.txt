@@ -16,7 +16,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 # --- Dependencies: all from Debian 12 packages (trajlab.sh installs them) ---
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport SerialPort
+             Network Test)
 find_package(QCustomPlotQt6 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

@@ -22,5 +22,9 @@ add_subdirectory(io)
 add_subdirectory(cost)
 add_subdirectory(link)
 
+# trajlab_transport (Qt Network, Qt SerialPort, POSIX pty) carries the link's bytes: the only core
+# part that links Qt.
+add_subdirectory(transport)
+
 # trajlab_sim (MuJoCo) is a library of its own on top of trajlab_core.
 add_subdirectory(sim)
