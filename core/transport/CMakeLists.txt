@@ -5,6 +5,9 @@ add_library(trajlab_transport STATIC
   link_address.cpp
   tcp_link.cpp
   serial_link.cpp
+  pseudo_terminal.cpp
+  pty_master_link.cpp
+  link_listener.cpp
   link_open.cpp)
 target_link_libraries(trajlab_transport
   PUBLIC trajlab_core

@@ -7,4 +7,5 @@ function(trajlab_transport_test name)
 endfunction()
 
 # transport_tests: with a QCoreApplication (never run), as a program that opens serial links has.
-trajlab_transport_test(transport_tests transport_test_main.cpp link_address_test.cpp)
+trajlab_transport_test(transport_tests transport_test_main.cpp link_address_test.cpp
+                       tcp_link_test.cpp serial_link_test.cpp)
