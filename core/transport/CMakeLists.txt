@@ -8,7 +8,8 @@ add_library(trajlab_transport STATIC
   pseudo_terminal.cpp
   pty_master_link.cpp
   link_listener.cpp
-  link_open.cpp)
+  link_open.cpp
+  local_emulator.cpp)
 target_link_libraries(trajlab_transport
   PUBLIC trajlab_core
   PRIVATE Qt6::Core Qt6::Network Qt6::SerialPort util trajlab_warnings)

@@ -1,0 +1,156 @@
+#include "transport/local_emulator.h"
+
+#include <QProcess>
+#include <QStringList>
+#include <QTemporaryDir>
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/error.h"
+#include "common/message_text.h"
+#include "transport/link_address.h"
+
+namespace trajlab {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr std::string_view kListening = "listening on ";
+constexpr std::string_view kExpectedLine = "\"listening on tcp://HOST:PORT\"";
+constexpr int kPollStepMs = 20;  // how often the first line is looked for [ms]
+
+int msLeft(Clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+  return static_cast<int>(std::max<long long>(0, left.count()));
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The address a first line gives, or an empty string when it gives none.
+std::string listeningAddress(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line.compare(0, kListening.size(), kListening) != 0) return "";
+  try {
+    const LinkAddress address = parseLinkAddress(line.substr(kListening.size()));
+    return address.kind == LinkKind::Tcp ? address.text() : "";
+  } catch (const Error&) {
+    return "";
+  }
+}
+
+}  // namespace
+
+// --- The process, with its stdout and stderr in files of a temporary folder ---
+struct LocalEmulator::Process {
+  QTemporaryDir folder;
+  QProcess process;
+  std::string stdoutPath = folder.filePath("stdout").toStdString();
+  std::string stderrPath = folder.filePath("stderr").toStdString();
+
+  ~Process() { stop(); }
+
+  void stop() {
+    if (process.state() == QProcess::NotRunning) return;
+    process.closeWriteChannel();
+    if (process.waitForFinished(kEmulatorStdinGraceMs)) return;
+    process.terminate();
+    if (process.waitForFinished(kEmulatorStopTimeoutMs - kEmulatorStdinGraceMs)) return;
+    process.kill();
+    process.waitForFinished(kEmulatorStdinGraceMs);
+  }
+
+  // "; its stderr: "…"" or "; its stderr is empty".
+  std::string stderrPart() const {
+    std::string text = readAll(stderrPath);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    if (text.empty()) return "; its stderr is empty";
+    return "; its stderr: \"" + printable(text, 200) + "\"";
+  }
+};
+
+std::string LocalEmulator::programPath() {
+  if (const char* chosen = std::getenv("TRAJLAB_CTL_SIM"); chosen != nullptr && *chosen != '\0')
+    return chosen;
+  std::error_code failed;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", failed);
+  if (failed) return "trajlab-ctl-sim";
+  return (self.parent_path() / "trajlab-ctl-sim").string();
+}
+
+// --- Starting: run it, then wait for its first stdout line ---
+LocalEmulator::LocalEmulator(const std::vector<std::string>& arguments, int startTimeoutMs)
+    : program_(programPath()), process_(std::make_unique<Process>()) {
+  const std::string shown = printable(program_, 200);
+  const auto cannotStart = [&](const std::string& why) {
+    return Error("cannot start the controller emulator " + shown + ": " + why);
+  };
+  if (!process_->folder.isValid())
+    throw cannotStart("no temporary folder: " + process_->folder.errorString().toStdString());
+  QProcess& process = process_->process;
+  process.setStandardOutputFile(QString::fromStdString(process_->stdoutPath));
+  process.setStandardErrorFile(QString::fromStdString(process_->stderrPath));
+  QStringList qtArguments;
+  for (const std::string& argument : arguments) qtArguments << QString::fromStdString(argument);
+  qtArguments << "--listen"
+              << "tcp://127.0.0.1:0";
+  const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(startTimeoutMs);
+  process.start(QString::fromStdString(program_), qtArguments);
+  if (!process.waitForStarted(std::max(startTimeoutMs, 1)))
+    throw cannotStart(process.errorString().toStdString() +
+                      " (set TRAJLAB_CTL_SIM to the program's path)");
+
+  const std::string emulator = "controller emulator " + shown;
+  std::string line;
+  for (;;) {
+    const bool exited = process.state() == QProcess::NotRunning;
+    const std::string out = readAll(process_->stdoutPath);
+    if (const std::size_t newline = out.find('\n'); newline != std::string::npos) {
+      line = out.substr(0, newline);
+      firstLineSize_ = newline + 1;
+      break;
+    }
+    if (exited) {
+      const std::string how = process.exitStatus() == QProcess::CrashExit
+                                  ? "crashed"
+                                  : "exited with code " + std::to_string(process.exitCode());
+      throw Error(emulator + " " + how + " before it printed " + std::string(kExpectedLine) +
+                  process_->stderrPart());
+    }
+    if (msLeft(deadline) == 0)
+      throw Error(emulator + " did not print " + std::string(kExpectedLine) + " within " +
+                  fmt(startTimeoutMs / 1000.0) + " s" + process_->stderrPart());
+    process.waitForFinished(std::min(kPollStepMs, std::max(msLeft(deadline), 1)));
+  }
+  address_ = listeningAddress(line);
+  if (address_.empty())
+    throw Error(emulator + " printed \"" + printable(line) + "\" where " +
+                std::string(kExpectedLine) + " belongs" + process_->stderrPart());
+}
+
+LocalEmulator::~LocalEmulator() = default;
+
+bool LocalEmulator::running() const {
+  if (process_->process.state() == QProcess::NotRunning) return false;
+  return !process_->process.waitForFinished(0);
+}
+
+void LocalEmulator::stop() {
+  process_->stop();
+}
+
+std::string LocalEmulator::output() const {
+  const std::string out = readAll(process_->stdoutPath);
+  return out.substr(std::min(firstLineSize_, out.size())) + readAll(process_->stderrPath);
+}
+
+}  // namespace trajlab
