@@ -18,3 +18,6 @@ endfunction()
 trajlab_transport_test(transport_tests transport_test_main.cpp link_address_test.cpp
                        tcp_link_test.cpp serial_link_test.cpp local_emulator_test.cpp)
 
+# transport_no_app_tests: without any QCoreApplication, in the main thread, a std::thread and a
+# QThread.
+trajlab_transport_test(transport_no_app_tests no_app_test.cpp)
