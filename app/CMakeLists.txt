@@ -3,7 +3,7 @@ add_library(trajlab_cli STATIC
   cli/args.cpp cli/table.cpp cli/cli.cpp cli/cmd_knots.cpp cli/cmd_validate.cpp
   cli/cmd_plan.cpp cli/cmd_compare.cpp cli/cmd_simulate.cpp cli/cmd_cost.cpp cli/cmd_stream.cpp)
 target_include_directories(trajlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trajlab_cli PUBLIC trajlab_core trajlab_sim trajlab_transport PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)
+target_link_libraries(trajlab_cli PUBLIC trajlab_core trajlab_sim trajlab_transport PRIVATE Qt6::Core nlohmann_json::nlohmann_json trajlab_warnings)
 
 add_executable(trajlab-cli cli_main.cpp)
 target_link_libraries(trajlab-cli PRIVATE trajlab_cli trajlab_warnings)
