@@ -184,7 +184,7 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
     out << reportJson(report, address).dump(2) << "\n";
   } else {
     out << "streamed " << (replay ? args.value("--replay") : args.positional[0]) << " to "
-        << address << " (" << modeName(job.config.mode) << " mode): "
+        << address << " (" << (job.config.mode == StreamMode::Ticks ? "tick" : "knot") << " mode): "
         << (report.ok ? "ok" : "FAILED") << "\n"
         << "  expected pulses " << pair(report.expectedPulses) << ", controller "
         << pair(report.controllerPulses) << "\n"

@@ -149,7 +149,9 @@ void ControllerEmulator::receive(const Frame& frame) {
   // ESTOP is acted on at once, whatever its number and the state.
   if (frame.type == MessageType::Estop) return onEstop();
   if (frame.type == MessageType::Heartbeat) {
-    if (state_ == ControllerState::Idle) send(MessageType::Hello, encodePayload(hello_));
+    // A host not in a session asks who the controller is (a pty cannot tell hosts apart).
+    if (!moving() && state_ != ControllerState::Configured)
+      send(MessageType::Hello, encodePayload(hello_));
     return;
   }
   if (!sequenced(frame.type)) {

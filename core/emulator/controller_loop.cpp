@@ -60,14 +60,19 @@ class Server {
   }
 
  private:
-  // How long reading may wait [ms]: until the next timer period (real time), not at all (fast
-  // and fed), else up to 10 ms.
+  // How long reading may wait [ms]: until the next timer period (real time; within the last
+  // millisecond before it, the loop sleeps to it first, so that it never spins), not at all
+  // (fast and fed), else up to 10 ms.
   int waitTime() const {
     if (!controller_.moving()) return 10;
     if (options_.fast) return controller_.starved() ? 1 : 0;
-    const auto ahead = std::chrono::duration_cast<std::chrono::milliseconds>(nextTick_ -
-                                                                            Clock::now());
-    return static_cast<int>(std::clamp<long>(ahead.count(), 0, 10));
+    const Clock::duration ahead = nextTick_ - Clock::now();
+    if (ahead < std::chrono::milliseconds(1)) {
+      std::this_thread::sleep_for(ahead);
+      return 0;
+    }
+    return static_cast<int>(
+        std::min<long>(std::chrono::duration_cast<std::chrono::milliseconds>(ahead).count(), 10));
   }
 
   void receive(int waitMs) {
