@@ -162,9 +162,10 @@ void ControllerEmulator::receive(const Frame& frame) {
 }
 
 void ControllerEmulator::onSequenced(const Frame& frame) {
-  // A CONFIG opens a session at its own number, unless it is a resend of the one that did.
-  if (frame.type == MessageType::Config && !(config_ && duplicate(frame.sequence, expected_)))
-    return onConfig(frame);
+  // A CONFIG always opens a session at its own number, never a duplicate: a resend (its ACK lost)
+  // reopens the same empty session, as the host sends nothing else before CONFIG's ACK, while a
+  // new host's CONFIG with a number the last one used must never be taken for the old session.
+  if (frame.type == MessageType::Config) return onConfig(frame);
   if (!config_) return nak(NakReason::WrongState, "no session: CONFIG first");
   if (frame.sequence == expected_) {
     std::string why;

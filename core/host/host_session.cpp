@@ -287,6 +287,12 @@ void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
         nowMs);
     return;
   }
+  if (status.executedTicks != job_.ticks.pulses.size()) {
+    end("the controller reports " + std::to_string(status.executedTicks) +
+            " ticks executed, the run has " + std::to_string(job_.ticks.pulses.size()),
+        nowMs);
+    return;
+  }
   if (report_.controllerPulses != report_.expectedPulses) {
     end("the controller ended at " + countsText(report_.controllerPulses) +
             " pulses, the plan at " + countsText(report_.expectedPulses),

@@ -205,5 +205,22 @@ TEST_F(ControllerTest, TheRunEndsStoppedAfterItsLastEntry) {
   EXPECT_EQ(controller_.status().lastSequence, 101);
 }
 
+TEST_F(ControllerTest, ASecondHostWithTheSameNumbersIsNotTakenForTheFirst) {
+  // Found on a pty: the second host's CONFIG 100 and TICKS 101 were taken for duplicates of the
+  // first host's, nothing ran, and the old counts looked like a finished run.
+  configure(6);
+  send(ticks(101, 0, {5, 10, 10, 10, 5, 0}));
+  send({MessageType::Start, 102, {}});
+  runToRest(controller_);
+  ASSERT_EQ(controller_.state(), ControllerState::Stopped);
+  configure(6);
+  EXPECT_EQ(controller_.state(), ControllerState::Configured);
+  EXPECT_EQ(controller_.status().executedTicks, 0u);
+  EXPECT_EQ(controller_.status().pulses[0], 1000);
+  send(ticks(101, 0, {5, 10, 10, 10, 5, 0}));
+  EXPECT_EQ(controller_.status().bufferFill, 6u);
+  EXPECT_EQ(controller_.totals().duplicates, 0);
+}
+
 }  // namespace
 }  // namespace trajlab

@@ -1,0 +1,189 @@
+// trajlab-cli stream against the real emulator program (trajlab-ctl-sim, started with --emulate or
+// on a pseudo-terminal): both modes end at exactly the planned counts, fault runs end exact or in
+// a safe stop with the fault named (exit 3), bad input and plans the axes cannot follow are
+// refused before the first frame (exit 1), and the tick file replays.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <QProcess>
+#include <nlohmann/json.hpp>
+
+#include "io/tick_file.h"
+#include "support/cli_run.h"
+#include "support/test_folder.h"
+
+namespace trajlab {
+namespace {
+
+using json = nlohmann::json;
+
+json reportOf(const CliResult& result) {
+  const json report = json::parse(result.out, nullptr, false);
+  EXPECT_FALSE(report.is_discarded()) << result.out << result.err;
+  return report;
+}
+
+void expectExact(const json& report) {
+  EXPECT_TRUE(report.value("ok", false)) << report.dump();
+  EXPECT_EQ(report["controller_pulses"], report["expected_pulses"]);
+  EXPECT_EQ(report["expected_pulses"], json::array({-34701, 31415}));
+}
+
+TEST(CliStream, ThePaperExampleStreamsExactlyInEitherMode) {
+  for (const char* mode : {"ticks", "knots"}) {
+    const CliResult r =
+        runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json", "--", "--fast"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    const json report = reportOf(r);
+    expectExact(report);
+    EXPECT_EQ(report["mode"], mode);
+    EXPECT_EQ(report["resends"], 0);
+    EXPECT_EQ(report["underruns"], 0);
+    EXPECT_NE(r.err.find("emulator: totals: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("final pulses [-34701, 31415]"), std::string::npos) << r.err;
+  }
+}
+
+TEST(CliStream, CartesianKnotsStreamExactly) {
+  const CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", "knots", "--knot-space",
+                              "cartesian", "--json", "--", "--fast"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  expectExact(reportOf(r));
+}
+
+TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
+  for (const char* mode : {"ticks", "knots"}) {
+    const CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json",
+                                "--set", "knots.segments=1000", "--set", "timing.speed=0.03",
+                                "--ack-timeout", "50", "--",
+                                "--fast", "--drop", "0.1", "--corrupt", "0.1", "--seed", "11"});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    const json report = reportOf(r);
+    EXPECT_TRUE(report.value("ok", false)) << report.dump();
+    EXPECT_EQ(report["controller_pulses"], report["expected_pulses"]);
+    EXPECT_GT(report["resends"].get<int>(), 0);
+  }
+}
+
+TEST(CliStream, ADisconnectIsASafeStopWithExitThree) {
+  const CliResult r = runCli({"stream", kPaper, "--emulate", "--json", "--", "--disconnect-after",
+                              "20"});
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  const json report = reportOf(r);
+  EXPECT_FALSE(report["ok"].get<bool>());
+  EXPECT_EQ(report["error"].get<std::string>().rfind("link lost", 0), 0u) << report.dump();
+  EXPECT_NE(r.err.find("faults 1 (LinkLoss)"), std::string::npos) << r.err;
+}
+
+TEST(CliStream, AStallBeyondTheLinkTimeoutNamesTheFault) {
+  const CliResult r = runCli({"stream", kPaper, "--emulate", "--json", "--link-timeout", "300",
+                              "--", "--stall", "1200", "--stall-after", "18"});
+  EXPECT_EQ(r.code, 3) << r.out << r.err;
+  const json report = reportOf(r);
+  EXPECT_EQ(report["faults"], json::array({"LinkLoss"})) << report.dump();
+  EXPECT_NE(report["error"].get<std::string>().find("the controller stopped safely after a fault: "
+                                                    "LinkLoss, at tick "),
+            std::string::npos)
+      << report.dump();
+}
+
+TEST(CliStream, APlanTheAxesCannotFollowIsNeverSent) {
+  const CliResult r = runCli({"stream", kPaper, "--emulate", "--", "--fast", "--max-rate", "10000"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            kPaper + ": cannot stream: axis 1 (θ1) at t = 0 s (tick 0): -19 pulses in a period is "
+                     "beyond max_pulse_rate (at most 10 a period); that is 0.596903 rad/s, the "
+                     "axis allows 0.314159 rad/s");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(CliStream, WhatValidateRefusesIsNeverSent) {
+  const CliResult r =
+      runCli({"stream", kPaper, "--emulate", "--set", "planner.method=block-434", "--set",
+              "knots.segments=2", "--", "--fast"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            kPaper + ": method 'block-434' needs at least 3 knot segments, got 2");
+}
+
+TEST(CliStream, TheExportedTicksReplayExactly) {
+  TestFolder folder;
+  const std::string ticks = folder.file("paper.ticks");
+  CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", "knots", "--export-ticks", ticks,
+                        "--json", "--", "--fast"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(loadTickStream(ticks).pulses.size(), 3172u);
+  r = runCli({"stream", "--replay", ticks, "--emulate", "--json", "--", "--fast"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  expectExact(reportOf(r));
+}
+
+TEST(CliStream, UsageErrorsAreNamed) {
+  const auto usage = [](const std::vector<std::string>& argv) {
+    const CliResult r = runCli(argv);
+    EXPECT_EQ(r.code, 2);
+    return r.err.substr(0, r.err.find('\n'));
+  };
+  EXPECT_EQ(usage({"stream", kPaper}),
+            "trajlab-cli stream: give --to tcp://HOST:PORT | serial:DEVICE[@BAUD], or --emulate");
+  EXPECT_EQ(usage({"stream", kPaper, "--to", "tcp://127.0.0.1:1", "--emulate"}),
+            "trajlab-cli stream: give --to tcp://HOST:PORT | serial:DEVICE[@BAUD], or --emulate");
+  EXPECT_EQ(usage({"stream", kPaper, "--emulate", "--mode", "pulses"}),
+            "trajlab-cli stream: --mode pulses: must be ticks or knots");
+  EXPECT_EQ(usage({"stream", kPaper, "--to", "tcp://127.0.0.1:1", "--", "--fast"}),
+            "trajlab-cli stream: options after -- are the emulator's: they need --emulate");
+  EXPECT_EQ(usage({"stream", kPaper, "--replay", "x.ticks", "--emulate"}),
+            "trajlab-cli stream: --replay FILE streams a saved tick stream: give no SCENARIO");
+}
+
+TEST(CliStream, NoControllerIsBadInputNotAHang) {
+  const CliResult r = runCli({"stream", kPaper, "--to", "tcp://127.0.0.1:1"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "cannot connect to tcp://127.0.0.1:1: Connection refused\n");
+  const CliResult bad = runCli({"stream", kPaper, "--emulate", "--", "--drop", "2"});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--drop 2: must be a probability from 0 to 1"), std::string::npos)
+      << bad.err;
+}
+
+// One minute at a 1 ms period: 60 000 ticks, fifteen times the buffer, without an underrun, as
+// fast as the emulator goes and in real time.
+TEST(CliStream, AOneMinuteStreamRunsWithoutUnderrun) {
+  for (bool fast : {true, false}) {
+    std::vector<std::string> argv = {"stream", kPaper, "--emulate", "--json", "--set",
+                                     "timing.mode=duration", "--set", "timing.duration=60"};
+    if (fast) argv.insert(argv.end(), {"--", "--fast"});
+    const CliResult r = runCli(argv);
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    const json report = reportOf(r);
+    EXPECT_TRUE(report.value("ok", false)) << report.dump();
+    EXPECT_EQ(report["underruns"], 0);
+    EXPECT_EQ(report["resends"], 0);
+    EXPECT_NE(r.err.find("ticks executed 60000;"), std::string::npos) << r.err;
+  }
+}
+
+// trajlab-ctl-sim on a pseudo-terminal, a host on its slave as a serial port.
+TEST(CliStream, BothModesStreamOverAPseudoTerminal) {
+  QProcess emulator;
+  emulator.start(QString::fromStdString(TRAJLAB_CTL_SIM), {"--pty", "--fast"});
+  ASSERT_TRUE(emulator.waitForStarted(5000));
+  ASSERT_TRUE(emulator.waitForReadyRead(5000));
+  const std::string first = emulator.readLine().trimmed().toStdString();
+  ASSERT_EQ(first.rfind("pty /dev/pts/", 0), 0u) << first;
+  const std::string device = first.substr(4);
+  for (const char* mode : {"ticks", "knots"}) {
+    const CliResult r = runCli({"stream", kPaper, "--to", "serial:" + device + "@115200", "--mode",
+                                mode, "--json"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    expectExact(reportOf(r));
+  }
+  ::kill(static_cast<pid_t>(emulator.processId()), SIGTERM);
+  ASSERT_TRUE(emulator.waitForFinished(5000));
+  const std::string log = emulator.readAll().toStdString();
+  EXPECT_NE(log.find("ticks executed 6344;"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace trajlab
