@@ -17,6 +17,7 @@
 #include "host/host_loop.h"
 #include "host/stream_job.h"
 #include "io/tick_file.h"
+#include "transport/link_address.h"
 #include "transport/link_open.h"
 #include "transport/local_emulator.h"
 
@@ -132,7 +133,7 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
   if (args.has("--method")) settings.method = methodFromId(args.value("--method"));
   settings.linkTimeoutMs =
       static_cast<std::uint32_t>(args.intValue("--link-timeout", 500, 20, 60000));
-  const HostOptions options = hostOptions(args);
+  HostOptions options = hostOptions(args);
 
   // The link: a serial port needs an application object for Qt's notifiers.
   std::unique_ptr<QCoreApplication> application;
@@ -145,6 +146,9 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
   std::unique_ptr<LocalEmulator> emulator;
   if (args.has("--emulate")) emulator = std::make_unique<LocalEmulator>(args.rest);
   const std::string address = emulator ? emulator->address() : args.value("--to");
+  // A serial line carries baud / 10 bytes a second (8N1): the resend timeout allows for it.
+  if (const LinkAddress parsed = parseLinkAddress(address); parsed.kind == LinkKind::Serial)
+    options.linkBytesPerS = parsed.baud / 10.0;
   const std::unique_ptr<ByteLink> byteLink =
       openLink(address, args.intValue("--connect-timeout", 3000, 1, 60000));
   FrameLink link(*byteLink);

@@ -64,22 +64,42 @@ HostSession::HostSession(StreamJob job, const Hello& hello, HostOptions options,
     lookahead += 4;
   }
   lookahead_ = std::min({lookahead, job_.entries(), std::size_t{hello_.bufferCapacity}});
+  timeoutMs_ = options_.ackTimeoutMs;
 }
 
 // --- Sending ---
 
-void HostSession::transmit(const Frame& frame, std::int64_t nowMs, std::vector<Frame>& out) {
+std::int64_t HostSession::transmit(const Frame& frame, std::int64_t nowMs,
+                                   std::vector<Frame>& out) {
   out.push_back(frame);
+  const std::size_t bytes = kFrameHeaderSize + frame.payload.size() + kFrameTrailerSize;
   ++report_.framesSent;
-  report_.bytesSent += static_cast<long>(kFrameHeaderSize + frame.payload.size() + kFrameTrailerSize);
+  report_.bytesSent += static_cast<long>(bytes);
   lastSentMs_ = nowMs;
+  // On a slow link a frame leaves after the bytes ahead of it: its wait for the ACK starts then.
+  departsMs_ = std::max(departsMs_, static_cast<double>(nowMs));
+  if (options_.linkBytesPerS > 0) departsMs_ += 1000.0 * bytes / options_.linkBytesPerS;
+  return static_cast<std::int64_t>(std::ceil(departsMs_));
+}
+
+void HostSession::measured(double sampleMs) {
+  // RFC 6298: the smoothed round trip and its variation.
+  if (srttMs_ < 0) {
+    srttMs_ = sampleMs;
+    rttvarMs_ = sampleMs / 2;
+  } else {
+    rttvarMs_ = 0.75 * rttvarMs_ + 0.25 * std::fabs(srttMs_ - sampleMs);
+    srttMs_ = 0.875 * srttMs_ + 0.125 * sampleMs;
+  }
+  timeoutMs_ = std::clamp(srttMs_ + 4 * rttvarMs_, static_cast<double>(kMinAckTimeoutMs),
+                          static_cast<double>(options_.ackTimeoutMs));
 }
 
 void HostSession::sendNew(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
                           std::int64_t nowMs, std::vector<Frame>& out) {
   InFlight flight{{type, sequence_++, std::move(payload)}, nextEntry_, entries, nowMs, 0};
   nextEntry_ += entries;
-  transmit(flight.frame, nowMs, out);
+  flight.sentMs = transmit(flight.frame, nowMs, out);
   unacked_.push_back(std::move(flight));
 }
 
@@ -120,7 +140,7 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
   }
   // A frame unacknowledged too long: the unacknowledged frames again, as they were (go-back-N;
   // one may have been accepted with its ACK lost: the same number must carry the same entries).
-  if (!unacked_.empty() && nowMs - unacked_.front().sentMs >= options_.ackTimeoutMs) {
+  if (!unacked_.empty() && nowMs - unacked_.front().sentMs >= timeoutMs_) {
     if (unacked_.front().resends >= options_.maxResends) {
       end("link lost: " + std::string(messageName(unacked_.front().frame.type)) + " " +
               std::to_string(unacked_.front().frame.sequence) + " unacknowledged after " +
@@ -131,9 +151,10 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
     for (InFlight& flight : unacked_) {
       ++flight.resends;
       ++report_.resends;
-      flight.sentMs = nowMs;
-      transmit(flight.frame, nowMs, out);
+      flight.sentMs = transmit(flight.frame, nowMs, out);
     }
+    // Until a frame sent once is acknowledged, each timeout waits twice as long (Karn).
+    timeoutMs_ = std::min(2 * timeoutMs_, static_cast<double>(options_.ackTimeoutMs));
   }
   // CONFIG first, alone, until it is acknowledged.
   if (!configured_) {
@@ -214,6 +235,10 @@ void HostSession::receive(const Frame& frame, std::int64_t nowMs) {
     switch (frame.type) {
       case MessageType::Ack: {
         const Ack ack = decodeAck(frame.payload);
+        // A frame sent once and acknowledged is a round trip measured (a resent one is not).
+        for (const InFlight& flight : unacked_)
+          if (flight.frame.sequence == ack.sequence && flight.resends == 0)
+            measured(static_cast<double>(std::max<std::int64_t>(0, nowMs - flight.sentMs)));
         if (acknowledge(ack.sequence)) credit_ = ack.credit;
         break;
       }

@@ -18,9 +18,15 @@
 
 namespace trajlab {
 
+inline constexpr int kMinAckTimeoutMs = 20;  // the shortest resend timeout [ms]
+
 struct HostOptions {
   double lookaheadS = 0.5;     // kept buffered ahead of execution, and before START [s]
-  int ackTimeoutMs = 200;      // a frame unacknowledged this long is resent [ms]
+  // A frame unacknowledged this long after it left is resent [ms]: the wait before the round
+  // trip is measured and the longest ever; once measured, srtt + 4·rttvar (RFC 6298), at least
+  // kMinAckTimeoutMs, doubled after each timeout until the next measurement.
+  int ackTimeoutMs = 200;
+  double linkBytesPerS = 0;    // the link's rate [bytes/s] (serial: baud / 10); 0: unlimited
   int maxResends = 10;         // resends of one frame before the link counts as lost
   int window = 8;              // most frames unacknowledged at once
   int finishTimeoutMs = 5000;  // after the last entry, the controller must report the end [ms]
@@ -80,13 +86,16 @@ class HostSession {
     Frame frame;
     std::size_t firstEntry;  // the run index of its first entry
     std::size_t entries;     // entries it holds
-    std::int64_t sentMs;     // when last sent [ms]
+    std::int64_t sentMs;     // when it last left: sent, after the bytes queued ahead of it [ms]
     int resends;             // times sent again
   };
 
   void sendNew(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
                std::int64_t nowMs, std::vector<Frame>& out);
-  void transmit(const Frame& frame, std::int64_t nowMs, std::vector<Frame>& out);
+  // Queues `frame` to go out; returns when it will have left the link [ms].
+  std::int64_t transmit(const Frame& frame, std::int64_t nowMs, std::vector<Frame>& out);
+  // A round trip of `sampleMs` [ms] measured: the resend timeout follows it.
+  void measured(double sampleMs);
   // The frames up to and including `sequence` are accepted (false when it is not in flight).
   bool acknowledge(std::uint16_t sequence);
   // The controller expects `sequence` next: everything from it on is unaccepted and is sent
@@ -120,6 +129,9 @@ class HostSession {
   std::optional<std::string> refusal_;      // a NAK WrongState, until STATUS explains it
   std::int64_t refusedMs_ = 0;              // when [ms]
   std::int64_t lastSentMs_ = 0;      // the last frame sent [ms]
+  double departsMs_ = 0;             // when the bytes queued so far will have left [ms]
+  double srttMs_ = -1, rttvarMs_ = 0;  // smoothed round trip and its variation [ms]; -1: none
+  double timeoutMs_ = 0;             // the resend timeout now [ms]
   std::int64_t lastHeardMs_ = 0;     // the last frame from the controller [ms]
   std::optional<Status> status_;     // the controller's last STATUS
   bool finished_ = false;
