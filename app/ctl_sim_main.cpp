@@ -10,12 +10,15 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "common/error.h"
 #include "common/last_resort.h"
 #include "emulator/controller.h"
 #include "emulator/emulator_options.h"
+#include "scenario/scenario_file.h"
+#include "sim/executed_simulation.h"
 #include "transport/link_listener.h"
 
 namespace {
@@ -58,8 +61,42 @@ std::string faultText(std::uint16_t bits) {
   return text.empty() ? "none" : text;
 }
 
+// The simulated arm the pulses drive (--simulate): its scenario and model, loaded before the
+// link opens so that a bad file is refused at once.
+struct SimulatedArm {
+  trajlab::Scenario scenario;
+  trajlab::SimModel model;
+};
+
+// Runs the arm on what the pulse generators emitted in the last run and logs how it followed.
+void driveArm(SimulatedArm& arm, const trajlab::TickStream& periods) {
+  using namespace trajlab;
+  if (periods.pulses.empty()) return;
+  try {
+    const PreparedScenario prepared = prepareForTicks(arm.scenario, periods);
+    const SimulationResult result = simulateTicks(arm.model, prepared, periods);
+    const TrackingStats& t = result.tracking;
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "simulated arm: %zu periods; tracking error max %.4f, %.4f deg (rms %.4f, "
+                  "%.4f deg); path error max %.4f cm; torque max %.3f, %.3f N m%s",
+                  periods.pulses.size(), radToDeg(t.maxError[0]), radToDeg(t.maxError[1]),
+                  radToDeg(t.rmsError[0]), radToDeg(t.rmsError[1]),
+                  100 * result.tracked.cartesianError.max, t.maxTorque[0], t.maxTorque[1],
+                  t.saturated ? "; a torque limit was reached" : "");
+    say(line);
+  } catch (const Error& e) {
+    say(std::string("simulated arm: cannot run: ") + e.what());
+  }
+}
+
 int serve(const trajlab::EmulatorCommand& command) {
   using namespace trajlab;
+  std::optional<SimulatedArm> arm;
+  if (!command.simulate.empty()) {
+    Scenario scenario = loadScenario(command.simulate);
+    arm.emplace(SimulatedArm{scenario, SimModel(scenario)});
+  }
   // The link first: its address is the first line a parent reads.
   Listener listener = command.pty ? Listener::openPty() : Listener::listenTcp(command.listen);
   std::printf("%s %s\n", command.pty ? "pty" : "listening on", listener.address().c_str());
@@ -75,6 +112,7 @@ int serve(const trajlab::EmulatorCommand& command) {
   ControllerEmulator controller(command.hardware, command.quiet
                                                       ? std::function<void(const std::string&)>()
                                                       : std::function<void(const std::string&)>(say));
+  controller.recordPeriods(arm.has_value());
   FaultInjector faults(command.options.faults);
   while (!gStop) {
     const std::unique_ptr<ByteLink> link = listener.accept(100);
@@ -82,6 +120,7 @@ int serve(const trajlab::EmulatorCommand& command) {
     if (!command.quiet) say("host on " + link->name());
     serveHost(*link, controller, faults, command.options, gStop);
     link->close();
+    if (arm) driveArm(*arm, controller.recordedPeriods());
   }
 
   // The totals.

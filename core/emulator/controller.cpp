@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "link/method_code.h"
 
 namespace trajlab {
@@ -223,6 +224,7 @@ void ControllerEmulator::onConfig(const Frame& frame) {
   faults_ = 0;
   executedTicks_ = nextEntry_ = 0;
   pending_.clear();
+  recorded_.clear();
   ack(frame.sequence);
   setState(ControllerState::Configured,
            std::string(config.mode == StreamMode::Ticks ? "tick" : "knot") + " mode, " +
@@ -376,6 +378,22 @@ bool ControllerEmulator::runComplete() const {
 }
 
 void ControllerEmulator::timerInterrupt() {
+  const bool moved = moving();
+  runPeriod();
+  // What the pulse generators emitted, when asked to record it (as a tick stream holds it).
+  if (!moved || !recording_) return;
+  const std::int64_t a = axes_[0]->lastPulses(), b = axes_[1]->lastPulses();
+  if (recorded_.size() >= limits::kMaxStreamedSamples || std::llabs(a) > 32767 ||
+      std::llabs(b) > 32767) {
+    recording_ = false;
+    if (log_) log_("recording stopped at tick " + std::to_string(executedTicks_) +
+                   ": beyond 10^7 periods or 32767 pulses a period");
+    return;
+  }
+  recorded_.push_back({static_cast<std::int16_t>(a), static_cast<std::int16_t>(b)});
+}
+
+void ControllerEmulator::runPeriod() {
   // While running, the period executes the next entry; when it cannot (a fault), the period is
   // the first of the ramp down, so the pulse rate never drops at once.
   if (state_ == ControllerState::Running && executeEntry()) return;
@@ -383,6 +401,15 @@ void ControllerEmulator::timerInterrupt() {
   bool rest = true;
   for (auto& axis : axes_) rest = axis->decelerate() && rest;
   if (rest) setState(stopTarget_, "at rest");
+}
+
+TickStream ControllerEmulator::recordedPeriods() const {
+  TickStream ticks;
+  ticks.timerPeriodUs = hello_.timerPeriodUs;
+  ticks.pulsesPerRad = {hello_.axes[0].pulsesPerRad, hello_.axes[1].pulsesPerRad};
+  if (config_) ticks.startPulses = {config_->axes[0].startPulses, config_->axes[1].startPulses};
+  ticks.pulses = recorded_;
+  return ticks;
 }
 
 bool ControllerEmulator::executeEntry() {

@@ -18,6 +18,7 @@
 #include "emulator/pulse_generator.h"
 #include "emulator/ring_buffer.h"
 #include "emulator/trajectory_task.h"
+#include "host/tick_stream.h"
 #include "link/frame.h"
 #include "link/messages.h"
 
@@ -78,6 +79,13 @@ class ControllerEmulator {
   // The frames queued for the host, in order; the queue is emptied.
   std::vector<Frame> takeOutput();
 
+  // Whether to record every period's pulses (entries and safe-stop ramps alike) from the next
+  // CONFIG on, up to limits::kMaxStreamedSamples periods (off by default).
+  void recordPeriods(bool on) { recording_ = on; }
+  // The periods recorded since the last CONFIG, as a tick stream from the session's start counts
+  // (what the pulse generators emitted: the simulated arm's set-points).
+  TickStream recordedPeriods() const;
+
  private:
   // Answers.
   void send(MessageType type, std::vector<std::uint8_t> payload);
@@ -97,6 +105,7 @@ class ControllerEmulator {
   void onEstop();
 
   // Execution.
+  void runPeriod();
   // The period's entry, executed; false when a fault came instead.
   bool executeEntry();
   const TickPulses* nextEntry();
@@ -137,6 +146,8 @@ class ControllerEmulator {
   };
   std::deque<Pending> pending_;
   std::uint32_t reportedCredit_ = 0;  // the credit the host was last told
+  bool recording_ = false;
+  std::vector<std::array<std::int16_t, kAxes>> recorded_;  // pulses of each period since CONFIG
 };
 
 }  // namespace trajlab

@@ -39,7 +39,8 @@ std::string emulatorUsage() {
   return "usage: trajlab-ctl-sim [--listen tcp://HOST:PORT | --pty] [--fast] [--drop P]\n"
          "                       [--corrupt P] [--delay MS] [--disconnect-after N] [--stall MS]\n"
          "                       [--stall-after N] [--seed S] [--period-us US] [--buffer N]\n"
-         "                       [--pulses-per-rad PPR] [--max-rate R] [--max-accel A] [--quiet]\n"
+         "                       [--pulses-per-rad PPR] [--max-rate R] [--max-accel A]\n"
+         "                       [--simulate SCENARIO] [--quiet]\n"
          "\n"
          "Emulates TrajLab's dual-CPU pulse controller (resources/protocol/): a knot/IK CPU, a\n"
          "trajectory CPU planning with TrajLab's own planners, a shared ring buffer, a timer\n"
@@ -62,6 +63,9 @@ std::string emulatorUsage() {
          "  --pulses-per-rad PPR resolution of both axes [pulses/rad] (default 31830.99)\n"
          "  --max-rate R         pulse rate limit of both axes [pulses/s] (default 240000)\n"
          "  --max-accel A        pulse ramp limit of both axes [pulses/s^2] (default 32000000)\n"
+         "  --simulate SCENARIO  after each run, drive the simulated SCARA of SCENARIO (MuJoCo)\n"
+         "                       with the encoder counts the pulses reached, and log how it\n"
+         "                       tracked them\n"
          "  --quiet              no log lines\n";
 }
 
@@ -73,6 +77,7 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
   using Setter = std::function<void(const std::string& option, const std::string& value)>;
   const std::map<std::string, Setter> valued = {
       {"--listen", [&](auto&, auto& v) { command.listen = v; }},
+      {"--simulate", [&](auto&, auto& v) { command.simulate = v; }},
       {"--drop", [&](auto& o, auto& v) { faults.drop = number(o, v, 0, 1, probability); }},
       {"--corrupt", [&](auto& o, auto& v) { faults.corrupt = number(o, v, 0, 1, probability); }},
       {"--delay",

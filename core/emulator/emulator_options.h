@@ -17,6 +17,7 @@ struct EmulatorCommand {
   bool pty = false;                          // … or a pseudo-terminal instead
   Hello hardware;                            // the emulated hardware (emulatedHardware())
   EmulatorOptions options;                   // clock and faults
+  std::string simulate;                      // a scenario whose arm the pulses drive ("": none)
   bool quiet = false;                        // no log lines, only the address and the totals
   bool help = false;                         // --help: print the usage and exit
 };

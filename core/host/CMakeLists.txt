@@ -1,1 +1,2 @@
-target_sources(trajlab_core PRIVATE tick_stream.cpp stream_job.cpp host_session.cpp host_loop.cpp)
+target_sources(trajlab_core PRIVATE tick_stream.cpp stream_job.cpp host_session.cpp host_loop.cpp
+                                    commanded_motion.cpp)

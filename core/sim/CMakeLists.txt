@@ -1,7 +1,7 @@
 # trajlab_sim: the MuJoCo model of the SCARA and the servo simulation. The only core part that
 # links MuJoCo, so that trajlab_core stays MuJoCo-free.
 add_library(trajlab_sim STATIC mujoco_handlers.cpp scara_mjcf.cpp servo_simulation.cpp sim_model.cpp
-                               simulation_file.cpp)
+                               simulation_file.cpp executed_simulation.cpp)
 target_include_directories(trajlab_sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(trajlab_sim PUBLIC trajlab_core mujoco::mujoco
                                   PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)

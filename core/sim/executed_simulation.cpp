@@ -1,0 +1,19 @@
+#include "sim/executed_simulation.h"
+
+#include "host/commanded_motion.h"
+
+namespace trajlab {
+
+PreparedScenario prepareForTicks(const Scenario& scenario, const TickStream& ticks) {
+  Scenario onTicks = scenario;
+  onTicks.servoPeriod = ticks.timerPeriodUs * 1e-6;
+  onTicks.servo.pulsesPerRad = ticks.pulsesPerRad[0];
+  return prepare(onTicks);
+}
+
+SimulationResult simulateTicks(SimModel& sim, const PreparedScenario& prepared,
+                               const TickStream& ticks) {
+  return simulateServo(sim, prepared, commandedPlan(prepared, ticks));
+}
+
+}  // namespace trajlab
