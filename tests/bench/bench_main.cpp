@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "emulator/stream_support.h"
 #include "eval/evaluate_piece.h"
 #include "pipeline/compare.h"
 #include "pipeline/stream_plan.h"
@@ -163,6 +164,32 @@ void compareAll(benchmark::State& state) {
   state.counters["knots"] = segments + 1;
   state.counters["s_per_knot"] = benchmark::Counter(
       segments + 1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// --- Streaming to the controller ---
+// The host streaming to the emulated controller in fast mode over an in-memory link, both real
+// loops (each on its thread): the end-to-end time of a stream and the tick rate it sustains.
+void streamToController(benchmark::State& state) {
+  const bool knots = state.range(0) == 1;
+  const bool minute = state.range(1) == 1;
+  Scenario scenario = paperExample();
+  if (minute) {
+    scenario.timing.mode = TimingSpec::Mode::Duration;
+    scenario.timing.duration = 60;
+  }
+  StreamSettings settings;
+  settings.mode = knots ? StreamMode::Knots : StreamMode::Ticks;
+  EmulatorOptions fast;
+  fast.fast = true;
+  double ticks = 0, bytes = 0;
+  for (auto _ : state) {
+    const StreamRun run = streamToEmulator(scenario, settings, fast);
+    if (!run.report.ok) state.SkipWithError(run.report.error.c_str());
+    ticks += static_cast<double>(run.job.ticks.pulses.size());
+    bytes += static_cast<double>(run.report.bytesSent);
+  }
+  state.counters["ticks_per_s"] = benchmark::Counter(ticks, benchmark::Counter::kIsRate);
+  state.counters["bytes_per_s"] = benchmark::Counter(bytes, benchmark::Counter::kIsRate);
 }
 
 // --- Simulation ---
@@ -297,6 +324,13 @@ void registerAll() {
       ->Arg(10000)
       ->UseRealTime()
       ->MinTime(2.0)
+      ->Unit(benchmark::kMillisecond);
+  // {mode: 0 ticks, 1 knots} × {0: the paper example, 1: one minute}; wall time (two threads).
+  benchmark::RegisterBenchmark("StreamToController", streamToController)
+      ->ArgsProduct({{0, 1}, {0, 1}})
+      ->ArgNames({"knots", "minute"})
+      ->UseRealTime()
+      ->MinTime(1.0)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("SimLoop", simLoop)->MinTime(2.0)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("SimulateAll", simulateAll)
