@@ -17,6 +17,7 @@
 #include "common/last_resort.h"
 #include "emulator/controller.h"
 #include "emulator/emulator_options.h"
+#include "link/message_names.h"
 #include "scenario/scenario_file.h"
 #include "sim/executed_simulation.h"
 #include "transport/link_listener.h"
@@ -48,17 +49,6 @@ void watchStdin() {
       if (::poll(&fd, 1, 100) > 0 && ::read(STDIN_FILENO, buffer, sizeof buffer) <= 0) gStop = true;
     }
   }).detach();
-}
-
-std::string faultText(std::uint16_t bits) {
-  static const std::pair<std::uint16_t, const char*> kNames[] = {
-      {trajlab::kFaultUnderrun, "Underrun"}, {trajlab::kFaultLinkLoss, "LinkLoss"},
-      {trajlab::kFaultEstop, "Estop"},       {trajlab::kFaultAxisLimit, "AxisLimit"},
-      {trajlab::kFaultPlan, "Plan"}};
-  std::string text;
-  for (const auto& [bit, name] : kNames)
-    if (bits & bit) text += (text.empty() ? "" : ", ") + std::string(name);
-  return text.empty() ? "none" : text;
 }
 
 // The simulated arm the pulses drive (--simulate): its scenario and model, loaded before the

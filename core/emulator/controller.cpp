@@ -5,29 +5,12 @@
 
 #include "common/error.h"
 #include "common/limits.h"
+#include "link/message_names.h"
 #include "link/method_code.h"
 
 namespace trajlab {
 
 namespace {
-
-const char* stateName(ControllerState state) {
-  switch (state) {
-    case ControllerState::Idle:
-      return "Idle";
-    case ControllerState::Configured:
-      return "Configured";
-    case ControllerState::Running:
-      return "Running";
-    case ControllerState::Stopping:
-      return "Stopping";
-    case ControllerState::Stopped:
-      return "Stopped";
-    case ControllerState::Faulted:
-      return "Faulted";
-  }
-  return "?";
-}
 
 bool sequenced(MessageType type) {
   return type == MessageType::Config || type == MessageType::Knots ||
@@ -38,22 +21,6 @@ bool sequenced(MessageType type) {
 bool duplicate(std::uint16_t sequence, std::uint16_t expected) {
   const auto behind = static_cast<std::uint16_t>(expected - sequence);
   return behind >= 1 && behind <= 32768;
-}
-
-std::string faultName(std::uint16_t bit) {
-  switch (bit) {
-    case kFaultUnderrun:
-      return "Underrun";
-    case kFaultLinkLoss:
-      return "LinkLoss";
-    case kFaultEstop:
-      return "Estop";
-    case kFaultAxisLimit:
-      return "AxisLimit";
-    case kFaultPlan:
-      return "Plan";
-  }
-  return "fault " + std::to_string(bit);
 }
 
 // CONFIG against the hardware: "" or why not.
@@ -477,14 +444,14 @@ void ControllerEmulator::fault(std::uint16_t bit, const std::string& why) {
   faults_ |= bit;
   totals_.faultBits |= bit;
   ++totals_.faults;
-  if (log_) log_("fault " + faultName(bit) + ": " + why);
+  if (log_) log_("fault " + faultText(bit) + ": " + why);
   // Buffered entries are dropped; each axis ramps down at its own deceleration.
   if (tickRing_) tickRing_->clear();
   if (trajectory_) trajectory_->clear();
   nextEntry_ = executedTicks_;
   pending_.clear();
   stopTarget_ = ControllerState::Faulted;
-  setState(ControllerState::Stopping, faultName(bit));
+  setState(ControllerState::Stopping, faultText(bit));
   bool rest = true;
   for (auto& axis : axes_) rest = axis->atRest() && rest;
   if (rest) setState(ControllerState::Faulted, "at rest");

@@ -109,18 +109,7 @@ class Server {
   void arrived(const Frame& frame) {
     ++received_;
     const FaultSettings& settings = faults_.settings();
-    switch (faults_.fate()) {
-      case FaultInjector::Fate::Drop:
-        break;
-      case FaultInjector::Fate::Corrupt:
-        inbound_.push_back({Clock::now() + std::chrono::milliseconds(settings.delayMs),
-                            faults_.corrupted(encodeFrame(frame))});
-        break;
-      case FaultInjector::Fate::Deliver:
-        inbound_.push_back({Clock::now() + std::chrono::milliseconds(settings.delayMs),
-                            encodeFrame(frame)});
-        break;
-    }
+    inject(frame, inbound_);
     if (settings.stallMs > 0 && received_ == settings.stallAfter)
       stallUntil_ = Clock::now() + std::chrono::milliseconds(settings.stallMs);
     if (settings.disconnectAfter && received_ >= *settings.disconnectAfter) {
@@ -130,6 +119,16 @@ class Server {
       link_.close();
       lose("disconnected after " + std::to_string(received_) + " frames (injected)");
     }
+  }
+
+  // `frame` through the injector into `queue`, due after the injected delay (dropped: not at all).
+  void inject(const Frame& frame, std::deque<Delayed>& queue) {
+    const FaultInjector::Fate fate = faults_.fate();
+    if (fate == FaultInjector::Fate::Drop) return;
+    std::vector<std::uint8_t> bytes = encodeFrame(frame);
+    if (fate == FaultInjector::Fate::Corrupt) bytes = faults_.corrupted(std::move(bytes));
+    queue.push_back({Clock::now() + std::chrono::milliseconds(faults_.settings().delayMs),
+                     std::move(bytes)});
   }
 
   // Frames whose delay is over, through the controller's own decoder.
@@ -186,21 +185,7 @@ class Server {
   }
 
   void sendOutput() {
-    const FaultSettings& settings = faults_.settings();
-    for (const Frame& frame : controller_.takeOutput()) {
-      switch (faults_.fate()) {
-        case FaultInjector::Fate::Drop:
-          continue;
-        case FaultInjector::Fate::Corrupt:
-          outbound_.push_back({Clock::now() + std::chrono::milliseconds(settings.delayMs),
-                               faults_.corrupted(encodeFrame(frame))});
-          break;
-        case FaultInjector::Fate::Deliver:
-          outbound_.push_back({Clock::now() + std::chrono::milliseconds(settings.delayMs),
-                               encodeFrame(frame)});
-          break;
-      }
-    }
+    for (const Frame& frame : controller_.takeOutput()) inject(frame, outbound_);
     const Clock::time_point now = Clock::now();
     try {
       while (!outbound_.empty() && outbound_.front().due <= now) {

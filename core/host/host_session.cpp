@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "link/message_names.h"
 
 namespace trajlab {
 
@@ -11,35 +12,6 @@ namespace {
 
 constexpr int kSilenceMs = 2000;  // nothing from the controller this long: the link is lost [ms]
 constexpr int kRefusalMs = 1000;  // a WrongState refusal STATUS does not explain within this [ms]
-
-const char* nakReasonName(NakReason reason) {
-  switch (reason) {
-    case NakReason::OutOfSequence:
-      return "OutOfSequence";
-    case NakReason::BadPayload:
-      return "BadPayload";
-    case NakReason::NoCredit:
-      return "NoCredit";
-    case NakReason::WrongState:
-      return "WrongState";
-    case NakReason::WrongMode:
-      return "WrongMode";
-    case NakReason::UnsupportedVersion:
-      return "UnsupportedVersion";
-  }
-  return "?";
-}
-
-// The names of the fault bits set in `faults`, in bit order.
-std::vector<std::string> faultNames(std::uint16_t faults) {
-  static const std::pair<std::uint16_t, const char*> kNames[] = {
-      {kFaultUnderrun, "Underrun"}, {kFaultLinkLoss, "LinkLoss"}, {kFaultEstop, "Estop"},
-      {kFaultAxisLimit, "AxisLimit"}, {kFaultPlan, "Plan"}};
-  std::vector<std::string> names;
-  for (const auto& [bit, name] : kNames)
-    if (faults & bit) names.push_back(name);
-  return names;
-}
 
 std::string countsText(const std::array<std::int64_t, kAxes>& counts) {
   return "[" + std::to_string(counts[0]) + ", " + std::to_string(counts[1]) + "]";
@@ -294,9 +266,7 @@ void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
   if (status.state == ControllerState::Faulted) {
     report_.faults = faultNames(status.faults);
     if (status.faults & kFaultUnderrun) ++report_.underruns;
-    std::string names;
-    for (const std::string& name : report_.faults) names += (names.empty() ? "" : ", ") + name;
-    end("the controller stopped safely after a fault: " + (names.empty() ? "none" : names) +
+    end("the controller stopped safely after a fault: " + faultText(status.faults) +
             ", at tick " + std::to_string(status.executedTicks) + " of " +
             std::to_string(job_.ticks.pulses.size()) + "; encoder at " +
             countsText(report_.controllerPulses) + ", the plan ends at " +

@@ -8,18 +8,9 @@
 #include <chrono>
 #include <cstring>
 
+#include "transport/deadline.h"
+
 namespace trajlab {
-
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-int msLeft(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-  return static_cast<int>(std::max<long long>(0, left.count()));
-}
-
-}  // namespace
 
 PtyMasterLink::PtyMasterLink(std::shared_ptr<PseudoTerminal> pty) : pty_(std::move(pty)) {
   pty_->setInUse(true);

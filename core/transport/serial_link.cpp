@@ -5,17 +5,11 @@
 #include <chrono>
 
 #include "common/error.h"
+#include "transport/deadline.h"
 
 namespace trajlab {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-int msLeft(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-  return static_cast<int>(std::max<long long>(0, left.count()));
-}
 
 // Errors after which the device delivers nothing more. Qt 6.4 calls a pseudo-terminal's EIO a
 // ReadError with a stale errno's text ("File exists"), so the text is not shown for reads.

@@ -9,18 +9,11 @@
 #include <chrono>
 
 #include "common/error.h"
+#include "transport/deadline.h"
 
 namespace trajlab {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-// Milliseconds left until `deadline`, at least 0.
-int msLeft(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-  return static_cast<int>(std::max<long long>(0, left.count()));
-}
 
 // The addresses `host` names, in the resolver's order (getaddrinfo, not QHostInfo: QHostInfo
 // wants a QCoreApplication); none, with the resolver's reason in `why`, when it names none.
