@@ -25,7 +25,9 @@
 namespace {
 
 std::atomic<bool> gStop{false};
-void onSignal(int) { gStop = true; }
+void onSignal(int) {
+  gStop = true;
+}
 
 // The seconds since start, for log lines.
 double elapsed() {
@@ -99,9 +101,9 @@ int serve(const trajlab::EmulatorCommand& command) {
   watchStdin();
 
   // One host at a time, each on the same controller (its counters carry over, as hardware's).
-  ControllerEmulator controller(command.hardware, command.quiet
-                                                      ? std::function<void(const std::string&)>()
-                                                      : std::function<void(const std::string&)>(say));
+  ControllerEmulator controller(command.hardware,
+                                command.quiet ? std::function<void(const std::string&)>()
+                                              : std::function<void(const std::string&)>(say));
   controller.recordPeriods(arm.has_value());
   FaultInjector faults(command.options.faults);
   while (!gStop) {

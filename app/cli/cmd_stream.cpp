@@ -31,7 +31,9 @@ constexpr int kSafeStop = 3;  // exit status after a safe stop, a fault or a cou
 
 // SIGINT while streaming: the first asks for STOP, the next for ESTOP.
 std::atomic<int> gStopRequests{0};
-void onInterrupt(int) { gStopRequests.fetch_add(1); }
+void onInterrupt(int) {
+  gStopRequests.fetch_add(1);
+}
 
 // SIGINT handled as a stop request while it lives; the previous handler restored after.
 class InterruptAsStop {
@@ -55,7 +57,9 @@ std::int64_t nowMs() {
       .count();
 }
 
-std::string modeName(StreamMode mode) { return mode == StreamMode::Ticks ? "ticks" : "knots"; }
+std::string modeName(StreamMode mode) {
+  return mode == StreamMode::Ticks ? "ticks" : "knots";
+}
 
 json reportJson(const StreamReport& report, const std::string& link) {
   json faults = json::array();
@@ -84,8 +88,8 @@ std::string pair(const std::array<std::int64_t, kAxes>& v) {
 void printProgress(std::ostream& err, const StreamProgress& p) {
   err << "\r  executed " << p.executedTicks << "/" << p.ticks << " ticks · sent " << p.entriesSent
       << "/" << p.entries << " · buffer " << p.bufferFill << "/" << p.bufferCapacity
-      << " · pulses [" << p.pulses[0] << ", " << p.pulses[1] << "] · resends " << p.resends
-      << "   " << std::flush;
+      << " · pulses [" << p.pulses[0] << ", " << p.pulses[1] << "] · resends " << p.resends << "   "
+      << std::flush;
 }
 
 HostOptions hostOptions(const Args& args) {
@@ -109,8 +113,9 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
     throw UsageError("--replay FILE streams a saved tick stream: give no SCENARIO");
   if (replay && (args.has("--mode") || args.has("--method") || args.has("--knot-space") ||
                  !args.sets.empty()))
-    throw UsageError("--replay sends the file's ticks as they are: no --mode, --method, "
-                     "--knot-space or --set");
+    throw UsageError(
+        "--replay sends the file's ticks as they are: no --mode, --method, "
+        "--knot-space or --set");
   if (args.has("--to") == args.has("--emulate"))
     throw UsageError("give --to tcp://HOST:PORT | serial:DEVICE[@BAUD], or --emulate");
   if (!args.rest.empty() && !args.has("--emulate"))
@@ -166,12 +171,11 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
   {
     InterruptAsStop interrupts;
     HostSession session(job, hello, options, nowMs());
-    report = runSession(
-        link, session,
-        live ? std::function<void(const StreamProgress&)>(
-                   [&](const StreamProgress& p) { printProgress(err, p); })
-             : std::function<void(const StreamProgress&)>(),
-        &gStopRequests);
+    report = runSession(link, session,
+                        live ? std::function<void(const StreamProgress&)>(
+                                   [&](const StreamProgress& p) { printProgress(err, p); })
+                             : std::function<void(const StreamProgress&)>(),
+                        &gStopRequests);
     if (live) err << "\n";
   }
   byteLink->close();
@@ -188,14 +192,13 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
     out << reportJson(report, address).dump(2) << "\n";
   } else {
     out << "streamed " << (replay ? args.value("--replay") : args.positional[0]) << " to "
-        << address << " (" << (job.config.mode == StreamMode::Ticks ? "tick" : "knot") << " mode): "
-        << (report.ok ? "ok" : "FAILED") << "\n"
+        << address << " (" << (job.config.mode == StreamMode::Ticks ? "tick" : "knot")
+        << " mode): " << (report.ok ? "ok" : "FAILED") << "\n"
         << "  expected pulses " << pair(report.expectedPulses) << ", controller "
         << pair(report.controllerPulses) << "\n"
         << "  " << job.ticks.pulses.size() << " ticks of " << job.ticks.timerPeriodUs << " us in "
-        << fmt(report.durationS) << " s; " << report.framesSent << " frames, "
-        << report.bytesSent << " bytes, " << report.resends << " resends, " << report.naks
-        << " NAKs\n";
+        << fmt(report.durationS) << " s; " << report.framesSent << " frames, " << report.bytesSent
+        << " bytes, " << report.resends << " resends, " << report.naks << " NAKs\n";
     if (!report.ok) out << "  " << report.error << "\n";
   }
   return report.ok ? kOk : kSafeStop;
@@ -223,7 +226,8 @@ Command streamCommand() {
       "sampled at the controller's timer period and checked against its axis limits before the\n"
       "first frame: what `validate` refuses or the axes cannot follow is never sent.\n"
       "--export-ticks FILE saves the ticks the controller executes; --replay FILE sends such a\n"
-      "file again. --lookahead S is kept buffered ahead (default 0.5 s) and buffered before START.\n"
+      "file again. --lookahead S is kept buffered ahead (default 0.5 s) and buffered before "
+      "START.\n"
       "Ctrl+C stops the axes (STOP); a second Ctrl+C is an emergency stop (ESTOP).\n"
       "--json prints {ok, mode, link, expected_pulses, controller_pulses, frames_sent,\n"
       "bytes_sent, resends, naks, underruns, faults, duration_s[, error]}.\n"

@@ -13,8 +13,8 @@ namespace trajlab {
 namespace {
 
 bool sequenced(MessageType type) {
-  return type == MessageType::Config || type == MessageType::Knots ||
-         type == MessageType::Ticks || type == MessageType::Start || type == MessageType::Stop;
+  return type == MessageType::Config || type == MessageType::Knots || type == MessageType::Ticks ||
+         type == MessageType::Start || type == MessageType::Stop;
 }
 
 // A number within the 32 768 before the expected one: a resend whose ACK was lost.
@@ -93,7 +93,9 @@ Status ControllerEmulator::status() const {
   return s;
 }
 
-std::vector<Frame> ControllerEmulator::takeOutput() { return std::exchange(output_, {}); }
+std::vector<Frame> ControllerEmulator::takeOutput() {
+  return std::exchange(output_, {});
+}
 
 // --- The link ---
 
@@ -353,8 +355,9 @@ void ControllerEmulator::timerInterrupt() {
   if (recorded_.size() >= limits::kMaxStreamedSamples || std::llabs(a) > 32767 ||
       std::llabs(b) > 32767) {
     recording_ = false;
-    if (log_) log_("recording stopped at tick " + std::to_string(executedTicks_) +
-                   ": beyond 10^7 periods or 32767 pulses a period");
+    if (log_)
+      log_("recording stopped at tick " + std::to_string(executedTicks_) +
+           ": beyond 10^7 periods or 32767 pulses a period");
     return;
   }
   recorded_.push_back({static_cast<std::int16_t>(a), static_cast<std::int16_t>(b)});
@@ -429,15 +432,16 @@ void ControllerEmulator::finishRun() {
   for (std::size_t i = 0; i < kAxes; ++i) {
     const std::string reason = axes_[i]->limitReason(0);
     if (!reason.empty())
-      return fault(kFaultAxisLimit, "axis " + std::to_string(i) + " stopping at the end: " + reason);
+      return fault(kFaultAxisLimit,
+                   "axis " + std::to_string(i) + " stopping at the end: " + reason);
   }
   for (auto& axis : axes_) axis->emit(0);
   while (!pending_.empty()) {
     lastSequence_ = pending_.front().sequence;
     pending_.pop_front();
   }
-  setState(ControllerState::Stopped, "run complete after " + std::to_string(executedTicks_) +
-                                         " ticks");
+  setState(ControllerState::Stopped,
+           "run complete after " + std::to_string(executedTicks_) + " ticks");
 }
 
 void ControllerEmulator::fault(std::uint16_t bit, const std::string& why) {

@@ -26,12 +26,12 @@ namespace trajlab {
 
 // What the controller counted, for the totals it prints on exit.
 struct ControllerTotals {
-  long framesReceived = 0;  // good frames from the host
-  long framesRejected = 0;  // malformed bytes rejected (never answered)
-  long duplicates = 0;      // sequenced frames seen again (ACKed, not executed)
-  long naks = 0;            // NAKs sent
-  long faults = 0;          // faults raised (safe stops)
-  long ticksExecuted = 0;   // timer periods that executed an entry, over all sessions
+  long framesReceived = 0;      // good frames from the host
+  long framesRejected = 0;      // malformed bytes rejected (never answered)
+  long duplicates = 0;          // sequenced frames seen again (ACKed, not executed)
+  long naks = 0;                // NAKs sent
+  long faults = 0;              // faults raised (safe stops)
+  long ticksExecuted = 0;       // timer periods that executed an entry, over all sessions
   std::uint16_t faultBits = 0;  // every fault bit raised, over all sessions
 };
 
@@ -46,8 +46,7 @@ class ControllerEmulator {
  public:
   // A controller of hardware `hello` (timer period, buffer capacity, axes), idle. `log` receives
   // one line per state change and per refusal ("state Configured -> Running at tick 0").
-  explicit ControllerEmulator(const Hello& hello,
-                              std::function<void(const std::string&)> log = {});
+  explicit ControllerEmulator(const Hello& hello, std::function<void(const std::string&)> log = {});
 
   const Hello& hello() const { return hello_; }
 

@@ -13,7 +13,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Micros = std::chrono::microseconds;
 
-constexpr Micros kStatusPeriod{100'000};  // STATUS / HEARTBEAT [µs]
+constexpr Micros kStatusPeriod{100'000};    // STATUS / HEARTBEAT [µs]
 constexpr Micros kStarvedDefault{200'000};  // fast mode, no link timeout: patience [µs]
 
 // Bytes waiting for their time (the injected delay).
@@ -26,7 +26,10 @@ class Server {
  public:
   Server(ByteLink& link, ControllerEmulator& controller, FaultInjector& faults,
          const EmulatorOptions& options)
-      : link_(link), controller_(controller), faults_(faults), options_(options),
+      : link_(link),
+        controller_(controller),
+        faults_(faults),
+        options_(options),
         period_(controller.hello().timerPeriodUs) {}
 
   void run(const std::atomic<bool>& stop) {
@@ -79,8 +82,8 @@ class Server {
     const Clock::time_point now = Clock::now();
     if (now < stallUntil_) {
       // Not reading: the bytes wait in the system's buffers.
-      std::this_thread::sleep_for(std::min<Clock::duration>(stallUntil_ - now,
-                                                            std::chrono::milliseconds(waitMs)));
+      std::this_thread::sleep_for(
+          std::min<Clock::duration>(stallUntil_ - now, std::chrono::milliseconds(waitMs)));
       return;
     }
     std::vector<std::uint8_t> bytes;
@@ -127,8 +130,8 @@ class Server {
     if (fate == FaultInjector::Fate::Drop) return;
     std::vector<std::uint8_t> bytes = encodeFrame(frame);
     if (fate == FaultInjector::Fate::Corrupt) bytes = faults_.corrupted(std::move(bytes));
-    queue.push_back({Clock::now() + std::chrono::milliseconds(faults_.settings().delayMs),
-                     std::move(bytes)});
+    queue.push_back(
+        {Clock::now() + std::chrono::milliseconds(faults_.settings().delayMs), std::move(bytes)});
   }
 
   // Frames whose delay is over, through the controller's own decoder.
@@ -206,7 +209,7 @@ class Server {
   ControllerEmulator& controller_;
   FaultInjector& faults_;
   EmulatorOptions options_;
-  std::uint32_t period_;  // [µs]
+  std::uint32_t period_;            // [µs]
   FrameDecoder decoder_;            // the wire
   FrameDecoder controllerDecoder_;  // what the controller gets, after the injector
   std::deque<Delayed> inbound_, outbound_;

@@ -24,8 +24,7 @@ double number(const std::string& option, const std::string& text, double lo, dou
   return value;
 }
 
-long long integer(const std::string& option, const std::string& text, long long lo,
-                  long long hi) {
+long long integer(const std::string& option, const std::string& text, long long lo, long long hi) {
   long long value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || value < lo || value > hi)
@@ -45,7 +44,8 @@ std::string emulatorUsage() {
          "Emulates TrajLab's dual-CPU pulse controller (resources/protocol/): a knot/IK CPU, a\n"
          "trajectory CPU planning with TrajLab's own planners, a shared ring buffer, a timer\n"
          "interrupt and two pulse generators with ramps. Prints \"listening on tcp://HOST:PORT\"\n"
-         "(port 0 picks a free one) or \"pty /dev/pts/N\" first, then a log line per state change,\n"
+         "(port 0 picks a free one) or \"pty /dev/pts/N\" first, then a log line per state "
+         "change,\n"
          "and totals on exit (SIGINT, SIGTERM, or its standard input closing when it is a pipe).\n"
          "\n"
          "  --listen ADDRESS     TCP address to listen on (default tcp://127.0.0.1:0: loopback)\n"
@@ -86,7 +86,8 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
        [&](auto& o, auto& v) { faults.disconnectAfter = integer(o, v, 1, 1000000000); }},
       {"--stall",
        [&](auto& o, auto& v) { faults.stallMs = static_cast<int>(integer(o, v, 0, 600000)); }},
-      {"--stall-after", [&](auto& o, auto& v) { faults.stallAfter = integer(o, v, 1, 1000000000); }},
+      {"--stall-after",
+       [&](auto& o, auto& v) { faults.stallAfter = integer(o, v, 1, 1000000000); }},
       {"--seed",
        [&](auto& o, auto& v) {
          std::uint64_t seed = 0;
@@ -131,8 +132,9 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
       command.help = true;
     } else if (option == "--fast" || option == "--pty" || option == "--quiet") {
       if (inlineValue) throw Error(option + " takes no value");
-      (option == "--fast" ? command.options.fast : option == "--pty" ? command.pty : command.quiet) =
-          true;
+      (option == "--fast"  ? command.options.fast
+       : option == "--pty" ? command.pty
+                           : command.quiet) = true;
     } else if (const auto setter = valued.find(option); setter != valued.end()) {
       if (!inlineValue) {
         if (i + 1 >= arguments.size()) throw Error(option + " needs a value");

@@ -13,13 +13,13 @@
 namespace trajlab {
 
 struct FaultSettings {
-  double drop = 0;                         // probability a frame is lost, in [0, 1]
-  double corrupt = 0;                      // probability a frame (not lost) is corrupted, [0, 1]
-  int delayMs = 0;                         // every frame's extra latency [ms], ≥ 0
-  std::optional<long> disconnectAfter;     // close the link after this many received frames
-  int stallMs = 0;                         // stop reading this long once [ms], ≥ 0
-  long stallAfter = 20;                    // … after this many received frames
-  std::uint64_t seed = 1;                  // the generator's seed
+  double drop = 0;                      // probability a frame is lost, in [0, 1]
+  double corrupt = 0;                   // probability a frame (not lost) is corrupted, [0, 1]
+  int delayMs = 0;                      // every frame's extra latency [ms], ≥ 0
+  std::optional<long> disconnectAfter;  // close the link after this many received frames
+  int stallMs = 0;                      // stop reading this long once [ms], ≥ 0
+  long stallAfter = 20;                 // … after this many received frames
+  std::uint64_t seed = 1;               // the generator's seed
 };
 
 class FaultInjector {
@@ -34,7 +34,7 @@ class FaultInjector {
   // `frame` (a whole encoded frame) with one bit of its payload or CRC flipped.
   std::vector<std::uint8_t> corrupted(std::vector<std::uint8_t> frame);
 
-  long drops() const { return dropped_; }        // frames dropped so far
+  long drops() const { return dropped_; }          // frames dropped so far
   long corruptions() const { return corrupted_; }  // frames corrupted so far
 
  private:

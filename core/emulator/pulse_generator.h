@@ -33,11 +33,11 @@ class PulseGenerator {
 
  private:
   PulseLimits limits_;
-  double stopStep_;              // [pulses/period²]
-  std::int64_t counter_ = 0;     // [pulses]
-  std::int64_t last_ = 0;        // [pulses/period]
-  double rate_ = 0;              // commanded rate [pulses/period]
-  double carried_ = 0;           // fraction of a pulse not yet emitted in a stop [pulses]
+  double stopStep_;           // [pulses/period²]
+  std::int64_t counter_ = 0;  // [pulses]
+  std::int64_t last_ = 0;     // [pulses/period]
+  double rate_ = 0;           // commanded rate [pulses/period]
+  double carried_ = 0;        // fraction of a pulse not yet emitted in a stop [pulses]
 };
 
 }  // namespace trajlab

@@ -47,16 +47,16 @@ class TrajectoryTask {
   void clear();  // a fault: what is buffered is dropped
 
  private:
-  std::uint32_t runLength_;          // knots of the run
-  std::optional<Scara> arm_;         // Cartesian knots: the IK
+  std::uint32_t runLength_;              // knots of the run
+  std::optional<Scara> arm_;             // Cartesian knots: the IK
   RingBuffer<JointKnot<double>> knots_;  // shared by CPU #1 and CPU #2
   KnotSampler sampler_;
   GridTicker ticker_;
-  std::deque<TickPulses> ticks_;     // planned, not yet executed
-  std::size_t tickWindow_;           // CPU #2 plans ahead while fewer ticks than this wait
-  std::uint32_t planned_ = 0;        // knots given to the planner
-  double lastTheta1_ = 0;            // Cartesian: θ1 of the previous knot [rad]
-  bool finished_ = false;            // the planner has had the last knot
+  std::deque<TickPulses> ticks_;  // planned, not yet executed
+  std::size_t tickWindow_;        // CPU #2 plans ahead while fewer ticks than this wait
+  std::uint32_t planned_ = 0;     // knots given to the planner
+  double lastTheta1_ = 0;         // Cartesian: θ1 of the previous knot [rad]
+  bool finished_ = false;         // the planner has had the last knot
 };
 
 }  // namespace trajlab

@@ -19,8 +19,7 @@ std::string countsText(const std::array<std::int64_t, kAxes>& counts) {
 
 }  // namespace
 
-HostSession::HostSession(StreamJob job, const Hello& hello, HostOptions options,
-                         std::int64_t nowMs)
+HostSession::HostSession(StreamJob job, const Hello& hello, HostOptions options, std::int64_t nowMs)
     : job_(std::move(job)), hello_(hello), options_(options), startMs_(nowMs), lastHeardMs_(nowMs) {
   report_.mode = job_.config.mode;
   report_.expectedPulses = job_.expectedPulses();
@@ -140,8 +139,7 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
          static_cast<int>(unacked_.size()) < options_.window) {
     const std::size_t inFlight = entriesInFlight();
     if (credit_ <= inFlight) break;
-    const std::size_t count =
-        std::min({credit_ - inFlight, perFrame, job_.entries() - nextEntry_});
+    const std::size_t count = std::min({credit_ - inFlight, perFrame, job_.entries() - nextEntry_});
     Frame frame = dataFrame(count);
     sendNew(frame.type, std::move(frame.payload), count, nowMs, out);
   }
@@ -266,8 +264,8 @@ void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
   if (status.state == ControllerState::Faulted) {
     report_.faults = faultNames(status.faults);
     if (status.faults & kFaultUnderrun) ++report_.underruns;
-    end("the controller stopped safely after a fault: " + faultText(status.faults) +
-            ", at tick " + std::to_string(status.executedTicks) + " of " +
+    end("the controller stopped safely after a fault: " + faultText(status.faults) + ", at tick " +
+            std::to_string(status.executedTicks) + " of " +
             std::to_string(job_.ticks.pulses.size()) + "; encoder at " +
             countsText(report_.controllerPulses) + ", the plan ends at " +
             countsText(report_.expectedPulses),
@@ -298,9 +296,13 @@ void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
   end("", nowMs);
 }
 
-void HostSession::linkLost(const std::string& why, std::int64_t nowMs) { end(why, nowMs); }
+void HostSession::linkLost(const std::string& why, std::int64_t nowMs) {
+  end(why, nowMs);
+}
 
-void HostSession::requestStop() { stopRequested_ = true; }
+void HostSession::requestStop() {
+  stopRequested_ = true;
+}
 
 void HostSession::requestEstop() {
   stopRequested_ = true;

@@ -21,7 +21,7 @@ namespace trajlab {
 inline constexpr int kMinAckTimeoutMs = 20;  // the shortest resend timeout [ms]
 
 struct HostOptions {
-  double lookaheadS = 0.5;     // kept buffered ahead of execution, and before START [s]
+  double lookaheadS = 0.5;  // kept buffered ahead of execution, and before START [s]
   // A frame unacknowledged this long after it left is resent [ms]: the wait before the round
   // trip is measured and the longest ever; once measured, srtt + 4·rttvar (RFC 6298), at least
   // kMinAckTimeoutMs, doubled after each timeout until the next measurement.
@@ -112,13 +112,13 @@ class HostSession {
   HostOptions options_;
   StreamReport report_;
   std::int64_t startMs_;
-  std::uint16_t sequence_ = 0;       // the next sequence number
-  std::deque<InFlight> unacked_;     // sent, not yet acknowledged, in order
-  std::size_t nextEntry_ = 0;        // the run index of the next entry to put in a frame
-  std::uint32_t credit_ = 0;         // free entries after the last acknowledged frame
-  std::size_t lookahead_ = 0;        // entries to buffer before START [entries]
-  bool configured_ = false;          // CONFIG acknowledged
-  bool started_ = false;             // START queued
+  std::uint16_t sequence_ = 0;    // the next sequence number
+  std::deque<InFlight> unacked_;  // sent, not yet acknowledged, in order
+  std::size_t nextEntry_ = 0;     // the run index of the next entry to put in a frame
+  std::uint32_t credit_ = 0;      // free entries after the last acknowledged frame
+  std::size_t lookahead_ = 0;     // entries to buffer before START [entries]
+  bool configured_ = false;       // CONFIG acknowledged
+  bool started_ = false;          // START queued
   bool stopRequested_ = false;
   bool estopRequested_ = false;
   bool estopSent_ = false;
@@ -126,14 +126,14 @@ class HostSession {
   // The number the last NAK rewound to, until it is acknowledged: later NAKs naming it answer
   // frames sent before the rewind and are not acted on again.
   std::optional<std::uint16_t> rewoundTo_;
-  std::optional<std::string> refusal_;      // a NAK WrongState, until STATUS explains it
-  std::int64_t refusedMs_ = 0;              // when [ms]
-  std::int64_t lastSentMs_ = 0;      // the last frame sent [ms]
-  double departsMs_ = 0;             // when the bytes queued so far will have left [ms]
-  double srttMs_ = -1, rttvarMs_ = 0;  // smoothed round trip and its variation [ms]; -1: none
-  double timeoutMs_ = 0;             // the resend timeout now [ms]
-  std::int64_t lastHeardMs_ = 0;     // the last frame from the controller [ms]
-  std::optional<Status> status_;     // the controller's last STATUS
+  std::optional<std::string> refusal_;  // a NAK WrongState, until STATUS explains it
+  std::int64_t refusedMs_ = 0;          // when [ms]
+  std::int64_t lastSentMs_ = 0;         // the last frame sent [ms]
+  double departsMs_ = 0;                // when the bytes queued so far will have left [ms]
+  double srttMs_ = -1, rttvarMs_ = 0;   // smoothed round trip and its variation [ms]; -1: none
+  double timeoutMs_ = 0;                // the resend timeout now [ms]
+  std::int64_t lastHeardMs_ = 0;        // the last frame from the controller [ms]
+  std::optional<Status> status_;        // the controller's last STATUS
   bool finished_ = false;
 };
 

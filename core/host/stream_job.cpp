@@ -66,8 +66,8 @@ StreamJob makeStreamJob(const Scenario& scenario, const StreamSettings& settings
     // The knots, and what the controller will make of them: in Cartesian space it solves the IK
     // itself (θ1 nearest the previous knot's, the first nearest 0), which must be the path's.
     const Scara robot(scenario.robot.params());
-    const KnotSet knots = buildKnots(JointPath(scenario.path.build(), robot), scenario.knots,
-                                     scenario.timing);
+    const KnotSet knots =
+        buildKnots(JointPath(scenario.path.build(), robot), scenario.knots, scenario.timing);
     std::vector<JointKnot<double>> joint;
     double theta1 = 0;
     for (std::size_t k = 0; k < knots.time.size(); ++k) {

@@ -18,10 +18,10 @@ namespace trajlab {
 
 // How the user wants it streamed.
 struct StreamSettings {
-  StreamMode mode = StreamMode::Ticks;     // ticks or knots
-  KnotSpace space = KnotSpace::Joint;      // knot mode: joint angles or Cartesian points
-  std::optional<Method> method;            // the scenario's own when not given
-  std::uint32_t linkTimeoutMs = 500;       // CONFIG's link timeout [ms]
+  StreamMode mode = StreamMode::Ticks;  // ticks or knots
+  KnotSpace space = KnotSpace::Joint;   // knot mode: joint angles or Cartesian points
+  std::optional<Method> method;         // the scenario's own when not given
+  std::uint32_t linkTimeoutMs = 500;    // CONFIG's link timeout [ms]
 };
 
 struct StreamJob {

@@ -82,12 +82,12 @@ void checkAxisLimits(const TickStream& ticks, const std::array<AxisLimit, kAxes>
       if (!reason.empty()) {
         const bool rate = std::llabs(pulses) > axis.maxPulses;
         const double ppr = ticks.pulsesPerRad[i];
-        const std::string value =
-            rate ? fmt(std::llabs(pulses) / dt / ppr) + " rad/s, the axis allows " +
-                       fmt(limits[i].maxPulseRate / ppr) + " rad/s"
-                 : fmt(std::llabs(pulses - previous) / (dt * dt) / ppr) +
-                       " rad/s^2, the axis allows " + fmt(limits[i].maxPulseAccel / ppr) +
-                       " rad/s^2";
+        const std::string value = rate ? fmt(std::llabs(pulses) / dt / ppr) +
+                                             " rad/s, the axis allows " +
+                                             fmt(limits[i].maxPulseRate / ppr) + " rad/s"
+                                       : fmt(std::llabs(pulses - previous) / (dt * dt) / ppr) +
+                                             " rad/s^2, the axis allows " +
+                                             fmt(limits[i].maxPulseAccel / ppr) + " rad/s^2";
         throw Error("cannot stream: " + axisName(i) + " at t = " + fmt(k * dt) + " s (tick " +
                     std::to_string(k) + (k == ticks.pulses.size() ? ", stopping at the end" : "") +
                     "): " + reason + "; that is " + value);

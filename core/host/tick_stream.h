@@ -17,9 +17,9 @@
 namespace trajlab {
 
 struct TickStream {
-  std::uint32_t timerPeriodUs = 0;               // one period [µs]
-  std::array<double, kAxes> pulsesPerRad{};      // [pulses/rad] per axis
-  std::array<std::int64_t, kAxes> startPulses{};  // commanded count at the start [pulses]
+  std::uint32_t timerPeriodUs = 0;                      // one period [µs]
+  std::array<double, kAxes> pulsesPerRad{};             // [pulses/rad] per axis
+  std::array<std::int64_t, kAxes> startPulses{};        // commanded count at the start [pulses]
   std::vector<std::array<std::int16_t, kAxes>> pulses;  // per period, per axis [pulses]
 
   // The commanded count after the last period [pulses]: start plus every period's pulses.

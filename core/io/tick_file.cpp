@@ -124,8 +124,8 @@ TickStream loadTickStream(const std::string& file) {
     line = lines.next("tick " + std::to_string(k) + " of " + std::to_string(count));
     if (!integers(line, "", 2, -32767, 32767, values))
       lines.fail(line, "is not two integers from -32767 to 32767 (axis1,axis2)");
-    ticks.pulses.push_back({static_cast<std::int16_t>(values[0]),
-                            static_cast<std::int16_t>(values[1])});
+    ticks.pulses.push_back(
+        {static_cast<std::int16_t>(values[0]), static_cast<std::int16_t>(values[1])});
   }
   if (!lines.done()) {
     line = lines.next("");

@@ -23,9 +23,11 @@ const char* stateName(ControllerState state) {
 }
 
 std::vector<std::string> faultNames(std::uint16_t faults) {
-  static const std::pair<std::uint16_t, const char*> kNames[] = {
-      {kFaultUnderrun, "Underrun"}, {kFaultLinkLoss, "LinkLoss"}, {kFaultEstop, "Estop"},
-      {kFaultAxisLimit, "AxisLimit"}, {kFaultPlan, "Plan"}};
+  static const std::pair<std::uint16_t, const char*> kNames[] = {{kFaultUnderrun, "Underrun"},
+                                                                 {kFaultLinkLoss, "LinkLoss"},
+                                                                 {kFaultEstop, "Estop"},
+                                                                 {kFaultAxisLimit, "AxisLimit"},
+                                                                 {kFaultPlan, "Plan"}};
   std::vector<std::string> names;
   for (const auto& [bit, name] : kNames)
     if (faults & bit) names.push_back(name);

@@ -13,7 +13,8 @@ namespace trajlab {
 
 struct PulseLimits {
   std::int64_t maxPulses = 0;  // most pulses in one period [pulses]: ceil(max_pulse_rate·dt)
-  std::int64_t maxChange = 0;  // most change between periods [pulses]: ceil(max_pulse_accel·dt²) + 1
+  std::int64_t maxChange =
+      0;  // most change between periods [pulses]: ceil(max_pulse_accel·dt²) + 1
 };
 
 // The limits of an axis with `maxPulseRate` [pulses/s] and `maxPulseAccel` [pulses/s²] under a

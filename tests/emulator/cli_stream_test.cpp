@@ -54,10 +54,26 @@ TEST(CliStream, CartesianKnotsStreamExactly) {
 
 TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
   for (const char* mode : {"ticks", "knots"}) {
-    const CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json",
-                                "--set", "knots.segments=1000", "--set", "timing.speed=0.03",
-                                "--ack-timeout", "50", "--",
-                                "--fast", "--drop", "0.1", "--corrupt", "0.1", "--seed", "11"});
+    const CliResult r = runCli({"stream",
+                                kPaper,
+                                "--emulate",
+                                "--mode",
+                                mode,
+                                "--json",
+                                "--set",
+                                "knots.segments=1000",
+                                "--set",
+                                "timing.speed=0.03",
+                                "--ack-timeout",
+                                "50",
+                                "--",
+                                "--fast",
+                                "--drop",
+                                "0.1",
+                                "--corrupt",
+                                "0.1",
+                                "--seed",
+                                "11"});
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     const json report = reportOf(r);
     EXPECT_TRUE(report.value("ok", false)) << report.dump();
@@ -67,8 +83,8 @@ TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
 }
 
 TEST(CliStream, ADisconnectIsASafeStopWithExitThree) {
-  const CliResult r = runCli({"stream", kPaper, "--emulate", "--json", "--", "--disconnect-after",
-                              "20"});
+  const CliResult r =
+      runCli({"stream", kPaper, "--emulate", "--json", "--", "--disconnect-after", "20"});
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   const json report = reportOf(r);
   EXPECT_FALSE(report["ok"].get<bool>());
@@ -89,19 +105,20 @@ TEST(CliStream, AStallBeyondTheLinkTimeoutNamesTheFault) {
 }
 
 TEST(CliStream, APlanTheAxesCannotFollowIsNeverSent) {
-  const CliResult r = runCli({"stream", kPaper, "--emulate", "--", "--fast", "--max-rate", "10000"});
+  const CliResult r =
+      runCli({"stream", kPaper, "--emulate", "--", "--fast", "--max-rate", "10000"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
-            kPaper + ": cannot stream: axis 1 (θ1) at t = 0 s (tick 0): -19 pulses in a period is "
-                     "beyond max_pulse_rate (at most 10 a period); that is 0.596903 rad/s, the "
-                     "axis allows 0.314159 rad/s");
+            kPaper +
+                ": cannot stream: axis 1 (θ1) at t = 0 s (tick 0): -19 pulses in a period is "
+                "beyond max_pulse_rate (at most 10 a period); that is 0.596903 rad/s, the "
+                "axis allows 0.314159 rad/s");
   EXPECT_EQ(r.out, "");
 }
 
 TEST(CliStream, WhatValidateRefusesIsNeverSent) {
-  const CliResult r =
-      runCli({"stream", kPaper, "--emulate", "--set", "planner.method=block-434", "--set",
-              "knots.segments=2", "--", "--fast"});
+  const CliResult r = runCli({"stream", kPaper, "--emulate", "--set", "planner.method=block-434",
+                              "--set", "knots.segments=2", "--", "--fast"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             kPaper + ": method 'block-434' needs at least 3 knot segments, got 2");
@@ -151,8 +168,10 @@ TEST(CliStream, NoControllerIsBadInputNotAHang) {
 // fast as the emulator goes and in real time.
 TEST(CliStream, AOneMinuteStreamRunsWithoutUnderrun) {
   for (bool fast : {true, false}) {
-    std::vector<std::string> argv = {"stream", kPaper, "--emulate", "--json", "--set",
-                                     "timing.mode=duration", "--set", "timing.duration=60"};
+    std::vector<std::string> argv = {"stream",    kPaper,
+                                     "--emulate", "--json",
+                                     "--set",     "timing.mode=duration",
+                                     "--set",     "timing.duration=60"};
     if (fast) argv.insert(argv.end(), {"--", "--fast"});
     const CliResult r = runCli(argv);
     EXPECT_EQ(r.code, 0) << r.out << r.err;
@@ -174,8 +193,8 @@ TEST(CliStream, BothModesStreamOverAPseudoTerminal) {
   ASSERT_EQ(first.rfind("pty /dev/pts/", 0), 0u) << first;
   const std::string device = first.substr(4);
   for (const char* mode : {"ticks", "knots"}) {
-    const CliResult r = runCli({"stream", kPaper, "--to", "serial:" + device + "@115200", "--mode",
-                                mode, "--json"});
+    const CliResult r = runCli(
+        {"stream", kPaper, "--to", "serial:" + device + "@115200", "--mode", mode, "--json"});
     EXPECT_EQ(r.code, 0) << r.err;
     expectExact(reportOf(r));
   }

@@ -11,11 +11,35 @@ namespace trajlab {
 namespace {
 
 TEST(EmulatorOptions, EveryOptionReachesTheEmulator) {
-  const EmulatorCommand c = parseEmulatorCommand(
-      {"--listen", "tcp://0.0.0.0:4000", "--fast", "--drop", "0.1", "--corrupt=0.25", "--delay",
-       "5", "--disconnect-after", "30", "--stall", "700", "--stall-after", "9", "--seed",
-       "18446744073709551615", "--period-us", "2000", "--buffer", "512", "--pulses-per-rad", "100",
-       "--max-rate", "5000", "--max-accel", "90000", "--simulate", "a.json", "--quiet"});
+  const EmulatorCommand c = parseEmulatorCommand({"--listen",
+                                                  "tcp://0.0.0.0:4000",
+                                                  "--fast",
+                                                  "--drop",
+                                                  "0.1",
+                                                  "--corrupt=0.25",
+                                                  "--delay",
+                                                  "5",
+                                                  "--disconnect-after",
+                                                  "30",
+                                                  "--stall",
+                                                  "700",
+                                                  "--stall-after",
+                                                  "9",
+                                                  "--seed",
+                                                  "18446744073709551615",
+                                                  "--period-us",
+                                                  "2000",
+                                                  "--buffer",
+                                                  "512",
+                                                  "--pulses-per-rad",
+                                                  "100",
+                                                  "--max-rate",
+                                                  "5000",
+                                                  "--max-accel",
+                                                  "90000",
+                                                  "--simulate",
+                                                  "a.json",
+                                                  "--quiet"});
   EXPECT_EQ(c.listen, "tcp://0.0.0.0:4000");
   EXPECT_TRUE(c.options.fast);
   EXPECT_EQ(c.options.faults.drop, 0.1);

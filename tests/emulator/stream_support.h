@@ -16,11 +16,11 @@
 namespace trajlab {
 
 struct StreamRun {
-  StreamJob job;                  // what was streamed
-  StreamReport report;            // the host's report
-  Status controllerStatus;        // the controller's state at the end
-  ControllerTotals totals;        // what the controller counted
-  std::vector<std::string> log;   // the controller's log
+  StreamJob job;                 // what was streamed
+  StreamReport report;           // the host's report
+  Status controllerStatus;       // the controller's state at the end
+  ControllerTotals totals;       // what the controller counted
+  std::vector<std::string> log;  // the controller's log
 };
 
 inline StreamRun streamToEmulator(const Scenario& scenario, const StreamSettings& settings,

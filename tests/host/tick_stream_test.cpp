@@ -85,8 +85,9 @@ TEST(TickStream, ABadTickFileIsRefusedWithItsLineAndRule) {
   const std::string file = folder.file("bad.ticks");
   EXPECT_EQ(refusal(header + "1,2\n3,4\n"), "");
   EXPECT_EQ(refusal("{\"trajlab\": 1}\n"),
-            file + " line 1: \"{\"trajlab\": 1}\" is not \"# TrajLab tick stream 1\": not a tick "
-                   "stream");
+            file +
+                " line 1: \"{\"trajlab\": 1}\" is not \"# TrajLab tick stream 1\": not a tick "
+                "stream");
   EXPECT_EQ(refusal(header + "1,2\n3,x\n"),
             file + " line 8: \"3,x\" is not two integers from -32767 to 32767 (axis1,axis2)");
   EXPECT_EQ(refusal(header + "1,2\n40000,0\n"),
@@ -95,15 +96,18 @@ TEST(TickStream, ABadTickFileIsRefusedWithItsLineAndRule) {
   EXPECT_EQ(refusal(header + "1,2\n3,4\n5,6\n"),
             file + " line 9: \"5,6\" follows the 2 ticks the file announces");
   EXPECT_EQ(refusal("# TrajLab tick stream 1\ntimer_period_us,0\n"),
-            file + " line 2: \"timer_period_us,0\" must be timer_period_us,N with N an integer "
-                   "from 1 to 4294967295 [us]");
+            file +
+                " line 2: \"timer_period_us,0\" must be timer_period_us,N with N an integer "
+                "from 1 to 4294967295 [us]");
   EXPECT_EQ(refusal("# TrajLab tick stream 1\ntimer_period_us,1000\npulses_per_rad,nan,1\n"),
-            file + " line 3: \"pulses_per_rad,nan,1\" must be pulses_per_rad,A,B with A and B "
-                   "positive finite numbers");
+            file +
+                " line 3: \"pulses_per_rad,nan,1\" must be pulses_per_rad,A,B with A and B "
+                "positive finite numbers");
   EXPECT_EQ(refusal("# TrajLab tick stream 1\ntimer_period_us,1000\npulses_per_rad,1,1\n"
                     "start_pulses,0,0\nticks,99999999999\n"),
-            file + " line 5: \"ticks,99999999999\" must be ticks,N with N an integer from 1 to "
-                   "10000000");
+            file +
+                " line 5: \"ticks,99999999999\" must be ticks,N with N an integer from 1 to "
+                "10000000");
 }
 
 TEST(TickStream, AReplayMustMatchTheController) {

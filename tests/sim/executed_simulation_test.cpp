@@ -34,7 +34,8 @@ TEST(ExecutedSimulation, TheArmFollowsThePulsesAsItFollowsThePlan) {
   const PreparedScenario prepared = prepareForTicks(paper, ticks);
   SimModel model(paper);
   const SimulationResult onPulses = simulateTicks(model, prepared, ticks);
-  const SimulationResult onPlan = simulateServo(model, prepared, planMethod(prepared, Method::LspbCubic));
+  const SimulationResult onPlan =
+      simulateServo(model, prepared, planMethod(prepared, Method::LspbCubic));
   ASSERT_EQ(onPulses.samples.size(), onPlan.samples.size());
   for (int j = 0; j < 2; ++j) {
     EXPECT_GT(onPulses.tracking.maxError[j], 0);

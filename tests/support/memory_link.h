@@ -46,7 +46,8 @@ class MemoryLink : public ByteLink {
     std::unique_lock lock(in_->mutex);
     in_->arrived.wait_for(lock, std::chrono::milliseconds(waitMs),
                           [&] { return !in_->bytes.empty() || in_->closed; });
-    if (in_->bytes.empty() && in_->closed) throw LinkClosed("link " + name_ + " closed by the peer");
+    if (in_->bytes.empty() && in_->closed)
+      throw LinkClosed("link " + name_ + " closed by the peer");
     std::vector<std::uint8_t> bytes(in_->bytes.begin(), in_->bytes.end());
     in_->bytes.clear();
     return bytes;
