@@ -82,6 +82,16 @@ TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
   }
 }
 
+TEST(CliStream, ALinkWithLatencyStillEndsExact) {
+  // 40 ms each way: ten times the resend timeout's floor; the measured round trip sets it.
+  for (const char* mode : {"ticks", "knots"}) {
+    const CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json", "--",
+                                "--delay", "40"});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    expectExact(reportOf(r));
+  }
+}
+
 TEST(CliStream, ADisconnectIsASafeStopWithExitThree) {
   const CliResult r =
       runCli({"stream", kPaper, "--emulate", "--json", "--", "--disconnect-after", "20"});
