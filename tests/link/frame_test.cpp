@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "link/crc16.h"
+#include "link/messages.h"
 
 namespace trajlab {
 namespace {
@@ -57,6 +58,20 @@ TEST(LinkFrame, EncodesTheWireLayout) {
   EXPECT_EQ(bytes[11], crc & 0xFF);
   EXPECT_EQ(bytes[12], crc >> 8);
   EXPECT_EQ(kMaxFrameSize, 1033u);
+}
+
+// The example frames of the spec, byte for byte (a firmware writer's test vectors).
+TEST(LinkFrame, TheSpecsExampleFramesAreTheseBytes) {
+  EXPECT_EQ(encodeFrame({MessageType::Start, 1, encodePayload(Start{})}),
+            (Bytes{0xA5, 0x5A, 0x00, 0x00, 0x05, 0x01, 0x00, 0xCD, 0xC9}));
+  EXPECT_EQ(encodeFrame({MessageType::Heartbeat, 0, encodePayload(Heartbeat{1000})}),
+            (Bytes{0xA5, 0x5A, 0x04, 0x00, 0x0B, 0x00, 0x00, 0xE8, 0x03, 0x00, 0x00, 0xCB, 0x97}));
+  EXPECT_EQ(encodeFrame({MessageType::Ack, 7, encodePayload(Ack{1, 4096})}),
+            (Bytes{0xA5, 0x5A, 0x08, 0x00, 0x09, 0x07, 0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x10,
+                   0x00, 0x00, 0xDB, 0x41}));
+  EXPECT_EQ(encodeFrame({MessageType::Ticks, 2, encodePayload(Ticks{0, {{3, -2}, {5, -4}}})}),
+            (Bytes{0xA5, 0x5A, 0x10, 0x00, 0x04, 0x02, 0x00, 0x00, 0x00, 0x00, 0x00, 0x02, 0x00,
+                   0x00, 0x00, 0x03, 0x00, 0xFE, 0xFF, 0x05, 0x00, 0xFC, 0xFF, 0x7E, 0x70}));
 }
 
 TEST(LinkFrame, EncodeRefusesAPayloadItsTypeDoesNotAllow) {
