@@ -5,6 +5,7 @@ add_library(trajlab_transport STATIC
   link_address.cpp
   tcp_link.cpp
   serial_link.cpp
+  serial_ports.cpp
   pseudo_terminal.cpp
   pty_master_link.cpp
   link_listener.cpp

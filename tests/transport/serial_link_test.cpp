@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 
 #include "link_checks.h"
@@ -12,6 +13,7 @@
 #include "transport/link_listener.h"
 #include "transport/link_open.h"
 #include "transport/serial_link.h"
+#include "transport/serial_ports.h"
 
 namespace trajlab {
 namespace {
@@ -142,6 +144,17 @@ TEST_F(SerialLinkTest, ReadWithoutBytesGivesNothing) {
   EXPECT_EQ(link.host->read(10), Bytes{});
   EXPECT_EQ(link.controller->read(0), Bytes{});
   EXPECT_EQ(link.controller->read(10), Bytes{});
+}
+
+// The ports listed are sorted device paths, each once; a pseudo-terminal is not among them (the
+// window lets the user type its path).
+TEST_F(SerialLinkTest, AvailablePortsAreSortedPathsWithoutPtys) {
+  const Listener listener = Listener::openPty();
+  const std::vector<std::string> ports = availableSerialPorts();
+  EXPECT_TRUE(std::is_sorted(ports.begin(), ports.end()));
+  EXPECT_EQ(std::adjacent_find(ports.begin(), ports.end()), ports.end());
+  for (const std::string& port : ports) EXPECT_EQ(port.rfind("/dev/", 0), 0u) << port;
+  EXPECT_EQ(std::find(ports.begin(), ports.end(), listener.address()), ports.end());
 }
 
 }  // namespace
