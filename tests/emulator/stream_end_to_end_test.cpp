@@ -102,6 +102,26 @@ TEST(StreamEndToEnd, DroppedAndCorruptedFramesAreResentAndTheCountsStayExact) {
   }
 }
 
+// STOP in real time once the whole run is buffered (the paper's 3172 ticks fit the 4096
+// entries): the controller ramps down to Stopped short of the plan's end, and the report says
+// that it stopped on STOP (it used to say only that the counts differ).
+TEST(StreamEndToEnd, AStopAfterTheWholeRunIsBufferedIsReportedAsAStop) {
+  std::atomic<int> stops{0};
+  const StreamRun run = streamToEmulator(
+      loadScenario(kPaper), {}, EmulatorOptions{}, {}, emulatedHardware(),
+      [&](const StreamProgress& p) {
+        if (p.executedTicks > 300) stops = 1;
+      },
+      &stops);
+  EXPECT_FALSE(run.report.ok);
+  EXPECT_EQ(run.controllerStatus.state, ControllerState::Stopped);
+  EXPECT_LT(run.controllerStatus.executedTicks, 3172u);
+  EXPECT_EQ(run.report.error.rfind("stopped at tick ", 0), 0u) << run.report.error;
+  EXPECT_NE(run.report.error.find(" of 3172 (STOP); encoder at "), std::string::npos)
+      << run.report.error;
+  EXPECT_TRUE(run.report.faults.empty());
+}
+
 TEST(StreamEndToEnd, ADisconnectEndsInASafeStopThatIsReported) {
   const Scenario paper = loadScenario(kPaper);
   EmulatorOptions cut = fast();

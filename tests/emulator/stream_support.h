@@ -3,6 +3,7 @@
 // own thread, the real loop), the host session on the other (the real loop).
 
 #include <atomic>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,9 +24,12 @@ struct StreamRun {
   std::vector<std::string> log;   // the controller's log
 };
 
+// `onProgress` and `stopRequests` as runSession takes them.
 inline StreamRun streamToEmulator(const Scenario& scenario, const StreamSettings& settings,
                                   const EmulatorOptions& options, HostOptions host = {},
-                                  const Hello& hardware = emulatedHardware()) {
+                                  const Hello& hardware = emulatedHardware(),
+                                  const std::function<void(const StreamProgress&)>& onProgress = {},
+                                  const std::atomic<int>* stopRequests = nullptr) {
   StreamRun run;
   auto [hostEnd, controllerEnd] = MemoryLink::pair();
   ControllerEmulator controller(hardware,
@@ -41,7 +45,7 @@ inline StreamRun streamToEmulator(const Scenario& scenario, const StreamSettings
                         std::chrono::duration_cast<std::chrono::milliseconds>(
                             std::chrono::steady_clock::now().time_since_epoch())
                             .count());
-    run.report = runSession(link, session, {}, nullptr);
+    run.report = runSession(link, session, onProgress, stopRequests);
   } catch (...) {
     stop = true;
     hostEnd->close();
