@@ -276,7 +276,8 @@ void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
   // Stopped short of the plan's end: entries not yet sent or accepted, or a STOP that came after
   // the whole run was buffered (a run that ended before its STOP took effect is at the counts).
   if (nextEntry_ < job_.entries() || !unacked_.empty() ||
-      (stopRequested_ && report_.controllerPulses != report_.expectedPulses)) {
+      (stopRequested_ && (status.executedTicks != job_.ticks.pulses.size() ||
+                          report_.controllerPulses != report_.expectedPulses))) {
     end("stopped at tick " + std::to_string(status.executedTicks) + " of " +
             std::to_string(job_.ticks.pulses.size()) + " (STOP); encoder at " +
             countsText(report_.controllerPulses),
