@@ -38,7 +38,10 @@ void FrameLink::send(const std::vector<Frame>& frames) {
   if (!bytes.empty()) link_.write(bytes);
 }
 
-Hello requestHello(FrameLink& link, int timeoutMs) {
+namespace {
+
+// HEARTBEATs until a HELLO comes (requestHello without its LinkClosed message).
+Hello awaitHello(FrameLink& link, int timeoutMs) {
   const std::int64_t start = nowMs();
   std::int64_t nextHeartbeat = start;
   while (nowMs() - start < timeoutMs) {
@@ -58,6 +61,18 @@ Hello requestHello(FrameLink& link, int timeoutMs) {
   }
   throw Error("no HELLO from " + link.link().name() + " within " + fmt(timeoutMs / 1000.0) +
               " s: is a TrajLab controller there?");
+}
+
+}  // namespace
+
+Hello requestHello(FrameLink& link, int timeoutMs) {
+  try {
+    return awaitHello(link, timeoutMs);
+  } catch (const LinkClosed&) {
+    throw Error("the controller on " + link.link().name() +
+                " closed the link before its HELLO: it serves one host at a time (is another "
+                "host connected?)");
+  }
 }
 
 StreamReport runSession(FrameLink& link, HostSession& session,

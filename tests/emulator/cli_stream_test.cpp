@@ -7,6 +7,7 @@
 #include <signal.h>
 
 #include <QProcess>
+#include <thread>
 #include <nlohmann/json.hpp>
 
 #include "io/tick_file.h"
@@ -191,6 +192,34 @@ TEST(CliStream, AOneMinuteStreamRunsWithoutUnderrun) {
     EXPECT_EQ(report["resends"], 0);
     EXPECT_NE(r.err.find("ticks executed 60000;"), std::string::npos) << r.err;
   }
+}
+
+// One host at a time: a second host is told so, and the first one's run is not disturbed.
+TEST(CliStream, ASecondHostIsRefusedClearly) {
+  QProcess emulator;
+  emulator.start(QString::fromStdString(TRAJLAB_CTL_SIM), {"--listen", "tcp://127.0.0.1:0"});
+  ASSERT_TRUE(emulator.waitForStarted(5000));
+  ASSERT_TRUE(emulator.waitForReadyRead(5000));
+  const std::string first = emulator.readLine().trimmed().toStdString();
+  ASSERT_EQ(first.rfind("listening on tcp://", 0), 0u) << first;
+  const std::string address = first.substr(13);
+  CliResult firstHost;
+  std::thread stream([&] { firstHost = runCli({"stream", kPaper, "--to", address, "--json"}); });
+  // The first host holds the controller once its session is configured (the emulator logs it).
+  std::string log;
+  for (int i = 0; i < 200 && log.find("-> Configured") == std::string::npos; ++i)
+    if (emulator.waitForReadyRead(50)) log += emulator.readAll().toStdString();
+  ASSERT_NE(log.find("-> Configured"), std::string::npos) << log;
+  const CliResult second = runCli({"stream", kPaper, "--to", address});
+  stream.join();
+  EXPECT_EQ(second.code, 1);
+  EXPECT_EQ(second.err, "the controller on " + address +
+                            " closed the link before its HELLO: it serves one host at a time (is "
+                            "another host connected?)\n");
+  EXPECT_EQ(firstHost.code, 0) << firstHost.err;
+  expectExact(reportOf(firstHost));
+  ::kill(static_cast<pid_t>(emulator.processId()), SIGTERM);
+  EXPECT_TRUE(emulator.waitForFinished(5000));
 }
 
 // trajlab-ctl-sim on a pseudo-terminal, a host on its slave as a serial port.
