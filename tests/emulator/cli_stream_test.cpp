@@ -209,7 +209,7 @@ TEST(CliStream, ASecondHostIsRefusedClearly) {
   std::string log;
   for (int i = 0; i < 200 && log.find("-> Configured") == std::string::npos; ++i)
     if (emulator.waitForReadyRead(50)) log += emulator.readAll().toStdString();
-  ASSERT_NE(log.find("-> Configured"), std::string::npos) << log;
+  EXPECT_NE(log.find("-> Configured"), std::string::npos) << log;  // (the thread is joined below)
   const CliResult second = runCli({"stream", kPaper, "--to", address});
   stream.join();
   EXPECT_EQ(second.code, 1);
