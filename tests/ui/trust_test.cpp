@@ -322,9 +322,12 @@ TEST_F(TrustTest, CancelStopsALargePlanAndKeepsTheLastResult) {
 TEST_F(TrustTest, FileNewRecoversFromALargePlanItDidNot) {
   project()->edit(withSegments(limits::kMaxSegments), "n = 100000");
   ASSERT_TRUE(window->planning()->busy());
-  window->newProject();                      // discards the edit
-  EXPECT_FALSE(window->planning()->busy());  // the paper example plans at once
+  window->newProject();  // discards the edit
+  // The paper example plans at once or in the background, as the machine's measured speed
+  // predicts (a wall-clock estimate: under load it may go to the background); either way the
+  // large plan is dropped and the window ends idle with the paper example.
   settle();
+  EXPECT_FALSE(window->planning()->busy());
   EXPECT_TRUE(project()->scenario() == paperExample());
   EXPECT_EQ(shown().prepared.knots.segments(), 8);
   EXPECT_TRUE(window->planning()->error().isEmpty());
