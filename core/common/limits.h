@@ -31,6 +31,13 @@ constexpr double kMaxAngleDeg = 36000.0;
 
 // End-segment factor s (knots.s): end segments at least 10⁻⁶ of the interior ones.
 constexpr double kMaxEndFactor = 1e6;
+// Deviation knots (knots.mode = "deviation"): the largest path error tolerance_cm may allow [cm].
+constexpr double kMaxToleranceCm = 100.0;
+// Deviation knots: the full scan plans every n from the method's smallest upward while the servo
+// samples and knots planned so far stay below this many (about 2 s here; on the paper's example
+// every n up to about 1 500); n beyond it is found by doubling and bisection, at most
+// 2·log2(kMaxSegments) + 2 more plans, each at most kMaxStoredSamples samples.
+constexpr double kMaxDeviationScanWork = 5e6;
 // Timing and servo settings, upper bounds (each must also be positive) [m/s], [s].
 constexpr double kMaxSpeed = 1e4;          // timing.speed [m/s]
 constexpr double kMaxDuration = 1e5;       // timing.duration [s]

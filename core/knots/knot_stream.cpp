@@ -51,6 +51,20 @@ double segmentDuration(double length, double pathLength, const TimingSpec& timin
   return timing.segmentTime;
 }
 
+void checkKnotSpec(const KnotSpec& spec) {
+  if (spec.mode == KnotSpec::Mode::Vertices) return;
+  if (spec.mode == KnotSpec::Mode::Segments &&
+      (spec.segments < 1 || spec.segments > limits::kMaxSegments))
+    throw Error("knots.segments = " + std::to_string(spec.segments) + " " +
+                integerRangeRule(1, limits::kMaxSegments));
+  if (!(spec.s >= 1) || !std::isfinite(spec.s))
+    throw Error("knots.s = " + fmt(spec.s) + " must be at least 1");
+  if (!(spec.s <= limits::kMaxEndFactor))
+    throw Error("knots.s = " + fmt(spec.s) + " must be at most " + fmt(limits::kMaxEndFactor));
+  if (spec.mode == KnotSpec::Mode::Deviation)
+    requirePositive(spec.toleranceCm, "knots.tolerance_cm", "cm", limits::kMaxToleranceCm);
+}
+
 KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(path), spec_(spec) {
   if (spec.mode == KnotSpec::Mode::Vertices) {
     // Taught points: the polyline's own vertices.
@@ -60,15 +74,13 @@ KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(pat
     n_ = static_cast<int>(path.vertices().size()) - 1;
     return;
   }
+  checkKnotSpec(spec);
+  // A tolerance is no placement: planning turns it into n first.
+  if (spec.mode == KnotSpec::Mode::Deviation)
+    throw Error("knots.mode = \"deviation\" (knots.tolerance_cm = " + fmt(spec.toleranceCm) +
+                ") is placed only once planning has found its n (resolveKnots)");
   // n segments: d/s, d, …, d, d/s with d = L / (n − 2 + 2/s); n = 1 is the whole path.
   n_ = spec.segments;
-  if (n_ < 1 || n_ > limits::kMaxSegments)
-    throw Error("knots.segments = " + std::to_string(n_) + " " +
-                integerRangeRule(1, limits::kMaxSegments));
-  if (!(spec.s >= 1) || !std::isfinite(spec.s))
-    throw Error("knots.s = " + fmt(spec.s) + " must be at least 1");
-  if (!(spec.s <= limits::kMaxEndFactor))
-    throw Error("knots.s = " + fmt(spec.s) + " must be at most " + fmt(limits::kMaxEndFactor));
   if (n_ > 1) {
     d_ = path.length() / (n_ - 2 + 2 / spec.s);
     end_ = d_ / spec.s;

@@ -25,8 +25,9 @@ struct Knot {
 // Where the knots are: arc length of knot k in closed form (no IK, nothing stored).
 class KnotPlacement {
  public:
-  // Throws Error naming the key, the value and the rule for bad knot settings. `path` must outlive
-  // it.
+  // Throws Error naming the key, the value and the rule for bad knot settings, and for a
+  // Deviation spec, which has no placement of its own until planning has resolved it into a
+  // Segments spec (pipeline/knots_for_accuracy.h: resolveKnots). `path` must outlive it.
   KnotPlacement(const Path& path, const KnotSpec& spec);
   int segments() const { return n_; }  // n
   double arcLength(int k) const;       // s_k [m], k = 0 … n
@@ -69,6 +70,11 @@ class KnotStream {
 
 // Duration [s] of a segment of `length` [m] on a path of `pathLength` [m] (timing not checked).
 double segmentDuration(double length, double pathLength, const TimingSpec& timing);
+// The checks of a knot spec that need no path, for its mode: knots.segments within
+// 1 … limits::kMaxSegments (Segments), knots.s within 1 … limits::kMaxEndFactor (Segments and
+// Deviation), knots.tolerance_cm positive and at most limits::kMaxToleranceCm (Deviation). Throws
+// Error "knots.tolerance_cm = 0 must be positive [cm]" (and likewise).
+void checkKnotSpec(const KnotSpec& spec);
 // Throws Error "timing.speed = -1 must be positive [m/s]" (and likewise) for bad timing.
 void checkTiming(const TimingSpec& timing);
 // Throws Error "servo_period = 0 must be positive [s]" unless the servo period is positive and

@@ -34,13 +34,11 @@ bool operator==(const Scenario& a, const Scenario& b) {
          a.robot.dynamics == b.robot.dynamics && pa.type == pb.type && pa.points == pb.points &&
          pa.center == pb.center && pa.radius == pb.radius && pa.startDeg == pb.startDeg &&
          pa.endDeg == pb.endDeg && pa.ccw == pb.ccw && pa.smoothing == pb.smoothing &&
-         a.knots.mode == b.knots.mode && a.knots.segments == b.knots.segments &&
-         a.knots.s == b.knots.s && a.timing.mode == b.timing.mode &&
-         a.timing.speed == b.timing.speed && a.timing.duration == b.timing.duration &&
-         a.timing.segmentTime == b.timing.segmentTime && a.planner.method == b.planner.method &&
-         a.planner.blendRatio == b.planner.blendRatio && a.planner.alpha == b.planner.alpha &&
-         a.planner.blockSize == b.planner.blockSize && a.servoPeriod == b.servoPeriod &&
-         a.servo == b.servo && a.viewJson == b.viewJson;
+         a.knots == b.knots && a.timing.mode == b.timing.mode && a.timing.speed == b.timing.speed &&
+         a.timing.duration == b.timing.duration && a.timing.segmentTime == b.timing.segmentTime &&
+         a.planner.method == b.planner.method && a.planner.blendRatio == b.planner.blendRatio &&
+         a.planner.alpha == b.planner.alpha && a.planner.blockSize == b.planner.blockSize &&
+         a.servoPeriod == b.servoPeriod && a.servo == b.servo && a.viewJson == b.viewJson;
 }
 
 Scenario paperExample() {

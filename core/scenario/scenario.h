@@ -54,6 +54,7 @@ struct Scenario {
   std::string viewJson;        // the GUI's view state, kept verbatim as JSON text ("" = none)
 };
 
+// Equal in everything a file holds (the knots: the settings their mode uses, KnotSpec's ==).
 bool operator==(const Scenario& a, const Scenario& b);
 
 // The paper's example (Fig. 6) as reconstructed in paper-notes; the GUI's default.

@@ -8,6 +8,7 @@
 #include "common/file_io.h"
 #include "common/limits.h"
 #include "common/message_text.h"
+#include "joint_path/joint_path.h"
 #include "knots/knot_stream.h"
 #include "path/path.h"
 #include "scenario/sim_checks.h"
@@ -206,12 +207,21 @@ class Reader {
     points(j, p.points);
   }
 
+  // Every mode's keys are known in every mode (a --set of the mode keeps the others); the checks of
+  // their ranges are the mode's (checkKnotSpec).
   void knots(const Json& j, KnotSpec& k) {
-    if (!object(j, "knots", {"mode", "segments", "s"})) return;
-    const int mode = choice(j, "mode", "knots", {"segments", "vertices"});
+    if (!object(j, "knots", {"mode", "segments", "s", "tolerance_cm", "error"})) return;
+    const int mode = choice(j, "mode", "knots", {"segments", "vertices", "deviation"});
     if (mode >= 0) k.mode = static_cast<KnotSpec::Mode>(mode);
     integer(j, "segments", "knots", k.segments, 1, limits::kMaxSegments);
     number(j, "s", "knots", k.s);
+    if (k.mode == KnotSpec::Mode::Deviation && !j.contains("tolerance_cm"))
+      missing("knots.tolerance_cm (the path error knots.mode = \"deviation\" keeps within [cm])");
+    number(j, "tolerance_cm", "knots", k.toleranceCm);
+    const int error = choice(j, "error", "knots",
+                             {errorKindName(KnotSpec::ErrorKind::TimeSynchronous),
+                              errorKindName(KnotSpec::ErrorKind::Geometric)});
+    if (error >= 0) k.error = static_cast<KnotSpec::ErrorKind>(error);
   }
 
   void timing(const Json& j, TimingSpec& t) {
@@ -451,6 +461,16 @@ std::vector<std::string> meaningProblems(const Scenario& s, bool pathUsable) {
     check([&] { checkTiming(s.timing); });
     return problems;
   }
+  // A deviation spec: its own ranges and the path within reach and limits everywhere; its knots
+  // come from planning (planningProblems).
+  if (s.knots.mode == KnotSpec::Mode::Deviation) {
+    check([&] { checkKnotSpec(s.knots); });
+    check([&] {
+      const JointPath walked(*path, *robot);
+      checkTiming(s.timing);
+    });
+    return problems;
+  }
   // The path within reach and limits everywhere, every knot made one at a time (a 10⁵-knot
   // scenario is checked in flat memory).
   check([&] {
@@ -502,9 +522,17 @@ std::string scenarioToJson(const Scenario& s) {
     }
   }
   root["path"] = path;
-  root["knots"] = {{"mode", s.knots.mode == KnotSpec::Mode::Segments ? "segments" : "vertices"},
-                   {"segments", s.knots.segments},
-                   {"s", s.knots.s}};
+  // Each mode writes the keys it uses: a deviation spec, not the n it resolves to.
+  static const char* knotModes[] = {"segments", "vertices", "deviation"};
+  if (s.knots.mode == KnotSpec::Mode::Deviation)
+    root["knots"] = {{"mode", knotModes[static_cast<int>(s.knots.mode)]},
+                     {"tolerance_cm", s.knots.toleranceCm},
+                     {"s", s.knots.s},
+                     {"error", errorKindName(s.knots.error)}};
+  else
+    root["knots"] = {{"mode", knotModes[static_cast<int>(s.knots.mode)]},
+                     {"segments", s.knots.segments},
+                     {"s", s.knots.s}};
   static const char* timingModes[] = {"speed", "duration", "equal"};
   root["timing"] = {{"mode", timingModes[static_cast<int>(s.timing.mode)]},
                     {"speed", s.timing.speed},

@@ -35,9 +35,10 @@ void saveScenario(const std::string& file, const Scenario& scenario);
 
 // Checks that go beyond the file's form: the settings are in range, the path can be built and the
 // robot follows it within reach and joint limits, every knot can be made. Returns every problem
-// found (empty: ok). Whether the scenario's own method fits its knot count, and whether the stored
-// pipeline takes its sample count, are the planning checks (pipeline/plan_result.h:
-// planningProblems), so that `compare` plans every method that can run.
+// found (empty: ok). Whether the scenario's own method fits its knot count, whether the stored
+// pipeline takes its sample count, and the knots of a deviation spec (found by planning) are the
+// planning checks (pipeline/plan_result.h: planningProblems), so that `compare` plans every method
+// that can run.
 std::vector<std::string> checkScenario(const Scenario& scenario);
 
 }  // namespace trajlab
