@@ -6,6 +6,7 @@
 #include "joint_path/joint_path.h"
 #include "knots/knot_set.h"
 #include "link/method_code.h"
+#include "pipeline/knots_for_accuracy.h"
 #include "pipeline/plan_result.h"
 #include "pipeline/stream_plan.h"
 #include "robot/scara.h"
@@ -41,13 +42,15 @@ Config baseConfig(StreamMode mode, const TickStream& ticks, const Hello& hello,
 
 }  // namespace
 
-StreamJob makeStreamJob(const Scenario& scenario, const StreamSettings& settings,
-                        const Hello& hello) {
-  const Method method = settings.method.value_or(scenario.planner.method);
+StreamJob makeStreamJob(const Scenario& given, const StreamSettings& settings, const Hello& hello) {
+  const Method method = settings.method.value_or(given.planner.method);
   const std::optional<std::uint8_t> code = methodCode(method);
   if (!code)
     throw Error("cannot stream: " + std::string(methodInfo(method).id) +
                 " is off-line (it needs the whole path): a controller cannot run it");
+  // A deviation spec becomes the Segments spec it asks for, once, with the scenario's own method
+  // and servo period: every step below streams those knots.
+  const Scenario scenario = resolveKnots(given).scenario;
   // What validate refuses is never streamed; then the checks stream planning makes, on the
   // controller's timer grid.
   Scenario own = scenario;

@@ -37,8 +37,9 @@ struct StreamJob {
   std::array<std::int64_t, kAxes> expectedPulses() const { return ticks.endPulses(); }
 };
 
-// The job for `scenario` on the controller `hello`. Throws Error: the scenario's own problems
-// (as validate), a method the controller cannot run ("global-spline is off-line: a controller
+// The job for `scenario` on the controller `hello` (a deviation spec resolved once, at the
+// scenario's own method and servo period). Throws Error: the scenario's own problems (as
+// validate), a method the controller cannot run ("global-spline is off-line: a controller
 // cannot run it"), and checkAxisLimits' refusals.
 StreamJob makeStreamJob(const Scenario& scenario, const StreamSettings& settings,
                         const Hello& hello);

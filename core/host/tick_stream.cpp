@@ -8,6 +8,7 @@
 #include "eval/knot_sampler.h"
 #include "link/pulse_limits.h"
 #include "link/pulse_quantizer.h"
+#include "pipeline/knots_for_accuracy.h"
 #include "pipeline/stream_plan.h"
 
 namespace trajlab {
@@ -41,8 +42,8 @@ std::array<std::int64_t, kAxes> TickStream::endPulses() const {
 
 TickStream planTicks(const Scenario& scenario, std::optional<Method> method,
                      std::uint32_t timerPeriodUs, std::array<double, kAxes> pulsesPerRad) {
-  // The plan on the controller's timer grid.
-  Scenario onGrid = scenario;
+  // The plan on the controller's timer grid, on the knots the scenario's own servo period chose.
+  Scenario onGrid = resolveKnots(scenario).scenario;
   onGrid.servoPeriod = timerPeriodUs * 1e-6;
   TickStream ticks{timerPeriodUs, pulsesPerRad, {}, {}};
   GridTicker ticker(pulsesPerRad);

@@ -29,8 +29,9 @@ struct TickStream {
 };
 
 // The ticks of `scenario` planned with its own method (or `method`) and sampled at the
-// controller's timer period (not the scenario's servo period): the on-line planner, the servo
-// sampler and the grid ticker, as the controller's trajectory CPU runs them. Throws Error as
+// controller's timer period (not the scenario's servo period; a deviation spec is resolved at the
+// scenario's own, as everywhere): the on-line planner, the servo sampler and the grid ticker, as
+// the controller's trajectory CPU runs them. Throws Error as
 // streamPlan does, and "tick 12 of axis 1 (θ2): 40000 pulses do not fit a TICKS entry (±32767)".
 TickStream planTicks(const Scenario& scenario, std::optional<Method> method,
                      std::uint32_t timerPeriodUs, std::array<double, kAxes> pulsesPerRad);

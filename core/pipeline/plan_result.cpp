@@ -7,6 +7,7 @@
 #include "eval/evaluate_piece.h"
 #include "eval/servo_sampler.h"
 #include "knots/knot_stream.h"
+#include "pipeline/knots_for_accuracy.h"
 #include "plan/batch.h"
 
 namespace trajlab {
@@ -43,9 +44,11 @@ void checkStoredSamples(double duration, double servoPeriod) {
                 " TrajLab stores (raise the servo period, or stream: trajlab-cli plan --stream)");
 }
 
-std::vector<std::string> planningProblems(const Scenario& scenario) {
-  // The checks of prepare() in its order, then the knot count of the scenario's method.
+std::vector<std::string> planningProblems(const Scenario& given) {
+  // The checks of prepare() in its order, then the knot count of the scenario's method; a
+  // deviation spec first becomes the Segments spec it asks for.
   try {
+    const Scenario scenario = resolveKnots(given).scenario;
     checkServoPeriod(scenario.servoPeriod);
     KnotStream knots(scenario.path.build(), scenario.knots, scenario.timing,
                      Scara(scenario.robot.params()));
@@ -68,6 +71,13 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots) {
 }
 
 PreparedScenario prepare(const Scenario& scenario, const CancelToken* token) {
+  // A deviation spec: the search plans candidate n, then everything runs on the n it found.
+  if (scenario.knots.mode == KnotSpec::Mode::Deviation) {
+    ResolvedKnots resolved = resolveKnots(scenario, token);
+    PreparedScenario prepared = prepare(resolved.scenario, token);
+    prepared.knotSearch = std::move(resolved.search);
+    return prepared;
+  }
   checkServoPeriod(scenario.servoPeriod);
   Scara robot(scenario.robot.params());
   Path path = scenario.path.build();
@@ -79,8 +89,14 @@ PreparedScenario prepare(const Scenario& scenario, const CancelToken* token) {
 
   std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
   Reference reference = buildReference(knots, jointPath, scenario.servoPeriod, token);
-  return {scenario,         std::move(robot),      std::move(path),     std::move(jointPath),
-          std::move(knots), std::move(jointKnots), std::move(reference)};
+  return {scenario,
+          std::nullopt,
+          std::move(robot),
+          std::move(path),
+          std::move(jointPath),
+          std::move(knots),
+          std::move(jointKnots),
+          std::move(reference)};
 }
 
 Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot) {

@@ -14,6 +14,7 @@
 #include "knots/knot_set.h"
 #include "metrics/compute_metrics.h"
 #include "path/path.h"
+#include "pipeline/knot_search.h"
 #include "plan/method.h"
 #include "robot/scara.h"
 #include "scenario/scenario.h"
@@ -22,7 +23,8 @@ namespace trajlab {
 
 // What is computed once per scenario and shared by every method.
 struct PreparedScenario {
-  Scenario scenario;
+  Scenario scenario;  // as planned: a deviation spec resolved into its Segments spec
+  std::optional<KnotSearch> knotSearch;  // what resolved it (knots.mode = "deviation" only)
   Scara robot;
   Path path;
   JointPath jointPath;  // the path in joint space, checked against reach and limits everywhere
@@ -45,11 +47,14 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
 void checkStoredSamples(double duration, double servoPeriod);
 
 // Every problem prepare() and planMethod() (the scenario's own method) would refuse the scenario
-// for, found without planning: what `validate` reports beyond the file's own checks. Empty: it
-// plans.
+// for, found without planning but for a deviation spec, which it resolves (resolveKnots: a
+// tolerance no n meets is the problem): what `validate` reports beyond the file's own checks.
+// Empty: it plans.
 std::vector<std::string> planningProblems(const Scenario& scenario);
 
-// Builds robot, path and knots; throws Error (the first problem) when the scenario is bad.
+// Builds robot, path and knots; throws Error (the first problem) when the scenario is bad. A
+// deviation spec is resolved first (resolveKnots, once), and everything after runs on the
+// Segments spec it found.
 // With a token, it is checked between the steps and while the reference is built (throws
 // Cancelled once cancelled).
 PreparedScenario prepare(const Scenario& scenario, const CancelToken* token = nullptr);

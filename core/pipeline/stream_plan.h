@@ -32,7 +32,9 @@ struct StreamSummary {
 
 // The checks streamPlan makes before its first knot, in prepare()'s order (servo period, reach,
 // knots, timing), then the size, from the knot times alone (no IK, no planning), and the planner's
-// settings against n. Throws Error as prepare() and planMethod() do, and beyond
+// settings against n. A deviation spec is resolved first (resolveKnots: its search plans the
+// method at candidate n; callers that stream a deviation scenario in several steps resolve it once
+// beforehand). Throws Error as prepare() and planMethod() do, and beyond
 // limits::kMaxStreamedSamples "cannot stream to TARGET: servo_period = 0.001 s over a 5.74e+08 s
 // motion gives 574000000002 samples, more than the limit of 10000000 samples per stream (…)", where
 // `target` names where the samples go (the file, or "standard output").

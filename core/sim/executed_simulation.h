@@ -10,7 +10,8 @@
 namespace trajlab {
 
 // `scenario` as the controller runs it: sampled at `ticks`' period, the servo's encoder at their
-// resolution (the first axis's: the simulation has one). Throws Error as prepare() does.
+// resolution (the first axis's: the simulation has one), on the knots a deviation spec finds at
+// the scenario's own servo period. Throws Error as prepare() does.
 PreparedScenario prepareForTicks(const Scenario& scenario, const TickStream& ticks);
 
 // Runs the arm of `prepared` (from prepareForTicks) on `ticks`, on `sim` (built from the same
