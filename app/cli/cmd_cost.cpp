@@ -10,6 +10,7 @@
 #include "cost/method_cost.h"
 #include "knots/knot_set.h"
 #include "path/path.h"
+#include "pipeline/knots_for_accuracy.h"
 #include "pipeline/plan_result.h"
 #include "scenario/scenario_file.h"
 
@@ -57,6 +58,11 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
   Scenario scenario = args.positional.empty() ? paperExample() : scenarioArgument(args);
   if (args.positional.empty() && !args.sets.empty())
     scenario = parseScenario(scenarioToJson(scenario), "paper example", args.sets);
+  // A deviation spec: its n is the default segment count.
+  if (scenario.knots.mode == KnotSpec::Mode::Deviation && !args.has("--segments")) {
+    const auto resolve = [&] { return resolveKnots(scenario).scenario; };
+    scenario = args.positional.empty() ? resolve() : onScenario(args, resolve);
+  }
   const int n = args.intValue("--segments", scenario.knots.segments, 1, limits::kMaxCostSegments);
   if (n > limits::kMaxCostSegments)
     throw UsageError("the scenario's knots.segments = " + std::to_string(n) +

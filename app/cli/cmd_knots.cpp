@@ -6,21 +6,67 @@
 #include "cli/table.h"
 #include "knots/knot_set.h"
 #include "path/path.h"
+#include "pipeline/knots_for_accuracy.h"
 #include "robot/scara.h"
 
 namespace trajlab::cli {
 
 namespace {
 
+// [m] → [cm].
+constexpr double kCm = 100.0;
+
+// A deviation spec's search as JSON: the tolerance, the n chosen and the errors at n and n − 1
+// [cm].
+nlohmann::ordered_json searchJson(const KnotSearch& search) {
+  nlohmann::ordered_json j;
+  j["tolerance_cm"] = search.spec.toleranceCm;
+  j["error"] = errorKindName(search.spec.error);
+  j["method"] = std::string(methodInfo(search.method).id);
+  j["n"] = search.n;
+  j["error_at_n_cm"] = search.errorAtN * kCm;
+  j["error_at_n_minus_1_cm"] =
+      search.errorBelow ? nlohmann::ordered_json(*search.errorBelow * kCm) : nullptr;
+  j["smallest"] = search.smallest();
+  j["scanned_to"] = search.scannedTo;
+  j["plans"] = search.plans;
+  return j;
+}
+
+// The same as text: what was found, and what is guaranteed about it.
+void printSearch(std::ostream& out, const KnotSearch& search) {
+  const std::string n = std::to_string(search.n);
+  out << "deviation: " << methodInfo(search.method).name << " keeps its "
+      << errorKindName(search.spec.error) << " Cartesian error within "
+      << fmt(search.spec.toleranceCm) << " cm at n = " << n << " segments ("
+      << fmt(search.errorAtN * kCm) << " cm); ";
+  if (search.errorBelow)
+    out << "n − 1 = " << search.n - 1 << " gives " << fmt(*search.errorBelow * kCm) << " cm.\n";
+  else
+    out << "n − 1 = " << search.n - 1 << " is fewer than the method takes.\n";
+  out << "Every n from " << search.smallestN << " to " << search.scannedTo << " was planned";
+  if (search.smallest())
+    out << ": " << n << " is the smallest n that meets the tolerance";
+  else
+    out << " and fails; above, doubling and bisection found n: it meets the tolerance and n − 1"
+           " does not, but an n from "
+        << search.scannedTo + 1 << " to " << search.n - 2 << " may meet it too";
+  out << " (" << search.plans << " plans).\n";
+}
+
 int runKnots(const Args& args, std::ostream& out, std::ostream&) {
-  const Scenario scenario = scenarioArgument(args);
+  const Scenario given = scenarioArgument(args);
+  // A deviation spec: the search finds n first, then its knots are printed as any others.
+  const ResolvedKnots resolved = onScenario(args, [&] { return resolveKnots(given); });
+  const Scenario& scenario = resolved.scenario;
   const Scara robot(scenario.robot.params());
   const KnotSet knots = buildKnots(scenario.path.build(), scenario.knots, scenario.timing, robot);
   const int n = knots.segments();
 
-  // JSON: SI units throughout.
+  // JSON: SI units throughout (but the deviation's errors, in cm as its tolerance).
   if (args.has("--json")) {
     nlohmann::ordered_json j;
+    if (resolved.search) j["deviation"] = searchJson(*resolved.search);
     j["knots"] = nlohmann::ordered_json::array();
     for (int k = 0; k <= n; ++k)
       j["knots"].push_back({{"t", knots.time[k]},
@@ -35,9 +81,12 @@ int runKnots(const Args& args, std::ostream& out, std::ostream&) {
     return kOk;
   }
 
-  // Table: knots, then segments with their length relative to the interior ones.
+  // Table: what the deviation search found, the knots, then segments with their length relative
+  // to the interior ones.
   out << scenario.name << ": " << n + 1 << " knots, " << n << " segments, path "
-      << num(knots.arcLength.back(), 6) << " m in " << num(knots.duration(), 6) << " s\n\n";
+      << num(knots.arcLength.back(), 6) << " m in " << num(knots.duration(), 6) << " s\n";
+  if (resolved.search) printSearch(out, *resolved.search);
+  out << "\n";
   Table table({"knot", "t [s]", "x [m]", "y [m]", "θ1 [deg]", "θ2 [deg]"});
   for (int k = 0; k <= n; ++k)
     table.add({std::to_string(k), num(knots.time[k], 6), num(knots.point[k].x(), 6),
@@ -59,16 +108,23 @@ int runKnots(const Args& args, std::ostream& out, std::ostream&) {
 }  // namespace
 
 Command knotsCommand() {
-  return {"knots",
-          "print the knots of a scenario (time, x, y, θ1, θ2)",
-          "usage: trajlab-cli knots SCENARIO [--json] [--set key.path=value]...\n\n"
-          "Prints the knots P0…Pn of SCENARIO: index, time [s], x, y [m], θ1, θ2 [deg],\n"
-          "then every segment's length and duration. With --json, SI units:\n"
-          "{\"knots\": [{\"t\", \"x\", \"y\", \"q\": [q1, q2]}, …], \"segments\": [{\"length\", "
-          "\"duration\"}, …]}\n"
-          "--set knots.s=3 (for example) overrides a scenario value.\n",
-          {{}, {"--json"}},
-          runKnots};
+  return {
+      "knots",
+      "print the knots of a scenario (time, x, y, θ1, θ2)",
+      "usage: trajlab-cli knots SCENARIO [--json] [--set key.path=value]...\n\n"
+      "Prints the knots P0…Pn of SCENARIO: index, time [s], x, y [m], θ1, θ2 [deg],\n"
+      "then every segment's length and duration. With --json, SI units:\n"
+      "{\"knots\": [{\"t\", \"x\", \"y\", \"q\": [q1, q2]}, …], \"segments\": [{\"length\", "
+      "\"duration\"}, …]}\n"
+      "With knots.mode = \"deviation\" it first says which n the search chose for the\n"
+      "tolerance, the error at n and at n − 1 [cm], and whether n is the smallest that meets\n"
+      "it or only one whose n − 1 does not; --json adds \"deviation\": {\"tolerance_cm\",\n"
+      "\"error\", \"method\", \"n\", \"error_at_n_cm\", \"error_at_n_minus_1_cm\" (null when n\n"
+      "is the method's fewest), \"smallest\", \"scanned_to\" (every n up to it was planned),\n"
+      "\"plans\"}.\n"
+      "--set knots.s=3 (for example) overrides a scenario value.\n",
+      {{}, {"--json"}},
+      runKnots};
 }
 
 }  // namespace trajlab::cli

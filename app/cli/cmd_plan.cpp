@@ -9,6 +9,7 @@
 #include "common/limits.h"
 #include "io/streamed_csv.h"
 #include "io/trajectory_file.h"
+#include "pipeline/knots_for_accuracy.h"
 #include "pipeline/plan_result.h"
 #include "pipeline/stream_plan.h"
 
@@ -20,8 +21,11 @@ namespace {
 // Everything that can be refused is refused before the first row: the size is bounded (and must
 // fit in the file system), and standard output, which cannot be withdrawn, gets its rows only
 // after the whole stream has been planned and checked once. What the scenario causes names it.
-int runStream(const Args& args, const Scenario& scenario, std::optional<Method> method,
+int runStream(const Args& args, const Scenario& given, std::optional<Method> method,
               std::ostream& out) {
+  // A deviation spec resolved once: the checks and the stream (twice, to standard output) take
+  // the knots it found.
+  const Scenario scenario = onScenario(args, [&] { return resolveKnots(given).scenario; });
   const std::string file = args.value("--out");
   if (file == "-") {
     onScenario(args, [&] {
