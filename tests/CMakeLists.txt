@@ -12,6 +12,7 @@ endfunction()
 # One folder per area of the code.
 add_subdirectory(foundation)
 add_subdirectory(plan)
+add_subdirectory(knots)
 add_subdirectory(metrics)
 add_subdirectory(stream)
 add_subdirectory(output)

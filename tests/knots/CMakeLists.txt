@@ -1,0 +1,2 @@
+trajlab_gtest(knots_tests deviation_knots_test.cpp)
+target_link_libraries(knots_tests PRIVATE trajlab_cli)
