@@ -38,7 +38,8 @@ Command validateCommand() {
           "usage: trajlab-cli validate SCENARIO [--set key.path=value]...\n\n"
           "Reads SCENARIO and checks its form (types, unknown keys) and meaning (ranges,\n"
           "a path the robot follows within reach and joint limits, enough knots for the planner,\n"
-          "no more samples than TrajLab stores): exactly the checks of plan and compare, so ok\n"
+          "no more samples than TrajLab stores, and with knots.mode = \"deviation\" a tolerance\n"
+          "some n meets, found by planning): exactly the checks of plan and compare, so ok\n"
           "means it plans. Prints ok, or every problem found.\n",
           {},
           runValidate};
