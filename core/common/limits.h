@@ -71,4 +71,7 @@ constexpr double kMaxSimulationSteps = 2e7;
 // Segments of a Table 1 cost count (cost --segments).
 constexpr int kMaxCostSegments = 10'000;
 
+// Values one sweep (trajlab-cli sweep, tune/sweep.h) plans the scenario at: from 2 to this many.
+constexpr int kMaxSweepSteps = 1001;
+
 }  // namespace trajlab::limits

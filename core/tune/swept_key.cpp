@@ -1,0 +1,50 @@
+#include "tune/swept_key.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "common/error.h"
+#include "io/number_text.h"
+#include "scenario/scenario_file.h"
+#include "scenario/strict_json.h"
+#include "tune/metric_path.h"
+
+namespace trajlab {
+
+SweptKey::SweptKey(const Scenario& base, std::string source, std::string key, double probe)
+    : text_(scenarioToJson(base)), source_(std::move(source)), key_(std::move(key)) {
+  // The kind from the value the saved scenario holds.
+  const Json saved = Json::parse(text_);
+  if (const Json* value = findKeyPath(saved, key_)) {
+    if (!value->is_number())
+      throw Error(key_ + " = " + shownJson(*value) + ": the swept key must be a number");
+    integer_ = value->is_number_integer();
+    return;
+  }
+  // Not saved: whatever --set makes of it at the probe value.
+  scenarioAt(probe);
+}
+
+double SweptKey::valueAt(double value) const {
+  return integer_ ? std::round(value) + 0.0 : value;
+}
+
+std::string SweptKey::valueText(double value) const {
+  if (!integer_) return exactNumber(value);
+  // Every digit of the rounded value (a double beyond 2^63 included: --set then refuses it as
+  // out of range, or as not an integer beyond JSON's integers, as it would the typed value).
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%.0f", valueAt(value));
+  return buf;
+}
+
+nlohmann::ordered_json keyValueJson(double value, bool integer) {
+  if (integer && std::abs(value) < 9e15) return static_cast<long long>(value);
+  return value;
+}
+
+Scenario SweptKey::scenarioAt(double value) const {
+  return parseScenario(text_, source_, {key_ + "=" + valueText(value)});
+}
+
+}  // namespace trajlab

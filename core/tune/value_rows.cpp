@@ -1,0 +1,45 @@
+#include "tune/value_rows.h"
+
+#include "common/error.h"
+#include "common/message_text.h"
+#include "io/comparison_file.h"
+#include "io/finite_values.h"
+#include "pipeline/compare.h"
+
+namespace trajlab {
+
+using json = nlohmann::ordered_json;
+
+std::vector<json> rowsAt(const SweptKey& key, double value, const std::vector<Method>& methods) {
+  // The scenario and what every method shares; refused, every method gets why.
+  std::optional<PreparedScenario> prepared;
+  try {
+    const Scenario scenario = key.scenarioAt(value);
+    try {
+      prepared.emplace(prepare(scenario));
+    } catch (const Error& e) {
+      throw Error(printable(key.source(), 200) + ": " + e.what());  // as compare names the file
+    }
+  } catch (const Error& e) {
+    return std::vector<json>(methods.size(), json{{"error", e.what()}});
+  }
+
+  // Each method's row, or why it has none.
+  std::vector<json> rows;
+  for (const MethodOutcome& o : compareMethods(*prepared, methods)) {
+    if (!o.result) {
+      rows.push_back({{"error", o.error}});
+      continue;
+    }
+    json row = metricsJson(o.result->metrics);
+    try {
+      requireFiniteJson(row, methodInfo(o.method).id);
+    } catch (const Error& e) {
+      row = {{"error", e.what()}};
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace trajlab
