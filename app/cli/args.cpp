@@ -1,6 +1,7 @@
 #include "cli/args.h"
 
 #include <charconv>
+#include <cmath>
 
 #include "common/message_text.h"
 
@@ -26,6 +27,37 @@ int Args::intValue(const std::string& option, int fallback, int lo, int hi) cons
     throw UsageError(option + " " + printable(text) + " is out of range: " + std::to_string(lo) +
                      " to " + std::to_string(hi));
   return static_cast<int>(v);
+}
+
+double Args::realValue(const std::string& option) const {
+  const auto it = values.find(option);
+  if (it == values.end()) throw UsageError("missing " + option);
+  return parseReal(it->second, option + " " + printable(it->second));
+}
+
+std::vector<std::string> Args::all(const std::string& option) const {
+  const auto it = lists.find(option);
+  return it == lists.end() ? std::vector<std::string>{} : it->second;
+}
+
+double parseReal(const std::string& text, const std::string& shown) {
+  // from_chars (locale-independent): the whole text, an optional '+' in front. Beyond double
+  // range is refused; below it (an exponent too negative) reads as zero, as JSON numbers do.
+  const std::string_view digits =
+      std::string_view(text).substr(text.size() > 1 && text[0] == '+' && text[1] != '-' ? 1 : 0);
+  double v = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (end != digits.data() + digits.size() ||
+      (error != std::errc() && error != std::errc::result_out_of_range))
+    throw UsageError(shown + ": expected a number");
+  if (error == std::errc::result_out_of_range) {
+    const size_t e = digits.find_first_of("eE");
+    if (e == digits.npos || e + 1 >= digits.size() || digits[e + 1] != '-')
+      throw UsageError(shown + ": the number is beyond the range of a double (±1.8e308)");
+    v = digits[0] == '-' ? -0.0 : 0.0;
+  }
+  if (!std::isfinite(v)) throw UsageError(shown + ": must be a finite number");
+  return v;
 }
 
 Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec) {
@@ -67,6 +99,7 @@ Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec) {
       args.sets.push_back(value);
     else
       args.values[arg] = value;
+    if (spec.repeatable.count(arg)) args.lists[arg].push_back(value);
   }
   return args;
 }

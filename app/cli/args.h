@@ -1,6 +1,7 @@
 #pragma once
 // Command-line arguments of one trajlab-cli subcommand: positionals, options with values, flags,
-// and the repeatable --set key.path=value. Bad usage throws UsageError (exit status 2).
+// the repeatable --set key.path=value and other repeatable options (--limit). Bad usage throws
+// UsageError (exit status 2).
 
 #include <map>
 #include <set>
@@ -16,9 +17,10 @@ class UsageError : public std::runtime_error {
 };
 
 struct OptionSpec {
-  std::set<std::string> withValue;  // "--out", "--method", …
-  std::set<std::string> flags;      // "--json", "--paper", …
-  bool passThrough = false;         // "--" ends the options; what follows is Args::rest
+  std::set<std::string> withValue;     // "--out", "--method", …
+  std::set<std::string> flags;         // "--json", "--paper", …
+  bool passThrough = false;            // "--" ends the options; what follows is Args::rest
+  std::set<std::string> repeatable{};  // of withValue: every use kept, in order (Args::lists)
 };
 
 struct Args {
@@ -27,6 +29,8 @@ struct Args {
   std::set<std::string> flags;
   std::vector<std::string> sets;  // --set overrides, in order
   std::vector<std::string> rest;  // after "--" (OptionSpec::passThrough), as given
+  // Every value of each repeatable option given, in order (values holds the last).
+  std::map<std::string, std::vector<std::string>> lists;
   bool help = false;
 
   bool has(const std::string& option) const { return values.count(option) || flags.count(option); }
@@ -34,7 +38,17 @@ struct Args {
   // The integer value of `option` (`fallback` when it is not given, taken as it is). UsageError
   // "--h x: expected an integer", "--segments 2000000000 is out of range: 1 to 10000".
   int intValue(const std::string& option, int fallback, int lo, int hi) const;
+  // The finite number value of `option`, which must be given: UsageError "missing --from", and
+  // those of parseReal().
+  double realValue(const std::string& option) const;
+  // Every value of a repeatable option, in order (none when it is not given).
+  std::vector<std::string> all(const std::string& option) const;
 };
+
+// `text` as a finite number; `shown` (the option and its text, e.g. "--from x") heads the
+// UsageError: "--from x: expected a number", "--from 1e400: the number is beyond the range of a
+// double (±1.8e308)", "--from nan: must be a finite number".
+double parseReal(const std::string& text, const std::string& shown);
 
 // Parses argv[first…]; "--opt=value" and "--opt value" both work. --set and --help are always
 // known.
