@@ -21,9 +21,9 @@ void overview(std::ostream& out) {
 }  // namespace
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> list = {knotsCommand(),   validateCommand(), planCommand(),
-                                            compareCommand(), simulateCommand(), costCommand(),
-                                            streamCommand()};
+  static const std::vector<Command> list = {knotsCommand(),    validateCommand(), planCommand(),
+                                            compareCommand(),  sweepCommand(),    optimizeCommand(),
+                                            simulateCommand(), costCommand(),     streamCommand()};
   return list;
 }
 

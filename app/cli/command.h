@@ -47,5 +47,7 @@ Command compareCommand();
 Command costCommand();
 Command simulateCommand();
 Command streamCommand();
+Command sweepCommand();
+Command optimizeCommand();
 
 }  // namespace trajlab::cli
