@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "cli/command.h"
 #include "cli/method_list.h"
@@ -42,6 +43,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   const int joint = jointText == "worse" ? 0 : jointText == "1" ? 1 : jointText == "2" ? 2 : -1;
   if (joint < 0) throw UsageError("--joint " + jointText + ": must be 1, 2 or worse");
   const std::vector<Method> methods = methodList(args);
+  if (args.has("--json") && args.has("--markdown"))
+    throw UsageError("--json and --markdown exclude each other");
   const PreparedScenario prepared = onScenario(args, [&] { return prepare(scenario); });
   const std::vector<MethodOutcome> outcomes = compareMethods(prepared, methods);
 
@@ -50,15 +53,17 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     return kOk;
   }
   const bool paper = args.has("--paper");
+  const bool markdown = args.has("--markdown");
 
   // Table 2: the paper's time-synchronous path error, velocity and acceleration.
-  out << printable(scenario.name, 200) << ": " << prepared.knots.segments()
-      << " segments, s = " << scenario.knots.s << ", " << num(prepared.knots.duration(), 4)
-      << " s, "
-      << (joint == 0 ? std::string("per method the joint with the larger path error")
-                     : "joint θ" + std::to_string(joint))
-      << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"
-         "velocity jumps (impulses); the mean includes them as Σ|Δv|/duration.\n\n";
+  if (!markdown)
+    out << printable(scenario.name, 200) << ": " << prepared.knots.segments()
+        << " segments, s = " << scenario.knots.s << ", " << num(prepared.knots.duration(), 4)
+        << " s, "
+        << (joint == 0 ? std::string("per method the joint with the larger path error")
+                       : "joint θ" + std::to_string(joint))
+        << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"
+           "velocity jumps (impulses); the mean includes them as Σ|Δv|/duration.\n\n";
   Table table({"method", "max err [deg]", "max err [cm]", "mean err [deg]", "mean err [cm]",
                "max vel [deg/s]", "mean vel [deg/s]", "max acc [deg/s²]", "mean acc [deg/s²]"});
   int agree5 = 0, agree15 = 0, cells = 0;
@@ -104,6 +109,16 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     cellsText.push_back(optCell(row->maxAccDegS2, radToDeg(jm.maxAcc)));
     cellsText.push_back(optCell(row->meanAccDegS2, radToDeg(jm.meanAccInclImpulses)));
     table.add(cellsText);
+  }
+  // --markdown: that table alone, as Markdown, and a list of the methods that cannot run.
+  if (markdown) {
+    table.printMarkdown(out);
+    bool first = true;
+    for (const MethodOutcome& o : outcomes)
+      if (!o.result)
+        out << (std::exchange(first, false) ? "\n" : "") << "- " << methodInfo(o.method).name
+            << " cannot run: " << o.error << "\n";
+    return kOk;
   }
   table.print(out);
   for (const MethodOutcome& o : outcomes)
@@ -166,8 +181,8 @@ Command compareCommand() {
   return {
       "compare",
       "compare planning methods side by side (the paper's Table 2)",
-      "usage: trajlab-cli compare SCENARIO [--json] [--joint 1|2|worse] [--methods a,b,…]\n"
-      "                           [--paper]\n"
+      "usage: trajlab-cli compare SCENARIO [--json | --markdown] [--joint 1|2|worse]\n"
+      "                           [--methods a,b,…] [--paper]\n"
       "                           [--set key.path=value]...\n\n"
       "Plans SCENARIO with every method (or those listed) and prints a Table-2-like table for\n"
       "one joint (default θ2, as the paper; worse: per method the joint with the larger\n"
@@ -175,9 +190,12 @@ Command compareCommand() {
       "error): path error (time-synchronous, the paper's), max and\n"
       "mean velocity and acceleration; then geometric path error, jerk, impulses, continuity.\n"
       "--paper puts the paper's own Table 2 values under TrajLab's (joint θ2).\n"
-      "--json prints every joint and both error definitions (deg, cm, s).\n\nmethods:\n" +
+      "--json prints every joint and both error definitions (deg, cm, s).\n"
+      "--markdown prints the Table-2-like table alone as a Markdown table (with --paper, the\n"
+      "paper's rows under TrajLab's as in the text), then the methods that cannot run.\n\n"
+      "methods:\n" +
           ids,
-      {{"--joint", "--methods"}, {"--json", "--paper"}},
+      {{"--joint", "--methods"}, {"--json", "--paper", "--markdown"}},
       runCompare};
 }
 

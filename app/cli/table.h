@@ -13,6 +13,10 @@ class Table {
   void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
   // The first column is left-aligned (names), the others right-aligned (numbers).
   void print(std::ostream& out) const;
+  // The same as a Markdown (GitHub) table: "| a | b |", then "|:--|--:|" with the same
+  // alignment, cells padded as in print(), short rows filled with empty cells, '|' in a cell as
+  // "\|" and blanks around a cell dropped.
+  void printMarkdown(std::ostream& out) const;
 
  private:
   std::vector<std::string> header_;
