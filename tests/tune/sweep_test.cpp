@@ -1,0 +1,152 @@
+// Sweeps: every row exactly the compare --json row at --set KEY=value, the values (linear,
+// integer keys rounded), cancellation between values, and the exact errors.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/number_text.h"
+#include "scenario/scenario_file.h"
+#include "support/cli_run.h"
+#include "support/error_of.h"
+#include "tune/sweep.h"
+
+namespace trajlab {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// The rows `compare --json --methods IDS --set KEY=TEXT` prints, without id and name.
+std::vector<json> compareRows(const std::string& ids, const std::string& setting) {
+  const CliResult r = runCli({"compare", kPaper, "--json", "--methods", ids, "--set", setting});
+  EXPECT_EQ(r.code, 0) << r.err;
+  std::vector<json> rows;
+  const json parsed = json::parse(r.out);
+  for (json row : parsed["methods"]) {
+    row.erase("id");
+    row.erase("name");
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(Sweep, RowsAreExactlyThoseOfCompareAtEachValue) {
+  const SweepResult r =
+      sweep(loadScenario(kPaper), kPaper, {"knots.s", 1, 4, 3, {Method::Cubic, Method::Lspb}});
+  EXPECT_EQ(r.key, "knots.s");
+  EXPECT_FALSE(r.integer);
+  ASSERT_EQ(r.values, (std::vector<double>{1, 2.5, 4}));
+  ASSERT_EQ(r.methods.size(), 2u);
+  EXPECT_EQ(r.methods[0].method, Method::Cubic);
+  for (size_t v = 0; v < r.values.size(); ++v) {
+    const std::vector<json> rows = compareRows("cubic,lspb", "knots.s=" + exactNumber(r.values[v]));
+    ASSERT_EQ(rows.size(), 2u);
+    for (size_t m = 0; m < 2; ++m) {
+      EXPECT_FALSE(r.methods[m].rows[v].contains("error"));
+      EXPECT_EQ(r.methods[m].rows[v], rows[m]) << "value " << r.values[v] << ", method " << m;
+    }
+  }
+}
+
+TEST(Sweep, AnIntegerKeyIsRoundedAndAMethodThatCannotRunGetsCompareSError) {
+  const SweepResult r = sweep(loadScenario(kPaper), kPaper,
+                              {"knots.segments", 2, 3, 2, {Method::Block434, Method::Linear}});
+  EXPECT_TRUE(r.integer);
+  ASSERT_EQ(r.values, (std::vector<double>{2, 3}));
+  EXPECT_EQ(r.methods[0].rows[0],
+            json({{"error", "method 'block-434' needs at least 3 knot segments, got 2"}}));
+  for (size_t v = 0; v < 2; ++v) {
+    const std::vector<json> rows =
+        compareRows("block-434,linear", "knots.segments=" + std::to_string(int(r.values[v])));
+    EXPECT_EQ(r.methods[0].rows[v], rows[0]);
+    EXPECT_EQ(r.methods[1].rows[v], rows[1]);
+  }
+  EXPECT_EQ(sweepJson(r)["values"].dump(), "[2,3]");
+}
+
+TEST(Sweep, AValueTheScenarioRefusesGivesEveryMethodCompareSMessage) {
+  const SweepResult r =
+      sweep(loadScenario(kPaper), kPaper, {"knots.s", 0.5, 1, 2, {Method::Cubic, Method::Lspb}});
+  const CliResult c = runCli({"compare", kPaper, "--json", "--set", "knots.s=0.5"});
+  EXPECT_EQ(c.code, 1);
+  EXPECT_EQ(c.err, kPaper + ": knots.s = 0.5 must be at least 1\n");
+  for (const SweptMethod& m : r.methods) {
+    EXPECT_EQ(m.rows[0], json({{"error", kPaper + ": knots.s = 0.5 must be at least 1"}}));
+    EXPECT_FALSE(m.rows[1].contains("error"));
+  }
+}
+
+TEST(Sweep, ValuesAreLinearFromAToBAndIntegerKeysKeepTheirRepeats) {
+  EXPECT_EQ(sweepValues({"k", 1, 2, 5, {Method::Linear}}, false),
+            (std::vector<double>{1, 1.25, 1.5, 1.75, 2}));
+  // B below A: downwards, the ends exact.
+  EXPECT_EQ(sweepValues({"k", 5, 1, 3, {Method::Linear}}, false), (std::vector<double>{5, 3, 1}));
+  EXPECT_EQ(sweepValues({"k", 0.1, 0.7, 7, {Method::Linear}}, false).back(), 0.7);
+  // 2, 2.5, 3, 3.5, 4 rounded half away from zero.
+  EXPECT_EQ(sweepValues({"k", 2, 4, 5, {Method::Linear}}, true),
+            (std::vector<double>{2, 3, 3, 4, 4}));
+  EXPECT_FALSE(std::signbit(sweepValues({"k", -0.4, 0, 2, {Method::Linear}}, true)[0]));
+}
+
+TEST(Sweep, CancelStopsBetweenValuesAndLeavesTheScenarioAsItWas) {
+  const Scenario base = loadScenario(kPaper);
+  const std::string before = scenarioToJson(base);
+  CancelToken token;
+  std::vector<std::pair<int, int>> heard;
+  EXPECT_THROW(sweep(
+                   base, kPaper, {"knots.s", 1, 3, 5, {Method::Cubic}},
+                   [&](int done, int total) {
+                     heard.push_back({done, total});
+                     if (done == 2) token.cancel();
+                   },
+                   &token),
+               Cancelled);
+  EXPECT_EQ(heard, (std::vector<std::pair<int, int>>{{1, 5}, {2, 5}}));
+  EXPECT_EQ(scenarioToJson(base), before);
+}
+
+TEST(Sweep, TheTokenHearsTheFractionDone) {
+  std::vector<double> fractions;
+  CancelToken token([&](double f) { fractions.push_back(f); });
+  sweep(loadScenario(kPaper), kPaper, {"knots.s", 1, 2, 2, {Method::Linear}}, {}, &token);
+  EXPECT_EQ(fractions, (std::vector<double>{0.5, 1.0}));
+}
+
+TEST(Sweep, BadSpecsAndKeysAreRefusedBeforeAnyValueIsPlanned) {
+  const Scenario base = loadScenario(kPaper);
+  const auto refusal = [&](SweepSpec spec) { return errorOf([&] { sweep(base, kPaper, spec); }); };
+  EXPECT_EQ(refusal({"knots.s", 1, 2, 1, {Method::Linear}}),
+            "sweep steps = 1 must be an integer from 2 to 1001");
+  EXPECT_EQ(refusal({"knots.s", 1, 2, 100000, {Method::Linear}}),
+            "sweep steps = 100000 must be an integer from 2 to 1001");
+  EXPECT_EQ(refusal({"knots.s", NAN, 2, 3, {Method::Linear}}),
+            "knots.s from nan to 2: the ends must be finite numbers");
+  EXPECT_EQ(refusal({"knots.s", 1, INFINITY, 3, {Method::Linear}}),
+            "knots.s from 1 to inf: the ends must be finite numbers");
+  EXPECT_EQ(refusal({"knots.s", 1, 2, 3, {}}), "a sweep needs at least one method");
+  // The key: what --set says of it, or that it holds no number.
+  EXPECT_EQ(refusal({"knots.foo", 1, 2, 3, {Method::Linear}}),
+            kPaper + ": knots.foo: unknown key (known: mode, s, segments)");
+  EXPECT_EQ(refusal({"knots.s.x", 1, 2, 3, {Method::Linear}}),
+            "--set knots.s.x=1: 'knots.s' is not an object");
+  EXPECT_EQ(refusal({"planner.method", 1, 2, 3, {Method::Linear}}),
+            "planner.method = \"linear+overlapped\": the swept key must be a number");
+  EXPECT_EQ(refusal({"knots", 1, 2, 3, {Method::Linear}}),
+            "knots = {\"mode\":\"segments\",\"segments\":8,\"s\":2.97}: the swept key must be a "
+            "number");
+}
+
+TEST(Sweep, AKeyTheSavedScenarioLacksIsTakenWhenSetWorks) {
+  // planner.alpha is not saved while unset: probed at A, a real key.
+  const SweepResult r =
+      sweep(loadScenario(kPaper), kPaper, {"planner.alpha", 20, 40, 2, {Method::LinearOverlapped}});
+  EXPECT_FALSE(r.integer);
+  EXPECT_EQ(r.methods[0].rows[0], compareRows("linear+overlapped", "planner.alpha=20").front());
+  EXPECT_EQ(errorOf([] {
+              sweep(loadScenario(kPaper), kPaper, {"planner.alpha", -1, 4, 2, {Method::Linear}});
+            }),
+            kPaper + ": planner.alpha = -1 must be positive and at most 1e+06 [rad/s^2]");
+}
+
+}  // namespace
+}  // namespace trajlab
