@@ -31,7 +31,7 @@ void printProgress(std::ostream& err, int done, int total) {
 
 // A value as the key took it: the integer's digits, or the shortest text of the double.
 std::string valueText(const SweepResult& r, double value) {
-  return keyValueJson(value, r.integer).dump();
+  return r.integer ? keyValueJson(value, true).dump() : exactNumber(value);
 }
 
 // The table: a value column, then per method the metric; a method's errors listed below it.

@@ -38,7 +38,7 @@ struct OptimizeSpec {
   double to = 0;                                // B, the upper end (finite, above A)
   Method method = Method::LinearOverlapped;     // the method planned at every value
   std::string objective = "max_path_error_cm";  // the metric minimised
-  std::vector<MetricLimit> limits;              // every one must hold at the answer
+  std::vector<MetricLimit> limits{};            // every one must hold at the answer
 };
 
 // A limit and the metric's value at the answer.

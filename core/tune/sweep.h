@@ -16,11 +16,11 @@
 namespace trajlab {
 
 struct SweepSpec {
-  std::string key;              // the scenario key path, as --set writes it ("knots.s")
-  double from = 0;              // the first value A, in the key's unit (finite)
-  double to = 0;                // the last value B (finite); below A, the sweep runs downwards
-  int steps = 0;                // how many values: 2 … limits::kMaxSweepSteps
-  std::vector<Method> methods;  // compared at every value, in this order (at least one)
+  std::string key;                // the scenario key path, as --set writes it ("knots.s")
+  double from = 0;                // the first value A, in the key's unit (finite)
+  double to = 0;                  // the last value B (finite); below A, the sweep runs downwards
+  int steps = 0;                  // how many values: 2 … limits::kMaxSweepSteps
+  std::vector<Method> methods{};  // compared at every value, in this order (at least one)
 };
 
 // One method's rows, one per value.
