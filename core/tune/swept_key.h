@@ -17,7 +17,7 @@ class SweptKey {
   // `source` the name its messages start with (the file name). The key's kind is that of its value
   // in the scenario as saved (scenarioToJson, every key written): an integer there makes an
   // integer key (knots.segments, planner.block_size, robot.elbow), a floating-point number a real
-  // one. Throws Error "planner.method = "lspb": the swept key must be a number (… )" when it holds
+  // one. Throws Error "planner.method = "lspb": the swept key must be a number" when it holds
   // anything else. A key the saved scenario does not hold (unknown, or planner.alpha while unset)
   // is tried with `probe`: the scenario's error at --set KEY=probe is thrown as it is (an unknown
   // key: "FILE: knots.x: unknown key (known: mode, s, segments)"); when that loads, the key is a
