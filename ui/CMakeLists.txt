@@ -15,6 +15,13 @@ add_library(trajlab_ui STATIC
   plots/plot_panel.cpp
   compare/comparison_table.cpp
   compare/paper_table.cpp
+  controller/controller_panel.cpp
+  controller/controller_text.cpp
+  controller/controller_worker.cpp
+  controller/emulator_worker.cpp
+  controller/link_form.cpp
+  controller/stream_gauges.cpp
+  controller/stream_plot.cpp
   parameters/number_field.cpp
   parameters/parameter_panel.cpp
   window/window_keys.cpp
@@ -29,5 +36,5 @@ add_library(trajlab_ui STATIC
   view3d/scene_marks.cpp)
 target_include_directories(trajlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_ui
-  PUBLIC trajlab_core trajlab_sim Qt6::Widgets Qt6::OpenGLWidgets mujoco::mujoco
+  PUBLIC trajlab_core trajlab_sim trajlab_transport Qt6::Widgets Qt6::OpenGLWidgets mujoco::mujoco
   PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg trajlab_warnings)

@@ -27,7 +27,9 @@
 #include "canvas/tool_icons.h"
 #include "canvas/workspace_canvas.h"
 #include "compare/comparison_table.h"
+#include "controller/controller_panel.h"
 #include "io/comparison_file.h"
+#include "io/tick_file.h"
 #include "io/trajectory_file.h"
 #include "parameters/parameter_panel.h"
 #include "plots/plot_panel.h"
@@ -76,6 +78,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       comparison_(new ComparisonTable),
       timeline_(new Timeline),
       robotView_(new RobotView),
+      controller_(new ControllerPanel(project_)),
       cursorLabel_(new QLabel(this)),
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -143,6 +146,13 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     timeline_->setTime(timeline_->time() + direction * project_->scenario().servoPeriod);
   });
   connect(plots_, &PlotPanel::timeRequested, timeline_, &Timeline::setTime);
+  // The controller's Export ticks…: a file dialog, then the job's ticks saved (atomically).
+  connect(controller_, &ControllerPanel::exportTicksRequested, this,
+          [this](std::shared_ptr<const StreamJob> job) {
+            exportFile(
+                tr("ticks"), "ticks.csv", tr("Tick stream (*.csv);;All files (*)"),
+                [&](const QString& file) { saveTickStream(job->ticks, file.toStdString()); });
+          });
   connect(canvas_, &WorkspaceCanvas::cursorMoved, cursorLabel_, &QLabel::setText);
   connect(canvas_, &WorkspaceCanvas::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
@@ -196,6 +206,9 @@ void MainWindow::buildDocks() {
   // The 3D view shares the plots' place, as a tab behind them.
   robotDock_ = dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea);
   tabifyDockWidget(plotsDock_, robotDock_);
+  // So does the controller: streaming wants the height of the right side.
+  controllerDock_ = dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(robotDock_, controllerDock_);
   plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
@@ -435,6 +448,11 @@ bool MainWindow::showRobotView() {
   robotDock_->raise();
   QApplication::processEvents();
   return robotView_->view() != nullptr;
+}
+
+void MainWindow::showController() {
+  controllerDock_->show();
+  controllerDock_->raise();
 }
 
 void MainWindow::updateTitle() {

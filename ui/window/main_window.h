@@ -1,7 +1,7 @@
 #pragma once
 // The TrajLab window: the workspace canvas in the middle, the parameters on the left, the live
-// plots on the right with the 3D view as a tab beside them, Table 2 below and the timeline at the
-// bottom. It owns the project and the re-planning, and wires every view to them.
+// plots on the right with the 3D view and the controller as tabs beside them, Table 2 below and
+// the timeline at the bottom. It owns the project and the re-planning and wires every view to it.
 
 #include <QMainWindow>
 #include <functional>
@@ -20,6 +20,7 @@ class QSpinBox;
 namespace trajlab {
 
 class ComparisonTable;
+class ControllerPanel;
 class Dialogs;
 class ParameterPanel;
 class Planning;
@@ -56,8 +57,11 @@ class MainWindow : public QMainWindow {
   ComparisonTable* comparison() const { return comparison_; }
   Timeline* timeline() const { return timeline_; }
   RobotView* robotView() const { return robotView_; }
+  ControllerPanel* controller() const { return controller_; }
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
   bool showRobotView();
+  // Brings the Controller dock to the front.
+  void showController();
 
   QString lastDir() const;  // where the next file dialog opens
   ViewState viewState() const;
@@ -102,6 +106,7 @@ class MainWindow : public QMainWindow {
   ComparisonTable* comparison_;
   Timeline* timeline_;
   RobotView* robotView_;
+  ControllerPanel* controller_;
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
@@ -114,6 +119,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* plotsDock_ = nullptr;
   QDockWidget* tableDock_ = nullptr;
   QDockWidget* robotDock_ = nullptr;
+  QDockWidget* controllerDock_ = nullptr;
   double plotsShare_ = 0, tableShare_ = 0;
   bool restoringDocks_ = false;
   QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)

@@ -1,0 +1,104 @@
+#include "controller/controller_text.h"
+
+#include <QObject>
+#include <QStringList>
+#include <cmath>
+
+namespace trajlab {
+
+namespace {
+
+// "[16703, 35127]".
+QString counts(const std::array<std::int64_t, kAxes>& c) {
+  return QString("[%1, %2]").arg(c[0]).arg(c[1]);
+}
+
+// A number with a thin space every three digits: "32 000 000".
+QString grouped(std::uint64_t value) {
+  QString digits = QString::number(value);
+  for (int at = digits.size() - 3; at > 0; at -= 3) digits.insert(at, QChar(0x2009));
+  return digits;
+}
+
+// Three significant digits, without an exponent for everyday sizes: "1", "7.54", "1005", "0.0312".
+QString readable(double value) {
+  if (std::fabs(value) >= 1000) return QString::number(value, 'f', 0);
+  return QString::number(value, 'g', 3);
+}
+
+}  // namespace
+
+QString stateText(ControllerState state) {
+  switch (state) {
+    case ControllerState::Idle:
+      return QObject::tr("Idle");
+    case ControllerState::Configured:
+      return QObject::tr("Configured");
+    case ControllerState::Running:
+      return QObject::tr("Running");
+    case ControllerState::Stopping:
+      return QObject::tr("Stopping");
+    case ControllerState::Stopped:
+      return QObject::tr("Stopped");
+    case ControllerState::Faulted:
+      return QObject::tr("Faulted");
+  }
+  return QObject::tr("state %1").arg(static_cast<int>(state));
+}
+
+QString helloText(const Hello& hello) {
+  const double periodS = hello.timerPeriodUs * 1e-6;
+  // The timer and the buffer.
+  QString html = QObject::tr(
+                     "timer period <b>%1 µs</b> (%2 kHz) · buffer <b>%3 entries</b> "
+                     "(%4 s of ticks) · protocol %5")
+                     .arg(grouped(hello.timerPeriodUs))
+                     .arg(readable(1e-3 / periodS))
+                     .arg(grouped(hello.bufferCapacity))
+                     .arg(readable(hello.bufferCapacity * periodS))
+                     .arg(hello.protocolVersion);
+  // The axes, in pulses and in the joint's units; one line for both when they are alike.
+  const auto axisLine = [](const QString& name, const AxisInfo& axis) {
+    return QObject::tr(
+               "<br><b>%1</b>: %2 pulses/rad · max rate %3 pulses/s (%4 rad/s)"
+               "<br>&nbsp;&nbsp;&nbsp;&nbsp;max ramp %5 pulses/s² (%6 rad/s²)")
+        .arg(name)
+        .arg(readable(axis.pulsesPerRad))
+        .arg(grouped(axis.maxPulseRate))
+        .arg(readable(axis.maxPulseRate / axis.pulsesPerRad))
+        .arg(grouped(axis.maxPulseAccel))
+        .arg(readable(axis.maxPulseAccel / axis.pulsesPerRad));
+  };
+  if (hello.axes[0] == hello.axes[1]) return html + axisLine("θ1, θ2", hello.axes[0]);
+  for (std::size_t i = 0; i < kAxes; ++i)
+    html += axisLine(QString("θ%1").arg(i + 1), hello.axes[i]);
+  return html;
+}
+
+QString reportText(const StreamReport& report, std::size_t ticks, std::uint32_t periodUs) {
+  // The verdict.
+  QString text = report.ok ? QObject::tr("ok: the controller ended at %1 pulses, as planned")
+                                 .arg(counts(report.controllerPulses))
+                           : QString::fromStdString(report.error);
+  // The faults, whatever the verdict.
+  if (!report.faults.empty()) {
+    QStringList names;
+    for (const std::string& fault : report.faults) names << QString::fromStdString(fault);
+    text += "\n" + QObject::tr("faults: %1").arg(names.join(", "));
+  }
+  if (report.underruns > 0) text += QObject::tr(" (underruns: %1)").arg(report.underruns);
+  // The totals.
+  text += "\n" + QObject::tr(
+                     "%1 ticks (%2 s planned) in %3 s · %4 frames, %5 bytes · %6 "
+                     "resends, %7 NAKs")
+                     .arg(ticks)
+                     .arg(readable(ticks * (periodUs * 1e-6)))
+                     .arg(readable(report.durationS))
+                     .arg(report.framesSent)
+                     .arg(grouped(static_cast<std::uint64_t>(report.bytesSent)))
+                     .arg(report.resends)
+                     .arg(report.naks);
+  return text;
+}
+
+}  // namespace trajlab

@@ -1,0 +1,47 @@
+#pragma once
+// The live gauges of a stream: the controller's buffer fill (entries of its capacity), the ticks
+// executed of the run's and the tick rate (ticks per second of wall time, from two consecutive
+// progress updates), the frames sent again, and the controller's state.
+
+#include <QWidget>
+#include <cstdint>
+#include <optional>
+
+#include "host/host_session.h"
+
+class QLabel;
+class QProgressBar;
+
+namespace trajlab {
+
+class StreamGauges : public QWidget {
+  Q_OBJECT
+ public:
+  explicit StreamGauges(QWidget* parent = nullptr);
+
+  // A new stream: nothing executed, no rate yet.
+  void reset();
+  // A progress update, `elapsedMs` [ms] after the stream began.
+  void show(const StreamProgress& progress, qint64 elapsedMs);
+  // The state alone (after connecting: Idle), without a stream.
+  void showState(ControllerState state);
+
+  // The last tick rate [ticks/s], none before two updates.
+  std::optional<double> tickRate() const { return rate_; }
+  // The shown values, for tests.
+  QProgressBar* bufferBar() const { return buffer_; }
+  QLabel* ticksLabel() const { return ticks_; }
+  QLabel* stateLabel() const { return state_; }
+  QLabel* resendsLabel() const { return resends_; }
+
+ private:
+  QProgressBar* buffer_;
+  QLabel* ticks_;
+  QLabel* rateLabel_;
+  QLabel* resends_;
+  QLabel* state_;
+  std::optional<double> rate_;
+  std::optional<std::pair<std::uint32_t, qint64>> last_;  // executed ticks, at [ms]
+};
+
+}  // namespace trajlab
