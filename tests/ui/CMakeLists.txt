@@ -1,7 +1,13 @@
 # GUI tests: widgets driven by QTest events on the offscreen platform (no display needed).
-add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp)
+# The Controller dock's tests run the real controller emulator (trajlab-ctl-sim), built first; the
+# tests set TRAJLAB_CTL_SIM to it (ENVIRONMENT would not do: gtest_discover_tests splits a list of
+# variables into separate properties).
+add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp
+               controller_test.cpp)
 target_link_libraries(ui_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(ui_tests trajlab-ctl-sim)
+target_compile_definitions(ui_tests PRIVATE TRAJLAB_CTL_SIM="$<TARGET_FILE:trajlab-ctl-sim>")
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

@@ -1,0 +1,473 @@
+// The Controller dock against a real trajlab-ctl-sim (run by the dock's own "Start local
+// emulator"): streams of the paper's scenario that end at exactly the planned counts in tick and
+// knot mode, a job the controller's axes cannot follow (refused with core's exact message, nothing
+// sent), Stop and E-stop during a real-time stream, bad addresses, the scenario edited while
+// streaming, Export ticks…, and the dock in the window. Every wait is for a condition, at most
+// kWaitMs.
+
+#include <gtest/gtest.h>
+#include <qcustomplot.h>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "common/error.h"
+#include "controller/controller_panel.h"
+#include "controller/link_form.h"
+#include "controller/stream_gauges.h"
+#include "controller/stream_plot.h"
+#include "host/stream_job.h"
+#include "io/tick_file.h"
+#include "project/project.h"
+#include "scenario/scenario_file.h"
+#include "transport/link_address.h"
+#include "transport/local_emulator.h"
+#include "window/dialogs.h"
+#include "window/main_window.h"
+
+namespace trajlab {
+namespace {
+
+constexpr int kWaitMs = 20000;  // the longest any wait here may take [ms]
+const QString kPaper = QString(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+
+// The emulator the build made, unless the environment names another.
+void useBuiltEmulator() {
+  if (qEnvironmentVariableIsEmpty("TRAJLAB_CTL_SIM")) qputenv("TRAJLAB_CTL_SIM", TRAJLAB_CTL_SIM);
+}
+
+// What makeStreamJob says of `scenario` on `hello` ("" when it makes a job).
+std::string refusalOf(const Scenario& scenario, const StreamSettings& settings,
+                      const Hello& hello) {
+  try {
+    makeStreamJob(scenario, settings, hello);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+class ControllerPanelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    useBuiltEmulator();
+    project.load(kPaper);
+    panel = std::make_unique<ControllerPanel>(&project);
+    panel->resize(640, 1000);
+    panel->show();
+  }
+
+  // Starts the dock's emulator (fast or in real time, with `options`) and waits until the dock is
+  // connected to it.
+  void startEmulator(bool fast, const QString& options = {}) {
+    panel->fastBox()->setChecked(fast);
+    panel->emulatorOptionsField()->setText(options);
+    QTest::mouseClick(panel->emulatorButton(), Qt::LeftButton);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
+        << panel->linkForm()->problem().toStdString();
+    ASSERT_TRUE(panel->hello().has_value());
+  }
+
+  // Picks the mode (and knot space) as a user does.
+  void chooseMode(StreamMode mode, KnotSpace space = KnotSpace::Joint) {
+    panel->modeBox()->setCurrentIndex(panel->modeBox()->findData(static_cast<int>(mode)));
+    panel->spaceBox()->setCurrentIndex(panel->spaceBox()->findData(static_cast<int>(space)));
+  }
+
+  // Clicks Stream and waits for the report.
+  StreamReport streamToTheEnd() {
+    QSignalSpy finished(panel.get(), &ControllerPanel::streamFinished);
+    QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+    EXPECT_TRUE(finished.wait(kWaitMs)) << panel->resultText().toStdString();
+    return panel->report().value_or(StreamReport{});
+  }
+
+  // Stops the emulator and waits for its totals.
+  QString stopEmulator() {
+    QTest::mouseClick(panel->emulatorButton(), Qt::LeftButton);
+    EXPECT_TRUE(QTest::qWaitFor([&] { return !panel->emulatorRunning(); }, kWaitMs));
+    return panel->emulatorLog();
+  }
+
+  // An ok stream in `mode`: the report, the text, the gauges and both curves agree with core.
+  void expectOkStream(StreamMode mode, KnotSpace space) {
+    startEmulator(true);
+    chooseMode(mode, space);
+    const StreamReport report = streamToTheEnd();
+    ASSERT_TRUE(report.ok) << report.error;
+    StreamSettings settings;
+    settings.mode = mode;
+    settings.space = space;
+    const StreamJob expected =
+        makeStreamJob(loadScenario(kPaper.toStdString()), settings, *panel->hello());
+    const auto counts = expected.expectedPulses();
+    EXPECT_EQ(report.controllerPulses, counts);
+    EXPECT_EQ(report.expectedPulses, counts);
+    EXPECT_EQ(panel->resultText().section('\n', 0, 0),
+              QString("ok: the controller ended at [%1, %2] pulses, as planned")
+                  .arg(counts[0])
+                  .arg(counts[1]));
+    EXPECT_EQ(panel->state(), ControllerState::Stopped);
+    EXPECT_EQ(panel->gauges()->stateLabel()->text(), "Stopped");
+    const QString ticks = QString::number(expected.ticks.pulses.size());
+    EXPECT_TRUE(panel->gauges()->ticksLabel()->text().startsWith(ticks + " / " + ticks))
+        << panel->gauges()->ticksLabel()->text().toStdString();
+    // The curves end where the counts do [°].
+    for (int axis = 0; axis < 2; ++axis) {
+      const double degPerPulse = 180 / std::numbers::pi / expected.ticks.pulsesPerRad[axis];
+      const QCPGraph* commanded = panel->plot()->commanded(axis);
+      const QCPGraph* reported = panel->plot()->reported(axis);
+      ASSERT_EQ(commanded->dataCount(), static_cast<int>(expected.ticks.pulses.size()) + 1);
+      EXPECT_DOUBLE_EQ((commanded->data()->constEnd() - 1)->value, counts[axis] * degPerPulse);
+      EXPECT_DOUBLE_EQ(commanded->data()->constBegin()->value,
+                       expected.ticks.startPulses[axis] * degPerPulse);
+      ASSERT_GT(reported->dataCount(), 0);
+      EXPECT_DOUBLE_EQ((reported->data()->constEnd() - 1)->value, counts[axis] * degPerPulse);
+    }
+    // The emulator's totals agree.
+    const QString log = stopEmulator();
+    EXPECT_TRUE(log.contains(QString("final pulses [%1, %2]").arg(counts[0]).arg(counts[1])))
+        << log.toStdString();
+  }
+
+  Project project;
+  std::unique_ptr<ControllerPanel> panel;
+};
+
+TEST_F(ControllerPanelTest, TickModeEndsAtThePlannedCounts) {
+  expectOkStream(StreamMode::Ticks, KnotSpace::Joint);
+}
+
+TEST_F(ControllerPanelTest, JointKnotModeEndsAtThePlannedCounts) {
+  expectOkStream(StreamMode::Knots, KnotSpace::Joint);
+}
+
+TEST_F(ControllerPanelTest, CartesianKnotModeEndsAtThePlannedCounts) {
+  expectOkStream(StreamMode::Knots, KnotSpace::Cartesian);
+}
+
+// The HELLO is shown in the controller's units and in the joint's.
+TEST_F(ControllerPanelTest, ShowsTheHello) {
+  startEmulator(true, "--period-us 2000 --buffer 1000");
+  EXPECT_EQ(panel->hello()->timerPeriodUs, 2000u);
+  EXPECT_EQ(panel->hello()->bufferCapacity, 1000u);
+  const QString hello = panel->helloLabel()->text();
+  EXPECT_TRUE(hello.contains("2\u2009000 µs")) << hello.toStdString();
+  EXPECT_TRUE(hello.contains("(0.5 kHz)")) << hello.toStdString();
+  EXPECT_TRUE(hello.contains("(2 s of ticks)")) << hello.toStdString();
+  // 240 000 pulses/s at 31 831 pulses/rad: 7.54 rad/s; 32 000 000 pulses/s²: 1005 rad/s².
+  EXPECT_TRUE(hello.contains("(7.54 rad/s)")) << hello.toStdString();
+  EXPECT_TRUE(hello.contains("(1005 rad/s²)")) << hello.toStdString();
+}
+
+// A controller whose axes are too slow for the plan: core's refusal, exactly, and nothing sent.
+TEST_F(ControllerPanelTest, RefusedJobShowsTheExactErrorAndSendsNothing) {
+  startEmulator(true, "--max-rate 10000");
+  const std::string expected =
+      refusalOf(loadScenario(kPaper.toStdString()), StreamSettings{}, *panel->hello());
+  ASSERT_NE(expected, "");
+  QSignalSpy refused(panel.get(), &ControllerPanel::jobRefused);
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(refused.wait(kWaitMs));
+  EXPECT_EQ(refused.first().first().toString().toStdString(), expected);
+  EXPECT_EQ(panel->resultText().section('\n', 0, 0).toStdString(), expected);
+  EXPECT_TRUE(panel->resultText().contains("Nothing was sent"));
+  EXPECT_FALSE(panel->report().has_value());
+  EXPECT_TRUE(panel->streamButton()->isEnabled());
+  // The controller never saw a CONFIG: no session, no tick.
+  const QString log = stopEmulator();
+  EXPECT_FALSE(log.contains("Configured")) << log.toStdString();
+  EXPECT_TRUE(log.contains("ticks executed 0;")) << log.toStdString();
+}
+
+// Stop during a real-time stream: the axes ramp down, the controller ends Stopped, and the report
+// says it stopped before the end.
+TEST_F(ControllerPanelTest, StopDuringARealTimeStreamEndsStopped) {
+  startEmulator(false);
+  QSignalSpy finished(panel.get(), &ControllerPanel::streamFinished);
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        return panel->state() == ControllerState::Running && panel->stopButton()->isEnabled();
+      },
+      kWaitMs));
+  // The window is not blocked: progress arrives while streaming, with a tick rate near 1 kHz.
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->gauges()->tickRate().has_value(); }, kWaitMs));
+  EXPECT_GT(*panel->gauges()->tickRate(), 300);
+  EXPECT_LT(*panel->gauges()->tickRate(), 3000);
+  QTest::mouseClick(panel->stopButton(), Qt::LeftButton);
+  ASSERT_TRUE(finished.wait(kWaitMs));
+  const StreamReport report = *panel->report();
+  EXPECT_FALSE(report.ok);
+  EXPECT_EQ(panel->state(), ControllerState::Stopped);
+  EXPECT_EQ(panel->gauges()->stateLabel()->text(), "Stopped");
+  EXPECT_TRUE(report.faults.empty());
+  EXPECT_TRUE(panel->resultText().startsWith("stopped at tick ")) << report.error;
+  EXPECT_TRUE(panel->resultText().contains("(STOP)")) << report.error;
+  EXPECT_EQ(panel->resultText().section('\n', 0, 0).toStdString(), report.error);
+}
+
+// E-stop: a safe ramp down, then Faulted, and the fault is shown, not dropped.
+TEST_F(ControllerPanelTest, EstopShowsTheFault) {
+  startEmulator(false);
+  QSignalSpy finished(panel.get(), &ControllerPanel::streamFinished);
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->state() == ControllerState::Running; }, kWaitMs));
+  QTest::mouseClick(panel->estopButton(), Qt::LeftButton);
+  ASSERT_TRUE(finished.wait(kWaitMs));
+  EXPECT_FALSE(panel->report()->ok);
+  EXPECT_EQ(panel->state(), ControllerState::Faulted);
+  EXPECT_TRUE(panel->resultText().startsWith("the controller stopped safely after a fault: Estop"))
+      << panel->resultText().toStdString();
+  EXPECT_TRUE(panel->resultText().contains("\nfaults: Estop")) << panel->resultText().toStdString();
+}
+
+// The scenario is copied when Stream is pressed: an edit during the stream changes nothing in it.
+TEST_F(ControllerPanelTest, EditingTheScenarioWhileStreamingDoesNotChangeTheStream) {
+  startEmulator(false);
+  const StreamJob planned =
+      makeStreamJob(loadScenario(kPaper.toStdString()), StreamSettings{}, *panel->hello());
+  QSignalSpy finished(panel.get(), &ControllerPanel::streamFinished);
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->state() == ControllerState::Running; }, kWaitMs));
+  Scenario edited = project.scenario();
+  edited.timing.speed *= 0.5;
+  edited.planner.method = Method::Lspb;
+  project.edit(edited, "slower");
+  ASSERT_TRUE(finished.wait(kWaitMs));
+  ASSERT_TRUE(panel->report()->ok) << panel->report()->error;
+  EXPECT_EQ(panel->report()->controllerPulses, planned.expectedPulses());
+  EXPECT_EQ(panel->job()->ticks, planned.ticks);
+}
+
+// A malformed address is refused under the field with parseLinkAddress's words; an address with
+// nobody there says so; neither crashes nor connects.
+TEST_F(ControllerPanelTest, BadAddressesShowTheirErrors) {
+  const auto refusal = [](const std::string& address) {
+    try {
+      parseLinkAddress(address);
+    } catch (const Error& e) {
+      return QString::fromStdString(e.what());
+    }
+    return QString();
+  };
+  // TCP without a port (the default field, left empty).
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  EXPECT_EQ(panel->linkForm()->problem(), refusal("tcp://127.0.0.1:"));
+  EXPECT_FALSE(panel->linkForm()->problem().isEmpty());
+  // A port out of range, typed and submitted with Enter.
+  panel->linkForm()->tcpField()->setText("127.0.0.1:70000");
+  QTest::keyClick(panel->linkForm()->tcpField(), Qt::Key_Return);
+  EXPECT_EQ(panel->linkForm()->problem(), refusal("tcp://127.0.0.1:70000"));
+  // Serial with a bad baud.
+  panel->linkForm()->setSerial("/dev/ttyS0", 115200);
+  panel->linkForm()->baudField()->setText("12x");
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  EXPECT_EQ(panel->linkForm()->problem(), refusal("serial:/dev/ttyS0@12x"));
+  EXPECT_TRUE(panel->linkForm()->problem().contains("baud \"12x\""))
+      << panel->linkForm()->problem().toStdString();
+  // A device that does not exist: openLink's error, from the link's thread.
+  panel->linkForm()->setSerial("/dev/trajlab-no-such-tty", 9600);
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->linkForm()->problem().isEmpty(); }, kWaitMs));
+  EXPECT_EQ(panel->linkForm()->problem(),
+            "cannot open serial:/dev/trajlab-no-such-tty@9600: No such file or directory");
+  EXPECT_FALSE(panel->isConnected());
+  EXPECT_TRUE(panel->connectButton()->isEnabled());
+  EXPECT_FALSE(panel->streamButton()->isEnabled());
+}
+
+// Serial: the emulator on a pseudo-terminal (not listed, so typed), opened by the link's thread.
+TEST_F(ControllerPanelTest, SerialOverAPseudoTerminalEndsAtThePlannedCounts) {
+  QProcess emulator;
+  emulator.start(QString::fromStdString(LocalEmulator::programPath()),
+                 {"--pty", "--fast", "--quiet"});
+  ASSERT_TRUE(emulator.waitForStarted(kWaitMs)) << emulator.errorString().toStdString();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return emulator.canReadLine(); }, kWaitMs));
+  const QString line = QString::fromUtf8(emulator.readLine()).trimmed();
+  ASSERT_TRUE(line.startsWith("pty /dev/")) << line.toStdString();
+  const QString device = line.mid(4);
+  panel->linkForm()->setSerial(device, 115200);
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
+      << panel->linkForm()->problem().toStdString();
+  const StreamReport report = streamToTheEnd();
+  EXPECT_TRUE(report.ok) << report.error;
+  EXPECT_EQ(report.controllerPulses,
+            makeStreamJob(project.scenario(), StreamSettings{}, *panel->hello()).expectedPulses());
+  EXPECT_TRUE(panel->resultText().startsWith("ok: ")) << panel->resultText().toStdString();
+  QTest::mouseClick(panel->disconnectButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->isConnected(); }, kWaitMs));
+  emulator.closeWriteChannel();  // its end
+  EXPECT_TRUE(emulator.waitForFinished(kWaitMs));
+}
+
+// An emulator program that is not there: LocalEmulator's message, shown; nothing connects.
+TEST_F(ControllerPanelTest, AMissingEmulatorIsExplained) {
+  const QByteArray built = qgetenv("TRAJLAB_CTL_SIM");
+  qputenv("TRAJLAB_CTL_SIM", "/nonexistent/trajlab-ctl-sim");
+  QTest::mouseClick(panel->emulatorButton(), Qt::LeftButton);
+  const bool told = QTest::qWaitFor(
+      [&] { return panel->emulatorStatusLabel()->text().startsWith("cannot start"); }, kWaitMs);
+  qputenv("TRAJLAB_CTL_SIM", built);
+  ASSERT_TRUE(told) << panel->emulatorStatusLabel()->text().toStdString();
+  EXPECT_TRUE(panel->emulatorStatusLabel()->text().startsWith(
+      "cannot start the controller emulator /nonexistent/trajlab-ctl-sim: "));
+  EXPECT_FALSE(panel->emulatorRunning());
+  EXPECT_FALSE(panel->isConnected());
+  EXPECT_TRUE(panel->emulatorButton()->isEnabled());
+}
+
+// Stopping the emulator closes our link to it first: "not connected", not a lost link; its totals
+// are shown.
+TEST_F(ControllerPanelTest, StoppingTheEmulatorDisconnectsQuietly) {
+  startEmulator(true);
+  const QString log = stopEmulator();
+  EXPECT_FALSE(panel->isConnected());
+  EXPECT_EQ(panel->linkStatusLabel()->text(), "not connected");
+  EXPECT_TRUE(log.contains("totals: ")) << log.toStdString();
+  EXPECT_TRUE(panel->emulatorStatusLabel()->text().startsWith("emulator stopped; totals: "));
+}
+
+// A controller that goes away between streams is noticed: the dock says the link closed and why.
+TEST_F(ControllerPanelTest, AControllerThatGoesAwayIsNoticed) {
+  QProcess emulator;
+  emulator.start(QString::fromStdString(LocalEmulator::programPath()),
+                 {"--listen", "tcp://127.0.0.1:0", "--quiet"});
+  ASSERT_TRUE(emulator.waitForStarted(kWaitMs)) << emulator.errorString().toStdString();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return emulator.canReadLine(); }, kWaitMs));
+  const QString line = QString::fromUtf8(emulator.readLine()).trimmed();
+  ASSERT_TRUE(line.startsWith("listening on tcp://")) << line.toStdString();
+  panel->linkForm()->setTcp(line.mid(QString("listening on ").size()));
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
+      << panel->linkForm()->problem().toStdString();
+  emulator.closeWriteChannel();  // it exits
+  ASSERT_TRUE(emulator.waitForFinished(kWaitMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->isConnected(); }, kWaitMs));
+  EXPECT_TRUE(panel->linkStatusLabel()->text().startsWith("disconnected: link tcp://"))
+      << panel->linkStatusLabel()->text().toStdString();
+  EXPECT_TRUE(panel->connectButton()->isEnabled());
+  EXPECT_FALSE(panel->streamButton()->isEnabled());
+}
+
+// Export ticks… makes the job of the scenario as it is and hands it to the window.
+TEST_F(ControllerPanelTest, ExportTicksHandsOverTheJob) {
+  startEmulator(true);
+  QSignalSpy requested(panel.get(), &ControllerPanel::exportTicksRequested);
+  QTest::mouseClick(panel->exportButton(), Qt::LeftButton);
+  ASSERT_TRUE(requested.wait(kWaitMs));
+  const auto job = requested.first().first().value<std::shared_ptr<const StreamJob>>();
+  ASSERT_NE(job, nullptr);
+  EXPECT_EQ(job->ticks, makeStreamJob(project.scenario(), StreamSettings{}, *panel->hello()).ticks);
+}
+
+// Destroying the dock mid-stream ends the stream (E-stop) and the emulator at once.
+TEST_F(ControllerPanelTest, DestroyingThePanelWhileStreamingEndsPromptly) {
+  startEmulator(false);
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->state() == ControllerState::Running; }, kWaitMs));
+  const auto start = std::chrono::steady_clock::now();
+  panel.reset();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(3));
+}
+
+// --- In the window ---
+
+// Answers the file dialog with a file of its folder.
+struct ExportDialogs : Dialogs {
+  QString file;
+  std::vector<QString> errors;
+  void error(QWidget*, const QString& title, const QString& text) override {
+    errors.push_back(title + "\n" + text);
+  }
+  QString saveFileName(QWidget*, const QString&, const QString&, const QString&) override {
+    return file;
+  }
+};
+
+std::unique_ptr<MainWindow> controllerWindow(ExportDialogs** dialogs) {
+  useBuiltEmulator();
+  auto window = std::make_unique<MainWindow>(MainWindow::Options{.useSettings = false});
+  auto answers = std::make_unique<ExportDialogs>();
+  *dialogs = answers.get();
+  window->setDialogs(std::move(answers));
+  window->resize(1400, 900);
+  window->show();
+  window->showController();
+  QApplication::processEvents();
+  return window;
+}
+
+// The dock is reachable from the View menu, and Export ticks… saves through the window's dialog.
+TEST(ControllerWindow, DockInTheViewMenuExportsTicks) {
+  ExportDialogs* dialogs = nullptr;
+  const auto window = controllerWindow(&dialogs);
+  auto* dock = window->findChild<QDockWidget*>("controller");
+  ASSERT_NE(dock, nullptr);
+  EXPECT_EQ(dock->widget(), window->controller());
+  bool inViewMenu = false;
+  for (QAction* menu : window->menuBar()->actions())
+    if (menu->menu() && menu->text() == "&View")
+      for (QAction* a : menu->menu()->actions()) inViewMenu |= a == dock->toggleViewAction();
+  EXPECT_TRUE(inViewMenu);
+
+  ControllerPanel* panel = window->controller();
+  panel->fastBox()->setChecked(true);
+  panel->startEmulator();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs));
+  QTemporaryDir dir;
+  dialogs->file = dir.filePath("ticks.csv");
+  QSignalSpy requested(panel, &ControllerPanel::exportTicksRequested);
+  QTest::mouseClick(panel->exportButton(), Qt::LeftButton);
+  ASSERT_TRUE(requested.wait(kWaitMs));
+  EXPECT_TRUE(dialogs->errors.empty());
+  EXPECT_EQ(loadTickStream(dialogs->file.toStdString()), panel->job()->ticks);
+}
+
+// Screenshots of the dock in the window: mid-stream (real time) and after, and at the dock's
+// smallest size. Written to $TRAJLAB_SCREENSHOT_DIR when it is set (to look at them).
+TEST(ControllerWindow, Screenshots) {
+  ExportDialogs* dialogs = nullptr;
+  const auto window = controllerWindow(&dialogs);
+  ControllerPanel* panel = window->controller();
+  const QString out = qEnvironmentVariable("TRAJLAB_SCREENSHOT_DIR");
+  const auto shoot = [&](QWidget* widget, const QString& name) {
+    QTest::qWait(50);  // the layouts settle (not a condition: nothing is asserted on time)
+    const QImage image = widget->grab().toImage();
+    EXPECT_FALSE(image.isNull());
+    if (!out.isEmpty()) {
+      EXPECT_TRUE(image.save(out + "/" + name)) << name.toStdString();
+    }
+  };
+  panel->startEmulator();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs));
+  QSignalSpy finished(panel, &ControllerPanel::streamFinished);
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return panel->plot()->reported(0)->dataCount() > 12; }, kWaitMs));
+  shoot(window.get(), "controller-window-streaming.png");
+  shoot(panel, "controller-dock-streaming.png");
+  ASSERT_TRUE(finished.wait(kWaitMs));
+  shoot(panel, "controller-dock-done.png");
+  // The dock undocked at its smallest size.
+  auto* dock = window->findChild<QDockWidget*>("controller");
+  dock->setFloating(true);
+  dock->resize(dock->minimumSizeHint());
+  shoot(dock, "controller-dock-minimum.png");
+}
+
+}  // namespace
+}  // namespace trajlab
