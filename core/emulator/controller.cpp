@@ -161,10 +161,27 @@ void ControllerEmulator::receive(const Frame& frame) {
   onSequenced(frame);
 }
 
+bool ControllerEmulator::isConfigResend(const Frame& frame) const {
+  // The host sends CONFIG alone until its ACK comes, and links keep their order: a resend arrives
+  // before anything else of its session is accepted.
+  if (!config_ || state_ != ControllerState::Configured || frame.sequence != lastAccepted_ ||
+      expected_ != static_cast<std::uint16_t>(frame.sequence + 1))
+    return false;
+  try {
+    return decodeConfig(frame.payload) == *config_;
+  } catch (const Error&) {
+    return false;
+  }
+}
+
 void ControllerEmulator::onSequenced(const Frame& frame) {
-  // A CONFIG opens a session at its own number, unless it is a resend of the one that did.
-  if (frame.type == MessageType::Config && !(config_ && duplicate(frame.sequence, expected_)))
-    return onConfig(frame);
+  // A CONFIG opens a session at its own number, whatever the number (a host starts again from
+  // any), unless it is a resend of the one that opened this session.
+  if (frame.type == MessageType::Config) {
+    if (!isConfigResend(frame)) return onConfig(frame);
+    ++totals_.duplicates;
+    return ack(frame.sequence);
+  }
   if (!config_) return nak(NakReason::WrongState, "no session: CONFIG first");
   if (frame.sequence == expected_) {
     std::string why;

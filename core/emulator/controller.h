@@ -87,6 +87,8 @@ class ControllerEmulator {
 
   // Frames.
   void onSequenced(const Frame& frame);
+  // The CONFIG that opened this session again (its ACK was lost), nothing accepted since.
+  bool isConfigResend(const Frame& frame) const;
   void onConfig(const Frame& frame);
   // Executes a sequenced frame at the expected number; the NAK reason when refused.
   std::optional<NakReason> execute(const Frame& frame, std::string& why);

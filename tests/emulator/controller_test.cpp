@@ -71,6 +71,20 @@ TEST_F(ControllerTest, ADuplicateIsAcknowledgedAndNotExecutedTwice) {
   EXPECT_EQ(controller_.totals().duplicates, 1);
 }
 
+// A resent CONFIG (its ACK lost, nothing accepted since) is acknowledged, not executed again.
+TEST_F(ControllerTest, AResentConfigIsAcknowledgedAndNotExecutedAgain) {
+  configure(1000);
+  configure(1000);
+  const std::vector<Frame> out = answers();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[1].type, MessageType::Ack);
+  EXPECT_EQ(decodeAck(out[1].payload).sequence, 100);
+  EXPECT_EQ(controller_.totals().duplicates, 1);
+  send(ticks(101, 0, {1, 2, 3}));
+  ASSERT_EQ(answers().size(), 1u);
+  EXPECT_EQ(controller_.status().bufferFill, 3u);
+}
+
 TEST_F(ControllerTest, EachRefusalIsANakWithItsReasonAndTheExpectedNumber) {
   configure(10);
   answers();
@@ -203,6 +217,29 @@ TEST_F(ControllerTest, TheRunEndsStoppedAfterItsLastEntry) {
   EXPECT_EQ(controller_.status().pulses[0], 1040);
   EXPECT_EQ(controller_.status().pulses[1], 1000 - 40);
   EXPECT_EQ(controller_.status().lastSequence, 101);
+}
+
+// A new session's CONFIG opens it whatever its number: a host on a link that carried a session
+// before (or a new host on the same controller) starts again from 0. It used to be taken for a
+// resend when its number was behind the expected one: acknowledged, not executed, and every frame
+// of the new run after it too, so the host saw ACKs and an old STATUS (a false "ok").
+TEST_F(ControllerTest, ANewSessionsConfigOpensItWhateverItsNumber) {
+  configure(3, 0);
+  send(ticks(1, 0, {1, 2, 3}));
+  send({MessageType::Start, 2, {}});
+  runToRest(controller_);
+  ASSERT_EQ(controller_.state(), ControllerState::Stopped);
+  answers();
+  configure(5, 0);  // the next session, from 0 again
+  const std::vector<Frame> out = answers();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].type, MessageType::Ack);
+  EXPECT_EQ(controller_.state(), ControllerState::Configured);
+  EXPECT_EQ(controller_.status().executedTicks, 0u);
+  EXPECT_EQ(controller_.totals().duplicates, 0);
+  send(ticks(1, 0, {4, 5, 6, 7, 8}));
+  ASSERT_EQ(answers().size(), 1u);
+  EXPECT_EQ(controller_.status().bufferFill, 5u);
 }
 
 }  // namespace
