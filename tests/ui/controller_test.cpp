@@ -158,6 +158,20 @@ TEST_F(ControllerPanelTest, CartesianKnotModeEndsAtThePlannedCounts) {
   expectOkStream(StreamMode::Knots, KnotSpace::Cartesian);
 }
 
+// Streams one after the other on one connection are each executed: ticks, then knots (a second
+// session's CONFIG used to be taken for a resend: acknowledged, not executed, reported "ok").
+TEST_F(ControllerPanelTest, TwoStreamsOnOneConnectionAreBothExecuted) {
+  startEmulator(true);
+  ASSERT_TRUE(streamToTheEnd().ok) << panel->resultText().toStdString();
+  chooseMode(StreamMode::Knots);
+  const StreamReport second = streamToTheEnd();
+  ASSERT_TRUE(second.ok) << second.error;
+  const QString log = stopEmulator();
+  EXPECT_EQ(log.count("-> Configured"), 2) << log.toStdString();
+  EXPECT_TRUE(log.contains("duplicates 0,")) << log.toStdString();
+  EXPECT_TRUE(log.contains("ticks executed 6344;")) << log.toStdString();
+}
+
 // The HELLO is shown in the controller's units and in the joint's.
 TEST_F(ControllerPanelTest, ShowsTheHello) {
   startEmulator(true, "--period-us 2000 --buffer 1000");

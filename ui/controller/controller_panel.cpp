@@ -212,11 +212,11 @@ QWidget* ControllerPanel::buildLinkGroup() {
   layout->addLayout(statusRow);
   log_->setReadOnly(true);
   log_->setLineWrapMode(QPlainTextEdit::NoWrap);
-  log_->setMinimumHeight(110);
   QFont mono("monospace");
   mono.setStyleHint(QFont::TypeWriter);
   mono.setPointSizeF(font().pointSizeF() * 0.9);
   log_->setFont(mono);
+  log_->setFixedHeight(9 * QFontMetrics(mono).lineSpacing());  // eight lines and the frame
   log_->setPlaceholderText(tr("the emulator's output"));
   log_->hide();
   layout->addWidget(log_);

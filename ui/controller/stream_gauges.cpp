@@ -11,6 +11,8 @@ namespace trajlab {
 
 namespace {
 
+constexpr qint64 kRateWindowMs = 1000;  // the tick rate is measured over this long [ms]
+
 // A value label, selectable (to copy a count).
 QLabel* valueLabel() {
   auto* label = new QLabel("—");
@@ -55,13 +57,15 @@ StreamGauges::StreamGauges(QWidget* parent)
 
 void StreamGauges::reset() {
   rate_.reset();
-  last_.reset();
+  recent_.clear();
   buffer_->setRange(0, 1);
   buffer_->setValue(0);
   buffer_->setFormat("—");
   ticks_->setText("—");
   rateLabel_->setText("—");
   resends_->setText("0");
+  state_->setText("—");
+  state_->setStyleSheet({});
 }
 
 void StreamGauges::showState(ControllerState state) {
@@ -77,14 +81,19 @@ void StreamGauges::show(const StreamProgress& progress, qint64 elapsedMs) {
   buffer_->setValue(static_cast<int>(std::min<std::uint32_t>(progress.bufferFill, capacity)));
   buffer_->setFormat(tr("%1 / %2 entries").arg(progress.bufferFill).arg(progress.bufferCapacity));
 
-  // Ticks executed, and their rate between this update and the one before.
-  // (At rest, the last rate stays: a repeated last update says nothing of the rate.)
+  // Ticks executed, and their rate over the last updates (a repeated update at rest says nothing
+  // of the rate).
   const bool moving =
       progress.state == ControllerState::Running || progress.state == ControllerState::Stopping;
-  if (last_ && elapsedMs > last_->second && progress.executedTicks >= last_->first &&
-      (moving || progress.executedTicks > last_->first))
-    rate_ = (progress.executedTicks - last_->first) * 1000.0 / (elapsedMs - last_->second);
-  last_ = {progress.executedTicks, elapsedMs};
+  if (recent_.empty() || (elapsedMs > recent_.back().second &&
+                          (moving || progress.executedTicks != recent_.back().first))) {
+    recent_.emplace_back(progress.executedTicks, elapsedMs);
+    while (recent_.size() > 2 && elapsedMs - recent_[1].second >= kRateWindowMs)
+      recent_.pop_front();
+  }
+  if (recent_.size() >= 2 && recent_.back().first >= recent_.front().first)
+    rate_ = (recent_.back().first - recent_.front().first) * 1000.0 /
+            (recent_.back().second - recent_.front().second);
   const double percent = progress.ticks ? 100.0 * progress.executedTicks / progress.ticks : 0;
   ticks_->setText(
       tr("%1 / %2 (%3 %)").arg(progress.executedTicks).arg(progress.ticks).arg(percent, 0, 'f', 0));

@@ -1,10 +1,12 @@
 #pragma once
 // The live gauges of a stream: the controller's buffer fill (entries of its capacity), the ticks
-// executed of the run's and the tick rate (ticks per second of wall time, from two consecutive
-// progress updates), the frames sent again, and the controller's state.
+// executed of the run's and the tick rate (ticks per second of wall time, over the consecutive
+// progress updates of the last second: the counts are a STATUS's, up to 100 ms old, so two updates
+// alone would jitter), the frames sent again, and the controller's state.
 
 #include <QWidget>
 #include <cstdint>
+#include <deque>
 #include <optional>
 
 #include "host/host_session.h"
@@ -26,7 +28,7 @@ class StreamGauges : public QWidget {
   // The state alone (after connecting: Idle), without a stream.
   void showState(ControllerState state);
 
-  // The last tick rate [ticks/s], none before two updates.
+  // The tick rate [ticks/s], none before two updates.
   std::optional<double> tickRate() const { return rate_; }
   // The shown values, for tests.
   QProgressBar* bufferBar() const { return buffer_; }
@@ -41,7 +43,8 @@ class StreamGauges : public QWidget {
   QLabel* resends_;
   QLabel* state_;
   std::optional<double> rate_;
-  std::optional<std::pair<std::uint32_t, qint64>> last_;  // executed ticks, at [ms]
+  // The updates of the last kRateWindowMs: executed ticks, at [ms].
+  std::deque<std::pair<std::uint32_t, qint64>> recent_;
 };
 
 }  // namespace trajlab
