@@ -18,7 +18,7 @@ StreamPlot::StreamPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(plot_);
-  setMinimumSize(300, 170);
+  setMinimumSize(300, 140);
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot_->setAutoAddPlottableToLegend(false);
 
@@ -80,6 +80,7 @@ void StreamPlot::resizeEvent(QResizeEvent* event) {
   const int columns = width() >= 4 * kLegendColumnPx ? 4 : 2;
   if (legend_->wrap() == columns) return;
   legend_->setWrap(columns);
+  legend_->setFillOrder(legend_->fillOrder(), true);  // the entries flow again
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
