@@ -4,55 +4,23 @@
 #include <utility>
 
 #include "common/error.h"
+#include "common/limits.h"
+#include "link/message_names.h"
 #include "link/method_code.h"
 
 namespace trajlab {
 
 namespace {
 
-const char* stateName(ControllerState state) {
-  switch (state) {
-    case ControllerState::Idle:
-      return "Idle";
-    case ControllerState::Configured:
-      return "Configured";
-    case ControllerState::Running:
-      return "Running";
-    case ControllerState::Stopping:
-      return "Stopping";
-    case ControllerState::Stopped:
-      return "Stopped";
-    case ControllerState::Faulted:
-      return "Faulted";
-  }
-  return "?";
-}
-
 bool sequenced(MessageType type) {
-  return type == MessageType::Config || type == MessageType::Knots ||
-         type == MessageType::Ticks || type == MessageType::Start || type == MessageType::Stop;
+  return type == MessageType::Config || type == MessageType::Knots || type == MessageType::Ticks ||
+         type == MessageType::Start || type == MessageType::Stop;
 }
 
 // A number within the 32 768 before the expected one: a resend whose ACK was lost.
 bool duplicate(std::uint16_t sequence, std::uint16_t expected) {
   const auto behind = static_cast<std::uint16_t>(expected - sequence);
   return behind >= 1 && behind <= 32768;
-}
-
-std::string faultName(std::uint16_t bit) {
-  switch (bit) {
-    case kFaultUnderrun:
-      return "Underrun";
-    case kFaultLinkLoss:
-      return "LinkLoss";
-    case kFaultEstop:
-      return "Estop";
-    case kFaultAxisLimit:
-      return "AxisLimit";
-    case kFaultPlan:
-      return "Plan";
-  }
-  return "fault " + std::to_string(bit);
 }
 
 // CONFIG against the hardware: "" or why not.
@@ -125,7 +93,9 @@ Status ControllerEmulator::status() const {
   return s;
 }
 
-std::vector<Frame> ControllerEmulator::takeOutput() { return std::exchange(output_, {}); }
+std::vector<Frame> ControllerEmulator::takeOutput() {
+  return std::exchange(output_, {});
+}
 
 // --- The link ---
 
@@ -239,6 +209,7 @@ void ControllerEmulator::onConfig(const Frame& frame) {
   faults_ = 0;
   executedTicks_ = nextEntry_ = 0;
   pending_.clear();
+  recorded_.clear();
   ack(frame.sequence);
   setState(ControllerState::Configured,
            std::string(config.mode == StreamMode::Ticks ? "tick" : "knot") + " mode, " +
@@ -392,6 +363,23 @@ bool ControllerEmulator::runComplete() const {
 }
 
 void ControllerEmulator::timerInterrupt() {
+  const bool moved = moving();
+  runPeriod();
+  // What the pulse generators emitted, when asked to record it (as a tick stream holds it).
+  if (!moved || !recording_) return;
+  const std::int64_t a = axes_[0]->lastPulses(), b = axes_[1]->lastPulses();
+  if (recorded_.size() >= limits::kMaxStreamedSamples || std::llabs(a) > 32767 ||
+      std::llabs(b) > 32767) {
+    recording_ = false;
+    if (log_)
+      log_("recording stopped at tick " + std::to_string(executedTicks_) +
+           ": beyond 10^7 periods or 32767 pulses a period");
+    return;
+  }
+  recorded_.push_back({static_cast<std::int16_t>(a), static_cast<std::int16_t>(b)});
+}
+
+void ControllerEmulator::runPeriod() {
   // While running, the period executes the next entry; when it cannot (a fault), the period is
   // the first of the ramp down, so the pulse rate never drops at once.
   if (state_ == ControllerState::Running && executeEntry()) return;
@@ -399,6 +387,15 @@ void ControllerEmulator::timerInterrupt() {
   bool rest = true;
   for (auto& axis : axes_) rest = axis->decelerate() && rest;
   if (rest) setState(stopTarget_, "at rest");
+}
+
+TickStream ControllerEmulator::recordedPeriods() const {
+  TickStream ticks;
+  ticks.timerPeriodUs = hello_.timerPeriodUs;
+  ticks.pulsesPerRad = {hello_.axes[0].pulsesPerRad, hello_.axes[1].pulsesPerRad};
+  if (config_) ticks.startPulses = {config_->axes[0].startPulses, config_->axes[1].startPulses};
+  ticks.pulses = recorded_;
+  return ticks;
 }
 
 bool ControllerEmulator::executeEntry() {
@@ -451,29 +448,30 @@ void ControllerEmulator::finishRun() {
   for (std::size_t i = 0; i < kAxes; ++i) {
     const std::string reason = axes_[i]->limitReason(0);
     if (!reason.empty())
-      return fault(kFaultAxisLimit, "axis " + std::to_string(i) + " stopping at the end: " + reason);
+      return fault(kFaultAxisLimit,
+                   "axis " + std::to_string(i) + " stopping at the end: " + reason);
   }
   for (auto& axis : axes_) axis->emit(0);
   while (!pending_.empty()) {
     lastSequence_ = pending_.front().sequence;
     pending_.pop_front();
   }
-  setState(ControllerState::Stopped, "run complete after " + std::to_string(executedTicks_) +
-                                         " ticks");
+  setState(ControllerState::Stopped,
+           "run complete after " + std::to_string(executedTicks_) + " ticks");
 }
 
 void ControllerEmulator::fault(std::uint16_t bit, const std::string& why) {
   faults_ |= bit;
   totals_.faultBits |= bit;
   ++totals_.faults;
-  if (log_) log_("fault " + faultName(bit) + ": " + why);
+  if (log_) log_("fault " + faultText(bit) + ": " + why);
   // Buffered entries are dropped; each axis ramps down at its own deceleration.
   if (tickRing_) tickRing_->clear();
   if (trajectory_) trajectory_->clear();
   nextEntry_ = executedTicks_;
   pending_.clear();
   stopTarget_ = ControllerState::Faulted;
-  setState(ControllerState::Stopping, faultName(bit));
+  setState(ControllerState::Stopping, faultText(bit));
   bool rest = true;
   for (auto& axis : axes_) rest = axis->atRest() && rest;
   if (rest) setState(ControllerState::Faulted, "at rest");

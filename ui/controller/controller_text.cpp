@@ -1,5 +1,7 @@
 #include "controller/controller_text.h"
 
+#include "link/message_names.h"
+
 #include <QObject>
 #include <QStringList>
 #include <cmath>
@@ -29,21 +31,7 @@ QString readable(double value) {
 }  // namespace
 
 QString stateText(ControllerState state) {
-  switch (state) {
-    case ControllerState::Idle:
-      return QObject::tr("Idle");
-    case ControllerState::Configured:
-      return QObject::tr("Configured");
-    case ControllerState::Running:
-      return QObject::tr("Running");
-    case ControllerState::Stopping:
-      return QObject::tr("Stopping");
-    case ControllerState::Stopped:
-      return QObject::tr("Stopped");
-    case ControllerState::Faulted:
-      return QObject::tr("Faulted");
-  }
-  return QObject::tr("state %1").arg(static_cast<int>(state));
+  return QString::fromUtf8(stateName(state));
 }
 
 QString helloText(const Hello& hello) {
