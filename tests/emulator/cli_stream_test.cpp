@@ -79,7 +79,15 @@ TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
     const json report = reportOf(r);
     EXPECT_TRUE(report.value("ok", false)) << report.dump();
     EXPECT_EQ(report["controller_pulses"], report["expected_pulses"]);
-    EXPECT_GT(report["resends"].get<int>(), 0);
+    // Faults were injected (which frames they hit depends on the timing of STATUS; a lost ACK
+    // needs no resend when a STATUS acknowledges).
+    const std::size_t at = r.err.find("injected: dropped ");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    int dropped = 0, corrupted = 0;
+    ASSERT_EQ(std::sscanf(r.err.c_str() + at, "injected: dropped %d, corrupted %d", &dropped,
+                          &corrupted),
+              2);
+    EXPECT_GT(dropped + corrupted, 0) << r.err;
   }
 }
 

@@ -143,7 +143,7 @@ TEST(Optimize, BadSpecsAreRefused) {
   EXPECT_EQ(refusal({"knots.segments", 2.2, 2.8, Method::Cubic}),
             "no integer value of knots.segments from 2.2 to 2.8");
   EXPECT_EQ(refusal({"knots.foo", 1, 2, Method::Cubic}),
-            kPaper + ": knots.foo: unknown key (known: mode, s, segments)");
+            kPaper + ": knots.foo: unknown key (known: error, mode, s, segments, tolerance_cm)");
   EXPECT_EQ(refusal({"knots.segments", 1, 2, Method::Block434}),
             "block-434 cannot run at any value of knots.segments from 1 to 2 (2 values tried): "
             "method 'block-434' needs at least 3 knot segments, got 1");

@@ -126,7 +126,7 @@ TEST(Sweep, BadSpecsAndKeysAreRefusedBeforeAnyValueIsPlanned) {
   EXPECT_EQ(refusal({"knots.s", 1, 2, 3, {}}), "a sweep needs at least one method");
   // The key: what --set says of it, or that it holds no number.
   EXPECT_EQ(refusal({"knots.foo", 1, 2, 3, {Method::Linear}}),
-            kPaper + ": knots.foo: unknown key (known: mode, s, segments)");
+            kPaper + ": knots.foo: unknown key (known: error, mode, s, segments, tolerance_cm)");
   EXPECT_EQ(refusal({"knots.s.x", 1, 2, 3, {Method::Linear}}),
             "--set knots.s.x=1: 'knots.s' is not an object");
   EXPECT_EQ(refusal({"planner.method", 1, 2, 3, {Method::Linear}}),

@@ -113,7 +113,7 @@ TEST(SweepCli, BadInputExitsOneWithTheMessage) {
   };
   // An unknown key: the --set error as it is.
   EXPECT_EQ(bad({"--param", "knots.foo", "--from", "1", "--to", "2", "--steps", "2"}),
-            kPaper + ": knots.foo: unknown key (known: mode, s, segments)\n");
+            kPaper + ": knots.foo: unknown key (known: error, mode, s, segments, tolerance_cm)\n");
   EXPECT_EQ(bad({"--param", "knots.s", "--from", "1", "--to", "2", "--steps", "2", "--metric",
                  "max_err"}),
             "unknown metric 'max_err' (known: max_path_error_cm, mean_path_error_cm, "
