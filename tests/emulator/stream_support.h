@@ -57,6 +57,7 @@ inline StreamRun streamToEmulator(const Scenario& scenario, const StreamSettings
   server.join();
   run.controllerStatus = controller.status();
   run.totals = controller.totals();
+  run.injected = faults.drops() + faults.corruptions();
   return run;
 }
 
