@@ -22,6 +22,7 @@ struct StreamRun {
   Status controllerStatus;       // the controller's state at the end
   ControllerTotals totals;       // what the controller counted
   std::vector<std::string> log;  // the controller's log
+  long injected = 0;             // frames the fault injector dropped or corrupted
 };
 
 // `onProgress` and `stopRequests` as runSession takes them.
