@@ -419,6 +419,23 @@ TEST_F(TrustTest, OverlaidMethodsImpulsesAreDrawnTheyWereNot) {
   EXPECT_EQ(window->plots()->impulseArrows(), expected);
 }
 
+// Issue 11: where the acceleration jumps (C1) and where the velocity jumps (C0) is marked at the
+// knots under the acceleration row, as Table 2's continuity column counts them.
+TEST_F(TrustTest, TheKnotsWhereTheMotionIsNotC2AreMarked) {
+  for (Method method : {Method::LinearOverlapped, Method::Cubic, Method::Linear}) {
+    pickMethod(method);
+    const std::vector<Continuity>& continuity = shown().main.metrics.continuity;
+    const auto& marks = window->plots()->continuityMarks();
+    int below = 0;
+    for (Continuity c : continuity) below += c != Continuity::C2;
+    EXPECT_EQ(static_cast<int>(marks.size()), below) << methodInfo(method).id;  // 9 knots: room
+    for (const auto& [k, name] : marks)
+      EXPECT_EQ(name.toStdString(), continuityName(continuity.at(k))) << k;
+  }
+  pickMethod(Method::Linear);
+  EXPECT_EQ(window->plots()->continuityMarks().front().second, "C0");
+}
+
 TEST_F(TrustTest, DeltaLabelsDoNotPileUpTheyOverlapped) {
   pickMethod(Method::Linear);
   const auto& joints = shown().main.metrics.joints;

@@ -1,4 +1,5 @@
 #include "plots/plot_panel.h"
+
 #include "shared/method_text.h"
 
 #include <qcustomplot.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "project/planning.h"
 #include "shared/image_export.h"
@@ -379,6 +381,50 @@ void PlotPanel::addMarks(const PlanSet& plans) {
 
   addLimits(plans, small);
   addImpulses(plans, small);
+  addContinuity(plans, small);
+}
+
+// Just under the acceleration row, at each knot the current method passes below C2: "C1" where the
+// acceleration jumps, "C0" where the velocity jumps (an impulse), coloured so that the eye finds
+// them; no closer than a label's width, the weaker knot kept when two would crowd.
+void PlotPanel::addContinuity(const PlanSet& plans, const QFont& small) {
+  continuityMarks_.clear();
+  const auto& continuity = plans.main.metrics.continuity;
+  const auto& knotTimes = plans.prepared.knots.time;
+  if (continuity.size() != knotTimes.size() || knotTimes.size() < 2) return;
+  const double t0 = knotTimes.front(), t1 = knotTimes.back();
+  const double labelPx = QFontMetrics(small).horizontalAdvance("C0") + 6;
+  const double gap = (t1 - t0) * labelPx / std::max(100, plot_->width() - 90);
+  QCPAxisRect* acc = rows_[Acceleration];
+  std::optional<std::size_t> last;  // the last knot marked
+  for (std::size_t k = 0; k < knotTimes.size(); ++k) {
+    if (continuity[k] == Continuity::C2) continue;
+    if (last && knotTimes[k] - knotTimes[*last] < gap) {
+      if (continuity[k] >= continuity[*last]) continue;  // keep the weaker of the two
+      continuityMarks_.pop_back();
+    }
+    last = k;
+    continuityMarks_.push_back({static_cast<int>(k), continuityName(continuity[k])});
+  }
+  for (const auto& [k, name] : continuityMarks_) {
+    auto* label = new QCPItemText(plot_);
+    label->position->setAxisRect(acc);
+    label->position->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
+    label->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords(knotTimes[k], 1);  // just below the row, clear of the δ labels
+    label->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
+    label->setText(name);
+    label->setFont(small);
+    label->setColor(name == "C0" ? QColor(190, 30, 30) : QColor(200, 120, 0));
+    label->setClipToAxisRect(false);
+    label->setLayer(kMarksLayer);
+  }
+  if (!continuityMarks_.empty()) {
+    plansNote_ += "\n" + tr("under θ̈: C1 where the acceleration jumps, C0 where the velocity "
+                            "jumps (δ) at a knot");
+    showNote();
+  }
 }
 
 // The joint limits in the position row: a dashed line per limit, and the limits in words (the

@@ -61,6 +61,10 @@ class PlotPanel : public QWidget {
   const std::vector<std::pair<int, double>>& limitLines() const { return limitLines_; }
   int impulseArrows() const { return impulseArrows_; }
   const QStringList& impulseLabels() const { return impulseLabels_; }
+  // The continuity marks under the acceleration row: (knot k, "C0" or "C1") for every knot the
+  // current method does not pass in C2 (C0: the velocity jumps, an impulse; C1: the acceleration
+  // jumps), as many as fit.
+  const std::vector<std::pair<int, QString>>& continuityMarks() const { return continuityMarks_; }
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -78,6 +82,7 @@ class PlotPanel : public QWidget {
   void addMarks(const PlanSet& plans);
   void addLimits(const PlanSet& plans, const QFont& small);
   void addImpulses(const PlanSet& plans, const QFont& small);
+  void addContinuity(const PlanSet& plans, const QFont& small);
   void fitRows(bool keepTime);
   void showNote();  // the plans' note, and a line for the simulated curves when shown
   void showValuesAt(QMouseEvent* event);
@@ -96,6 +101,7 @@ class PlotPanel : public QWidget {
   std::vector<std::pair<int, double>> limitLines_;
   int impulseArrows_ = 0;
   QStringList impulseLabels_;
+  std::vector<std::pair<int, QString>> continuityMarks_;
   double impulseExtent_ = 0;  // |y| reached by the δ arrows in the acceleration row [deg/s²]
   double time_ = 0;
   bool userZoomed_ = false;
