@@ -1,6 +1,6 @@
 // trajlab: the GUI's thin main.
 //   trajlab [FILE]                          opens FILE (default: the paper's example)
-//   trajlab --screenshot OUT.png [--view main|3d] [--time T] [FILE]
+//   trajlab --screenshot OUT.png [--view main|3d|compare] [--time T] [FILE]
 //                                           renders the window (or the 3D view alone) at time T
 //                                           after loading, writes OUT.png, exits
 
@@ -41,8 +41,9 @@ int runGui(int& argc, char** argv) {
   const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.",
                                       "OUT.png");
   const QCommandLineOption time("time", "Put the time cursor at SECONDS.", "SECONDS");
-  const QCommandLineOption view("view", "What --screenshot renders: main (the window) or 3d.",
-                                "main|3d", "main");
+  const QCommandLineOption view(
+      "view", "What --screenshot renders: main (the window), 3d, or compare (the ranking raised).",
+      "main|3d|compare", "main");
   parser.addOption(screenshot);
   parser.addOption(time);
   parser.addOption(view);
@@ -51,8 +52,8 @@ int runGui(int& argc, char** argv) {
   const QStringList files = parser.positionalArguments();
   const bool shooting = parser.isSet(screenshot);
   const QString shot = parser.value(view);
-  if (shot != "main" && shot != "3d") {
-    std::fprintf(stderr, "trajlab: --view takes main or 3d, not %s\n", qPrintable(shot));
+  if (shot != "main" && shot != "3d" && shot != "compare") {
+    std::fprintf(stderr, "trajlab: --view takes main, 3d or compare, not %s\n", qPrintable(shot));
     return 2;
   }
   app.setInteractive(!shooting);
@@ -73,6 +74,8 @@ int runGui(int& argc, char** argv) {
       window.timeline()->setTime(parser.value(time).toDouble());
     else if (files.isEmpty() && plans)
       window.timeline()->setTime(0.45 * plans->prepared.knots.duration());
+    // compare: the window with the ranking chart raised beside Table 2.
+    if (shot == "compare") window.raiseDock("ranking");
     if (shot == "3d" && !window.showRobotView()) {
       std::fprintf(stderr, "trajlab: no 3D view: %s\n",
                    qPrintable(trajlab::openGlUnavailableReason()));

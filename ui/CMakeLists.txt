@@ -15,6 +15,7 @@ add_library(trajlab_ui STATIC
   plots/plot_panel.cpp
   compare/comparison_table.cpp
   compare/paper_table.cpp
+  compare/ranking_chart.cpp
   controller/controller_panel.cpp
   controller/controller_text.cpp
   controller/controller_worker.cpp

@@ -14,9 +14,12 @@
 #include <QTableWidget>
 #include <cmath>
 
+#include <QComboBox>
 #include "common/limits.h"
+
 #include "compare/comparison_table.h"
 #include "compare/paper_table.h"
+#include "compare/ranking_chart.h"
 #include "project/view_state.h"
 #include "window/quick_start.h"
 
@@ -434,6 +437,20 @@ TEST_F(TrustTest, TheKnotsWhereTheMotionIsNotC2AreMarked) {
   }
   pickMethod(Method::Linear);
   EXPECT_EQ(window->plots()->continuityMarks().front().second, "C0");
+}
+
+// Issue 11: Table 2 as a ranking — the bars are the table's own values, best first.
+TEST_F(TrustTest, TheRankingChartShowsTheTablesValuesBestFirst) {
+  RankingChart* ranking = window->comparison()->ranking();
+  const auto& bars = ranking->bars();
+  ASSERT_EQ(bars.size(), 15u);  // every method plans on the paper example
+  for (std::size_t i = 1; i < bars.size(); ++i) EXPECT_LE(bars[i - 1].second, bars[i].second);
+  EXPECT_EQ(bars.front().first.toStdString(), "Linear + 3-2(3)…3");
+  EXPECT_NEAR(bars.front().second, 0.181, 5e-4);  // θ2's max path error [°], as in Table 2
+  // max |θ̈|: the methods with impulses (δ(t)) have no bar.
+  ranking->columnChoice()->setCurrentIndex(3);
+  EXPECT_LT(ranking->bars().size(), 15u);
+  EXPECT_GE(ranking->bars().size(), 8u);
 }
 
 TEST_F(TrustTest, DeltaLabelsDoNotPileUpTheyOverlapped) {

@@ -16,6 +16,7 @@
 #include <limits>
 
 #include "compare/paper_table.h"
+#include "compare/ranking_chart.h"
 #include "shared/display_units.h"
 #include "shared/palette.h"
 
@@ -119,7 +120,13 @@ ComparisonTable::ComparisonTable(QWidget* parent)
       values_(new QComboBox(this)),
       table_(new QTableWidget(this)),
       note_(new QLabel(this)),
-      paper_(new PaperTable(this)) {
+      paper_(new PaperTable(this)),
+      ranking_(new RankingChart({{ErrMax, tr("path error max [°]")},
+                                 {ErrMean, tr("path error mean [°]")},
+                                 {CartMax, tr("Cartesian error max [cm]")},
+                                 {AccMax, tr("max |θ̈| [°/s²]")},
+                                 {Impulses, tr("impulses δ")}},
+                                this)) {
   joint_->addItems({tr("joint θ1"), tr("joint θ2 (the paper's)"), tr("worse of θ1, θ2")});
   joint_->setCurrentIndex(Joint2);
   joint_->setToolTip(
@@ -406,6 +413,7 @@ void ComparisonTable::refill() {
   }
   if (current == shownCurrent_) table_->verticalScrollBar()->setValue(scroll);
   shownCurrent_ = current;
+  ranking_->showTable(table_, Name, kSortRole);
 }
 
 }  // namespace trajlab

@@ -21,6 +21,7 @@ class QTableWidget;
 namespace trajlab {
 
 class PaperTable;
+class RankingChart;
 
 class ComparisonTable : public QWidget {
   Q_OBJECT
@@ -42,6 +43,8 @@ class ComparisonTable : public QWidget {
   void setJoint(JointChoice joint);
   QTableWidget* table() const { return table_; }
   PaperTable* paperTable() const { return paper_; }
+  // The table as a ranking chart, kept in step with it; the window places it (it needs height).
+  RankingChart* ranking() const { return ranking_; }
   QString note() const;  // the line under the table (stale data, the joint not shown)
 
  signals:
@@ -64,6 +67,7 @@ class ComparisonTable : public QWidget {
   QTableWidget* table_;
   QLabel* note_;
   PaperTable* paper_;
+  RankingChart* ranking_;  // one column of the table as bars
 };
 
 }  // namespace trajlab

@@ -27,6 +27,7 @@
 #include "canvas/tool_icons.h"
 #include "canvas/workspace_canvas.h"
 #include "compare/comparison_table.h"
+#include "compare/ranking_chart.h"
 #include "controller/controller_panel.h"
 #include "io/comparison_file.h"
 #include "io/tick_file.h"
@@ -209,6 +210,10 @@ void MainWindow::buildDocks() {
   // So does the controller: streaming wants the height of the right side.
   controllerDock_ = dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea);
   tabifyDockWidget(robotDock_, controllerDock_);
+  // Table 2 as a ranking chart: one column as bars, also on the right, behind the plots.
+  QDockWidget* rankingDock =
+      dock(tr("Ranking"), "ranking", comparison_->ranking(), Qt::RightDockWidgetArea);
+  tabifyDockWidget(controllerDock_, rankingDock);
   plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
@@ -221,6 +226,14 @@ void MainWindow::buildDocks() {
   bar->setObjectName("timeline");
   bar->addWidget(timeline_);
   addToolBar(Qt::BottomToolBarArea, bar);
+}
+
+bool MainWindow::raiseDock(const QString& objectName) {
+  auto* d = findChild<QDockWidget*>(objectName);
+  if (!d) return false;
+  d->show();
+  d->raise();
+  return true;
 }
 
 void MainWindow::buildActions() {

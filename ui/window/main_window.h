@@ -60,6 +60,8 @@ class MainWindow : public QMainWindow {
   ControllerPanel* controller() const { return controller_; }
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
   bool showRobotView();
+  // Raises the dock named `objectName` ("ranking", "controller", …); false when there is none.
+  bool raiseDock(const QString& objectName);
   // Brings the Controller dock to the front.
   void showController();
 
