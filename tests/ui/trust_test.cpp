@@ -15,7 +15,6 @@
 #include <QTableWidget>
 #include <cmath>
 
-#include <QComboBox>
 #include "common/limits.h"
 
 #include "compare/comparison_table.h"
