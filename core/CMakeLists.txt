@@ -24,6 +24,7 @@ add_subdirectory(link)
 add_subdirectory(emulator)
 add_subdirectory(host)
 add_subdirectory(tune)
+add_subdirectory(teach)
 
 # trajlab_transport (Qt Network, Qt SerialPort, POSIX pty) carries the link's bytes: the only core
 # part that links Qt.

@@ -23,7 +23,8 @@ void overview(std::ostream& out) {
 const std::vector<Command>& commands() {
   static const std::vector<Command> list = {knotsCommand(),    validateCommand(), planCommand(),
                                             compareCommand(),  sweepCommand(),    optimizeCommand(),
-                                            simulateCommand(), costCommand(),     streamCommand()};
+                                            simulateCommand(), costCommand(),     streamCommand(),
+                                            explainCommand()};
   return list;
 }
 

@@ -49,5 +49,6 @@ Command simulateCommand();
 Command streamCommand();
 Command sweepCommand();
 Command optimizeCommand();
+Command explainCommand();
 
 }  // namespace trajlab::cli

@@ -1,0 +1,55 @@
+// trajlab-cli explain: the list, one method as text and JSON, a bad id.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "plan/method.h"
+#include "support/cli_run.h"
+
+namespace trajlab {
+namespace {
+
+TEST(ExplainCli, ListsEveryMethod) {
+  const CliResult r = runCli({"explain"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const MethodInfo& info : allMethods())
+    EXPECT_NE(("\n" + r.out).find("\n" + std::string(info.id) + " "), std::string::npos)
+        << info.id << "\n"
+        << r.out;
+  EXPECT_EQ(r.out.rfind("linear ", 0), 0u);
+}
+
+TEST(ExplainCli, OneMethodAsText) {
+  const CliResult r = runCli({"explain", "linear+cubic"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* heading :
+       {"Segments:", "Continuity:", "Look-ahead: 2 knots", "Equations:", "misprints", "Table 2:"})
+    EXPECT_NE(r.out.find(heading), std::string::npos) << heading;
+  // Equations are indented, every line of them.
+  EXPECT_NE(r.out.find("\n      C0 = Θ_{m−1}"), std::string::npos) << r.out;
+}
+
+TEST(ExplainCli, OneMethodAsJson) {
+  const CliResult r = runCli({"explain", "lspb", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"id", "name", "summary", "segments", "boundary_conditions", "continuity", "lookahead_knots",
+        "lookahead_why", "equations", "misprints", "paper_finding"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["id"], "lspb");
+  EXPECT_EQ(j["lookahead_knots"], 1);
+  EXPECT_FALSE(j["misprints"].empty());
+  EXPECT_TRUE(j["equations"][0].contains("text"));
+}
+
+TEST(ExplainCli, UnknownIdIsBadInput) {
+  const CliResult r = runCli({"explain", "nope"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.rfind("unknown planner method 'nope' (known: linear, ", 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+}  // namespace
+}  // namespace trajlab
