@@ -22,6 +22,8 @@ add_library(trajlab_ui STATIC
   controller/link_form.cpp
   controller/stream_gauges.cpp
   controller/stream_plot.cpp
+  explain/explanation_html.cpp
+  explain/explanation_view.cpp
   parameters/number_field.cpp
   parameters/parameter_panel.cpp
   window/window_keys.cpp

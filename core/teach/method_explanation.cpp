@@ -298,7 +298,7 @@ std::vector<Text> texts() {
        "v_0 = v_n = 0; every interior knot velocity from one tridiagonal system over the whole "
        "path.",
        "C2 everywhere; starts and ends at rest.",
-       "the whole path is one block: nothing comes out before the last knot is in (offline).",
+       "the whole path is one block, so nothing comes out before its last knot is in (offline).",
        {kHermite, kSplineRow},
        {kTimesV},
        "Not in the paper's Table 2: it is the offline reference, which needs the whole path before "

@@ -1,7 +1,8 @@
 #pragma once
 // The TrajLab window: the workspace canvas in the middle, the parameters on the left, the live
-// plots on the right with the 3D view and the controller as tabs beside them, Table 2 below and
-// the timeline at the bottom. It owns the project and the re-planning and wires every view to it.
+// plots on the right with the 3D view, the controller and the method's explanation as tabs
+// beside them, Table 2 below and the timeline at the bottom. It owns the project and the
+// re-planning and wires every view to it.
 
 #include <QMainWindow>
 #include <functional>
@@ -22,6 +23,7 @@ namespace trajlab {
 class ComparisonTable;
 class ControllerPanel;
 class Dialogs;
+class ExplanationView;
 class ParameterPanel;
 class Planning;
 struct PlanSet;
@@ -58,10 +60,13 @@ class MainWindow : public QMainWindow {
   Timeline* timeline() const { return timeline_; }
   RobotView* robotView() const { return robotView_; }
   ControllerPanel* controller() const { return controller_; }
+  ExplanationView* explanation() const { return explanation_; }
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
   bool showRobotView();
   // Brings the Controller dock to the front.
   void showController();
+  // Brings the Explain dock (the current method in plain words) to the front.
+  void showExplanation();
 
   QString lastDir() const;  // where the next file dialog opens
   ViewState viewState() const;
@@ -107,6 +112,7 @@ class MainWindow : public QMainWindow {
   Timeline* timeline_;
   RobotView* robotView_;
   ControllerPanel* controller_;
+  ExplanationView* explanation_;
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
@@ -120,6 +126,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* tableDock_ = nullptr;
   QDockWidget* robotDock_ = nullptr;
   QDockWidget* controllerDock_ = nullptr;
+  QDockWidget* explainDock_ = nullptr;
   double plotsShare_ = 0, tableShare_ = 0;
   bool restoringDocks_ = false;
   QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)
