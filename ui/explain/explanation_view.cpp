@@ -16,7 +16,7 @@ ExplanationView::ExplanationView(const Project* project, QWidget* parent)
 }
 
 QSize ExplanationView::minimumSizeHint() const {
-  return {240, 160};
+  return {300, 220};
 }
 
 QSize ExplanationView::sizeHint() const {
