@@ -29,6 +29,7 @@
 #include "compare/comparison_table.h"
 #include "compare/ranking_chart.h"
 #include "controller/controller_panel.h"
+#include "explain/explanation_view.h"
 #include "io/comparison_file.h"
 #include "io/tick_file.h"
 #include "io/trajectory_file.h"
@@ -80,6 +81,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       timeline_(new Timeline),
       robotView_(new RobotView),
       controller_(new ControllerPanel(project_)),
+      explanation_(new ExplanationView(project_)),
       cursorLabel_(new QLabel(this)),
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -214,6 +216,9 @@ void MainWindow::buildDocks() {
   QDockWidget* rankingDock =
       dock(tr("Ranking"), "ranking", comparison_->ranking(), Qt::RightDockWidgetArea);
   tabifyDockWidget(controllerDock_, rankingDock);
+  // And the method's explanation, read beside the canvas like the plots.
+  explainDock_ = dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(rankingDock, explainDock_);
   plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
@@ -466,6 +471,11 @@ bool MainWindow::showRobotView() {
 void MainWindow::showController() {
   controllerDock_->show();
   controllerDock_->raise();
+}
+
+void MainWindow::showExplanation() {
+  explainDock_->show();
+  explainDock_->raise();
 }
 
 void MainWindow::updateTitle() {
