@@ -150,14 +150,18 @@ QWidget* ParameterPanel::buildKnotsGroup() {
   auto* box = new QGroupBox(tr("Knots"), this);
   auto* form = new QFormLayout(box);
   knotMode_ = new QComboBox(box);
-  knotMode_->addItem(tr("n segments, ends ÷ s"));
-  knotMode_->addItem(tr("at path vertices"));
+  knotMode_->addItem(tr("n segments, ends ÷ s"), static_cast<int>(KnotSpec::Mode::Segments));
+  knotMode_->addItem(tr("at path vertices"), static_cast<int>(KnotSpec::Mode::Vertices));
+  knotMode_->addItem(tr("for an accuracy (deviation)"),
+                     static_cast<int>(KnotSpec::Mode::Deviation));
   knotMode_->setToolTip(
       tr("Knots evenly along the path with the two end segments s times shorter, "
-         "or one knot at every vertex of a polyline (taught points)"));
+         "one knot at every vertex of a polyline (taught points), "
+         "or the fewest such segments that keep the method's path error within a tolerance"));
+  // Each mode keeps its own values (n; the tolerance and error kind): only the mode changes.
   connect(knotMode_, &QComboBox::activated, this, [this](int index) {
     Scenario s = scenario_;
-    s.knots.mode = index == 0 ? KnotSpec::Mode::Segments : KnotSpec::Mode::Vertices;
+    s.knots.mode = static_cast<KnotSpec::Mode>(knotMode_->itemData(index).toInt());
     emit edited(s, tr("Knots %1").arg(knotMode_->itemText(index)), {});
   });
   segments_ = new NumberField(tr("n"), 1, limits::kMaxSegments, 0, QString(), box);
@@ -172,9 +176,36 @@ QWidget* ParameterPanel::buildKnotsGroup() {
       tr("End-segment factor s ≥ 1: the first and last segments are s times shorter "
          "than the interior ones (the paper's example: 2.97)"));
   bind(s_, "s", tr("s"), [](Scenario& s, double v) { s.knots.s = v; });
+  // The deviation spec: the file's tolerance_cm is in cm, the panel's length unit.
+  tolerance_ = new NumberField(tr("tolerance"), 0.0001, limits::kMaxToleranceCm, 4, tr(" cm"), box);
+  tolerance_->setSliderRange(0.001, 10, true);
+  tolerance_->setToolTip(
+      tr("The largest Cartesian path error the scenario's own method may make: "
+         "n is the fewest segments that keep within it"));
+  bind(tolerance_, "tolerance", tr("tolerance"),
+       [](Scenario& s, double v) { s.knots.toleranceCm = v; });
+  errorKind_ = new QComboBox(box);
+  errorKind_->addItem(tr("time-synchronous"),
+                      static_cast<int>(KnotSpec::ErrorKind::TimeSynchronous));
+  errorKind_->addItem(tr("geometric"), static_cast<int>(KnotSpec::ErrorKind::Geometric));
+  errorKind_->setToolTip(
+      tr("Which path error the tolerance bounds: from the desired point at the same time "
+         "(time-synchronous) or from the nearest point of the path (geometric)"));
+  connect(errorKind_, &QComboBox::activated, this, [this](int index) {
+    Scenario s = scenario_;
+    s.knots.error = static_cast<KnotSpec::ErrorKind>(errorKind_->itemData(index).toInt());
+    emit edited(s, tr("Knot error %1").arg(errorKind_->itemText(index)), {});
+  });
+  searchInfo_ = new QLabel(box);
+  searchInfo_->setWordWrap(true);
+  searchInfo_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  searchInfo_->setToolTip(tr("What the knot search found for the shown plan (read-only)"));
   form->addRow(tr("Placement"), knotMode_);
   form->addRow(tr("Segments n"), segments_);
   form->addRow(tr("End factor s"), s_);
+  form->addRow(tr("Tolerance"), tolerance_);
+  form->addRow(tr("Error"), errorKind_);
+  form->addRow(tr("Found"), searchInfo_);
   return box;
 }
 
@@ -313,7 +344,7 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
     alpha_->setValue(radToDeg(suggestedAlpha_));
   {
     const QSignalBlocker block(knotMode_);
-    knotMode_->setCurrentIndex(scenario.knots.mode == KnotSpec::Mode::Segments ? 0 : 1);
+    knotMode_->setCurrentIndex(knotMode_->findData(static_cast<int>(scenario.knots.mode)));
   }
   // Knots at the vertices apply to polylines only (arcs have none; a freehand stroke's are its
   // resampling).
@@ -325,6 +356,11 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
   }
   segments_->setValue(scenario.knots.segments);
   s_->setValue(scenario.knots.s);
+  tolerance_->setValue(scenario.knots.toleranceCm);
+  {
+    const QSignalBlocker block(errorKind_);
+    errorKind_->setCurrentIndex(errorKind_->findData(static_cast<int>(scenario.knots.error)));
+  }
   {
     const QSignalBlocker block(timingMode_);
     timingMode_->setCurrentIndex(static_cast<int>(scenario.timing.mode));
@@ -346,20 +382,60 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
     }
   smoothing_->setValue(scenario.path.smoothing * kCm);
 
-  // Path summary: kind, length, knot count.
-  QString info2 = pathKindName(scenario.path.type);
-  try {
-    const Path path = scenario.path.build();
-    info2 += tr(" · %1 cm").arg(path.length() * kCm, 0, 'f', 1);
-    if (scenario.knots.mode == KnotSpec::Mode::Vertices)
-      info2 += tr(" · knots at %1 vertices").arg(path.vertices().size());
-    else
-      info2 += tr(" · %1 knots").arg(scenario.knots.segments + 1);
-  } catch (const std::exception& e) {
-    info2 += " · " + inDisplayUnits(e.what());
-  }
-  pathInfo_->setText(info2);
+  updateKnotSearch();
   updateEnabled();
+}
+
+void ParameterPanel::setKnotSearch(const std::optional<KnotSearch>& search) {
+  knotSearch_ = search;
+  updateKnotSearch();
+}
+
+const KnotSearch* ParameterPanel::currentSearch() const {
+  const KnotSpec& spec = scenario_.knots;
+  if (spec.mode != KnotSpec::Mode::Deviation || !knotSearch_) return nullptr;
+  // The search measures the scenario's own method on its own spec; a plan of another one (still
+  // being replaced) says nothing about this one.
+  if (!(knotSearch_->spec == spec) || knotSearch_->method != scenario_.planner.method)
+    return nullptr;
+  return &*knotSearch_;
+}
+
+void ParameterPanel::updateKnotSearch() {
+  const bool deviation = scenario_.knots.mode == KnotSpec::Mode::Deviation;
+  const KnotSearch* search = currentSearch();
+  if (!deviation)
+    searchInfo_->setText(tr("— (deviation mode only)"));
+  else if (!search)
+    searchInfo_->setText(tr("searching…"));
+  else {
+    QString text = tr("n = %1, error %2 cm").arg(search->n).arg(search->errorAtN * kCm, 0, 'g', 3);
+    if (search->errorBelow)
+      text += tr("\nat n − 1 = %1: %2 cm").arg(search->n - 1).arg(*search->errorBelow * kCm, 0,
+                                                                   'g', 3);
+    else
+      text += tr("\n(the fewest %1 takes)").arg(methodName(search->method));
+    searchInfo_->setText(text);
+  }
+
+  // Path summary: kind, length, knot count (the resolved count for a deviation spec).
+  QString info = pathKindName(scenario_.path.type);
+  try {
+    const Path path = scenario_.path.build();
+    info += tr(" · %1 cm").arg(path.length() * kCm, 0, 'f', 1);
+    if (scenario_.knots.mode == KnotSpec::Mode::Vertices)
+      info += tr(" · knots at %1 vertices").arg(path.vertices().size());
+    else if (deviation)
+      info += search ? tr(" · %1 knots (for %2 cm)")
+                           .arg(search->n + 1)
+                           .arg(scenario_.knots.toleranceCm, 0, 'g', 4)
+                     : tr(" · knots for %1 cm").arg(scenario_.knots.toleranceCm, 0, 'g', 4);
+    else
+      info += tr(" · %1 knots").arg(scenario_.knots.segments + 1);
+  } catch (const std::exception& e) {
+    info += " · " + inDisplayUnits(e.what());
+  }
+  pathInfo_->setText(info);
 }
 
 void ParameterPanel::updateEnabled() {
@@ -370,7 +446,11 @@ void ParameterPanel::updateEnabled() {
   alpha_->setEnabled(usesAlpha(m) && scenario_.planner.alpha.has_value());
   const bool segmentsMode = scenario_.knots.mode == KnotSpec::Mode::Segments;
   segments_->setEnabled(segmentsMode);
-  s_->setEnabled(segmentsMode);
+  const bool deviation = scenario_.knots.mode == KnotSpec::Mode::Deviation;
+  s_->setEnabled(segmentsMode || deviation);
+  tolerance_->setEnabled(deviation);
+  errorKind_->setEnabled(deviation);
+  searchInfo_->setEnabled(deviation);
   speed_->setEnabled(scenario_.timing.mode == TimingSpec::Mode::Speed);
   duration_->setEnabled(scenario_.timing.mode == TimingSpec::Mode::Duration);
   segmentTime_->setEnabled(scenario_.timing.mode == TimingSpec::Mode::Equal);
@@ -392,6 +472,8 @@ void ParameterPanel::showProblem(const QString& message) {
     block_->setMessage(message);
   else if (message.startsWith("planner.alpha"))
     alpha_->setMessage(message);
+  else if (message.startsWith("knots.tolerance_cm"))
+    tolerance_->setMessage(message);
   else if (message.contains("needs at least")) {
     methodMessage_->setText(message);
     segments_->setMessage(tr("too few for this method"));
@@ -405,7 +487,7 @@ void ParameterPanel::clearProblems() {
   problem_->hide();
   problem_->clear();
   methodMessage_->clear();
-  for (NumberField* f : {block_, blend_, alpha_, segments_}) f->setMessage({});
+  for (NumberField* f : {block_, blend_, alpha_, segments_, tolerance_}) f->setMessage({});
 }
 
 }  // namespace trajlab

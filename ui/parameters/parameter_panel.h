@@ -4,7 +4,9 @@
 // complaint beside the control it is about.
 
 #include <QWidget>
+#include <optional>
 
+#include "pipeline/knot_search.h"
 #include "scenario/scenario.h"
 
 class QCheckBox;
@@ -28,6 +30,10 @@ class ParameterPanel : public QWidget {
   // The default start/stop α offered when "set start/stop α" is ticked [rad/s²]: the current
   // plan's largest joint acceleration (≤ 0: none planned).
   void setSuggestedAlpha(double alpha);
+  // What the deviation knot search found for the shown plan (PreparedScenario::knotSearch; none
+  // for other knot modes): the resolved n and the errors at n and n − 1, shown read-only, and the
+  // knot count of the path summary. Ignored while it does not answer the scenario's own spec.
+  void setKnotSearch(const std::optional<KnotSearch>& search);
 
   // The controls, for tests and for the main window's shortcuts.
   QComboBox* methodBox() const { return method_; }
@@ -37,7 +43,11 @@ class ParameterPanel : public QWidget {
   NumberField* blockField() const { return block_; }
   NumberField* alphaField() const { return alpha_; }
   QCheckBox* alphaBox() const { return useAlpha_; }
-  QComboBox* knotModeBox() const { return knotMode_; }
+  QComboBox* knotModeBox() const { return knotMode_; }  // item data: KnotSpec::Mode
+  NumberField* toleranceField() const { return tolerance_; }  // deviation tolerance [cm]
+  QComboBox* errorKindBox() const { return errorKind_; }      // item data: KnotSpec::ErrorKind
+  QLabel* knotSearchLabel() const { return searchInfo_; }     // the resolved n and its errors
+  QLabel* pathInfoLabel() const { return pathInfo_; }         // the path summary
 
  signals:
   void edited(const trajlab::Scenario& scenario, const QString& text, const QString& mergeKey);
@@ -52,6 +62,9 @@ class ParameterPanel : public QWidget {
   void bind(NumberField* field, const QString& key, const QString& label,
             void (*set)(Scenario&, double));
   void updateEnabled();
+  // The search shown, when it answers the scenario's deviation spec (else null).
+  const KnotSearch* currentSearch() const;
+  void updateKnotSearch();  // the resolved-n line and the path summary
 
   Scenario scenario_;
   double suggestedAlpha_ = 0;
@@ -66,6 +79,10 @@ class ParameterPanel : public QWidget {
   QComboBox* knotMode_;
   NumberField* segments_;
   NumberField* s_;
+  NumberField* tolerance_;
+  QComboBox* errorKind_;
+  QLabel* searchInfo_;
+  std::optional<KnotSearch> knotSearch_;
   QComboBox* timingMode_;
   NumberField* speed_;
   NumberField* duration_;

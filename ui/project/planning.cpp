@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "path/path.h"
 #include "shared/display_units.h"
 
@@ -32,6 +33,10 @@ bool isPaperExample(const Scenario& scenario) {
 }  // namespace
 
 double plannedWork(const Scenario& scenario) {
+  // A deviation spec plans one segment count after another until one meets the tolerance: its
+  // stored n says nothing about that. Counted as the search's scan budget, so that it always runs
+  // in the background (it can take seconds).
+  if (scenario.knots.mode == KnotSpec::Mode::Deviation) return limits::kMaxDeviationScanWork;
   try {
     const Path path = scenario.path.build();
     const double knots = scenario.knots.mode == KnotSpec::Mode::Vertices
@@ -180,7 +185,7 @@ void Planning::request(const PlanRequest& request) {
     } catch (const std::exception& e) {
       attempt.error = inDisplayUnits(e.what());
     }
-    if (attempt.table) learn(attempt.elapsedMs, work);
+    if (attempt.table) learn(attempt.elapsedMs, work, request.scenario);
     deliver(attempt);
     return;
   }
@@ -212,11 +217,11 @@ void Planning::request(const PlanRequest& request) {
     // event still queued when it is destroyed is dropped with it).
     QMetaObject::invokeMethod(
         this,
-        [this, generation, attempt, cancelled, work] {
+        [this, generation, attempt, cancelled, work, request] {
           --pending_;
           if (cancelled || generation != generation_) return;
           running_.reset();
-          if (attempt.table) learn(attempt.elapsedMs, work);
+          if (attempt.table) learn(attempt.elapsedMs, work, request.scenario);
           setBusy(false);
           deliver(attempt);
         },
@@ -270,7 +275,9 @@ void Planning::simulate(std::shared_ptr<const PlanSet> plans,
   });
 }
 
-void Planning::learn(double elapsedMs, double work) {
+void Planning::learn(double elapsedMs, double work, const Scenario& scenario) {
+  // A deviation search's work is a bound, not an estimate: it would teach a rate far too small.
+  if (scenario.knots.mode == KnotSpec::Mode::Deviation) return;
   // Averaged, so that one plan slowed down by a cancelled one still finishing does not send the
   // next small plan to the background.
   msPerWork_ = 0.5 * (msPerWork_ + elapsedMs / std::max(1.0, work));

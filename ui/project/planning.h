@@ -104,7 +104,7 @@ class Planning : public QObject {
   void deliver(const PlanAttempt& attempt);
   void simulate(std::shared_ptr<const PlanSet> plans, std::shared_ptr<const PlanTable> table);
   void setBusy(bool busy);
-  void learn(double elapsedMs, double work);
+  void learn(double elapsedMs, double work, const Scenario& scenario);
 
   std::optional<PlanRequest> last_;  // the newest request
   std::shared_ptr<const PlanSet> current_;
@@ -136,7 +136,8 @@ ShownSimulation simulateTable(const ShownSimulation& shown, std::shared_ptr<cons
                               const CancelToken* token = nullptr);
 
 // A cheap estimate of the work a request asks for (servo samples plus knots over every method),
-// from which the planner predicts whether it fits in the GUI thread.
+// from which the planner predicts whether it fits in the GUI thread. A deviation knot spec counts
+// as the knot search's whole scan budget (limits::kMaxDeviationScanWork): always the background.
 double plannedWork(const Scenario& scenario);
 
 }  // namespace trajlab

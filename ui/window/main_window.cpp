@@ -426,6 +426,7 @@ void MainWindow::showPlans() {
   }
   // Table 2 always shows the newest scenario's methods, or says its values are stale.
   comparison_->setTable(planning_->table(), planning_->tableIsStale() ? error : QString());
+  if (plans) parameters_->setKnotSearch(plans->prepared.knotSearch);
   if (!plans || plans.get() == shownPlans_) return;
   shownPlans_ = plans.get();
   plots_->setPlans(plans);
