@@ -30,6 +30,9 @@ add_library(trajlab_ui STATIC
   shared/image_export.cpp
   shared/method_text.cpp
   shared/palette.cpp
+  sweep/sweep_job.cpp
+  sweep/sweep_panel.cpp
+  sweep/sweep_plot.cpp
   view3d/gl_support.cpp
   view3d/mujoco_view.cpp
   view3d/robot_view.cpp

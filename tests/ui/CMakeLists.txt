@@ -3,7 +3,7 @@
 # tests set TRAJLAB_CTL_SIM to it (ENVIRONMENT would not do: gtest_discover_tests splits a list of
 # variables into separate properties).
 add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp
-               controller_test.cpp deviation_panel_test.cpp)
+               controller_test.cpp deviation_panel_test.cpp sweep_test.cpp)
 target_link_libraries(ui_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(ui_tests trajlab-ctl-sim)

@@ -28,6 +28,7 @@
 #include "canvas/workspace_canvas.h"
 #include "compare/comparison_table.h"
 #include "controller/controller_panel.h"
+#include "sweep/sweep_panel.h"
 #include "io/comparison_file.h"
 #include "io/tick_file.h"
 #include "io/trajectory_file.h"
@@ -79,6 +80,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       timeline_(new Timeline),
       robotView_(new RobotView),
       controller_(new ControllerPanel(project_)),
+      sweep_(new SweepPanel(project_)),
       cursorLabel_(new QLabel(this)),
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -209,6 +211,9 @@ void MainWindow::buildDocks() {
   // So does the controller: streaming wants the height of the right side.
   controllerDock_ = dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea);
   tabifyDockWidget(robotDock_, controllerDock_);
+  // And the sweeps: a plot of their own, the height of the right side.
+  sweepDock_ = dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(controllerDock_, sweepDock_);
   plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
@@ -454,6 +459,11 @@ bool MainWindow::showRobotView() {
 void MainWindow::showController() {
   controllerDock_->show();
   controllerDock_->raise();
+}
+
+void MainWindow::showSweep() {
+  sweepDock_->show();
+  sweepDock_->raise();
 }
 
 void MainWindow::updateTitle() {

@@ -28,6 +28,7 @@ struct PlanSet;
 class PlotPanel;
 class Project;
 class RobotView;
+class SweepPanel;
 class Timeline;
 class WorkspaceCanvas;
 
@@ -58,6 +59,9 @@ class MainWindow : public QMainWindow {
   Timeline* timeline() const { return timeline_; }
   RobotView* robotView() const { return robotView_; }
   ControllerPanel* controller() const { return controller_; }
+  SweepPanel* sweep() const { return sweep_; }
+  // Brings the Sweep dock to the front.
+  void showSweep();
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
   bool showRobotView();
   // Brings the Controller dock to the front.
@@ -107,6 +111,7 @@ class MainWindow : public QMainWindow {
   Timeline* timeline_;
   RobotView* robotView_;
   ControllerPanel* controller_;
+  SweepPanel* sweep_;
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
@@ -120,6 +125,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* tableDock_ = nullptr;
   QDockWidget* robotDock_ = nullptr;
   QDockWidget* controllerDock_ = nullptr;
+  QDockWidget* sweepDock_ = nullptr;
   double plotsShare_ = 0, tableShare_ = 0;
   bool restoringDocks_ = false;
   QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)

@@ -1,0 +1,162 @@
+// The Sweep dock: a sweep of knots.s for two methods plots what core's sweep() gives, one graph
+// per method; Cancel stops a sweep; the optimiser's Apply is one undoable edit; the scenario is
+// never changed by a sweep. Screenshots go to $TRAJLAB_SCREENSHOT_DIR when it is set.
+
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <cmath>
+
+#include "shared/method_text.h"
+#include "sweep/sweep_job.h"
+#include "sweep/sweep_panel.h"
+#include "sweep/sweep_plot.h"
+#include "tune/metric_path.h"
+#include "window_fixture.h"
+
+namespace trajlab {
+namespace {
+
+class SweepTest : public WindowTest {
+ protected:
+  SweepPanel* panel() { return window->sweep(); }
+  void setUpSweep(const QString& key, double from, double to, int steps,
+                  const std::vector<Method>& methods, const QString& metric) {
+    panel()->keyBox()->setCurrentText(key);
+    panel()->fromBox()->setValue(from);
+    panel()->toBox()->setValue(to);
+    panel()->stepsBox()->setValue(steps);
+    panel()->checkMethods(methods);
+    panel()->metricBox()->setCurrentText(metric);
+  }
+  void waitForSweep() {
+    panel()->job()->waitForIdle();
+    QApplication::processEvents();
+  }
+};
+
+TEST_F(SweepTest, TheDockIsATabInTheViewMenu) {
+  auto* dock = window->findChild<QDockWidget*>("sweep");
+  ASSERT_NE(dock, nullptr);
+  EXPECT_EQ(dock->widget(), panel());
+  EXPECT_FALSE(window->tabifiedDockWidgets(dock).isEmpty());
+  // Defaults: the scenario's own method and one more.
+  const auto methods = panel()->checkedMethods();
+  ASSERT_EQ(methods.size(), 2u);
+  EXPECT_NE(std::find(methods.begin(), methods.end(), project()->scenario().planner.method),
+            methods.end());
+}
+
+TEST_F(SweepTest, AFiveStepSweepOfSForTwoMethodsPlotsCoresRows) {
+  const std::string metric = "max_path_error_cm";
+  setUpSweep("knots.s", 1, 3, 5, {Method::LinearOverlapped, Method::Cubic},
+             QString::fromStdString(metric));
+  const std::vector<Method> methods = panel()->checkedMethods();  // in the list's order
+  ASSERT_EQ(methods.size(), 2u);
+  const Scenario before = project()->scenario();
+  const int undoSteps = project()->undoStack()->count();
+  QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+  EXPECT_TRUE(panel()->cancelButton()->isEnabled());  // running in the worker
+  waitForSweep();
+
+  const SweepResult expected =
+      sweep(before, project()->displayName().toStdString(), {"knots.s", 1, 3, 5, methods});
+  QCustomPlot* plot = panel()->sweepPlot()->plot();
+  ASSERT_EQ(plot->graphCount(), 2);
+  for (int g = 0; g < 2; ++g) {
+    const QCPGraph* graph = plot->graph(g);
+    EXPECT_EQ(graph->name(), methodName(methods[g]));
+    ASSERT_EQ(graph->data()->size(), 5);
+    auto it = graph->data()->constBegin();
+    for (int i = 0; i < 5; ++i, ++it) {
+      EXPECT_DOUBLE_EQ(it->key, expected.values[i]);
+      EXPECT_DOUBLE_EQ(it->value, metricValue(expected.methods[g].rows[i], metric))
+          << "method " << g << " value " << i;
+    }
+  }
+  EXPECT_TRUE(plot->legend->visible());
+  EXPECT_TRUE(panel()->sweepPlot()->errors().isEmpty());
+  EXPECT_FALSE(panel()->cancelButton()->isEnabled());
+  // The scenario is never changed by a sweep.
+  EXPECT_TRUE(project()->scenario() == before);
+  EXPECT_EQ(project()->undoStack()->count(), undoSteps);
+
+  // Another metric is plotted from the same rows.
+  panel()->metricBox()->setCurrentText("joints.1.max_acc_deg_s2");
+  EXPECT_DOUBLE_EQ(plot->graph(1)->data()->at(2)->value,
+                   metricValue(expected.methods[1].rows[2], "joints.1.max_acc_deg_s2"));
+
+  if (const QByteArray out = qgetenv("TRAJLAB_SCREENSHOT_DIR"); !out.isEmpty()) {
+    window->showSweep();
+    QApplication::processEvents();
+    window->grab().save(QString::fromLocal8Bit(out) + "/sweep-window.png");
+    panel()->grab().save(QString::fromLocal8Bit(out) + "/sweep-dock.png");
+  }
+}
+
+TEST_F(SweepTest, AMethodThatCannotRunIsAGapAndListed) {
+  // Block 4-3-4 needs at least 3 segments: n = 1, 2 are gaps.
+  setUpSweep("knots.segments", 1, 5, 5, {Method::Block434}, "max_path_error_cm");
+  QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+  waitForSweep();
+  QCustomPlot* plot = panel()->sweepPlot()->plot();
+  ASSERT_EQ(plot->graphCount(), 1);
+  ASSERT_EQ(plot->graph(0)->data()->size(), 5);
+  EXPECT_TRUE(std::isnan(plot->graph(0)->data()->at(0)->value));
+  EXPECT_FALSE(std::isnan(plot->graph(0)->data()->at(4)->value));
+  ASSERT_FALSE(panel()->sweepPlot()->errors().isEmpty());
+  EXPECT_TRUE(panel()->sweepPlot()->errors().front().contains("knots.segments = 1"))
+      << panel()->sweepPlot()->errors().front().toStdString();
+}
+
+TEST_F(SweepTest, CancelStopsTheSweep) {
+  // Many values at a fine servo period: long enough to cancel in the middle.
+  setUpSweep("servo_period", 0.0001, 0.0002, 200, {Method::Cubic, Method::Lspb},
+             "max_path_error_cm");
+  QSignalSpy cancelled(panel()->job(), &SweepJob::cancelled);
+  QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+  ASSERT_TRUE(panel()->cancelButton()->isEnabled());
+  QTest::qWait(100);
+  QTest::mouseClick(panel()->cancelButton(), Qt::LeftButton);
+  EXPECT_EQ(cancelled.count(), 1);
+  EXPECT_FALSE(panel()->cancelButton()->isEnabled());
+  EXPECT_TRUE(panel()->runButton()->isEnabled());
+  waitForSweep();
+  EXPECT_FALSE(panel()->lastSweep().has_value());  // the cancelled run delivers nothing
+  EXPECT_EQ(panel()->sweepPlot()->plot()->graphCount(), 0);
+  EXPECT_EQ(panel()->statusLabel()->text(), "Cancelled");
+}
+
+TEST_F(SweepTest, ApplyOfAnOptimumIsOneUndoableEdit) {
+  setUpSweep("knots.s", 1, 5, 5, {Method::LinearOverlapped}, "max_path_error_cm");
+  panel()->optimizeMethodBox()->setCurrentIndex(
+      panel()->optimizeMethodBox()->findData(static_cast<int>(Method::LinearOverlapped)));
+  const Scenario before = project()->scenario();
+  QTest::mouseClick(panel()->optimizeButton(), Qt::LeftButton);
+  waitForSweep();
+  ASSERT_TRUE(panel()->lastOptimize().has_value()) << panel()->statusLabel()->text().toStdString();
+  OptimizeSpec spec;
+  spec.key = "knots.s";
+  spec.from = 1;
+  spec.to = 5;
+  spec.method = Method::LinearOverlapped;
+  const OptimizeResult expected = optimize(before, project()->displayName().toStdString(), spec);
+  EXPECT_DOUBLE_EQ(panel()->lastOptimize()->bestValue, expected.bestValue);
+  EXPECT_TRUE(project()->scenario() == before);  // optimising changes nothing
+  ASSERT_TRUE(panel()->applyButton()->isEnabled());
+
+  const int steps = project()->undoStack()->count();
+  QTest::mouseClick(panel()->applyButton(), Qt::LeftButton);
+  settle();
+  EXPECT_DOUBLE_EQ(project()->scenario().knots.s, expected.bestValue);
+  EXPECT_EQ(project()->undoStack()->count(), steps + 1);
+  EXPECT_DOUBLE_EQ(shown().prepared.scenario.knots.s, expected.bestValue);
+  project()->undoStack()->undo();
+  settle();
+  EXPECT_TRUE(project()->scenario() == before);
+  EXPECT_DOUBLE_EQ(project()->scenario().knots.s, before.knots.s);
+}
+
+}  // namespace
+}  // namespace trajlab

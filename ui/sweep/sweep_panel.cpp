@@ -1,0 +1,354 @@
+#include "sweep/sweep_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "common/error.h"
+#include "common/limits.h"
+#include "project/project.h"
+#include "shared/display_units.h"
+#include "shared/method_text.h"
+#include "sweep/sweep_job.h"
+#include "sweep/sweep_plot.h"
+#include "tune/metric_path.h"
+#include "tune/swept_key.h"
+
+namespace trajlab {
+
+namespace {
+
+// The keys offered, with the usual range of each (the file's units: SI, as --set takes them).
+struct CommonKey {
+  const char* key;
+  double from, to;
+};
+constexpr CommonKey kCommonKeys[] = {
+    {"knots.s", 1, 5},
+    {"knots.segments", 2, 20},
+    {"planner.blend_ratio", 0.05, 0.5},
+    {"planner.block_size", 2, 8},
+    {"timing.speed", 0.02, 0.2},
+    {"servo_period", 0.0005, 0.005},
+};
+
+// The metrics offered first; every other known metric follows them.
+constexpr const char* kCommonMetrics[] = {
+    "max_path_error_cm",       "mean_path_error_cm",      "geometric.max_path_error_cm",
+    "joints.0.max_acc_deg_s2", "joints.1.max_acc_deg_s2",
+};
+
+void fillMetrics(QComboBox* box) {
+  box->setEditable(true);
+  box->setInsertPolicy(QComboBox::NoInsert);
+  for (const char* m : kCommonMetrics) box->addItem(m);
+  box->insertSeparator(box->count());
+  for (const std::string& m : knownMetrics())
+    if (box->findText(QString::fromStdString(m)) < 0) box->addItem(QString::fromStdString(m));
+  box->setCurrentIndex(0);
+  box->setMaxVisibleItems(20);
+}
+
+QDoubleSpinBox* valueBox(QWidget* parent) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(-1e9, 1e9);
+  box->setDecimals(4);
+  box->setKeyboardTracking(false);
+  return box;
+}
+
+}  // namespace
+
+SweepPanel::SweepPanel(Project* project, QWidget* parent)
+    : QWidget(parent), project_(project), job_(new SweepJob(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(6, 6, 6, 6);
+  layout->addWidget(buildSweepForm());
+  plot_ = new SweepPlot(this);
+  layout->addWidget(plot_, 1);
+  layout->addWidget(buildOptimizeForm());
+
+  connect(job_, &SweepJob::progress, this, [this](double fraction) {
+    progress_->setValue(static_cast<int>(std::lround(fraction * 100)));
+  });
+  connect(job_, &SweepJob::busyChanged, this, &SweepPanel::setRunning);
+  connect(job_, &SweepJob::sweepDone, this, [this](const SweepResult& result) {
+    lastSweep_ = result;
+    lastMetric_ = metric_->currentText().toStdString();
+    plot_->setResult(result, lastMetric_);
+    showStatus(tr("%1 values of %2 × %3 methods").arg(result.values.size()).arg(
+                   QString::fromStdString(result.key)).arg(result.methods.size()),
+               false);
+  });
+  connect(job_, &SweepJob::optimizeDone, this, [this](const OptimizeResult& r) {
+    lastOptimize_ = r;
+    const QString value = QString::fromStdString(keyValueJson(r.bestValue, r.integer).dump());
+    QString text = tr("Best %1 = %2: %3 = %4 (%5 values planned)")
+                       .arg(QString::fromStdString(r.key), value,
+                            QString::fromStdString(lastMetric_))
+                       .arg(r.objective, 0, 'g', 4)
+                       .arg(r.evaluations);
+    for (const LimitValue& l : r.limits)
+      text += tr("\n%1 = %2 (limit %3)")
+                  .arg(QString::fromStdString(l.limit.metric))
+                  .arg(l.value, 0, 'g', 4)
+                  .arg(l.limit.limit, 0, 'g', 4);
+    optResult_->setText(text);
+    optResult_->setStyleSheet({});
+    apply_->setEnabled(true);
+    showStatus(tr("Optimised"), false);
+  });
+  connect(job_, &SweepJob::failed, this, [this](const QString& message) {
+    showStatus(message, true);
+  });
+  connect(job_, &SweepJob::cancelled, this, [this] { showStatus(tr("Cancelled"), false); });
+  setRunning(false);
+}
+
+// --- Forms ---
+
+QWidget* SweepPanel::buildSweepForm() {
+  auto* box = new QGroupBox(tr("Sweep"), this);
+  auto* form = new QFormLayout(box);
+  key_ = new QComboBox(box);
+  key_->setEditable(true);
+  key_->setInsertPolicy(QComboBox::NoInsert);
+  for (const CommonKey& k : kCommonKeys) key_->addItem(k.key);
+  key_->setToolTip(
+      tr("The scenario key varied, as --set writes it (any numeric key may be typed: "
+         "robot.joint_limits_deg.1.0). Values in the file's units (m, s, rad)."));
+  from_ = valueBox(box);
+  to_ = valueBox(box);
+  steps_ = new QSpinBox(box);
+  steps_->setRange(2, limits::kMaxSweepSteps);
+  steps_->setValue(11);
+  auto* range = new QWidget(box);
+  auto* row = new QHBoxLayout(range);
+  row->setContentsMargins(0, 0, 0, 0);
+  row->addWidget(from_, 1);
+  row->addWidget(new QLabel(tr("to"), range));
+  row->addWidget(to_, 1);
+  row->addWidget(new QLabel(tr("steps"), range));
+  row->addWidget(steps_);
+  connect(key_, &QComboBox::textActivated, this, &SweepPanel::keyChosen);
+  keyChosen(key_->currentText());
+
+  methods_ = new QListWidget(box);
+  for (const MethodInfo& info : allMethods()) {
+    auto* item = new QListWidgetItem(methodName(info.method), methods_);
+    item->setData(Qt::UserRole, static_cast<int>(info.method));
+    item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+    item->setCheckState(Qt::Unchecked);
+  }
+  methods_->setMaximumHeight(5 * methods_->fontMetrics().lineSpacing() + 12);
+  methods_->setToolTip(tr("The methods compared at every value"));
+  // Defaults: the scenario's own method and one more.
+  const Method own = project_->scenario().planner.method;
+  const Method other = own == Method::LinearOverlapped ? Method::Cubic : Method::LinearOverlapped;
+  checkMethods({own, other});
+
+  metric_ = new QComboBox(box);
+  fillMetrics(metric_);
+  metric_->setToolTip(tr("The metric plotted (and minimised by Optimise): a key path of a "
+                         "compare --json method row"));
+  // A sweep's rows hold every metric: another one is plotted without running again.
+  connect(metric_, &QComboBox::currentTextChanged, this, [this](const QString& text) {
+    if (!lastSweep_) return;
+    try {
+      checkMetric(text.toStdString());
+    } catch (const std::exception&) {
+      return;  // still being typed
+    }
+    lastMetric_ = text.toStdString();
+    plot_->setResult(*lastSweep_, lastMetric_);
+  });
+
+  run_ = new QPushButton(tr("Run"), box);
+  cancel_ = new QPushButton(tr("Cancel"), box);
+  progress_ = new QProgressBar(box);
+  progress_->setRange(0, 100);
+  auto* buttons = new QWidget(box);
+  auto* buttonRow = new QHBoxLayout(buttons);
+  buttonRow->setContentsMargins(0, 0, 0, 0);
+  buttonRow->addWidget(run_);
+  buttonRow->addWidget(cancel_);
+  buttonRow->addWidget(progress_, 1);
+  connect(run_, &QPushButton::clicked, this, &SweepPanel::runSweep);
+  connect(cancel_, &QPushButton::clicked, job_, &SweepJob::cancel);
+  status_ = new QLabel(box);
+  status_->setWordWrap(true);
+  status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  form->addRow(tr("Parameter"), key_);
+  form->addRow(tr("From"), range);
+  form->addRow(tr("Methods"), methods_);
+  form->addRow(tr("Metric"), metric_);
+  form->addRow(buttons);
+  form->addRow(status_);
+  return box;
+}
+
+QWidget* SweepPanel::buildOptimizeForm() {
+  auto* box = new QGroupBox(tr("Optimise the metric over [from, to]"), this);
+  auto* form = new QFormLayout(box);
+  optMethod_ = new QComboBox(box);
+  for (const MethodInfo& info : allMethods())
+    optMethod_->addItem(methodName(info.method), static_cast<int>(info.method));
+  optMethod_->setCurrentIndex(
+      optMethod_->findData(static_cast<int>(project_->scenario().planner.method)));
+  useLimit_ = new QCheckBox(tr("subject to"), box);
+  limitMetric_ = new QComboBox(box);
+  fillMetrics(limitMetric_);
+  limitMetric_->setCurrentText("joints.1.max_acc_deg_s2");
+  limitValue_ = valueBox(box);
+  limitValue_->setValue(1000);
+  auto* limit = new QWidget(box);
+  auto* limitRow = new QHBoxLayout(limit);
+  limitRow->setContentsMargins(0, 0, 0, 0);
+  limitRow->addWidget(useLimit_);
+  limitRow->addWidget(limitMetric_, 1);
+  limitRow->addWidget(new QLabel(tr("≤"), limit));
+  limitRow->addWidget(limitValue_);
+  const auto enableLimit = [this](bool on) {
+    limitMetric_->setEnabled(on);
+    limitValue_->setEnabled(on);
+  };
+  connect(useLimit_, &QCheckBox::toggled, this, enableLimit);
+  enableLimit(false);
+
+  optimize_ = new QPushButton(tr("Optimise…"), box);
+  optimize_->setToolTip(tr("Minimise the metric for this method over [from, to] (in the worker)"));
+  apply_ = new QPushButton(tr("Apply"), box);
+  apply_->setToolTip(tr("Set the value found on the scenario (one undoable edit)"));
+  apply_->setEnabled(false);
+  auto* buttons = new QWidget(box);
+  auto* buttonRow = new QHBoxLayout(buttons);
+  buttonRow->setContentsMargins(0, 0, 0, 0);
+  buttonRow->addWidget(optimize_);
+  buttonRow->addWidget(apply_);
+  buttonRow->addStretch(1);
+  connect(optimize_, &QPushButton::clicked, this, &SweepPanel::runOptimize);
+  connect(apply_, &QPushButton::clicked, this, &SweepPanel::applyOptimum);
+  optResult_ = new QLabel(box);
+  optResult_->setWordWrap(true);
+  optResult_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+
+  form->addRow(tr("Method"), optMethod_);
+  form->addRow(limit);
+  form->addRow(buttons);
+  form->addRow(optResult_);
+  return box;
+}
+
+void SweepPanel::keyChosen(const QString& key) {
+  for (const CommonKey& k : kCommonKeys)
+    if (key == k.key) {
+      from_->setValue(k.from);
+      to_->setValue(k.to);
+    }
+}
+
+std::vector<Method> SweepPanel::checkedMethods() const {
+  std::vector<Method> out;
+  for (int i = 0; i < methods_->count(); ++i)
+    if (methods_->item(i)->checkState() == Qt::Checked)
+      out.push_back(static_cast<Method>(methods_->item(i)->data(Qt::UserRole).toInt()));
+  return out;
+}
+
+void SweepPanel::checkMethods(const std::vector<Method>& methods) {
+  for (int i = 0; i < methods_->count(); ++i) {
+    const auto m = static_cast<Method>(methods_->item(i)->data(Qt::UserRole).toInt());
+    const bool on = std::find(methods.begin(), methods.end(), m) != methods.end();
+    methods_->item(i)->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+  }
+}
+
+// --- Runs ---
+
+std::string SweepPanel::source() const {
+  return project_->displayName().toStdString();
+}
+
+void SweepPanel::runSweep() {
+  SweepSpec spec;
+  spec.key = key_->currentText().trimmed().toStdString();
+  spec.from = from_->value();
+  spec.to = to_->value();
+  spec.steps = steps_->value();
+  spec.methods = checkedMethods();
+  try {
+    checkMetric(metric_->currentText().trimmed().toStdString());
+  } catch (const std::exception& e) {
+    showStatus(inDisplayUnits(e.what()), true);
+    return;
+  }
+  if (spec.methods.empty()) {
+    showStatus(tr("Tick at least one method"), true);
+    return;
+  }
+  showStatus(tr("Sweeping %1…").arg(QString::fromStdString(spec.key)), false);
+  job_->startSweep(project_->scenario(), source(), spec);
+}
+
+void SweepPanel::runOptimize() {
+  OptimizeSpec spec;
+  spec.key = key_->currentText().trimmed().toStdString();
+  spec.from = from_->value();
+  spec.to = to_->value();
+  spec.method = static_cast<Method>(optMethod_->currentData().toInt());
+  spec.objective = metric_->currentText().trimmed().toStdString();
+  if (useLimit_->isChecked())
+    spec.limits.push_back({limitMetric_->currentText().trimmed().toStdString(),
+                           limitValue_->value()});
+  lastOptimize_.reset();
+  lastMetric_ = spec.objective;
+  apply_->setEnabled(false);
+  optResult_->clear();
+  showStatus(tr("Optimising %1 for %2…")
+                 .arg(QString::fromStdString(spec.key), methodName(spec.method)),
+             false);
+  job_->startOptimize(project_->scenario(), source(), spec);
+}
+
+void SweepPanel::applyOptimum() {
+  if (!lastOptimize_) return;
+  const OptimizeResult& r = *lastOptimize_;
+  try {
+    // The value set as --set sets it, on the scenario as it is now.
+    const SweptKey key(project_->scenario(), source(), r.key, r.bestValue);
+    Scenario after = key.scenarioAt(r.bestValue);
+    after.viewJson = project_->scenario().viewJson;
+    project_->edit(after, tr("Optimised %1 = %2")
+                              .arg(QString::fromStdString(r.key),
+                                   QString::fromStdString(key.valueText(r.bestValue))));
+  } catch (const std::exception& e) {
+    showStatus(inDisplayUnits(e.what()), true);
+  }
+}
+
+void SweepPanel::setRunning(bool running) {
+  run_->setEnabled(!running);
+  optimize_->setEnabled(!running);
+  cancel_->setEnabled(running);
+  progress_->setVisible(running);
+  if (!running) progress_->setValue(0);
+}
+
+void SweepPanel::showStatus(const QString& text, bool error) {
+  status_->setText(text);
+  status_->setStyleSheet(error ? "color: #b00020;" : "");
+}
+
+}  // namespace trajlab

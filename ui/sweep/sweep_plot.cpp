@@ -1,0 +1,111 @@
+#include "sweep/sweep_plot.h"
+
+#include <qcustomplot.h>
+
+#include <QLabel>
+#include <QScrollArea>
+#include <QVBoxLayout>
+#include <limits>
+
+#include "shared/display_units.h"
+#include "shared/method_text.h"
+#include "shared/palette.h"
+#include "tune/metric_path.h"
+#include "tune/swept_key.h"
+
+namespace trajlab {
+
+namespace {
+
+// At most this many errors are listed (a sweep may hold 1001 values per method).
+constexpr int kMaxListedErrors = 50;
+
+}  // namespace
+
+SweepPlot::SweepPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  plot_->setMinimumHeight(220);
+  plot_->legend->setVisible(true);
+  plot_->legend->setFont(font());
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  errorList_ = new QLabel(this);
+  errorList_->setWordWrap(true);
+  errorList_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  errorList_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  errorList_->setStyleSheet("color: #b00020;");
+  errorScroll_ = new QScrollArea(this);
+  errorScroll_->setWidget(errorList_);
+  errorScroll_->setWidgetResizable(true);
+  errorScroll_->setFrameShape(QFrame::NoFrame);
+  errorScroll_->setMaximumHeight(6 * fontMetrics().lineSpacing());
+  layout->addWidget(plot_, 1);
+  layout->addWidget(errorScroll_);
+  clear();
+}
+
+void SweepPlot::clear() {
+  plot_->clearGraphs();
+  plot_->legend->setVisible(false);
+  errors_.clear();
+  errorList_->setText(tr("No errors."));
+  errorScroll_->hide();
+  plot_->replot();
+}
+
+void SweepPlot::setResult(const SweepResult& result, const std::string& metric) {
+  clear();
+  const QString key = QString::fromStdString(result.key);
+  plot_->xAxis->setLabel(key);
+  plot_->yAxis->setLabel(QString::fromStdString(metric));
+  int listed = 0;
+  const double gap = std::numeric_limits<double>::quiet_NaN();
+  for (const SweptMethod& m : result.methods) {
+    QCPGraph* graph = plot_->addGraph();
+    graph->setName(methodName(m.method));
+    const QColor colour = methodColor(m.method);
+    graph->setPen(QPen(colour, 2));
+    graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, colour, colour, 5));
+    QVector<double> x, y;
+    for (size_t i = 0; i < m.rows.size() && i < result.values.size(); ++i) {
+      const double value = result.values[i];
+      x.push_back(value);
+      const auto& row = m.rows[i];
+      QString why;
+      if (row.contains("error")) {
+        why = inDisplayUnits(row["error"].get<std::string>());
+      } else {
+        try {
+          y.push_back(metricValue(row, metric));
+          continue;
+        } catch (const std::exception& e) {
+          why = inDisplayUnits(e.what());
+        }
+      }
+      y.push_back(gap);  // QCustomPlot draws NaN as a gap in the line
+      ++listed;
+      if (errors_.size() < kMaxListedErrors)
+        errors_ << tr("%1 at %2 = %3: %4")
+                       .arg(methodName(m.method), key,
+                            QString::fromStdString(keyValueJson(value, result.integer).dump()), why);
+    }
+    graph->setData(x, y, true);
+  }
+  if (listed > errors_.size()) errors_ << tr("… and %1 more").arg(listed - errors_.size());
+  if (!errors_.isEmpty()) {
+    errorList_->setText(tr("Could not run:\n") + errors_.join('\n'));
+    errorScroll_->show();
+  }
+  plot_->legend->setVisible(!result.methods.empty());
+  plot_->rescaleAxes();
+  // A margin, so that the points at the ends and the extremes are not on the frame.
+  for (QCPAxis* axis : {plot_->xAxis, plot_->yAxis}) {
+    const QCPRange r = axis->range();
+    const double pad = r.size() > 0 ? 0.05 * r.size() : 0.5;
+    axis->setRange(r.lower - pad, r.upper + pad);
+  }
+  plot_->replot();
+}
+
+}  // namespace trajlab
