@@ -411,8 +411,8 @@ void ParameterPanel::updateKnotSearch() {
   else {
     QString text = tr("n = %1, error %2 cm").arg(search->n).arg(search->errorAtN * kCm, 0, 'g', 3);
     if (search->errorBelow)
-      text += tr("\nat n − 1 = %1: %2 cm").arg(search->n - 1).arg(*search->errorBelow * kCm, 0,
-                                                                   'g', 3);
+      text +=
+          tr("\nat n − 1 = %1: %2 cm").arg(search->n - 1).arg(*search->errorBelow * kCm, 0, 'g', 3);
     else
       text += tr("\n(the fewest %1 takes)").arg(methodName(search->method));
     searchInfo_->setText(text);

@@ -43,7 +43,7 @@ class ParameterPanel : public QWidget {
   NumberField* blockField() const { return block_; }
   NumberField* alphaField() const { return alpha_; }
   QCheckBox* alphaBox() const { return useAlpha_; }
-  QComboBox* knotModeBox() const { return knotMode_; }  // item data: KnotSpec::Mode
+  QComboBox* knotModeBox() const { return knotMode_; }        // item data: KnotSpec::Mode
   NumberField* toleranceField() const { return tolerance_; }  // deviation tolerance [cm]
   QComboBox* errorKindBox() const { return errorKind_; }      // item data: KnotSpec::ErrorKind
   QLabel* knotSearchLabel() const { return searchInfo_; }     // the resolved n and its errors

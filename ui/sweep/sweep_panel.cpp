@@ -87,18 +87,20 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
     lastSweep_ = result;
     lastMetric_ = metric_->currentText().toStdString();
     plot_->setResult(result, lastMetric_);
-    showStatus(tr("%1 values of %2 × %3 methods").arg(result.values.size()).arg(
-                   QString::fromStdString(result.key)).arg(result.methods.size()),
+    showStatus(tr("%1 values of %2 × %3 methods")
+                   .arg(result.values.size())
+                   .arg(QString::fromStdString(result.key))
+                   .arg(result.methods.size()),
                false);
   });
   connect(job_, &SweepJob::optimizeDone, this, [this](const OptimizeResult& r) {
     lastOptimize_ = r;
     const QString value = QString::fromStdString(keyValueJson(r.bestValue, r.integer).dump());
-    QString text = tr("Best %1 = %2: %3 = %4 (%5 values planned)")
-                       .arg(QString::fromStdString(r.key), value,
-                            QString::fromStdString(lastMetric_))
-                       .arg(r.objective, 0, 'g', 4)
-                       .arg(r.evaluations);
+    QString text =
+        tr("Best %1 = %2: %3 = %4 (%5 values planned)")
+            .arg(QString::fromStdString(r.key), value, QString::fromStdString(lastMetric_))
+            .arg(r.objective, 0, 'g', 4)
+            .arg(r.evaluations);
     for (const LimitValue& l : r.limits)
       text += tr("\n%1 = %2 (limit %3)")
                   .arg(QString::fromStdString(l.limit.metric))
@@ -109,9 +111,8 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
     apply_->setEnabled(true);
     showStatus(tr("Optimised"), false);
   });
-  connect(job_, &SweepJob::failed, this, [this](const QString& message) {
-    showStatus(message, true);
-  });
+  connect(job_, &SweepJob::failed, this,
+          [this](const QString& message) { showStatus(message, true); });
   connect(job_, &SweepJob::cancelled, this, [this] { showStatus(tr("Cancelled"), false); });
   setRunning(false);
 }
@@ -160,8 +161,9 @@ QWidget* SweepPanel::buildSweepForm() {
 
   metric_ = new QComboBox(box);
   fillMetrics(metric_);
-  metric_->setToolTip(tr("The metric plotted (and minimised by Optimise): a key path of a "
-                         "compare --json method row"));
+  metric_->setToolTip(
+      tr("The metric plotted (and minimised by Optimise): a key path of a "
+         "compare --json method row"));
   // A sweep's rows hold every metric: another one is plotted without running again.
   connect(metric_, &QComboBox::currentTextChanged, this, [this](const QString& text) {
     if (!lastSweep_) return;
@@ -310,15 +312,15 @@ void SweepPanel::runOptimize() {
   spec.method = static_cast<Method>(optMethod_->currentData().toInt());
   spec.objective = metric_->currentText().trimmed().toStdString();
   if (useLimit_->isChecked())
-    spec.limits.push_back({limitMetric_->currentText().trimmed().toStdString(),
-                           limitValue_->value()});
+    spec.limits.push_back(
+        {limitMetric_->currentText().trimmed().toStdString(), limitValue_->value()});
   lastOptimize_.reset();
   lastMetric_ = spec.objective;
   apply_->setEnabled(false);
   optResult_->clear();
-  showStatus(tr("Optimising %1 for %2…")
-                 .arg(QString::fromStdString(spec.key), methodName(spec.method)),
-             false);
+  showStatus(
+      tr("Optimising %1 for %2…").arg(QString::fromStdString(spec.key), methodName(spec.method)),
+      false);
   job_->startOptimize(project_->scenario(), source(), spec);
 }
 
