@@ -30,6 +30,7 @@
 #include "compare/ranking_chart.h"
 #include "controller/controller_panel.h"
 #include "explain/explanation_view.h"
+#include "sweep/sweep_panel.h"
 #include "io/comparison_file.h"
 #include "io/tick_file.h"
 #include "io/trajectory_file.h"
@@ -82,6 +83,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       robotView_(new RobotView),
       controller_(new ControllerPanel(project_)),
       explanation_(new ExplanationView(project_)),
+      sweep_(new SweepPanel(project_)),
       cursorLabel_(new QLabel(this)),
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -219,6 +221,9 @@ void MainWindow::buildDocks() {
   // And the method's explanation, read beside the canvas like the plots.
   explainDock_ = dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea);
   tabifyDockWidget(rankingDock, explainDock_);
+  // And the sweeps: a plot of their own, the height of the right side.
+  sweepDock_ = dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(explainDock_, sweepDock_);
   plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
@@ -444,6 +449,7 @@ void MainWindow::showPlans() {
   }
   // Table 2 always shows the newest scenario's methods, or says its values are stale.
   comparison_->setTable(planning_->table(), planning_->tableIsStale() ? error : QString());
+  if (plans) parameters_->setKnotSearch(plans->prepared.knotSearch);
   if (!plans || plans.get() == shownPlans_) return;
   shownPlans_ = plans.get();
   plots_->setPlans(plans);
@@ -476,6 +482,11 @@ void MainWindow::showController() {
 void MainWindow::showExplanation() {
   explainDock_->show();
   explainDock_->raise();
+}
+
+void MainWindow::showSweep() {
+  sweepDock_->show();
+  sweepDock_->raise();
 }
 
 void MainWindow::updateTitle() {

@@ -30,6 +30,7 @@ struct PlanSet;
 class PlotPanel;
 class Project;
 class RobotView;
+class SweepPanel;
 class Timeline;
 class WorkspaceCanvas;
 
@@ -61,6 +62,9 @@ class MainWindow : public QMainWindow {
   RobotView* robotView() const { return robotView_; }
   ControllerPanel* controller() const { return controller_; }
   ExplanationView* explanation() const { return explanation_; }
+  SweepPanel* sweep() const { return sweep_; }
+  // Brings the Sweep dock to the front.
+  void showSweep();
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
   bool showRobotView();
   // Raises the dock named `objectName` ("ranking", "controller", …); false when there is none.
@@ -115,6 +119,7 @@ class MainWindow : public QMainWindow {
   RobotView* robotView_;
   ControllerPanel* controller_;
   ExplanationView* explanation_;
+  SweepPanel* sweep_;
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
@@ -129,6 +134,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* robotDock_ = nullptr;
   QDockWidget* controllerDock_ = nullptr;
   QDockWidget* explainDock_ = nullptr;
+  QDockWidget* sweepDock_ = nullptr;
   double plotsShare_ = 0, tableShare_ = 0;
   bool restoringDocks_ = false;
   QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)
