@@ -88,6 +88,21 @@ struct Text {
   std::string paperFinding;
 };
 
+// What the two three-segment blocks (4-3-4…, 3-5-3…) share.
+constexpr const char* kThreeSegmentLineEnds =
+    "n mod 3 = 2 (the paper's n = 8): first and last segments degree 1 (lines), the blocks between "
+    "start and end with their slopes";
+constexpr const char* kThreeSegmentQuinticEnd =
+    "n mod 3 = 1: the last segment is degree 5 (a quintic) with the same block-end rule";
+constexpr const char* kThreeSegmentBoundaries =
+    "Block-end velocity by eq. 11 and block-end acceleration 0; v = a = 0 at the path ends.";
+constexpr const char* kThreeSegmentContinuity =
+    "C2 inside blocks and also at block ends (acceleration 0 on both sides), although the paper "
+    "says continuity is lost there: no shared (v, a) rule can lose it. With line ends "
+    "(n mod 3 = 2) the velocity jumps at start and stop.";
+constexpr const char* kThreeSegmentLookahead =
+    "a block's end velocity is eq. 11's average at its last knot, which needs the next slope.";
+
 std::vector<Text> texts() {
   const std::string cubicBlocks =
       "segments between: degree 3 (Hermite cubics) in blocks of 2 segments";
@@ -172,30 +187,22 @@ std::vector<Text> texts() {
        kNothingParticular},
       {Method::Block434,
        "Blocks of three segments — quartic, cubic, quartic — each solved as a small linear system.",
-       {"blocks of 3 segments: degree 4, 3, 4 (quartic, cubic, quartic)",
-        "n mod 3 = 2 (the paper's n = 8): first and last segments degree 1 (lines), the blocks "
-        "between start and end with their slopes",
-        "n mod 3 = 1: the last segment is degree 5 (a quintic) with the same block-end rule"},
-       "Block-end velocity by eq. 11 and block-end acceleration 0; v = a = 0 at the path ends.",
-       "C2 inside blocks and also at block ends (acceleration 0 on both sides), although the paper "
-       "says continuity is lost there: no shared (v, a) rule can lose it. With line ends "
-       "(n mod 3 = 2) the velocity jumps at start and stop.",
-       "a block's end velocity is eq. 11's average at its last knot, which needs the next slope.",
+       {"blocks of 3 segments: degree 4, 3, 4 (quartic, cubic, quartic)", kThreeSegmentLineEnds,
+        kThreeSegmentQuinticEnd},
+       kThreeSegmentBoundaries,
+       kThreeSegmentContinuity,
+       kThreeSegmentLookahead,
        {kThreeSegment, kEq11},
        {},
        "Its Cartesian path errors in Table 2 (1.453 / 0.411 cm) do not fit the same row's joint "
        "errors; no reading reproduces them."},
       {Method::Block353,
        "Blocks of three segments — cubic, quintic, cubic — each solved as a small linear system.",
-       {"blocks of 3 segments: degree 3, 5, 3 (cubic, quintic, cubic)",
-        "n mod 3 = 2 (the paper's n = 8): first and last segments degree 1 (lines), the blocks "
-        "between start and end with their slopes",
-        "n mod 3 = 1: the last segment is degree 5 (a quintic) with the same block-end rule"},
-       "Block-end velocity by eq. 11 and block-end acceleration 0; v = a = 0 at the path ends.",
-       "C2 inside blocks and also at block ends (acceleration 0 on both sides), although the paper "
-       "says continuity is lost there: no shared (v, a) rule can lose it. With line ends "
-       "(n mod 3 = 2) the velocity jumps at start and stop.",
-       "a block's end velocity is eq. 11's average at its last knot, which needs the next slope.",
+       {"blocks of 3 segments: degree 3, 5, 3 (cubic, quintic, cubic)", kThreeSegmentLineEnds,
+        kThreeSegmentQuinticEnd},
+       kThreeSegmentBoundaries,
+       kThreeSegmentContinuity,
+       kThreeSegmentLookahead,
        {kThreeSegment, kEq11},
        {},
        kNothingParticular},
