@@ -420,7 +420,7 @@ std::unique_ptr<MainWindow> controllerWindow(ExportDialogs** dialogs) {
   window->setDialogs(std::move(answers));
   window->resize(1400, 900);
   window->show();
-  window->showController();
+  EXPECT_TRUE(window->raiseDock("controller"));
   QApplication::processEvents();
   return window;
 }

@@ -53,7 +53,7 @@ TEST(ExplainDock, TabbedOnTheRightAndInTheViewMenu) {
 // The window with the Explain tab raised, and the dock alone at its smallest size.
 TEST(ExplainDock, Screenshots) {
   const auto window = makeWindow(nullptr);
-  window->showExplanation();
+  ASSERT_TRUE(window->raiseDock("explain"));
   const QString out = qEnvironmentVariable("TRAJLAB_SCREENSHOT_DIR");
   const auto shoot = [&](QWidget* widget, const QString& name) {
     QTest::qWait(50);  // the layouts settle (not a condition: nothing is asserted on time)

@@ -88,7 +88,7 @@ TEST_F(SweepTest, AFiveStepSweepOfSForTwoMethodsPlotsCoresRows) {
                    metricValue(expected.methods[1].rows[2], "joints.1.max_acc_deg_s2"));
 
   if (const QByteArray out = qgetenv("TRAJLAB_SCREENSHOT_DIR"); !out.isEmpty()) {
-    window->showSweep();
+    ASSERT_TRUE(window->raiseDock("sweep"));
     QApplication::processEvents();
     window->grab().save(QString::fromLocal8Bit(out) + "/sweep-window.png");
     panel()->grab().save(QString::fromLocal8Bit(out) + "/sweep-dock.png");

@@ -30,7 +30,6 @@
 #include "compare/ranking_chart.h"
 #include "controller/controller_panel.h"
 #include "explain/explanation_view.h"
-#include "sweep/sweep_panel.h"
 #include "io/comparison_file.h"
 #include "io/tick_file.h"
 #include "io/trajectory_file.h"
@@ -40,6 +39,7 @@
 #include "project/project.h"
 #include "shared/display_units.h"
 #include "shared/image_export.h"
+#include "sweep/sweep_panel.h"
 #include "timeline/timeline.h"
 #include "view3d/robot_view.h"
 #include "window/dialogs.h"
@@ -212,18 +212,19 @@ void MainWindow::buildDocks() {
   robotDock_ = dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea);
   tabifyDockWidget(plotsDock_, robotDock_);
   // So does the controller: streaming wants the height of the right side.
-  controllerDock_ = dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea);
-  tabifyDockWidget(robotDock_, controllerDock_);
+  QDockWidget* controllerDock =
+      dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(robotDock_, controllerDock);
   // Table 2 as a ranking chart: one column as bars, also on the right, behind the plots.
   QDockWidget* rankingDock =
       dock(tr("Ranking"), "ranking", comparison_->ranking(), Qt::RightDockWidgetArea);
-  tabifyDockWidget(controllerDock_, rankingDock);
+  tabifyDockWidget(controllerDock, rankingDock);
   // And the method's explanation, read beside the canvas like the plots.
-  explainDock_ = dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea);
-  tabifyDockWidget(rankingDock, explainDock_);
+  QDockWidget* explainDock = dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(rankingDock, explainDock);
   // And the sweeps: a plot of their own, the height of the right side.
-  sweepDock_ = dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea);
-  tabifyDockWidget(explainDock_, sweepDock_);
+  QDockWidget* sweepDock = dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea);
+  tabifyDockWidget(explainDock, sweepDock);
   plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
@@ -472,21 +473,6 @@ bool MainWindow::showRobotView() {
   robotDock_->raise();
   QApplication::processEvents();
   return robotView_->view() != nullptr;
-}
-
-void MainWindow::showController() {
-  controllerDock_->show();
-  controllerDock_->raise();
-}
-
-void MainWindow::showExplanation() {
-  explainDock_->show();
-  explainDock_->raise();
-}
-
-void MainWindow::showSweep() {
-  sweepDock_->show();
-  sweepDock_->raise();
 }
 
 void MainWindow::updateTitle() {

@@ -63,16 +63,10 @@ class MainWindow : public QMainWindow {
   ControllerPanel* controller() const { return controller_; }
   ExplanationView* explanation() const { return explanation_; }
   SweepPanel* sweep() const { return sweep_; }
-  // Brings the Sweep dock to the front.
-  void showSweep();
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
   bool showRobotView();
   // Raises the dock named `objectName` ("ranking", "controller", …); false when there is none.
   bool raiseDock(const QString& objectName);
-  // Brings the Controller dock to the front.
-  void showController();
-  // Brings the Explain dock (the current method in plain words) to the front.
-  void showExplanation();
 
   QString lastDir() const;  // where the next file dialog opens
   ViewState viewState() const;
@@ -132,9 +126,6 @@ class MainWindow : public QMainWindow {
   QDockWidget* plotsDock_ = nullptr;
   QDockWidget* tableDock_ = nullptr;
   QDockWidget* robotDock_ = nullptr;
-  QDockWidget* controllerDock_ = nullptr;
-  QDockWidget* explainDock_ = nullptr;
-  QDockWidget* sweepDock_ = nullptr;
   double plotsShare_ = 0, tableShare_ = 0;
   bool restoringDocks_ = false;
   QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)
