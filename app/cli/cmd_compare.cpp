@@ -19,7 +19,7 @@ namespace {
 
 // "δ(t)" when the joint has velocity jumps, else the number.
 std::string accCell(const JointMetrics& jm, double value) {
-  return jm.impulses.empty() ? num(radToDeg(value), 2) : "δ(t)";
+  return jm.impulseCount == 0 ? num(radToDeg(value), 2) : "δ(t)";
 }
 
 std::string deviation(double ours, double paper) {
@@ -45,8 +45,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   const std::vector<Method> methods = methodList(args);
   if (args.has("--json") && args.has("--markdown"))
     throw UsageError("--json and --markdown exclude each other");
-  const PreparedScenario prepared = onScenario(args, [&] { return prepare(scenario); });
-  const std::vector<MethodOutcome> outcomes = compareMethods(prepared, methods);
+  const OnlineScenario online = onScenario(args, [&] { return prepareMeasuring(scenario); });
+  const std::vector<MethodOutcome> outcomes = measureMethods(online, methods);
 
   if (args.has("--json")) {
     out << comparisonJson(outcomes);
@@ -57,8 +57,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
 
   // Table 2: the paper's time-synchronous path error, velocity and acceleration.
   if (!markdown)
-    out << printable(scenario.name, 200) << ": " << prepared.knots.segments()
-        << " segments, s = " << scenario.knots.s << ", " << num(prepared.knots.duration(), 4)
+    out << printable(scenario.name, 200) << ": " << online.size.segments
+        << " segments, s = " << scenario.knots.s << ", " << num(online.size.duration, 4)
         << " s, "
         << (joint == 0 ? std::string("per method the joint with the larger path error")
                        : "joint θ" + std::to_string(joint))
@@ -161,11 +161,15 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     std::string continuity;
     for (Continuity c : m.continuity)
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
+    if (!m.listed)
+      for (Continuity c : {Continuity::C0, Continuity::C1, Continuity::C2})
+        continuity += std::string(continuity.empty() ? "" : ", ") + continuityName(c) + " ×" +
+                      std::to_string(m.continuityCount[static_cast<int>(c)]);
     extra.add(
         {methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
          num(radToDeg(jm.geometricPathError.max), 3), num(100 * m.geometricCartesianError.max, 3),
          num(radToDeg(jm.geometricPathError.mean), 3), num(100 * m.geometricCartesianError.mean, 3),
-         num(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulses.size()), continuity});
+         num(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulseCount), continuity});
   }
   extra.print(out);
   return kOk;

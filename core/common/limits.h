@@ -14,8 +14,15 @@ constexpr std::size_t kMaxInputFileBytes = 16u << 20;  // 16 MiB
 // JSON nesting (objects and arrays inside each other), checked before the parser runs.
 constexpr int kMaxJsonDepth = 32;
 
-// Knot segments n (knots.segments, and the vertices of a taught polyline).
-constexpr int kMaxSegments = 100'000;
+// Knot segments n (knots.segments, and the vertices of a taught polyline): what the on-line
+// pipeline (compare, sweep, optimize, plan --stream, stream) takes, in bounded memory.
+constexpr int kMaxSegments = 1'000'000;
+// Knot segments the stored pipeline takes (the window, plan --out, simulate, validate; and the
+// deviation search, which plans through it): it keeps every knot and piece of every method.
+constexpr int kMaxStoredSegments = 100'000;
+// Segments up to which a method measured on-line lists its continuity class at every knot and
+// every velocity jump (beyond, only their counts: Metrics::listed).
+constexpr int kMaxListedSegments = 10'000;
 // Points of a polyline or freehand stroke as written, and of a freehand stroke once resampled
 // every 2 mm (so a freehand stroke is at most 200 m long).
 constexpr int kMaxPathPoints = 100'000;

@@ -12,34 +12,46 @@ namespace trajlab {
 
 class KnotSampler {
  public:
+  // The onPiece of a caller that wants the samples alone.
+  struct IgnorePiece {
+    void operator()(const Piece<double>&) const {}
+  };
+
   // `segments` is the path's knot segment count n; `servoPeriod` [s] the sample grid's period.
   // Throws Error as OnlinePlanner and ServoSampler do.
   KnotSampler(const PlannerSettings& settings, int segments, double servoPeriod)
       : planner_(settings, segments), sampler_(0.0, servoPeriod) {}
 
   // Knot P_k (its time after the previous knot's); emit(t [s], piece) for each grid time now
-  // planned, in time order.
-  template <class Emit>
-  void push(const JointKnot<double>& knot, Emit&& emit) {
+  // planned, in time order, and onPiece(piece) for each piece planned, in time order, before its
+  // samples.
+  template <class Emit, class OnPiece = IgnorePiece>
+  void push(const JointKnot<double>& knot, Emit&& emit, OnPiece&& onPiece = {}) {
     planner_.push(knot);
     tn_ = knot.t;
-    drain(emit);
+    drain(emit, onPiece);
   }
 
   // The last knot was pushed: the rest of the grid, then t_n itself.
-  template <class Emit>
-  void finish(Emit&& emit) {
+  template <class Emit, class OnPiece = IgnorePiece>
+  void finish(Emit&& emit, OnPiece&& onPiece = {}) {
     planner_.finish();
-    drain(emit);
+    drain(emit, onPiece);
     sampler_.finish(tn_, emit);
   }
 
   long pieces() const { return pieces_; }  // pieces planned so far
+  // The planner's segments per block; 0 when it plans the whole path at once (OnlinePlanner).
+  int blockSize() const { return planner_.blockSize(); }
 
  private:
-  template <class Emit>
-  void drain(Emit& emit) {
-    for (; planner_.hasPiece(); ++pieces_) sampler_.add(planner_.popPiece(), emit);
+  template <class Emit, class OnPiece>
+  void drain(Emit& emit, OnPiece& onPiece) {
+    for (; planner_.hasPiece(); ++pieces_) {
+      const Piece<double> piece = planner_.popPiece();
+      onPiece(piece);
+      sampler_.add(piece, emit);
+    }
   }
 
   OnlinePlanner<double> planner_;

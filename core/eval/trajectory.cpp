@@ -9,10 +9,7 @@
 
 namespace trajlab {
 
-namespace {
-
-// A piece's value at local time tau as a JointState.
-JointState stateOf(const Piece<double>& piece, double tau) {
+JointState pieceState(const Piece<double>& piece, double tau) {
   const PieceValue<double> v = evaluatePiece(piece, tau);
   JointState s;
   for (int j = 0; j < kJoints; ++j) {
@@ -23,6 +20,8 @@ JointState stateOf(const Piece<double>& piece, double tau) {
   }
   return s;
 }
+
+namespace {
 
 double endOf(const Piece<double>& piece) {
   return piece.t0 + piece.duration;
@@ -75,7 +74,7 @@ int Trajectory::pieceAt(double t) const {
 
 JointState Trajectory::at(double t) const {
   const int i = pieceAt(t);
-  return stateOf(pieces_[i], t - pieces_[i].t0);
+  return pieceState(pieces_[i], t - pieces_[i].t0);
 }
 
 JointState Trajectory::leftLimit(double t) const {
@@ -86,7 +85,7 @@ JointState Trajectory::leftLimit(double t) const {
   auto it = std::lower_bound(pieces_.begin(), pieces_.end(), t,
                              [](const Piece<double>& p, double time) { return p.t0 < time; });
   const Piece<double>& p = *(it - 1);
-  return stateOf(p, t - p.t0);
+  return pieceState(p, t - p.t0);
 }
 
 // --- Times ---

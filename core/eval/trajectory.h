@@ -20,6 +20,10 @@ struct JointState {
 // can miss the next knot time by rounding.
 constexpr double kTimeTolerance = 1e-9;
 
+// A piece's state at local time tau [s] (position and three derivatives): what Trajectory::at
+// and leftLimit return, for callers that hold the pieces themselves (the metrics meter).
+JointState pieceState(const Piece<double>& piece, double tau);
+
 class Trajectory {
  public:
   Trajectory() = default;  // empty; every query but empty() and pieces() throws

@@ -15,8 +15,8 @@ namespace {
 
 constexpr double kCmPerM = 100.0;
 
-json jointJson(const JointMetrics& jm) {
-  json impulses = json::array();
+json jointJson(const JointMetrics& jm, bool listed) {
+  json impulses = listed ? json::array() : json();
   for (const Impulse& i : jm.impulses)
     impulses.push_back({{"t", i.t}, {"dv_deg_s", radToDeg(i.dv)}});
   return {{"max_path_error_deg", radToDeg(jm.pathError.max)},
@@ -27,6 +27,7 @@ json jointJson(const JointMetrics& jm) {
           {"mean_acc_deg_s2", radToDeg(jm.meanAcc)},
           {"mean_acc_incl_impulses_deg_s2", radToDeg(jm.meanAccInclImpulses)},
           {"impulses", impulses},
+          {"impulse_count", jm.impulseCount},
           {"max_jerk_deg_s3", radToDeg(jm.maxJerk)}};
 }
 
@@ -58,11 +59,15 @@ json metricsJson(const Metrics& m) {
                         {"mean_path_error_cm", kCmPerM * m.geometricCartesianError.mean},
                         {"joints", geometricJoints}};
   json joints = json::array();
-  for (const JointMetrics& jm : m.joints) joints.push_back(jointJson(jm));
+  for (const JointMetrics& jm : m.joints) joints.push_back(jointJson(jm, m.listed));
   entry["joints"] = joints;
-  json continuity = json::array();
+  json continuity = m.listed ? json::array() : json();
   for (Continuity c : m.continuity) continuity.push_back(continuityName(c));
   entry["continuity"] = continuity;
+  json counts = json::object();
+  for (Continuity c : {Continuity::C0, Continuity::C1, Continuity::C2})
+    counts[continuityName(c)] = m.continuityCount[static_cast<int>(c)];
+  entry["continuity_counts"] = counts;
   return entry;
 }
 
@@ -107,7 +112,7 @@ std::string comparisonCsv(const std::vector<MethodOutcome>& outcomes) {
                                radToDeg(jm.maxAcc),
                                radToDeg(jm.meanAcc),
                                radToDeg(jm.meanAccInclImpulses),
-                               static_cast<double>(jm.impulses.size()),
+                               static_cast<double>(jm.impulseCount),
                                radToDeg(jm.maxJerk)};
       text += head + std::to_string(j + 1);
       for (double v : values) text += "," + exactNumber(v);

@@ -11,7 +11,10 @@
 namespace trajlab {
 
 // One method's measures as its row of the JSON file, without id and name: duration_s,
-// max_path_error_cm, mean_path_error_cm, geometric, joints, continuity (numbers not checked).
+// max_path_error_cm, mean_path_error_cm, geometric, joints (each with its impulses and
+// impulse_count), continuity (a class per knot) and continuity_counts ({"C0", "C1", "C2"}: knots
+// at each class); numbers not checked. The per-knot lists (continuity, impulses) are null when the
+// metrics keep the counts alone (Metrics::listed: a long path measured on-line).
 nlohmann::ordered_json metricsJson(const Metrics& metrics);
 
 // The file's text. Throws Error "lspb: joints[0].max_acc_deg_s2 = nan is not finite; TrajLab writes

@@ -13,8 +13,7 @@ double KnotSet::desiredArcLength(double t) const {
   if (t >= time.back()) return arcLength.back();
   const auto it = std::upper_bound(time.begin(), time.end(), t);
   const size_t i = static_cast<size_t>(it - time.begin()) - 1;
-  const double u = (t - time[i]) / (time[i + 1] - time[i]);
-  return arcLength[i] + u * (arcLength[i + 1] - arcLength[i]);
+  return arcLengthBetween(time[i], time[i + 1], arcLength[i], arcLength[i + 1], t);
 }
 
 std::vector<double> knotArcLengths(const Path& path, const KnotSpec& spec) {

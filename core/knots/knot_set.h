@@ -31,6 +31,13 @@ struct KnotSet {
   double desiredArcLength(double t) const;
 };
 
+// The desired arc length [m] at t [s] between two knots (t0, s0) and (t1, s1), t0 ≤ t ≤ t1: linear
+// in time. The one formula of the time-synchronous reference (KnotSet, DesiredCursor).
+inline double arcLengthBetween(double t0, double t1, double s0, double s1, double t) {
+  const double u = (t - t0) / (t1 - t0);
+  return s0 + u * (s1 - s0);
+}
+
 // Arc lengths of the knots on `path` under `spec` (n + 1 values from 0 to the length).
 // Throws Error naming the key, the value and the rule. (KnotStream::arcLength, collected.)
 std::vector<double> knotArcLengths(const Path& path, const KnotSpec& spec);

@@ -1,1 +1,1 @@
-target_sources(trajlab_core PRIVATE metrics.cpp poly_extremes.cpp compute_metrics.cpp paper_table2.cpp)
+target_sources(trajlab_core PRIVATE metrics.cpp poly_extremes.cpp metrics_meter.cpp compute_metrics.cpp paper_table2.cpp)

@@ -1,13 +1,14 @@
 #pragma once
-// Computes the Table 2 metrics of one trajectory on its prepared scenario.
+// The Table 2 measures of a motion known only by its samples (a simulated, measured or commanded
+// one), on its prepared scenario. A planned motion is measured while it is sampled
+// (metrics/metrics_meter.h).
 
 #include <vector>
 
 #include "eval/sample.h"
-#include "eval/trajectory.h"
 #include "joint_path/joint_path.h"
 #include "knots/knot_set.h"
-#include "metrics/metrics.h"
+#include "metrics/metrics_meter.h"
 
 namespace trajlab {
 
@@ -20,20 +21,11 @@ struct DesiredMotion {
   const Reference& reference;
 };
 
-// `samples` are the trajectory's servo samples (sampleTrajectory); maxima come from the pieces.
-Metrics computeMetrics(const DesiredMotion& desired, const Trajectory& trajectory,
-                       const std::vector<Sample>& samples);
-
-// The same measures of a motion known only by its samples (a simulated or measured one: `samples`
-// at the reference's times, q̈ finite): path errors and means as computeMetrics; the maxima of
-// |q̇|, |q̈| over the samples (no pieces to take exact extremes from) and of |Δq̈| / Δt between
-// neighbouring samples for the jerk; no impulses (the velocity of an integrated motion is
-// continuous), so meanAccInclImpulses = meanAcc, and C1 at every knot (velocity continuous, the
-// acceleration of a sampled servo jumps every period).
+// `samples` at the reference's times, q̈ finite: path errors and means as a planned motion's
+// (SampleMeter); the maxima of |q̇|, |q̈| over the samples (no pieces to take exact extremes from)
+// and of |Δq̈| / Δt between neighbouring samples for the jerk; no impulses (the velocity of an
+// integrated motion is continuous), so meanAccInclImpulses = meanAcc, and C1 at every knot
+// (velocity continuous, the acceleration of a sampled servo jumps every period).
 Metrics sampledMotionMetrics(const DesiredMotion& desired, const std::vector<Sample>& samples);
-
-// Tolerances below which a jump counts as continuous: velocity [rad/s], acceleration [rad/s²].
-constexpr double kVelocityJumpTolerance = 1e-9;
-constexpr double kAccelerationJumpTolerance = 1e-7;
 
 }  // namespace trajlab

@@ -30,7 +30,8 @@ struct JointMetrics {
   double maxAcc = 0;               // max |q̈_j| of the finite part, left limits included [rad/s²]
   double meanAcc = 0;              // time average of |q̈_j| (finite part) [rad/s²]
   double meanAccInclImpulses = 0;  // meanAcc + Σ|Δv| / duration (the paper's column) [rad/s²]
-  std::vector<Impulse> impulses;   // velocity jumps, in time order
+  std::vector<Impulse> impulses;   // velocity jumps, in time order (all when Metrics::listed)
+  long impulseCount = 0;           // velocity jumps, always counted
   double maxJerk = 0;              // max |d³q_j/dt³| of the finite part [rad/s³]
 };
 
@@ -42,8 +43,13 @@ struct Metrics {
   ErrorStats cartesianError;           // time-synchronous |FK(q(t)) − p_d(t)| [m]
   ErrorStats geometricCartesianError;  // distance from FK(q(t)) to the path [m]
   std::array<JointMetrics, kJoints> joints;
-  // At every knot P_0 … P_n, the weaker of the two joints; at the ends against rest outside.
+  // At every knot P_0 … P_n, the weaker of the two joints; at the ends against rest outside (all
+  // when listed).
   std::vector<Continuity> continuity;
+  std::array<long, 3> continuityCount{};  // knots at C0, C1 and C2, always counted
+  // Whether `continuity` and every joint's `impulses` list every knot and jump; a long path
+  // measured on-line keeps the counts alone (limits::kMaxListedKnots), and the lists stay empty.
+  bool listed = true;
 };
 
 const char* continuityName(Continuity c);  // "C0", "C1", "C2"

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/cancel_token.h"
+#include "pipeline/online_scenario.h"
 #include "pipeline/plan_result.h"
 
 namespace trajlab {
@@ -22,6 +23,20 @@ struct MethodOutcome {
 std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
                                           const std::vector<Method>& methods,
                                           const CancelToken* token = nullptr);
+
+// The same measures, each method planned, sampled and measured on-line (MetricsMeter), nothing
+// stored: memory does not grow with the path. The results hold settings and metrics only (their
+// trajectory and samples stay empty); the per-knot lists only up to limits::kMaxListedSegments
+// segments (Metrics::listed). The metrics equal compareMethods' on prepare(scenario) bit for bit.
+// A method that plans the whole path as one block (global-spline) holds it, so it is refused
+// beyond limits::kMaxStoredSegments segments, as the stored pipeline refuses every method.
+// The token as compareMethods'.
+std::vector<MethodOutcome> measureMethods(const OnlineScenario& online,
+                                          const std::vector<Method>& methods,
+                                          const CancelToken* token = nullptr);
+// The checks measureMethods' scenario needs: prepareOnline(scenario, "measure the methods",
+// "method").
+OnlineScenario prepareMeasuring(const Scenario& scenario);
 
 // All methods of allMethods(), in table order.
 std::vector<Method> everyMethod();

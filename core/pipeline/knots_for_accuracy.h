@@ -11,12 +11,12 @@
 //      meets the tolerance: that n is the smallest that does. The scan also stops once the servo
 //      samples and knots it planned reach limits::kMaxDeviationScanWork, at some N whose every
 //      n ≤ N fails;
-//   2. then doubling: 2N, 4N, … (the last one limits::kMaxSegments) until one meets it;
+//   2. then doubling: 2N, 4N, … (the last one limits::kMaxStoredSegments) until one meets it;
 //   3. then bisection between the last failing and the first passing n until they are neighbours.
 // The error is not monotone in n (block methods differ with n mod 2 or 3), so an n found in 2–3
 // meets the tolerance and n − 1 does not, every n ≤ N fails, and an n from N + 1 to n − 2 may meet
 // the tolerance too (none when n − 1 ≤ N: n is then the smallest). KnotSearch::smallest() says
-// which holds. The search plans at most the full scan's budget plus 2·log2(limits::kMaxSegments)
+// which holds. The search plans at most the full scan's budget plus 2·log2(limits::kMaxStoredSegments)
 // + 2 segment counts, each one bounded as every stored plan is (limits::kMaxStoredSamples).
 
 #include "common/cancel_token.h"
@@ -28,7 +28,7 @@ namespace trajlab {
 // The search on a scenario whose knots.mode is Deviation. Throws Error for what no n changes, as
 // prepare() and planMethod() say it (servo period, the path and its reach, timing, the planner's
 // settings, the spec itself: "knots.tolerance_cm = 0 must be positive [cm]"); for a tolerance no n
-// up to limits::kMaxSegments meets: "knots.tolerance_cm = 1e-09 cannot be met: the
+// up to limits::kMaxStoredSegments meets: "knots.tolerance_cm = 1e-09 cannot be met: the
 // time-synchronous Cartesian error of method 'linear' stays above it at every n tried up to the
 // limit of 100000 segments (the smallest reached: 3.1e-08 cm, at n = 100000)"; and for a candidate
 // n that cannot be planned (segments too short, too many samples), naming the tolerance, the best

@@ -6,7 +6,9 @@
 #include "common/limits.h"
 #include "eval/evaluate_piece.h"
 #include "eval/servo_sampler.h"
+#include "knots/desired_cursor.h"
 #include "knots/knot_stream.h"
+#include "metrics/metrics_meter.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "plan/batch.h"
 
@@ -23,17 +25,29 @@ Reference buildReference(const KnotSet& knots, const JointPath& jointPath, doubl
   ref.t = servoTimes(knots.time.front(), knots.time.back(), dt);
   ref.point.reserve(ref.t.size());
   ref.q.reserve(ref.t.size());
-  std::size_t cursor = 0;
+  DesiredCursor desired(jointPath);
+  for (int k = 0; k <= knots.segments(); ++k) desired.addKnot(knots.time[k], knots.arcLength[k]);
+  desired.finish();
   for (double t : ref.t) {
     if (token && ref.q.size() % kCancelStride == 0) token->check();
-    const double s = knots.desiredArcLength(t);
-    ref.point.push_back(jointPath.path().pointAt(s));
-    ref.q.push_back(jointPath.at(s, ref.point.back(), cursor));
+    const DesiredState d = desired.at(t);
+    ref.point.push_back(d.point);
+    ref.q.push_back(d.q);
   }
   return ref;
 }
 
 }  // namespace
+
+void checkStoredSegments(int segments) {
+  if (segments > limits::kMaxStoredSegments)
+    throw Error("knots.segments = " + std::to_string(segments) +
+                ": the stored pipeline (the window, plan --out, simulate) keeps every knot and "
+                "piece of every method, at most " +
+                std::to_string(limits::kMaxStoredSegments) +
+                " segments (compare, sweep, optimize and plan --stream plan on-line up to " +
+                std::to_string(limits::kMaxSegments) + ")");
+}
 
 void checkStoredSamples(double duration, double servoPeriod) {
   const double samples = servoSampleBound(duration, servoPeriod);
@@ -52,6 +66,7 @@ std::vector<std::string> planningProblems(const Scenario& given) {
     checkServoPeriod(scenario.servoPeriod);
     KnotStream knots(scenario.path.build(), scenario.knots, scenario.timing,
                      Scara(scenario.robot.params()));
+    checkStoredSegments(knots.segments());
     double duration = 0;
     while (!knots.done()) duration = knots.next().time;
     checkStoredSamples(duration, scenario.servoPeriod);
@@ -83,6 +98,7 @@ PreparedScenario prepare(const Scenario& scenario, const CancelToken* token) {
   Path path = scenario.path.build();
   JointPath jointPath(path, robot);
   if (token) token->check();
+  checkStoredSegments(KnotPlacement(path, scenario.knots).segments());
   KnotSet knots = buildKnots(jointPath, scenario.knots, scenario.timing);
   if (token) token->check();
   checkStoredSamples(knots.duration(), scenario.servoPeriod);
@@ -111,33 +127,36 @@ Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot) {
   return s;
 }
 
-std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared,
-                                     const Trajectory& trajectory) {
-  // The pieces through the servo sampler: the grid of the reference, sample for sample.
-  const Reference& ref = prepared.reference;
-  std::vector<Sample> samples;
-  samples.reserve(ref.t.size());
-  const auto emit = [&](double t, const Piece<double>& piece) {
-    samples.push_back(sampleOf(piece, t, prepared.robot));
-    samples.back().desired = ref.point[samples.size() - 1];
-  };
-  ServoSampler sampler(prepared.knots.time.front(), prepared.scenario.servoPeriod);
-  for (const Piece<double>& piece : trajectory.pieces()) sampler.add(piece, emit);
-  sampler.finish(prepared.knots.time.back(), emit);
-  return samples;
-}
-
 PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method,
                       const CancelToken* token) {
   PlannerSettings settings = prepared.scenario.planner;
   if (method) settings.method = *method;
 
-  // Plan (the planner checks the settings against the knot count), sample, measure.
+  // Plan (the planner checks the settings against the knot count).
   Trajectory trajectory(planBatch(settings, prepared.jointKnots));
   if (token) token->check();
-  std::vector<Sample> samples = sampleTrajectory(prepared, trajectory);
-  if (token) token->check();
-  Metrics metrics = computeMetrics(prepared.desired(), trajectory, samples);
+
+  // The pieces through the servo sampler on the reference's grid, sample for sample, each
+  // measured as it is made; the knots and pieces measured too.
+  const Reference& ref = prepared.reference;
+  MetricsMeter meter(prepared.jointPath, true);
+  for (double t : prepared.knots.time) meter.addKnotTime(t);
+  std::vector<Sample> samples;
+  samples.reserve(ref.t.size());
+  const auto emit = [&](double t, const Piece<double>& piece) {
+    const size_t k = samples.size();
+    if (token && k % kCancelStride == 0) token->check();
+    samples.push_back(sampleOf(piece, t, prepared.robot));
+    samples.back().desired = ref.point[k];
+    meter.addSample(samples.back(), ref.q[k]);
+  };
+  ServoSampler sampler(prepared.knots.time.front(), prepared.scenario.servoPeriod);
+  for (const Piece<double>& piece : trajectory.pieces()) {
+    meter.addPiece(piece);
+    sampler.add(piece, emit);
+  }
+  sampler.finish(prepared.knots.time.back(), emit);
+  Metrics metrics = meter.finish();
   return {settings, std::move(trajectory), std::move(samples), std::move(metrics)};
 }
 

@@ -40,8 +40,12 @@ struct PreparedScenario {
 std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
 
 // The checks prepare() makes, in this order: a positive, finite servo period [s]; a path the robot
-// follows within reach and joint limits everywhere (JointPath); the knots; then no more samples
-// than it stores. Each throws Error naming the value and the rule.
+// follows within reach and joint limits everywhere (JointPath); the knots, at most
+// limits::kMaxStoredSegments of them; then no more samples than it stores. Each throws Error
+// naming the value and the rule.
+// The stored pipeline keeps every knot and piece: Error "knots.segments = 1000000: the stored
+// pipeline … at most 100000 segments (…)" beyond limits::kMaxStoredSegments.
+void checkStoredSegments(int segments);
 // The stored pipeline keeps every sample of every method: at most limits::kMaxStoredSamples per
 // method; streaming has no such limit. Throws Error naming the servo period and the count.
 void checkStoredSamples(double duration, double servoPeriod);
@@ -62,22 +66,19 @@ PreparedScenario prepare(const Scenario& scenario, const CancelToken* token = nu
 // Everything TrajLab knows about one method on one scenario.
 struct PlanResult {
   PlannerSettings settings;     // scenario.planner with the method in use
-  Trajectory trajectory;        // the planner's pieces
-  std::vector<Sample> samples;  // at the servo period: t_k = t_0 + k·dt, plus t_n
+  Trajectory trajectory;        // the planner's pieces (empty when measured on-line)
+  std::vector<Sample> samples;  // at the servo period: t_k = t_0 + k·dt, plus t_n (ditto)
   Metrics metrics;
 };
 
-// Plans, samples and measures one method (default: the scenario's own). Throws Error when the
-// method cannot run on these knots (too few, bad settings).
-// With a token, it is checked between planning, sampling and measuring.
+// Plans, samples and measures one method (default: the scenario's own): every sample measured as
+// it is made (MetricsMeter, the per-knot lists kept). Throws Error when the method cannot run on
+// these knots (too few, bad settings).
+// With a token, it is checked after planning and while sampling.
 PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> method = {},
                       const CancelToken* token = nullptr);
 
 // One sample of a piece at time t [s], with FK (desired point left at zero).
 Sample sampleOf(const Piece<double>& piece, double t, const Scara& robot);
-
-// Samples a trajectory at the servo period with FK and the desired point.
-std::vector<Sample> sampleTrajectory(const PreparedScenario& prepared,
-                                     const Trajectory& trajectory);
 
 }  // namespace trajlab

@@ -12,16 +12,10 @@
 #include <ostream>
 #include <string>
 
+#include "pipeline/online_scenario.h"
 #include "pipeline/plan_result.h"
 
 namespace trajlab {
-
-// What a stream will produce, known before planning.
-struct StreamSize {
-  int segments = 0;     // n
-  double duration = 0;  // t_n [s]
-  long samples = 0;     // servo samples, at most: floor(t_n / servo period) + 2
-};
 
 // What a stream produced.
 struct StreamSummary {
@@ -30,14 +24,13 @@ struct StreamSummary {
   long samples = 0;  // servo samples produced
 };
 
-// The checks streamPlan makes before its first knot, in prepare()'s order (servo period, reach,
-// knots, timing), then the size, from the knot times alone (no IK, no planning), and the planner's
-// settings against n. A deviation spec is resolved first (resolveKnots: its search plans the
-// method at candidate n; callers that stream a deviation scenario in several steps resolve it once
-// beforehand). Throws Error as prepare() and planMethod() do, and beyond
-// limits::kMaxStreamedSamples "cannot stream to TARGET: servo_period = 0.001 s over a 5.74e+08 s
-// motion gives 574000000002 samples, more than the limit of 10000000 samples per stream (…)", where
-// `target` names where the samples go (the file, or "standard output").
+// The checks streamPlan makes before its first knot: prepareOnline's (a deviation spec resolved:
+// its search plans the method at candidate n; callers that stream a deviation scenario in several
+// steps resolve it once beforehand), then the planner's settings against n. Throws Error as
+// prepare() and planMethod() do, and beyond limits::kMaxStreamedSamples "cannot stream to TARGET:
+// servo_period = 0.001 s over a 5.74e+08 s motion gives 574000000002 samples, more than the limit
+// of 10000000 samples per stream (…)", where `target` names where the samples go (the file, or
+// "standard output").
 StreamSize checkStream(const Scenario& scenario, std::optional<Method> method,
                        const std::string& target);
 

@@ -12,11 +12,11 @@ using json = nlohmann::ordered_json;
 
 std::vector<json> rowsAt(const SweptKey& key, double value, const std::vector<Method>& methods) {
   // The scenario and what every method shares; refused, every method gets why.
-  std::optional<PreparedScenario> prepared;
+  std::optional<OnlineScenario> online;
   try {
     const Scenario scenario = key.scenarioAt(value);
     try {
-      prepared.emplace(prepare(scenario));
+      online.emplace(prepareMeasuring(scenario));
     } catch (const Error& e) {
       throw Error(printable(key.source(), 200) + ": " + e.what());  // as compare names the file
     }
@@ -26,7 +26,7 @@ std::vector<json> rowsAt(const SweptKey& key, double value, const std::vector<Me
 
   // Each method's row, or why it has none.
   std::vector<json> rows;
-  for (const MethodOutcome& o : compareMethods(*prepared, methods)) {
+  for (const MethodOutcome& o : measureMethods(*online, methods)) {
     if (!o.result) {
       rows.push_back({{"error", o.error}});
       continue;

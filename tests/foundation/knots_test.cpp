@@ -86,7 +86,7 @@ TEST(Knots, BadKnotSpecsAreRejected) {
     knotArcLengths(line, {KnotSpec::Mode::Segments, 0, 1});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "knots.segments = 0 must be an integer from 1 to 100000");
+    EXPECT_STREQ(e.what(), "knots.segments = 0 must be an integer from 1 to 1000000");
   }
 }
 

@@ -123,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"segments not an integer", "knots.segments=2.5",
                 "knots.segments = 2.5: must be an integer"},
         BadCase{"zero segments", "knots.segments=0",
-                "knots.segments = 0 must be an integer from 1 to 100000"},
+                "knots.segments = 0 must be an integer from 1 to 1000000"},
         BadCase{"typo key", "knots.ss=2",
                 "knots.ss: unknown key (known: error, mode, s, segments, tolerance_cm)"},
         BadCase{"typo top key", "servo_periode=0.001",

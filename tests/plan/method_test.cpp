@@ -81,10 +81,10 @@ TEST(Validate, BadSettingsNameKeyValueAndRange) {
   s.alpha = 3;
   s.blockSize = 0;
   EXPECT_EQ(errorOf([&] { validate(s, 8); }),
-            "planner.block_size = 0 must be an integer from 1 to 100000");
+            "planner.block_size = 0 must be an integer from 1 to 1000000");
   // The planner refuses the same settings on construction.
   EXPECT_EQ(errorOf([&] { OnlinePlanner<double> planner(s); }),
-            "planner.block_size = 0 must be an integer from 1 to 100000");
+            "planner.block_size = 0 must be an integer from 1 to 1000000");
 }
 
 TEST(Validate, MinimumSegmentsPerMethod) {

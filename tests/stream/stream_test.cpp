@@ -77,7 +77,7 @@ TEST(Stream, ErrorsAreThoseOfThePipeline) {
   };
   const auto stream = [&] { streamPlan(s, std::nullopt, "a test", [](const Sample&) {}); };
   const auto batch = [&] { planMethod(prepare(s)); };
-  EXPECT_EQ(message(stream), "knots.segments = 0 must be an integer from 1 to 100000");
+  EXPECT_EQ(message(stream), "knots.segments = 0 must be an integer from 1 to 1000000");
   EXPECT_EQ(message(stream), message(batch));
   s = paperExample();
   s.servoPeriod = -1;

@@ -65,14 +65,14 @@ TEST_F(BadInput, IntegersWrappedInsteadOfBeingRefused) {
     const char* message;
   } cases[] = {
       {"knots.segments=4294967304",
-       "knots.segments = 4294967304 must be an integer from 1 to 100000"},
+       "knots.segments = 4294967304 must be an integer from 1 to 1000000"},
       {"knots.segments=-2147483649",
-       "knots.segments = -2147483649 must be an integer from 1 to 100000"},
+       "knots.segments = -2147483649 must be an integer from 1 to 1000000"},
       {"knots.segments=18446744073709551615",
-       "knots.segments = 18446744073709551615 must be an integer from 1 to 100000"},
+       "knots.segments = 18446744073709551615 must be an integer from 1 to 1000000"},
       {"robot.elbow=4294967297", "robot.elbow = 4294967297 must be 1 or -1"},
       {"planner.block_size=9223372036854775807",
-       "planner.block_size = 9223372036854775807 must be an integer from 1 to 100000"},
+       "planner.block_size = 9223372036854775807 must be an integer from 1 to 1000000"},
       {"knots.segments=2.5", "knots.segments = 2.5: must be an integer"},
   };
   for (const auto& c : cases) {
@@ -185,7 +185,30 @@ TEST_F(BadInput, DevicesFifosAndHugeFilesReadForeverOrBlocked) {
 TEST_F(BadInput, TenMillionKnotsTookMinutesAndGigabytes) {
   const CliResult r = runCli({"compare", kPaper, "--set", "knots.segments=10000000"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, kPaper + ": knots.segments = 10000000 must be an integer from 1 to 100000\n");
+  EXPECT_EQ(r.err, kPaper + ": knots.segments = 10000000 must be an integer from 1 to 1000000\n");
+}
+
+// compare measures on-line: a million knots take seconds and no memory per knot; the per-knot
+// lists give way to counts, and the one method that holds the path says so.
+TEST_F(BadInput, AMillionKnotsAreComparedOnLineWithCountsInsteadOfLists) {
+  const CliResult r =
+      runCli({"compare", kPaper, "--json", "--methods", "linear,lspb+cubic,global-spline", "--set",
+              "knots.segments=1000000", "--set", "knots.s=1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto methods = nlohmann::json::parse(r.out)["methods"];
+  ASSERT_EQ(methods.size(), 3u);
+  for (int i = 0; i < 2; ++i) {
+    const auto& m = methods[i];
+    EXPECT_TRUE(m["continuity"].is_null()) << m["id"];
+    const auto& counts = m["continuity_counts"];
+    EXPECT_EQ(counts["C0"].get<long>() + counts["C1"].get<long>() + counts["C2"].get<long>(),
+              1000001);
+  }
+  EXPECT_EQ(methods[0]["continuity_counts"]["C0"], 1000001);  // linear: a jump at every knot
+  EXPECT_EQ(methods[0]["joints"][1]["impulse_count"], 1000001);
+  EXPECT_EQ(methods[2]["error"],
+            "knots.segments = 1000000: global-spline plans the whole path as one block and holds "
+            "it, so it takes at most 100000 segments");
 }
 
 TEST_F(BadInput, TooManyPointsAreRefusedBeforeTheyAreRead) {

@@ -23,13 +23,17 @@ json paperRow(Method method) {
 
 TEST(MetricPath, KnownMetricsAreEveryNumberOfARowButTheImpulses) {
   const std::vector<std::string>& known = knownMetrics();
-  ASSERT_EQ(known.size(), 25u);  // 3 + geometric 2 + 2·2 per joint + joints 2·8
+  // 3 + geometric 2 + 2·2 per joint + joints 2·9 (impulse_count the 9th) + continuity_counts 3
+  ASSERT_EQ(known.size(), 30u);
   EXPECT_EQ(known[0], "duration_s");
   EXPECT_EQ(known[1], "max_path_error_cm");
   EXPECT_EQ(known[3], "geometric.max_path_error_cm");
   EXPECT_EQ(known[5], "geometric.joints.0.max_path_error_deg");
   EXPECT_EQ(known[9], "joints.0.max_path_error_deg");
-  EXPECT_EQ(known.back(), "joints.1.max_jerk_deg_s3");
+  EXPECT_EQ(known[16], "joints.0.impulse_count");
+  EXPECT_EQ(known[26], "joints.1.max_jerk_deg_s3");
+  EXPECT_EQ(known[27], "continuity_counts.C0");
+  EXPECT_EQ(known.back(), "continuity_counts.C2");
 }
 
 TEST(MetricPath, ResolvesKeysAndIndicesAgainstARow) {

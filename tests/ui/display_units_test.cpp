@@ -30,7 +30,7 @@ TEST(DisplayUnits, MessagesInTheWindowWereInMetresAndRadians) {
 TEST(DisplayUnits, WhatHasNoSiLengthOrBracketedUnitIsLeftAsItIs) {
   for (const std::string same :
        {"method 'block-434' needs at least 3 knot segments, got 2",
-        "knots.segments = 0 must be an integer from 1 to 100000",
+        "knots.segments = 0 must be an integer from 1 to 1000000",
         "knots: segment 1 (P0 to P1) would last 9.56666e-12 s, less than the 1e-06 s TrajLab plans",
         "cubic spline blocks of m segments", "servo_period = 1e-07 s over a 3.17127 s path"})
     EXPECT_EQ(shown(same), same);

@@ -141,7 +141,7 @@ TEST_F(TrustTest, ASpaceWhileTypingStaysInTheField) {
 // --- Ranges of the panel ---
 
 TEST_F(TrustTest, TheKnotCountTakesTheFilesRangeItStoppedAt64) {
-  EXPECT_EQ(window->parameters()->segmentsField()->spinBox()->maximum(), limits::kMaxSegments);
+  EXPECT_EQ(window->parameters()->segmentsField()->spinBox()->maximum(), limits::kMaxStoredSegments);
   project()->edit(withSegments(5000), "n = 5000");
   settle();
   EXPECT_EQ(window->parameters()->segmentsField()->value(), 5000);
@@ -211,7 +211,7 @@ TEST_F(TrustTest, EveryBadInputClassIsRefusedByTheWindowAndTheProjectIsUntouched
       {with("0.294", "1e400"), {}, "robot.l1 = 1e400: the number is beyond the range of a double"},
       {with("\"segments\": 8", "\"segments\": 4294967304"),
        {},
-       "knots.segments = 4294967304 must be an integer from 1 to 100000"},
+       "knots.segments = 4294967304 must be an integer from 1 to 1000000"},
       {with("\"servo_period\"", "\"servo_period\": 1, \"servo_period\""),
        {},
        "servo_period: the key appears twice in one object"},
@@ -302,18 +302,18 @@ TEST_F(TrustTest, ABadScenarioMarksTable2AsStale) {
 
 TEST_F(TrustTest, ALargeScenarioPlansInTheBackgroundItFrozeTheWindow) {
   QSignalSpy progress(window->planning(), &Planning::progress);
-  project()->edit(withSegments(limits::kMaxSegments), "n = 100000");
+  project()->edit(withSegments(limits::kMaxStoredSegments), "n = 100000");
   EXPECT_TRUE(window->planning()->busy());  // the edit returned before the plan finished
   EXPECT_EQ(shown().prepared.knots.segments(), 8);
   settle();
   EXPECT_FALSE(window->planning()->busy());
-  EXPECT_EQ(shown().prepared.knots.segments(), limits::kMaxSegments);
+  EXPECT_EQ(shown().prepared.knots.segments(), limits::kMaxStoredSegments);
   ASSERT_GE(progress.count(), 2);
   EXPECT_DOUBLE_EQ(progress.last().first().toDouble(), 1.0);
 }
 
 TEST_F(TrustTest, CancelStopsALargePlanAndKeepsTheLastResult) {
-  project()->edit(withSegments(limits::kMaxSegments), "n = 100000");
+  project()->edit(withSegments(limits::kMaxStoredSegments), "n = 100000");
   ASSERT_TRUE(window->planning()->busy());
   window->planning()->cancel();
   settle();
@@ -323,7 +323,7 @@ TEST_F(TrustTest, CancelStopsALargePlanAndKeepsTheLastResult) {
 }
 
 TEST_F(TrustTest, FileNewRecoversFromALargePlanItDidNot) {
-  project()->edit(withSegments(limits::kMaxSegments), "n = 100000");
+  project()->edit(withSegments(limits::kMaxStoredSegments), "n = 100000");
   ASSERT_TRUE(window->planning()->busy());
   window->newProject();  // discards the edit
   // The paper example plans at once or in the background, as the machine's measured speed

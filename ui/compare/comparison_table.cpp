@@ -77,11 +77,11 @@ double jointValue(const Metrics& m, int column, int j, bool geometric) {
     case VelMax:
       return radToDeg(jm.maxVel);
     case AccMax:
-      return jm.impulses.empty() ? radToDeg(jm.maxAcc) : kDelta;
+      return jm.impulseCount == 0 ? radToDeg(jm.maxAcc) : kDelta;
     case AccMean:
       return radToDeg(jm.meanAccInclImpulses);
     case Impulses:
-      return static_cast<double>(jm.impulses.size());
+      return static_cast<double>(jm.impulseCount);
     default:
       return 0;
   }

@@ -107,7 +107,7 @@ QWidget* ParameterPanel::buildPlannerGroup() {
     emit edited(s, tr("Method %1").arg(method_->itemText(index)), {});
   });
 
-  block_ = new NumberField(tr("m"), 1, limits::kMaxSegments, 0, QString(), box);
+  block_ = new NumberField(tr("m"), 1, limits::kMaxStoredSegments, 0, QString(), box);
   block_->setSliderRange(1, 32);
   block_->setToolTip(
       tr("Block size m of the spline-block method: m = 2 is 3-3…3, m = n the global spline"));
@@ -164,8 +164,8 @@ QWidget* ParameterPanel::buildKnotsGroup() {
     s.knots.mode = static_cast<KnotSpec::Mode>(knotMode_->itemData(index).toInt());
     emit edited(s, tr("Knots %1").arg(knotMode_->itemText(index)), {});
   });
-  segments_ = new NumberField(tr("n"), 1, limits::kMaxSegments, 0, QString(), box);
-  segments_->setSliderRange(1, limits::kMaxSegments, true);
+  segments_ = new NumberField(tr("n"), 1, limits::kMaxStoredSegments, 0, QString(), box);
+  segments_->setSliderRange(1, limits::kMaxStoredSegments, true);
   segments_->setToolTip(
       tr("Number of knot segments n (n + 1 knots P0 … Pn; the paper's example has 8)"));
   bind(segments_, "segments", tr("n"),
