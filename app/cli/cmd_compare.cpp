@@ -58,8 +58,7 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   // Table 2: the paper's time-synchronous path error, velocity and acceleration.
   if (!markdown)
     out << printable(scenario.name, 200) << ": " << online.size.segments
-        << " segments, s = " << scenario.knots.s << ", " << num(online.size.duration, 4)
-        << " s, "
+        << " segments, s = " << scenario.knots.s << ", " << num(online.size.duration, 4) << " s, "
         << (joint == 0 ? std::string("per method the joint with the larger path error")
                        : "joint θ" + std::to_string(joint))
         << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"

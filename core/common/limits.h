@@ -22,7 +22,7 @@ constexpr int kMaxSegments = 1'000'000;
 constexpr int kMaxStoredSegments = 100'000;
 // Segments up to which a method measured on-line lists its continuity class at every knot and
 // every velocity jump (beyond, only their counts: Metrics::listed).
-constexpr int kMaxListedSegments = 10'000;
+constexpr int kMaxListedSegments = 1'000;
 // Points of a polyline or freehand stroke as written, and of a freehand stroke once resampled
 // every 2 mm (so a freehand stroke is at most 200 m long).
 constexpr int kMaxPathPoints = 100'000;

@@ -58,7 +58,9 @@ void SampleMeter::add(const Sample& s, const Joints& desiredQ) {
 void SampleMeter::finishInto(Metrics& m) const {
   if (count_ == 0) throw std::logic_error("SampleMeter: no samples");
   const double count = static_cast<double>(count_);
-  const auto mean = [count](const ErrorStats& sum) { return ErrorStats{sum.max, sum.mean / count}; };
+  const auto mean = [count](const ErrorStats& sum) {
+    return ErrorStats{sum.max, sum.mean / count};
+  };
   m.cartesianError = mean(sums_.cartesianError);
   m.geometricCartesianError = mean(sums_.geometricCartesianError);
   for (int j = 0; j < kJoints; ++j) {

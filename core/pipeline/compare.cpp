@@ -66,7 +66,8 @@ PlanResult measureOnline(const OnlineScenario& online, Method method, const Canc
   settings.method = method;
   KnotSampler sampler(settings, n, scenario.servoPeriod);
   if (sampler.blockSize() == 0 && n > limits::kMaxStoredSegments)
-    throw Error("knots.segments = " + std::to_string(n) + ": " + std::string(methodInfo(method).id) +
+    throw Error("knots.segments = " + std::to_string(n) + ": " +
+                std::string(methodInfo(method).id) +
                 " plans the whole path as one block and holds it, so it takes at most " +
                 std::to_string(limits::kMaxStoredSegments) + " segments");
 

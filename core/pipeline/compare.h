@@ -26,9 +26,9 @@ std::vector<MethodOutcome> compareMethods(const PreparedScenario& prepared,
 
 // The same measures, each method planned, sampled and measured on-line (MetricsMeter), nothing
 // stored: memory does not grow with the path. The results hold settings and metrics only (their
-// trajectory and samples stay empty); the per-knot lists only up to limits::kMaxListedSegments
-// segments (Metrics::listed). The metrics equal compareMethods' on prepare(scenario) bit for bit.
-// A method that plans the whole path as one block (global-spline) holds it, so it is refused
+// trajectory and samples stay empty); the per-knot lists only up to limits::kMaxListedSegments (1
+// 000) segments (Metrics::listed). The metrics equal compareMethods' on prepare(scenario) bit for
+// bit. A method that plans the whole path as one block (global-spline) holds it, so it is refused
 // beyond limits::kMaxStoredSegments segments, as the stored pipeline refuses every method.
 // The token as compareMethods'.
 std::vector<MethodOutcome> measureMethods(const OnlineScenario& online,

@@ -124,7 +124,8 @@ KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token) 
   // 2. Doubling from the last n scanned until one meets it, the last candidate the limit.
   int failing = n, passing = 0;
   while (failing < limits::kMaxStoredSegments) {
-    const int next = static_cast<int>(std::min<long long>(2LL * failing, limits::kMaxStoredSegments));
+    const int next =
+        static_cast<int>(std::min<long long>(2LL * failing, limits::kMaxStoredSegments));
     if (trials.meets(next)) {
       passing = next;
       break;

@@ -16,7 +16,8 @@
 // The error is not monotone in n (block methods differ with n mod 2 or 3), so an n found in 2–3
 // meets the tolerance and n − 1 does not, every n ≤ N fails, and an n from N + 1 to n − 2 may meet
 // the tolerance too (none when n − 1 ≤ N: n is then the smallest). KnotSearch::smallest() says
-// which holds. The search plans at most the full scan's budget plus 2·log2(limits::kMaxStoredSegments)
+// which holds. The search plans at most the full scan's budget plus
+// 2·log2(limits::kMaxStoredSegments)
 // + 2 segment counts, each one bounded as every stored plan is (limits::kMaxStoredSamples).
 
 #include "common/cancel_token.h"

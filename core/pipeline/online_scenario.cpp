@@ -15,8 +15,8 @@ OnlineScenario prepareOnline(const Scenario& given, const std::string& action,
   checkServoPeriod(resolved.scenario.servoPeriod);
   const Scara robot(resolved.scenario.robot.params());
   JointPath jointPath(resolved.scenario.path.build(), robot);
-  OnlineScenario online{std::move(resolved.scenario), std::move(resolved.search),
-                        std::move(jointPath), {}};
+  OnlineScenario online{
+      std::move(resolved.scenario), std::move(resolved.search), std::move(jointPath), {}};
   const Scenario& s = online.scenario;
   const KnotPlacement placement(online.jointPath.path(), s.knots);
   checkTiming(s.timing);

@@ -13,7 +13,8 @@ struct StreamSetup {
   PlannerSettings settings;
 };
 
-StreamSetup setUp(const Scenario& scenario, std::optional<Method> method, const std::string& target) {
+StreamSetup setUp(const Scenario& scenario, std::optional<Method> method,
+                  const std::string& target) {
   StreamSetup setup{prepareOnline(scenario, "stream to " + target, "stream"), scenario.planner};
   if (method) setup.settings.method = *method;
   validate(setup.settings, setup.online.size.segments);

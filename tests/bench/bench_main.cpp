@@ -3,9 +3,17 @@
 //                       example; counter vs_horner = its time / a bare Horner cubic's, timed
 //                       alternately in the same loop (target ≤ 2)
 //   PlanKnot/<method>   pushing one knot into the on-line planner, steady state (target < 100 ns)
-//   CompareAll/<knots>  prepare + every method planned, sampled at 1 ms, all metrics; the paper
-//                       example (8 segments, target < 5 ms) and taught paths of 100 … 10 000 knots
-//                       (counter s_per_knot: roughly constant when the cost is linear in knots)
+//   CompareAll/<knots>  what trajlab-cli compare does: every method planned, sampled at 1 ms and
+//                       measured on-line (measureMethods); the paper example (8 segments, target
+//                       < 5 ms) and taught paths of 100 … 10 000 knots (counter s_per_knot; target:
+//                       at 10 000 knots within 1.2× of that at 100)
+//   CompareStored/<knots> the same through the stored pipeline the window uses (prepare +
+//                       compareMethods: every sample of every method kept for the plots)
+//   CompareMemory       peak RSS of trajlab-cli compare --json on the paper example with 10⁴ and
+//                       10⁶ knot segments, the 14 on-line methods (counter ratio = 10⁶ / 10⁴;
+//                       target within 1 ± 0.1), and all 15 (rss_all_*)
+//   Sweep41             trajlab-cli sweep's work: knots.s over 41 values, all 15 methods, on the
+//                       paper example (target < 1 s wall)
 //   SimLoop             simulateServo (LSPB on the paper example: set-points, PD servo, MuJoCo
 //                       steps, tracked metrics) and bare mj_step on the same model for as many
 //                       steps, timed alternately in the same loop; counters sim_steps_s,
@@ -40,6 +48,7 @@
 #include "pipeline/stream_plan.h"
 #include "plan/batch.h"
 #include "sim/servo_simulation.h"
+#include "tune/sweep.h"
 
 namespace trajlab {
 namespace {
@@ -148,17 +157,25 @@ Scenario compareScenario(int knots) {
   return s;
 }
 
-void compareAll(benchmark::State& state) {
+// {knots} through the on-line pipeline (stored = false) or the stored one.
+void compareAll(benchmark::State& state, bool stored) {
   const int knots = static_cast<int>(state.range(0));
   const Scenario scenario = compareScenario(knots);
   const std::vector<Method> methods = everyMethod();
   int segments = 0;
   for (auto _ : state) {
-    const PreparedScenario prepared = prepare(scenario);
-    const std::vector<MethodOutcome> outcomes = compareMethods(prepared, methods);
+    std::vector<MethodOutcome> outcomes;
+    if (stored) {
+      const PreparedScenario prepared = prepare(scenario);
+      outcomes = compareMethods(prepared, methods);
+      segments = prepared.knots.segments();
+    } else {
+      const OnlineScenario online = prepareMeasuring(scenario);
+      outcomes = measureMethods(online, methods);
+      segments = online.size.segments;
+    }
     for (const MethodOutcome& o : outcomes)
       if (!o.result) state.SkipWithError(("method failed: " + o.error).c_str());
-    segments = prepared.knots.segments();
     benchmark::DoNotOptimize(outcomes);
   }
   state.counters["knots"] = segments + 1;
@@ -272,6 +289,51 @@ long childPeakRss(const std::vector<std::string>& argv) {
   return pclose(pipe) == 0 ? kib : -1;
 }
 
+// Peak RSS of trajlab-cli compare --json on the paper example with 10⁴ and 10⁶ segments, in one
+// run (s = 1, so that the million segments stay above the shortest segment time): the 14 on-line
+// methods (ratio), and all 15 (global-spline holds the whole path, so it is refused beyond 10⁵
+// segments and its 10⁴-segment path shows in rss_all_1e4).
+void compareMemory(benchmark::State& state) {
+  const std::string cli = std::filesystem::path(selfPath()).parent_path() / "trajlab-cli";
+  const std::string scenario = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+  std::string online;
+  for (const MethodInfo& info : allMethods())
+    if (info.method != Method::GlobalSpline)
+      online += (online.empty() ? "" : ",") + std::string(info.id);
+  // `methods` empty: all of them.
+  const auto rss = [&](const std::string& segments, const std::string& methods) {
+    std::vector<std::string> argv = {cli,      "compare",  scenario,
+                                     "--json", "--set",    "knots.segments=" + segments,
+                                     "--set",  "knots.s=1"};
+    if (!methods.empty()) argv.insert(argv.end(), {"--methods", methods});
+    return childPeakRss(argv);
+  };
+  long small = 0, large = 0, allSmall = 0, allLarge = 0;
+  for (auto _ : state) {
+    small = rss("10000", online);
+    large = rss("1000000", online);
+    allSmall = rss("10000", "");
+    allLarge = rss("1000000", "");
+  }
+  if (std::min({small, large, allSmall, allLarge}) < 0)
+    state.SkipWithError("trajlab-cli compare failed");
+  state.counters["rss_1e4_KiB"] = static_cast<double>(small);
+  state.counters["rss_1e6_KiB"] = static_cast<double>(large);
+  state.counters["ratio"] = static_cast<double>(large) / static_cast<double>(small);
+  state.counters["rss_all_1e4_KiB"] = static_cast<double>(allSmall);
+  state.counters["rss_all_1e6_KiB"] = static_cast<double>(allLarge);
+}
+
+// --- Sweep ---
+// knots.s from 1 to 5 in 41 values, all 15 methods, on the paper example.
+void sweep41(benchmark::State& state) {
+  const SweepSpec spec{"knots.s", 1, 5, 41, everyMethod()};
+  for (auto _ : state) {
+    const SweepResult result = sweep(paperExample(), "paper example", spec);
+    benchmark::DoNotOptimize(result);
+  }
+}
+
 void streamMemory(benchmark::State& state) {
   const std::string knots = std::to_string(state.range(0));
   const std::string cli = std::filesystem::path(selfPath()).parent_path() / "trajlab-cli";
@@ -317,11 +379,19 @@ void registerAll() {
   }
   // Wall time (the methods run on one worker per core); at least 3 runs, so that the first run's
   // page faults on fresh sample memory do not dominate the 10 000-knot figure.
-  benchmark::RegisterBenchmark("CompareAll", compareAll)
-      ->Arg(0)
-      ->Arg(100)
-      ->Arg(1000)
-      ->Arg(10000)
+  for (const bool stored : {false, true})
+    benchmark::RegisterBenchmark(stored ? "CompareStored" : "CompareAll", compareAll, stored)
+        ->Arg(0)
+        ->Arg(100)
+        ->Arg(1000)
+        ->Arg(10000)
+        ->UseRealTime()
+        ->MinTime(2.0)
+        ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("CompareMemory", compareMemory)
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Sweep41", sweep41)
       ->UseRealTime()
       ->MinTime(2.0)
       ->Unit(benchmark::kMillisecond);

@@ -83,8 +83,8 @@ TEST(OnlineMetrics, EqualTheStoredPipelineOnRandomScenarios) {
     s.planner.blendRatio = uniform(0.05, 0.5);
     s.planner.blockSize = std::uniform_int_distribution<int>(1, 5)(random);
     s.timing.speed = uniform(0.05, 0.5);
-    expectSameRows(s, "trial " + std::to_string(trial) + " (n = " +
-                          std::to_string(s.knots.segments) + ")");
+    expectSameRows(
+        s, "trial " + std::to_string(trial) + " (n = " + std::to_string(s.knots.segments) + ")");
   }
 }
 
@@ -109,8 +109,7 @@ TEST(OnlineMetrics, BeyondTheListedSegmentsOnlyTheCountsAreKept) {
     }
     for (int j = 0; j < kJoints; ++j) {
       EXPECT_TRUE(counted.joints[j].impulses.empty());
-      EXPECT_EQ(counted.joints[j].impulseCount,
-                static_cast<long>(full.joints[j].impulses.size()));
+      EXPECT_EQ(counted.joints[j].impulseCount, static_cast<long>(full.joints[j].impulses.size()));
       EXPECT_EQ(counted.joints[j].meanAccInclImpulses, full.joints[j].meanAccInclImpulses);
     }
     EXPECT_EQ(counted.cartesianError.max, full.cartesianError.max);
