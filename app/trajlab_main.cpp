@@ -1,8 +1,9 @@
 // trajlab: the GUI's thin main.
 //   trajlab [FILE]                          opens FILE (default: the paper's example)
-//   trajlab --screenshot OUT.png [--view main|3d|compare] [--time T] [FILE]
+//   trajlab --screenshot OUT.png [--view main|3d|compare|sweep|explain|tour] [--time T] [FILE]
 //                                           renders the window (or the 3D view alone) at time T
-//                                           after loading, writes OUT.png, exits
+//                                           after loading, with that view's dock raised (tour:
+//                                           the guided tour started), writes OUT.png, exits
 
 #include <QCommandLineParser>
 #include <QTimer>
@@ -41,9 +42,10 @@ int runGui(int& argc, char** argv) {
   const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.",
                                       "OUT.png");
   const QCommandLineOption time("time", "Put the time cursor at SECONDS.", "SECONDS");
-  const QCommandLineOption view(
-      "view", "What --screenshot renders: main (the window), 3d, or compare (the ranking raised).",
-      "main|3d|compare", "main");
+  const QCommandLineOption view("view",
+                                "What --screenshot renders: main (the window), 3d, or the window "
+                                "with compare (the ranking), sweep, explain or tour raised.",
+                                "main|3d|compare|sweep|explain|tour", "main");
   parser.addOption(screenshot);
   parser.addOption(time);
   parser.addOption(view);
@@ -52,8 +54,10 @@ int runGui(int& argc, char** argv) {
   const QStringList files = parser.positionalArguments();
   const bool shooting = parser.isSet(screenshot);
   const QString shot = parser.value(view);
-  if (shot != "main" && shot != "3d" && shot != "compare") {
-    std::fprintf(stderr, "trajlab: --view takes main, 3d or compare, not %s\n", qPrintable(shot));
+  const QStringList views{"main", "3d", "compare", "sweep", "explain", "tour"};
+  if (!views.contains(shot)) {
+    std::fprintf(stderr, "trajlab: --view takes %s, not %s\n", qPrintable(views.join(", ")),
+                 qPrintable(shot));
     return 2;
   }
   app.setInteractive(!shooting);
@@ -74,8 +78,15 @@ int runGui(int& argc, char** argv) {
       window.timeline()->setTime(parser.value(time).toDouble());
     else if (files.isEmpty() && plans)
       window.timeline()->setTime(0.45 * plans->prepared.knots.duration());
-    // compare: the window with the ranking chart raised beside Table 2.
+    // compare: the window with the ranking chart raised beside Table 2; sweep, explain: their
+    // docks; tour: the guided tour's first step.
     if (shot == "compare") window.raiseDock("ranking");
+    if (shot == "sweep" || shot == "explain") window.raiseDock(shot);
+    if (shot == "tour") {
+      window.startTour();
+      window.planning()->waitForIdle();
+      QApplication::processEvents();
+    }
     if (shot == "3d" && !window.showRobotView()) {
       std::fprintf(stderr, "trajlab: no 3D view: %s\n",
                    qPrintable(trajlab::openGlUnavailableReason()));

@@ -25,10 +25,12 @@ add_library(trajlab_ui STATIC
   controller/stream_plot.cpp
   explain/explanation_html.cpp
   explain/explanation_view.cpp
+  lookahead/lookahead_strip.cpp
   parameters/number_field.cpp
   parameters/parameter_panel.cpp
   window/window_keys.cpp
   timeline/timeline.cpp
+  tour/tour_panel.cpp
   shared/display_units.cpp
   shared/image_export.cpp
   shared/method_text.cpp

@@ -4,7 +4,7 @@
 # variables into separate properties).
 add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp
                controller_test.cpp explain_test.cpp
-               deviation_panel_test.cpp sweep_test.cpp)
+               deviation_panel_test.cpp sweep_test.cpp lookahead_test.cpp tour_test.cpp)
 target_link_libraries(ui_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(ui_tests trajlab-ctl-sim)
@@ -17,6 +17,16 @@ add_test(NAME ui.screenshot
   COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot.png
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
 set_tests_properties(ui.screenshot PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# `trajlab --screenshot OUT --view V` with V's dock raised (tour: the tour started) writes a PNG.
+foreach(view sweep explain tour)
+  add_test(NAME ui.screenshot_${view}
+    COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-${view}.png "-DARGS=--view;${view}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
+  set_tests_properties(ui.screenshot_${view} PROPERTIES
+    TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endforeach()
 
 # Regression: `trajlab --screenshot` with a bad file used to wait forever on an error dialog; it
 # must say why on stderr and exit 1.

@@ -23,9 +23,9 @@
 #include "parameters/parameter_panel.h"
 #include "path/path.h"
 #include "plots/plot_panel.h"
-#include "shared/palette.h"
 #include "project/planning.h"
 #include "project/project.h"
+#include "shared/palette.h"
 #include "timeline/timeline.h"
 #include "window/dialogs.h"
 #include "window/main_window.h"
@@ -43,6 +43,12 @@ struct RecordingDialogs : Dialogs {
   SaveChoice askSaveChanges(QWidget*, const QString&) override {
     ++asked;
     return answer;
+  }
+  TourLeaveChoice tourAnswer = TourLeaveChoice::Restore;
+  int tourAsked = 0;
+  TourLeaveChoice askLeaveTour(QWidget*) override {
+    ++tourAsked;
+    return tourAnswer;
   }
   QString openFileName(QWidget*, const QString&, const QString&, const QString&) override {
     return {};

@@ -4,6 +4,7 @@
 
 #include <QFileDialog>
 #include <QMessageBox>
+#include <QPushButton>
 
 namespace trajlab {
 
@@ -21,6 +22,21 @@ Dialogs::SaveChoice Dialogs::askSaveChanges(QWidget* parent, const QString& name
   if (answer == QMessageBox::Save) return SaveChoice::Save;
   if (answer == QMessageBox::Discard) return SaveChoice::Discard;
   return SaveChoice::Cancel;
+}
+
+Dialogs::TourLeaveChoice Dialogs::askLeaveTour(QWidget* parent) {
+  QMessageBox box(QMessageBox::Question, QObject::tr("Leave the guided tour"),
+                  QObject::tr("Return to the scenario you had before the tour?\nThe tour's steps "
+                              "stay in the undo history."),
+                  QMessageBox::Cancel, parent);
+  QPushButton* restore =
+      box.addButton(QObject::tr("Return to my scenario"), QMessageBox::AcceptRole);
+  QPushButton* keep = box.addButton(QObject::tr("Keep the tour's"), QMessageBox::DestructiveRole);
+  box.setDefaultButton(restore);
+  box.exec();
+  if (box.clickedButton() == restore) return TourLeaveChoice::Restore;
+  if (box.clickedButton() == keep) return TourLeaveChoice::Keep;
+  return TourLeaveChoice::Cancel;
 }
 
 QString Dialogs::openFileName(QWidget* parent, const QString& title, const QString& dir,

@@ -11,11 +11,15 @@ namespace trajlab {
 class Dialogs {
  public:
   enum class SaveChoice { Save, Discard, Cancel };
+  enum class TourLeaveChoice { Restore, Keep, Cancel };
 
   virtual ~Dialogs() = default;
   virtual void error(QWidget* parent, const QString& title, const QString& text);
   // "Save changes to NAME?" before the project is replaced or the window closes.
   virtual SaveChoice askSaveChanges(QWidget* parent, const QString& name);
+  // "Return to your scenario?" when the guided tour ends: Restore the one from before the tour,
+  // Keep the tour's, or Cancel (stay in the tour).
+  virtual TourLeaveChoice askLeaveTour(QWidget* parent);
   // File choosers; an empty string means cancelled.
   virtual QString openFileName(QWidget* parent, const QString& title, const QString& dir,
                                const QString& filter);
@@ -24,11 +28,12 @@ class Dialogs {
 };
 
 // For runs without a person at the screen (trajlab --screenshot): errors go to standard error,
-// nothing is asked (changes are discarded, no file is chosen).
+// nothing is asked (changes are discarded, no file is chosen, the tour restores).
 class UnattendedDialogs : public Dialogs {
  public:
   void error(QWidget* parent, const QString& title, const QString& text) override;
   SaveChoice askSaveChanges(QWidget*, const QString&) override { return SaveChoice::Discard; }
+  TourLeaveChoice askLeaveTour(QWidget*) override { return TourLeaveChoice::Restore; }
   QString openFileName(QWidget*, const QString&, const QString&, const QString&) override {
     return {};
   }

@@ -23,6 +23,7 @@
 #include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
 #include "canvas/tool_icons.h"
 #include "canvas/workspace_canvas.h"
@@ -33,6 +34,7 @@
 #include "io/comparison_file.h"
 #include "io/tick_file.h"
 #include "io/trajectory_file.h"
+#include "lookahead/lookahead_strip.h"
 #include "parameters/parameter_panel.h"
 #include "plots/plot_panel.h"
 #include "project/planning.h"
@@ -41,6 +43,7 @@
 #include "shared/image_export.h"
 #include "sweep/sweep_panel.h"
 #include "timeline/timeline.h"
+#include "tour/tour_panel.h"
 #include "view3d/robot_view.h"
 #include "window/dialogs.h"
 #include "window/quick_start.h"
@@ -67,6 +70,23 @@ bool isExampleDir(const QString& dir) {
   return QDir(dir).canonicalPath() == QDir(TRAJLAB_RESOURCE_DIR "/scenarios").canonicalPath();
 }
 
+// The dock that shows a tour step's view.
+QString dockOf(TourView view) {
+  switch (view) {
+    case TourView::Plots:
+      return "plots";
+    case TourView::Explain:
+      return "explain";
+    case TourView::Table:
+      return "comparison";
+    case TourView::Ranking:
+      return "ranking";
+    case TourView::Sweep:
+      return "sweep";
+  }
+  return "plots";
+}
+
 }  // namespace
 
 MainWindow::MainWindow(Options options, QWidget* parent)
@@ -84,11 +104,20 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       controller_(new ControllerPanel(project_)),
       explanation_(new ExplanationView(project_)),
       sweep_(new SweepPanel(project_)),
+      lookahead_(new LookaheadStrip),
+      tour_(new TourPanel(project_)),
       cursorLabel_(new QLabel(this)),
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(tr("Cancel"), this)) {
-  setCentralWidget(canvas_);
+  // The canvas with the look-ahead strip under it, both following the time cursor.
+  auto* centre = new QWidget(this);
+  auto* centreLayout = new QVBoxLayout(centre);
+  centreLayout->setContentsMargins(0, 0, 0, 0);
+  centreLayout->setSpacing(0);
+  centreLayout->addWidget(canvas_, 1);
+  centreLayout->addWidget(lookahead_);
+  setCentralWidget(centre);
   setAcceptDrops(true);
   setDockNestingEnabled(true);
   buildDocks();
@@ -144,6 +173,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     canvas_->setTime(t);
     plots_->setTime(t);
     robotView_->setTime(t);
+    lookahead_->setTime(t);
   });
   // ← / → in the 3D view: one servo period, paused (MuJoCo's simulate steps one step).
   connect(robotView_, &RobotView::stepRequested, this, [this](int direction) {
@@ -151,6 +181,10 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     timeline_->setTime(timeline_->time() + direction * project_->scenario().servoPeriod);
   });
   connect(plots_, &PlotPanel::timeRequested, timeline_, &Timeline::setTime);
+  // The tour raises the view each step is best seen in, and asks before it ends.
+  connect(tour_, &TourPanel::viewRequested, this,
+          [this](TourView view) { raiseDock(dockOf(view)); });
+  connect(tour_, &TourPanel::leaveRequested, this, &MainWindow::leaveTour);
   // The controller's Export ticks…: a file dialog, then the job's ticks saved (atomically).
   connect(controller_, &ControllerPanel::exportTicksRequested, this,
           [this](std::shared_ptr<const StreamJob> job) {
@@ -225,6 +259,11 @@ void MainWindow::buildDocks() {
   // And the sweeps: a plot of their own, the height of the right side.
   QDockWidget* sweepDock = dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea);
   tabifyDockWidget(explainDock, sweepDock);
+  // The guided tour, under the parameters, while it runs; left only by its Leave button (which
+  // asks whether to return to the user's scenario).
+  QDockWidget* tourDock = dock(tr("Guided tour"), "tour", tour_, Qt::LeftDockWidgetArea);
+  tourDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  tourDock->hide();
   plotsDock_->raise();
   resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
   resizeDocks({tableDock_}, {230}, Qt::Vertical);
@@ -355,8 +394,15 @@ void MainWindow::buildActions() {
   action(view, tr("&Reset plot view"), QKeySequence(tr("R")), [this] { plots_->resetView(); });
   view->addAction(robotView_->resetViewAction());
   view->addAction(robotView_->topViewAction());
+  QAction* lookahead = view->addAction(tr("&Look-ahead window"));
+  lookahead->setCheckable(true);
+  lookahead->setChecked(true);
+  lookahead->setToolTip(
+      tr("Under the canvas: what the on-line planner has received and holds at the time cursor"));
+  connect(lookahead, &QAction::toggled, lookahead_, &QWidget::setVisible);
   view->addSeparator();
-  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  for (QDockWidget* d : findChildren<QDockWidget*>())
+    if (d->objectName() != "tour") view->addAction(d->toggleViewAction());
 
   errorGain_ = new QSpinBox(this);
   errorGain_->setRange(1, 100);
@@ -409,6 +455,7 @@ void MainWindow::buildActions() {
     box.setTextFormat(Qt::RichText);
     box.exec();
   });
+  action(help, tr("&Guided tour of the paper example"), QKeySequence(), &MainWindow::startTour);
   action(help, tr("&About TrajLab"), QKeySequence(), [this] {
     QMessageBox::about(
         this, tr("About TrajLab"),
@@ -454,6 +501,7 @@ void MainWindow::showPlans() {
   if (!plans || plans.get() == shownPlans_) return;
   shownPlans_ = plans.get();
   plots_->setPlans(plans);
+  lookahead_->setPlans(plans);
   robotView_->setPlans(plans);
   const auto& joints = plans->main.metrics.joints;
   parameters_->setSuggestedAlpha(std::max(joints[0].maxAcc, joints[1].maxAcc));
@@ -463,9 +511,31 @@ void MainWindow::showPlans() {
   plots_->setTime(timeline_->time());
   canvas_->setTime(timeline_->time());
   robotView_->setTime(timeline_->time());
+  lookahead_->setTime(timeline_->time());
   for (QAction* a : methodActions_->actions())
     a->setChecked(a->data().toInt() == static_cast<int>(project_->scenario().planner.method));
   planLabel_->setText(tr("planned in %1 ms").arg(planning_->lastElapsedMs(), 0, 'f', 1));
+}
+
+void MainWindow::startTour() {
+  raiseDock("tour");
+  // Half the left side: the step's text is the lesson.
+  if (auto* d = findChild<QDockWidget*>("tour")) resizeDocks({d}, {height() / 2}, Qt::Vertical);
+  tour_->start();
+}
+
+void MainWindow::leaveTour() {
+  switch (dialogs_->askLeaveTour(this)) {
+    case Dialogs::TourLeaveChoice::Restore:
+      tour_->leave(true);
+      break;
+    case Dialogs::TourLeaveChoice::Keep:
+      tour_->leave(false);
+      break;
+    case Dialogs::TourLeaveChoice::Cancel:
+      return;
+  }
+  if (auto* d = findChild<QDockWidget*>("tour")) d->hide();
 }
 
 bool MainWindow::showRobotView() {

@@ -1,5 +1,6 @@
 #pragma once
-// The TrajLab window: the workspace canvas in the middle, the parameters on the left, the live
+// The TrajLab window: the workspace canvas in the middle (the look-ahead strip under it), the
+// parameters on the left (the guided tour under them while it runs), the live
 // plots on the right with the 3D view, the controller and the method's explanation as tabs
 // beside them, Table 2 below and the timeline at the bottom. It owns the project and the
 // re-planning and wires every view to it.
@@ -24,6 +25,7 @@ class ComparisonTable;
 class ControllerPanel;
 class Dialogs;
 class ExplanationView;
+class LookaheadStrip;
 class ParameterPanel;
 class Planning;
 struct PlanSet;
@@ -32,6 +34,7 @@ class Project;
 class RobotView;
 class SweepPanel;
 class Timeline;
+class TourPanel;
 class WorkspaceCanvas;
 
 class MainWindow : public QMainWindow {
@@ -63,6 +66,10 @@ class MainWindow : public QMainWindow {
   ControllerPanel* controller() const { return controller_; }
   ExplanationView* explanation() const { return explanation_; }
   SweepPanel* sweep() const { return sweep_; }
+  LookaheadStrip* lookahead() const { return lookahead_; }
+  TourPanel* tour() const { return tour_; }
+  // Help ▸ Guided tour: shows the Tour dock and starts the tour (touring: stays where it is).
+  void startTour();
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
   bool showRobotView();
   // Raises the dock named `objectName` ("ranking", "controller", …); false when there is none.
@@ -94,6 +101,7 @@ class MainWindow : public QMainWindow {
   void exportComparison();
   void exportPlots();
   void exportCanvas();
+  void leaveTour();
   void exportFile(const QString& what, const QString& suggestion, const QString& filter,
                   const std::function<void(const QString&)>& write);
   std::shared_ptr<const PlanSet> plansToExport();
@@ -114,6 +122,8 @@ class MainWindow : public QMainWindow {
   ControllerPanel* controller_;
   ExplanationView* explanation_;
   SweepPanel* sweep_;
+  LookaheadStrip* lookahead_;
+  TourPanel* tour_;
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
