@@ -2,8 +2,6 @@
 // the time cursor, changes as the cursor moves (and while playing), and the View menu hides it.
 // Screenshots go to $TRAJLAB_SCREENSHOT_DIR when it is set.
 
-#include <QMenuBar>
-
 #include "lookahead/lookahead_strip.h"
 #include "plan/segment.h"
 #include "teach/lookahead_timeline.h"
@@ -95,11 +93,7 @@ TEST_F(LookaheadStripTest, FollowsTheCursorWhilePlaying) {
 }
 
 TEST_F(LookaheadStripTest, TheViewMenuHidesAndShowsIt) {
-  QAction* toggle = nullptr;
-  for (QAction* menu : window->menuBar()->actions())
-    if (menu->menu() && menu->text() == "&View")
-      for (QAction* a : menu->menu()->actions())
-        if (a->text() == "&Look-ahead window") toggle = a;
+  QAction* toggle = menuAction(*window, "&View", "&Look-ahead window");
   ASSERT_NE(toggle, nullptr);
   EXPECT_TRUE(toggle->isChecked());
   toggle->trigger();

@@ -3,8 +3,6 @@
 // is raised, and leaving returns to the user's scenario (or keeps the tour's) without losing it.
 // Screenshots go to $TRAJLAB_SCREENSHOT_DIR when it is set.
 
-#include <QDockWidget>
-#include <QMenuBar>
 #include <QPushButton>
 
 #include "explain/explanation_view.h"
@@ -42,11 +40,7 @@ class TourTest : public WindowTest {
 };
 
 TEST_F(TourTest, StartsFromTheHelpMenuOnThePaperExample) {
-  QAction* start = nullptr;
-  for (QAction* menu : window->menuBar()->actions())
-    if (menu->menu() && menu->text() == "&Help")
-      for (QAction* a : menu->menu()->actions())
-        if (a->text() == "&Guided tour of the paper example") start = a;
+  QAction* start = menuAction(*window, "&Help", "&Guided tour of the paper example");
   ASSERT_NE(start, nullptr);
   start->trigger();
   settle();

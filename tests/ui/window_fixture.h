@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSignalSpy>
@@ -70,6 +71,15 @@ inline std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
   window->show();
   QApplication::processEvents();
   return window;
+}
+
+// The action `text` of the menu `menu` ("&View", "&Help") of `window`; null when there is none.
+inline QAction* menuAction(const QMainWindow& window, const QString& menu, const QString& text) {
+  for (QAction* m : window.menuBar()->actions())
+    if (m->menu() && m->text() == menu)
+      for (QAction* a : m->menu()->actions())
+        if (a->text() == text) return a;
+  return nullptr;
 }
 
 inline void writeFile(const QString& name, const QByteArray& text) {

@@ -4,7 +4,7 @@
 // under execution was planned from (a dashed box) and those the planner keeps (a solid box), the
 // piece under execution (highlighted), the pieces already fixed (solid) and those not yet planned
 // (dashed), and in words: "received P0…P5 of P0…P8 · executing piece 3 of 8 (block 2, P2P3),
-// planned from P2…P5 · 4 planned · holds 2 knots (P4…P5), 16 coefficients, 224 bytes". Pieces and
+// planned from P2…P5 · 4 planned · holds 2 knots (P4…P5), 16 coefficients, 272 bytes". Pieces and
 // blocks are numbered from 1 there. The states come from core/teach's LookaheadTimeline: the
 // scenario's own method run knot by knot through TrajLab's on-line planner.
 
