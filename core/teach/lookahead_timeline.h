@@ -63,15 +63,13 @@ class LookaheadTimeline {
   LookaheadState at(double t) const;
 
   const std::vector<TimelinePiece>& pieces() const { return pieces_; }  // in time order
-  // After pushing P_k: holds()[k]; the planner's own lookahead() and blockSize().
-  const std::vector<PlannerHold>& holds() const { return holds_; }
-  int knotCount() const { return static_cast<int>(holds_.size()); }  // n + 1
+  int knotCount() const { return static_cast<int>(holds_.size()); }     // n + 1
   int lookahead() const { return lookahead_; }  // knots [OnlinePlanner::lookahead]
   int blockSize() const { return blockSize_; }  // segments [OnlinePlanner::blockSize]
 
  private:
   std::vector<TimelinePiece> pieces_;
-  std::vector<PlannerHold> holds_;
+  std::vector<PlannerHold> holds_;  // after pushing P_k: holds_[k]
   int lookahead_ = 0;
   int blockSize_ = 0;
 };
