@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSignalSpy>
@@ -23,9 +24,9 @@
 #include "parameters/parameter_panel.h"
 #include "path/path.h"
 #include "plots/plot_panel.h"
-#include "shared/palette.h"
 #include "project/planning.h"
 #include "project/project.h"
+#include "shared/palette.h"
 #include "timeline/timeline.h"
 #include "window/dialogs.h"
 #include "window/main_window.h"
@@ -43,6 +44,12 @@ struct RecordingDialogs : Dialogs {
   SaveChoice askSaveChanges(QWidget*, const QString&) override {
     ++asked;
     return answer;
+  }
+  TourLeaveChoice tourAnswer = TourLeaveChoice::Restore;
+  int tourAsked = 0;
+  TourLeaveChoice askLeaveTour(QWidget*) override {
+    ++tourAsked;
+    return tourAnswer;
   }
   QString openFileName(QWidget*, const QString&, const QString&, const QString&) override {
     return {};
@@ -64,6 +71,15 @@ inline std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
   window->show();
   QApplication::processEvents();
   return window;
+}
+
+// The action `text` of the menu `menu` ("&View", "&Help") of `window`; null when there is none.
+inline QAction* menuAction(const QMainWindow& window, const QString& menu, const QString& text) {
+  for (QAction* m : window.menuBar()->actions())
+    if (m->menu() && m->text() == menu)
+      for (QAction* a : m->menu()->actions())
+        if (a->text() == text) return a;
+  return nullptr;
 }
 
 inline void writeFile(const QString& name, const QByteArray& text) {
