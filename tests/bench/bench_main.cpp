@@ -5,8 +5,9 @@
 //   PlanKnot/<method>   pushing one knot into the on-line planner, steady state (target < 100 ns)
 //   CompareAll/<knots>  what trajlab-cli compare does: every method planned, sampled at 1 ms and
 //                       measured on-line (measureMethods); the paper example (8 segments, target
-//                       < 5 ms) and taught paths of 100 … 10 000 knots (counter s_per_knot; target:
-//                       at 10 000 knots within 1.2× of that at 100)
+//                       < 5 ms) and taught paths of 100 … 10 000 knots (counters s_per_knot, wall,
+//                       and cpu_s_per_knot, CPU of all threads; target: at 10 000 knots within
+//                       1.2× of that at 100)
 //   CompareStored/<knots> the same through the stored pipeline the window uses (prepare +
 //                       compareMethods: every sample of every method kept for the plots)
 //   CompareMemory       peak RSS of trajlab-cli compare --json on the paper example with 10⁴ and
@@ -37,6 +38,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -140,6 +142,13 @@ void planKnot(benchmark::State& state, Method method) {
 }
 
 // --- Compare-all ---
+// CPU time of this process, every thread [s].
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // The paper example, or a taught wave of `knots` vertices (knots at the vertices, 20 ms each).
 Scenario compareScenario(int knots) {
   Scenario s = paperExample();
@@ -163,6 +172,7 @@ void compareAll(benchmark::State& state, bool stored) {
   const Scenario scenario = compareScenario(knots);
   const std::vector<Method> methods = everyMethod();
   int segments = 0;
+  const double cpuStart = processCpuSeconds();
   for (auto _ : state) {
     std::vector<MethodOutcome> outcomes;
     if (stored) {
@@ -179,6 +189,9 @@ void compareAll(benchmark::State& state, bool stored) {
     benchmark::DoNotOptimize(outcomes);
   }
   state.counters["knots"] = segments + 1;
+  // CPU time of all threads per knot: what load from other processes barely changes.
+  state.counters["cpu_s_per_knot"] =
+      (processCpuSeconds() - cpuStart) / static_cast<double>(state.iterations()) / (segments + 1);
   state.counters["s_per_knot"] = benchmark::Counter(
       segments + 1, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
@@ -407,10 +420,10 @@ void registerAll() {
       ->UseRealTime()
       ->MinTime(2.0)
       ->Unit(benchmark::kMillisecond);
-  // 10³ and 10⁵ knots (limits::kMaxSegments, the most a scenario may have): flat means alike.
+  // 10³ and 10⁶ knots (limits::kMaxSegments, the most a scenario may have): flat means alike.
   benchmark::RegisterBenchmark("StreamMemory", streamMemory)
       ->Arg(1000)
-      ->Arg(100000)
+      ->Arg(1000000)
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
 }
