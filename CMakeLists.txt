@@ -23,6 +23,16 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(mujoco 2.2.2 REQUIRED)
 
+# --- Sanitizers: TRAJLAB_SANITIZE=ON builds everything here with AddressSanitizer and
+# UndefinedBehaviorSanitizer, every report fatal (.ci/run's second tree: ./trajlab.sh test-sanitized).
+# The 3D view's OpenGL tests and the benchmarks are left out of that tree (Mesa's software renderer
+# is not ours to check, and timings under ASan mean nothing).
+option(TRAJLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TRAJLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for our own code only (imported targets are SYSTEM includes).
 add_library(trajlab_warnings INTERFACE)
 target_compile_options(trajlab_warnings INTERFACE -Wall -Wextra -Wpedantic)

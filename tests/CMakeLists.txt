@@ -26,5 +26,7 @@ add_subdirectory(trust)
 add_subdirectory(sim)
 add_subdirectory(tune)
 add_subdirectory(teach)
-add_subdirectory(bench)
+if(NOT TRAJLAB_SANITIZE)  # timings under the sanitizers mean nothing
+  add_subdirectory(bench)
+endif()
 add_subdirectory(ui)

@@ -101,15 +101,24 @@ std::vector<Frame> ControllerEmulator::takeOutput() {
 
 void ControllerEmulator::linkUp() {
   if (log_) log_("host connected");
+  rejectedOnLink_ = 0;
   send(MessageType::Hello, encodePayload(hello_));
 }
 
 void ControllerEmulator::rejected(const MalformedFrame& malformed) {
   ++totals_.framesRejected;
-  if (log_) log_("rejected " + std::to_string(malformed.bytes) + " bytes: " + malformed.message);
+  // The first few of a link are logged, the rest counted (a host sending garbage would else fill
+  // the log at the link's rate).
+  if (!log_ || ++rejectedOnLink_ > kLoggedRejections + 1) return;
+  log_(rejectedOnLink_ <= kLoggedRejections
+           ? "rejected " + std::to_string(malformed.bytes) + " bytes: " + malformed.message
+           : "rejected more than " + std::to_string(kLoggedRejections) +
+                 " times on this link: the rest is counted, not logged");
 }
 
 void ControllerEmulator::linkLost(const std::string& why) {
+  if (log_ && rejectedOnLink_ > kLoggedRejections)
+    log_("rejected " + std::to_string(rejectedOnLink_) + " times on this link");
   if (log_) log_("link lost: " + why);
   if (state_ == ControllerState::Running) fault(kFaultLinkLoss, why);
 }

@@ -124,6 +124,8 @@ class ControllerEmulator {
   std::function<void(const std::string&)> log_;
   ControllerState state_ = ControllerState::Idle;
   ControllerTotals totals_;
+  static constexpr long kLoggedRejections = 20;  // rejections logged per link, then counted
+  long rejectedOnLink_ = 0;                      // rejections since the link came up
   std::vector<Frame> output_;
   std::uint16_t ownSequence_ = 0;  // the controller's frame counter
 

@@ -46,8 +46,12 @@ void PtyMasterLink::pushPending() {
 // --- Writing: queue, then give the master a few ms to take the queue ---
 void PtyMasterLink::write(std::span<const std::uint8_t> bytes) {
   if (closed_) throwClosed("");
+  const std::size_t unsent = pending_.size() - pendingStart_;
+  requireReadingPeer(unsent + bytes.size(), name());
   pending_.insert(pending_.end(), bytes.begin(), bytes.end());
-  const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(kPtyWriteWaitMs);
+  // A backlog from before: the slave side is not reading; no wait (the bytes go out during reads).
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::milliseconds(unsent > 0 ? 0 : kPtyWriteWaitMs);
   for (;;) {
     pushPending();
     if (pending_.empty()) return;
@@ -74,8 +78,9 @@ std::vector<std::uint8_t> PtyMasterLink::read(int waitMs) {
     if (polled == 0) return out;
     if (ready.revents & POLLIN) {
       std::uint8_t chunk[4096];
-      for (;;) {
-        const ssize_t n = ::read(pty_->master(), chunk, sizeof chunk);
+      while (out.size() < kMaxReadBytes) {
+        const ssize_t n =
+            ::read(pty_->master(), chunk, std::min(sizeof chunk, kMaxReadBytes - out.size()));
         if (n < 0 && errno == EINTR) continue;
         if (n > 0) {
           out.insert(out.end(), chunk, chunk + n);

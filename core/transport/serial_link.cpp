@@ -62,10 +62,14 @@ void SerialLink::write(std::span<const std::uint8_t> bytes) {
   if (closed_ || !port_->isOpen()) throwClosed("the port is not open");
   if (bytes.empty()) return;
   port_->clearError();
+  const auto unsent = static_cast<std::size_t>(port_->bytesToWrite());
+  requireReadingPeer(unsent + bytes.size(), name());
   const auto size = static_cast<qint64>(bytes.size());
   if (port_->write(reinterpret_cast<const char*>(bytes.data()), size) != size)
     throwClosed(port_->errorString().toStdString());
-  const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(kSerialWriteWaitMs);
+  // A backlog from before: the line is not keeping up; no wait (the bytes go out during reads).
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::milliseconds(unsent > 0 ? 0 : kSerialWriteWaitMs);
   while (port_->bytesToWrite() > 0) {
     const int left = msLeft(deadline);
     if (left == 0 || !port_->waitForBytesWritten(left)) break;
@@ -82,7 +86,7 @@ std::vector<std::uint8_t> SerialLink::read(int waitMs) {
     port_->waitForReadyRead(std::max(waitMs, 0));
   }
   if (port_->bytesAvailable() > 0) {
-    const QByteArray data = port_->readAll();
+    const QByteArray data = port_->read(static_cast<qint64>(kMaxReadBytes));
     return std::vector<std::uint8_t>(data.begin(), data.end());
   }
   if (deviceGone(port_->error()))
@@ -105,6 +109,8 @@ std::unique_ptr<SerialLink> openSerial(const LinkAddress& address) {
   if (address.kind != LinkKind::Serial) throw failure("not a serial address");
   auto port = std::make_unique<QSerialPort>();
   port->setPortName(QString::fromStdString(address.device));
+  // Qt takes no more from the device than one read returns (a flooding peer waits in the driver).
+  port->setReadBufferSize(static_cast<qint64>(kMaxReadBytes));
   if (!port->open(QIODevice::ReadWrite)) {
     const std::string why = port->errorString().toStdString();
     if (port->error() == QSerialPort::PermissionError)

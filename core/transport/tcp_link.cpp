@@ -41,6 +41,9 @@ std::vector<QHostAddress> resolve(const std::string& host, std::string& why) {
 TcpLink::TcpLink(std::unique_ptr<QTcpSocket> socket, std::string name)
     : socket_(std::move(socket)), name_(std::move(name)) {
   socket_->setSocketOption(QAbstractSocket::LowDelayOption, 1);
+  // Qt takes no more from the system than one read returns: a flooding peer is held back by TCP's
+  // own flow control, not buffered here.
+  socket_->setReadBufferSize(static_cast<qint64>(kMaxReadBytes));
 }
 
 TcpLink::~TcpLink() = default;
@@ -60,9 +63,14 @@ void TcpLink::throwClosed() const {
 void TcpLink::write(std::span<const std::uint8_t> bytes) {
   if (closed_ || socket_->state() != QAbstractSocket::ConnectedState) throwClosed();
   if (bytes.empty()) return;
+  const auto unsent = static_cast<std::size_t>(socket_->bytesToWrite());
+  requireReadingPeer(unsent + bytes.size(), name_);
   const auto size = static_cast<qint64>(bytes.size());
   if (socket_->write(reinterpret_cast<const char*>(bytes.data()), size) != size) throwClosed();
-  const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(kTcpWriteWaitMs);
+  // Bytes still queued from before: the peer is not keeping up, and waiting for it would only
+  // slow this side down; they go out during later reads.
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::milliseconds(unsent > 0 ? 0 : kTcpWriteWaitMs);
   while (socket_->bytesToWrite() > 0 && socket_->state() == QAbstractSocket::ConnectedState) {
     const int left = msLeft(deadline);
     if (left == 0 || !socket_->waitForBytesWritten(left)) break;
@@ -76,7 +84,7 @@ std::vector<std::uint8_t> TcpLink::read(int waitMs) {
   if (socket_->bytesAvailable() == 0 && socket_->state() == QAbstractSocket::ConnectedState)
     socket_->waitForReadyRead(std::max(waitMs, 0));
   if (socket_->bytesAvailable() > 0) {
-    const QByteArray data = socket_->readAll();
+    const QByteArray data = socket_->read(static_cast<qint64>(kMaxReadBytes));
     return std::vector<std::uint8_t>(data.begin(), data.end());
   }
   if (socket_->state() != QAbstractSocket::ConnectedState) throwClosed();

@@ -4,12 +4,11 @@
 // refused before the first frame (exit 1), and the tick file replays.
 
 #include <gtest/gtest.h>
-#include <signal.h>
 
-#include <QProcess>
-#include <thread>
 #include <nlohmann/json.hpp>
+#include <thread>
 
+#include "emulator_process.h"
 #include "io/tick_file.h"
 #include "support/cli_run.h"
 #include "support/test_folder.h"
@@ -84,9 +83,9 @@ TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
     const std::size_t at = r.err.find("injected: dropped ");
     ASSERT_NE(at, std::string::npos) << r.err;
     int dropped = 0, corrupted = 0;
-    ASSERT_EQ(std::sscanf(r.err.c_str() + at, "injected: dropped %d, corrupted %d", &dropped,
-                          &corrupted),
-              2);
+    ASSERT_EQ(
+        std::sscanf(r.err.c_str() + at, "injected: dropped %d, corrupted %d", &dropped, &corrupted),
+        2);
     EXPECT_GT(dropped + corrupted, 0) << r.err;
   }
 }
@@ -94,8 +93,8 @@ TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
 TEST(CliStream, ALinkWithLatencyStillEndsExact) {
   // 40 ms each way: ten times the resend timeout's floor; the measured round trip sets it.
   for (const char* mode : {"ticks", "knots"}) {
-    const CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json", "--",
-                                "--delay", "40"});
+    const CliResult r =
+        runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json", "--", "--delay", "40"});
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     expectExact(reportOf(r));
   }
@@ -204,20 +203,12 @@ TEST(CliStream, AOneMinuteStreamRunsWithoutUnderrun) {
 
 // One host at a time: a second host is told so, and the first one's run is not disturbed.
 TEST(CliStream, ASecondHostIsRefusedClearly) {
-  QProcess emulator;
-  emulator.start(QString::fromStdString(TRAJLAB_CTL_SIM), {"--listen", "tcp://127.0.0.1:0"});
-  ASSERT_TRUE(emulator.waitForStarted(5000));
-  ASSERT_TRUE(emulator.waitForReadyRead(5000));
-  const std::string first = emulator.readLine().trimmed().toStdString();
-  ASSERT_EQ(first.rfind("listening on tcp://", 0), 0u) << first;
-  const std::string address = first.substr(13);
+  EmulatorProcess emulator({"--listen", "tcp://127.0.0.1:0"}, "listening on ");
+  const std::string address = emulator.where();
   CliResult firstHost;
   std::thread stream([&] { firstHost = runCli({"stream", kPaper, "--to", address, "--json"}); });
   // The first host holds the controller once its session is configured (the emulator logs it).
-  std::string log;
-  for (int i = 0; i < 200 && log.find("-> Configured") == std::string::npos; ++i)
-    if (emulator.waitForReadyRead(50)) log += emulator.readAll().toStdString();
-  EXPECT_NE(log.find("-> Configured"), std::string::npos) << log;  // (the thread is joined below)
+  EXPECT_TRUE(emulator.waitForLog("-> Configured", 10000)) << emulator.log();
   const CliResult second = runCli({"stream", kPaper, "--to", address});
   stream.join();
   EXPECT_EQ(second.code, 1);
@@ -226,29 +217,19 @@ TEST(CliStream, ASecondHostIsRefusedClearly) {
                             "another host connected?)\n");
   EXPECT_EQ(firstHost.code, 0) << firstHost.err;
   expectExact(reportOf(firstHost));
-  ::kill(static_cast<pid_t>(emulator.processId()), SIGTERM);
-  EXPECT_TRUE(emulator.waitForFinished(5000));
 }
 
 // trajlab-ctl-sim on a pseudo-terminal, a host on its slave as a serial port.
 TEST(CliStream, BothModesStreamOverAPseudoTerminal) {
-  QProcess emulator;
-  emulator.start(QString::fromStdString(TRAJLAB_CTL_SIM), {"--pty", "--fast"});
-  ASSERT_TRUE(emulator.waitForStarted(5000));
-  ASSERT_TRUE(emulator.waitForReadyRead(5000));
-  const std::string first = emulator.readLine().trimmed().toStdString();
-  ASSERT_EQ(first.rfind("pty /dev/pts/", 0), 0u) << first;
-  const std::string device = first.substr(4);
+  EmulatorProcess emulator({"--pty", "--fast"}, "pty ");
   for (const char* mode : {"ticks", "knots"}) {
-    const CliResult r = runCli(
-        {"stream", kPaper, "--to", "serial:" + device + "@115200", "--mode", mode, "--json"});
+    const CliResult r = runCli({"stream", kPaper, "--to", "serial:" + emulator.where() + "@115200",
+                                "--mode", mode, "--json"});
     EXPECT_EQ(r.code, 0) << r.err;
     expectExact(reportOf(r));
   }
-  ::kill(static_cast<pid_t>(emulator.processId()), SIGTERM);
-  ASSERT_TRUE(emulator.waitForFinished(5000));
-  const std::string log = emulator.readAll().toStdString();
-  EXPECT_NE(log.find("ticks executed 6344;"), std::string::npos) << log;
+  emulator.stop();
+  EXPECT_NE(emulator.log().find("ticks executed 6344;"), std::string::npos) << emulator.log();
 }
 
 }  // namespace

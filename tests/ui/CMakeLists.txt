@@ -36,26 +36,29 @@ add_test(NAME ui.screenshot_bad_file_exits
 set_tests_properties(ui.screenshot_bad_file_exits PROPERTIES
   TIMEOUT 30 WILL_FAIL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
-# OpenGL widget tests (the 3D view): QOpenGLWidget needs the xcb platform under Xvfb, one Xvfb at a
-# time (parallel `xvfb-run -a` races for a display).
-add_executable(ui_gl_tests gl_test_main.cpp mujoco_view_test.cpp robot_view_test.cpp)
-target_link_libraries(ui_gl_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
-target_include_directories(ui_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_test(NAME ui.gl
-  COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:ui_gl_tests>)
-set_tests_properties(ui.gl PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+# OpenGL tests: not in the sanitizer tree (see the root CMakeLists.txt).
+if(NOT TRAJLAB_SANITIZE)
+  # OpenGL widget tests (the 3D view): QOpenGLWidget needs the xcb platform under Xvfb, one Xvfb at a
+  # time (parallel `xvfb-run -a` races for a display).
+  add_executable(ui_gl_tests gl_test_main.cpp mujoco_view_test.cpp robot_view_test.cpp)
+  target_link_libraries(ui_gl_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
+  target_include_directories(ui_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ui.gl
+    COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:ui_gl_tests>)
+  set_tests_properties(ui.gl PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
-# `trajlab --screenshot OUT --view 3d` writes the 3D view alone (OpenGL: under Xvfb).
-add_test(NAME ui.screenshot_3d
-  COMMAND xvfb-run -a -s "-screen 0 1280x800x24"
-          ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-3d.png
-          "-DARGS=--view;3d;--time;1.5" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
-set_tests_properties(ui.screenshot_3d PROPERTIES
-  TIMEOUT 60 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  # `trajlab --screenshot OUT --view 3d` writes the 3D view alone (OpenGL: under Xvfb).
+  add_test(NAME ui.screenshot_3d
+    COMMAND xvfb-run -a -s "-screen 0 1280x800x24"
+            ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-3d.png
+            "-DARGS=--view;3d;--time;1.5" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
+  set_tests_properties(ui.screenshot_3d PROPERTIES
+    TIMEOUT 60 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
-# The same at twice the pixels (high DPI): the viewport, the offscreen buffer and the image follow.
-add_test(NAME ui.gl_high_dpi
-  COMMAND xvfb-run -a -s "-screen 0 2560x1600x24" $<TARGET_FILE:ui_gl_tests>
-          --gtest_filter=-*FrameRate*)
-set_tests_properties(ui.gl_high_dpi PROPERTIES
-  TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")
+  # The same at twice the pixels (high DPI): the viewport, the offscreen buffer and the image follow.
+  add_test(NAME ui.gl_high_dpi
+    COMMAND xvfb-run -a -s "-screen 0 2560x1600x24" $<TARGET_FILE:ui_gl_tests>
+            --gtest_filter=-*FrameRate*)
+  set_tests_properties(ui.gl_high_dpi PROPERTIES
+    TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")
+endif()
