@@ -1,6 +1,6 @@
 # The command line: a library (so tests can call it) and a thin main.
 add_library(trajlab_cli STATIC
-  cli/args.cpp cli/table.cpp cli/cli.cpp cli/cmd_knots.cpp cli/cmd_validate.cpp
+  cli/args.cpp cli/cli.cpp cli/cmd_knots.cpp cli/cmd_validate.cpp
   cli/cmd_plan.cpp cli/cmd_compare.cpp cli/cmd_simulate.cpp cli/cmd_cost.cpp cli/cmd_stream.cpp
   cli/method_list.cpp cli/cmd_sweep.cpp cli/cmd_optimize.cpp cli/cmd_explain.cpp)
 target_include_directories(trajlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,40 +1,18 @@
 // trajlab-cli compare: every method side by side, as the paper's Table 2 (and more).
 
 #include <algorithm>
-#include <cmath>
-#include <sstream>
-#include <utility>
 
 #include "cli/command.h"
 #include "cli/method_list.h"
-#include "cli/table.h"
 #include "common/message_text.h"
 #include "io/comparison_file.h"
-#include "metrics/paper_table2.h"
+#include "io/comparison_markdown.h"
+#include "io/text_table.h"
 #include "pipeline/compare.h"
 
 namespace trajlab::cli {
 
 namespace {
-
-// "δ(t)" when the joint has velocity jumps, else the number.
-std::string accCell(const JointMetrics& jm, double value) {
-  return jm.impulses.empty() ? num(radToDeg(value), 2) : "δ(t)";
-}
-
-std::string deviation(double ours, double paper) {
-  const double pct = 100.0 * (ours - paper) / paper;
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%+.0f%%", pct);
-  return buf;
-}
-
-// The joint a row shows: 0 or 1, or for --joint worse the one with the larger maximum
-// time-synchronous path error.
-int shownJoint(int joint, const Metrics& m) {
-  if (joint != 0) return joint - 1;
-  return m.joints[0].pathError.max > m.joints[1].pathError.max ? 0 : 1;
-}
 
 int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   const Scenario scenario = scenarioArgument(args);
@@ -52,75 +30,24 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     out << comparisonJson(outcomes);
     return kOk;
   }
-  const bool paper = args.has("--paper");
-  const bool markdown = args.has("--markdown");
-
-  // Table 2: the paper's time-synchronous path error, velocity and acceleration.
-  if (!markdown)
-    out << printable(scenario.name, 200) << ": " << prepared.knots.segments()
-        << " segments, s = " << scenario.knots.s << ", " << num(prepared.knots.duration(), 4)
-        << " s, "
-        << (joint == 0 ? std::string("per method the joint with the larger path error")
-                       : "joint θ" + std::to_string(joint))
-        << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"
-           "velocity jumps (impulses); the mean includes them as Σ|Δv|/duration.\n\n";
-  Table table({"method", "max err [deg]", "max err [cm]", "mean err [deg]", "mean err [cm]",
-               "max vel [deg/s]", "mean vel [deg/s]", "max acc [deg/s²]", "mean acc [deg/s²]"});
-  int agree5 = 0, agree15 = 0, cells = 0;
-  for (const MethodOutcome& o : outcomes) {
-    const MethodInfo& info = methodInfo(o.method);
-    if (!o.result) {
-      table.add({std::string(info.name), "cannot run (below)"});
-      continue;
-    }
-    const Metrics& m = o.result->metrics;
-    const int j = shownJoint(joint, m);
-    const JointMetrics& jm = m.joints[j];
-    const double ours[] = {radToDeg(jm.pathError.max),  100 * m.cartesianError.max,
-                           radToDeg(jm.pathError.mean), 100 * m.cartesianError.mean,
-                           radToDeg(jm.maxVel),         radToDeg(jm.meanVel)};
-    const std::string label =
-        methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "");
-    table.add({label, num(ours[0], 3), num(ours[1], 3), num(ours[2], 3), num(ours[3], 3),
-               num(ours[4], 2), num(ours[5], 2), accCell(jm, jm.maxAcc),
-               num(radToDeg(jm.meanAccInclImpulses), 2)});
-    const std::optional<PaperRow> row = paperTable2(o.method);
-    if (!paper || !row || joint != 2) continue;
-
-    // The paper's row under ours, each cell with our deviation from it.
-    const double theirs[] = {row->maxPathErrorDeg, row->maxPathErrorCm, row->meanPathErrorDeg,
-                             row->meanPathErrorCm, row->maxVelDegS,     row->meanVelDegS};
-    std::vector<std::string> cellsText{"  paper (ours vs paper)"};
-    for (int c = 0; c < 6; ++c) {
-      cellsText.push_back(num(theirs[c], c < 4 ? 3 : 2) + " " + deviation(ours[c], theirs[c]));
-      const double rel = std::abs(ours[c] - theirs[c]) / theirs[c];
-      ++cells;
-      agree5 += rel <= 0.05;
-      agree15 += rel <= 0.15;
-    }
-    const auto optCell = [&](const std::optional<double>& v, double mine) {
-      if (!v) return std::string("δ(t)");
-      const double rel = std::abs(mine - *v) / *v;
-      ++cells;
-      agree5 += rel <= 0.05;
-      agree15 += rel <= 0.15;
-      return num(*v, 2) + " " + deviation(mine, *v);
-    };
-    cellsText.push_back(optCell(row->maxAccDegS2, radToDeg(jm.maxAcc)));
-    cellsText.push_back(optCell(row->meanAccDegS2, radToDeg(jm.meanAccInclImpulses)));
-    table.add(cellsText);
-  }
-  // --markdown: that table alone, as Markdown, and a list of the methods that cannot run.
-  if (markdown) {
-    table.printMarkdown(out);
-    bool first = true;
-    for (const MethodOutcome& o : outcomes)
-      if (!o.result)
-        out << (std::exchange(first, false) ? "\n" : "") << "- " << methodInfo(o.method).name
-            << " cannot run: " << o.error << "\n";
+  const ComparisonTableOptions options{joint, args.has("--paper")};
+  const bool paper = options.paper;
+  // --markdown: the table alone, as Markdown, and a list of the methods that cannot run.
+  if (args.has("--markdown")) {
+    out << comparisonMarkdown(outcomes, options);
     return kOk;
   }
-  table.print(out);
+
+  // Table 2: the paper's time-synchronous path error, velocity and acceleration.
+  out << printable(scenario.name, 200) << ": " << prepared.knots.segments()
+      << " segments, s = " << scenario.knots.s << ", "
+      << fixedDecimals(prepared.knots.duration(), 4) << " s, "
+      << (joint == 0 ? std::string("per method the joint with the larger path error")
+                     : "joint θ" + std::to_string(joint))
+      << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"
+         "velocity jumps (impulses); the mean includes them as Σ|Δv|/duration.\n\n";
+  const ComparisonText text = comparisonText(outcomes, options);
+  text.table.print(out);
   for (const MethodOutcome& o : outcomes)
     if (!o.result) out << methodInfo(o.method).name << " cannot run: " << o.error << "\n";
   // The joint not shown may be the one that strays: say so.
@@ -138,12 +65,12 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     }
     if (larger > 0)
       out << "\nNote: θ" << other + 1 << ", not shown, has the larger path error for " << larger
-          << " of " << planned << " methods (up to " << num(radToDeg(worst), 3) << " deg): --joint "
-          << other + 1 << " or --joint worse shows it.\n";
+          << " of " << planned << " methods (up to " << fixedDecimals(radToDeg(worst), 3)
+          << " deg): --joint " << other + 1 << " or --joint worse shows it.\n";
   }
-  if (paper && joint == 2 && cells > 0)
-    out << "\nAgreement with the paper's Table 2: " << agree5 << " of " << cells
-        << " numeric cells within 5 %, " << agree15 << " within 15 %.\n"
+  if (paper && joint == 2 && text.paperCells > 0)
+    out << "\nAgreement with the paper's Table 2: " << text.within5 << " of " << text.paperCells
+        << " numeric cells within 5 %, " << text.within15 << " within 15 %.\n"
         << "(paper-notes explains the cells no reading reproduces: the 3-3…3 and 3-2(3)…3 maximum\n"
            "accelerations, the mean-velocity column, and the 4-3-4 Cartesian entries.)\n";
   if (paper && joint != 2) out << "\n(The paper's Table 2 reports joint θ2 only.)\n";
@@ -151,8 +78,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   // Beyond Table 2: geometric error, jerk, impulses, continuity at the knots.
   out << "\nGeometric path error (distance to the nearest path point), jerk, impulses and the\n"
          "continuity class reached at each knot P0…Pn (against rest outside the path):\n\n";
-  Table extra({"method", "geo max [deg]", "geo max [cm]", "geo mean [deg]", "geo mean [cm]",
-               "max jerk [deg/s³]", "impulses", "continuity P0…Pn"});
+  TextTable extra({"method", "geo max [deg]", "geo max [cm]", "geo mean [deg]", "geo mean [cm]",
+                   "max jerk [deg/s³]", "impulses", "continuity P0…Pn"});
   for (const MethodOutcome& o : outcomes) {
     if (!o.result) continue;
     const Metrics& m = o.result->metrics;
@@ -163,9 +90,11 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
     extra.add(
         {methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
-         num(radToDeg(jm.geometricPathError.max), 3), num(100 * m.geometricCartesianError.max, 3),
-         num(radToDeg(jm.geometricPathError.mean), 3), num(100 * m.geometricCartesianError.mean, 3),
-         num(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulses.size()), continuity});
+         fixedDecimals(radToDeg(jm.geometricPathError.max), 3),
+         fixedDecimals(100 * m.geometricCartesianError.max, 3),
+         fixedDecimals(radToDeg(jm.geometricPathError.mean), 3),
+         fixedDecimals(100 * m.geometricCartesianError.mean, 3),
+         fixedDecimals(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulses.size()), continuity});
   }
   extra.print(out);
   return kOk;

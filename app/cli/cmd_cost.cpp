@@ -5,25 +5,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "cli/table.h"
 #include "common/limits.h"
-#include "cost/method_cost.h"
-#include "knots/knot_set.h"
-#include "path/path.h"
+#include "cost/cost_table.h"
+#include "io/text_table.h"
 #include "pipeline/knots_for_accuracy.h"
-#include "pipeline/plan_result.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab::cli {
 
 namespace {
-
-std::string countsText(const OpCounts& c) {
-  std::string s =
-      std::to_string(c.add) + "a " + std::to_string(c.mul) + "m " + std::to_string(c.div) + "d";
-  if (c.sqrt) s += " " + std::to_string(c.sqrt) + "t";
-  return s;
-}
 
 nlohmann::ordered_json countsJson(const OpCounts& c) {
   return {{"add", c.add}, {"mul", c.mul}, {"div", c.div}, {"sqrt", c.sqrt}, {"cmp", c.cmp}};
@@ -40,18 +30,6 @@ nlohmann::ordered_json formulaJson(const CostFormula& f) {
   return {{"text", f.text()},         {"add", linearJson(f.add)},   {"mul", linearJson(f.mul)},
           {"div", linearJson(f.div)}, {"sqrt", linearJson(f.sqrt)}, {"cmp", linearJson(f.cmp)}};
 }
-
-// What the 1989 controller could afford: CPU load of planning and servo evaluation, both joints.
-struct Verdict {
-  double planPerSegment_s;   // planning one segment, both joints, on the MC68000 [s]
-  double evalStep_s;         // one servo evaluation, both joints [s]
-  double shortestSegment_s;  // the scenario's shortest segment [s]
-  double servoPeriod_s;      // [s]
-  double load() const { return planPerSegment_s / shortestSegment_s + evalStep_s / servoPeriod_s; }
-  bool affordable() const { return load() <= 1.0; }
-  // Shortest servo period at which the load stays at 100 % [s].
-  double fastestServo() const { return evalStep_s / (1.0 - planPerSegment_s / shortestSegment_s); }
-};
 
 int runCost(const Args& args, std::ostream& out, std::ostream&) {
   // The knots come from a scenario (default: the paper's example) with n segments.
@@ -71,20 +49,6 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
   const int h = args.intValue("--h", 10, 1, std::numeric_limits<int>::max());
   if (args.has("--all") && args.has("--method"))
     throw UsageError("--method and --all exclude each other");
-  const Scara robot(scenario.robot.params());
-  const Path path = scenario.path.build();
-  // The scenario's path cut into any number of segments (its s and timing kept).
-  const auto knotSetOf = [&](int segments) {
-    KnotSpec spec = scenario.knots;
-    spec.mode = KnotSpec::Mode::Segments;
-    spec.segments = segments;
-    return buildKnots(path, spec, scenario.timing, robot);
-  };
-  const KnotSource knots = [&](int segments) { return jointKnotsOf(knotSetOf(segments)); };
-  const KnotSet actual = knotSetOf(n);
-  double shortest = actual.segmentDuration(0);
-  for (int i = 1; i < n; ++i) shortest = std::min(shortest, actual.segmentDuration(i));
-
   std::vector<Method> methods;
   if (args.has("--method"))
     methods.push_back(methodFromId(args.value("--method")));
@@ -92,33 +56,24 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
     for (const MethodInfo& info : allMethods()) methods.push_back(info.method);
 
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
-  Table formulas({"method", "TrajLab (both joints, counted)", "paper Table 1 (one joint)"});
-  Table times({"method", "TrajLab", "paper ×2", "MC68000 [ms]", "paper ×2 [ms]", "plan/seg [ms]",
-               "servo step [µs]", "CPU load", "real-time"});
-  for (Method method : methods) {
-    PlannerSettings settings = scenario.planner;
-    settings.method = method;
-    const MethodCost cost = measureCost(settings, n, h, knots);
-    const std::optional<CostFormula> paper = paperTable1(method);
-    const MethodInfo& info = methodInfo(method);
-
-    OpCounts total = cost.planning;
-    total += cost.evaluation;
-    const OpCounts perStep = cost.formula.at(n, 1) - cost.formula.at(n, 0);  // h = 1 minus h = 0
-    const Verdict verdict{mc68000Seconds(cost.planning) / n, mc68000Seconds(perStep) / n, shortest,
-                          scenario.servoPeriod};
-    // The paper counts one joint: the SCARA needs twice that.
-    const std::optional<OpCounts> paperCounts =
-        paper ? std::optional<OpCounts>(paper->at(n, h) * 2) : std::nullopt;
+  TextTable formulas({"method", "TrajLab (both joints, counted)", "paper Table 1 (one joint)"});
+  TextTable times({"method", "TrajLab", "paper ×2", "MC68000 [ms]", "paper ×2 [ms]",
+                   "plan/seg [ms]", "servo step [µs]", "CPU load", "real-time"});
+  const CostTable cost = costTable(scenario, n, h, methods);
+  const double shortest = cost.shortestSegment_s;
+  for (const CostRow& row : cost.rows) {
+    const MethodInfo& info = methodInfo(row.cost.method);
+    const RealTimeVerdict& verdict = row.verdict;
     const std::string name = std::string(info.name);
-    formulas.add({name, cost.formula.text() + (cost.linearInN ? "" : " (not linear in n!)"),
-                  paper ? paper->text() : "—"});
+    formulas.add({name, row.cost.formula.text() + (row.cost.linearInN ? "" : " (not linear in n!)"),
+                  row.paper ? row.paper->text() : "—"});
     char load[32];
     std::snprintf(load, sizeof load, "%.1f %%", 100 * verdict.load());
-    times.add({name, countsText(total), paper ? countsText(*paperCounts) : "—",
-               num(1e3 * mc68000Seconds(total), 3),
-               paper ? num(1e3 * mc68000Seconds(*paperCounts), 3) : "—",
-               num(1e3 * verdict.planPerSegment_s, 3), num(1e6 * verdict.evalStep_s, 1), load,
+    times.add({name, countsText(row.total), row.paperTotal ? countsText(*row.paperTotal) : "—",
+               fixedDecimals(1e3 * mc68000Seconds(row.total), 3),
+               row.paperTotal ? fixedDecimals(1e3 * mc68000Seconds(*row.paperTotal), 3) : "—",
+               fixedDecimals(1e3 * verdict.planPerSegment_s, 3),
+               fixedDecimals(1e6 * verdict.evalStep_s, 1), load,
                verdict.affordable() ? "yes" : "NO"});
 
     json.push_back(
@@ -127,13 +82,15 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
          {"segments", n},
          {"evaluations_per_segment", h},
          {"both_joints",
-          {{"planning", countsJson(cost.planning)}, {"evaluation", countsJson(cost.evaluation)}}},
-         {"formula", formulaJson(cost.formula)},
-         {"linear_in_n", cost.linearInN},
-         {"paper_formula", paper ? formulaJson(*paper) : nlohmann::ordered_json()},
-         {"mc68000_s", mc68000Seconds(total)},
+          {{"planning", countsJson(row.cost.planning)},
+           {"evaluation", countsJson(row.cost.evaluation)}}},
+         {"formula", formulaJson(row.cost.formula)},
+         {"linear_in_n", row.cost.linearInN},
+         {"paper_formula", row.paper ? formulaJson(*row.paper) : nlohmann::ordered_json()},
+         {"mc68000_s", mc68000Seconds(row.total)},
          {"paper_two_joints_mc68000_s",
-          paper ? nlohmann::ordered_json(mc68000Seconds(*paperCounts)) : nlohmann::ordered_json()},
+          row.paperTotal ? nlohmann::ordered_json(mc68000Seconds(*row.paperTotal))
+                         : nlohmann::ordered_json()},
          {"realtime",
           {{"plan_per_segment_both_joints_s", verdict.planPerSegment_s},
            {"servo_step_both_joints_s", verdict.evalStep_s},
@@ -158,9 +115,9 @@ int runCost(const Args& args, std::ostream& out, std::ostream&) {
       << " on the 8 MHz MC68000 (ADD 4, MUL 70, DIV 158 clocks of "
       << "125 ns;\nsqrt taken as " << kSqrtClocks
       << " clocks). Real-time: CPU load of planning (both joints, "
-      << "per shortest\nsegment of " << num(1e3 * shortest, 1)
+      << "per shortest\nsegment of " << fixedDecimals(1e3 * shortest, 1)
       << " ms) plus one servo step (both joints) "
-      << "every " << num(1e3 * scenario.servoPeriod, 3) << " ms.\n\n";
+      << "every " << fixedDecimals(1e3 * scenario.servoPeriod, 3) << " ms.\n\n";
   times.print(out);
   out << "\nWhere TrajLab counts less than the paper:\n"
          "- evaluation by Horner's rule: a cubic costs 3m + 3a per joint and step, the paper's\n"

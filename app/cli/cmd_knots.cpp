@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "cli/table.h"
+#include "io/text_table.h"
 #include "knots/knot_set.h"
 #include "path/path.h"
 #include "pipeline/knots_for_accuracy.h"
@@ -84,23 +84,25 @@ int runKnots(const Args& args, std::ostream& out, std::ostream&) {
   // Table: what the deviation search found, the knots, then segments with their length relative
   // to the interior ones.
   out << scenario.name << ": " << n + 1 << " knots, " << n << " segments, path "
-      << num(knots.arcLength.back(), 6) << " m in " << num(knots.duration(), 6) << " s\n";
+      << fixedDecimals(knots.arcLength.back(), 6) << " m in " << fixedDecimals(knots.duration(), 6)
+      << " s\n";
   if (resolved.search) printSearch(out, *resolved.search);
   out << "\n";
-  Table table({"knot", "t [s]", "x [m]", "y [m]", "θ1 [deg]", "θ2 [deg]"});
+  TextTable table({"knot", "t [s]", "x [m]", "y [m]", "θ1 [deg]", "θ2 [deg]"});
   for (int k = 0; k <= n; ++k)
-    table.add({std::to_string(k), num(knots.time[k], 6), num(knots.point[k].x(), 6),
-               num(knots.point[k].y(), 6), num(radToDeg(knots.q[k][0]), 6),
-               num(radToDeg(knots.q[k][1]), 6)});
+    table.add({std::to_string(k), fixedDecimals(knots.time[k], 6),
+               fixedDecimals(knots.point[k].x(), 6), fixedDecimals(knots.point[k].y(), 6),
+               fixedDecimals(radToDeg(knots.q[k][0]), 6),
+               fixedDecimals(radToDeg(knots.q[k][1]), 6)});
   table.print(out);
   out << "\n";
   const double interior = n >= 3 ? knots.segmentLength(1) : knots.segmentLength(0);
-  Table segments({"segment", "length [m]", "duration [s]", "interior/length"});
+  TextTable segments({"segment", "length [m]", "duration [s]", "interior/length"});
   for (int i = 0; i < n; ++i)
     segments.add(
         {std::to_string(i + 1) + " (P" + std::to_string(i) + "→P" + std::to_string(i + 1) + ")",
-         num(knots.segmentLength(i), 6), num(knots.segmentDuration(i), 6),
-         num(interior / knots.segmentLength(i), 4)});
+         fixedDecimals(knots.segmentLength(i), 6), fixedDecimals(knots.segmentDuration(i), 6),
+         fixedDecimals(interior / knots.segmentLength(i), 4)});
   segments.print(out);
   return kOk;
 }

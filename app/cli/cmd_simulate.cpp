@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
-#include "cli/table.h"
 #include "io/comparison_file.h"
 #include "io/finite_values.h"
+#include "io/text_table.h"
 #include "pipeline/compare.h"
 #include "sim/servo_simulation.h"
 #include "sim/simulation_file.h"
@@ -100,15 +100,15 @@ int runSimulate(const Args& args, std::ostream& out, std::ostream&) {
   }
 
   out << printable(scenario.name, 200) << ": " << prepared.knots.segments() << " segments, "
-      << num(prepared.knots.duration(), 4) << " s; MuJoCo timestep " << fmt(timestep) << " s, "
-      << steps << " steps, " << num(realTimeFactor, 0) << "× real time\n"
+      << fixedDecimals(prepared.knots.duration(), 4) << " s; MuJoCo timestep " << fmt(timestep)
+      << " s, " << steps << " steps, " << fixedDecimals(realTimeFactor, 0) << "× real time\n"
       << "Path error: time-synchronous [cm], planned → tracked (the simulated arm); tracking\n"
          "error |q_actual − q_planned| per joint [deg]; max |torque| per joint [N m].\n\n";
-  Table table({"method", "max err plan", "max err sim", "mean err plan", "mean err sim",
-               "geo max plan", "geo max sim", "track max θ1/θ2", "track rms θ1/θ2", "max |τ| θ1/θ2",
-               "saturated"});
+  TextTable table({"method", "max err plan", "max err sim", "mean err plan", "mean err sim",
+                   "geo max plan", "geo max sim", "track max θ1/θ2", "track rms θ1/θ2",
+                   "max |τ| θ1/θ2", "saturated"});
   const auto pair = [](const Joints& v, double scale, int decimals) {
-    return num(scale * v[0], decimals) + " / " + num(scale * v[1], decimals);
+    return fixedDecimals(scale * v[0], decimals) + " / " + fixedDecimals(scale * v[1], decimals);
   };
   for (const Simulated& r : runs) {
     const MethodInfo& info = methodInfo(r.planned.method);
@@ -119,12 +119,14 @@ int runSimulate(const Args& args, std::ostream& out, std::ostream&) {
     const Metrics& p = r.planned.result->metrics;
     const Metrics& t = r.sim->tracked;
     const TrackingStats& s = r.sim->tracking;
-    table.add({methodLabel(r.planned.result->settings), num(100 * p.cartesianError.max, 3),
-               num(100 * t.cartesianError.max, 3), num(100 * p.cartesianError.mean, 3),
-               num(100 * t.cartesianError.mean, 3), num(100 * p.geometricCartesianError.max, 3),
-               num(100 * t.geometricCartesianError.max, 3), pair(s.maxError, radToDeg(1), 3),
-               pair(s.rmsError, radToDeg(1), 3), pair(s.maxTorque, 1, 1),
-               s.saturated ? "yes" : "no"});
+    table.add(
+        {methodLabel(r.planned.result->settings), fixedDecimals(100 * p.cartesianError.max, 3),
+         fixedDecimals(100 * t.cartesianError.max, 3),
+         fixedDecimals(100 * p.cartesianError.mean, 3),
+         fixedDecimals(100 * t.cartesianError.mean, 3),
+         fixedDecimals(100 * p.geometricCartesianError.max, 3),
+         fixedDecimals(100 * t.geometricCartesianError.max, 3), pair(s.maxError, radToDeg(1), 3),
+         pair(s.rmsError, radToDeg(1), 3), pair(s.maxTorque, 1, 1), s.saturated ? "yes" : "no"});
   }
   table.print(out);
   for (const Simulated& r : runs)

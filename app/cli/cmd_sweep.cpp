@@ -8,9 +8,9 @@
 
 #include "cli/command.h"
 #include "cli/method_list.h"
-#include "cli/table.h"
 #include "common/limits.h"
 #include "io/number_text.h"
+#include "io/text_table.h"
 #include "tune/metric_path.h"
 #include "tune/sweep.h"
 #include "tune/swept_key.h"
@@ -41,7 +41,7 @@ void printTable(std::ostream& out, const Scenario& scenario, const SweepResult& 
       << " values of " << r.key << "\n\n";
   std::vector<std::string> header{r.key};
   for (const SweptMethod& m : r.methods) header.emplace_back(methodInfo(m.method).id);
-  Table table(header);
+  TextTable table(header);
   // Each distinct error once, with the values and methods it came at, in order of appearance.
   std::vector<std::string> errors;
   std::map<std::string, std::pair<std::vector<std::string>, std::vector<std::string>>> where;

@@ -1,1 +1,2 @@
-target_sources(trajlab_core PRIVATE cost_formula.cpp method_cost.cpp planner_counted.cpp)
+target_sources(trajlab_core PRIVATE cost_formula.cpp method_cost.cpp planner_counted.cpp
+                                    cost_table.cpp)

@@ -1,9 +1,9 @@
-#include "cli/table.h"
+#include "io/text_table.h"
 
 #include <algorithm>
 #include <cstdio>
 
-namespace trajlab::cli {
+namespace trajlab {
 
 namespace {
 
@@ -26,7 +26,7 @@ std::string markdownCell(const std::string& text) {
 
 }  // namespace
 
-void Table::print(std::ostream& out) const {
+void TextTable::print(std::ostream& out) const {
   std::vector<size_t> widths(header_.size(), 0);
   const auto measure = [&](const std::vector<std::string>& row) {
     for (size_t c = 0; c < row.size() && c < widths.size(); ++c)
@@ -49,7 +49,7 @@ void Table::print(std::ostream& out) const {
   for (const auto& row : rows_) line(row);
 }
 
-void Table::printMarkdown(std::ostream& out) const {
+void TextTable::printMarkdown(std::ostream& out) const {
   // The cells as Markdown, every row as wide as the header, and the widths they need.
   const auto cells = [&](const std::vector<std::string>& row) {
     std::vector<std::string> out(header_.size());
@@ -78,10 +78,10 @@ void Table::printMarkdown(std::ostream& out) const {
   for (size_t r = 1; r < rows.size(); ++r) line(rows[r]);
 }
 
-std::string num(double value, int decimals) {
+std::string fixedDecimals(double value, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
   return buf;
 }
 
-}  // namespace trajlab::cli
+}  // namespace trajlab

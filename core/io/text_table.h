@@ -1,15 +1,16 @@
 #pragma once
-// A plain-text table with a header row and right-aligned columns, as the CLI prints them.
+// A plain-text table with a header row and right-aligned columns, as the CLI prints them, and the
+// same table as Markdown.
 
 #include <ostream>
 #include <string>
 #include <vector>
 
-namespace trajlab::cli {
+namespace trajlab {
 
-class Table {
+class TextTable {
  public:
-  explicit Table(std::vector<std::string> header) : header_(std::move(header)) {}
+  explicit TextTable(std::vector<std::string> header) : header_(std::move(header)) {}
   void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
   // The first column is left-aligned (names), the others right-aligned (numbers).
   void print(std::ostream& out) const;
@@ -23,7 +24,7 @@ class Table {
   std::vector<std::vector<std::string>> rows_;
 };
 
-// printf-style number formatting: num(3.14159, 3) == "3.142".
-std::string num(double value, int decimals);
+// A number with a fixed count of decimals, as printf "%.*f": fixedDecimals(3.14159, 3) == "3.142".
+std::string fixedDecimals(double value, int decimals);
 
-}  // namespace trajlab::cli
+}  // namespace trajlab
