@@ -4,7 +4,9 @@ add_library(trajlab_cli STATIC
   cli/cmd_plan.cpp cli/cmd_compare.cpp cli/cmd_simulate.cpp cli/cmd_cost.cpp cli/cmd_stream.cpp
   cli/method_list.cpp cli/cmd_sweep.cpp cli/cmd_optimize.cpp cli/cmd_explain.cpp)
 target_include_directories(trajlab_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trajlab_cli PUBLIC trajlab_core trajlab_sim trajlab_transport PRIVATE Qt6::Core nlohmann_json::nlohmann_json trajlab_warnings)
+# trajlab_ui: `sweep --plot` draws with the window's sweep plot (a QApplication only then).
+target_link_libraries(trajlab_cli PUBLIC trajlab_core trajlab_sim trajlab_transport
+                      PRIVATE trajlab_ui Qt6::Core Qt6::Widgets nlohmann_json::nlohmann_json trajlab_warnings)
 
 add_executable(trajlab-cli cli_main.cpp)
 target_link_libraries(trajlab-cli PRIVATE trajlab_cli trajlab_warnings)

@@ -14,6 +14,8 @@ add_library(trajlab_ui STATIC
   canvas/workspace_canvas.cpp
   plots/plot_panel.cpp
   compare/comparison_table.cpp
+  compare/cost_table_view.cpp
+  compare/knots_needed_view.cpp
   compare/paper_table.cpp
   compare/ranking_chart.cpp
   controller/controller_panel.cpp
@@ -29,6 +31,7 @@ add_library(trajlab_ui STATIC
   parameters/parameter_panel.cpp
   window/window_keys.cpp
   timeline/timeline.cpp
+  shared/background_job.cpp
   shared/display_units.cpp
   shared/image_export.cpp
   shared/method_text.cpp

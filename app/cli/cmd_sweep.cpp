@@ -3,14 +3,20 @@
 
 #include <unistd.h>
 
+#include <QApplication>
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <map>
+#include <memory>
 
 #include "cli/command.h"
 #include "cli/method_list.h"
+#include "common/file_io.h"
 #include "common/limits.h"
 #include "io/number_text.h"
 #include "io/text_table.h"
+#include "sweep/sweep_plot.h"
 #include "tune/metric_path.h"
 #include "tune/sweep.h"
 #include "tune/swept_key.h"
@@ -92,6 +98,40 @@ void printCsv(std::ostream& out, const SweepResult& r, const std::string& metric
   }
 }
 
+// The size of a --plot image, in logical pixels (a PNG has twice as many).
+constexpr int kPlotWidth = 900, kPlotHeight = 560;
+
+// Refuses a --plot file whose extension names no image format, before anything is planned.
+void checkPlotFile(const std::string& file) {
+  std::string ext = fileExtension(file);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  if (ext != ".png" && ext != ".svg" && ext != ".pdf")
+    throw UsageError("--plot " + file + ": unknown image format '" + fileExtension(file) +
+                     "' (use .png, .svg or .pdf)");
+}
+
+// Draws the sweep as the window's Sweep dock does (ui/sweep/sweep_plot.h) into `file`. Makes the
+// QApplication the widgets need when there is none, on the offscreen platform without a display.
+void savePlot(const SweepResult& result, const std::string& metric, const std::string& file) {
+  std::unique_ptr<QApplication> application;
+  if (!QCoreApplication::instance()) {
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") &&
+        !std::getenv("QT_QPA_PLATFORM"))
+      setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    static int argc = 1;
+    static char name[] = "trajlab-cli";
+    static char* argv[] = {name, nullptr};
+    application = std::make_unique<QApplication>(argc, argv);
+  } else if (!qobject_cast<QApplication*>(QCoreApplication::instance())) {
+    throw Error("--plot " + file + ": this process has no QApplication to draw with");
+  }
+  SweepPlot plot;
+  plot.resize(kPlotWidth, kPlotHeight);
+  plot.setResult(result, metric);
+  plot.exportTo(QString::fromStdString(file), QSize(kPlotWidth, kPlotHeight));
+}
+
 int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   // The options, then the scenario and what it is compared for.
   if (args.has("--json") && args.has("--csv"))
@@ -104,6 +144,7 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
   spec.to = args.realValue("--to");
   spec.steps = args.intValue("--steps", 0, 2, limits::kMaxSweepSteps);
   const std::string metric = args.value("--metric", "max_path_error_cm");
+  if (args.has("--plot")) checkPlotFile(args.value("--plot"));
   const Scenario scenario = scenarioArgument(args);
   spec.methods = methodList(args);
   checkMetric(metric);
@@ -120,6 +161,7 @@ int runSweep(const Args& args, std::ostream& out, std::ostream& err) {
     printCsv(out, result, metric);
   else
     printTable(out, scenario, result, metric);
+  if (args.has("--plot")) savePlot(result, metric, args.value("--plot"));
   return kOk;
 }
 
@@ -131,6 +173,7 @@ Command sweepCommand() {
       "vary one scenario key over evenly spaced values and compare methods at each",
       "usage: trajlab-cli sweep SCENARIO --param KEY --from A --to B --steps N\n"
       "                         [--methods id,id,…] [--metric M] [--json | --csv]\n"
+      "                         [--plot OUT.png|OUT.svg|OUT.pdf]\n"
       "                         [--set key.path=value]...\n\n"
       "Plans SCENARIO at N values of KEY (any numeric key --set takes: knots.s, knots.segments,\n"
       "planner.blend_ratio, planner.block_size, timing.speed, servo_period, …) from A to B,\n"
@@ -145,8 +188,12 @@ Command sweepCommand() {
       "--json: {param, values, methods: [{id, name, rows}]}, a row per value: exactly the\n"
       "compare --json row without id and name, or {error} when the method (or the scenario)\n"
       "is refused at that value. --csv: a line per value, a column per method for M.\n"
+      "--plot OUT also draws M against KEY, a line per method (gaps where it cannot run), as the\n"
+      "window's Sweep dock draws it, into OUT by its extension: .png (1800×1120 pixels), .svg or\n"
+      ".pdf (900×560 points), written atomically; without a display on the offscreen platform.\n"
       "On a terminal a progress bar runs on standard error.\n",
-      {{"--param", "--from", "--to", "--steps", "--methods", "--metric"}, {"--json", "--csv"}},
+      {{"--param", "--from", "--to", "--steps", "--methods", "--metric", "--plot"},
+       {"--json", "--csv"}},
       runSweep};
 }
 

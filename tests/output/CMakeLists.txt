@@ -1,6 +1,6 @@
 # Output files: atomic writes, streamed output, finite numbers, interrupts.
 trajlab_gtest(output_tests atomic_file_writer_test.cpp finite_output_test.cpp
-              stream_output_test.cpp stream_interrupt_test.cpp)
+              stream_output_test.cpp stream_interrupt_test.cpp comparison_markdown_test.cpp)
 target_link_libraries(output_tests PRIVATE trajlab_cli)
 # The interrupt tests run the real program in a child process.
 target_compile_definitions(output_tests PRIVATE TRAJLAB_CLI="$<TARGET_FILE:trajlab-cli>")

@@ -4,9 +4,10 @@
 # variables into separate properties).
 add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp
                controller_test.cpp explain_test.cpp
-               deviation_panel_test.cpp sweep_test.cpp)
-target_link_libraries(ui_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
-target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+               deviation_panel_test.cpp sweep_test.cpp comparison_test.cpp)
+target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest
+                      nlohmann_json::nlohmann_json trajlab_warnings)
+target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(ui_tests trajlab-ctl-sim)
 target_compile_definitions(ui_tests PRIVATE TRAJLAB_CTL_SIM="$<TARGET_FILE:trajlab-ctl-sim>")
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60

@@ -23,9 +23,9 @@
 #include "parameters/parameter_panel.h"
 #include "path/path.h"
 #include "plots/plot_panel.h"
-#include "shared/palette.h"
 #include "project/planning.h"
 #include "project/project.h"
+#include "shared/palette.h"
 #include "timeline/timeline.h"
 #include "window/dialogs.h"
 #include "window/main_window.h"
@@ -50,9 +50,10 @@ struct RecordingDialogs : Dialogs {
   QString saveFileName(QWidget*, const QString&, const QString& suggestion,
                        const QString&) override {
     saveSuggestions.push_back(suggestion);
-    return {};
+    return saveAnswer;
   }
   std::vector<QString> saveSuggestions;
+  QString saveAnswer;  // the file every save dialog answers with (empty: cancelled)
 };
 
 inline std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {

@@ -9,16 +9,21 @@
 #include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "compare/cost_table_view.h"
+#include "compare/knots_needed_view.h"
 #include "compare/paper_table.h"
 #include "compare/ranking_chart.h"
+#include "io/comparison_markdown.h"
 #include "shared/display_units.h"
 #include "shared/palette.h"
+#include "shared/sort_item.h"
 
 namespace trajlab {
 
@@ -26,7 +31,6 @@ namespace {
 
 constexpr double kCm = 100.0;
 constexpr double kDelta = std::numeric_limits<double>::infinity();  // an impulse: δ(t)
-constexpr int kSortRole = Qt::UserRole + 1;
 constexpr int kMethodRole = Qt::UserRole;
 
 enum Column {
@@ -45,25 +49,6 @@ enum Column {
   About,
   ColumnCount
 };
-
-// Sorts by kSortRole (numbers; a method that cannot run sorts last), not by the text.
-class SortItem : public QTableWidgetItem {
- public:
-  using QTableWidgetItem::QTableWidgetItem;
-  bool operator<(const QTableWidgetItem& other) const override {
-    const QVariant a = data(kSortRole), b = other.data(kSortRole);
-    if (a.isValid() && b.isValid()) return a.toDouble() < b.toDouble();
-    if (a.isValid() != b.isValid()) return a.isValid();
-    return text() < other.text();
-  }
-};
-
-SortItem* cell(const QString& text, double sortKey) {
-  auto* item = new SortItem(text);
-  item->setData(kSortRole, sortKey);
-  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-  return item;
-}
 
 // The value of a joint column for joint j [display units]; kDelta for an impulsive max |θ̈|.
 double jointValue(const Metrics& m, int column, int j, bool geometric) {
@@ -126,7 +111,10 @@ ComparisonTable::ComparisonTable(QWidget* parent)
                                  {CartMax, tr("Cartesian error max [cm]")},
                                  {AccMax, tr("max |θ̈| [°/s²]")},
                                  {Impulses, tr("impulses δ")}},
-                                this)) {
+                                this)),
+      cost_(new CostTableView(this)),
+      knots_(new KnotsNeededView(this)),
+      tabs_(new QTabWidget(this)) {
   joint_->addItems({tr("joint θ1"), tr("joint θ2 (the paper's)"), tr("worse of θ1, θ2")});
   joint_->setCurrentIndex(Joint2);
   joint_->setToolTip(
@@ -190,11 +178,19 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   split->setStretchFactor(1, 2);
   paperBox->hide();
 
-  auto* layout = new QVBoxLayout(this);
+  auto* table2 = new QWidget(tabs_);
+  auto* layout = new QVBoxLayout(table2);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(controls);
   layout->addWidget(split, 1);
   layout->addWidget(note_);
+  tabs_->addTab(table2, tr("Table 2: errors, velocities, accelerations"));
+  tabs_->addTab(cost_, tr("Table 1: operation counts, MC68000 time"));
+  tabs_->addTab(knots_, tr("Knots for an accuracy"));
+  tabs_->setDocumentMode(true);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(tabs_);
 
   connect(joint_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
   connect(definition_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
@@ -227,7 +223,16 @@ void ComparisonTable::setTable(std::shared_ptr<const PlanTable> table, const QSt
   data_ = std::move(table);
   stale_ = staleReason;
   paper_->parentWidget()->setVisible(data_ && data_->paperExample && stale_.isEmpty());
+  const std::optional<Scenario> scenario =
+      data_ ? std::optional<Scenario>(data_->scenario) : std::nullopt;
+  cost_->setScenario(scenario);
+  knots_->setScenario(scenario);
   refill();
+}
+
+std::string ComparisonTable::markdown() const {
+  const int joint = joint_->currentIndex() == Joint1 ? 1 : joint_->currentIndex() == Joint2 ? 2 : 0;
+  return comparisonMarkdown(data_ ? data_->outcomes : std::vector<MethodOutcome>{}, {joint, false});
 }
 
 std::vector<Method> ComparisonTable::overlay() const {
@@ -321,8 +326,8 @@ void ComparisonTable::refill() {
       const double v = choice == WorseJoint ? std::max(jointValue(m, c, 0, geometric),
                                                        jointValue(m, c, 1, geometric))
                                             : jointValue(m, c, choice, geometric);
-      SortItem* item =
-          cell(std::isinf(v) ? QStringLiteral("δ(t)") : QString::number(v, 'f', decimalsOf(c)), v);
+      SortItem* item = numberCell(
+          std::isinf(v) ? QStringLiteral("δ(t)") : QString::number(v, 'f', decimalsOf(c)), v);
       if (c == AccMax && std::isinf(v))
         item->setToolTip(
             tr("Velocity jumps (impulses); largest finite part %1 °/s²")
@@ -330,11 +335,13 @@ void ComparisonTable::refill() {
       table_->setItem(row, c, item);
     }
     const ErrorStats& cart = geometric ? m.geometricCartesianError : m.cartesianError;
-    table_->setItem(row, CartMax, cell(QString::number(cart.max * kCm, 'f', 3), cart.max * kCm));
-    table_->setItem(row, CartMean, cell(QString::number(cart.mean * kCm, 'f', 3), cart.mean * kCm));
+    table_->setItem(row, CartMax,
+                    numberCell(QString::number(cart.max * kCm, 'f', 3), cart.max * kCm));
+    table_->setItem(row, CartMean,
+                    numberCell(QString::number(cart.mean * kCm, 'f', 3), cart.mean * kCm));
     Continuity weakest = Continuity::C2;
     for (Continuity c : m.continuity) weakest = std::min(weakest, c);
-    SortItem* smooth = cell(continuityName(weakest), -static_cast<int>(weakest));  // C2 first
+    SortItem* smooth = numberCell(continuityName(weakest), -static_cast<int>(weakest));  // C2 first
     smooth->setTextAlignment(Qt::AlignCenter);
     smooth->setToolTip(tr("The weakest smoothness over the knots P0 … Pn (ends against rest)"));
     table_->setItem(row, Smooth, smooth);
@@ -349,8 +356,8 @@ void ComparisonTable::refill() {
         if (choice != WorseJoint && j != choice) hiddenFails << methodName(o.method);
       }
     }
-    SortItem* limits =
-        cell(over.isEmpty() ? tr("within") : tr("leaves: %1").arg(over.join(", ")), worstExcess);
+    SortItem* limits = numberCell(
+        over.isEmpty() ? tr("within") : tr("leaves: %1").arg(over.join(", ")), worstExcess);
     limits->setTextAlignment(Qt::AlignCenter);
     if (!over.isEmpty()) limits->setForeground(QColor(176, 0, 32));
     table_->setItem(row, Limits, limits);

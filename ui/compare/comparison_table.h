@@ -5,21 +5,27 @@
 // highlighted; a method that cannot run says why in its row. The values are the planned motion's
 // or, once simulated, the tracked motion's (the simulated SCARA under its servo). The first column
 // picks the methods overlaid on the canvas and the plots; double-click makes a row current. On the
-// paper's example the paper's own Table 2 is shown beside it.
+// paper's example the paper's own Table 2 is shown beside it. Tabs beside it: the paper's Table 1
+// (operation counts, MC68000 time, real-time verdict) and the knots each method needs for the
+// same accuracy, both for the same scenario.
 
 #include <QWidget>
 #include <memory>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "project/planning.h"
 
 class QComboBox;
 class QLabel;
+class QTabWidget;
 class QTableWidget;
 
 namespace trajlab {
 
+class CostTableView;
+class KnotsNeededView;
 class PaperTable;
 class RankingChart;
 
@@ -43,6 +49,13 @@ class ComparisonTable : public QWidget {
   void setJoint(JointChoice joint);
   QTableWidget* table() const { return table_; }
   PaperTable* paperTable() const { return paper_; }
+  CostTableView* costTable() const { return cost_; }
+  KnotsNeededView* knotsNeeded() const { return knots_; }
+  // The tabs: Table 2 (this table), Table 1 (costTable()), knots for an accuracy (knotsNeeded()).
+  QTabWidget* tabs() const { return tabs_; }
+  // The Table-2-like table as `trajlab-cli compare --markdown --joint J [--paper]` prints it for
+  // the joint chosen here (worse: J = worse) and, on the paper's example with θ2, the paper's rows.
+  std::string markdown() const;
   // The table as a ranking chart, kept in step with it; the window places it (it needs height).
   RankingChart* ranking() const { return ranking_; }
   QString note() const;  // the line under the table (stale data, the joint not shown)
@@ -68,6 +81,9 @@ class ComparisonTable : public QWidget {
   QLabel* note_;
   PaperTable* paper_;
   RankingChart* ranking_;  // one column of the table as bars
+  CostTableView* cost_;
+  KnotsNeededView* knots_;
+  QTabWidget* tabs_;
 };
 
 }  // namespace trajlab

@@ -615,12 +615,7 @@ void PlotPanel::resizeEvent(QResizeEvent* event) {
 }
 
 void PlotPanel::exportTo(const QString& file) const {
-  const QSize size = plot_->size();
-  exportImage(file, size, [this, size](QPaintDevice& device, bool vector) {
-    QCPPainter painter(&device);
-    if (vector) painter.setMode(QCPPainter::pmVectorized);
-    plot_->toPainter(&painter, size.width(), size.height());
-  });
+  exportPlot(file, *plot_, plot_->size());
 }
 
 }  // namespace trajlab

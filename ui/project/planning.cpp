@@ -68,6 +68,7 @@ PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token)
   auto set = std::make_shared<PlanSet>(prepare(request.scenario, token));
   if (token) token->check();
   auto table = std::make_shared<PlanTable>();
+  table->scenario = set->prepared.scenario;
   table->own = request.scenario.planner.method;
   table->limitsDeg = request.scenario.robot.jointLimitsDeg;
   table->paperExample = isPaperExample(request.scenario);

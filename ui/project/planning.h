@@ -33,6 +33,7 @@ struct PlanSet {
 
 // Table 2 of one scenario: every method, planned or with the reason it cannot run.
 struct PlanTable {
+  Scenario scenario;  // as planned: a deviation spec resolved (PreparedScenario::scenario)
   std::vector<MethodOutcome> outcomes;
   Method own = Method::Linear;                       // the scenario's own method
   std::array<std::array<double, 2>, 2> limitsDeg{};  // the robot's [[lo, hi] θ1, θ2] [deg]

@@ -1,5 +1,7 @@
 #include "shared/image_export.h"
 
+#include <qcustomplot.h>
+
 #include <QFileInfo>
 #include <QImage>
 #include <QPageSize>
@@ -44,6 +46,15 @@ void exportImage(const QString& file, QSize size,
     paint(svg, true);
   }
   if (!out.commit()) fail(out.errorString());
+}
+
+void exportPlot(const QString& file, QCustomPlot& plot, QSize size) {
+  exportImage(file, size, [&plot, size](QPaintDevice& device, bool vector) {
+    QCPPainter painter(&device);
+    if (vector) painter.setMode(QCPPainter::pmVectorized);
+    // toPainter lays the plot out for the size and back, changing nothing shown.
+    plot.toPainter(&painter, size.width(), size.height());
+  });
 }
 
 }  // namespace trajlab

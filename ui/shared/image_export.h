@@ -7,6 +7,7 @@
 #include <QString>
 #include <functional>
 
+class QCustomPlot;
 class QPaintDevice;
 
 namespace trajlab {
@@ -14,6 +15,10 @@ namespace trajlab {
 // `paint` draws the view onto the device in logical pixels of `size`; `vector` is true for PDF/SVG.
 void exportImage(const QString& file, QSize size,
                  const std::function<void(QPaintDevice& device, bool vector)>& paint);
+
+// A QCustomPlot drawn at `size` (logical pixels) into `file` as exportImage writes it: vector
+// graphics in PDF and SVG.
+void exportPlot(const QString& file, QCustomPlot& plot, QSize size);
 
 inline const char* kImageFilter = "PNG image (*.png);;PDF document (*.pdf);;SVG drawing (*.svg)";
 

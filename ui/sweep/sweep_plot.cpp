@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "shared/display_units.h"
+#include "shared/image_export.h"
 #include "shared/method_text.h"
 #include "shared/palette.h"
 #include "tune/metric_path.h"
@@ -112,6 +113,10 @@ void SweepPlot::setResult(const SweepResult& result, const std::string& metric) 
     axis->setRange(r.lower - pad, r.upper + pad);
   }
   plot_->replot();
+}
+
+void SweepPlot::exportTo(const QString& file, QSize size) const {
+  exportPlot(file, *plot_, size.isEmpty() ? plot_->size() : size);
 }
 
 }  // namespace trajlab

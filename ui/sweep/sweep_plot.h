@@ -26,6 +26,12 @@ class SweepPlot : public QWidget {
   void setResult(const SweepResult& result, const std::string& metric);
   void clear();
 
+  // The plot as an image by the file's extension (shared/image_export.h: PNG at twice the pixels,
+  // PDF, SVG), `size` in logical pixels (empty: the plot's own), written atomically. Throws Error
+  // naming the file for an unknown extension ("unknown image format '.txt' (use .png, .pdf or
+  // .svg)") or a file that cannot be written.
+  void exportTo(const QString& file, QSize size = {}) const;
+
   QCustomPlot* plot() const { return plot_; }
   // The errors listed below the plot, one line each ("cubic at knots.segments = 1: …").
   const QStringList& errors() const { return errors_; }

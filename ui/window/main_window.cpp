@@ -26,6 +26,8 @@
 
 #include "canvas/tool_icons.h"
 #include "canvas/workspace_canvas.h"
+#include "common/error.h"
+#include "common/file_io.h"
 #include "compare/comparison_table.h"
 #include "compare/ranking_chart.h"
 #include "controller/controller_panel.h"
@@ -207,7 +209,8 @@ void MainWindow::buildDocks() {
   dock(tr("Parameters"), "parameters", scroll, Qt::LeftDockWidgetArea);
   plotsDock_ = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
   tableDock_ =
-      dock(tr("Table 2: methods compared"), "comparison", comparison_, Qt::BottomDockWidgetArea);
+      dock(tr("Comparison: the methods side by side (Tables 1 and 2, knots for an accuracy)"),
+           "comparison", comparison_, Qt::BottomDockWidgetArea);
   // The 3D view shares the plots' place, as a tab behind them.
   robotDock_ = dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea);
   tabifyDockWidget(plotsDock_, robotDock_);
@@ -614,10 +617,17 @@ void MainWindow::exportTrajectory() {
 void MainWindow::exportComparison() {
   const auto plans = plansToExport();
   if (!plans) return;
-  exportFile(tr("comparison"), "comparison.csv", tr("CSV table (*.csv);;JSON (*.json)"),
-             [this](const QString& file) {
-               saveComparison(file.toStdString(), planning_->table()->outcomes);
-             });
+  exportFile(
+      tr("comparison"), "comparison.csv",
+      tr("CSV table (*.csv);;JSON (*.json);;Markdown table (*.md)"), [this](const QString& file) {
+        const std::string name = file.toStdString(), ext = fileExtension(name);
+        if (ext == ".md")
+          writeFileAtomically(name, comparison_->markdown());
+        else if (ext == ".csv" || ext == ".json")
+          saveComparison(name, planning_->table()->outcomes);
+        else
+          throw Error(name + ": unknown comparison format '" + ext + "' (use .csv, .json or .md)");
+      });
 }
 
 void MainWindow::exportPlots() {

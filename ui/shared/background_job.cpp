@@ -1,0 +1,79 @@
+#include "shared/background_job.h"
+
+#include <QCoreApplication>
+
+#include "shared/display_units.h"
+
+namespace trajlab {
+
+BackgroundJob::BackgroundJob(QObject* parent) : QObject(parent) {
+  // Two threads, so that a new run never waits behind a cancelled one still finishing its step.
+  pool_.setMaxThreadCount(2);
+}
+
+BackgroundJob::~BackgroundJob() {
+  ++generation_;
+  if (token_) token_->cancel();
+  pool_.waitForDone();
+}
+
+void BackgroundJob::start(Work work) {
+  if (token_) token_->cancel();  // overtaken
+  const unsigned generation = ++generation_;
+  auto token = std::make_shared<CancelToken>([this, generation](double fraction) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, fraction] {
+          if (generation == generation_) emit progress(fraction);
+        },
+        Qt::QueuedConnection);
+  });
+  const bool wasBusy = busy();
+  token_ = token;
+  if (!wasBusy) emit busyChanged(true);
+  emit progress(0);
+  ++pending_;
+  pool_.start([this, generation, token, work] {
+    // The result as a call to make in the GUI thread.
+    std::function<void()> deliver;
+    try {
+      deliver = work(token.get());
+    } catch (const Cancelled&) {
+      deliver = [this] { emit cancelled(); };
+    } catch (const std::exception& e) {
+      const QString message = inDisplayUnits(e.what());
+      deliver = [this, message] { emit failed(message); };
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, deliver] {
+          --pending_;
+          if (generation != generation_) return;  // overtaken or cancelled
+          finish();
+          deliver();
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void BackgroundJob::cancel() {
+  if (!token_) return;
+  token_->cancel();
+  ++generation_;  // whatever it still delivers is dropped
+  finish();
+  emit cancelled();
+}
+
+void BackgroundJob::finish() {
+  token_.reset();
+  emit busyChanged(false);
+}
+
+void BackgroundJob::waitForIdle() {
+  while (pending_ > 0) {
+    pool_.waitForDone();
+    QCoreApplication::processEvents();
+  }
+}
+
+}  // namespace trajlab

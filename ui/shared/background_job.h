@@ -1,0 +1,51 @@
+#pragma once
+// One computation at a time in a worker thread, with progress and Cancel (a CancelToken): the
+// work runs on whatever it copied, its result comes back in the GUI thread, and a newer start or
+// Cancel drops whatever the one before still delivers. The Sweep dock's sweeps and the
+// comparison's knots-for-accuracy search run so.
+
+#include <QObject>
+#include <QString>
+#include <QThreadPool>
+#include <functional>
+#include <memory>
+
+#include "common/cancel_token.h"
+
+namespace trajlab {
+
+class BackgroundJob : public QObject {
+  Q_OBJECT
+ public:
+  // Runs in the worker with the run's token (check it, report the fraction done to it) and returns
+  // what to do with the result in the GUI thread. An Error it throws becomes failed(message),
+  // Cancelled becomes cancelled().
+  using Work = std::function<std::function<void()>(const CancelToken* token)>;
+
+  explicit BackgroundJob(QObject* parent = nullptr);
+  ~BackgroundJob() override;  // cancels the run under way and waits for it
+
+  // Starts `work`, cancelling the run under way.
+  void start(Work work);
+  // Stops the run under way (emits cancelled()); nothing when idle.
+  void cancel();
+  bool busy() const { return token_ != nullptr; }
+  // Blocks until the worker is idle and its result delivered (tests).
+  void waitForIdle();
+
+ signals:
+  void progress(double fraction);       // of the run under way, in [0, 1]
+  void failed(const QString& message);  // the core's message, in display units
+  void cancelled();
+  void busyChanged(bool busy);
+
+ private:
+  void finish();
+
+  std::shared_ptr<CancelToken> token_;  // the run under way's token (null: idle)
+  unsigned generation_ = 0;             // GUI thread only
+  int pending_ = 0;                     // runs whose delivery has not yet come back
+  QThreadPool pool_;
+};
+
+}  // namespace trajlab
