@@ -304,10 +304,8 @@ void ComparisonTable::refill() {
     table_->setItem(row, About, about);
     if (!o.result) {
       // Not planned: the reason across the number columns, sorted after every planned row.
-      auto* why = new SortItem(tr("cannot run here: %1").arg(inDisplayUnits(o.error)));
-      why->setForeground(QColor(150, 0, 30));
-      why->setToolTip(why->text());
-      table_->setItem(row, ErrMax, why);
+      table_->setItem(row, ErrMax,
+                      reasonCell(tr("cannot run here: %1").arg(inDisplayUnits(o.error))));
       for (int c = ErrMean; c < About; ++c) {
         auto* blank = new SortItem;
         blank->setData(kSortRole, kDelta);

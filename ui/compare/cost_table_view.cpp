@@ -196,9 +196,8 @@ void CostTableView::refill() {
       table_->setItem(r, PaperFormula,
                       row.paper ? textCell(text(row.paper->text())) : noValueCell());
     } catch (const std::exception& e) {
-      auto* why = textCell(tr("cannot run here: %1").arg(inDisplayUnits(e.what())));
-      why->setForeground(QColor(150, 0, 30));
-      table_->setItem(r, Planning, why);
+      table_->setItem(r, Planning,
+                      reasonCell(tr("cannot run here: %1").arg(inDisplayUnits(e.what()))));
       table_->setSpan(r, Planning, 1, ColumnCount - Planning);
     }
   }

@@ -180,10 +180,7 @@ void KnotsNeededView::showAnswers(const std::vector<MethodKnots>& answers) {
     name->setData(kSortRole, r);
     table_->setItem(r, Name, name);
     if (!a.search) {
-      auto* why = new SortItem(tr("cannot: %1").arg(inDisplayUnits(a.error)));
-      why->setForeground(QColor(150, 0, 30));
-      why->setToolTip(why->text());
-      table_->setItem(r, Segments, why);
+      table_->setItem(r, Segments, reasonCell(tr("cannot: %1").arg(inDisplayUnits(a.error))));
       table_->setSpan(r, Segments, 1, ColumnCount - Segments);
       continue;
     }

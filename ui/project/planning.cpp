@@ -1,6 +1,5 @@
 #include "project/planning.h"
 
-#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include "common/error.h"
 #include "common/limits.h"
 #include "path/path.h"
+#include "shared/background_job.h"
 #include "shared/display_units.h"
 
 namespace trajlab {
@@ -191,13 +191,8 @@ void Planning::request(const PlanRequest& request) {
     return;
   }
   // Slow: in the background, with progress and a token that a newer request or Cancel trips.
-  auto token = std::make_shared<CancelToken>([this, generation](double fraction) {
-    QMetaObject::invokeMethod(
-        this,
-        [this, generation, fraction] {
-          if (generation == generation_) emit progress(fraction);
-        },
-        Qt::QueuedConnection);
+  auto token = queuedProgressToken(this, [this, generation](double fraction) {
+    if (generation == generation_) emit progress(fraction);
   });
   running_ = token;
   ++pending_;
@@ -291,10 +286,7 @@ void Planning::setBusy(bool busy) {
 }
 
 void Planning::waitForIdle() {
-  while (pending_ > 0) {
-    pool_.waitForDone();
-    QCoreApplication::processEvents();
-  }
+  drainWorkers(pool_, pending_);
 }
 
 }  // namespace trajlab

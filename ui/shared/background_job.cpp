@@ -6,6 +6,21 @@
 
 namespace trajlab {
 
+std::shared_ptr<CancelToken> queuedProgressToken(QObject* context,
+                                                 std::function<void(double)> onProgress) {
+  return std::make_shared<CancelToken>([context, onProgress](double fraction) {
+    QMetaObject::invokeMethod(
+        context, [onProgress, fraction] { onProgress(fraction); }, Qt::QueuedConnection);
+  });
+}
+
+void drainWorkers(QThreadPool& pool, const int& pending) {
+  while (pending > 0) {
+    pool.waitForDone();
+    QCoreApplication::processEvents();
+  }
+}
+
 BackgroundJob::BackgroundJob(QObject* parent) : QObject(parent) {
   // Two threads, so that a new run never waits behind a cancelled one still finishing its step.
   pool_.setMaxThreadCount(2);
@@ -20,13 +35,8 @@ BackgroundJob::~BackgroundJob() {
 void BackgroundJob::start(Work work) {
   if (token_) token_->cancel();  // overtaken
   const unsigned generation = ++generation_;
-  auto token = std::make_shared<CancelToken>([this, generation](double fraction) {
-    QMetaObject::invokeMethod(
-        this,
-        [this, generation, fraction] {
-          if (generation == generation_) emit progress(fraction);
-        },
-        Qt::QueuedConnection);
+  auto token = queuedProgressToken(this, [this, generation](double fraction) {
+    if (generation == generation_) emit progress(fraction);
   });
   const bool wasBusy = busy();
   token_ = token;
@@ -70,10 +80,7 @@ void BackgroundJob::finish() {
 }
 
 void BackgroundJob::waitForIdle() {
-  while (pending_ > 0) {
-    pool_.waitForDone();
-    QCoreApplication::processEvents();
-  }
+  drainWorkers(pool_, pending_);
 }
 
 }  // namespace trajlab

@@ -14,6 +14,14 @@
 
 namespace trajlab {
 
+// A token whose progress reports run `onProgress(fraction)` in `context`'s thread (queued), for a
+// worker that reports to the GUI thread.
+std::shared_ptr<CancelToken> queuedProgressToken(QObject* context,
+                                                 std::function<void(double)> onProgress);
+// Blocks until `pending` (deliveries not yet back, counted in the GUI thread) is 0: waits for the
+// pool's workers, then runs the deliveries they queued (tests, screenshots).
+void drainWorkers(QThreadPool& pool, const int& pending);
+
 class BackgroundJob : public QObject {
   Q_OBJECT
  public:

@@ -1,7 +1,8 @@
 #pragma once
-// A table cell that sorts by a number (kSortRole), not by its text: the tables of the comparison
+// Table cells that sort by a number (kSortRole), not by their text: the tables of the comparison
 // sort so. A cell without a number (a method that cannot run) sorts after every numbered one.
 
+#include <QColor>
 #include <QTableWidgetItem>
 
 namespace trajlab {
@@ -24,6 +25,15 @@ inline SortItem* numberCell(const QString& text, double sortKey) {
   auto* item = new SortItem(text);
   item->setData(kSortRole, sortKey);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+// Why a method has no values here, in red (the whole text also as the tooltip); no sort key, so
+// it sorts after every numbered row.
+inline SortItem* reasonCell(const QString& text) {
+  auto* item = new SortItem(text);
+  item->setForeground(QColor(150, 0, 30));
+  item->setToolTip(text);
   return item;
 }
 
