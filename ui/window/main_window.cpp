@@ -208,9 +208,8 @@ void MainWindow::buildDocks() {
   scroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
   dock(tr("Parameters"), "parameters", scroll, Qt::LeftDockWidgetArea);
   plotsDock_ = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
-  tableDock_ =
-      dock(tr("Comparison: the methods side by side (Tables 1 and 2, knots for an accuracy)"),
-           "comparison", comparison_, Qt::BottomDockWidgetArea);
+  tableDock_ = dock(tr("Comparison: the methods side by side"), "comparison", comparison_,
+                    Qt::BottomDockWidgetArea);
   // The 3D view shares the plots' place, as a tab behind them.
   robotDock_ = dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea);
   tabifyDockWidget(plotsDock_, robotDock_);
