@@ -129,7 +129,11 @@ void savePlot(const SweepResult& result, const std::string& metric, const std::s
   SweepPlot plot;
   plot.resize(kPlotWidth, kPlotHeight);
   plot.setResult(result, metric);
-  plot.exportTo(QString::fromStdString(file), QSize(kPlotWidth, kPlotHeight));
+  try {
+    plot.exportTo(QString::fromStdString(file), QSize(kPlotWidth, kPlotHeight));
+  } catch (const Error& e) {
+    throw Error(std::string("--plot ") + e.what());  // "--plot FILE: why"
+  }
 }
 
 int runSweep(const Args& args, std::ostream& out, std::ostream& err) {

@@ -53,8 +53,9 @@ class ComparisonTable : public QWidget {
   KnotsNeededView* knotsNeeded() const { return knots_; }
   // The tabs: Table 2 (this table), Table 1 (costTable()), knots for an accuracy (knotsNeeded()).
   QTabWidget* tabs() const { return tabs_; }
-  // The Table-2-like table as `trajlab-cli compare --markdown --joint J [--paper]` prints it for
-  // the joint chosen here (worse: J = worse) and, on the paper's example with θ2, the paper's rows.
+  // The Table-2-like table as Markdown, exactly what `trajlab-cli compare SCENARIO --markdown
+  // --joint J` prints for the joint chosen here (J = 1, 2 or worse; the planned motion and the
+  // time-synchronous error whatever the other choices; the paper's rows not included).
   std::string markdown() const;
   // The table as a ranking chart, kept in step with it; the window places it (it needs height).
   RankingChart* ranking() const { return ranking_; }
