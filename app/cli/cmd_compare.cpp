@@ -23,8 +23,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   const std::vector<Method> methods = methodList(args);
   if (args.has("--json") && args.has("--markdown"))
     throw UsageError("--json and --markdown exclude each other");
-  const PreparedScenario prepared = onScenario(args, [&] { return prepare(scenario); });
-  const std::vector<MethodOutcome> outcomes = compareMethods(prepared, methods);
+  const OnlineScenario online = onScenario(args, [&] { return prepareMeasuring(scenario); });
+  const std::vector<MethodOutcome> outcomes = measureMethods(online, methods);
 
   if (args.has("--json")) {
     out << comparisonJson(outcomes);
@@ -39,9 +39,9 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   }
 
   // Table 2: the paper's time-synchronous path error, velocity and acceleration.
-  out << printable(scenario.name, 200) << ": " << prepared.knots.segments()
-      << " segments, s = " << scenario.knots.s << ", "
-      << fixedDecimals(prepared.knots.duration(), 4) << " s, "
+  out << printable(scenario.name, 200) << ": " << online.size.segments
+      << " segments, s = " << scenario.knots.s << ", " << fixedDecimals(online.size.duration, 4)
+      << " s, "
       << (joint == 0 ? std::string("per method the joint with the larger path error")
                      : "joint θ" + std::to_string(joint))
       << "\nPath error: time-synchronous (the paper's definition). Accelerations: δ(t) marks\n"
@@ -88,13 +88,17 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     std::string continuity;
     for (Continuity c : m.continuity)
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
+    if (!m.listed)
+      for (Continuity c : {Continuity::C0, Continuity::C1, Continuity::C2})
+        continuity += std::string(continuity.empty() ? "" : ", ") + continuityName(c) + " ×" +
+                      std::to_string(m.continuityCount[static_cast<int>(c)]);
     extra.add(
         {methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
          fixedDecimals(radToDeg(jm.geometricPathError.max), 3),
          fixedDecimals(100 * m.geometricCartesianError.max, 3),
          fixedDecimals(radToDeg(jm.geometricPathError.mean), 3),
          fixedDecimals(100 * m.geometricCartesianError.mean, 3),
-         fixedDecimals(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulses.size()), continuity});
+         fixedDecimals(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulseCount), continuity});
   }
   extra.print(out);
   return kOk;

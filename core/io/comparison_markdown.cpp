@@ -14,7 +14,7 @@ namespace {
 
 // "δ(t)" when the joint has velocity jumps, else the number.
 std::string accCell(const JointMetrics& jm, double value) {
-  return jm.impulses.empty() ? fixedDecimals(radToDeg(value), 2) : "δ(t)";
+  return jm.impulseCount == 0 ? fixedDecimals(radToDeg(value), 2) : "δ(t)";
 }
 
 std::string deviation(double ours, double paper) {

@@ -203,6 +203,7 @@ TEST_F(ComparisonTest, ExportsReadBackAsTheOutcomes) {
       EXPECT_DOUBLE_EQ(entry["joints"][j]["max_acc_deg_s2"].get<double>(),
                        radToDeg(m.joints[j].maxAcc));
       EXPECT_EQ(entry["joints"][j]["impulses"].size(), m.joints[j].impulses.size());
+      EXPECT_EQ(entry["joints"][j]["impulse_count"].get<long>(), m.joints[j].impulseCount);
     }
   }
 
