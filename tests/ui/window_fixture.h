@@ -57,9 +57,10 @@ struct RecordingDialogs : Dialogs {
   QString saveFileName(QWidget*, const QString&, const QString& suggestion,
                        const QString&) override {
     saveSuggestions.push_back(suggestion);
-    return {};
+    return saveAnswer;
   }
   std::vector<QString> saveSuggestions;
+  QString saveAnswer;  // the file every save dialog answers with (empty: cancelled)
 };
 
 inline std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
