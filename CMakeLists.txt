@@ -30,6 +30,8 @@ find_package(mujoco 2.2.2 REQUIRED)
 option(TRAJLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(TRAJLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # GCC's -Wmaybe-uninitialized sees false positives in libstdc++'s <regex> under ASan.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -2,6 +2,9 @@
 # TrajLab set-up: installs missing Debian packages, configures and builds, then
 #   ./trajlab.sh [FILE]        opens the GUI (on the paper example, or FILE)
 #   ./trajlab.sh test          runs the whole test suite (exit status is the suite's)
+#   ./trajlab.sh test-sanitized the suite again in a tree built with AddressSanitizer and
+#                              UndefinedBehaviorSanitizer (build-sanitize; no OpenGL tests, no bench)
+#   ./trajlab.sh long-runs     the long runs (half an hour of streaming under faults; not in CI)
 #   ./trajlab.sh cli ARGS...   runs trajlab-cli ARGS...
 #   ./trajlab.sh bench ARGS... runs the benchmarks (trajlab-bench ARGS...)
 set -euo pipefail
@@ -45,10 +48,10 @@ install_packages() {
   exit 1
 }
 
-# --- 2. Configure and build (Release with debug info, all cores) ---
+# --- 2. Configure and build (Release with debug info, all cores; extra arguments go to cmake) ---
 build() {
   if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
   fi
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 }
@@ -74,6 +77,25 @@ case "$cmd" in
     build
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" "$@"
     ;;
+  test-sanitized)
+    shift
+    install_packages
+    BUILD_DIR=${TRAJLAB_SANITIZE_BUILD_DIR:-build-sanitize}
+    # -O1 -g1: faster to build than -O2 -g, and still line numbers in every report.
+    build -DTRAJLAB_SANITIZE=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+    # Every report is fatal; leaks are reported (the suppressions name the libraries' own).
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
+    export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
+    # The one-minute real-time stream runs in the normal tree (real time is real time either way).
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -E "OneMinute" "$@"
+    ;;
+  long-runs)
+    shift
+    install_packages
+    build
+    exec "$BUILD_DIR/bin/long_run_tests" "$@"
+    ;;
   cli)
     shift
     install_packages
@@ -87,7 +109,7 @@ case "$cmd" in
     exec "$BUILD_DIR/bin/trajlab-bench" "$@"
     ;;
   -h|--help|help)
-    sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     [ "$cmd" = gui ] && shift || true

@@ -30,3 +30,4 @@ if(NOT TRAJLAB_SANITIZE)  # timings under the sanitizers mean nothing
   add_subdirectory(bench)
 endif()
 add_subdirectory(ui)
+add_subdirectory(long)

@@ -38,12 +38,17 @@ class Server {
     nextTick_ = begin;
     nextStatus_ = begin + kStatusPeriod;
     lastFrame_ = begin;
+    faults_.linkStarted(begin);
     controller_.linkUp();
     while (!stop && open_) {
       sendOutput();
       receive(waitTime());
       deliverDue();
       watchLink();
+      if (open_ && faults_.disconnectDue(Clock::now())) {
+        link_.close();
+        lose("disconnected: the --disconnect-every period ended (injected)");
+      }
       runTimer();
       if (Clock::now() >= nextStatus_) {
         controller_.statusTimer();

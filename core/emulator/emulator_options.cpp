@@ -37,6 +37,7 @@ long long integer(const std::string& option, const std::string& text, long long 
 std::string emulatorUsage() {
   return "usage: trajlab-ctl-sim [--listen tcp://HOST:PORT | --pty] [--fast] [--drop P]\n"
          "                       [--corrupt P] [--delay MS] [--disconnect-after N] [--stall MS]\n"
+         "                       [--disconnect-every S]\n"
          "                       [--stall-after N] [--seed S] [--period-us US] [--buffer N]\n"
          "                       [--pulses-per-rad PPR] [--max-rate R] [--max-accel A]\n"
          "                       [--simulate SCENARIO] [--quiet]\n"
@@ -55,6 +56,7 @@ std::string emulatorUsage() {
          "  --corrupt P          flip a bit of each frame's payload or CRC with probability P\n"
          "  --delay MS           deliver each frame MS milliseconds late\n"
          "  --disconnect-after N close the link after N received frames\n"
+         "  --disconnect-every S close the link every S seconds of wall time (over all links)\n"
          "  --stall MS           stop reading for MS milliseconds once, after --stall-after\n"
          "  --stall-after N      … N received frames (default 20)\n"
          "  --seed S             seed of the fault generator (default 1)\n"
@@ -84,6 +86,8 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
        [&](auto& o, auto& v) { faults.delayMs = static_cast<int>(integer(o, v, 0, 10000)); }},
       {"--disconnect-after",
        [&](auto& o, auto& v) { faults.disconnectAfter = integer(o, v, 1, 1000000000); }},
+      {"--disconnect-every",
+       [&](auto& o, auto& v) { faults.disconnectEveryMs = 1000 * integer(o, v, 1, 1000000); }},
       {"--stall",
        [&](auto& o, auto& v) { faults.stallMs = static_cast<int>(integer(o, v, 0, 600000)); }},
       {"--stall-after",

@@ -28,6 +28,20 @@ FaultInjector::Fate FaultInjector::fate() {
   return Fate::Deliver;
 }
 
+bool FaultInjector::disconnectDue(std::chrono::steady_clock::time_point now) {
+  if (!settings_.disconnectEveryMs ||
+      now - periodStart_ < std::chrono::milliseconds(*settings_.disconnectEveryMs))
+    return false;
+  periodStart_ = now;
+  return true;
+}
+
+void FaultInjector::linkStarted(std::chrono::steady_clock::time_point now) {
+  if (settings_.disconnectEveryMs &&
+      now - periodStart_ >= std::chrono::milliseconds(*settings_.disconnectEveryMs))
+    periodStart_ = now;
+}
+
 std::vector<std::uint8_t> FaultInjector::corrupted(std::vector<std::uint8_t> frame) {
   // A bit after the header: in the payload or the CRC.
   const std::size_t span = frame.size() - kFrameHeaderSize;
