@@ -5,6 +5,7 @@
 #include <QTcpSocket>
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <thread>
 
 #include "common/error.h"
@@ -27,18 +28,52 @@ namespace {
 
 // --- TCP: a server, its one host's link, and the hosts turned away meanwhile ---
 
+// How long a host that comes while another is served is held before it is turned away [ms]: a
+// host that connects right after the previous one left (its close not yet seen here) is served.
+constexpr auto kTurnAwayGrace = std::chrono::milliseconds(500);
+// Hosts held so at most; more are turned away at once (the listener's memory is bounded).
+constexpr std::size_t kMaxWaitingHosts = 8;
+
 // The server and the link it handed out, shared by the listener and that link.
 struct TcpServerState {
+  using Clock = std::chrono::steady_clock;
+  struct Waiting {
+    std::unique_ptr<QTcpSocket> socket;
+    Clock::time_point since;  // when it was taken from the server
+  };
+
   QTcpServer server;
   const ByteLink* current = nullptr;  // the open link handed out, if any
+  std::deque<Waiting> waiting;        // hosts that came while `current` was open, oldest first
 
-  // Closes every connection that waits to be accepted, waiting up to `waitMs` [ms] for one.
-  void turnAway(int waitMs) {
+  // Takes the server's new connections into `waiting`, waiting up to `waitMs` [ms] for one.
+  void collect(int waitMs) {
     if (!server.hasPendingConnections()) server.waitForNewConnection(std::max(waitMs, 0));
     while (QTcpSocket* socket = server.nextPendingConnection()) {
-      socket->close();
-      delete socket;
+      socket->setParent(nullptr);  // owned here, not by the server
+      waiting.push_back({std::unique_ptr<QTcpSocket>(socket), Clock::now()});
     }
+  }
+
+  // Closes the waiting hosts held longer than kTurnAwayGrace (or beyond kMaxWaitingHosts),
+  // collecting new ones for up to `waitMs` [ms] first.
+  void turnAway(int waitMs) {
+    collect(waitMs);
+    while (!waiting.empty() && (waiting.size() > kMaxWaitingHosts ||
+                                Clock::now() - waiting.front().since > kTurnAwayGrace)) {
+      waiting.front().socket->close();
+      waiting.pop_front();
+    }
+  }
+
+  // The host that has waited longest, else the next to connect within `waitMs` [ms]; null when
+  // none came.
+  std::unique_ptr<QTcpSocket> next(int waitMs) {
+    if (waiting.empty()) collect(waitMs);
+    if (waiting.empty()) return nullptr;
+    std::unique_ptr<QTcpSocket> socket = std::move(waiting.front().socket);
+    waiting.pop_front();
+    return socket;
   }
 };
 
@@ -126,16 +161,12 @@ class TcpSource : public Listener::Source {
       state_->turnAway(waitMs);
       return nullptr;
     }
-    if (!state_->server.hasPendingConnections() &&
-        !state_->server.waitForNewConnection(std::max(waitMs, 0)))
-      return nullptr;
-    std::unique_ptr<QTcpSocket> socket(state_->server.nextPendingConnection());
+    std::unique_ptr<QTcpSocket> socket = state_->next(waitMs);
     if (!socket) return nullptr;
-    socket->setParent(nullptr);  // the link owns it, not the server
     const std::string name = tcpText(socket->peerAddress(), socket->peerPort());
     auto link =
         std::make_unique<ServedTcpLink>(std::make_unique<TcpLink>(std::move(socket), name), state_);
-    state_->turnAway(0);  // hosts that came together with this one
+    state_->turnAway(0);  // hosts that came together with this one wait their grace, then go
     return link;
   }
 

@@ -219,6 +219,17 @@ TEST(CliStream, ASecondHostIsRefusedClearly) {
   expectExact(reportOf(firstHost));
 }
 
+// A host that connects as soon as the previous one left used to be turned away ("serves one host
+// at a time") when the emulator had not yet seen the previous close: it is now served.
+TEST(CliStream, AHostThatComesRightAfterThePreviousOneIsServed) {
+  EmulatorProcess emulator({"--listen", "tcp://127.0.0.1:0"}, "listening on ");
+  for (int run = 0; run < 3; ++run) {
+    const CliResult r = runCli({"stream", kPaper, "--to", emulator.where(), "--json"});
+    ASSERT_EQ(r.code, 0) << "run " << run << ": " << r.err;
+    expectExact(reportOf(r));
+  }
+}
+
 // trajlab-ctl-sim on a pseudo-terminal, a host on its slave as a serial port.
 TEST(CliStream, BothModesStreamOverAPseudoTerminal) {
   EmulatorProcess emulator({"--pty", "--fast"}, "pty ");
