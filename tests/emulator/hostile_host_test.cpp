@@ -23,6 +23,14 @@ using json = nlohmann::json;
 
 // The memory the emulator may gain over a hostile host [KiB].
 constexpr long kFlatKiB = 4096;
+// Under AddressSanitizer freed memory waits in its quarantine (256 MB by default), so resident
+// memory says nothing about growth there: the normal tree measures it, the sanitizer tree checks
+// the memory accesses.
+#ifdef __SANITIZE_ADDRESS__
+constexpr bool kMemorySaysGrowth = false;
+#else
+constexpr bool kMemorySaysGrowth = true;
+#endif
 
 class HostileHost : public ::testing::Test {
  protected:
@@ -67,7 +75,8 @@ class HostileHost : public ::testing::Test {
   void TearDown() override {
     waitForLinkEnd(linksLost_);
     ASSERT_TRUE(emulator_.running()) << emulator_.log();
-    EXPECT_LT(emulator_.rssKiB() - baseline_, kFlatKiB) << "baseline " << baseline_ << " KiB";
+    if (kMemorySaysGrowth)
+      EXPECT_LT(emulator_.rssKiB() - baseline_, kFlatKiB) << "baseline " << baseline_ << " KiB";
     expectAGoodHostStreams();
   }
 
