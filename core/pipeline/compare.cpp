@@ -16,9 +16,6 @@ namespace trajlab {
 
 namespace {
 
-// Samples between two looks at the cancel token.
-constexpr long kCancelStride = 1 << 14;
-
 // Runs outcomeOf(i) for every method index: one worker per core takes the next index not yet
 // taken. Each outcome is computed by the same code as on one thread, so the results do not depend
 // on it. An Error becomes the outcome's message; anything else is rethrown after all finished.
@@ -77,7 +74,7 @@ PlanResult measureOnline(const OnlineScenario& online, Method method, const Canc
   const Scara& robot = online.jointPath.robot();
   long samples = 0;
   const auto emit = [&](double t, const Piece<double>& piece) {
-    if (token && samples++ % kCancelStride == 0) token->check();
+    if (token && samples++ % kSamplesPerCancelCheck == 0) token->check();
     Sample s = sampleOf(piece, t, robot);
     const DesiredState d = desired.at(t);
     s.desired = d.point;

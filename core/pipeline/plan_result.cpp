@@ -16,9 +16,6 @@ namespace trajlab {
 
 namespace {
 
-// Samples between two looks at the cancel token.
-constexpr size_t kCancelStride = 1 << 14;
-
 Reference buildReference(const KnotSet& knots, const JointPath& jointPath, double dt,
                          const CancelToken* token) {
   Reference ref;
@@ -29,7 +26,7 @@ Reference buildReference(const KnotSet& knots, const JointPath& jointPath, doubl
   for (int k = 0; k <= knots.segments(); ++k) desired.addKnot(knots.time[k], knots.arcLength[k]);
   desired.finish();
   for (double t : ref.t) {
-    if (token && ref.q.size() % kCancelStride == 0) token->check();
+    if (token && ref.q.size() % kSamplesPerCancelCheck == 0) token->check();
     const DesiredState d = desired.at(t);
     ref.point.push_back(d.point);
     ref.q.push_back(d.q);
@@ -145,7 +142,7 @@ PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> me
   samples.reserve(ref.t.size());
   const auto emit = [&](double t, const Piece<double>& piece) {
     const size_t k = samples.size();
-    if (token && k % kCancelStride == 0) token->check();
+    if (token && k % kSamplesPerCancelCheck == 0) token->check();
     samples.push_back(sampleOf(piece, t, prepared.robot));
     samples.back().desired = ref.point[k];
     meter.addSample(samples.back(), ref.q[k]);

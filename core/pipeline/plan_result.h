@@ -21,6 +21,9 @@
 
 namespace trajlab {
 
+// Servo samples between two looks at a cancel token, in the stored and the on-line pipeline.
+constexpr long kSamplesPerCancelCheck = 1 << 14;
+
 // What is computed once per scenario and shared by every method.
 struct PreparedScenario {
   Scenario scenario;  // as planned: a deviation spec resolved into its Segments spec
