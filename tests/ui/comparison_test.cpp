@@ -19,6 +19,7 @@
 #include "compare/cost_table_view.h"
 #include "compare/knots_needed_view.h"
 #include "scenario/scenario_file.h"
+#include "screenshot.h"
 #include "shared/background_job.h"
 #include "shared/method_text.h"
 #include "support/cli_run.h"
@@ -76,20 +77,11 @@ class ComparisonTest : public WindowTest {
   }
   // The window, then the Comparison dock floating at a size to read it, as images to look at.
   void shoot(const QString& name) {
-    const QString dir = qEnvironmentVariable("TRAJLAB_SCREENSHOT_DIR");
-    QApplication::processEvents();
+    saveScreenshot(window.get(), name + "-window.png");
     auto* dock = window->findChild<QDockWidget*>("comparison");
-    const QImage whole = window->grab().toImage();
     dock->setFloating(true);
     dock->resize(1300, 460);
-    QApplication::processEvents();
-    const QImage alone = dock->grab().toImage();
-    EXPECT_FALSE(whole.isNull());
-    EXPECT_FALSE(alone.isNull());
-    if (!dir.isEmpty()) {
-      EXPECT_TRUE(whole.save(dir + "/" + name + "-window.png"));
-      EXPECT_TRUE(alone.save(dir + "/" + name + "-dock.png"));
-    }
+    saveScreenshot(dock, name + "-dock.png");
   }
 };
 

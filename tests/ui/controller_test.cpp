@@ -32,6 +32,7 @@
 #include "io/tick_file.h"
 #include "project/project.h"
 #include "scenario/scenario_file.h"
+#include "screenshot.h"
 #include "transport/link_address.h"
 #include "transport/local_emulator.h"
 #include "window/dialogs.h"
@@ -457,30 +458,21 @@ TEST(ControllerWindow, Screenshots) {
   ExportDialogs* dialogs = nullptr;
   const auto window = controllerWindow(&dialogs);
   ControllerPanel* panel = window->controller();
-  const QString out = qEnvironmentVariable("TRAJLAB_SCREENSHOT_DIR");
-  const auto shoot = [&](QWidget* widget, const QString& name) {
-    QTest::qWait(50);  // the layouts settle (not a condition: nothing is asserted on time)
-    const QImage image = widget->grab().toImage();
-    EXPECT_FALSE(image.isNull());
-    if (!out.isEmpty()) {
-      EXPECT_TRUE(image.save(out + "/" + name)) << name.toStdString();
-    }
-  };
   panel->startEmulator();
   ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs));
   QSignalSpy finished(panel, &ControllerPanel::streamFinished);
   QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
   ASSERT_TRUE(
       QTest::qWaitFor([&] { return panel->plot()->reported(0)->dataCount() > 12; }, kWaitMs));
-  shoot(window.get(), "controller-window-streaming.png");
-  shoot(panel, "controller-dock-streaming.png");
+  saveScreenshot(window.get(), "controller-window-streaming.png");
+  saveScreenshot(panel, "controller-dock-streaming.png");
   ASSERT_TRUE(finished.wait(kWaitMs));
-  shoot(panel, "controller-dock-done.png");
+  saveScreenshot(panel, "controller-dock-done.png");
   // The dock undocked at its smallest size.
   auto* dock = window->findChild<QDockWidget*>("controller");
   dock->setFloating(true);
   dock->resize(dock->minimumSizeHint());
-  shoot(dock, "controller-dock-minimum.png");
+  saveScreenshot(dock, "controller-dock-minimum.png");
 }
 
 }  // namespace

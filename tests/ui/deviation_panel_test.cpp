@@ -5,6 +5,7 @@
 #include <QLabel>
 
 #include "pipeline/knots_for_accuracy.h"
+#include "screenshot.h"
 #include "window_fixture.h"
 
 namespace trajlab {
@@ -60,8 +61,7 @@ TEST_F(DeviationPanelTest, ShowsTheModeTheToleranceAndTheResolvedN) {
   const QString summary = panel()->pathInfoLabel()->text();
   EXPECT_TRUE(summary.contains(QString("%1 knots").arg(expected.n + 1))) << summary.toStdString();
   EXPECT_FALSE(summary.contains("9 knots")) << summary.toStdString();
-  if (const QByteArray out = qgetenv("TRAJLAB_SCREENSHOT_DIR"); !out.isEmpty())
-    panel()->grab().save(QString::fromLocal8Bit(out) + "/parameters-deviation.png");
+  saveScreenshot(panel(), "parameters-deviation.png");
 }
 
 TEST_F(DeviationPanelTest, EditingTheToleranceReplansAndUndoRestores) {

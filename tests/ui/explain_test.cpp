@@ -6,6 +6,7 @@
 #include <QScrollBar>
 
 #include "explain/explanation_view.h"
+#include "screenshot.h"
 #include "teach/method_explanation.h"
 #include "window_fixture.h"
 
@@ -54,27 +55,18 @@ TEST(ExplainDock, TabbedOnTheRightAndInTheViewMenu) {
 TEST(ExplainDock, Screenshots) {
   const auto window = makeWindow(nullptr);
   ASSERT_TRUE(window->raiseDock("explain"));
-  const QString out = qEnvironmentVariable("TRAJLAB_SCREENSHOT_DIR");
-  const auto shoot = [&](QWidget* widget, const QString& name) {
-    QTest::qWait(50);  // the layouts settle (not a condition: nothing is asserted on time)
-    const QImage image = widget->grab().toImage();
-    EXPECT_FALSE(image.isNull());
-    if (!out.isEmpty()) {
-      EXPECT_TRUE(image.save(out + "/" + name)) << name.toStdString();
-    }
-  };
-  shoot(window.get(), "explain-window.png");
+  saveScreenshot(window.get(), "explain-window.png");
   auto* dock = window->findChild<QDockWidget*>("explain");
   dock->setFloating(true);
   dock->resize(dock->minimumSizeHint());
-  shoot(dock, "explain-dock-minimum.png");
+  saveScreenshot(dock, "explain-dock-minimum.png");
   // The longest equations (LSPB) at the smallest size.
   Scenario s = window->project()->scenario();
   s.planner.method = Method::Lspb;
   window->project()->edit(s, "Method LSPB");
   window->explanation()->verticalScrollBar()->setValue(
       window->explanation()->verticalScrollBar()->maximum() * 2 / 3);
-  shoot(dock, "explain-dock-minimum-lspb.png");
+  saveScreenshot(dock, "explain-dock-minimum-lspb.png");
 }
 
 }  // namespace

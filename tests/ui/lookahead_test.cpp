@@ -4,6 +4,7 @@
 
 #include "lookahead/lookahead_strip.h"
 #include "plan/segment.h"
+#include "screenshot.h"
 #include "teach/lookahead_timeline.h"
 #include "window_fixture.h"
 
@@ -24,10 +25,8 @@ class LookaheadStripTest : public WindowTest {
   }
   // The window and the strip alone, as NAME.png and NAME-strip.png.
   void shoot(const QString& name) {
-    const QString out = qEnvironmentVariable("TRAJLAB_SCREENSHOT_DIR");
-    if (out.isEmpty()) return;
-    window->grab().save(out + "/" + name + ".png");
-    window->lookahead()->grab().save(out + "/" + name + "-strip.png");
+    saveScreenshot(window.get(), name + ".png");
+    saveScreenshot(window->lookahead(), name + "-strip.png");
   }
 };
 

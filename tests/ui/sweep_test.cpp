@@ -8,6 +8,7 @@
 #include <QSpinBox>
 #include <cmath>
 
+#include "screenshot.h"
 #include "shared/method_text.h"
 #include "sweep/sweep_job.h"
 #include "sweep/sweep_panel.h"
@@ -87,12 +88,9 @@ TEST_F(SweepTest, AFiveStepSweepOfSForTwoMethodsPlotsCoresRows) {
   EXPECT_DOUBLE_EQ(plot->graph(1)->data()->at(2)->value,
                    metricValue(expected.methods[1].rows[2], "joints.1.max_acc_deg_s2"));
 
-  if (const QByteArray out = qgetenv("TRAJLAB_SCREENSHOT_DIR"); !out.isEmpty()) {
-    ASSERT_TRUE(window->raiseDock("sweep"));
-    QApplication::processEvents();
-    window->grab().save(QString::fromLocal8Bit(out) + "/sweep-window.png");
-    panel()->grab().save(QString::fromLocal8Bit(out) + "/sweep-dock.png");
-  }
+  ASSERT_TRUE(window->raiseDock("sweep"));
+  saveScreenshot(window.get(), "sweep-window.png");
+  saveScreenshot(panel(), "sweep-dock.png");
 }
 
 TEST_F(SweepTest, AMethodThatCannotRunIsAGapAndListed) {

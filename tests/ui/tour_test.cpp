@@ -6,6 +6,7 @@
 #include <QPushButton>
 
 #include "explain/explanation_view.h"
+#include "screenshot.h"
 #include "shared/method_text.h"
 #include "teach/guided_tour.h"
 #include "tour/tour_panel.h"
@@ -163,15 +164,11 @@ TEST_F(TourTest, KeepingTheToursScenario) {
 TEST_F(TourTest, Screenshots) {
   window->startTour();
   settle();
-  const QString out = qEnvironmentVariable("TRAJLAB_SCREENSHOT_DIR");
   for (int k = 0; k < tour()->stepCount(); ++k) {
     if (k > 0) tour()->next();
     settle();
     window->timeline()->setTime(0.4 * shown().prepared.knots.duration());
-    QTest::qWait(50);  // the layouts settle (not a condition: nothing is asserted on time)
-    const QImage image = window->grab().toImage();
-    EXPECT_FALSE(image.isNull());
-    if (!out.isEmpty()) image.save(QString("%1/tour-step-%2.png").arg(out).arg(k + 1));
+    saveScreenshot(window.get(), QString("tour-step-%1.png").arg(k + 1));
   }
 }
 
