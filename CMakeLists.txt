@@ -14,14 +14,18 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
 
 # --- Dependencies: all from Debian 12 packages (trajlab.sh installs them) ---
+# (The fuzzing tree needs only the core's: no Qt, no GoogleTest, no benchmark.)
+option(TRAJLAB_FUZZ "Build only the core and the libFuzzer targets of tests/fuzz (clang)" OFF)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport SerialPort
-             Network Test)
-find_package(QCustomPlotQt6 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 find_package(mujoco 2.2.2 REQUIRED)
+if(NOT TRAJLAB_FUZZ)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Svg PrintSupport
+               SerialPort Network Test)
+  find_package(QCustomPlotQt6 REQUIRED)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+endif()
 
 # --- Sanitizers: TRAJLAB_SANITIZE=ON builds everything here with AddressSanitizer and
 # UndefinedBehaviorSanitizer, every report fatal (.ci/run's second tree: ./trajlab.sh test-sanitized).
@@ -41,6 +45,13 @@ target_compile_options(trajlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 # Where the built-in resources (scenarios, models) live.
 set(TRAJLAB_RESOURCE_DIR ${PROJECT_SOURCE_DIR}/resources)
+
+# --- Fuzzing: TRAJLAB_FUZZ=ON builds the core and the libFuzzer targets, nothing else
+# (./trajlab.sh fuzz TARGET; tests/fuzz/fuzz_tree.cmake).
+if(TRAJLAB_FUZZ)
+  include(tests/fuzz/fuzz_tree.cmake)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(ui)

@@ -7,6 +7,9 @@
 #   ./trajlab.sh long-runs     the long runs (half an hour of streaming under faults; not in CI)
 #   ./trajlab.sh cli ARGS...   runs trajlab-cli ARGS...
 #   ./trajlab.sh bench ARGS... runs the benchmarks (trajlab-bench ARGS...)
+#   ./trajlab.sh fuzz TARGET [SECONDS]  runs a libFuzzer target (default 1800 s) in build-fuzz
+#                              (clang; corpus build-fuzz/corpus/TARGET, crashes build-fuzz/artifacts/TARGET)
+#   ./trajlab.sh fuzz list     lists the targets
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -19,12 +22,20 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri libgl1-mesa-dev socat
 )
 
+# The fuzzing tree needs only the core's packages and clang's libFuzzer.
+FUZZ_PACKAGES=(
+  build-essential cmake ninja-build pkg-config libeigen3-dev libmujoco-dev libqhull-dev
+  nlohmann-json3-dev clang libclang-rt-14-dev llvm
+)
+FUZZ_TARGETS=(scenario tick_file mjcf host_link emulator_link)
+
 say() { printf 'trajlab.sh: %s\n' "$*" >&2; }
 
 # --- 1. Debian packages: install only what is missing ---
 install_packages() {
-  local missing=()
-  for p in "${PACKAGES[@]}"; do
+  local wanted=("$@") missing=()
+  [ $# -gt 0 ] || wanted=("${PACKAGES[@]}")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -54,6 +65,40 @@ build() {
     cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
   fi
   cmake --build "$BUILD_DIR" -j "$(nproc)"
+}
+
+# --- Fuzzing: one libFuzzer target of tests/fuzz in the clang tree build-fuzz (TRAJLAB_FUZZ) ---
+fuzz() {
+  local target=${1:-list} seconds=${2:-1800}
+  if [ "$target" = list ] || [[ ! " ${FUZZ_TARGETS[*]} " =~ " $target " ]]; then
+    [ "$target" = list ] || say "unknown fuzz target '$target'"
+    printf '%s\n' "${FUZZ_TARGETS[@]}"
+    [ "$target" = list ]
+    return
+  fi
+  install_packages "${FUZZ_PACKAGES[@]}" >&2
+  BUILD_DIR=${TRAJLAB_FUZZ_BUILD_DIR:-build-fuzz}
+  CC=clang CXX=clang++ build -DTRAJLAB_FUZZ=ON
+  # The working corpus: the committed seeds (and for the scenario targets the shipped scenarios),
+  # kept between runs; what crashes lands in artifacts/.
+  local corpus=$BUILD_DIR/corpus/$target artifacts=$BUILD_DIR/artifacts/$target/
+  mkdir -p "$corpus" "$artifacts"
+  cp -n tests/fuzz/seeds/"$target"/* "$corpus"/ 2>/dev/null || true
+  case "$target" in scenario|mjcf) cp -n resources/scenarios/*.json "$corpus"/ 2>/dev/null || true ;; esac
+  local log=$BUILD_DIR/fuzz-$target.log status
+  say "fuzzing $target for $seconds s (log $log)"
+  set +e
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$BUILD_DIR/bin/fuzz_$target" "$corpus" -max_total_time="$seconds" -rss_limit_mb=2048 \
+    -timeout=10 -dict="tests/fuzz/$target.dict" -artifact_prefix="$artifacts" \
+    -print_final_stats=1 2>&1 | tee "$log"
+  status=${PIPESTATUS[0]}
+  set -e
+  # The executions and the time: libFuzzer's last line ("Done 1234567 runs in 181 second(s)").
+  grep -E '^Done [0-9]+ runs|^stat::(number_of_executed_units|average_exec_per_sec)' "$log" |
+    sed "s/^/trajlab.sh: fuzz $target: /" >&2 || true
+  [ "$status" -eq 0 ] || say "fuzz $target: a finding (exit status $status): see $artifacts"
+  return "$status"
 }
 
 # --- 3. Run a GUI program, under xvfb-run when there is no display ---
@@ -108,8 +153,12 @@ case "$cmd" in
     build >&2
     exec "$BUILD_DIR/bin/trajlab-bench" "$@"
     ;;
+  fuzz)
+    shift
+    fuzz "$@"
+    ;;
   -h|--help|help)
-    sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     [ "$cmd" = gui ] && shift || true

@@ -27,8 +27,10 @@ add_subdirectory(tune)
 add_subdirectory(teach)
 
 # trajlab_transport (Qt Network, Qt SerialPort, POSIX pty) carries the link's bytes: the only core
-# part that links Qt.
-add_subdirectory(transport)
+# part that links Qt (not in the fuzzing tree, which has no Qt).
+if(NOT TRAJLAB_FUZZ)
+  add_subdirectory(transport)
+endif()
 
 # trajlab_sim (MuJoCo) is a library of its own on top of trajlab_core.
 add_subdirectory(sim)

@@ -86,8 +86,11 @@ void saveTickStream(const TickStream& ticks, const std::string& file) {
 }
 
 TickStream loadTickStream(const std::string& file) {
-  const std::string text = readFile(file);
-  Lines lines(file, text);
+  return parseTickStream(readFile(file), file);
+}
+
+TickStream parseTickStream(const std::string& text, const std::string& source) {
+  Lines lines(source, text);
   TickStream ticks;
   std::vector<long long> values;
   // The header.

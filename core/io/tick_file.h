@@ -28,5 +28,7 @@ void saveTickStream(const TickStream& ticks, const std::string& file);
 // Reads a tick stream file. Throws Error "ticks.csv line 7: "3,x" is not two integers from
 // -32767 to 32767 (axis1,axis2)".
 TickStream loadTickStream(const std::string& file);
+// The same from the file's text; `source` (the file name) begins every message.
+TickStream parseTickStream(const std::string& text, const std::string& source);
 
 }  // namespace trajlab

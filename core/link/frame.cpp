@@ -41,12 +41,17 @@ std::vector<std::uint8_t> encodeFrame(const Frame& frame) {
   if (!payloadSizeFits(frame.type, frame.payload.size()))
     throw Error(std::string(messageName(frame.type)) + ": payload of " +
                 notAllowedSize(frame.type, frame.payload.size()));
+  return frameBytes(static_cast<std::uint8_t>(frame.type), frame.sequence, frame.payload);
+}
+
+std::vector<std::uint8_t> frameBytes(std::uint8_t type, std::uint16_t sequence,
+                                     std::span<const std::uint8_t> payload) {
   std::vector<std::uint8_t> out{kSync0, kSync1};
-  out.reserve(kFrameHeaderSize + frame.payload.size() + kFrameTrailerSize);
-  putU16(out, static_cast<std::uint16_t>(frame.payload.size()));
-  out.push_back(static_cast<std::uint8_t>(frame.type));
-  putU16(out, frame.sequence);
-  out.insert(out.end(), frame.payload.begin(), frame.payload.end());
+  out.reserve(kFrameHeaderSize + payload.size() + kFrameTrailerSize);
+  putU16(out, static_cast<std::uint16_t>(payload.size()));
+  out.push_back(type);
+  putU16(out, sequence);
+  out.insert(out.end(), payload.begin(), payload.end());
   putU16(out, crc16(std::span(out).subspan(2)));
   return out;
 }

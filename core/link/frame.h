@@ -36,6 +36,11 @@ struct Frame {
 // The bytes of `frame` on the wire. Throws Error "TICKS: payload of 3 bytes is not a size TICKS
 // allows (8 + 4·k bytes, k ≥ 1)" for a payload its type does not allow (never oversize).
 std::vector<std::uint8_t> encodeFrame(const Frame& frame);
+// The bytes of a frame of any type byte and payload length up to 65535, unchecked (with its right
+// CRC): what a faulty peer may send, for tests and the fuzz targets. encodeFrame checks, then
+// writes these.
+std::vector<std::uint8_t> frameBytes(std::uint8_t type, std::uint16_t sequence,
+                                     std::span<const std::uint8_t> payload);
 
 // What was wrong with bytes the decoder rejected.
 enum class FrameFault {
