@@ -1,6 +1,7 @@
 #include "emulator/trajectory_task.h"
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "eval/evaluate_piece.h"
 #include "link/method_code.h"
 
@@ -41,10 +42,17 @@ TrajectoryTask::TrajectoryTask(const Config& config, const Hello& hello)
       sampler_(plannerSettings(config), static_cast<int>(config.runLength) - 1,
                hello.timerPeriodUs * 1e-6),
       ticker_(pulsesPerRad(hello)),
-      tickWindow_(hello.bufferCapacity) {}
+      tickWindow_(hello.bufferCapacity),
+      longestRunS_(limits::kMaxStreamedSamples * hello.timerPeriodUs * 1e-6) {}
 
 bool TrajectoryTask::acceptKnot(const Knot& knot) {
   if (knots_.free() == 0) return false;
+  // CPU #2 plans every period up to the knot: a knot run lasts at most as many periods as a
+  // streamed run has samples, so that the ticks it plans (and the time it takes) stay bounded.
+  if (!(knot.time >= 0 && knot.time <= longestRunS_))
+    throw Error("time = " + fmt(knot.time) + " s is not from 0 to " + fmt(longestRunS_) +
+                " s (a knot run lasts at most " + countText(limits::kMaxStreamedSamples) +
+                " timer periods)");
   JointKnot<double> joint{knot.time, {knot.position[0], knot.position[1]}};
   if (arm_) {
     const Joints q = arm_->inverse({knot.position[0], knot.position[1]}, lastTheta1_);

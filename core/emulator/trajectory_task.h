@@ -28,7 +28,9 @@ class TrajectoryTask {
   TrajectoryTask(const Config& config, const Hello& hello);
 
   // CPU #1: knot `knot` of the run into the shared buffer (Cartesian: through the IK, θ1 nearest
-  // the previous knot's). False when the buffer is full; Error when the arm cannot reach it.
+  // the previous knot's). False when the buffer is full; Error when the arm cannot reach it, or
+  // when its time is not from 0 to limits::kMaxStreamedSamples timer periods ("time = 1e+300 s
+  // is not from 0 to 10000 s (a knot run lasts at most 10000000 timer periods)").
   bool acceptKnot(const Knot& knot);
 
   // CPU #2: knots from the shared buffer into the planner while ticks are wanted. Error when the
@@ -54,6 +56,7 @@ class TrajectoryTask {
   GridTicker ticker_;
   std::deque<TickPulses> ticks_;  // planned, not yet executed
   std::size_t tickWindow_;        // CPU #2 plans ahead while fewer ticks than this wait
+  double longestRunS_;            // the latest knot time [s]
   std::uint32_t planned_ = 0;     // knots given to the planner
   double lastTheta1_ = 0;         // Cartesian: θ1 of the previous knot [rad]
   bool finished_ = false;         // the planner has had the last knot

@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 
 #include "emulator/controller.h"
+#include "support/error_of.h"
 
 namespace trajlab {
 namespace {
@@ -241,6 +243,44 @@ TEST_F(ControllerTest, ANewSessionsConfigOpensItWhateverItsNumber) {
   send(ticks(1, 0, {4, 5, 6, 7, 8}));
   ASSERT_EQ(answers().size(), 1u);
   EXPECT_EQ(controller_.status().bufferFill, 5u);
+}
+
+// A knot time beyond the longest run (or before START) is refused by CPU #1 before CPU #2 plans
+// towards it: a knot at 1.4e294 s once made CPU #2 plan every 1 ms period up to it, until the
+// emulator ran out of memory (found by tests/fuzz emulator_link; seed knot-time-beyond-run).
+TEST(TrajectoryTaskTest, AKnotTimeBeyondTheLongestRunIsRefusedBeforeItIsPlanned) {
+  Config config;
+  config.mode = StreamMode::Knots;
+  config.method = 1;  // linear
+  config.runLength = 2;
+  const Hello hello = emulatedHardware();
+  TrajectoryTask task(config, hello);
+  EXPECT_TRUE(task.acceptKnot({0, {0, 0}}));
+  EXPECT_EQ(errorOf([&] {
+              task.acceptKnot({1.437e294, {1, 1}});
+            }),
+            "time = 1.437e+294 s is not from 0 to 10000 s (a knot run lasts at most 10000000 "
+            "timer periods)");
+  EXPECT_EQ(errorOf([&] {
+              task.acceptKnot({-1, {1, 1}});
+            }),
+            "time = -1 s is not from 0 to 10000 s (a knot run lasts at most 10000000 timer "
+            "periods)");
+  EXPECT_EQ(task.knotsBuffered(), 1u);
+  // The controller answers such a KNOTS with a Plan fault, at rest, nothing planned.
+  std::vector<std::string> log;
+  ControllerEmulator controller(hello, [&](const std::string& line) { log.push_back(line); });
+  for (auto& axis : config.axes) axis = {0, 240000, 32000000};
+  controller.receive({MessageType::Config, 0, encodePayload(config)});
+  controller.receive(
+      {MessageType::Knots, 1, encodePayload(Knots{0, {Knot{0, {0, 0}}, Knot{1.437e294, {1, 1}}}})});
+  EXPECT_EQ(controller.state(), ControllerState::Faulted);
+  EXPECT_EQ(controller.status().faults, kFaultPlan);
+  EXPECT_EQ(controller.status().bufferFill, 0u);
+  EXPECT_NE(std::find(log.begin(), log.end(),
+                      "fault Plan: knot 1: time = 1.437e+294 s is not from 0 to 10000 s (a knot "
+                      "run lasts at most 10000000 timer periods)"),
+            log.end());
 }
 
 }  // namespace

@@ -11,8 +11,9 @@
 
 namespace {
 
-// Timer periods one input may run (100 s of the emulated 1 ms timer).
-constexpr long kMaxPeriods = 100'000;
+// Timer periods one input may run: 10 s of the emulated 1 ms timer, three times the paper
+// example's run.
+constexpr long kMaxPeriods = 10'000;
 
 }  // namespace
 
