@@ -1,5 +1,6 @@
 // Fuzz target `mjcf`: the bytes as a scenario file with --set overrides (scenario_input.h; seeds
-// and dictionary on robot.dynamics and servo), turned into the MuJoCo model as `simulate` and
+// and dictionary on robot.dynamics and servo; overrides alone apply to the paper example as
+// TrajLab saves it, every key written), turned into the MuJoCo model as `simulate` and
 // trajlab-ctl-sim do (SimModel: scaraMjcf, then MuJoCo's loader), and when its run is short, the
 // scenario's own method simulated on it (simulateServo). MuJoCo's errors must come back as
 // trajlab::Error (core/sim/mujoco_handlers.h), never an abort or an exit.
@@ -19,7 +20,9 @@ constexpr double kMaxFuzzSteps = 2e4;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace trajlab;
-  const fuzz::ScenarioInput input = fuzz::scenarioInput(data, size);
+  static const std::string paperExampleText = scenarioToJson(paperExample());
+  fuzz::ScenarioInput input = fuzz::scenarioInput(data, size);
+  if (input.text.empty()) input.text = paperExampleText;
   try {
     const Scenario scenario = parseScenario(input.text, "fuzz.json", input.overrides);
     SimModel model(scenario);
