@@ -20,6 +20,16 @@ PlannerSettings plannerSettings(const Config& config) {
   return settings;
 }
 
+// The knot segments of the run: run_length knots with the start knot, at most
+// limits::kMaxSegments segments (as many as the on-line pipeline streams).
+int segmentsOf(const Config& config) {
+  if (config.runLength < 2 || config.runLength > limits::kMaxSegments + 1u)
+    throw Error("run_length = " + std::to_string(config.runLength) + " must be from 2 to " +
+                std::to_string(limits::kMaxSegments + 1) + " knots (at most " +
+                countText(limits::kMaxSegments) + " knot segments)");
+  return static_cast<int>(config.runLength) - 1;
+}
+
 std::optional<Scara> armOf(const Config& config) {
   if (config.space != KnotSpace::Cartesian) return std::nullopt;
   ScaraParams params;
@@ -39,8 +49,7 @@ TrajectoryTask::TrajectoryTask(const Config& config, const Hello& hello)
     : runLength_(config.runLength),
       arm_(armOf(config)),
       knots_(hello.bufferCapacity),
-      sampler_(plannerSettings(config), static_cast<int>(config.runLength) - 1,
-               hello.timerPeriodUs * 1e-6),
+      sampler_(plannerSettings(config), segmentsOf(config), hello.timerPeriodUs * 1e-6),
       ticker_(pulsesPerRad(hello)),
       tickWindow_(hello.bufferCapacity),
       longestRunS_(limits::kMaxStreamedSamples * hello.timerPeriodUs * 1e-6) {}

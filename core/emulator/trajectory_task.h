@@ -24,7 +24,9 @@ using TickPulses = std::array<std::int64_t, kAxes>;  // pulses of one period, pe
 class TrajectoryTask {
  public:
   // The task of a knot-mode session `config` on hardware `hello`. Throws Error naming the setting
-  // when the planner or the arm (Cartesian knots) refuses it.
+  // when the planner or the arm (Cartesian knots) refuses it, or for a run_length beyond
+  // limits::kMaxSegments + 1 knots ("run_length = 2147483648 must be from 2 to 1000001 knots (at
+  // most 1000000 knot segments)").
   TrajectoryTask(const Config& config, const Hello& hello);
 
   // CPU #1: knot `knot` of the run into the shared buffer (Cartesian: through the IK, θ1 nearest

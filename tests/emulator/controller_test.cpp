@@ -283,5 +283,31 @@ TEST(TrajectoryTaskTest, AKnotTimeBeyondTheLongestRunIsRefusedBeforeItIsPlanned)
             log.end());
 }
 
+// A knot run of more than limits::kMaxSegments segments is refused at CONFIG: run_length 2^31
+// once overflowed the int the planner takes its segment count in (undefined behaviour; found by
+// fuzzing the emulator link; seed knot-run-length-2p31).
+TEST(TrajectoryTaskTest, ARunLengthBeyondTheLongestKnotRunIsRefusedAtConfig) {
+  Config config;
+  config.mode = StreamMode::Knots;
+  config.method = 1;  // linear
+  config.runLength = 2147483648u;
+  const Hello hello = emulatedHardware();
+  EXPECT_EQ(errorOf([&] { TrajectoryTask(config, hello); }),
+            "run_length = 2147483648 must be from 2 to 1000001 knots (at most 1000000 knot "
+            "segments)");
+  config.runLength = 1'000'001;
+  EXPECT_EQ(errorOf([&] { TrajectoryTask(config, hello); }), "");
+  // The controller answers such a CONFIG with a NAK, and stays idle.
+  ControllerEmulator controller(hello);
+  config.runLength = 2147483648u;
+  for (auto& axis : config.axes) axis = {0, 240000, 32000000};
+  controller.receive({MessageType::Config, 0, encodePayload(config)});
+  const std::vector<Frame> out = controller.takeOutput();
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_EQ(out[0].type, MessageType::Nak);
+  EXPECT_EQ(decodeNak(out[0].payload).reason, NakReason::BadPayload);
+  EXPECT_EQ(controller.state(), ControllerState::Idle);
+}
+
 }  // namespace
 }  // namespace trajlab
