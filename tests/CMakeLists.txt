@@ -26,8 +26,9 @@ add_subdirectory(trust)
 add_subdirectory(sim)
 add_subdirectory(tune)
 add_subdirectory(teach)
-if(NOT TRAJLAB_SANITIZE)  # timings under the sanitizers mean nothing
-  add_subdirectory(bench)
-endif()
 add_subdirectory(ui)
-add_subdirectory(long)
+# Timings under the sanitizers mean nothing; the long runs are run in the normal tree.
+if(NOT TRAJLAB_SANITIZE)
+  add_subdirectory(bench)
+  add_subdirectory(long)
+endif()
