@@ -245,14 +245,23 @@ TEST_F(ControllerTest, ANewSessionsConfigOpensItWhateverItsNumber) {
   EXPECT_EQ(controller_.status().bufferFill, 5u);
 }
 
+// CONFIG of a knot run of `runLength` knots, linear interpolation, axes at 0.
+Config linearKnotRun(std::uint32_t runLength) {
+  Config config;
+  config.mode = StreamMode::Knots;
+  config.method = 1;  // linear
+  config.blendRatio = 0.25;
+  config.blockSize = 1;
+  config.runLength = runLength;
+  for (auto& axis : config.axes) axis = {0, 240000, 32000000};
+  return config;
+}
+
 // A knot time beyond the longest run (or before START) is refused by CPU #1 before CPU #2 plans
 // towards it: a knot at 1.4e294 s once made CPU #2 plan every 1 ms period up to it, until the
 // emulator ran out of memory (found by tests/fuzz emulator_link; seed knot-time-beyond-run).
 TEST(TrajectoryTaskTest, AKnotTimeBeyondTheLongestRunIsRefusedBeforeItIsPlanned) {
-  Config config;
-  config.mode = StreamMode::Knots;
-  config.method = 1;  // linear
-  config.runLength = 2;
+  Config config = linearKnotRun(2);
   const Hello hello = emulatedHardware();
   TrajectoryTask task(config, hello);
   EXPECT_TRUE(task.acceptKnot({0, {0, 0}}));
@@ -270,7 +279,6 @@ TEST(TrajectoryTaskTest, AKnotTimeBeyondTheLongestRunIsRefusedBeforeItIsPlanned)
   // The controller answers such a KNOTS with a Plan fault, at rest, nothing planned.
   std::vector<std::string> log;
   ControllerEmulator controller(hello, [&](const std::string& line) { log.push_back(line); });
-  for (auto& axis : config.axes) axis = {0, 240000, 32000000};
   controller.receive({MessageType::Config, 0, encodePayload(config)});
   controller.receive(
       {MessageType::Knots, 1, encodePayload(Knots{0, {Knot{0, {0, 0}}, Knot{1.437e294, {1, 1}}}})});
@@ -287,10 +295,7 @@ TEST(TrajectoryTaskTest, AKnotTimeBeyondTheLongestRunIsRefusedBeforeItIsPlanned)
 // once overflowed the int the planner takes its segment count in (undefined behaviour; found by
 // fuzzing the emulator link; seed knot-run-length-2p31).
 TEST(TrajectoryTaskTest, ARunLengthBeyondTheLongestKnotRunIsRefusedAtConfig) {
-  Config config;
-  config.mode = StreamMode::Knots;
-  config.method = 1;  // linear
-  config.runLength = 2147483648u;
+  Config config = linearKnotRun(2147483648u);
   const Hello hello = emulatedHardware();
   EXPECT_EQ(errorOf([&] { TrajectoryTask(config, hello); }),
             "run_length = 2147483648 must be from 2 to 1000001 knots (at most 1000000 knot "
@@ -300,7 +305,6 @@ TEST(TrajectoryTaskTest, ARunLengthBeyondTheLongestKnotRunIsRefusedAtConfig) {
   // The controller answers such a CONFIG with a NAK, and stays idle.
   ControllerEmulator controller(hello);
   config.runLength = 2147483648u;
-  for (auto& axis : config.axes) axis = {0, 240000, 32000000};
   controller.receive({MessageType::Config, 0, encodePayload(config)});
   const std::vector<Frame> out = controller.takeOutput();
   ASSERT_EQ(out.size(), 1u);
