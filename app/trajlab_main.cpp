@@ -4,18 +4,29 @@
 //                                           renders the window (or the 3D view alone) at time T
 //                                           after loading, with that view's dock raised (tour:
 //                                           the guided tour started), writes OUT.png, exits
+//   trajlab --set KEY=VALUE… [FILE]          FILE with KEY set as trajlab-cli --set sets it, as one
+//                                           unsaved edit (Undo takes it back)
+//   trajlab --recovery ask|restore|discard|keep …
+//                                           what becomes of unsaved work a TrajLab that did not
+//                                           exit cleanly left (default ask; keep with --screenshot)
 
 #include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "common/last_resort.h"
 #include "common/live_temporaries.h"
 #include "common/memory_policy.h"
 #include "last_resort_application.h"
 #include "project/planning.h"
+#include "project/project.h"
+#include "project/recovery_store.h"
+#include "scenario/scenario_file.h"
 #include "timeline/timeline.h"
 #include "view3d/gl_support.h"
 #include "view3d/robot_view.h"
@@ -23,6 +34,36 @@
 #include "window/main_window.h"
 
 namespace {
+
+// --set KEY=VALUE…: one unsaved, undoable edit of the window's scenario, made by core's --set
+// parser (as trajlab-cli's). False, after the message on standard error, for a setting it refuses.
+bool applySettings(trajlab::MainWindow& window, const QStringList& settings) {
+  trajlab::Project& project = *window.project();
+  std::vector<std::string> overrides;
+  for (const QString& s : settings) overrides.push_back(s.toStdString());
+  try {
+    const std::string source =
+        project.fileName().isEmpty() ? "the scenario" : project.fileName().toStdString();
+    project.edit(
+        trajlab::parseScenario(trajlab::scenarioToJson(project.scenario()), source, overrides),
+        "--set " + settings.join(" "));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "trajlab: %s\n", e.what());
+    return false;
+  }
+  return true;
+}
+
+// --recovery's answer: none for "ask"; false in `ok` for a word it does not know.
+std::optional<trajlab::Dialogs::RecoveryChoice> recoveryAnswer(const QString& word, bool& ok) {
+  using Choice = trajlab::Dialogs::RecoveryChoice;
+  ok = true;
+  if (word == "restore") return Choice::Restore;
+  if (word == "discard") return Choice::Discard;
+  if (word == "keep") return Choice::Later;
+  ok = word == "ask";
+  return std::nullopt;
+}
 
 int runGui(int& argc, char** argv) {
   trajlab::keepFreedMemory();
@@ -46,9 +87,21 @@ int runGui(int& argc, char** argv) {
                                 "What --screenshot renders: main (the window), 3d, or the window "
                                 "with compare (the ranking), sweep, explain or tour raised.",
                                 "main|3d|compare|sweep|explain|tour", "main");
+  const QCommandLineOption set("set",
+                               "Set KEY=VALUE on the scenario as trajlab-cli --set does, as one "
+                               "unsaved edit (Undo takes it back). Repeatable.",
+                               "KEY=VALUE");
+  const QCommandLineOption recovery(
+      "recovery",
+      "Unsaved work a TrajLab that did not exit cleanly left: ask (the default), restore it "
+      "(instead of FILE and --set), discard it, or keep it for the next start (the default with "
+      "--screenshot).",
+      "ask|restore|discard|keep");
   parser.addOption(screenshot);
   parser.addOption(time);
   parser.addOption(view);
+  parser.addOption(set);
+  parser.addOption(recovery);
   parser.addPositionalArgument("FILE", "Scenario file to open.", "[FILE]");
   parser.process(app);
   const QStringList files = parser.positionalArguments();
@@ -60,13 +113,31 @@ int runGui(int& argc, char** argv) {
                  qPrintable(shot));
     return 2;
   }
+  bool known = true;
+  const auto answer = recoveryAnswer(
+      parser.isSet(recovery) ? parser.value(recovery) : (shooting ? "keep" : "ask"), known);
+  if (!known) {
+    std::fprintf(stderr, "trajlab: --recovery takes ask, restore, discard or keep, not %s\n",
+                 qPrintable(parser.value(recovery)));
+    return 2;
+  }
   app.setInteractive(!shooting);
 
   // Screenshots use the default layout, not the user's remembered one.
-  trajlab::MainWindow window(trajlab::MainWindow::Options{.useSettings = !shooting});
+  trajlab::MainWindow window(
+      trajlab::MainWindow::Options{.useSettings = !shooting,
+                                   .recoveryDir = trajlab::RecoveryStore::defaultDir(),
+                                   .recoveryAnswer = answer});
   if (shooting) window.setDialogs(std::make_unique<trajlab::UnattendedDialogs>());
   window.show();
-  if (!files.isEmpty() && !window.openFile(files.first()) && shooting) return 1;
+  // Work a crashed TrajLab left comes first; restored, it takes the place of FILE and --set.
+  if (window.offerRecovery()) {
+    if (!files.isEmpty() || parser.isSet(set))
+      std::fprintf(stderr, "trajlab: the restored unsaved work is shown; FILE and --set are not\n");
+  } else {
+    if (!files.isEmpty() && !window.openFile(files.first()) && shooting) return 1;
+    if (parser.isSet(set) && !applySettings(window, parser.values(set))) return 1;
+  }
 
   if (shooting) {
     // Let the layout settle, place the time cursor (--time, else the file's, else mid-motion),

@@ -6,9 +6,14 @@ add_library(trajlab_ui STATIC
   window/dialogs.cpp
   window/main_window.cpp
   window/quick_start.cpp
+  window/recovery_offer.cpp
   project/commands.cpp
   project/planning.cpp
   project/project.cpp
+  project/claimed_copy.cpp
+  project/recovery_copy.cpp
+  project/recovery_keeper.cpp
+  project/recovery_store.cpp
   project/view_state.cpp
   canvas/tool_icons.cpp
   canvas/workspace_canvas.cpp
@@ -48,4 +53,5 @@ add_library(trajlab_ui STATIC
 target_include_directories(trajlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_ui
   PUBLIC trajlab_core trajlab_sim trajlab_transport Qt6::Widgets Qt6::OpenGLWidgets mujoco::mujoco
-  PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg trajlab_warnings)
+  PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport Qt6::Svg nlohmann_json::nlohmann_json
+          trajlab_warnings)

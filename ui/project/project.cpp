@@ -51,6 +51,22 @@ void Project::save(const QString& file, const std::string& viewJson) {
   emit fileStateChanged();
 }
 
+void Project::recover(const Scenario& work, const QString& file) {
+  if (!file.isEmpty()) {
+    try {
+      load(file);
+      Scenario edited = work;
+      edited.viewJson = scenario_.viewJson;
+      edit(edited, tr("Recovered unsaved work"));
+      return;
+    } catch (const Error&) {
+      // The file is gone or unreadable: the work alone, still belonging to it.
+    }
+  }
+  reset(work, file);
+  undo_.resetClean();
+}
+
 void Project::apply(const Scenario& scenario) {
   scenario_ = scenario;
   emit scenarioChanged();

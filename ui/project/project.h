@@ -34,6 +34,11 @@ class Project : public QObject {
   // Writes the scenario with `viewJson` as its view state to FILE (atomic); throws Error and then
   // changes nothing. On success FILE becomes the project's file and the project is clean.
   void save(const QString& file, const std::string& viewJson);
+  // Unsaved work brought back (a recovery copy) for FILE ("" = never saved): when FILE can be
+  // read, the file as saved starts the undo history (clean) and `work` is one edit after it, so
+  // Undo returns to the file; otherwise `work` starts the history. Dirty either way, unless `work`
+  // is what FILE holds. The view state is not part of the edit: the file's stays.
+  void recover(const Scenario& work, const QString& file);
 
  signals:
   void scenarioChanged();

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 
+#include <QDateTime>
 #include <QFileDialog>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 
@@ -37,6 +39,29 @@ Dialogs::TourLeaveChoice Dialogs::askLeaveTour(QWidget* parent) {
   if (box.clickedButton() == restore) return TourLeaveChoice::Restore;
   if (box.clickedButton() == keep) return TourLeaveChoice::Keep;
   return TourLeaveChoice::Cancel;
+}
+
+Dialogs::RecoveryChoice Dialogs::askRestore(QWidget* parent, const QString& what,
+                                            const QDateTime& savedAt) {
+  QMessageBox box(
+      QMessageBox::Question, QObject::tr("Restore unsaved work"),
+      QObject::tr("TrajLab did not exit cleanly. Its unsaved work on %1, as it was at %2, "
+                  "was kept.\n\nRestore it into this window (as unsaved changes), discard it, "
+                  "or keep it for the next start?")
+          .arg(what, QLocale().toString(savedAt.toLocalTime(), QLocale::ShortFormat)),
+      QMessageBox::NoButton, parent);
+  QPushButton* restore = box.addButton(QObject::tr("Restore"), QMessageBox::AcceptRole);
+  QPushButton* discard = box.addButton(QObject::tr("Discard"), QMessageBox::DestructiveRole);
+  QPushButton* later = box.addButton(QObject::tr("Later"), QMessageBox::RejectRole);
+  restore->setToolTip(QObject::tr("Open the kept work in this window"));
+  discard->setToolTip(QObject::tr("Delete the kept work"));
+  later->setToolTip(QObject::tr("Keep it and ask again at the next start"));
+  box.setDefaultButton(restore);
+  box.setEscapeButton(later);
+  box.exec();
+  if (box.clickedButton() == restore) return RecoveryChoice::Restore;
+  if (box.clickedButton() == discard) return RecoveryChoice::Discard;
+  return RecoveryChoice::Later;
 }
 
 QString Dialogs::openFileName(QWidget* parent, const QString& title, const QString& dir,

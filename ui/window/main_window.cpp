@@ -41,6 +41,7 @@
 #include "plots/plot_panel.h"
 #include "project/planning.h"
 #include "project/project.h"
+#include "project/recovery_keeper.h"
 #include "shared/display_units.h"
 #include "shared/image_export.h"
 #include "sweep/sweep_panel.h"
@@ -49,6 +50,7 @@
 #include "view3d/robot_view.h"
 #include "window/dialogs.h"
 #include "window/quick_start.h"
+#include "window/recovery_offer.h"
 #include "window/window_keys.h"
 
 namespace trajlab {
@@ -197,6 +199,20 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(canvas_, &WorkspaceCanvas::cursorMoved, cursorLabel_, &QLabel::setText);
   connect(canvas_, &WorkspaceCanvas::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+
+  // A recovery copy of the unsaved work, kept while the project is dirty.
+  if (!options_.recoveryDir.isEmpty()) {
+    try {
+      recovery_ = std::make_unique<RecoveryKeeper>(
+          project_, std::make_unique<RecoveryStore>(options_.recoveryDir),
+          [this] { return viewStateToJson(viewState()); });
+      connect(recovery_.get(), &RecoveryKeeper::failed, this, [this](const QString& m) {
+        statusBar()->showMessage(tr("Recovery copy: %1").arg(m), 15000);
+      });
+    } catch (const std::exception& e) {
+      statusBar()->showMessage(tr("No recovery copies: %1").arg(e.what()), 15000);
+    }
+  }
 
   resize(1440, 900);
   if (options_.useSettings) {
@@ -540,6 +556,10 @@ void MainWindow::leaveTour() {
   if (auto* d = findChild<QDockWidget*>("tour")) d->hide();
 }
 
+bool MainWindow::offerRecovery() {
+  return recovery_ && trajlab::offerRecovery(*this, *recovery_, *dialogs_, options_.recoveryAnswer);
+}
+
 bool MainWindow::showRobotView() {
   robotDock_->show();
   robotDock_->raise();
@@ -740,6 +760,7 @@ void MainWindow::rememberDir(const QString& file) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!maybeSave()) return event->ignore();
+  if (recovery_) recovery_->finish();  // a clean exit: saved, or discarded by the user
   if (options_.useSettings) {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());

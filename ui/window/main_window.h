@@ -8,8 +8,10 @@
 #include <QMainWindow>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "project/view_state.h"
+#include "window/dialogs.h"
 
 class QActionGroup;
 class QDockWidget;
@@ -31,6 +33,7 @@ class Planning;
 struct PlanSet;
 class PlotPanel;
 class Project;
+class RecoveryKeeper;
 class RobotView;
 class SweepPanel;
 class Timeline;
@@ -42,6 +45,10 @@ class MainWindow : public QMainWindow {
  public:
   struct Options {
     bool useSettings = true;  // restore and remember layout, recent files, last directory
+    // Recovery copies of unsaved work are kept there (RecoveryStore::defaultDir(); "" = none).
+    QString recoveryDir;
+    // offerRecovery's answer for every copy (--recovery); none: ask through the dialogs.
+    std::optional<Dialogs::RecoveryChoice> recoveryAnswer;
   };
   explicit MainWindow(Options options, QWidget* parent = nullptr);
   MainWindow() : MainWindow(Options{}) {}
@@ -68,6 +75,12 @@ class MainWindow : public QMainWindow {
   SweepPanel* sweep() const { return sweep_; }
   LookaheadStrip* lookahead() const { return lookahead_; }
   TourPanel* tour() const { return tour_; }
+  // The recovery copy of this window's unsaved work; null without Options::recoveryDir (or when
+  // its folder cannot be used: the status bar says why).
+  RecoveryKeeper* recovery() const { return recovery_.get(); }
+  // At start: offers the recovery copies instances that did not exit cleanly left (window/
+  // recovery_offer.h); true when one was restored.
+  bool offerRecovery();
   // Help ▸ Guided tour: shows the Tour dock and starts the tour (touring: stays where it is).
   void startTour();
   // Brings the 3D dock to the front; false when it has no 3D view (no OpenGL here).
@@ -124,6 +137,7 @@ class MainWindow : public QMainWindow {
   SweepPanel* sweep_;
   LookaheadStrip* lookahead_;
   TourPanel* tour_;
+  std::unique_ptr<RecoveryKeeper> recovery_;  // destroyed before the project it watches
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
   QLabel* cursorLabel_;
