@@ -7,7 +7,6 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QStatusBar>
-#include <QSysInfo>
 #include <atomic>
 #include <thread>
 
@@ -390,13 +389,20 @@ TEST_F(RecoveryTest, RunningInstancesDoNotTakeEachOthersCopies) {
 
 TEST_F(RecoveryTest, StaleLockOfAKilledProcessIsTakenOver) {
   crashWithUnsavedEdit();
-  // The copy's lock as a process that is gone left it.
+  // The copy's lock as a process that is gone left it: a real lock file, its process id
+  // replaced by that of a process that has ended.
   QProcess gone;
   gone.start("sh", {"-c", "echo $$"});
   ASSERT_TRUE(gone.waitForFinished(5000));
-  const QByteArray pid = gone.readAllStandardOutput().trimmed();
-  writeFile(QDir(recoveryDir).filePath(copies().front() + ".lock"),
-            pid + "\ntrajlab\n" + QSysInfo::machineHostName().toUtf8() + "\n");
+  const QByteArray deadPid = gone.readAllStandardOutput().trimmed();
+  QByteArray lockText;
+  {
+    QLockFile sample(dir.filePath("sample.lock"));
+    ASSERT_TRUE(sample.tryLock(0));
+    lockText = readFile(dir.filePath("sample.lock"));
+  }
+  lockText = deadPid + lockText.mid(lockText.indexOf('\n'));
+  writeFile(QDir(recoveryDir).filePath(copies().front() + ".lock"), lockText);
   RecoveryDialogs* dialogs = nullptr;
   auto w = window(Dialogs::RecoveryChoice::Restore, &dialogs);
   EXPECT_TRUE(w->offerRecovery());
