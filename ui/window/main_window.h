@@ -46,9 +46,9 @@ class MainWindow : public QMainWindow {
   struct Options {
     bool useSettings = true;  // restore and remember layout, recent files, last directory
     // Recovery copies of unsaved work are kept there (RecoveryStore::defaultDir(); "" = none).
-    QString recoveryDir;
+    QString recoveryDir{};
     // offerRecovery's answer for every copy (--recovery); none: ask through the dialogs.
-    std::optional<Dialogs::RecoveryChoice> recoveryAnswer;
+    std::optional<Dialogs::RecoveryChoice> recoveryAnswer{};
   };
   explicit MainWindow(Options options, QWidget* parent = nullptr);
   MainWindow() : MainWindow(Options{}) {}
