@@ -82,9 +82,11 @@ class RecoveryTest : public ::testing::Test {
 
 TEST_F(RecoveryTest, KeeperWritesOneCopyAtTheDelayAfterTheFirstChangeWithTheLastEdit) {
   Project project;
+  ViewState view;
+  view.errorGain = 20;
   RecoveryKeeper keeper(
-      &project, std::make_unique<RecoveryStore>(recoveryDir),
-      [] { return viewStateToJson(ViewState{.errorGain = 20}); }, 300);
+      &project, std::make_unique<RecoveryStore>(recoveryDir), [&] { return viewStateToJson(view); },
+      300);
   QSignalSpy written(&keeper, &RecoveryKeeper::written);
   QElapsedTimer clock;
   clock.start();
