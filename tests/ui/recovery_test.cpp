@@ -74,6 +74,15 @@ class RecoveryTest : public ::testing::Test {
     ASSERT_EQ(copies().size(), 1);
   }
 
+  // A window that is offered one copy, restores it and has the edit of crashWithUnsavedEdit.
+  void expectEditRestored() {
+    RecoveryDialogs* dialogs = nullptr;
+    auto w = window(Dialogs::RecoveryChoice::Restore, &dialogs);
+    EXPECT_TRUE(w->offerRecovery());
+    EXPECT_EQ(dialogs->offered.size(), 1u);
+    EXPECT_EQ(w->project()->scenario(), edited());
+  }
+
   QTemporaryDir dir;
   QString recoveryDir, scenarioFile;
 };
@@ -297,11 +306,7 @@ TEST_F(RecoveryTest, LaterKeepsTheCopyForTheNextStart) {
     EXPECT_FALSE(w->offerRecovery());
     EXPECT_EQ(copies(), kept);
   }
-  RecoveryDialogs* dialogs = nullptr;
-  auto next = window(Dialogs::RecoveryChoice::Restore, &dialogs);
-  EXPECT_TRUE(next->offerRecovery());
-  EXPECT_EQ(dialogs->offered.size(), 1u);
-  EXPECT_EQ(next->project()->scenario(), edited());
+  expectEditRestored();  // at the next start
 }
 
 TEST_F(RecoveryTest, PresetAnswerIsNotAsked) {
@@ -405,11 +410,7 @@ TEST_F(RecoveryTest, StaleLockOfAKilledProcessIsTakenOver) {
   }
   lockText = deadPid + lockText.mid(lockText.indexOf('\n'));
   writeFile(QDir(recoveryDir).filePath(copies().front() + ".lock"), lockText);
-  RecoveryDialogs* dialogs = nullptr;
-  auto w = window(Dialogs::RecoveryChoice::Restore, &dialogs);
-  EXPECT_TRUE(w->offerRecovery());
-  EXPECT_EQ(dialogs->offered.size(), 1u);
-  EXPECT_EQ(w->project()->scenario(), edited());
+  expectEditRestored();
 }
 
 // --- What the user sees ---
