@@ -108,7 +108,8 @@ TEST_F(RecoveryTest, KeeperWritesOneCopyAtTheDelayAfterTheFirstChangeWithTheLast
   EXPECT_EQ(written.count(), 0);
   EXPECT_FALSE(keeper.store().hasCopy());
   ASSERT_TRUE(written.wait(2000));
-  EXPECT_GE(clock.elapsed(), 290);
+  // Qt's coarse timers may fire up to 5 % early (285 ms of 300): seen in CI at 288 ms.
+  EXPECT_GE(clock.elapsed(), 285);
   EXPECT_LT(clock.elapsed(), 1000);
   QTest::qWait(400);
   EXPECT_EQ(written.count(), 1);
