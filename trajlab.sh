@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # TrajLab set-up: installs missing Debian packages, configures and builds, then
 #   ./trajlab.sh [FILE]        opens the GUI (on the paper example, or FILE)
-#   ./trajlab.sh test          runs the whole test suite (exit status is the suite's)
+#   ./trajlab.sh test          runs the whole test suite but the long runs (exit status is the suite's)
 #   ./trajlab.sh test-sanitized the suite again in a tree built with AddressSanitizer and
 #                              UndefinedBehaviorSanitizer (build-sanitize; no OpenGL tests, no bench)
-#   ./trajlab.sh long-runs     the long runs (half an hour of streaming under faults; not in CI)
+#   ./trajlab.sh long-runs     the long runs (1 000 window edits, half an hour of streaming under
+#                              faults; not in CI)
 #   ./trajlab.sh cli ARGS...   runs trajlab-cli ARGS...
 #   ./trajlab.sh bench ARGS... runs the benchmarks (trajlab-bench ARGS...)
 #   ./trajlab.sh fuzz TARGET [SECONDS]  runs a libFuzzer target (default 1800 s) in build-fuzz
@@ -120,7 +121,8 @@ case "$cmd" in
     shift
     install_packages
     build
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" "$@"
+    # Without the long runs (ctest label `long`): long-runs runs them.
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -LE long "$@"
     ;;
   test-sanitized)
     shift
@@ -139,7 +141,12 @@ case "$cmd" in
     shift
     install_packages
     build
-    exec "$BUILD_DIR/bin/long_run_tests" "$@"
+    # The window's 1 000 edits (ctest label `long`, its numbers printed), then the half-hour
+    # streams (extra arguments go to them); the status is the first failure's.
+    status=0
+    ctest --test-dir "$BUILD_DIR" --verbose -L long || status=$?
+    "$BUILD_DIR/bin/long_run_tests" "$@" || status=$?
+    exit "$status"
     ;;
   cli)
     shift
@@ -158,7 +165,7 @@ case "$cmd" in
     fuzz "$@"
     ;;
   -h|--help|help)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     [ "$cmd" = gui ] && shift || true

@@ -48,6 +48,7 @@ add_library(trajlab_ui STATIC
   sweep/sweep_plot.cpp
   view3d/gl_support.cpp
   view3d/mujoco_view.cpp
+  view3d/polyline_simplify.cpp
   view3d/robot_view.cpp
   view3d/scene_marks.cpp)
 target_include_directories(trajlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

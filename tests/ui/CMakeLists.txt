@@ -6,7 +6,7 @@
 add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp
                controller_test.cpp explain_test.cpp
                deviation_panel_test.cpp sweep_test.cpp lookahead_test.cpp tour_test.cpp
-               comparison_test.cpp recovery_test.cpp)
+               comparison_test.cpp recovery_test.cpp polyline_simplify_test.cpp)
 target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest
                       nlohmann_json::nlohmann_json trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
@@ -65,4 +65,22 @@ if(NOT TRAJLAB_SANITIZE)
             --gtest_filter=-*FrameRate*)
   set_tests_properties(ui.gl_high_dpi PROPERTIES
     TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")
+
+  # The window's long run (issue 12): scripted edits with the 3D view, memory and GL objects flat.
+  # Both carry the label `long` (./trajlab.sh long-runs; the test command leaves them out): the
+  # 100-edit one takes about 2 min here, over CI's budget for one test.
+  add_executable(ui_long_run_tests gl_test_main.cpp window_long_run_test.cpp)
+  target_link_libraries(ui_long_run_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test
+                        GTest::gtest trajlab_warnings)
+  target_include_directories(ui_long_run_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ui.gl_long_run_short
+    COMMAND xvfb-run -a -s "-screen 0 1440x900x24" $<TARGET_FILE:ui_long_run_tests>
+            --gtest_filter=*AHundredEdits*)
+  set_tests_properties(ui.gl_long_run_short PROPERTIES
+    TIMEOUT 600 LABELS long RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  add_test(NAME ui.gl_long_run
+    COMMAND xvfb-run -a -s "-screen 0 1440x900x24" $<TARGET_FILE:ui_long_run_tests>
+            --gtest_filter=*AThousandEdits*)
+  set_tests_properties(ui.gl_long_run PROPERTIES
+    TIMEOUT 3600 LABELS long RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()

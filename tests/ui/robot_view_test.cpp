@@ -6,22 +6,15 @@
 #include <cmath>
 #include <iostream>
 
-#include "view3d/gl_support.h"
-#include "view3d/mujoco_view.h"
-#include "view3d/robot_view.h"
-#include "window_fixture.h"
+#include "gl_window_fixture.h"
 
 namespace trajlab {
 namespace {
 
-class RobotViewTest : public WindowTest {
+class RobotViewTest : public GlWindowTest {
  protected:
   void SetUp() override {
-    ASSERT_EQ(openGlUnavailableReason(), QString()) << "run under Xvfb on the xcb platform";
-    WindowTest::SetUp();
-    ASSERT_TRUE(window->showRobotView());
-    view = window->robotView()->view();
-    ASSERT_NE(view, nullptr);
+    GlWindowTest::SetUp();
     window->robotView()->topViewAction()->trigger();
     settle();
   }
@@ -58,7 +51,6 @@ class RobotViewTest : public WindowTest {
     QApplication::processEvents();
     return window->robotView()->grabImage();
   }
-  MujocoView* view = nullptr;
 };
 
 TEST_F(RobotViewTest, DrawsTheLinksWhereThePlanHasThemAndFollowsTheTimeCursor) {

@@ -14,6 +14,7 @@
 #include "sim/sim_model.h"
 #include "view3d/gl_support.h"
 #include "view3d/mujoco_view.h"
+#include "view3d/polyline_simplify.h"
 
 namespace trajlab {
 
@@ -24,6 +25,9 @@ namespace {
 constexpr size_t kMaxTracePoints = 500;
 constexpr size_t kMaxPathPoints = 300;
 constexpr size_t kMaxKnotMarks = 400;
+// Then only the points a polyline needs within half a millimetre (a fraction of a pixel at the
+// views' scales): every point is a line geom, a draw call of its own.
+constexpr double kLineTolerance = 0.0005;  // [m]
 constexpr float kGhostAlpha = 0.35f;
 constexpr int kActualDarker = 220;  // the simulated trace: the method's colour, this % darker
 
@@ -201,7 +205,7 @@ std::vector<Point3> RobotView::traceOf(const PlanResult& plan,
     const Vec2 p = samples[i].desired + errorGain_ * (tool - samples[i].desired);
     trace.push_back({p.x(), p.y(), toolZ_});
   });
-  return trace;
+  return simplifyPolyline(trace, kLineTolerance);
 }
 
 void RobotView::buildMarks() {
@@ -219,6 +223,7 @@ void RobotView::buildMarks() {
     path_.push_back({p.x(), p.y(), z});
     pathCenter_ += p / (kMaxPathPoints + 1);
   }
+  path_ = simplifyPolyline(path_, kLineTolerance);
   const auto& knots = plans_->prepared.knots.point;
   forDecimated(knots.size(), kMaxKnotMarks, [&](size_t i) {
     knots_.push_back({knots[i].x(), knots[i].y(), z});
