@@ -3,6 +3,10 @@
 
 #include "window_fixture.h"
 
+#include <QSlider>
+
+#include "project/commands.h"
+
 namespace trajlab {
 namespace {
 
@@ -101,6 +105,57 @@ TEST_F(WindowTest, DraggingAKnotMovesItAndUndoRestores) {
   EXPECT_TRUE(project()->scenario() == paperExample());
   EXPECT_EQ(shown().prepared.knots.point, before);
   EXPECT_FALSE(project()->isDirty());
+}
+
+// Broke in CI: under load a drag's two moves came more than the merge window apart and became two
+// undo steps. A gesture is one step however long it takes; the next gesture is another.
+TEST_F(WindowTest, ADragSlowerThanTheMergeWindowIsOneUndoStep) {
+  WorkspaceCanvas* canvas = window->canvas();
+  const std::vector<Vec2> before = shown().prepared.knots.point;
+  const QPointF from = canvas->toScreen(before[4]);
+  mouse(canvas, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  mouse(canvas, QEvent::MouseMove, from + QPointF(-20, 5), Qt::NoButton, Qt::LeftButton);
+  QTest::qWait(ScenarioEditCommand::kMergeWindowMs + 200);
+  mouse(canvas, QEvent::MouseMove, from + QPointF(-40, 10), Qt::NoButton, Qt::LeftButton);
+  mouse(canvas, QEvent::MouseButtonRelease, from + QPointF(-40, 10), Qt::LeftButton, Qt::NoButton);
+  settle();
+  EXPECT_EQ(project()->undoStack()->count(), 1);
+  // A second drag of the same knot, at once: a second step.
+  const QPointF again = canvas->toScreen(shown().prepared.knots.point[4]);
+  mouse(canvas, QEvent::MouseButtonPress, again, Qt::LeftButton, Qt::LeftButton);
+  mouse(canvas, QEvent::MouseMove, again + QPointF(10, 10), Qt::NoButton, Qt::LeftButton);
+  mouse(canvas, QEvent::MouseButtonRelease, again + QPointF(10, 10), Qt::LeftButton, Qt::NoButton);
+  settle();
+  EXPECT_EQ(project()->undoStack()->count(), 2);
+  project()->undoStack()->undo();
+  project()->undoStack()->undo();
+  settle();
+  EXPECT_TRUE(project()->scenario() == paperExample());
+}
+
+// The same for a held slider; typed values of one field merge only within the window.
+TEST_F(WindowTest, AHeldSliderIsOneUndoStepAndTypingMergesByTime) {
+  QSlider* slider = window->parameters()->sField()->slider();
+  slider->setSliderDown(true);  // emits sliderPressed, as a mouse press on the handle does
+  slider->setValue(slider->value() + 50);
+  QTest::qWait(ScenarioEditCommand::kMergeWindowMs + 200);
+  slider->setValue(slider->value() + 50);
+  slider->setSliderDown(false);
+  settle();
+  EXPECT_EQ(project()->undoStack()->count(), 1);
+  slider->setSliderDown(true);
+  slider->setValue(slider->value() + 50);
+  slider->setSliderDown(false);
+  settle();
+  EXPECT_EQ(project()->undoStack()->count(), 2);
+  // Typed: two values at once are one step, one more after the window another.
+  setSpin(window->parameters()->sField(), 2.0);
+  setSpin(window->parameters()->sField(), 2.5);
+  EXPECT_EQ(project()->undoStack()->count(), 3);
+  QTest::qWait(ScenarioEditCommand::kMergeWindowMs + 200);
+  setSpin(window->parameters()->sField(), 3.0);
+  EXPECT_EQ(project()->undoStack()->count(), 4);
+  EXPECT_EQ(project()->scenario().knots.s, 3.0);
 }
 
 TEST_F(WindowTest, ChangingSMethodAndBlendRatioReplotsTheCoresOutput) {
@@ -294,8 +349,7 @@ TEST_F(WindowTest, ThePlansShownAreSimulatedInTheBackgroundOneSampleEach) {
   const size_t k = lspb.size() / 3;
   for (int j = 0; j < 2; ++j)
     EXPECT_NEAR((overlaid[j]->data()->constBegin() + k)->value,
-                radToDeg(std::abs(lspb[k].q[j] - plans.overlays[0].result->samples[k].q[j])),
-                1e-9);
+                radToDeg(std::abs(lspb[k].q[j] - plans.overlays[0].result->samples[k].q[j])), 1e-9);
   EXPECT_EQ(overlaid[0]->pen().color(), methodColor(Method::Lspb).lighter(140));
 }
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "project/commands.h"
 #include "project/planning.h"
 #include "project/view_state.h"
 #include "shared/display_units.h"
@@ -587,7 +588,7 @@ void WorkspaceCanvas::emitPath(const PathSpec& path, const QString& text, const 
 void WorkspaceCanvas::dragHandleTo(const Vec2& p) {
   Scenario s = scenario_;
   QString text;
-  const QString key = QString("drag%1").arg(dragSerial_);
+  const QString key = ScenarioEditCommand::gestureKey(QString("drag%1").arg(dragSerial_));
   switch (dragging_.kind) {
     case Handle::Vertex:
       s.path.points[dragging_.index] = p;

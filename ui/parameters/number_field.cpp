@@ -81,6 +81,7 @@ NumberField::NumberField(const QString& label, double min, double max, int decim
   column->addLayout(row);
   column->addWidget(message_);
 
+  connect(slider_, &QSlider::sliderPressed, this, [this] { ++sliderPresses_; });
   // Slider → spin box (snapped to the spin box's precision) → edited.
   connect(slider_, &QSlider::valueChanged, this, [this](int position) {
     {

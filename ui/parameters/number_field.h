@@ -29,6 +29,8 @@ class NumberField : public QWidget {
   QString message() const;
   QDoubleSpinBox* spinBox() const { return spin_; }
   QSlider* slider() const { return slider_; }
+  // How many times the slider has been pressed (tells one held-slider gesture from the next).
+  int sliderPresses() const { return sliderPresses_; }
   // Refuses a typed number outside the range: shows why and keeps the value (what typing Enter
   // after an out-of-range number does).
   void refuseTyped(double typed);
@@ -53,6 +55,7 @@ class NumberField : public QWidget {
   QString messageText_;
   double sliderLo_, sliderHi_;
   bool log_ = false;
+  int sliderPresses_ = 0;
 };
 
 }  // namespace trajlab

@@ -15,6 +15,7 @@
 #include "common/limits.h"
 #include "parameters/number_field.h"
 #include "path/path.h"
+#include "project/commands.h"
 #include "shared/display_units.h"
 
 namespace trajlab {
@@ -320,7 +321,12 @@ void ParameterPanel::bind(NumberField* field, const QString& key, const QString&
   connect(field, &NumberField::edited, this, [this, field, key, label, set](double v) {
     Scenario s = scenario_;
     set(s, v);
-    emit edited(s, tr("Set %1 = %2").arg(label, field->spinBox()->textFromValue(v)), key);
+    // A held slider is one gesture (one undo step however long); typing merges by time.
+    const QString merge =
+        field->slider()->isSliderDown()
+            ? ScenarioEditCommand::gestureKey(key + QString::number(field->sliderPresses()))
+            : key;
+    emit edited(s, tr("Set %1 = %2").arg(label, field->spinBox()->textFromValue(v)), merge);
   });
 }
 

@@ -21,14 +21,16 @@ void ScenarioEditCommand::redo() {
   project_->apply(after_);
 }
 
-// All mergeable edits share one id; mergeWith tells them apart by key and time.
+// All mergeable edits share one id; mergeWith tells them apart by key and, for a control's
+// edits, by time.
 int ScenarioEditCommand::id() const {
   return mergeKey_.isEmpty() ? -1 : 1;
 }
 
 bool ScenarioEditCommand::mergeWith(const QUndoCommand* other) {
   const auto* next = static_cast<const ScenarioEditCommand*>(other);
-  if (next->mergeKey_ != mergeKey_ || lastEdit_.elapsed() > kMergeWindowMs) return false;
+  if (next->mergeKey_ != mergeKey_) return false;
+  if (!mergeKey_.startsWith(kGesturePrefix) && lastEdit_.elapsed() > kMergeWindowMs) return false;
   after_ = next->after_;
   setText(next->text());
   lastEdit_.restart();

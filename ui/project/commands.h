@@ -21,9 +21,16 @@ class ScenarioEditCommand : public QUndoCommand {
   int id() const override;
   bool mergeWith(const QUndoCommand* other) override;
 
-  static constexpr int kMergeWindowMs = 1500;  // edits of one control closer than this merge
+  // A control's edits (typing, wheel, keys on one field: the key names the control) merge when
+  // closer than this [ms].
+  static constexpr int kMergeWindowMs = 1500;
+  // The merge key of one press–release gesture (a drag on the canvas, a slider held): `gesture`
+  // names the gesture and must differ between gestures. Its edits merge however long it lasts (a
+  // busy machine can take seconds between two mouse moves); a new gesture starts a new step.
+  static QString gestureKey(const QString& gesture) { return kGesturePrefix + gesture; }
 
  private:
+  static constexpr const char* kGesturePrefix = "gesture:";
   Project* project_;
   Scenario before_, after_;
   QString mergeKey_;
