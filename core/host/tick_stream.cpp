@@ -79,8 +79,9 @@ void checkAxisLimits(const TickStream& ticks, const std::array<AxisLimit, kAxes>
     std::int64_t previous = 0;
     for (std::size_t k = 0; k <= ticks.pulses.size(); ++k) {
       const std::int64_t pulses = k < ticks.pulses.size() ? ticks.pulses[k][i] : 0;
-      const std::string reason = pulseLimitReason(previous, pulses, axis);
-      if (!reason.empty()) {
+      // The words only for the tick that breaks a limit (a stream may hold 10⁷ ticks).
+      if (!withinPulseLimits(previous, pulses, axis)) {
+        const std::string reason = pulseLimitReason(previous, pulses, axis);
         const bool rate = std::llabs(pulses) > axis.maxPulses;
         const double ppr = ticks.pulsesPerRad[i];
         const std::string value = rate ? fmt(std::llabs(pulses) / dt / ppr) +

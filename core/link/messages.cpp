@@ -10,10 +10,6 @@ namespace trajlab {
 
 namespace {
 
-std::string indexed(const char* field, std::size_t axis) {
-  return std::string(field) + "[" + std::to_string(axis) + "]";
-}
-
 WireReader reader(std::span<const std::uint8_t> payload, MessageType type) {
   return WireReader(payload, messageName(type), payloadSize(type).fixed);
 }
@@ -78,16 +74,16 @@ Hello decodeHello(std::span<const std::uint8_t> payload) {
   message.timerPeriodUs = in.u32("timer_period_us");
   message.bufferCapacity = in.u32("buffer_capacity");
   for (std::size_t i = 0; i < kAxes; ++i) {
-    message.axes[i].pulsesPerRad = in.f64(indexed("pulses_per_rad", i));
-    message.axes[i].maxPulseRate = in.u32(indexed("max_pulse_rate", i));
-    message.axes[i].maxPulseAccel = in.u32(indexed("max_pulse_accel", i));
+    message.axes[i].pulsesPerRad = in.f64({"pulses_per_rad", i});
+    message.axes[i].maxPulseRate = in.u32({"max_pulse_rate", i});
+    message.axes[i].maxPulseAccel = in.u32({"max_pulse_accel", i});
   }
   in.finish();
   if (axes != kAxes) in.fail("axes = " + std::to_string(axes) + ", version 1 has 2");
   if (message.timerPeriodUs == 0) in.fail("timer_period_us = 0, must be at least 1");
   for (std::size_t i = 0; i < kAxes; ++i)
     if (message.axes[i].pulsesPerRad <= 0)
-      in.fail(indexed("pulses_per_rad", i) + " = " + fmt(message.axes[i].pulsesPerRad) +
+      in.fail(FieldName("pulses_per_rad", i).str() + " = " + fmt(message.axes[i].pulsesPerRad) +
               ", must be > 0");
   return message;
 }
@@ -128,9 +124,9 @@ Config decodeConfig(std::span<const std::uint8_t> payload) {
   message.l1 = in.f64("l1");
   message.l2 = in.f64("l2");
   for (std::size_t i = 0; i < kAxes; ++i) {
-    message.axes[i].startPulses = in.i32(indexed("start_pulses", i));
-    message.axes[i].maxPulseRate = in.u32(indexed("max_pulse_rate", i));
-    message.axes[i].maxPulseAccel = in.u32(indexed("max_pulse_accel", i));
+    message.axes[i].startPulses = in.i32({"start_pulses", i});
+    message.axes[i].maxPulseRate = in.u32({"max_pulse_rate", i});
+    message.axes[i].maxPulseAccel = in.u32({"max_pulse_accel", i});
   }
   message.alpha = in.f64("alpha");
   message.runLength = in.u32("run_length");
@@ -173,9 +169,9 @@ Knots decodeKnots(std::span<const std::uint8_t> payload) {
       readEntryHeader(in, MessageType::Knots, message.firstIndex, kMaxKnotsPerFrame);
   message.knots.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
-    message.knots[k].time = in.f64(indexed("time", k));
+    message.knots[k].time = in.f64({"time", k});
     for (std::size_t i = 0; i < kAxes; ++i)
-      message.knots[k].position[i] = in.f64(indexed("position", k) + "[" + std::to_string(i) + "]");
+      message.knots[k].position[i] = in.f64({"position", k, i});
   }
   in.finish();
   return message;
@@ -197,8 +193,7 @@ Ticks decodeTicks(std::span<const std::uint8_t> payload) {
       readEntryHeader(in, MessageType::Ticks, message.firstTick, kMaxTicksPerFrame);
   message.pulses.resize(count);
   for (std::size_t k = 0; k < count; ++k)
-    for (std::size_t i = 0; i < kAxes; ++i)
-      message.pulses[k][i] = in.i16(indexed("pulses", k) + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < kAxes; ++i) message.pulses[k][i] = in.i16({"pulses", k, i});
   in.finish();
   return message;
 }
@@ -247,7 +242,7 @@ Status decodeStatus(std::span<const std::uint8_t> payload) {
   message.executedTicks = in.u32("executed_ticks");
   message.bufferFill = in.u32("buffer_fill");
   message.bufferFree = in.u32("buffer_free");
-  for (std::size_t i = 0; i < kAxes; ++i) message.pulses[i] = in.i32(indexed("pulses", i));
+  for (std::size_t i = 0; i < kAxes; ++i) message.pulses[i] = in.i32({"pulses", i});
   in.finish();
   if (state > 5) in.fail("state = " + std::to_string(state) + " is no state (0 to 5)");
   message.state = static_cast<ControllerState>(state);

@@ -22,6 +22,15 @@ struct PulseLimits {
 PulseLimits pulseLimits(std::uint32_t maxPulseRate, std::uint32_t maxPulseAccel,
                         std::uint32_t periodUs);
 
+// Whether a period of `pulses` after one of `previous` is within `limits` (the check every tick
+// makes; pulseLimitReason says why not).
+inline bool withinPulseLimits(std::int64_t previous, std::int64_t pulses,
+                              const PulseLimits& limits) {
+  const std::int64_t change = pulses - previous;
+  return (pulses < 0 ? -pulses : pulses) <= limits.maxPulses &&
+         (change < 0 ? -change : change) <= limits.maxChange;
+}
+
 // "" when a period of `pulses` after one of `previous` is within `limits`; otherwise why not, as
 // "412 pulses in a period is beyond max_pulse_rate (at most 240 a period)" or "a change of 40
 // pulses between periods (from 2 to 42) is beyond max_pulse_accel (at most 33)".

@@ -30,14 +30,21 @@ void WireWriter::f64(double value) {
   put(std::bit_cast<std::uint64_t>(value), 8);
 }
 
+std::string FieldName::str() const {
+  std::string words = name_;
+  for (std::size_t index : indices_)
+    if (index != kNone) words += "[" + std::to_string(index) + "]";
+  return words;
+}
+
 WireReader::WireReader(std::span<const std::uint8_t> bytes, std::string_view message,
                        std::size_t expected)
     : bytes_(bytes), message_(message), expected_(expected) {}
 
-std::uint64_t WireReader::take(std::string_view field, int bytes) {
+std::uint64_t WireReader::take(const FieldName& field, int bytes) {
   if (position_ + static_cast<std::size_t>(bytes) > bytes_.size())
-    fail("payload of " + std::to_string(bytes_.size()) + " bytes ends inside " +
-         std::string(field) + " (" + std::to_string(expected_) + " bytes expected)");
+    fail("payload of " + std::to_string(bytes_.size()) + " bytes ends inside " + field.str() +
+         " (" + std::to_string(expected_) + " bytes expected)");
   std::uint64_t value = 0;
   for (int i = 0; i < bytes; ++i)
     value |= static_cast<std::uint64_t>(bytes_[position_ + static_cast<std::size_t>(i)]) << (8 * i);
@@ -45,25 +52,25 @@ std::uint64_t WireReader::take(std::string_view field, int bytes) {
   return value;
 }
 
-std::uint8_t WireReader::u8(std::string_view field) {
+std::uint8_t WireReader::u8(const FieldName& field) {
   return static_cast<std::uint8_t>(take(field, 1));
 }
-std::uint16_t WireReader::u16(std::string_view field) {
+std::uint16_t WireReader::u16(const FieldName& field) {
   return static_cast<std::uint16_t>(take(field, 2));
 }
-std::uint32_t WireReader::u32(std::string_view field) {
+std::uint32_t WireReader::u32(const FieldName& field) {
   return static_cast<std::uint32_t>(take(field, 4));
 }
-std::int16_t WireReader::i16(std::string_view field) {
+std::int16_t WireReader::i16(const FieldName& field) {
   return static_cast<std::int16_t>(static_cast<std::uint16_t>(take(field, 2)));
 }
-std::int32_t WireReader::i32(std::string_view field) {
+std::int32_t WireReader::i32(const FieldName& field) {
   return static_cast<std::int32_t>(static_cast<std::uint32_t>(take(field, 4)));
 }
 
-double WireReader::f64(std::string_view field) {
+double WireReader::f64(const FieldName& field) {
   const double value = std::bit_cast<double>(take(field, 8));
-  if (!std::isfinite(value)) fail(std::string(field) + " = " + fmt(value) + " is not finite");
+  if (!std::isfinite(value)) fail(field.str() + " = " + fmt(value) + " is not finite");
   return value;
 }
 

@@ -35,6 +35,22 @@ class WireWriter {
   std::vector<std::uint8_t> bytes_;
 };
 
+// A field's name in refusals: "first", "pulses_per_rad[1]" or "pulses[12][0]". Made into words
+// only when a field is refused (a TICKS frame reads hundreds of fields, none of them refused).
+class FieldName {
+ public:
+  FieldName(const char* name) : name_(name) {}  // NOLINT: a plain name reads as one
+  FieldName(const char* name, std::size_t index) : name_(name), indices_{index, kNone} {}
+  FieldName(const char* name, std::size_t index, std::size_t sub)
+      : name_(name), indices_{index, sub} {}
+  std::string str() const;
+
+ private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  const char* name_;
+  std::size_t indices_[2] = {kNone, kNone};
+};
+
 // Takes fields off a payload of message `message` ("HELLO"). A field past the end throws Error
 // "HELLO: payload of 43 bytes ends inside pulse_max_accel[1] (44 bytes expected)".
 class WireReader {
@@ -43,17 +59,17 @@ class WireReader {
   WireReader(std::span<const std::uint8_t> bytes, std::string_view message, std::size_t expected);
 
   // The next 1-byte field, named `field` in errors.
-  std::uint8_t u8(std::string_view field);
+  std::uint8_t u8(const FieldName& field);
   // The next 2-byte unsigned field.
-  std::uint16_t u16(std::string_view field);
+  std::uint16_t u16(const FieldName& field);
   // The next 4-byte unsigned field.
-  std::uint32_t u32(std::string_view field);
+  std::uint32_t u32(const FieldName& field);
   // The next 2-byte signed field.
-  std::int16_t i16(std::string_view field);
+  std::int16_t i16(const FieldName& field);
   // The next 4-byte signed field.
-  std::int32_t i32(std::string_view field);
+  std::int32_t i32(const FieldName& field);
   // The next binary64 field; Error "CONFIG: blend_ratio = nan is not finite" unless finite.
-  double f64(std::string_view field);
+  double f64(const FieldName& field);
 
   // Error "HELLO: payload of 45 bytes, 1 past the last field (44 bytes expected)" unless every
   // byte was read.
@@ -64,7 +80,7 @@ class WireReader {
   std::size_t size() const { return bytes_.size(); }
 
  private:
-  std::uint64_t take(std::string_view field, int bytes);
+  std::uint64_t take(const FieldName& field, int bytes);
   std::span<const std::uint8_t> bytes_;
   std::string_view message_;
   std::size_t expected_;

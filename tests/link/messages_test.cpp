@@ -158,6 +158,17 @@ TEST(LinkMessages, FieldsOutOfRangeAreRefused) {
             "NAK: reason = 9 is no reason (1 to 6)");
 }
 
+// The field names of entries are made only on a refusal (FieldName): they still name the entry
+// and the axis.
+TEST(LinkMessages, AnEntrysRefusalNamesTheEntryAndTheAxis) {
+  Knots knots{4, {{0.5, {1, 2}}, {1.0, {3, std::numeric_limits<double>::infinity()}}}};
+  EXPECT_EQ(refusal(decodeKnots, encodePayload(knots)),
+            "KNOTS: position[1][1] = inf is not finite");
+  knots.knots[1].position[1] = 4;
+  knots.knots[0].time = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(refusal(decodeKnots, encodePayload(knots)), "KNOTS: time[0] = nan is not finite");
+}
+
 TEST(LinkMessages, EncodeRefusesBatchesAFrameCannotHold) {
   EXPECT_EQ(refusal(
                 [](const Bytes&) {
