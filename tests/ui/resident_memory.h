@@ -1,22 +1,41 @@
 #pragma once
-// This process's resident memory, after glibc has given its free pages back (malloc_trim), so
-// that what is compared is what is in use, not what the allocator happens to hold; and the part
-// of it that is malloc's blocks in use (to tell a growing heap from growth elsewhere).
+// This process's memory, after glibc has given its free pages back (malloc_trim), so that what is
+// compared is what is in use, not what the allocator happens to hold: the anonymous resident
+// memory (what the process allocated: heap, stacks, the GL driver's buffers and compiled code), the
+// file-backed resident memory (the program's and the libraries' pages read from disk, which grow as
+// more of their code runs and which the kernel may drop at any time), and the part of the
+// anonymous memory that is malloc's blocks in use (to tell a growing heap from growth elsewhere).
 
 #include <malloc.h>
-#include <unistd.h>
 
 #include <fstream>
+#include <string>
 
 namespace trajlab {
 
-// Resident memory now [MiB] (/proc/self/statm), after malloc_trim(0).
-inline double residentMiB() {
+// The field `name` of /proc/self/status ("RssAnon") [MiB], after malloc_trim(0).
+inline double statusMiB(const std::string& name) {
   malloc_trim(0);
-  std::ifstream statm("/proc/self/statm");
-  long size = 0, resident = 0;
-  statm >> size >> resident;
-  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1 << 20);
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  long kib = 0;
+  while (status >> key) {
+    if (key == name + ":") {
+      status >> kib;
+      return static_cast<double>(kib) / 1024;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return -1;
+}
+
+// Anonymous resident memory now [MiB].
+inline double anonymousMiB() {
+  return statusMiB("RssAnon");
+}
+// File-backed resident memory now [MiB].
+inline double fileBackedMiB() {
+  return statusMiB("RssFile");
 }
 
 // Bytes in malloc's blocks in use now, over every arena and mmapped block [MiB].
