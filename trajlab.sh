@@ -16,7 +16,7 @@ cd "$(dirname "$0")"
 
 BUILD_DIR=${TRAJLAB_BUILD_DIR:-build}
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev libqt6opengl6-dev qt6-serialport-dev qt6-svg-dev libqcustomplot-dev
   libeigen3-dev libmujoco-dev libqhull-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -61,9 +61,18 @@ install_packages() {
 }
 
 # --- 2. Configure and build (Release with debug info, all cores; extra arguments go to cmake) ---
+# Through ccache (its usual cache, ~/.cache/ccache): paths are hashed relative to the checkout
+# (CCACHE_BASEDIR, CCACHE_NOHASHDIR), and no compilation but one names the checkout's path
+# (core/common/resource_dir.h), so that a fresh clone anywhere builds from the cache what an
+# earlier build already compiled.
 build() {
+  local launcher=()
+  if command -v ccache >/dev/null; then
+    launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    export CCACHE_BASEDIR=$PWD CCACHE_NOHASHDIR=true
+  fi
   if [ ! -f "$BUILD_DIR/build.ninja" ]; then
-    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@"
+    cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" "$@"
   fi
   cmake --build "$BUILD_DIR" -j "$(nproc)"
 }

@@ -4,8 +4,6 @@ target_include_directories(trajlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_core
   PUBLIC Eigen3::Eigen
   PRIVATE nlohmann_json::nlohmann_json trajlab_warnings)
-target_compile_definitions(trajlab_core PUBLIC
-  TRAJLAB_RESOURCE_DIR="${TRAJLAB_RESOURCE_DIR}")
 
 # One folder per concept; each adds its own sources.
 add_subdirectory(common)

@@ -1,5 +1,6 @@
 #include "teach/guided_tour.h"
 
+#include "common/resource_dir.h"
 #include "scenario/scenario_file.h"
 #include "teach/method_explanation.h"
 
@@ -92,7 +93,7 @@ const std::vector<TourStep>& guidedTour() {
 }
 
 Scenario tourStartScenario() {
-  return loadScenario(TRAJLAB_RESOURCE_DIR "/scenarios/paper-fig6.json");
+  return loadScenario(paperExampleFile());
 }
 
 Scenario withTourStep(Scenario scenario, const TourStep& step) {

@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "common/resource_dir.h"
 #include "emulator/stream_support.h"
 #include "eval/evaluate_piece.h"
 #include "pipeline/compare.h"
@@ -308,7 +309,7 @@ long childPeakRss(const std::vector<std::string>& argv) {
 // segments and its 10⁴-segment path shows in rss_all_1e4).
 void compareMemory(benchmark::State& state) {
   const std::string cli = std::filesystem::path(selfPath()).parent_path() / "trajlab-cli";
-  const std::string scenario = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+  const std::string scenario = paperExampleFile();
   std::string online;
   for (const MethodInfo& info : allMethods())
     if (info.method != Method::GlobalSpline)
@@ -350,7 +351,7 @@ void sweep41(benchmark::State& state) {
 void streamMemory(benchmark::State& state) {
   const std::string knots = std::to_string(state.range(0));
   const std::string cli = std::filesystem::path(selfPath()).parent_path() / "trajlab-cli";
-  const std::string scenario = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+  const std::string scenario = paperExampleFile();
   long inProcess = 0, viaCli = 0;
   for (auto _ : state) {
     inProcess = childPeakRss({selfPath(), "--stream-child", knots});

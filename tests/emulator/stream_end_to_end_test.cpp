@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "common/resource_dir.h"
 #include "emulator/stream_support.h"
 #include "pipeline/plan_result.h"
 #include "scenario/scenario_file.h"
@@ -13,7 +14,7 @@
 namespace trajlab {
 namespace {
 
-const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+const std::string kPaper = paperExampleFile();
 
 // round(q·ppr) of the path's first and last knot: where the encoders must start and end.
 std::array<std::int64_t, kAxes> pathEndPulses(const Scenario& scenario, bool end) {

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "common/file_io.h"
+#include "common/resource_dir.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab {
@@ -15,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string resource(const std::string& name) {
-  return std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/" + name;
+  return resourceDir() + "/scenarios/" + name;
 }
 
 fs::path tempDir() {
@@ -33,8 +34,7 @@ TEST(Scenario, PaperExampleFileEqualsTheBuiltInExample) {
 }
 
 TEST(Scenario, EveryShippedScenarioLoadsAndRoundTripsExactly) {
-  for (const auto& entry :
-       fs::directory_iterator(std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios")) {
+  for (const auto& entry : fs::directory_iterator(resourceDir() + "/scenarios")) {
     const Scenario a = loadScenario(entry.path().string());
     const std::string text = scenarioToJson(a);
     const Scenario b = parseScenario(text, "again");

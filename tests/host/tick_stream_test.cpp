@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "common/error.h"
+#include "common/resource_dir.h"
 #include "emulator/controller.h"
 #include "host/stream_job.h"
 #include "io/tick_file.h"
@@ -18,7 +19,7 @@
 namespace trajlab {
 namespace {
 
-const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+const std::string kPaper = paperExampleFile();
 
 TEST(TickStream, ThePulsesOfARunSumToTheQuantisedDisplacementForEveryMethod) {
   const Scenario paper = loadScenario(kPaper, {"knots.segments=60"});

@@ -10,12 +10,13 @@
 #include <chrono>
 #include <thread>
 
+#include "common/resource_dir.h"
 #include "support/test_folder.h"
 
 namespace trajlab {
 namespace {
 
-const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+const std::string kPaper = paperExampleFile();
 
 // Starts trajlab-cli streaming about 3 million samples into `file`.
 pid_t startLongStream(const std::string& file) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/resource_dir.h"
 #include "host/commanded_motion.h"
 #include "host/tick_stream.h"
 #include "scenario/scenario_file.h"
@@ -11,7 +12,7 @@
 namespace trajlab {
 namespace {
 
-const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+const std::string kPaper = paperExampleFile();
 constexpr double kPpr = 31830.988618379067;
 
 TEST(ExecutedSimulation, TheCommandedSamplesAreThePlanWithinHalfAPulse) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/resource_dir.h"
 #include "io/streamed_csv.h"
 #include "io/trajectory_file.h"
 #include "pipeline/stream_plan.h"
@@ -24,7 +25,7 @@ std::string streamedCsv(const Scenario& scenario, Method method) {
 }
 
 Scenario resource(const std::string& name) {
-  return loadScenario(std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/" + name);
+  return loadScenario(resourceDir() + "/scenarios/" + name);
 }
 
 // Every method on the paper example, byte for byte.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/cli.h"
+#include "common/resource_dir.h"
 
 namespace trajlab {
 
@@ -22,6 +23,6 @@ inline CliResult runCli(const std::vector<std::string>& argv) {
 }
 
 // The paper's example, the scenario most tests start from.
-inline const std::string kPaper = std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+inline const std::string kPaper = paperExampleFile();
 
 }  // namespace trajlab

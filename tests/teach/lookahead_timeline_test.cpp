@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "common/resource_dir.h"
 #include "pipeline/plan_result.h"
 #include "plan/batch.h"
 #include "scenario/scenario_file.h"
@@ -16,8 +17,7 @@ namespace trajlab {
 namespace {
 
 const PreparedScenario& paper() {
-  static const PreparedScenario p =
-      prepare(loadScenario(TRAJLAB_RESOURCE_DIR "/scenarios/paper-fig6.json"));
+  static const PreparedScenario p = prepare(loadScenario(paperExampleFile()));
   return p;
 }
 

@@ -12,6 +12,7 @@
 
 #include "cli/cli.h"
 #include "common/message_text.h"
+#include "common/resource_dir.h"
 
 namespace trajlab {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string paperText() {
-  std::ifstream in(std::string(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json");
+  std::ifstream in(paperExampleFile());
   return {std::istreambuf_iterator<char>(in), {}};
 }
 

@@ -11,8 +11,12 @@ target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QC
                       nlohmann_json::nlohmann_json trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(ui_tests trajlab-ctl-sim trajlab)
-target_compile_definitions(ui_tests PRIVATE TRAJLAB_CTL_SIM="$<TARGET_FILE:trajlab-ctl-sim>"
-                           TRAJLAB_GUI="$<TARGET_FILE:trajlab>")
+# The built programs' paths only in the files that run them (the others compile the same in any
+# checkout, for a compiler cache).
+set_source_files_properties(controller_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS TRAJLAB_CTL_SIM="$<TARGET_FILE:trajlab-ctl-sim>")
+set_source_files_properties(recovery_test.cpp PROPERTIES
+  COMPILE_DEFINITIONS TRAJLAB_GUI="$<TARGET_FILE:trajlab>")
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

@@ -24,6 +24,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "common/resource_dir.h"
 #include "controller/controller_panel.h"
 #include "controller/link_form.h"
 #include "controller/stream_gauges.h"
@@ -42,7 +43,7 @@ namespace trajlab {
 namespace {
 
 constexpr int kWaitMs = 20000;  // the longest any wait here may take [ms]
-const QString kPaper = QString(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+const QString kPaper = QString::fromStdString(paperExampleFile());
 
 // The emulator the build made, unless the environment names another.
 void useBuiltEmulator() {

@@ -10,6 +10,7 @@
 #include <atomic>
 #include <thread>
 
+#include "common/resource_dir.h"
 #include "project/recovery_copy.h"
 #include "project/recovery_keeper.h"
 #include "project/recovery_store.h"
@@ -29,7 +30,7 @@ struct RecoveryDialogs : RecordingDialogs {
   }
 };
 
-const QString kPaperFile = TRAJLAB_RESOURCE_DIR "/scenarios/paper-fig6.json";
+const QString kPaperFile = QString::fromStdString(paperExampleFile());
 
 class RecoveryTest : public ::testing::Test {
  protected:

@@ -23,6 +23,7 @@
 #include "project/view_state.h"
 #include "window/quick_start.h"
 
+#include "common/resource_dir.h"
 #include "window_fixture.h"
 
 namespace trajlab {
@@ -141,7 +142,8 @@ TEST_F(TrustTest, ASpaceWhileTypingStaysInTheField) {
 // --- Ranges of the panel ---
 
 TEST_F(TrustTest, TheKnotCountTakesTheFilesRangeItStoppedAt64) {
-  EXPECT_EQ(window->parameters()->segmentsField()->spinBox()->maximum(), limits::kMaxStoredSegments);
+  EXPECT_EQ(window->parameters()->segmentsField()->spinBox()->maximum(),
+            limits::kMaxStoredSegments);
   project()->edit(withSegments(5000), "n = 5000");
   settle();
   EXPECT_EQ(window->parameters()->segmentsField()->value(), 5000);
@@ -195,7 +197,7 @@ TEST_F(TrustTest, EveryBadInputClassIsRefusedByTheWindowAndTheProjectIsUntouched
   // The classes of the CLI's bad-input suite, opened in the window: one error naming the file and
   // the rule, the project as it was.
   const Scenario before = project()->scenario();
-  const QString paper = QString(TRAJLAB_RESOURCE_DIR) + "/scenarios/paper-fig6.json";
+  const QString paper = QString::fromStdString(paperExampleFile());
   const QByteArray text = readFile(paper);
   const auto with = [&](const char* from, const QByteArray& to) {
     QByteArray changed = text;
@@ -568,7 +570,7 @@ TEST_F(TrustTest, ANewPathRenamesTheScenarioItKeptTheOldName) {
 }
 
 TEST_F(TrustTest, DialogsDoNotOpenInTheExamplesFolderTheExportDialogDid) {
-  const QString example = TRAJLAB_RESOURCE_DIR "/scenarios/paper-fig6.json";
+  const QString example = QString::fromStdString(paperExampleFile());
   ASSERT_TRUE(QFileInfo::exists(example));
   ASSERT_TRUE(window->openFile(example));
   const QString examples = QFileInfo(example).absolutePath();

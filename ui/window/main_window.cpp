@@ -29,6 +29,7 @@
 #include "canvas/workspace_canvas.h"
 #include "common/error.h"
 #include "common/file_io.h"
+#include "common/resource_dir.h"
 #include "compare/comparison_table.h"
 #include "compare/ranking_chart.h"
 #include "controller/controller_panel.h"
@@ -71,7 +72,8 @@ QList<QKeySequence> keysFor(QKeySequence::StandardKey key, const QString& extra)
 
 // The built-in examples' folder is not where the user keeps files: not remembered, not offered.
 bool isExampleDir(const QString& dir) {
-  return QDir(dir).canonicalPath() == QDir(TRAJLAB_RESOURCE_DIR "/scenarios").canonicalPath();
+  return QDir(dir).canonicalPath() ==
+         QDir(QString::fromStdString(resourceDir() + "/scenarios")).canonicalPath();
 }
 
 // The dock that shows a tour step's view.
@@ -321,8 +323,8 @@ void MainWindow::buildActions() {
       ->setIcon(icon(QStyle::SP_DialogOpenButton));
   file->addMenu(buildRecentMenu());
   QMenu* examples = file->addMenu(tr("Open &example"));
-  for (const QFileInfo& f :
-       QDir(TRAJLAB_RESOURCE_DIR "/scenarios").entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+  for (const QFileInfo& f : QDir(QString::fromStdString(resourceDir() + "/scenarios"))
+                                .entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
     const QString path = f.absoluteFilePath();
     examples->addAction(f.completeBaseName(), this, [this, path] { openFile(path); });
   }
