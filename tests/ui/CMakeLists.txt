@@ -1,3 +1,12 @@
+# Qt's test library without the definitions it adds to every file (QT_TESTCASE_BUILDDIR and
+# _SOURCEDIR, absolute paths for QFINDTESTDATA, which these tests do not use), so that the files
+# compile the same in any checkout (a compiler cache serves every clone).
+add_library(trajlab_qt_test INTERFACE)
+target_link_libraries(trajlab_qt_test INTERFACE $<LINK_ONLY:Qt6::Test>)
+target_include_directories(trajlab_qt_test INTERFACE
+  $<TARGET_PROPERTY:Qt6::Test,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(trajlab_qt_test INTERFACE QT_TESTLIB_LIB)
+
 # GUI tests: widgets driven by QTest events on the offscreen platform (no display needed).
 # The recovery tests run the real `trajlab` (built first) and kill it.
 # The Controller dock's tests run the real controller emulator (trajlab-ctl-sim), built first; the
@@ -7,7 +16,7 @@ add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_
                controller_test.cpp explain_test.cpp
                deviation_panel_test.cpp sweep_test.cpp lookahead_test.cpp tour_test.cpp
                comparison_test.cpp recovery_test.cpp polyline_simplify_test.cpp)
-target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest
+target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QCustomPlotQt6 trajlab_qt_test GTest::gtest
                       nlohmann_json::nlohmann_json trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(ui_tests trajlab-ctl-sim trajlab)
@@ -49,7 +58,7 @@ if(NOT TRAJLAB_SANITIZE)
   # OpenGL widget tests (the 3D view): QOpenGLWidget needs the xcb platform under Xvfb, one Xvfb at a
   # time (parallel `xvfb-run -a` races for a display).
   add_executable(ui_gl_tests gl_test_main.cpp mujoco_view_test.cpp robot_view_test.cpp)
-  target_link_libraries(ui_gl_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test GTest::gtest trajlab_warnings)
+  target_link_libraries(ui_gl_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 trajlab_qt_test GTest::gtest trajlab_warnings)
   target_include_directories(ui_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ui.gl
     COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:ui_gl_tests>)
@@ -74,7 +83,7 @@ if(NOT TRAJLAB_SANITIZE)
   # Both carry the label `long` (./trajlab.sh long-runs; the test command leaves them out): the
   # 100-edit one takes about 2 min here, over CI's budget for one test.
   add_executable(ui_long_run_tests gl_test_main.cpp window_long_run_test.cpp)
-  target_link_libraries(ui_long_run_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 Qt6::Test
+  target_link_libraries(ui_long_run_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 trajlab_qt_test
                         GTest::gtest trajlab_warnings)
   target_include_directories(ui_long_run_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME ui.gl_long_run_short
