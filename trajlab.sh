@@ -99,11 +99,13 @@ fuzz() {
   say "fuzzing $target for $seconds s (log $log)"
   # -timeout=30: the largest job an input may ask for (a stream of limits::kMaxStreamedSamples
   # ticks, planned and checked) takes seconds under the fuzzer's instrumentation; a hang does not
-  # end.
+  # end. libFuzzer's timeout is wall time: on a machine busy with other work, TRAJLAB_FUZZ_TIMEOUT
+  # (seconds) sets a longer one.
+  local timeout=${TRAJLAB_FUZZ_TIMEOUT:-30}
   set +e
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "$BUILD_DIR/bin/fuzz_$target" "$corpus" -max_total_time="$seconds" -rss_limit_mb=2048 \
-    -timeout=30 -dict="tests/fuzz/$target.dict" -artifact_prefix="$artifacts" \
+    -timeout="$timeout" -dict="tests/fuzz/$target.dict" -artifact_prefix="$artifacts" \
     -print_final_stats=1 2>&1 | tee "$log"
   status=${PIPESTATUS[0]}
   set -e
