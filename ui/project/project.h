@@ -23,8 +23,9 @@ class Project : public QObject {
   QUndoStack* undoStack() { return &undo_; }
 
   // Replaces the scenario through an undoable command. Consecutive edits with the same non-empty
-  // `mergeKey` (one drag, one slider) within a short time become one undo step. No-op edits are
-  // dropped.
+  // `mergeKey` become one undo step: all of one gesture (ScenarioEditCommand::gestureKey: a drag, a
+  // held slider), or a control's within ScenarioEditCommand::kMergeWindowMs of each other (typing).
+  // No-op edits are dropped.
   void edit(const Scenario& after, const QString& text, const QString& mergeKey = {});
   // A fresh project (New): clears the history.
   void reset(const Scenario& scenario, const QString& fileName = {});
