@@ -14,15 +14,14 @@ PulseLimits pulseLimits(std::uint32_t maxPulseRate, std::uint32_t maxPulseAccel,
 
 std::string pulseLimitReason(std::int64_t previous, std::int64_t pulses,
                              const PulseLimits& limits) {
+  if (withinPulseLimits(previous, pulses, limits)) return "";
+  // Which of the two it breaks, the rate first.
   if (std::llabs(pulses) > limits.maxPulses)
     return std::to_string(pulses) + " pulses in a period is beyond max_pulse_rate (at most " +
            std::to_string(limits.maxPulses) + " a period)";
-  const std::int64_t change = pulses - previous;
-  if (std::llabs(change) > limits.maxChange)
-    return "a change of " + std::to_string(change) + " pulses between periods (from " +
-           std::to_string(previous) + " to " + std::to_string(pulses) +
-           ") is beyond max_pulse_accel (at most " + std::to_string(limits.maxChange) + ")";
-  return "";
+  return "a change of " + std::to_string(pulses - previous) + " pulses between periods (from " +
+         std::to_string(previous) + " to " + std::to_string(pulses) +
+         ") is beyond max_pulse_accel (at most " + std::to_string(limits.maxChange) + ")";
 }
 
 }  // namespace trajlab

@@ -292,11 +292,6 @@ TEST(Deviation, AnUnreachableToleranceNamesTheBestErrorAndWhere) {
       "'linear' stays above it at every n tried up to the limit of 100000 segments (the smallest "
       "reached: 1.28247e-09 cm, at n = 100000)";
   EXPECT_EQ(errorOf([&] { knotsForAccuracy(scenario); }), message);
-  // validate reports it as the scenario's problem (the file itself is fine).
-  const CliResult r = runCli({"validate", kPaper, "--set", "knots.mode=deviation", "--set",
-                              "knots.tolerance_cm=1e-10", "--set", "planner.method=\"linear\""});
-  EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, kPaper + ": " + message + "\n1 problem found\n");
 }
 
 TEST(Deviation, ACandidateThatCannotBePlannedIsNamedWithTheBestSoFar) {
@@ -308,6 +303,22 @@ TEST(Deviation, ACandidateThatCannotBePlannedIsNamedWithTheBestSoFar) {
             "smallest reached: 0.00828808 cm, at n = 20), and n = 21 cannot be planned: knots: "
             "segment 1 (P0 to P1) would last 9.82372e-07 s, less than the 1e-06 s TrajLab plans "
             "(fewer segments, a smaller knots.s or a lower speed)");
+}
+
+TEST(Deviation, ValidateReportsAFailedSearchAsTheScenariosProblem) {
+  // The file itself is fine; the search it asks for fails. (A search that fails only at the
+  // 10⁵-segment limit takes over a minute under the sanitizers: this one fails at n = 21.)
+  const CliResult r = runCli({"validate", kPaper, "--set", "knots.mode=deviation", "--set",
+                              "knots.tolerance_cm=1e-12", "--set", "knots.error=time-synchronous",
+                              "--set", "planner.method=\"linear+overlapped\"", "--set",
+                              "timing.speed=10000", "--set", "servo_period=1e-6"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, kPaper +
+                       ": knots.tolerance_cm = 1e-12 (time-synchronous): not met by the n tried so "
+                       "far (the smallest reached: 0.00828808 cm, at n = 20), and n = 21 cannot be "
+                       "planned: knots: segment 1 (P0 to P1) would last 9.82372e-07 s, less than "
+                       "the 1e-06 s TrajLab plans (fewer segments, a smaller knots.s or a lower "
+                       "speed)\n1 problem found\n");
 }
 
 // --- trajlab-cli knots ---

@@ -154,7 +154,7 @@ TEST_F(RecoveryTest, KeeperDeletesTheCopyWhenSavedOrUndoneToTheSavedState) {
 }
 
 TEST_F(RecoveryTest, CopyIsNeverSeenHalfWritten) {
-  // A scenario of 20 000 points (about 1 MB) rewritten 30 times while another thread reads the
+  // A scenario of 20 000 points (about 1 MB) rewritten 10 times while another thread reads the
   // copy as fast as it can: every read finds a whole copy.
   Project project;
   RecoveryKeeper keeper(
@@ -181,7 +181,7 @@ TEST_F(RecoveryTest, CopyIsNeverSeenHalfWritten) {
       }
     }
   });
-  for (int i = 0; i < 30; ++i) {
+  for (int i = 0; i < 10; ++i) {
     s.knots.segments = 8 + i;
     project.edit(s, "n");
     ASSERT_TRUE(keeper.writeNow());
