@@ -4,6 +4,3 @@ trajlab_gtest(emulator_tests controller_test.cpp emulator_options_test.cpp strea
               cli_stream_test.cpp hostile_host_test.cpp)
 target_link_libraries(emulator_tests PRIVATE trajlab_cli trajlab_transport Qt6::Core)
 add_dependencies(emulator_tests trajlab-ctl-sim)
-# The emulator's path only in the files that run it (emulator_process.h).
-set_source_files_properties(cli_stream_test.cpp hostile_host_test.cpp PROPERTIES
-  COMPILE_DEFINITIONS TRAJLAB_CTL_SIM="$<TARGET_FILE:trajlab-ctl-sim>")

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <string>
 
+#include "support/built_program.h"
+
 namespace trajlab {
 
 class EmulatorProcess {
@@ -17,7 +19,7 @@ class EmulatorProcess {
   // Starts trajlab-ctl-sim with `arguments`; `prefix` is what its first line begins with.
   EmulatorProcess(const QStringList& arguments, const std::string& prefix) {
     process_.setProcessChannelMode(QProcess::MergedChannels);
-    process_.start(QString::fromStdString(TRAJLAB_CTL_SIM), arguments);
+    process_.start(QString::fromStdString(builtProgram("trajlab-ctl-sim")), arguments);
     EXPECT_TRUE(process_.waitForStarted(5000));
     EXPECT_TRUE(process_.waitForReadyRead(5000));
     const std::string first = process_.readLine().trimmed().toStdString();

@@ -3,5 +3,4 @@ add_executable(long_run_tests stream_long_run_test.cpp)
 target_link_libraries(long_run_tests PRIVATE trajlab_core trajlab_cli Qt6::Core GTest::gtest
                       GTest::gtest_main trajlab_warnings)
 target_include_directories(long_run_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(long_run_tests PRIVATE TRAJLAB_CTL_SIM="$<TARGET_FILE:trajlab-ctl-sim>")
 add_dependencies(long_run_tests trajlab-ctl-sim)

@@ -2,7 +2,5 @@
 trajlab_gtest(output_tests atomic_file_writer_test.cpp finite_output_test.cpp
               stream_output_test.cpp stream_interrupt_test.cpp comparison_markdown_test.cpp)
 target_link_libraries(output_tests PRIVATE trajlab_cli)
-# The interrupt tests run the real program in a child process (its path in that file only).
-set_source_files_properties(stream_interrupt_test.cpp PROPERTIES
-  COMPILE_DEFINITIONS TRAJLAB_CLI="$<TARGET_FILE:trajlab-cli>")
+# The interrupt tests run the real program in a child process.
 add_dependencies(output_tests trajlab-cli)

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "common/resource_dir.h"
+#include "support/built_program.h"
 #include "support/test_folder.h"
 
 namespace trajlab {
@@ -20,9 +21,10 @@ const std::string kPaper = paperExampleFile();
 
 // Starts trajlab-cli streaming about 3 million samples into `file`.
 pid_t startLongStream(const std::string& file) {
+  const std::string cli = builtProgram("trajlab-cli");
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::execl(TRAJLAB_CLI, TRAJLAB_CLI, "plan", kPaper.c_str(), "--stream", "--out", file.c_str(),
+    ::execl(cli.c_str(), cli.c_str(), "plan", kPaper.c_str(), "--stream", "--out", file.c_str(),
             "--set", "timing.speed=0.0002", static_cast<char*>(nullptr));
     ::_exit(127);
   }

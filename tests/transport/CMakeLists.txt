@@ -13,10 +13,6 @@ function(trajlab_transport_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endfunction()
 
-# The stand-in's path only in the files that run it.
-set_source_files_properties(local_emulator_test.cpp no_app_test.cpp PROPERTIES
-  COMPILE_DEFINITIONS FAKE_CTL_SIM="$<TARGET_FILE:fake_ctl_sim>")
-
 # transport_tests: with a QCoreApplication (never run), as a program that opens serial links has.
 trajlab_transport_test(transport_tests transport_test_main.cpp link_address_test.cpp
                        tcp_link_test.cpp serial_link_test.cpp local_emulator_test.cpp)

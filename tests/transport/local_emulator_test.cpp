@@ -12,13 +12,14 @@
 
 #include "link_checks.h"
 #include "qt_messages.h"
+#include "support/built_program.h"
 #include "support/error_of.h"
 #include "transport/link_open.h"
 
 namespace trajlab {
 namespace {
 
-const std::string kFake = FAKE_CTL_SIM;
+const std::string kFake = builtProgram("fake_ctl_sim");
 const std::string kExpected = "\"listening on tcp://HOST:PORT\"";
 
 class LocalEmulatorTest : public QtQuietTest {

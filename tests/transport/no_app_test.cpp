@@ -10,6 +10,7 @@
 
 #include "link_checks.h"
 #include "qt_messages.h"
+#include "support/built_program.h"
 #include "support/error_of.h"
 #include "transport/link_listener.h"
 #include "transport/link_open.h"
@@ -80,7 +81,7 @@ TEST_F(NoApplicationTest, SerialInAQThread) {
 }
 
 TEST_F(NoApplicationTest, LocalEmulator) {
-  setenv("TRAJLAB_CTL_SIM", FAKE_CTL_SIM, 1);
+  setenv("TRAJLAB_CTL_SIM", builtProgram("fake_ctl_sim").c_str(), 1);
   LocalEmulator emulator({"--mode", "echo"});
   const auto link = openLink(emulator.address(), kTestDeadlineMs);
   link->write(kBytes);

@@ -9,9 +9,8 @@ target_compile_definitions(trajlab_qt_test INTERFACE QT_TESTLIB_LIB)
 
 # GUI tests: widgets driven by QTest events on the offscreen platform (no display needed).
 # The recovery tests run the real `trajlab` (built first) and kill it.
-# The Controller dock's tests run the real controller emulator (trajlab-ctl-sim), built first; the
-# tests set TRAJLAB_CTL_SIM to it (ENVIRONMENT would not do: gtest_discover_tests splits a list of
-# variables into separate properties).
+# The Controller dock's tests run the real controller emulator (trajlab-ctl-sim), built first and
+# found beside the test (support/built_program.h); the tests set TRAJLAB_CTL_SIM to it.
 add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp
                controller_test.cpp explain_test.cpp
                deviation_panel_test.cpp sweep_test.cpp lookahead_test.cpp tour_test.cpp
@@ -20,12 +19,6 @@ target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QC
                       nlohmann_json::nlohmann_json trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(ui_tests trajlab-ctl-sim trajlab)
-# The built programs' paths only in the files that run them (the others compile the same in any
-# checkout, for a compiler cache).
-set_source_files_properties(controller_test.cpp PROPERTIES
-  COMPILE_DEFINITIONS TRAJLAB_CTL_SIM="$<TARGET_FILE:trajlab-ctl-sim>")
-set_source_files_properties(recovery_test.cpp PROPERTIES
-  COMPILE_DEFINITIONS TRAJLAB_GUI="$<TARGET_FILE:trajlab>")
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 

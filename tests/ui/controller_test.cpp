@@ -34,6 +34,7 @@
 #include "project/project.h"
 #include "scenario/scenario_file.h"
 #include "screenshot.h"
+#include "support/built_program.h"
 #include "transport/link_address.h"
 #include "transport/local_emulator.h"
 #include "window/dialogs.h"
@@ -47,7 +48,8 @@ const QString kPaper = QString::fromStdString(paperExampleFile());
 
 // The emulator the build made, unless the environment names another.
 void useBuiltEmulator() {
-  if (qEnvironmentVariableIsEmpty("TRAJLAB_CTL_SIM")) qputenv("TRAJLAB_CTL_SIM", TRAJLAB_CTL_SIM);
+  if (qEnvironmentVariableIsEmpty("TRAJLAB_CTL_SIM"))
+    qputenv("TRAJLAB_CTL_SIM", builtProgram("trajlab-ctl-sim").c_str());
 }
 
 // What makeStreamJob says of `scenario` on `hello` ("" when it makes a job).

@@ -15,6 +15,7 @@
 #include "project/recovery_keeper.h"
 #include "project/recovery_store.h"
 #include "scenario/scenario_file.h"
+#include "support/built_program.h"
 #include "window_fixture.h"
 
 namespace trajlab {
@@ -454,7 +455,8 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
   QProcess gui;
   gui.setProcessEnvironment(env);
   gui.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-  gui.start(TRAJLAB_GUI, {"--set", "knots.s=1.5", scenarioFile});
+  gui.start(QString::fromStdString(builtProgram("trajlab")),
+            {"--set", "knots.s=1.5", scenarioFile});
   ASSERT_TRUE(gui.waitForStarted(10000));
   QElapsedTimer clock;
   clock.start();
@@ -471,7 +473,8 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
   QProcess second;
   second.setProcessEnvironment(env);
   second.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-  second.start(TRAJLAB_GUI, {"--recovery", "restore", "--screenshot", dir.filePath("shot.png")});
+  second.start(QString::fromStdString(builtProgram("trajlab")),
+               {"--recovery", "restore", "--screenshot", dir.filePath("shot.png")});
   ASSERT_TRUE(second.waitForFinished(60000));
   EXPECT_EQ(second.exitCode(), 0);
   ASSERT_EQ(copies().size(), 1);
