@@ -12,6 +12,7 @@ void keepFreedMemory() {
 #ifdef __GLIBC__
   mallopt(M_MMAP_THRESHOLD, 64 << 20);   // blocks up to 64 MiB from the heap [bytes]
   mallopt(M_TRIM_THRESHOLD, 512 << 20);  // free heap kept up to 512 MiB [bytes]
+  mallopt(M_ARENA_MAX, 2);               // the threads share at most two arenas
 #endif
 }
 

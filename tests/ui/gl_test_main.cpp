@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 #include <QApplication>
 
+#include "common/memory_policy.h"
 #include "sim/mujoco_handlers.h"
 #include "view3d/gl_support.h"
 
 int main(int argc, char** argv) {
+  trajlab::keepFreedMemory();  // as trajlab does: the long run measures its memory
   trajlab::useMujocoGlFormat();
   trajlab::installMujocoHandlers();
   QApplication app(argc, argv);

@@ -38,6 +38,23 @@ inline double fileBackedMiB() {
   return statusMiB("RssFile");
 }
 
+// Of the anonymous resident memory, the main heap's mapping ([heap] in /proc/self/smaps) [MiB],
+// after malloc_trim(0): malloc's main arena (the GUI thread's), its blocks in use and what
+// fragmentation keeps around them; the threads' arenas are anonymous mappings of their own.
+inline double mainHeapMiB() {
+  malloc_trim(0);
+  std::ifstream smaps("/proc/self/smaps");
+  std::string line;
+  bool heap = false;
+  while (std::getline(smaps, line)) {
+    if (line.size() > 6 && line.compare(line.size() - 6, 6, "[heap]") == 0)
+      heap = true;
+    else if (heap && line.rfind("Rss:", 0) == 0)
+      return static_cast<double>(std::stol(line.substr(4))) / 1024;
+  }
+  return 0;
+}
+
 // Bytes in malloc's blocks in use now, over every arena and mmapped block [MiB].
 inline double heapInUseMiB() {
   const struct mallinfo2 info = mallinfo2();

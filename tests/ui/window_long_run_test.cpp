@@ -32,6 +32,7 @@ struct Footprint {
   double anonymousMiB = 0;  // resident, anonymous
   double fileMiB = 0;       // resident, file-backed (code and data read from disk)
   double heapMiB = 0;       // of it, malloc's blocks in use
+  double mainHeapMiB = 0;   // of it, the main heap's mapping (the other arenas: the threads')
   GlObjects gl;
   int undoSteps = 0;
 };
@@ -90,9 +91,9 @@ class WindowLongRun : public GlWindowTest {
       std::cout << (kind ? ", " : " ") << done_[kind] << " " << kKindNames[kind] << " ("
                 << spent_[kind] << " s)";
     const auto print = [](const Footprint& f) {
-      std::cout << f.anonymousMiB << " MiB anonymous (" << f.heapMiB << " MiB heap in use), "
-                << f.fileMiB << " MiB file-backed, " << f.undoSteps << " undo steps, GL: " << f.gl
-                << "\n";
+      std::cout << f.anonymousMiB << " MiB anonymous (" << f.heapMiB << " MiB heap in use; "
+                << f.mainHeapMiB << " MiB the main heap's mapping), " << f.fileMiB
+                << " MiB file-backed, " << f.undoSteps << " undo steps, GL: " << f.gl << "\n";
     };
     std::cout << "\n  after " << started << " edits: ";
     print(start);
@@ -102,6 +103,7 @@ class WindowLongRun : public GlWindowTest {
     RecordProperty("heap_start_mib", std::to_string(start.heapMiB));
     RecordProperty("heap_end_mib", std::to_string(end.heapMiB));
     EXPECT_LE(end.heapMiB, (1 + kMemoryGrowth) * start.heapMiB);
+    EXPECT_LE(end.anonymousMiB, (1 + kMemoryGrowth) * start.anonymousMiB);
     EXPECT_EQ(end.gl, start.gl);
     // Every kind of edit happened, and the edits changed the scenario.
     for (int kind = 0; kind < kKinds; ++kind) EXPECT_GT(done_[kind], 0) << "edit kind " << kind;
@@ -276,7 +278,12 @@ class WindowLongRun : public GlWindowTest {
     undockAndBack();
     settle();
     EXPECT_FALSE(window->robotView()->grabImage().isNull());
-    return {anonymousMiB(), fileBackedMiB(), heapInUseMiB(), gl, project()->undoStack()->count()};
+    return {anonymousMiB(),
+            fileBackedMiB(),
+            heapInUseMiB(),
+            mainHeapMiB(),
+            gl,
+            project()->undoStack()->count()};
   }
 
   int done_[kKinds] = {};      // edits made, per kind
