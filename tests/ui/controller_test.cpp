@@ -171,8 +171,9 @@ TEST_F(ControllerPanelTest, TwoStreamsOnOneConnectionAreBothExecuted) {
   const StreamReport second = streamToTheEnd();
   ASSERT_TRUE(second.ok) << second.error;
   const QString log = stopEmulator();
+  // Both configured and both run to the end. (Not "duplicates 0": on a busy machine the host
+  // rightly resends a frame whose acknowledgement was late, and CI saw 6.)
   EXPECT_EQ(log.count("-> Configured"), 2) << log.toStdString();
-  EXPECT_TRUE(log.contains("duplicates 0,")) << log.toStdString();
   EXPECT_TRUE(log.contains("ticks executed 6344;")) << log.toStdString();
 }
 
