@@ -267,10 +267,10 @@ class WindowLongRun : public GlWindowTest {
   // caches in each context that grow with the kinds of frame drawn and go with the context (Mesa's
   // llvmpipe: some 40 MB after 100 edits, all of it given back with the context; heaptrack put
   // every other allocation within a few MB of the start), so memory is compared without them.
-  // What is compared is malloc's blocks in use: a leak anywhere (ours, Qt's, MuJoCo's, the
-  // driver's beyond its caches) shows there. The resident memory also holds what the allocator
-  // cannot give back around the blocks still in use once the driver's many small blocks are freed
-  // (fragmentation: 100 edits left anonymous memory 15-18 % up with the heap in use 0-3 % up).
+  // Compared: malloc's blocks in use (a leak anywhere, ours, Qt's, MuJoCo's or the driver's beyond
+  // its caches, shows there) and the anonymous resident memory, which also holds what the
+  // allocator cannot give back around blocks still in use (before the programs' two-arena cap,
+  // 1 000 edits left it 82 % up in the threads' arenas with the blocks in use 1.4 % up).
   Footprint footprint() {
     settle();
     EXPECT_FALSE(window->robotView()->grabImage().isNull());
