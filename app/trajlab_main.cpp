@@ -31,6 +31,7 @@
 #include "view3d/gl_support.h"
 #include "view3d/robot_view.h"
 #include "window/dialogs.h"
+#include "window/idle_memory_return.h"
 #include "window/main_window.h"
 
 namespace {
@@ -173,6 +174,8 @@ int runGui(int& argc, char** argv) {
     return app.exec();
   }
   if (parser.isSet(time)) window.timeline()->setTime(parser.value(time).toDouble());
+  // What keepFreedMemory keeps goes back to the system after 5 s without input or results.
+  const trajlab::IdleMemoryReturn idleMemoryReturn(std::chrono::seconds(5));
   return app.exec();
 }
 

@@ -75,8 +75,9 @@ class HostileHost : public ::testing::Test {
   void TearDown() override {
     waitForLinkEnd(linksLost_);
     ASSERT_TRUE(emulator_.running()) << emulator_.log();
-    if (kMemorySaysGrowth)
+    if (kMemorySaysGrowth) {
       EXPECT_LT(emulator_.rssKiB() - baseline_, kFlatKiB) << "baseline " << baseline_ << " KiB";
+    }
     expectAGoodHostStreams();
   }
 

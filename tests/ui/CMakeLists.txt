@@ -14,7 +14,8 @@ target_compile_definitions(trajlab_qt_test INTERFACE QT_TESTLIB_LIB)
 add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_units_test.cpp
                controller_test.cpp explain_test.cpp
                deviation_panel_test.cpp sweep_test.cpp lookahead_test.cpp tour_test.cpp
-               comparison_test.cpp recovery_test.cpp polyline_simplify_test.cpp)
+               comparison_test.cpp recovery_test.cpp polyline_simplify_test.cpp
+               idle_memory_return_test.cpp)
 target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QCustomPlotQt6 trajlab_qt_test GTest::gtest
                       nlohmann_json::nlohmann_json trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
@@ -78,7 +79,7 @@ if(NOT TRAJLAB_SANITIZE)
   add_executable(ui_long_run_tests gl_test_main.cpp window_long_run_test.cpp)
   target_link_libraries(ui_long_run_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 trajlab_qt_test
                         GTest::gtest trajlab_warnings)
-  target_include_directories(ui_long_run_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(ui_long_run_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   add_test(NAME ui.gl_long_run_short
     COMMAND xvfb-run -a -s "-screen 0 1440x900x24" $<TARGET_FILE:ui_long_run_tests>
             --gtest_filter=*AHundredEdits*)

@@ -2,10 +2,10 @@
 // user drives it through a seeded random mix of edits: knot drags on the canvas, slider moves (s,
 // n, tb/tf), undo and redo, method switches, methods ticked for the overlay (ghost arms), docks
 // undocked and closed, and the simulation watched in the 3D view. The scenario is saved after a
-// warm-up and opened again at the end; the memory in use then and there (malloc's blocks in use,
-// settled, the 3D view in a new GL context) must agree within 10 %, the view's OpenGL objects
-// exactly. The resident memory is printed beside it: see footprint() for why it is not the
-// measure.
+// warm-up and opened again at the end; the memory then and there (settled, the 3D view in a new
+// GL context, what the allocator keeps for reuse given back as the idle window gives it back) must
+// agree within 10 %, malloc's blocks in use and the anonymous resident memory both, the view's
+// OpenGL objects exactly.
 
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -15,10 +15,11 @@
 #include <iostream>
 #include <random>
 
+#include "common/memory_policy.h"
 #include "compare/comparison_table.h"
 #include "gl_objects.h"
 #include "gl_window_fixture.h"
-#include "resident_memory.h"
+#include "support/resident_memory.h"
 
 namespace trajlab {
 namespace {
@@ -32,7 +33,7 @@ struct Footprint {
   double anonymousMiB = 0;  // resident, anonymous
   double fileMiB = 0;       // resident, file-backed (code and data read from disk)
   double heapMiB = 0;       // of it, malloc's blocks in use
-  double mainHeapMiB = 0;   // of it, the main heap's mapping (the other arenas: the threads')
+  double mainHeapMiB = 0;   // of it, the main heap's mapping (malloc's one arena)
   GlObjects gl;
   int undoSteps = 0;
 };
@@ -66,9 +67,11 @@ class WindowLongRun : public GlWindowTest {
         start = footprint();
         started = i;
       }
-      if (i % std::max(1, edits / 10) == 0)  // the curve, for the reader
+      if (i % std::max(1, edits / 10) == 0) {  // the curve, for the reader
+        giveBackFreedMemory();
         std::cout << "  edit " << i << ": " << anonymousMiB() << " MiB anonymous, "
                   << heapInUseMiB() << " MiB heap in use" << std::endl;
+      }
       const Edit edit = pick(random);
       QElapsedTimer editClock;
       editClock.start();
@@ -267,10 +270,11 @@ class WindowLongRun : public GlWindowTest {
   // caches in each context that grow with the kinds of frame drawn and go with the context (Mesa's
   // llvmpipe: some 40 MB after 100 edits, all of it given back with the context; heaptrack put
   // every other allocation within a few MB of the start), so memory is compared without them.
-  // Compared: malloc's blocks in use (a leak anywhere, ours, Qt's, MuJoCo's or the driver's beyond
-  // its caches, shows there) and the anonymous resident memory, which also holds what the
-  // allocator cannot give back around blocks still in use (before the programs' two-arena cap,
-  // 1 000 edits left it 82 % up in the threads' arenas with the blocks in use 1.4 % up).
+  // Compared, after the free memory is given back as the idle window does: malloc's blocks in use
+  // (a leak anywhere, ours, Qt's, MuJoCo's or the driver's beyond its caches, shows there) and the
+  // anonymous resident memory, which also holds what the allocator cannot give back around blocks
+  // still in use (with a malloc arena per thread, 1 000 edits left it 82 % up in the threads'
+  // arenas with the blocks in use 1.4 % up: see keepFreedMemory).
   Footprint footprint() {
     settle();
     EXPECT_FALSE(window->robotView()->grabImage().isNull());
@@ -278,6 +282,7 @@ class WindowLongRun : public GlWindowTest {
     undockAndBack();
     settle();
     EXPECT_FALSE(window->robotView()->grabImage().isNull());
+    giveBackFreedMemory();
     return {anonymousMiB(),
             fileBackedMiB(),
             heapInUseMiB(),

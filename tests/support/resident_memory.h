@@ -1,10 +1,10 @@
 #pragma once
-// This process's memory, after glibc has given its free pages back (malloc_trim), so that what is
-// compared is what is in use, not what the allocator happens to hold: the anonymous resident
-// memory (what the process allocated: heap, stacks, the GL driver's buffers and compiled code), the
-// file-backed resident memory (the program's and the libraries' pages read from disk, which grow as
-// more of their code runs and which the kernel may drop at any time), and the part of the
-// anonymous memory that is malloc's blocks in use (to tell a growing heap from growth elsewhere).
+// This process's memory as the kernel and malloc see it now: the anonymous resident memory (what
+// the process allocated: heap, stacks, the GL driver's buffers and compiled code), the file-backed
+// resident memory (the program's and the libraries' pages read from disk, which grow as more of
+// their code runs and which the kernel may drop at any time), and the parts of the anonymous
+// memory that are malloc's blocks in use and its main heap. To compare what is in use rather than
+// what the allocator keeps for reuse, give that back first (giveBackFreedMemory).
 
 #include <malloc.h>
 
@@ -13,9 +13,8 @@
 
 namespace trajlab {
 
-// The field `name` of /proc/self/status ("RssAnon") [MiB], after malloc_trim(0).
+// The field `name` of /proc/self/status ("RssAnon") [MiB]; −1 when it has none.
 inline double statusMiB(const std::string& name) {
-  malloc_trim(0);
   std::ifstream status("/proc/self/status");
   std::string key;
   long kib = 0;
@@ -38,11 +37,10 @@ inline double fileBackedMiB() {
   return statusMiB("RssFile");
 }
 
-// Of the anonymous resident memory, the main heap's mapping ([heap] in /proc/self/smaps) [MiB],
-// after malloc_trim(0): malloc's main arena (the GUI thread's), its blocks in use and what
-// fragmentation keeps around them; the threads' arenas are anonymous mappings of their own.
+// Of the anonymous resident memory, the main heap's mapping ([heap] in /proc/self/smaps) [MiB]:
+// malloc's main arena, its blocks in use and what it keeps around them; big blocks malloc maps on
+// their own and the GL driver's mappings are outside it.
 inline double mainHeapMiB() {
-  malloc_trim(0);
   std::ifstream smaps("/proc/self/smaps");
   std::string line;
   bool heap = false;
