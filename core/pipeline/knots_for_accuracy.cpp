@@ -92,7 +92,8 @@ void checkIndependentOfN(const Scenario& scenario) {
 
 }  // namespace
 
-KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token) {
+KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token,
+                            const DeviationSearchBudget& budget) {
   if (scenario.knots.mode != KnotSpec::Mode::Deviation)
     throw Error("knotsForAccuracy needs knots.mode = \"deviation\"");
   checkIndependentOfN(scenario);
@@ -118,14 +119,13 @@ KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token) 
     found.scannedTo = n;
     if (trials.meets(n)) return result(n);
     work += trials.at(n).work;
-    if (work >= limits::kMaxDeviationScanWork || n == limits::kMaxStoredSegments) break;
+    if (work >= budget.scanWork || n == budget.maxSegments) break;
   }
 
   // 2. Doubling from the last n scanned until one meets it, the last candidate the limit.
   int failing = n, passing = 0;
-  while (failing < limits::kMaxStoredSegments) {
-    const int next =
-        static_cast<int>(std::min<long long>(2LL * failing, limits::kMaxStoredSegments));
+  while (failing < budget.maxSegments) {
+    const int next = static_cast<int>(std::min<long long>(2LL * failing, budget.maxSegments));
     if (trials.meets(next)) {
       passing = next;
       break;
@@ -137,7 +137,7 @@ KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token) 
                 trials.kind() + " Cartesian error of method '" +
                 std::string(methodInfo(found.method).id) +
                 "' stays above it at every n tried up to the limit of " +
-                std::to_string(limits::kMaxStoredSegments) + " segments (" + trials.best() + ")");
+                std::to_string(budget.maxSegments) + " segments (" + trials.best() + ")");
 
   // 3. Bisection: `failing` fails, `passing` meets it, until they are neighbours.
   while (passing - failing > 1) {

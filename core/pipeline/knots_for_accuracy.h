@@ -21,6 +21,7 @@
 // + 2 segment counts, each one bounded as every stored plan is (limits::kMaxStoredSamples).
 
 #include "common/cancel_token.h"
+#include "common/limits.h"
 #include "pipeline/knot_search.h"
 #include "scenario/scenario.h"
 
@@ -34,7 +35,14 @@ namespace trajlab {
 // limit of 100000 segments (the smallest reached: 3.1e-08 cm, at n = 100000)"; and for a candidate
 // n that cannot be planned (segments too short, too many samples), naming the tolerance, the best
 // error so far and that n. With a token, it is checked before every candidate (throws Cancelled).
-KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token = nullptr);
+// `budget` bounds the search (steps 1 and 2 above); every program takes the default, TrajLab's
+// limits.
+struct DeviationSearchBudget {
+  double scanWork = limits::kMaxDeviationScanWork;  // the full scan's servo samples and knots
+  int maxSegments = limits::kMaxStoredSegments;     // the largest n tried
+};
+KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token = nullptr,
+                            const DeviationSearchBudget& budget = {});
 
 // A scenario with its knots as every consumer takes them.
 struct ResolvedKnots {

@@ -26,6 +26,10 @@ namespace {
 
 using ErrorKind = KnotSpec::ErrorKind;
 
+// A search bounded 10 and 5 times tighter than TrajLab's limits: the tests that go past the full
+// scan or to the last n take seconds, not minutes, under the sanitizers.
+constexpr DeviationSearchBudget kSmallBudget{.scanWork = 5e5, .maxSegments = 20000};
+
 // The paper's example with a deviation spec of `toleranceCm`, `kind` and `method` (by --set, as a
 // user gives it).
 Scenario deviationScenario(double toleranceCm, const std::string& kind, const std::string& method,
@@ -117,10 +121,10 @@ TEST(Deviation, TheErrorIsNotMonotoneInNAndTheSmallestNIsStillFound) {
 }
 
 TEST(Deviation, BeyondTheFullScanNMeetsTheToleranceAndNMinus1DoesNot) {
-  // 3-3…3 within 0.001 cm needs more segments than the full scan's budget reaches: doubling and
-  // bisection find an n that meets it whose n − 1 does not.
+  // 3-3…3 within 0.001 cm needs more segments than the (small) full scan's budget reaches: doubling
+  // and bisection find an n that meets it whose n − 1 does not.
   const Scenario scenario = deviationScenario(0.001, "time-synchronous", "cubic");
-  const KnotSearch found = knotsForAccuracy(scenario);
+  const KnotSearch found = knotsForAccuracy(scenario, nullptr, kSmallBudget);
   EXPECT_FALSE(found.smallest());
   EXPECT_LT(found.scannedTo, found.n - 1);
   EXPECT_EQ(errorOnSegments(scenario, found.n), found.errorAtN);
@@ -128,8 +132,8 @@ TEST(Deviation, BeyondTheFullScanNMeetsTheToleranceAndNMinus1DoesNot) {
   EXPECT_EQ(errorOnSegments(scenario, found.n - 1), *found.errorBelow);
   EXPECT_GT(*found.errorBelow, toleranceM(scenario));
   EXPECT_GT(errorOnSegments(scenario, found.scannedTo), toleranceM(scenario));
-  // Bounded: the scan, then at most 2·log2(100000) + 2 more plans.
-  EXPECT_LE(found.plans, found.scannedTo + 36);
+  // Bounded: the scan, then at most 2·log2(20000) + 2 more plans.
+  EXPECT_LE(found.plans, found.scannedTo + 31);
 }
 
 TEST(Deviation, AToleranceTheFewestSegmentsMeetGivesThem) {
@@ -289,9 +293,9 @@ TEST(Deviation, AnUnreachableToleranceNamesTheBestErrorAndWhere) {
   const Scenario scenario = deviationScenario(1e-10, "time-synchronous", "linear");
   const std::string message =
       "knots.tolerance_cm = 1e-10 cannot be met: the time-synchronous Cartesian error of method "
-      "'linear' stays above it at every n tried up to the limit of 100000 segments (the smallest "
-      "reached: 1.28247e-09 cm, at n = 100000)";
-  EXPECT_EQ(errorOf([&] { knotsForAccuracy(scenario); }), message);
+      "'linear' stays above it at every n tried up to the limit of 20000 segments (the smallest "
+      "reached: 3.22095e-08 cm, at n = 20000)";
+  EXPECT_EQ(errorOf([&] { knotsForAccuracy(scenario, nullptr, kSmallBudget); }), message);
 }
 
 TEST(Deviation, ACandidateThatCannotBePlannedIsNamedWithTheBestSoFar) {
