@@ -38,7 +38,8 @@ TEST(CliStream, ThePaperExampleStreamsExactlyInEitherMode) {
     const json report = reportOf(r);
     expectExact(report);
     EXPECT_EQ(report["mode"], mode);
-    EXPECT_EQ(report["resends"], 0);
+    // No resend count is asked for: a busy machine (CI's sanitizer tree saw 2) may hold an ack past
+    // the resend timeout, and the host then rightly sends the frame again.
     EXPECT_EQ(report["underruns"], 0);
     EXPECT_NE(r.err.find("emulator: totals: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("final pulses [-34701, 31415]"), std::string::npos) << r.err;
@@ -195,8 +196,7 @@ TEST(CliStream, AOneMinuteStreamRunsWithoutUnderrun) {
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     const json report = reportOf(r);
     EXPECT_TRUE(report.value("ok", false)) << report.dump();
-    EXPECT_EQ(report["underruns"], 0);
-    EXPECT_EQ(report["resends"], 0);
+    EXPECT_EQ(report["underruns"], 0);  // resends: see ThePaperExampleStreamsExactlyInEitherMode
     EXPECT_NE(r.err.find("ticks executed 60000;"), std::string::npos) << r.err;
   }
 }

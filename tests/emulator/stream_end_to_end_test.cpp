@@ -41,7 +41,8 @@ TEST(StreamEndToEnd, TickModeEndsAtThePlannedCounts) {
   EXPECT_EQ(run.controllerStatus.executedTicks, run.job.ticks.pulses.size());
   // 3.1713 s at 1 ms: 3172 periods (the last one short).
   EXPECT_EQ(run.job.ticks.pulses.size(), 3172u);
-  EXPECT_EQ(run.report.resends, 0);
+  // No resend count is asked for: a busy machine may hold an ack past the resend timeout, and the
+  // host then rightly sends the frame again (CI saw it in the CLI's stream).
   EXPECT_EQ(run.report.underruns, 0);
 }
 
