@@ -20,7 +20,7 @@ PACKAGES=(
   qt6-base-dev libqt6opengl6-dev qt6-serialport-dev qt6-svg-dev libqcustomplot-dev
   libeigen3-dev libmujoco-dev libqhull-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri libgl1-mesa-dev socat
+  xvfb xauth libgl1-mesa-dri libgl1-mesa-dev socat stress-ng
 )
 
 # The fuzzing tree needs only the core's packages and clang's libFuzzer.
