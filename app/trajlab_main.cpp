@@ -124,11 +124,13 @@ int runGui(int& argc, char** argv) {
   }
   app.setInteractive(!shooting);
 
-  // Screenshots use the default layout, not the user's remembered one.
+  // Screenshots use the default layout, not the user's remembered one, and simulate Table 2's
+  // tracked values only when the picture shows them.
   trajlab::MainWindow window(
       trajlab::MainWindow::Options{.useSettings = !shooting,
                                    .recoveryDir = trajlab::RecoveryStore::defaultDir(),
-                                   .recoveryAnswer = answer});
+                                   .recoveryAnswer = answer,
+                                   .simulateTableAlways = !shooting});
   if (shooting) window.setDialogs(std::make_unique<trajlab::UnattendedDialogs>());
   window.show();
   // Work a crashed TrajLab left comes first; restored, it takes the place of FILE and --set.

@@ -208,7 +208,7 @@ TEST(CliStream, ASecondHostIsRefusedClearly) {
   CliResult firstHost;
   std::thread stream([&] { firstHost = runCli({"stream", kPaper, "--to", address, "--json"}); });
   // The first host holds the controller once its session is configured (the emulator logs it).
-  EXPECT_TRUE(emulator.waitForLog("-> Configured", 10000)) << emulator.log();
+  EXPECT_TRUE(emulator.waitForLog("-> Configured", kHangMs)) << emulator.log();
   const CliResult second = runCli({"stream", kPaper, "--to", address});
   stream.join();
   EXPECT_EQ(second.code, 1);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "support/built_program.h"
+#include "support/hang_deadline.h"
 
 namespace trajlab {
 
@@ -20,8 +21,8 @@ class EmulatorProcess {
   EmulatorProcess(const QStringList& arguments, const std::string& prefix) {
     process_.setProcessChannelMode(QProcess::MergedChannels);
     process_.start(QString::fromStdString(builtProgram("trajlab-ctl-sim")), arguments);
-    EXPECT_TRUE(process_.waitForStarted(5000));
-    EXPECT_TRUE(process_.waitForReadyRead(5000));
+    EXPECT_TRUE(process_.waitForStarted(kHangMs));
+    EXPECT_TRUE(process_.waitForReadyRead(kHangMs));
     const std::string first = process_.readLine().trimmed().toStdString();
     EXPECT_EQ(first.rfind(prefix, 0), 0u) << first;
     where_ = first.substr(std::min(first.size(), prefix.size()));
@@ -60,7 +61,7 @@ class EmulatorProcess {
   void stop() {
     if (process_.state() == QProcess::NotRunning) return;
     ::kill(static_cast<pid_t>(process_.processId()), SIGTERM);
-    EXPECT_TRUE(process_.waitForFinished(5000));
+    EXPECT_TRUE(process_.waitForFinished(kHangMs));
     log();
   }
 

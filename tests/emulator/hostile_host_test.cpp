@@ -99,7 +99,7 @@ TEST_F(HostileHost, EightMegabytesOfGarbageAreRejectedAndForgotten) {
     link->write(chunk);
     link->read(0);  // the NAKs it answers
   }
-  EXPECT_TRUE(emulator_.waitForLog("the rest is counted, not logged", 5000)) << emulator_.log();
+  EXPECT_TRUE(emulator_.waitForLog("the rest is counted, not logged", kHangMs)) << emulator_.log();
   link->close();
 }
 
@@ -124,7 +124,7 @@ TEST_F(HostileHost, AFrameLeftHalfSentIsDroppedAndTheNextOneAnswered) {
   EXPECT_TRUE(holds(framesWithin(*link, 200), MessageType::Hello));  // the greeting
   const std::vector<std::uint8_t> frame = heartbeat(0);
   link->write(std::span(frame).first(5));
-  EXPECT_TRUE(emulator_.waitForLog("truncated", 2000)) << emulator_.log();
+  EXPECT_TRUE(emulator_.waitForLog("truncated", kHangMs)) << emulator_.log();
   // A host not in a session that sends HEARTBEAT is told who the controller is: HELLO.
   link->write(frame);
   EXPECT_TRUE(holds(framesWithin(*link, 500), MessageType::Hello)) << emulator_.log();
@@ -151,7 +151,7 @@ TEST_F(HostileHost, AFloodThatNeverReadsIsCutOffAtTheUnsentLimit) {
     }
   }
   EXPECT_NE(ended.find("closed"), std::string::npos) << ended;
-  EXPECT_TRUE(emulator_.waitForLog("has not read", 5000) ||
+  EXPECT_TRUE(emulator_.waitForLog("has not read", kHangMs) ||
               ended.find("has not read") != std::string::npos)
       << ended << "\n"
       << emulator_.log();

@@ -8,12 +8,13 @@
 #include <vector>
 
 #include "link/byte_link.h"
+#include "support/hang_deadline.h"
 
 namespace trajlab {
 
 using Bytes = std::vector<std::uint8_t>;
 
-inline constexpr int kTestDeadlineMs = 2000;  // the longest a test waits for bytes [ms]
+inline constexpr int kTestDeadlineMs = kHangMs;  // the longest a test waits for bytes [ms]
 
 // 0x00, 0x01, …, 0xFF.
 inline Bytes allByteValues() {

@@ -53,7 +53,7 @@ if(NOT TRAJLAB_SANITIZE)
   # time (parallel `xvfb-run -a` races for a display).
   add_executable(ui_gl_tests gl_test_main.cpp mujoco_view_test.cpp robot_view_test.cpp)
   target_link_libraries(ui_gl_tests PRIVATE trajlab_ui QCustomPlotQt6::QCustomPlotQt6 trajlab_qt_test GTest::gtest trajlab_warnings)
-  target_include_directories(ui_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(ui_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   add_test(NAME ui.gl
     COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:ui_gl_tests>)
   set_tests_properties(ui.gl PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -277,8 +277,11 @@ TEST_F(ComparisonTest, KnotsForAnAccuracyAreCoresSearchedInTheBackground) {
   shoot("compare-knots");
 }
 
+// Broke on a fast machine: the search ended before the edit it was to be cancelled by. Its
+// results are held, so that it is under way at the edit however fast the machine is.
 TEST_F(ComparisonTest, AScenarioChangeCancelsTheSearchAndStartsAgain) {
   KnotsNeededView* view = comparison()->knotsNeeded();
+  view->job()->holdResults(true);
   comparison()->tabs()->setCurrentWidget(view);
   QApplication::processEvents();
   ASSERT_TRUE(view->job()->busy());
@@ -289,6 +292,7 @@ TEST_F(ComparisonTest, AScenarioChangeCancelsTheSearchAndStartsAgain) {
   settle();
   EXPECT_EQ(cancelled.count(), 1);
   EXPECT_TRUE(view->job()->busy());  // searching again, for the new s
+  view->job()->holdResults(false);
   view->job()->waitForIdle();
   QApplication::processEvents();
   ASSERT_FALSE(view->answers().empty());

@@ -9,6 +9,8 @@
 #include <QTimer>
 #include <QWidget>
 
+#include "support/hang_deadline.h"
+
 namespace trajlab {
 namespace {
 
@@ -25,7 +27,7 @@ TEST_F(IdleMemoryReturnTest, GivesBackOnceAfterAQuietSpell) {
   EXPECT_FALSE(idle.armed()) << "nothing to give back before any activity";
   QTest::keyClick(&widget, Qt::Key_A);
   EXPECT_TRUE(idle.armed());
-  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 1, 5000);
+  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 1, kHangMs);
   EXPECT_FALSE(idle.armed());
   QTest::qWait(200);  // four quiet spells without activity
   EXPECT_EQ(givenBack, 1);
@@ -33,11 +35,11 @@ TEST_F(IdleMemoryReturnTest, GivesBackOnceAfterAQuietSpell) {
 
 TEST_F(IdleMemoryReturnTest, UserInputArmsItAgain) {
   QTest::mouseClick(&widget, Qt::LeftButton);
-  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 1, 5000);
+  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 1, kHangMs);
   QTest::mouseMove(&widget, QPoint(5, 5));
   QTest::keyClick(&widget, Qt::Key_B);
   EXPECT_TRUE(idle.armed());
-  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 2, 5000);
+  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 2, kHangMs);
 }
 
 TEST_F(IdleMemoryReturnTest, AWorkersDeliveryCountsAsActivity) {
@@ -46,9 +48,9 @@ TEST_F(IdleMemoryReturnTest, AWorkersDeliveryCountsAsActivity) {
   QMetaObject::invokeMethod(
       &widget, [&] { delivered = true; }, Qt::QueuedConnection);
   EXPECT_FALSE(idle.armed());
-  QTRY_VERIFY_WITH_TIMEOUT(delivered, 5000);
+  QTRY_VERIFY_WITH_TIMEOUT(delivered, kHangMs);
   EXPECT_TRUE(idle.armed() || givenBack == 1);  // armed, unless the spell has already passed
-  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 1, 5000);
+  QTRY_COMPARE_WITH_TIMEOUT(givenBack, 1, kHangMs);
 }
 
 TEST_F(IdleMemoryReturnTest, PaintsAndTimersAloneDoNot) {

@@ -81,10 +81,10 @@ TEST_F(LookaheadStripTest, FollowsTheCursorWhilePlaying) {
   window->timeline()->setTime(0);
   const int before = strip->state()->knotsReceived;
   window->timeline()->setPlaying(true);
-  QTest::qWait(900);  // plays for a while (a wall-clock animation)
+  // Plays until the cursor has passed 0.2 s (a wall-clock animation: waited for, not timed).
+  QTRY_VERIFY_WITH_TIMEOUT(window->timeline()->time() > 0.2, kHangMs);
   window->timeline()->setPlaying(false);
   const double t = window->timeline()->time();
-  ASSERT_GT(t, 0.2);
   const LookaheadTimeline expected(shown().main.settings, shown().prepared.jointKnots);
   EXPECT_EQ(strip->state()->knotsReceived, expected.at(t).knotsReceived);
   EXPECT_EQ(strip->state()->piece, expected.at(t).piece);

@@ -47,7 +47,8 @@ class RecoveryTest : public ::testing::Test {
   std::unique_ptr<MainWindow> window(Dialogs::RecoveryChoice answer,
                                      RecoveryDialogs** dialogs = nullptr) {
     auto w = std::make_unique<MainWindow>(
-        MainWindow::Options{.useSettings = false, .recoveryDir = recoveryDir});
+        MainWindow::Options{
+            .useSettings = false, .recoveryDir = recoveryDir, .simulateTableAlways = false});
     auto recording = std::make_unique<RecoveryDialogs>();
     recording->recoveryAnswer = answer;
     if (dialogs) *dialogs = recording.get();
@@ -91,41 +92,63 @@ class RecoveryTest : public ::testing::Test {
 
 // --- The keeper: when the copy is written and deleted ---
 
+// Broke under load: five edits 40 ms apart took longer than the 300 ms delay, and the time of the
+// write was asserted in wall-clock milliseconds. Here the delay is an hour: the write is due, not
+// done, later changes do not put it off, and writeNow() is what the timer calls when it is due.
 TEST_F(RecoveryTest, KeeperWritesOneCopyAtTheDelayAfterTheFirstChangeWithTheLastEdit) {
+  constexpr int kHourMs = 3600 * 1000;
   Project project;
   ViewState view;
   view.errorGain = 20;
   RecoveryKeeper keeper(
       &project, std::make_unique<RecoveryStore>(recoveryDir), [&] { return viewStateToJson(view); },
-      300);
+      kHourMs);
   QSignalSpy written(&keeper, &RecoveryKeeper::written);
-  QElapsedTimer clock;
-  clock.start();
+  EXPECT_EQ(keeper.pendingWriteMs(), -1);
   Scenario s = project.scenario();
-  for (int i = 1; i <= 5; ++i) {  // five edits within 200 ms: one copy
+  s.knots.segments = 9;
+  project.edit(s, "n");
+  const int first = keeper.pendingWriteMs();
+  EXPECT_GT(first, kHourMs - 60 * 1000);
+  EXPECT_LE(first, kHourMs);
+  QTest::qWait(50);
+  for (int i = 2; i <= 5; ++i) {  // four more edits: the same write
     s.knots.segments = 8 + i;
     project.edit(s, "n");
-    QTest::qWait(40);
   }
+  EXPECT_LE(keeper.pendingWriteMs(), first - 40);  // not restarted by the later edits
   EXPECT_EQ(written.count(), 0);
   EXPECT_FALSE(keeper.store().hasCopy());
-  ASSERT_TRUE(written.wait(2000));
-  // Qt's coarse timers may fire up to 5 % early (285 ms of 300): seen in CI at 288 ms.
-  EXPECT_GE(clock.elapsed(), 285);
-  EXPECT_LT(clock.elapsed(), 1000);
-  QTest::qWait(400);
+  ASSERT_TRUE(keeper.writeNow());
   EXPECT_EQ(written.count(), 1);
+  EXPECT_EQ(keeper.pendingWriteMs(), -1);
   const RecoveryCopy copy = readRecoveryCopy(keeper.store().copyFile());
   EXPECT_EQ(copy.scenario.knots.segments, 13);
   EXPECT_EQ(viewStateFromJson(copy.scenario.viewJson).errorGain, 20);
   EXPECT_TRUE(copy.fileName.isEmpty());
   EXPECT_LE(std::abs(copy.savedAt.secsTo(QDateTime::currentDateTimeUtc())), 5);
-  // A later change: one more copy, a delay later.
+  // A later change: another write due, a delay later.
   s.knots.segments = 20;
   project.edit(s, "n");
-  ASSERT_TRUE(written.wait(2000));
+  EXPECT_GT(keeper.pendingWriteMs(), kHourMs - 60 * 1000);
+  ASSERT_TRUE(keeper.writeNow());
   EXPECT_EQ(written.count(), 2);
   EXPECT_EQ(readRecoveryCopy(keeper.store().copyFile()).scenario.knots.segments, 20);
+}
+
+// The timer writes the copy by itself once the delay has passed (waited for, however long).
+TEST_F(RecoveryTest, KeeperWritesWhenTheDelayHasPassed) {
+  Project project;
+  RecoveryKeeper keeper(
+      &project, std::make_unique<RecoveryStore>(recoveryDir),
+      [] { return viewStateToJson(ViewState{}); }, 50);
+  QSignalSpy written(&keeper, &RecoveryKeeper::written);
+  Scenario s = project.scenario();
+  s.knots.segments = 12;
+  project.edit(s, "n");
+  ASSERT_TRUE(written.wait(kHangMs));
+  EXPECT_EQ(keeper.pendingWriteMs(), -1);
+  EXPECT_EQ(readRecoveryCopy(keeper.store().copyFile()).scenario.knots.segments, 12);
 }
 
 TEST_F(RecoveryTest, KeeperDeletesTheCopyWhenSavedOrUndoneToTheSavedState) {
@@ -137,7 +160,7 @@ TEST_F(RecoveryTest, KeeperDeletesTheCopyWhenSavedOrUndoneToTheSavedState) {
   s.knots.s = 1.5;
   project.edit(s, "s");
   QSignalSpy written(&keeper, &RecoveryKeeper::written);
-  ASSERT_TRUE(written.wait(2000));
+  ASSERT_TRUE(written.wait(kHangMs));
   ASSERT_TRUE(keeper.store().hasCopy());
   project.save(scenarioFile, viewStateToJson(ViewState{}));
   EXPECT_FALSE(keeper.store().hasCopy());
@@ -146,7 +169,7 @@ TEST_F(RecoveryTest, KeeperDeletesTheCopyWhenSavedOrUndoneToTheSavedState) {
   // Edited again, then undone to the file as saved.
   s.knots.s = 2;
   project.edit(s, "s");
-  ASSERT_TRUE(written.wait(2000));
+  ASSERT_TRUE(written.wait(kHangMs));
   EXPECT_EQ(readRecoveryCopy(keeper.store().copyFile()).fileName,
             QFileInfo(scenarioFile).absoluteFilePath());
   project.undoStack()->undo();
@@ -208,7 +231,7 @@ TEST_F(RecoveryTest, WindowDeletesTheCopyOnSave) {
   ASSERT_TRUE(w->openFile(scenarioFile));
   w->project()->edit(edited(), "s = 1.5");
   QSignalSpy written(w->recovery(), &RecoveryKeeper::written);
-  ASSERT_TRUE(written.wait(RecoveryKeeper::kDelayMs + 2000));
+  ASSERT_TRUE(written.wait(kHangMs));
   EXPECT_EQ(copies().size(), 1);
   ASSERT_TRUE(w->saveTo(scenarioFile));
   EXPECT_TRUE(copies().isEmpty());
@@ -317,7 +340,8 @@ TEST_F(RecoveryTest, PresetAnswerIsNotAsked) {
   auto w = std::make_unique<MainWindow>(
       MainWindow::Options{.useSettings = false,
                           .recoveryDir = recoveryDir,
-                          .recoveryAnswer = Dialogs::RecoveryChoice::Restore});
+                          .recoveryAnswer = Dialogs::RecoveryChoice::Restore,
+                          .simulateTableAlways = false});
   auto dialogs = std::make_unique<RecoveryDialogs>();
   RecoveryDialogs* recording = dialogs.get();
   w->setDialogs(std::move(dialogs));
@@ -403,7 +427,7 @@ TEST_F(RecoveryTest, StaleLockOfAKilledProcessIsTakenOver) {
   // replaced by that of a process that has ended.
   QProcess gone;
   gone.start("sh", {"-c", "echo $$"});
-  ASSERT_TRUE(gone.waitForFinished(5000));
+  ASSERT_TRUE(gone.waitForFinished(kHangMs));
   const QByteArray deadPid = gone.readAllStandardOutput().trimmed();
   QByteArray lockText;
   {
@@ -457,7 +481,7 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
   gui.setProcessChannelMode(QProcess::ForwardedErrorChannel);
   gui.start(QString::fromStdString(builtProgram("trajlab")),
             {"--set", "knots.s=1.5", scenarioFile});
-  ASSERT_TRUE(gui.waitForStarted(10000));
+  ASSERT_TRUE(gui.waitForStarted(kHangMs));
   QElapsedTimer clock;
   clock.start();
   while (copies().isEmpty() && clock.elapsed() < 30000) QTest::qWait(100);
@@ -465,7 +489,7 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
   const QString copyFile = QDir(recoveryDir).filePath(copies().front());
   EXPECT_EQ(readRecoveryCopy(copyFile).scenario.knots.s, 1.5);
   gui.kill();  // SIGKILL: no clean exit, the lock left behind
-  ASSERT_TRUE(gui.waitForFinished(10000));
+  ASSERT_TRUE(gui.waitForFinished(kHangMs));
   EXPECT_EQ(gui.exitStatus(), QProcess::CrashExit);
   EXPECT_TRUE(QFileInfo::exists(copyFile + ".lock"));
 
@@ -475,7 +499,7 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
   second.setProcessChannelMode(QProcess::ForwardedErrorChannel);
   second.start(QString::fromStdString(builtProgram("trajlab")),
                {"--recovery", "restore", "--screenshot", dir.filePath("shot.png")});
-  ASSERT_TRUE(second.waitForFinished(60000));
+  ASSERT_TRUE(second.waitForFinished(kHangMs));
   EXPECT_EQ(second.exitCode(), 0);
   ASSERT_EQ(copies().size(), 1);
   EXPECT_NE(QDir(recoveryDir).filePath(copies().front()), copyFile);

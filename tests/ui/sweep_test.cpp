@@ -109,17 +109,18 @@ TEST_F(SweepTest, AMethodThatCannotRunIsAGapAndListed) {
 }
 
 TEST_F(SweepTest, CancelStopsTheSweep) {
-  // Many values at a fine servo period: long enough to cancel in the middle.
-  setUpSweep("servo_period", 0.0001, 0.0002, 200, {Method::Cubic, Method::Lspb},
-             "max_path_error_cm");
+  // Its result is held, so that the sweep is under way at Cancel however fast the machine is
+  // (it was a long sweep and a 100 ms wait).
+  setUpSweep("knots.s", 1, 5, 5, {Method::Cubic, Method::Lspb}, "max_path_error_cm");
+  panel()->job()->holdResults(true);
   QSignalSpy cancelled(panel()->job(), &SweepJob::cancelled);
   QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
   ASSERT_TRUE(panel()->cancelButton()->isEnabled());
-  QTest::qWait(100);
   QTest::mouseClick(panel()->cancelButton(), Qt::LeftButton);
   EXPECT_EQ(cancelled.count(), 1);
   EXPECT_FALSE(panel()->cancelButton()->isEnabled());
   EXPECT_TRUE(panel()->runButton()->isEnabled());
+  panel()->job()->holdResults(false);
   waitForSweep();
   EXPECT_FALSE(panel()->lastSweep().has_value());  // the cancelled run delivers nothing
   EXPECT_EQ(panel()->sweepPlot()->plot()->graphCount(), 0);

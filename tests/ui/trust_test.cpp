@@ -487,24 +487,38 @@ TEST_F(TrustTest, TickingAMethodKeepsTheTableWhereItWasItScrolledBack) {
 }
 
 TEST_F(TrustTest, Table2SwitchesBetweenPlannedAndTrackedValues) {
-  // Every method's tracked Table 2 comes from the simulated SCARA (a second simulation stage).
-  settle();
-  const auto simulation = window->planning()->simulation();
-  ASSERT_TRUE(simulation);
-  ASSERT_EQ(simulation->table, window->planning()->table());
-  ASSERT_EQ(simulation->tracked.size(), 15u);
+  // Every method's tracked Table 2 comes from the simulated SCARA (a second simulation stage), run
+  // here once the table shows tracked values (this window simulates them on demand).
   const auto planned = [&] {
     for (const MethodOutcome& o : window->planning()->table()->outcomes)
       if (o.method == Method::Cubic) return o.result->metrics.joints[1].pathError.max;
     return 0.0;
   }();
   EXPECT_EQ(cellText(Method::Cubic, ErrMaxColumn), QString::number(radToDeg(planned), 'f', 3));
+  ASSERT_TRUE(window->planning()->simulation());
+  EXPECT_TRUE(window->planning()->simulation()->tracked.empty());
   window->comparison()->setValues(ComparisonTable::TrackedValues);
+  settle();
+  const auto simulation = window->planning()->simulation();
+  ASSERT_TRUE(simulation);
+  ASSERT_EQ(simulation->table, window->planning()->table());
+  ASSERT_EQ(simulation->tracked.size(), 15u);
   const double tracked = simulation->tracked.at(Method::Cubic).joints[1].pathError.max;
   EXPECT_EQ(cellText(Method::Cubic, ErrMaxColumn), QString::number(radToDeg(tracked), 'f', 3));
   EXPECT_NE(tracked, planned);
   window->comparison()->setValues(ComparisonTable::PlannedValues);
   EXPECT_EQ(cellText(Method::Cubic, ErrMaxColumn), QString::number(radToDeg(planned), 'f', 3));
+}
+
+// The window's default: Table 2's tracked values are simulated with every plan, unasked.
+TEST(TrustWindow, Table2IsSimulatedWithEveryPlanByDefault) {
+  MainWindow window(MainWindow::Options{.useSettings = false});
+  window.show();
+  window.planning()->waitForIdle();
+  const auto simulation = window.planning()->simulation();
+  ASSERT_TRUE(simulation);
+  EXPECT_EQ(simulation->table, window.planning()->table());
+  EXPECT_EQ(simulation->tracked.size(), 15u);
 }
 
 TEST_F(TrustTest, Table2SortsByAColumnAndHighlightsTheBest) {

@@ -18,6 +18,7 @@
 #include <QUndoStack>
 
 #include "canvas/workspace_canvas.h"
+#include "support/hang_deadline.h"
 #include "common/error.h"
 #include "knots/knot_set.h"
 #include "parameters/number_field.h"
@@ -63,8 +64,11 @@ struct RecordingDialogs : Dialogs {
   QString saveAnswer;  // the file every save dialog answers with (empty: cancelled)
 };
 
+// The tests' window: no settings, and Table 2's tracked values simulated only while it shows them
+// (most tests need the plans only; simulating all 15 methods was most of every settle()).
 inline std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
-  auto window = std::make_unique<MainWindow>(MainWindow::Options{.useSettings = false});
+  auto window = std::make_unique<MainWindow>(
+      MainWindow::Options{.useSettings = false, .simulateTableAlways = false});
   auto recording = std::make_unique<RecordingDialogs>();
   if (dialogs) *dialogs = recording.get();
   window->setDialogs(std::move(recording));

@@ -273,7 +273,8 @@ TEST_F(WindowTest, ABadFileGivesAnErrorAndLeavesTheProjectUntouched) {
 }
 
 TEST_F(WindowTest, TheRealErrorDialogAppears) {
-  auto plain = std::make_unique<MainWindow>(MainWindow::Options{.useSettings = false});
+  auto plain = std::make_unique<MainWindow>(
+      MainWindow::Options{.useSettings = false, .simulateTableAlways = false});
   plain->show();
   const QString bad = dir.filePath("broken.json");
   writeFile(bad, "[1, 2");

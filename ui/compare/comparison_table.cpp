@@ -194,7 +194,10 @@ ComparisonTable::ComparisonTable(QWidget* parent)
 
   connect(joint_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
   connect(definition_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
-  connect(values_, &QComboBox::currentIndexChanged, this, &ComparisonTable::refill);
+  connect(values_, &QComboBox::currentIndexChanged, this, [this](int index) {
+    emit trackedValuesShown(index == TrackedValues);
+    refill();
+  });
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (item->column() != Show) return;
     const auto m = static_cast<Method>(item->data(kMethodRole).toInt());

@@ -64,6 +64,8 @@ class ComparisonTable : public QWidget {
  signals:
   void overlayChanged();
   void methodActivated(trajlab::Method method);
+  // The table shows the tracked values (true) or the planned ones.
+  void trackedValuesShown(bool shown);
 
  private:
   void refill();

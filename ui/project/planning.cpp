@@ -240,13 +240,17 @@ void Planning::deliver(const PlanAttempt& attempt) {
 void Planning::simulate(std::shared_ptr<const PlanSet> plans,
                         std::shared_ptr<const PlanTable> table) {
   // In the background, always; newer plans cancel it. The plans stay alive while it runs. First
-  // the shown methods (the 3D view and the plots wait for them), then every other method of the
-  // table (Table 2's tracked values), each delivered as it is done.
+  // the shown methods (the 3D view and the plots wait for them), then, when the policy or a view
+  // asks for them, every other method of the table (Table 2's tracked values), each stage
+  // delivered as it is done.
   if (simulating_) simulating_->cancel();
   auto token = std::make_shared<CancelToken>();
   simulating_ = token;
+  simulatedTable_ = table;
+  const bool withTable = tablePolicy_ == TableSimulation::Eager || trackedWanted_;
+  simulatingTable_ = withTable;
   ++pending_;
-  pool_.start([this, plans, table, token] {
+  pool_.start([this, plans, table, token, withTable] {
     const auto deliverStage = [&](std::shared_ptr<const ShownSimulation> result, bool last) {
       QMetaObject::invokeMethod(
           this,
@@ -262,13 +266,22 @@ void Planning::simulate(std::shared_ptr<const PlanSet> plans,
     std::shared_ptr<const ShownSimulation> shown;
     try {
       shown = std::make_shared<const ShownSimulation>(simulateShown(plans, token.get()));
-      deliverStage(shown, false);
+      deliverStage(shown, !withTable);
+      if (!withTable) return;
       deliverStage(
           std::make_shared<const ShownSimulation>(simulateTable(*shown, table, token.get())), true);
     } catch (const Cancelled&) {
       deliverStage(nullptr, true);
     }
   });
+}
+
+void Planning::setTrackedTableWanted(bool wanted) {
+  trackedWanted_ = wanted;
+  // The current plans' table, simulated now unless that is done or under way.
+  if (!wanted || simulatingTable_ || !current_ || !simulatedTable_) return;
+  if (simulation_ && simulation_->table == simulatedTable_) return;
+  simulate(current_, simulatedTable_);
 }
 
 void Planning::learn(double elapsedMs, double work, const Scenario& scenario) {

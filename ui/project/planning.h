@@ -92,6 +92,16 @@ class Planning : public QObject {
   // screenshots).
   void waitForIdle();
 
+  // When Table 2's tracked values (every other method of the table on the simulated SCARA, after
+  // the shown ones) are simulated: with every plan (Eager, the window's default, so that "tracked"
+  // shows them at once), or only while a view shows them (OnDemand: no background work for them
+  // otherwise).
+  enum class TableSimulation { Eager, OnDemand };
+  void setTableSimulation(TableSimulation policy) { tablePolicy_ = policy; }
+  // A view shows (or no longer shows) the tracked Table 2. OnDemand: while wanted, every plan's
+  // table is simulated, and the current one at once when it is not yet.
+  void setTrackedTableWanted(bool wanted);
+
   // Plans predicted faster than this run right here (the paper example takes 3 … 12 ms).
   static constexpr double kSyncBudgetMs = 30;
 
@@ -118,6 +128,11 @@ class Planning : public QObject {
   std::shared_ptr<CancelToken> running_;  // the newest background request's token
   std::shared_ptr<const ShownSimulation> simulation_;
   std::shared_ptr<CancelToken> simulating_;  // the simulation under way's token
+  // The table of the newest simulate(), and whether that simulation includes its tracked values.
+  std::shared_ptr<const PlanTable> simulatedTable_;
+  bool simulatingTable_ = false;
+  TableSimulation tablePolicy_ = TableSimulation::Eager;
+  bool trackedWanted_ = false;
   bool busy_ = false;
   int pending_ = 0;
   QThreadPool pool_;

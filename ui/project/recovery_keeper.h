@@ -35,6 +35,8 @@ class RecoveryKeeper : public QObject {
   bool writeNow();
   // A clean exit: stops keeping the copy and deletes it.
   void finish();
+  // How long until the copy is written [ms]; -1 when no write is due.
+  int pendingWriteMs() const { return timer_.isActive() ? timer_.remainingTime() : -1; }
 
  signals:
   // The copy was written (after a change, or by writeNow).

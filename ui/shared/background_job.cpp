@@ -45,22 +45,23 @@ void BackgroundJob::start(Work work) {
   ++pending_;
   pool_.start([this, generation, token, work] {
     // The result as a call to make in the GUI thread.
-    std::function<void()> deliver;
+    std::function<void()> result;
     try {
-      deliver = work(token.get());
+      result = work(token.get());
     } catch (const Cancelled&) {
-      deliver = [this] { emit cancelled(); };
+      result = [this] { emit cancelled(); };
     } catch (const std::exception& e) {
       const QString message = inDisplayUnits(e.what());
-      deliver = [this, message] { emit failed(message); };
+      result = [this, message] { emit failed(message); };
     }
     QMetaObject::invokeMethod(
         this,
-        [this, generation, deliver] {
+        [this, generation, result] {
           --pending_;
-          if (generation != generation_) return;  // overtaken or cancelled
-          finish();
-          deliver();
+          if (held_)
+            heldResults_.emplace_back(generation, result);
+          else
+            deliver(generation, result);
         },
         Qt::QueuedConnection);
   });
@@ -72,6 +73,20 @@ void BackgroundJob::cancel() {
   ++generation_;  // whatever it still delivers is dropped
   finish();
   emit cancelled();
+}
+
+void BackgroundJob::deliver(unsigned generation, const std::function<void()>& result) {
+  if (generation != generation_) return;  // overtaken or cancelled
+  finish();
+  result();
+}
+
+void BackgroundJob::holdResults(bool hold) {
+  held_ = hold;
+  if (hold) return;
+  // The held results in the order they came back (all but the newest run's are dropped).
+  const auto results = std::exchange(heldResults_, {});
+  for (const auto& [generation, result] : results) deliver(generation, result);
 }
 
 void BackgroundJob::finish() {

@@ -9,6 +9,8 @@
 #include <QThreadPool>
 #include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "common/cancel_token.h"
 
@@ -38,8 +40,13 @@ class BackgroundJob : public QObject {
   // Stops the run under way (emits cancelled()); nothing when idle.
   void cancel();
   bool busy() const { return token_ != nullptr; }
-  // Blocks until the worker is idle and its result delivered (tests).
+  // Blocks until the worker is idle and its result delivered (tests); while results are held, until
+  // the worker is idle and its result held.
   void waitForIdle();
+  // Tests: while held, a result that comes back from the worker waits (busy() stays true) until
+  // the hold ends, so that a test acts "while the run is under way" however fast the machine is.
+  // A result overtaken or cancelled while held is dropped, as it is when it arrives late.
+  void holdResults(bool hold);
 
  signals:
   void progress(double fraction);       // of the run under way, in [0, 1]
@@ -49,10 +56,13 @@ class BackgroundJob : public QObject {
 
  private:
   void finish();
+  void deliver(unsigned generation, const std::function<void()>& result);
 
   std::shared_ptr<CancelToken> token_;  // the run under way's token (null: idle)
   unsigned generation_ = 0;             // GUI thread only
   int pending_ = 0;                     // runs whose delivery has not yet come back
+  bool held_ = false;                   // holdResults(true)
+  std::vector<std::pair<unsigned, std::function<void()>>> heldResults_;  // by generation
   QThreadPool pool_;
 };
 

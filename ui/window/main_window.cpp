@@ -116,6 +116,8 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(tr("Cancel"), this)) {
+  planning_->setTableSimulation(options.simulateTableAlways ? Planning::TableSimulation::Eager
+                                                             : Planning::TableSimulation::OnDemand);
   // The canvas with the look-ahead strip under it, both following the time cursor.
   auto* centre = new QWidget(this);
   auto* centreLayout = new QVBoxLayout(centre);
@@ -168,6 +170,8 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     if (!simulation->error.isEmpty())
       statusBar()->showMessage(tr("Not simulated: %1").arg(simulation->error), 8000);
   });
+  connect(comparison_, &ComparisonTable::trackedValuesShown, planning_,
+          &Planning::setTrackedTableWanted);
   connect(comparison_, &ComparisonTable::overlayChanged, this, &MainWindow::replan);
   connect(comparison_, &ComparisonTable::methodActivated, this, [this](Method m) {
     Scenario s = project_->scenario();

@@ -49,6 +49,9 @@ class MainWindow : public QMainWindow {
     QString recoveryDir{};
     // offerRecovery's answer for every copy (--recovery); none: ask through the dialogs.
     std::optional<Dialogs::RecoveryChoice> recoveryAnswer{};
+    // Table 2's tracked values simulated with every plan (true), or only while Table 2 shows them
+    // (Planning::TableSimulation).
+    bool simulateTableAlways = true;
   };
   explicit MainWindow(Options options, QWidget* parent = nullptr);
   MainWindow() : MainWindow(Options{}) {}
