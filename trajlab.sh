@@ -148,7 +148,8 @@ case "$cmd" in
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
-    # The one-minute real-time stream runs in the normal tree (real time is real time either way).
+    # The one-minute stream runs in the normal tree (60 000 ticks through the instrumented link
+    # would take minutes here and test nothing the paper example's streams do not).
     ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -E "OneMinute" "$@"
     ;;
   long-runs)

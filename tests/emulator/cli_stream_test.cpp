@@ -184,21 +184,16 @@ TEST(CliStream, NoControllerIsBadInputNotAHang) {
 }
 
 // One minute at a 1 ms period: 60 000 ticks, fifteen times the buffer, without an underrun, as
-// fast as the emulator goes and in real time.
+// fast as the emulator goes. (The same minute in real time is a wall-clock outcome, a host keeping
+// up with the clock: it runs in the long runs, LongRun.AOneMinuteRealTimeStreamRunsWithoutUnderrun.)
 TEST(CliStream, AOneMinuteStreamRunsWithoutUnderrun) {
-  for (bool fast : {true, false}) {
-    std::vector<std::string> argv = {"stream",    kPaper,
-                                     "--emulate", "--json",
-                                     "--set",     "timing.mode=duration",
-                                     "--set",     "timing.duration=60"};
-    if (fast) argv.insert(argv.end(), {"--", "--fast"});
-    const CliResult r = runCli(argv);
-    EXPECT_EQ(r.code, 0) << r.out << r.err;
-    const json report = reportOf(r);
-    EXPECT_TRUE(report.value("ok", false)) << report.dump();
-    EXPECT_EQ(report["underruns"], 0);  // resends: see ThePaperExampleStreamsExactlyInEitherMode
-    EXPECT_NE(r.err.find("ticks executed 60000;"), std::string::npos) << r.err;
-  }
+  const CliResult r = runCli({"stream", kPaper, "--emulate", "--json", "--set",
+                              "timing.mode=duration", "--set", "timing.duration=60", "--", "--fast"});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  const json report = reportOf(r);
+  EXPECT_TRUE(report.value("ok", false)) << report.dump();
+  EXPECT_EQ(report["underruns"], 0);  // resends: see ThePaperExampleStreamsExactlyInEitherMode
+  EXPECT_NE(r.err.find("ticks executed 60000;"), std::string::npos) << r.err;
 }
 
 // One host at a time: a second host is told so, and the first one's run is not disturbed.

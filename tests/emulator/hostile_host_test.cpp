@@ -45,9 +45,10 @@ class HostileHost : public ::testing::Test {
     waitForLinkEnd(before);
   }
 
-  // Waits until more than `before` links have ended.
+  // Waits until more than `before` links have ended (at most the hang deadline).
   void waitForLinkEnd(long before) {
-    for (int i = 0; i < 250 && linksLost() == before; ++i)
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(kHangMs);
+    while (linksLost() == before && std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     EXPECT_GT(linksLost(), before) << emulator_.log();
   }

@@ -1,5 +1,5 @@
 // The controller link for a long time (not in ctest: ./trajlab.sh long-runs, or
-// build/bin/long_run_tests): consecutive one-minute real-time streams of the paper example against
+// build/bin/long_run_tests): one clean minute in real time without an underrun; then consecutive one-minute real-time streams of the paper example against
 // one trajlab-ctl-sim under 5 % drop + 5 % corrupt both ways and a disconnect every 5 minutes, for
 // TRAJLAB_LONG_MINUTES minutes (default 30). Every run ends exact (exit 0, the controller's pulse
 // counts equal the plan's) or in a reported safe stop (exit 3, the fault named); the emulator's
@@ -24,6 +24,19 @@ using Clock = std::chrono::steady_clock;
 double minutes() {
   const char* text = std::getenv("TRAJLAB_LONG_MINUTES");
   return text ? std::atof(text) : 30.0;
+}
+
+// One minute at a 1 ms period in real time: 60 000 ticks, fifteen times the buffer, and the host
+// keeps up with the controller's clock (a wall-clock outcome, so not in ctest's suite).
+TEST(LongRun, AOneMinuteRealTimeStreamRunsWithoutUnderrun) {
+  const CliResult r = runCli({"stream", kPaper, "--emulate", "--json", "--set",
+                              "timing.mode=duration", "--set", "timing.duration=60"});
+  EXPECT_EQ(r.code, 0) << r.out << r.err;
+  const json report = json::parse(r.out, nullptr, false);
+  ASSERT_FALSE(report.is_discarded()) << r.out << r.err;
+  EXPECT_TRUE(report.value("ok", false)) << report.dump();
+  EXPECT_EQ(report["underruns"], 0);
+  EXPECT_NE(r.err.find("ticks executed 60000;"), std::string::npos) << r.err;
 }
 
 TEST(LongRun, HalfAnHourOfStreamingUnderFaultsEndsExactOrInAReportedSafeStop) {

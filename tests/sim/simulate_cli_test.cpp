@@ -18,7 +18,8 @@ TEST(SimCli, AllJsonHasATrackedRowWithCompareKeysForEveryMethod) {
   const CliResult r = runCli({"simulate", kPaper, "--all", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::ordered_json::parse(r.out);
-  EXPECT_GT(j["real_time_factor"].get<double>(), 1.0);
+  // Simulated time over wall time: a figure of the machine, only asked to be a positive number.
+  EXPECT_GT(j["real_time_factor"].get<double>(), 0.0);
   EXPECT_EQ(j["timestep_s"].get<double>(), 0.0005);
   EXPECT_GT(j["steps"].get<long long>(), 15 * 6000);
   const auto compare = nlohmann::ordered_json::parse(runCli({"compare", kPaper, "--json"}).out);
