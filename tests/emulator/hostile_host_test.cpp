@@ -92,7 +92,7 @@ std::vector<std::uint8_t> heartbeat(std::uint16_t sequence) {
 }
 
 TEST_F(HostileHost, EightMegabytesOfGarbageAreRejectedAndForgotten) {
-  const auto link = openLink(emulator_.where(), 2000);
+  const auto link = openLink(emulator_.where(), kHangMs);
   std::mt19937 random(12);
   std::vector<std::uint8_t> chunk(64 * 1024);
   for (int i = 0; i < 128; ++i) {
@@ -121,7 +121,7 @@ bool holds(const std::vector<MessageType>& types, MessageType type) {
 }
 
 TEST_F(HostileHost, AFrameLeftHalfSentIsDroppedAndTheNextOneAnswered) {
-  const auto link = openLink(emulator_.where(), 2000);
+  const auto link = openLink(emulator_.where(), kHangMs);
   EXPECT_TRUE(holds(framesWithin(*link, 200), MessageType::Hello));  // the greeting
   const std::vector<std::uint8_t> frame = heartbeat(0);
   link->write(std::span(frame).first(5));
@@ -134,7 +134,7 @@ TEST_F(HostileHost, AFrameLeftHalfSentIsDroppedAndTheNextOneAnswered) {
 
 TEST_F(HostileHost, AFloodThatNeverReadsIsCutOffAtTheUnsentLimit) {
   // HEARTBEATs as fast as the link takes them, each answered with a HELLO nobody reads.
-  const auto link = openLink(emulator_.where(), 2000);
+  const auto link = openLink(emulator_.where(), kHangMs);
   std::vector<std::uint8_t> burst;
   for (std::uint16_t s = 0; s < 4096; ++s) {
     const std::vector<std::uint8_t> f = heartbeat(s);
@@ -143,7 +143,7 @@ TEST_F(HostileHost, AFloodThatNeverReadsIsCutOffAtTheUnsentLimit) {
   // Whichever side's unsent limit is reached first ends the link: the emulator's (its HELLOs
   // unread) or this host's (its HEARTBEATs unread while the emulator is held back by TCP).
   std::string ended;
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(kHangMs);
   while (ended.empty() && std::chrono::steady_clock::now() < until) {
     try {
       link->write(burst);

@@ -27,7 +27,7 @@ gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
 add_test(NAME ui.screenshot
   COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot.png
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
-set_tests_properties(ui.screenshot PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+set_tests_properties(ui.screenshot PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 # `trajlab --screenshot OUT --view V` with V's dock raised (tour: the tour started) writes a PNG.
 foreach(view sweep explain tour)
@@ -36,7 +36,7 @@ foreach(view sweep explain tour)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-${view}.png "-DARGS=--view;${view}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
   set_tests_properties(ui.screenshot_${view} PROPERTIES
-    TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
 
 # Regression: `trajlab --screenshot` with a bad file used to wait forever on an error dialog; it
@@ -45,8 +45,10 @@ add_test(NAME ui.screenshot_bad_file_exits
   COMMAND $<TARGET_FILE:trajlab> --screenshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png
           ${CMAKE_CURRENT_BINARY_DIR}/no-such-scenario.json)
 set_tests_properties(ui.screenshot_bad_file_exits PROPERTIES
-  TIMEOUT 30 WILL_FAIL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  TIMEOUT 120 WILL_FAIL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+# The timeouts catch a hang and nothing else: these run whole windows (ui.gl: every 3D test in one
+# process, software GL), and a machine loaded 5× over ran ui.gl_high_dpi past 120 s.
 # OpenGL tests: not in the sanitizer tree (see the root CMakeLists.txt).
 if(NOT TRAJLAB_SANITIZE)
   # OpenGL widget tests (the 3D view): QOpenGLWidget needs the xcb platform under Xvfb, one Xvfb at a
@@ -56,7 +58,7 @@ if(NOT TRAJLAB_SANITIZE)
   target_include_directories(ui_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   add_test(NAME ui.gl
     COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:ui_gl_tests>)
-  set_tests_properties(ui.gl PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  set_tests_properties(ui.gl PROPERTIES TIMEOUT 600 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
   # `trajlab --screenshot OUT --view 3d` writes the 3D view alone (OpenGL: under Xvfb).
   add_test(NAME ui.screenshot_3d
@@ -64,14 +66,14 @@ if(NOT TRAJLAB_SANITIZE)
             ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-3d.png
             "-DARGS=--view;3d;--time;1.5" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
   set_tests_properties(ui.screenshot_3d PROPERTIES
-    TIMEOUT 60 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+    TIMEOUT 300 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
   # The same at twice the pixels (high DPI): the viewport, the offscreen buffer and the image follow.
   add_test(NAME ui.gl_high_dpi
     COMMAND xvfb-run -a -s "-screen 0 2560x1600x24" $<TARGET_FILE:ui_gl_tests>
             --gtest_filter=-*FrameRate*)
   set_tests_properties(ui.gl_high_dpi PROPERTIES
-    TIMEOUT 120 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")
+    TIMEOUT 600 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")
 
   # The window's long run (issue 12): scripted edits with the 3D view, memory and GL objects flat.
   # Both carry the label `long` (./trajlab.sh long-runs; the test command leaves them out): the
