@@ -40,6 +40,17 @@ Config baseConfig(StreamMode mode, const TickStream& ticks, const Hello& hello,
   return config;
 }
 
+// A plan the controller's resolution rounds to no pulse at all would stream nothing and end
+// "ok": refused, naming what HELLO announced.
+void requireMotion(const TickStream& ticks) {
+  for (const auto& period : ticks.pulses)
+    if (period[0] != 0 || period[1] != 0) return;
+  throw Error("cannot stream: at the controller's pulses_per_rad (HELLO: " +
+              fmt(ticks.pulsesPerRad[0]) + ", " + fmt(ticks.pulsesPerRad[1]) +
+              ") every period of the plan rounds to 0 pulses on both axes: a stream must move "
+              "the axes by at least one pulse");
+}
+
 }  // namespace
 
 StreamJob makeStreamJob(const Scenario& given, const StreamSettings& settings, const Hello& hello) {
@@ -105,6 +116,7 @@ StreamJob makeStreamJob(const Scenario& given, const StreamSettings& settings, c
   }
   job.config.runLength = static_cast<std::uint32_t>(job.entries());
   checkAxisLimits(job.ticks, limitsOf(hello));
+  requireMotion(job.ticks);
   return job;
 }
 

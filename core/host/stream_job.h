@@ -40,7 +40,8 @@ struct StreamJob {
 // The job for `scenario` on the controller `hello` (a deviation spec resolved once, at the
 // scenario's own method and servo period). Throws Error: the scenario's own problems (as
 // validate), a method the controller cannot run ("global-spline is off-line: a controller
-// cannot run it"), and checkAxisLimits' refusals.
+// cannot run it"), checkAxisLimits' refusals, and a plan HELLO's pulses_per_rad rounds to no
+// pulse at all ("… every period of the plan rounds to 0 pulses on both axes …").
 StreamJob makeStreamJob(const Scenario& scenario, const StreamSettings& settings,
                         const Hello& hello);
 

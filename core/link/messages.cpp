@@ -80,11 +80,27 @@ Hello decodeHello(std::span<const std::uint8_t> payload) {
   }
   in.finish();
   if (axes != kAxes) in.fail("axes = " + std::to_string(axes) + ", version 1 has 2");
-  if (message.timerPeriodUs == 0) in.fail("timer_period_us = 0, must be at least 1");
-  for (std::size_t i = 0; i < kAxes; ++i)
-    if (message.axes[i].pulsesPerRad <= 0)
-      in.fail(FieldName("pulses_per_rad", i).str() + " = " + fmt(message.axes[i].pulsesPerRad) +
-              ", must be > 0");
+  // What a controller announces bounds everything the host plans and waits for: a value outside
+  // these rules (spec, HELLO) makes the plan meaningless or a deadline endless.
+  const auto require = [&](bool ok, const FieldName& field, const std::string& value,
+                           const char* rule) {
+    if (!ok) in.fail(field.str() + " = " + value + ", must be " + rule);
+  };
+  require(message.timerPeriodUs >= 1 && message.timerPeriodUs <= kMaxTimerPeriodUs,
+          "timer_period_us", std::to_string(message.timerPeriodUs),
+          "from 1 to 1000000 us (at most a second)");
+  require(message.bufferCapacity >= 1, "buffer_capacity", std::to_string(message.bufferCapacity),
+          "at least 1 entry");
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    const AxisInfo& axis = message.axes[i];
+    require(axis.pulsesPerRad >= kMinPulsesPerRad && axis.pulsesPerRad <= kMaxPulsesPerRad,
+            {"pulses_per_rad", i}, fmt(axis.pulsesPerRad),
+            "from 1 to 1e9 pulses/rad (a pulse from 1 rad down to 1 nrad)");
+    require(axis.maxPulseRate >= 1, {"max_pulse_rate", i}, std::to_string(axis.maxPulseRate),
+            "at least 1 pulse/s");
+    require(axis.maxPulseAccel >= 1, {"max_pulse_accel", i}, std::to_string(axis.maxPulseAccel),
+            "at least 1 pulse/s^2 (a safe stop ramps down at it)");
+  }
   return message;
 }
 

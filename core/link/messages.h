@@ -2,7 +2,8 @@
 // The messages of the controller protocol, version 1, as typed values, each with the payload it
 // is on the wire (resources/protocol/trajlab-controller-protocol.md, "Messages"). Decoding refuses
 // a payload of the wrong size or a field out of its range with an Error that names the message
-// and the field: "HELLO: payload of 43 bytes ends inside pulse_max_accel[1] (44 bytes expected)".
+// and the field: "HELLO: payload of 43 bytes ends inside max_pulse_accel[1] (44 bytes expected)",
+// "HELLO: buffer_capacity = 0, must be at least 1 entry".
 
 #include <array>
 #include <cstdint>
@@ -16,6 +17,11 @@ inline constexpr std::size_t kAxes = 2;                // axes of a version-1 co
 inline constexpr std::size_t kMaxKnotsPerFrame = 42;   // (1024 − 8) / 24
 inline constexpr std::size_t kMaxTicksPerFrame = 254;  // (1024 − 8) / 4
 inline constexpr std::uint8_t kMaxMethodCode = 14;     // method codes are 1 … 14 (spec table)
+// What a HELLO may announce (spec, HELLO): the longest timer period [µs] and the resolution's
+// range [pulses/rad].
+inline constexpr std::uint32_t kMaxTimerPeriodUs = 1'000'000;
+inline constexpr double kMinPulsesPerRad = 1;
+inline constexpr double kMaxPulsesPerRad = 1e9;
 
 // One axis as the controller describes it in HELLO.
 struct AxisInfo {

@@ -55,6 +55,25 @@ TEST(TickStream, APlanTheAxesCannotFollowIsRefusedBeforeTheFirstFrame) {
   EXPECT_EQ(errorOf([&] { makeStreamJob(paper, lspb, stiff); }), "");
 }
 
+// A resolution so coarse that the plan rounds to no pulse at all used to be streamed: nothing
+// moved, the counts matched and the run ended "ok". Such a plan is refused, in either mode.
+TEST(TickStream, APlanTheControllersResolutionRoundsToNoPulseIsRefused) {
+  // 2 cm of the paper's line: θ1 stays within (-0.5, 0.5) rad and θ2 within (0.5, 1.5) rad.
+  const Scenario shortLine = loadScenario(kPaper, {"path.points=[[0.496, 0.276], [0.496, 0.256]]"});
+  Hello coarse = emulatedHardware();
+  coarse.axes[0].pulsesPerRad = coarse.axes[1].pulsesPerRad = 1;
+  const std::string refusal =
+      "cannot stream: at the controller's pulses_per_rad (HELLO: 1, 1) every period of the plan "
+      "rounds to 0 pulses on both axes: a stream must move the axes by at least one pulse";
+  EXPECT_EQ(errorOf([&] { makeStreamJob(shortLine, {}, coarse); }), refusal);
+  StreamSettings knots;
+  knots.mode = StreamMode::Knots;
+  EXPECT_EQ(errorOf([&] { makeStreamJob(shortLine, knots, coarse); }), refusal);
+  // One pulse per milliradian moves them.
+  coarse.axes[0].pulsesPerRad = coarse.axes[1].pulsesPerRad = 1000;
+  EXPECT_EQ(errorOf([&] { makeStreamJob(shortLine, {}, coarse); }), "");
+}
+
 TEST(TickStream, AMethodOnlyAnOfflinePlannerCanRunIsRefused) {
   const Scenario paper = loadScenario(kPaper);
   StreamSettings global;

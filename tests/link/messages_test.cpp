@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "common/error.h"
 #include "link/frame.h"
 
@@ -117,11 +119,51 @@ TEST(LinkMessages, WrongSizesNameTheMessageAndTheField) {
             "KNOTS: payload of 3 bytes ends inside first (8 bytes expected)");
 }
 
+// A HELLO whose values make any plan meaningless or a deadline endless used to be taken: a
+// resolution of 1e-300 pulses/rad streamed a run of zero pulses that ended "ok", a buffer of 0
+// entries or a timer period of 2^32 - 1 us held the host forever or was refused under a scenario
+// key. Each is refused with the HELLO field, the value and the rule.
+TEST(LinkMessages, HelloValuesThatMakeAPlanMeaninglessAreRefused) {
+  const auto refused = [](const std::function<void(Hello&)>& change) {
+    Hello bad = hello();
+    change(bad);
+    return refusal(decodeHello, encodePayload(bad));
+  };
+  EXPECT_EQ(refused([](Hello& h) { h.axes[0].pulsesPerRad = 1e-300; }),
+            "HELLO: pulses_per_rad[0] = 1e-300, must be from 1 to 1e9 pulses/rad (a pulse from 1 "
+            "rad down to 1 nrad)");
+  EXPECT_EQ(refused([](Hello& h) { h.axes[1].pulsesPerRad = 1e300; }),
+            "HELLO: pulses_per_rad[1] = 1e+300, must be from 1 to 1e9 pulses/rad (a pulse from 1 "
+            "rad down to 1 nrad)");
+  EXPECT_EQ(refused([](Hello& h) { h.axes[0].pulsesPerRad = -3; }),
+            "HELLO: pulses_per_rad[0] = -3, must be from 1 to 1e9 pulses/rad (a pulse from 1 rad "
+            "down to 1 nrad)");
+  EXPECT_EQ(refused([](Hello& h) { h.bufferCapacity = 0; }),
+            "HELLO: buffer_capacity = 0, must be at least 1 entry");
+  EXPECT_EQ(refused([](Hello& h) { h.timerPeriodUs = 4294967295u; }),
+            "HELLO: timer_period_us = 4294967295, must be from 1 to 1000000 us (at most a second)");
+  EXPECT_EQ(refused([](Hello& h) { h.timerPeriodUs = 0; }),
+            "HELLO: timer_period_us = 0, must be from 1 to 1000000 us (at most a second)");
+  EXPECT_EQ(refused([](Hello& h) { h.axes[1].maxPulseRate = 0; }),
+            "HELLO: max_pulse_rate[1] = 0, must be at least 1 pulse/s");
+  EXPECT_EQ(refused([](Hello& h) { h.axes[0].maxPulseAccel = 0; }),
+            "HELLO: max_pulse_accel[0] = 0, must be at least 1 pulse/s^2 (a safe stop ramps down "
+            "at it)");
+  // The bounds themselves are values a controller may announce.
+  EXPECT_EQ(refused([](Hello& h) {
+              h.timerPeriodUs = 1000000;
+              h.bufferCapacity = 1;
+              h.axes = {{{1, 1, 1}, {1e9, 1, 1}}};
+            }),
+            "accepted");
+}
+
 TEST(LinkMessages, FieldsOutOfRangeAreRefused) {
   Hello badHello = hello();
   badHello.axes[1].pulsesPerRad = 0;
   EXPECT_EQ(refusal(decodeHello, encodePayload(badHello)),
-            "HELLO: pulses_per_rad[1] = 0, must be > 0");
+            "HELLO: pulses_per_rad[1] = 0, must be from 1 to 1e9 pulses/rad (a pulse from 1 rad "
+            "down to 1 nrad)");
   Bytes payload = encodePayload(hello());
   payload[2] = 3;
   EXPECT_EQ(refusal(decodeHello, payload), "HELLO: axes = 3, version 1 has 2");
