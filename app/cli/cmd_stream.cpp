@@ -7,7 +7,6 @@
 
 #include <QCoreApplication>
 #include <atomic>
-#include <chrono>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -29,7 +28,8 @@ using json = nlohmann::ordered_json;
 
 constexpr int kSafeStop = 3;  // exit status after a safe stop, a fault or a count mismatch
 
-// SIGINT while streaming: the first asks for STOP, the next for ESTOP.
+// SIGINT while streaming: the first asks for STOP, the next for ESTOP, a third ends the session at
+// once (runSession).
 std::atomic<int> gStopRequests{0};
 void onInterrupt(int) {
   gStopRequests.fetch_add(1);
@@ -50,12 +50,6 @@ class InterruptAsStop {
  private:
   struct sigaction previous_ {};
 };
-
-std::int64_t nowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 std::string modeName(StreamMode mode) {
   return mode == StreamMode::Ticks ? "ticks" : "knots";
@@ -103,6 +97,8 @@ HostOptions hostOptions(const Args& args) {
       throw UsageError("--lookahead " + printable(text) + ": must be from 0.001 to 600 [s]");
   }
   options.ackTimeoutMs = args.intValue("--ack-timeout", options.ackTimeoutMs, 10, 60000);
+  options.deadlineFloorMs =
+      args.intValue("--deadline-floor", options.deadlineFloorMs, 100, 3600000);
   return options;
 }
 
@@ -165,12 +161,13 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
              : onScenario(args, [&] { return makeStreamJob(*scenario, settings, hello); });
   if (args.has("--export-ticks")) saveTickStream(job.ticks, args.value("--export-ticks"));
 
-  // The stream, with a live line on a terminal and Ctrl+C as STOP (twice: ESTOP).
+  // The stream, with a live line on a terminal and Ctrl+C as STOP (twice: ESTOP; a third time:
+  // the end, with the report).
   const bool live = !args.has("--json") && ::isatty(STDERR_FILENO);
   StreamReport report;
   {
     InterruptAsStop interrupts;
-    HostSession session(job, hello, options, nowMs());
+    HostSession session(job, hello, options, hostClockMs());
     report = runSession(link, session,
                         live ? std::function<void(const StreamProgress&)>(
                                    [&](const StreamProgress& p) { printProgress(err, p); })
@@ -213,7 +210,8 @@ Command streamCommand() {
       "usage: trajlab-cli stream SCENARIO (--to ADDRESS | --emulate) [--mode ticks|knots]\n"
       "                          [--knot-space joint|cartesian] [--method ID] [--json]\n"
       "                          [--export-ticks FILE] [--lookahead S] [--ack-timeout MS]\n"
-      "                          [--link-timeout MS] [--connect-timeout MS] [--emulator-log]\n"
+      "                          [--link-timeout MS] [--connect-timeout MS] [--deadline-floor MS]\n"
+      "                          [--emulator-log]\n"
       "                          [--set key.path=value]... [-- EMULATOR OPTIONS]\n"
       "       trajlab-cli stream --replay FILE (--to ADDRESS | --emulate) [...]\n\n"
       "Streams SCENARIO planned with its own method (or ID) to a controller that speaks\n"
@@ -228,14 +226,20 @@ Command streamCommand() {
       "--export-ticks FILE saves the ticks the controller executes; --replay FILE sends such a\n"
       "file again. --lookahead S is kept buffered ahead (default 0.5 s) and buffered before "
       "START.\n"
-      "Ctrl+C stops the axes (STOP); a second Ctrl+C is an emergency stop (ESTOP).\n"
+      "Ctrl+C stops the axes (STOP); a second Ctrl+C is an emergency stop (ESTOP); a third\n"
+      "ends the stream at once with its report (exit 3), whatever the controller does.\n"
+      "Each phase of the session (configuring, filling the buffer, running, stopping, the\n"
+      "final STATUS) has a deadline derived from the controller's HELLO and the run, at least\n"
+      "--deadline-floor MS (default 5000): a controller that answers but does not progress\n"
+      "ends the stream with the phase named (exit 3).\n"
       "--json prints {ok, mode, link, expected_pulses, controller_pulses, frames_sent,\n"
       "bytes_sent, resends, naks, underruns, faults, duration_s[, error]}.\n"
       "Exit status: 0 when the controller ends at rest with exactly the expected pulse counts;\n"
-      "3 after a safe stop (the fault named), a lost link or other counts; 1 when nothing was\n"
-      "streamed (bad input, a plan the axes cannot follow, no controller); 2 usage error.\n",
+      "3 after a safe stop (the fault named), a lost link, a phase past its deadline, a third\n"
+      "Ctrl+C or other counts; 1 when nothing was streamed (bad input, a plan the axes cannot\n"
+      "follow, no controller, a HELLO refused); 2 usage error.\n",
       {{"--to", "--mode", "--knot-space", "--method", "--export-ticks", "--replay", "--lookahead",
-        "--ack-timeout", "--link-timeout", "--connect-timeout"},
+        "--ack-timeout", "--link-timeout", "--connect-timeout", "--deadline-floor"},
        {"--emulate", "--json", "--emulator-log"},
        true},
       runStream};

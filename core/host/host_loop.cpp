@@ -6,15 +6,11 @@
 
 namespace trajlab {
 
-namespace {
-
-std::int64_t nowMs() {
+std::int64_t hostClockMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
-
-}  // namespace
 
 std::vector<Frame> FrameLink::receive(int waitMs) {
   decoder_.feed(link_.read(waitMs));
@@ -42,16 +38,22 @@ namespace {
 
 // HEARTBEATs until a HELLO comes (requestHello without its LinkClosed message).
 Hello awaitHello(FrameLink& link, int timeoutMs) {
-  const std::int64_t start = nowMs();
+  const std::int64_t start = hostClockMs();
   std::int64_t nextHeartbeat = start;
-  while (nowMs() - start < timeoutMs) {
-    if (nowMs() >= nextHeartbeat) {
+  while (hostClockMs() - start < timeoutMs) {
+    if (hostClockMs() >= nextHeartbeat) {
       link.send({{MessageType::Heartbeat, 0, encodePayload(Heartbeat{0})}});
       nextHeartbeat += 100;
     }
     for (const Frame& frame : link.receive(20)) {
       if (frame.type != MessageType::Hello) continue;
-      const Hello hello = decodeHello(frame.payload);
+      Hello hello;
+      try {
+        hello = decodeHello(frame.payload);
+      } catch (const Error& e) {
+        throw Error("refused the HELLO of the controller on " + link.link().name() + ": " +
+                    e.what());
+      }
       if (hello.protocolVersion != kProtocolVersion)
         throw Error("the controller on " + link.link().name() + " speaks protocol version " +
                     std::to_string(hello.protocolVersion) + ", TrajLab speaks version " +
@@ -78,7 +80,7 @@ Hello requestHello(FrameLink& link, int timeoutMs) {
 StreamReport runSession(FrameLink& link, HostSession& session,
                         const std::function<void(const StreamProgress&)>& onProgress,
                         const std::atomic<int>* stopRequests) {
-  std::int64_t nextProgress = nowMs();
+  std::int64_t nextProgress = hostClockMs();
   int stopsSeen = 0;
   while (!session.finished()) {
     // The user's stops: the first a STOP, the next an ESTOP.
@@ -92,12 +94,14 @@ StreamReport runSession(FrameLink& link, HostSession& session,
       }
     }
     try {
-      link.send(session.poll(nowMs()));
-      for (const Frame& frame : link.receive(2)) session.receive(frame, nowMs());
+      link.send(session.poll(hostClockMs()));
+      for (const Frame& frame : link.receive(2)) session.receive(frame, hostClockMs());
     } catch (const LinkClosed& e) {
-      session.linkLost(std::string("link lost: ") + e.what(), nowMs());
+      session.linkLost(std::string("link lost: ") + e.what(), hostClockMs());
     }
-    if (onProgress && nowMs() >= nextProgress) {
+    // A third ends the session at once, once its ESTOP went out.
+    if (stopsSeen >= 3) session.abandon(hostClockMs());
+    if (onProgress && hostClockMs() >= nextProgress) {
       onProgress(session.progress());
       nextProgress += 100;
     }

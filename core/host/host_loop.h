@@ -31,11 +31,18 @@ class FrameLink {
 };
 
 // Asks the controller who it is: a HEARTBEAT every 100 ms until a HELLO comes. Throws Error "no
-// HELLO from tcp://127.0.0.1:4000 within 3 s" and for a HELLO of another protocol version.
+// HELLO from tcp://127.0.0.1:4000 within 3 s", for a HELLO of another protocol version and for
+// one that breaks the spec's rules ("refused the HELLO of the controller on …: HELLO:
+// buffer_capacity = 0, must be at least 1 entry").
 Hello requestHello(FrameLink& link, int timeoutMs = 3000);
 
+// The clock runSession drives a session with [ms]: the steady clock. A session runSession runs
+// is made at hostClockMs().
+std::int64_t hostClockMs();
+
 // Runs `session` until it finishes and returns its report. `onProgress` (may be empty) is called
-// every 100 ms. `stopRequests` (may be null): 1 asks for STOP, 2 or more for ESTOP.
+// every 100 ms. `stopRequests` (may be null): 1 asks for STOP, 2 for ESTOP, 3 or more ends the
+// session at once (HostSession::abandon), whatever the controller does.
 StreamReport runSession(FrameLink& link, HostSession& session,
                         const std::function<void(const StreamProgress&)>& onProgress,
                         const std::atomic<int>* stopRequests);

@@ -20,7 +20,13 @@ std::string countsText(const std::array<std::int64_t, kAxes>& counts) {
 }  // namespace
 
 HostSession::HostSession(StreamJob job, const Hello& hello, HostOptions options, std::int64_t nowMs)
-    : job_(std::move(job)), hello_(hello), options_(options), startMs_(nowMs), lastHeardMs_(nowMs) {
+    : job_(std::move(job)),
+      hello_(hello),
+      options_(options),
+      startMs_(nowMs),
+      lastHeardMs_(nowMs),
+      deadlines_(sessionDeadlines(job_, hello_, options_)),
+      progressMs_(nowMs) {
   report_.mode = job_.config.mode;
   report_.expectedPulses = job_.expectedPulses();
   // The look-ahead in entries: ticks of lookaheadS, or the knots up to lookaheadS and the
@@ -95,10 +101,14 @@ std::size_t HostSession::entriesInFlight() const {
 std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
   std::vector<Frame> out;
   if (finished_) return out;
-  // ESTOP goes out at once, ahead of everything.
-  if (estopRequested_ && !estopSent_) {
+  // ESTOP goes out at once, ahead of everything, and again each resend timeout until a STATUS
+  // shows the controller acted on it (it is not acknowledged, and may be lost).
+  if (estopRequested_ && !estopAnswered_ && (!estopSent_ || nowMs - estopSentMs_ >= timeoutMs_)) {
+    if (estopSent_) ++report_.resends;
+    if (!estopSent_) stoppingSinceMs_ = nowMs;
     transmit({MessageType::Estop, static_cast<std::uint16_t>(sequence_ - 1), {}}, nowMs, out);
     estopSent_ = true;
+    estopSentMs_ = nowMs;
   }
   if (nowMs - lastHeardMs_ > kSilenceMs) {
     end("link lost: nothing from the controller for " + std::to_string(kSilenceMs / 1000) + " s",
@@ -107,6 +117,18 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
   }
   if (refusal_ && nowMs - refusedMs_ > kRefusalMs) {
     end(*refusal_, nowMs);
+    return out;
+  }
+  // The run is accepted whole: the controller has its remaining time, doubled, and the floor to
+  // report the end.
+  if (!finishingSinceMs_ && started_ && nextEntry_ == job_.entries() && unacked_.empty()) {
+    finishingSinceMs_ = nowMs;
+    finishMs_ = deadlines_.finishMs(
+        job_.ticks.pulses.size() -
+        std::min<std::size_t>(job_.ticks.pulses.size(), status_ ? status_->executedTicks : 0));
+  }
+  if (const std::optional<std::string> late = overdue(nowMs)) {
+    end(*late, nowMs);
     return out;
   }
   // A frame unacknowledged too long: the unacknowledged frames again, as they were (go-back-N;
@@ -148,10 +170,12 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
       static_cast<int>(unacked_.size()) < options_.window) {
     sendNew(MessageType::Start, {}, 0, nowMs, out);
     started_ = true;
+    progressMs_ = nowMs;
   }
   if (stopRequested_ && !stopSent_ && !estopRequested_) {
     sendNew(MessageType::Stop, {}, 0, nowMs, out);
     stopSent_ = true;
+    if (!stoppingSinceMs_) stoppingSinceMs_ = nowMs;
   }
   // A heartbeat when there was nothing else to say for a quarter of the link timeout.
   const std::int64_t quiet = std::max<std::int64_t>(1, job_.config.linkTimeoutMs / 4);
@@ -164,11 +188,13 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
 
 // --- Receiving ---
 
-bool HostSession::acknowledge(std::uint16_t sequence) {
+bool HostSession::acknowledge(std::uint16_t sequence, std::int64_t nowMs) {
   const auto found = std::find_if(unacked_.begin(), unacked_.end(), [&](const InFlight& flight) {
     return flight.frame.sequence == sequence;
   });
   if (found == unacked_.end()) return false;
+  // Before START, each frame accepted is the progress of configuring and filling.
+  if (!started_) progressMs_ = nowMs;
   for (auto it = unacked_.begin(); it <= found; ++it) {
     if (it->frame.type == MessageType::Config) configured_ = true;
     if (rewoundTo_ == it->frame.sequence) rewoundTo_.reset();
@@ -209,7 +235,7 @@ void HostSession::receive(const Frame& frame, std::int64_t nowMs) {
         for (const InFlight& flight : unacked_)
           if (flight.frame.sequence == ack.sequence && flight.resends == 0)
             measured(static_cast<double>(std::max<std::int64_t>(0, nowMs - flight.sentMs)));
-        if (acknowledge(ack.sequence)) credit_ = ack.credit;
+        if (acknowledge(ack.sequence, nowMs)) credit_ = ack.credit;
         break;
       }
       case MessageType::Nak:
@@ -235,7 +261,7 @@ void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
     case NakReason::NoCredit:
       // What precedes the expected number was accepted; the rest is sent again within the credit
       // (once: the NAKs of frames sent before the rewind name the same number).
-      acknowledge(static_cast<std::uint16_t>(nak.sequence - 1));
+      acknowledge(static_cast<std::uint16_t>(nak.sequence - 1), nowMs);
       if (rewoundTo_ == nak.sequence) return;
       credit_ = nak.credit;
       rewind(nak.sequence);
@@ -256,10 +282,18 @@ void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
 
 void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
   if (!configured_) return;  // a STATUS of the session before ours
+  // A period executed is the progress of running; a safe stop (or a stop's start) begins the
+  // stopping phase; a STATUS of a controller stopping answers ESTOP.
+  if (status.executedTicks > (status_ ? status_->executedTicks : 0)) progressMs_ = nowMs;
+  const bool stopping = status.state == ControllerState::Stopping ||
+                        status.state == ControllerState::Stopped ||
+                        status.state == ControllerState::Faulted;
+  if (status.state == ControllerState::Stopping && !stoppingSinceMs_) stoppingSinceMs_ = nowMs;
+  if (estopSent_ && (stopping || (status.faults & kFaultEstop))) estopAnswered_ = true;
   status_ = status;
   for (std::size_t i = 0; i < kAxes; ++i) report_.controllerPulses[i] = status.pulses[i];
   // STATUS is a cumulative acknowledgement: a lost ACK need not be resent for.
-  if (acknowledge(status.lastAccepted) || unacked_.empty()) credit_ = status.bufferFree;
+  if (acknowledge(status.lastAccepted, nowMs) || unacked_.empty()) credit_ = status.bufferFree;
 
   if (status.state == ControllerState::Faulted) {
     report_.faults = faultNames(status.faults);
@@ -311,6 +345,56 @@ void HostSession::requestStop() {
 void HostSession::requestEstop() {
   stopRequested_ = true;
   estopRequested_ = true;
+}
+
+void HostSession::abandon(std::int64_t nowMs) {
+  end("ended by a third stop request before the controller came to rest: " + controllerAt() +
+          " (it may still be moving)",
+      nowMs);
+}
+
+// --- Deadlines ---
+
+std::string HostSession::controllerAt() const {
+  if (!status_) return "the controller has sent no STATUS of this session";
+  return std::string("the controller reports ") + stateName(status_->state) + " at tick " +
+         std::to_string(status_->executedTicks) + " of " + std::to_string(job_.ticks.pulses.size());
+}
+
+std::optional<std::string> HostSession::overdue(std::int64_t nowMs) {
+  // "timed out PHASE: WHAT within D s (the phase's deadline); WHERE".
+  const auto late = [](const std::string& phase, const std::string& what, std::int64_t deadlineMs,
+                       const std::string& where) {
+    return "timed out " + phase + ": " + what + " within " + fmt(deadlineMs / 1000.0) +
+           " s (the phase's deadline); " + where;
+  };
+  if (stoppingSinceMs_) {
+    if (nowMs - *stoppingSinceMs_ <= deadlines_.stopMs) return std::nullopt;
+    const char* answer = estopSent_  ? "the answer to ESTOP"
+                         : stopSent_ ? "the answer to STOP"
+                                     : "the end of the controller's safe stop";
+    return late(std::string("waiting for ") + answer, "not at rest", deadlines_.stopMs,
+                controllerAt());
+  }
+  if (!configured_) {
+    if (nowMs - progressMs_ <= deadlines_.linkMs) return std::nullopt;
+    return late("configuring", "no ACK of CONFIG", deadlines_.linkMs, controllerAt());
+  }
+  if (!started_) {
+    if (nowMs - progressMs_ <= deadlines_.linkMs) return std::nullopt;
+    return late("waiting for credit", "no entry accepted", deadlines_.linkMs,
+                std::to_string(nextEntry_) + " of " + std::to_string(job_.entries()) +
+                    " entries sent, credit " + std::to_string(credit_) + " of a " +
+                    std::to_string(hello_.bufferCapacity) + "-entry buffer");
+  }
+  // Until the run's last period is executed; then only the final STATUS is awaited.
+  const bool allExecuted = status_ && status_->executedTicks >= job_.ticks.pulses.size();
+  if (!allExecuted && nowMs - progressMs_ > deadlines_.runMs)
+    return late("waiting for execution", "no period executed", deadlines_.runMs, controllerAt());
+  if (finishingSinceMs_ && nowMs - *finishingSinceMs_ > finishMs_)
+    return late("waiting for the final STATUS", "no Stopped at the end of the run", finishMs_,
+                controllerAt());
+  return std::nullopt;
 }
 
 void HostSession::end(const std::string& error, std::int64_t nowMs) {

@@ -3,7 +3,9 @@
 // driver, host_loop.h, feeds it what arrives and the time, and sends what it gives): CONFIG, then
 // the entries in frames within the controller's credit and at most `window` unacknowledged, START
 // once the look-ahead is buffered, resends on NAK or timeout (go-back-N), and the end: the
-// controller at rest with the expected encoder counts (ok), or a safe stop with its faults.
+// controller at rest with the expected encoder counts (ok), or a safe stop with its faults. Each
+// phase has a deadline (session_deadlines.h): a controller that answers but does not progress
+// ends the session with the phase named.
 
 #include <array>
 #include <cstdint>
@@ -12,25 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "host/host_options.h"
+#include "host/session_deadlines.h"
 #include "host/stream_job.h"
 #include "link/frame.h"
 #include "link/messages.h"
 
 namespace trajlab {
-
-inline constexpr int kMinAckTimeoutMs = 20;  // the shortest resend timeout [ms]
-
-struct HostOptions {
-  double lookaheadS = 0.5;  // kept buffered ahead of execution, and before START [s]
-  // A frame unacknowledged this long after it left is resent [ms]: the wait before the round
-  // trip is measured and the longest ever; once measured, srtt + 4·rttvar (RFC 6298), at least
-  // kMinAckTimeoutMs, doubled after each timeout until the next measurement.
-  int ackTimeoutMs = 200;
-  double linkBytesPerS = 0;    // the link's rate [bytes/s] (serial: baud / 10); 0: unlimited
-  int maxResends = 10;         // resends of one frame before the link counts as lost
-  int window = 8;              // most frames unacknowledged at once
-  int finishTimeoutMs = 5000;  // after the last entry, the controller must report the end [ms]
-};
 
 // What a stream did: the report `stream --json` prints.
 struct StreamReport {
@@ -72,13 +62,18 @@ class HostSession {
   std::vector<Frame> poll(std::int64_t nowMs);
   // The link is gone: the session ends with `why`.
   void linkLost(const std::string& why, std::int64_t nowMs);
-  // The user stops (STOP: controlled deceleration) or stops at once (ESTOP).
+  // The user stops (STOP: controlled deceleration) or stops at once (ESTOP, sent again every
+  // resend timeout until a STATUS shows it acted on).
   void requestStop();
   void requestEstop();
+  // The user gives up waiting for the controller (a third stop request): the session ends now,
+  // saying where the controller was.
+  void abandon(std::int64_t nowMs);
 
   bool finished() const { return finished_; }
   const StreamReport& report() const { return report_; }
   StreamProgress progress() const;
+  const SessionDeadlines& deadlines() const { return deadlines_; }
 
  private:
   // A sequenced frame sent and not yet acknowledged.
@@ -96,8 +91,9 @@ class HostSession {
   std::int64_t transmit(const Frame& frame, std::int64_t nowMs, std::vector<Frame>& out);
   // A round trip of `sampleMs` [ms] measured: the resend timeout follows it.
   void measured(double sampleMs);
-  // The frames up to and including `sequence` are accepted (false when it is not in flight).
-  bool acknowledge(std::uint16_t sequence);
+  // The frames up to and including `sequence` are accepted at `nowMs` [ms] (false when it is not
+  // in flight).
+  bool acknowledge(std::uint16_t sequence, std::int64_t nowMs);
   // The controller expects `sequence` next: everything from it on is unaccepted and is sent
   // again, rebuilt from its entries (safe: none of it was accepted).
   void rewind(std::uint16_t sequence);
@@ -106,6 +102,11 @@ class HostSession {
   void onStatus(const Status& status, std::int64_t nowMs);
   void end(const std::string& error, std::int64_t nowMs);
   Frame dataFrame(std::size_t count);
+  // Why the phase the session is in has gone past its deadline by `nowMs` [ms]; none when it has
+  // not.
+  std::optional<std::string> overdue(std::int64_t nowMs);
+  // "the controller reports Running at tick 120 of 3172", or that it sent no STATUS.
+  std::string controllerAt() const;
 
   StreamJob job_;
   Hello hello_;
@@ -135,6 +136,17 @@ class HostSession {
   std::int64_t lastHeardMs_ = 0;        // the last frame from the controller [ms]
   std::optional<Status> status_;        // the controller's last STATUS
   bool finished_ = false;
+
+  // The phases' deadlines and when each phase last progressed.
+  SessionDeadlines deadlines_;
+  // Configuring, filling and running: since the session began, CONFIG's ACK, the last entry
+  // accepted before START, START, or the last period executed [ms].
+  std::int64_t progressMs_ = 0;
+  std::optional<std::int64_t> stoppingSinceMs_;   // STOP or ESTOP sent, or a safe stop seen [ms]
+  std::optional<std::int64_t> finishingSinceMs_;  // every entry and START accepted [ms]
+  std::int64_t finishMs_ = 0;                     // the finishing deadline then [ms]
+  std::int64_t estopSentMs_ = 0;                  // ESTOP's last sending [ms]
+  bool estopAnswered_ = false;                    // a STATUS showed the controller stopping
 };
 
 }  // namespace trajlab

@@ -42,10 +42,7 @@ inline StreamRun streamToEmulator(const Scenario& scenario, const StreamSettings
     FrameLink link(*hostEnd);
     const Hello hello = requestHello(link);
     run.job = makeStreamJob(scenario, settings, hello);
-    HostSession session(run.job, hello, host,
-                        std::chrono::duration_cast<std::chrono::milliseconds>(
-                            std::chrono::steady_clock::now().time_since_epoch())
-                            .count());
+    HostSession session(run.job, hello, host, hostClockMs());
     run.report = runSession(link, session, onProgress, stopRequests);
   } catch (...) {
     stop = true;

@@ -1,7 +1,6 @@
 #include "controller/controller_worker.h"
 
 #include <QTimer>
-#include <chrono>
 
 #include "common/error.h"
 #include "host/host_loop.h"
@@ -13,13 +12,6 @@ namespace trajlab {
 namespace {
 
 constexpr int kDrainIntervalMs = 250;  // between streams, how often the link is read [ms]
-
-// The clock HostSession and runSession share [ms].
-std::int64_t nowMs() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 }  // namespace
 
@@ -102,7 +94,7 @@ void ControllerWorker::stream(const Scenario& scenario, const StreamSettings& se
   idle_->stop();
 
   // The session, its progress passed on at most every kProgressIntervalMs.
-  const std::int64_t start = nowMs();
+  const std::int64_t start = hostClockMs();
   std::int64_t lastProgress = start - kProgressIntervalMs;
   HostSession session(*job, hello_, HostOptions{}, start);
   StreamReport report;
@@ -110,7 +102,7 @@ void ControllerWorker::stream(const Scenario& scenario, const StreamSettings& se
     report = runSession(
         *frames_, session,
         [&](const StreamProgress& progress) {
-          const std::int64_t now = nowMs();
+          const std::int64_t now = hostClockMs();
           if (now - lastProgress < kProgressIntervalMs) return;
           lastProgress = now;
           emit progressed(progress, now - start);
@@ -121,7 +113,7 @@ void ControllerWorker::stream(const Scenario& scenario, const StreamSettings& se
     report.ok = false;
     report.error = e.what();
   }
-  emit progressed(session.progress(), nowMs() - start);
+  emit progressed(session.progress(), hostClockMs() - start);
   emit finished(report);
 
   // The link may have gone with the session.
