@@ -85,16 +85,22 @@ Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec) {
       inlineValue = true;
     }
     const bool takesValue = arg == "--set" || spec.withValue.count(arg);
-    if (!takesValue && !spec.flags.count(arg)) throw UsageError("unknown option " + arg);
+    if (!takesValue && !spec.flags.count(arg)) throw UsageError("unknown option " + printable(arg));
     if (!takesValue) {
       if (inlineValue) throw UsageError(arg + " takes no value");
-      args.flags.insert(arg);
+      if (!args.flags.insert(arg).second) throw UsageError(arg + " is given twice: give it once");
       continue;
     }
     if (!inlineValue) {
       if (i + 1 >= argv.size()) throw UsageError(arg + " needs a value");
       value = argv[++i];
     }
+    // Only --set and the repeatable options may come more than once: of any other, which one
+    // was meant is not for TrajLab to guess.
+    if (const auto given = args.values.find(arg);
+        given != args.values.end() && !spec.repeatable.count(arg))
+      throw UsageError(arg + " is given twice (" + printable(given->second) + ", then " +
+                       printable(value) + "): give it once");
     if (arg == "--set")
       args.sets.push_back(value);
     else

@@ -51,7 +51,8 @@ struct Args {
 double parseReal(const std::string& text, const std::string& shown);
 
 // Parses argv[first…]; "--opt=value" and "--opt value" both work. --set and --help are always
-// known.
+// known. An option given twice is a UsageError ("--out is given twice (a.csv, then b.csv): give
+// it once"), except --set and those OptionSpec::repeatable lists.
 Args parseArgs(const std::vector<std::string>& argv, const OptionSpec& spec);
 
 }  // namespace trajlab::cli

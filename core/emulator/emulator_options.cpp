@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "common/error.h"
 #include "common/message_text.h"
@@ -102,7 +103,8 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
        }},
       {"--period-us",
        [&](auto& o, auto& v) {
-         command.hardware.timerPeriodUs = static_cast<std::uint32_t>(integer(o, v, 100, 1000000));
+         command.hardware.timerPeriodUs =
+             static_cast<std::uint32_t>(integer(o, v, 100, kMaxTimerPeriodUs));
        }},
       {"--buffer",
        [&](auto& o, auto& v) {
@@ -110,7 +112,8 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
        }},
       {"--pulses-per-rad",
        [&](auto& o, auto& v) {
-         const double ppr = number(o, v, 1e-3, 1e9, "must be a number from 0.001 to 1e9");
+         const double ppr = number(o, v, kMinPulsesPerRad, kMaxPulsesPerRad,
+                                   "must be a number from 1 to 1e9 (what a HELLO may announce)");
          for (AxisInfo& axis : command.hardware.axes) axis.pulsesPerRad = ppr;
        }},
       {"--max-rate",
@@ -124,6 +127,7 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
          for (AxisInfo& axis : command.hardware.axes) axis.maxPulseAccel = accel;
        }},
   };
+  std::set<std::string> given;  // the options seen: each may come once
   for (std::size_t i = 0; i < arguments.size(); ++i) {
     std::string option = arguments[i], value;
     bool inlineValue = false;
@@ -132,6 +136,10 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
       option = option.substr(0, eq);
       inlineValue = true;
     }
+    const bool known =
+        option == "--fast" || option == "--pty" || option == "--quiet" || valued.count(option) != 0;
+    if (known && !given.insert(option).second)
+      throw Error(option + " is given twice: give it once");
     if (option == "--help" || option == "-h") {
       command.help = true;
     } else if (option == "--fast" || option == "--pty" || option == "--quiet") {
@@ -150,7 +158,7 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
                   printable(option) + " (see --help)");
     }
   }
-  if (command.pty && command.listen != "tcp://127.0.0.1:0")
+  if (command.pty && given.count("--listen"))
     throw Error("--listen and --pty exclude each other: a controller has one link");
   return command;
 }

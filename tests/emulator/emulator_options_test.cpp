@@ -76,6 +76,23 @@ TEST(EmulatorOptions, BadValuesAreRefusedWithTheRule) {
   EXPECT_EQ(refusal({"stray"}), "unknown argument stray (see --help)");
   EXPECT_EQ(refusal({"--pty", "--listen", "tcp://127.0.0.1:1"}),
             "--listen and --pty exclude each other: a controller has one link");
+  EXPECT_EQ(refusal({"--pulses-per-rad", "0.5"}),
+            "--pulses-per-rad 0.5: must be a number from 1 to 1e9 (what a HELLO may announce)");
+}
+
+// An option given twice used to be taken, the last one winning, and `--pty --listen ADDRESS`
+// passed when ADDRESS was the default one: both are refused (trajlab-ctl-sim exits 2).
+TEST(EmulatorOptions, AnOptionTwiceOrListenWithPtyIsRefused) {
+  const auto refusal = [](std::vector<std::string> argv) {
+    return errorOf([&] { parseEmulatorCommand(argv); });
+  };
+  EXPECT_EQ(refusal({"--seed", "1", "--seed", "2"}), "--seed is given twice: give it once");
+  EXPECT_EQ(refusal({"--drop=0.1", "--drop", "0.2"}), "--drop is given twice: give it once");
+  EXPECT_EQ(refusal({"--fast", "--fast"}), "--fast is given twice: give it once");
+  EXPECT_EQ(refusal({"--pty", "--listen", "tcp://127.0.0.1:0"}),
+            "--listen and --pty exclude each other: a controller has one link");
+  EXPECT_EQ(refusal({"--listen", "tcp://127.0.0.1:0", "--pty"}),
+            "--listen and --pty exclude each other: a controller has one link");
 }
 
 }  // namespace

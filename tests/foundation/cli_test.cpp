@@ -83,6 +83,36 @@ TEST(Cli, ExitCodesForUsageAndBadInput) {
   EXPECT_EQ(missing.err, "cannot read /nonexistent.json: No such file or directory\n");
 }
 
+// An option given twice used to be taken, the last one winning (`plan --out a --out b` wrote b,
+// `sweep --param x --param y` swept y): which one was meant is not for TrajLab to guess, so it is
+// a usage error, as the README says. --set and the repeatable --limit may come more than once.
+TEST(Cli, AnOptionGivenTwiceIsAUsageError) {
+  const CliResult plan = runCli({"plan", kPaper, "--out", "/tmp/a.csv", "--out=/tmp/b.csv"});
+  EXPECT_EQ(plan.code, 2);
+  EXPECT_EQ(plan.err.rfind("trajlab-cli plan: --out is given twice (/tmp/a.csv, then "
+                           "/tmp/b.csv): give it once\n\nusage: trajlab-cli plan",
+                           0),
+            0u)
+      << plan.err;
+  const CliResult sweep = runCli({"sweep", kPaper, "--param", "knots.s", "--param",
+                                  "knots.segments", "--from", "1", "--to", "2", "--steps", "2"});
+  EXPECT_EQ(sweep.code, 2);
+  EXPECT_EQ(sweep.err.rfind("trajlab-cli sweep: --param is given twice (knots.s, then "
+                            "knots.segments): give it once",
+                            0),
+            0u)
+      << sweep.err;
+  const CliResult flag = runCli({"knots", kPaper, "--json", "--json"});
+  EXPECT_EQ(flag.code, 2);
+  EXPECT_EQ(flag.err.rfind("trajlab-cli knots: --json is given twice: give it once", 0), 0u)
+      << flag.err;
+  // What may repeat still does.
+  EXPECT_EQ(runCli({"knots", kPaper, "--set", "knots.s=1", "--set", "knots.s=2"}).code, 0);
+  const CliResult limits = runCli({"optimize", kPaper, "--param", "knots.s", "--from", "1", "--to",
+                                   "3", "--limit", "x<=1", "--limit", "x<=1"});
+  EXPECT_EQ(limits.err.find("given twice"), std::string::npos) << limits.err;
+}
+
 std::string tempFile(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "trajlab-cli-test";
   std::filesystem::create_directories(dir);
