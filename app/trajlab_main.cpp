@@ -9,8 +9,8 @@
 //   trajlab --recovery ask|restore|discard|keep …
 //                                           what becomes of unsaved work a TrajLab that did not
 //                                           exit cleanly left (default ask; keep with --screenshot)
+// The options are read with trajlab-cli's rules (window_options.h): a usage error exits 2.
 
-#include <QCommandLineParser>
 #include <QTimer>
 #include <cstdio>
 #include <iostream>
@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/args.h"
 #include "common/last_resort.h"
 #include "common/live_temporaries.h"
 #include "common/memory_policy.h"
@@ -33,21 +34,22 @@
 #include "window/dialogs.h"
 #include "window/idle_memory_return.h"
 #include "window/main_window.h"
+#include "window_options.h"
 
 namespace {
 
 // --set KEY=VALUE…: one unsaved, undoable edit of the window's scenario, made by core's --set
 // parser (as trajlab-cli's). False, after the message on standard error, for a setting it refuses.
-bool applySettings(trajlab::MainWindow& window, const QStringList& settings) {
+bool applySettings(trajlab::MainWindow& window, const std::vector<std::string>& overrides) {
   trajlab::Project& project = *window.project();
-  std::vector<std::string> overrides;
-  for (const QString& s : settings) overrides.push_back(s.toStdString());
+  std::string text = "--set";
+  for (const std::string& setting : overrides) text += " " + setting;
   try {
     const std::string source =
         project.fileName().isEmpty() ? "the scenario" : project.fileName().toStdString();
     project.edit(
         trajlab::parseScenario(trajlab::scenarioToJson(project.scenario()), source, overrides),
-        "--set " + settings.join(" "));
+        QString::fromStdString(text));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "trajlab: %s\n", e.what());
     return false;
@@ -55,14 +57,12 @@ bool applySettings(trajlab::MainWindow& window, const QStringList& settings) {
   return true;
 }
 
-// --recovery's answer: none for "ask"; false in `ok` for a word it does not know.
-std::optional<trajlab::Dialogs::RecoveryChoice> recoveryAnswer(const QString& word, bool& ok) {
+// --recovery's answer (one of the words parseWindowOptions allows): none for "ask".
+std::optional<trajlab::Dialogs::RecoveryChoice> recoveryAnswer(const std::string& word) {
   using Choice = trajlab::Dialogs::RecoveryChoice;
-  ok = true;
   if (word == "restore") return Choice::Restore;
   if (word == "discard") return Choice::Discard;
   if (word == "keep") return Choice::Later;
-  ok = word == "ask";
   return std::nullopt;
 }
 
@@ -77,51 +77,25 @@ int runGui(int& argc, char** argv) {
   QApplication::setApplicationName("TrajLab");
   QApplication::setApplicationVersion("0.1.0");
 
-  QCommandLineParser parser;
-  parser.setApplicationDescription("TrajLab: on-line trajectory planners for a 2-axis SCARA");
-  parser.addHelpOption();
-  parser.addVersionOption();
-  const QCommandLineOption screenshot("screenshot", "Render the window to OUT.png and exit.",
-                                      "OUT.png");
-  const QCommandLineOption time("time", "Put the time cursor at SECONDS.", "SECONDS");
-  const QCommandLineOption view("view",
-                                "What --screenshot renders: main (the window), 3d, or the window "
-                                "with compare (the ranking), sweep, explain or tour raised.",
-                                "main|3d|compare|sweep|explain|tour", "main");
-  const QCommandLineOption set("set",
-                               "Set KEY=VALUE on the scenario as trajlab-cli --set does, as one "
-                               "unsaved edit (Undo takes it back). Repeatable.",
-                               "KEY=VALUE");
-  const QCommandLineOption recovery(
-      "recovery",
-      "Unsaved work a TrajLab that did not exit cleanly left: ask (the default), restore it "
-      "(instead of FILE and --set), discard it, or keep it for the next start (the default with "
-      "--screenshot).",
-      "ask|restore|discard|keep");
-  parser.addOption(screenshot);
-  parser.addOption(time);
-  parser.addOption(view);
-  parser.addOption(set);
-  parser.addOption(recovery);
-  parser.addPositionalArgument("FILE", "Scenario file to open.", "[FILE]");
-  parser.process(app);
-  const QStringList files = parser.positionalArguments();
-  const bool shooting = parser.isSet(screenshot);
-  const QString shot = parser.value(view);
-  const QStringList views{"main", "3d", "compare", "sweep", "explain", "tour"};
-  if (!views.contains(shot)) {
-    std::fprintf(stderr, "trajlab: --view takes %s, not %s\n", qPrintable(views.join(", ")),
-                 qPrintable(shot));
+  // The options, once Qt has taken its own (-platform, -style, …) off the arguments.
+  trajlab::WindowOptions options;
+  try {
+    options = trajlab::parseWindowOptions({argv + 1, argv + argc});
+  } catch (const trajlab::cli::UsageError& e) {
+    std::fprintf(stderr, "trajlab: %s\n\n%s", e.what(), trajlab::windowUsage().c_str());
     return 2;
   }
-  bool known = true;
-  const auto answer = recoveryAnswer(
-      parser.isSet(recovery) ? parser.value(recovery) : (shooting ? "keep" : "ask"), known);
-  if (!known) {
-    std::fprintf(stderr, "trajlab: --recovery takes ask, restore, discard or keep, not %s\n",
-                 qPrintable(parser.value(recovery)));
-    return 2;
+  if (options.help) {
+    std::fputs(trajlab::windowUsage().c_str(), stdout);
+    return 0;
   }
+  if (options.version) {
+    std::printf("trajlab %s\n", qPrintable(QApplication::applicationVersion()));
+    return 0;
+  }
+  const bool shooting = options.screenshot.has_value();
+  const QString shot = QString::fromStdString(options.view);
+  const auto answer = recoveryAnswer(options.recovery.value_or(shooting ? "keep" : "ask"));
   app.setInteractive(!shooting);
 
   // Screenshots use the default layout, not the user's remembered one.
@@ -133,11 +107,12 @@ int runGui(int& argc, char** argv) {
   window.show();
   // Work a crashed TrajLab left comes first; restored, it takes the place of FILE and --set.
   if (window.offerRecovery()) {
-    if (!files.isEmpty() || parser.isSet(set))
+    if (options.file || !options.sets.empty())
       std::fprintf(stderr, "trajlab: the restored unsaved work is shown; FILE and --set are not\n");
   } else {
-    if (!files.isEmpty() && !window.openFile(files.first()) && shooting) return 1;
-    if (parser.isSet(set) && !applySettings(window, parser.values(set))) return 1;
+    if (options.file && !window.openFile(QString::fromStdString(*options.file)) && shooting)
+      return 1;
+    if (!options.sets.empty() && !applySettings(window, options.sets)) return 1;
   }
 
   if (shooting) {
@@ -146,9 +121,9 @@ int runGui(int& argc, char** argv) {
     window.planning()->waitForIdle();
     QApplication::processEvents();
     const auto plans = window.planning()->current();
-    if (parser.isSet(time))
-      window.timeline()->setTime(parser.value(time).toDouble());
-    else if (files.isEmpty() && plans)
+    if (options.time)
+      window.timeline()->setTime(*options.time);
+    else if (!options.file && plans)
       window.timeline()->setTime(0.45 * plans->prepared.knots.duration());
     // compare: the window with the ranking chart raised beside Table 2; sweep, explain: their
     // docks; tour: the guided tour's first step.
@@ -166,14 +141,14 @@ int runGui(int& argc, char** argv) {
     }
     QTimer::singleShot(200, &app, [&] {
       const QImage image = shot == "3d" ? window.robotView()->grabImage() : window.grab().toImage();
-      const bool ok = !image.isNull() && image.save(parser.value(screenshot));
-      if (!ok)
-        std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(parser.value(screenshot)));
+      const QString out = QString::fromStdString(*options.screenshot);
+      const bool ok = !image.isNull() && image.save(out);
+      if (!ok) std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(out));
       app.exit(ok ? 0 : 1);
     });
     return app.exec();
   }
-  if (parser.isSet(time)) window.timeline()->setTime(parser.value(time).toDouble());
+  if (options.time) window.timeline()->setTime(*options.time);
   // What keepFreedMemory keeps goes back to the system after 5 s without input or results.
   const trajlab::IdleMemoryReturn idleMemoryReturn(std::chrono::seconds(5));
   return app.exec();
