@@ -117,7 +117,7 @@ class Server {
   void arrived(const Frame& frame) {
     ++received_;
     const FaultSettings& settings = faults_.settings();
-    inject(frame, inbound_);
+    inject(frame, FrameDirection::ToController, inbound_);
     if (settings.stallMs > 0 && received_ == settings.stallAfter)
       stallUntil_ = Clock::now() + std::chrono::milliseconds(settings.stallMs);
     if (settings.disconnectAfter && received_ >= *settings.disconnectAfter) {
@@ -130,13 +130,11 @@ class Server {
   }
 
   // `frame` through the injector into `queue`, due after the injected delay (dropped: not at all).
-  void inject(const Frame& frame, std::deque<Delayed>& queue) {
-    const FaultInjector::Fate fate = faults_.fate();
-    if (fate == FaultInjector::Fate::Drop) return;
-    std::vector<std::uint8_t> bytes = encodeFrame(frame);
-    if (fate == FaultInjector::Fate::Corrupt) bytes = faults_.corrupted(std::move(bytes));
+  void inject(const Frame& frame, FrameDirection direction, std::deque<Delayed>& queue) {
+    std::optional<std::vector<std::uint8_t>> bytes = faults_.pass(direction, encodeFrame(frame));
+    if (!bytes) return;
     queue.push_back(
-        {Clock::now() + std::chrono::milliseconds(faults_.settings().delayMs), std::move(bytes)});
+        {Clock::now() + std::chrono::milliseconds(faults_.settings().delayMs), std::move(*bytes)});
   }
 
   // Frames whose delay is over, through the controller's own decoder.
@@ -193,7 +191,8 @@ class Server {
   }
 
   void sendOutput() {
-    for (const Frame& frame : controller_.takeOutput()) inject(frame, outbound_);
+    for (const Frame& frame : controller_.takeOutput())
+      inject(frame, FrameDirection::ToHost, outbound_);
     const Clock::time_point now = Clock::now();
     try {
       while (!outbound_.empty() && outbound_.front().due <= now) {
