@@ -36,6 +36,15 @@ void FrameLink::send(const std::vector<Frame>& frames) {
 
 namespace {
 
+// Whether `frame` is a controller's word that it serves another host.
+bool isAnotherHostServed(const Frame& frame) {
+  try {
+    return frame.type == MessageType::Nak && decodeNak(frame.payload) == kAnotherHostServed;
+  } catch (const Error&) {
+    return false;  // a bad NAK before HELLO: not the controller's word
+  }
+}
+
 // HEARTBEATs until a HELLO comes (requestHello without its LinkClosed message).
 Hello awaitHello(FrameLink& link, int timeoutMs) {
   const std::int64_t start = hostClockMs();
@@ -46,6 +55,10 @@ Hello awaitHello(FrameLink& link, int timeoutMs) {
       nextHeartbeat += 100;
     }
     for (const Frame& frame : link.receive(20)) {
+      if (isAnotherHostServed(frame))
+        throw Error("the controller on " + link.link().name() +
+                    " turned this host away: it serves one host at a time (is another host "
+                    "connected?)");
       if (frame.type != MessageType::Hello) continue;
       Hello hello;
       try {
@@ -70,10 +83,9 @@ Hello awaitHello(FrameLink& link, int timeoutMs) {
 Hello requestHello(FrameLink& link, int timeoutMs) {
   try {
     return awaitHello(link, timeoutMs);
-  } catch (const LinkClosed&) {
-    throw Error("the controller on " + link.link().name() +
-                " closed the link before its HELLO: it serves one host at a time (is another "
-                "host connected?)");
+  } catch (const LinkClosed& e) {
+    throw Error("no HELLO from " + link.link().name() + " before the link closed (" + e.what() +
+                "): is a TrajLab controller there?");
   }
 }
 

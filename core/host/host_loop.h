@@ -31,9 +31,11 @@ class FrameLink {
 };
 
 // Asks the controller who it is: a HEARTBEAT every 100 ms until a HELLO comes. Throws Error "no
-// HELLO from tcp://127.0.0.1:4000 within 3 s", for a HELLO of another protocol version and for
-// one that breaks the spec's rules ("refused the HELLO of the controller on …: HELLO:
-// buffer_capacity = 0, must be at least 1 entry").
+// HELLO from tcp://127.0.0.1:4000 within 3 s", "no HELLO from … before the link closed (link …
+// closed by the peer): is a TrajLab controller there?", "the controller on … turned this host away:
+// it serves one host at a time …" (only when it said so: kAnotherHostServed), for a HELLO of
+// another protocol version and for one that breaks the spec's rules ("refused the HELLO of the
+// controller on …: HELLO: buffer_capacity = 0, must be at least 1 entry").
 Hello requestHello(FrameLink& link, int timeoutMs = 3000);
 
 // The clock runSession drives a session with [ms]: the steady clock. A session runSession runs

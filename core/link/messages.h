@@ -154,6 +154,10 @@ struct Nak {
   bool operator==(const Nak&) const = default;
 };
 
+// What a controller that serves another host sends a host that connects before it closes that
+// host's link (spec, "One host at a time"): NAK WrongState naming sequence 0, credit 0.
+inline constexpr Nak kAnotherHostServed{0, NakReason::WrongState, 0};
+
 // HEARTBEAT, both ways.
 struct Heartbeat {
   std::uint32_t timeMs = 0;  // the sender's monotonic clock [ms] (wraps)

@@ -10,6 +10,8 @@
 
 #include "common/error.h"
 #include "common/message_text.h"
+#include "link/frame.h"
+#include "link/messages.h"
 #include "transport/link_address.h"
 #include "transport/pseudo_terminal.h"
 #include "transport/pty_master_link.h"
@@ -61,6 +63,12 @@ struct TcpServerState {
     collect(waitMs);
     while (!waiting.empty() && (waiting.size() > kMaxWaitingHosts ||
                                 Clock::now() - waiting.front().since > kTurnAwayGrace)) {
+      // Told why first (a NAK the host tells from a peer that only closes), then closed.
+      static const std::vector<std::uint8_t> notice =
+          encodeFrame({MessageType::Nak, 0, encodePayload(kAnotherHostServed)});
+      waiting.front().socket->write(reinterpret_cast<const char*>(notice.data()),
+                                    static_cast<qint64>(notice.size()));
+      waiting.front().socket->flush();
       waiting.front().socket->close();
       waiting.pop_front();
     }

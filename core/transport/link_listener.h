@@ -35,8 +35,9 @@ class Listener {
   //  - TCP: the link of the next host that connects, named after the host ("tcp://127.0.0.1:
   //    53422"). A host that connects while a link is open is held for 500 ms (at most 8 such): if
   //    the open link ends meanwhile (a host that reconnects before its previous close was seen),
-  //    it is served next; else it is closed (its first read gets LinkClosed), during the open
-  //    link's reads and writes or the next accept.
+  //    it is served next; else it is sent kAnotherHostServed (a NAK WrongState) and closed (its
+  //    reads get the NAK, then LinkClosed), during the open link's reads and writes or the next
+  //    accept.
   //  - pty: a link over the master (PtyMasterLink), at once the first time and again after that
   //    link was closed. The master cannot tell when a host opens or closes the slave; bytes a
   //    host wrote before the link was handed out are read by it.

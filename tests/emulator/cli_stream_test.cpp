@@ -213,8 +213,8 @@ TEST(CliStream, ASecondHostIsRefusedClearly) {
   stream.join();
   EXPECT_EQ(second.code, 1);
   EXPECT_EQ(second.err, "the controller on " + address +
-                            " closed the link before its HELLO: it serves one host at a time (is "
-                            "another host connected?)\n");
+                            " turned this host away: it serves one host at a time (is another "
+                            "host connected?)\n");
   EXPECT_EQ(firstHost.code, 0) << firstHost.err;
   expectExact(reportOf(firstHost));
 }

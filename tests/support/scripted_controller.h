@@ -61,6 +61,7 @@ class ScriptedController {
         break;
       }
       case MessageType::Start:
+        seenStart_ = true;
         ack();
         if (script_.runs) change(ControllerState::Running, nowMs, out);
         break;
@@ -105,8 +106,9 @@ class ScriptedController {
     return out;
   }
 
-  // Whether CONFIG, STOP and ESTOP came (read from any thread).
+  // Whether CONFIG, START, STOP and ESTOP came (read from any thread).
   bool seenConfig() const { return seenConfig_; }
+  bool seenStart() const { return seenStart_; }
   bool seenStop() const { return seenStop_; }
   bool seenEstop() const { return seenEstop_; }
 
@@ -138,7 +140,7 @@ class ScriptedController {
   std::vector<std::array<std::int16_t, kAxes>> entries_;  // every entry received, in run order
   std::array<std::int32_t, kAxes> pulses_{};              // the encoder counts [pulses]
   std::int64_t runningSinceMs_ = 0, nextStatusMs_ = 0;
-  std::atomic<bool> seenConfig_{false}, seenStop_{false}, seenEstop_{false};
+  std::atomic<bool> seenConfig_{false}, seenStart_{false}, seenStop_{false}, seenEstop_{false};
 };
 
 // What the host's session did against the scripted controller, on a clock moved 10 ms a step.
