@@ -1,5 +1,7 @@
 #include "transport/local_emulator.h"
 
+#include <unistd.h>
+
 #include <QProcess>
 #include <QStringList>
 #include <QTemporaryDir>
@@ -104,6 +106,8 @@ LocalEmulator::LocalEmulator(const std::vector<std::string>& arguments, int star
   qtArguments << "--listen"
               << "tcp://127.0.0.1:0";
   const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(startTimeoutMs);
+  // A process group of its own: a terminal's Ctrl+C is the host's STOP, not the emulator's end.
+  process.setChildProcessModifier([] { ::setpgid(0, 0); });
   process.start(QString::fromStdString(program_), qtArguments);
   if (!process.waitForStarted(std::max(startTimeoutMs, 1)))
     throw cannotStart(process.errorString().toStdString() +

@@ -4,7 +4,8 @@
 // stopped with the object. Blocking calls only (QProcess, no event loop or QCoreApplication).
 //
 // What the program must do: print "listening on tcp://HOST:PORT\n" first on stdout and flush it
-// once it really listens; exit when its stdin closes (or on SIGTERM). Its stdout and stderr go to
+// once it really listens; exit when its stdin closes (or on SIGTERM). It runs in a process group
+// of its own, so that a terminal's Ctrl+C reaches the host only (stream: STOP). Its stdout and stderr go to
 // files (not pipes), so a long log never blocks it however rarely `output` is called.
 
 #include <memory>

@@ -6,6 +6,8 @@
 //   garbage       prints "hello there" as its first line
 //   silent        prints nothing on stdout
 //   exit          exits at once with code 3
+//   group         prints "listening on tcp://127.0.0.1:9" (not listening), then whether it runs
+//                 in a process group of its own, not its parent's; exits when its stdin closes
 // It always writes its arguments to stderr first.
 
 #include <poll.h>
@@ -82,6 +84,12 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
   }
   if (mode == "exit") return 3;
+  if (mode == "group") {
+    std::printf("listening on tcp://127.0.0.1:9\nfake: %s\n",
+                ::getpgrp() == ::getpgid(::getppid()) ? "in its parent's process group"
+                                                      : "in a process group of its own");
+    std::fflush(stdout);
+  }
   waitForStdinEnd();
   return 0;
 }

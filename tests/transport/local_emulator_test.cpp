@@ -71,6 +71,16 @@ TEST_F(LocalEmulatorTest, EchoesOverItsAddressAndGivesItsOutput) {
   emulator.stop();  // twice: harmless
 }
 
+// A terminal's Ctrl+C reaches its foreground process group: the emulator of `stream --emulate`
+// used to be in it, and ended the link at the first Ctrl+C, which is the host's STOP. It runs in
+// a process group of its own (its stdin's end still stops it).
+TEST_F(LocalEmulatorTest, ItRunsInAProcessGroupOfItsOwn) {
+  LocalEmulator emulator({"--mode", "group"});
+  emulator.stop();
+  EXPECT_EQ(emulator.output(), "fake: in a process group of its own\nfake: arguments --mode group "
+                               "--listen tcp://127.0.0.1:0\n");
+}
+
 TEST_F(LocalEmulatorTest, StopTerminatesAProgramThatIgnoresItsStdin) {
   LocalEmulator emulator({"--mode", "ignore-stdin"});
   emulator.stop();
