@@ -47,6 +47,26 @@ add_test(NAME ui.screenshot_bad_file_exits
 set_tests_properties(ui.screenshot_bad_file_exits PROPERTIES
   TIMEOUT 30 WILL_FAIL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+# Regression: the window's options were read by QCommandLineParser: `--time nan` ended in an
+# unexpected internal error, `--time abc` and `--time 1e400` in a screenshot (exit 0), an unknown
+# option in exit 1. Each is a usage error: exit 2, the message and the usage, no screenshot.
+function(trajlab_usage_error_test name expected)
+  set(args "${ARGN}")
+  add_test(NAME ui.usage_error_${name}
+    COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/usage-${name}.png "-DARGS=${args}"
+            "-DEXPECTED=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_usage_error.cmake)
+  set_tests_properties(ui.usage_error_${name} PROPERTIES
+    TIMEOUT 30 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+trajlab_usage_error_test(time_nan "--time nan: must be a finite number" --time nan)
+trajlab_usage_error_test(time_abc "--time abc: expected a number" --time abc)
+trajlab_usage_error_test(time_1e400
+  "--time 1e400: the number is beyond the range of a double (±1.8e308)" --time 1e400)
+trajlab_usage_error_test(unknown_option "unknown option --bogus" --bogus)
+trajlab_usage_error_test(option_twice "--view is given twice (3d, then main): give it once"
+  --view 3d --view main)
+
 # OpenGL tests: not in the sanitizer tree (see the root CMakeLists.txt).
 if(NOT TRAJLAB_SANITIZE)
   # OpenGL widget tests (the 3D view): QOpenGLWidget needs the xcb platform under Xvfb, one Xvfb at a
