@@ -87,25 +87,21 @@ TEST(Cli, ExitCodesForUsageAndBadInput) {
 // `sweep --param x --param y` swept y): which one was meant is not for TrajLab to guess, so it is
 // a usage error, as the README says. --set and the repeatable --limit may come more than once.
 TEST(Cli, AnOptionGivenTwiceIsAUsageError) {
-  const CliResult plan = runCli({"plan", kPaper, "--out", "/tmp/a.csv", "--out=/tmp/b.csv"});
-  EXPECT_EQ(plan.code, 2);
-  EXPECT_EQ(plan.err.rfind("trajlab-cli plan: --out is given twice (/tmp/a.csv, then "
-                           "/tmp/b.csv): give it once\n\nusage: trajlab-cli plan",
-                           0),
-            0u)
-      << plan.err;
-  const CliResult sweep = runCli({"sweep", kPaper, "--param", "knots.s", "--param",
-                                  "knots.segments", "--from", "1", "--to", "2", "--steps", "2"});
-  EXPECT_EQ(sweep.code, 2);
-  EXPECT_EQ(sweep.err.rfind("trajlab-cli sweep: --param is given twice (knots.s, then "
-                            "knots.segments): give it once",
-                            0),
-            0u)
-      << sweep.err;
-  const CliResult flag = runCli({"knots", kPaper, "--json", "--json"});
-  EXPECT_EQ(flag.code, 2);
-  EXPECT_EQ(flag.err.rfind("trajlab-cli knots: --json is given twice: give it once", 0), 0u)
-      << flag.err;
+  // The first line of a usage error (exit 2, the usage after it).
+  const auto usage = [](const std::vector<std::string>& argv) {
+    const CliResult r = runCli(argv);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("\n\nusage: trajlab-cli " + argv[0]), std::string::npos) << r.err;
+    return r.err.substr(0, r.err.find('\n'));
+  };
+  EXPECT_EQ(usage({"plan", kPaper, "--out", "/tmp/a.csv", "--out=/tmp/b.csv"}),
+            "trajlab-cli plan: --out is given twice (/tmp/a.csv, then /tmp/b.csv): give it once");
+  EXPECT_EQ(usage({"sweep", kPaper, "--param", "knots.s", "--param", "knots.segments", "--from",
+                   "1", "--to", "2", "--steps", "2"}),
+            "trajlab-cli sweep: --param is given twice (knots.s, then knots.segments): give it "
+            "once");
+  EXPECT_EQ(usage({"knots", kPaper, "--json", "--json"}),
+            "trajlab-cli knots: --json is given twice: give it once");
   // What may repeat still does.
   EXPECT_EQ(runCli({"knots", kPaper, "--set", "knots.s=1", "--set", "knots.s=2"}).code, 0);
   const CliResult limits = runCli({"optimize", kPaper, "--param", "knots.s", "--from", "1", "--to",

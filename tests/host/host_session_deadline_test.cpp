@@ -78,22 +78,17 @@ TEST(HostSessionDeadlines, ACreditThatStaysZeroTimesOutWaitingForCredit) {
   EXPECT_EQ(run.endedMs, 7210);
 }
 
-TEST(HostSessionDeadlines, AControllerThatStaysConfiguredAfterStartTimesOutWaitingForExecution) {
-  ControllerScript idle;
-  idle.runs = false;
-  const ScriptedRun run = runScripted(paperJob(), kHardware, idle);
-  EXPECT_EQ(run.report.error,
-            "timed out waiting for execution: no period executed within 5.702 s (the phase's "
-            "deadline); the controller reports Configured at tick 0 of 3172");
-}
-
-TEST(HostSessionDeadlines, RunningForeverWithNothingExecutedTimesOutWaitingForExecution) {
-  ControllerScript stuck;
-  stuck.executes = false;
-  const ScriptedRun run = runScripted(paperJob(), kHardware, stuck);
-  EXPECT_EQ(run.report.error,
-            "timed out waiting for execution: no period executed within 5.702 s (the phase's "
-            "deadline); the controller reports Running at tick 0 of 3172");
+// Staying Configured after START, or Running with nothing executed.
+TEST(HostSessionDeadlines, NothingExecutedAfterStartTimesOutWaitingForExecution) {
+  for (const bool running : {false, true}) {
+    ControllerScript stuck;
+    (running ? stuck.executes : stuck.runs) = false;
+    const ScriptedRun run = runScripted(paperJob(), kHardware, stuck);
+    EXPECT_EQ(run.report.error,
+              std::string("timed out waiting for execution: no period executed within 5.702 s "
+                          "(the phase's deadline); the controller reports ") +
+                  (running ? "Running" : "Configured") + " at tick 0 of 3172");
+  }
 }
 
 TEST(HostSessionDeadlines, RunningForeverAfterTheLastPeriodTimesOutWaitingForTheFinalStatus) {
@@ -112,34 +107,25 @@ TEST(HostSessionDeadlines, RunningForeverAfterTheLastPeriodTimesOutWaitingForThe
 // and its ramp (at most 31 pulses a period at 3.2e7 pulses/s²: 1 ms).
 constexpr std::int64_t kSlowStopMs = 5000 + 2200 + 1;
 
-TEST(HostSessionDeadlines, AnIgnoredStopTimesOutWaitingForItsAnswer) {
+TEST(HostSessionDeadlines, AnIgnoredStopOrEstopTimesOutWaitingForItsAnswer) {
   ASSERT_EQ(sessionDeadlines(slowJob(), kHardware, {}).stopMs, kSlowStopMs);
-  ControllerScript deaf;
-  deaf.heedsStop = false;
-  const ScriptedRun run = runScripted(slowJob(), kHardware, deaf, {}, 1000);
-  EXPECT_EQ(run.report.error.rfind("timed out waiting for the answer to STOP: not at rest within "
-                                   "7.201 s (the phase's deadline); the controller reports "
-                                   "Running at tick ",
-                                   0),
-            0u)
-      << run.report.error;
-  EXPECT_GT(run.endedMs, 1000 + kSlowStopMs);
-  EXPECT_LE(run.endedMs, 1000 + kSlowStopMs + 10);
-}
-
-TEST(HostSessionDeadlines, AnIgnoredEstopIsSentAgainAndTimesOutWaitingForItsAnswer) {
-  ControllerScript deaf;
-  deaf.heedsEstop = false;
-  const ScriptedRun run = runScripted(slowJob(), kHardware, deaf, {}, -1, 1000);
-  EXPECT_EQ(run.report.error.rfind("timed out waiting for the answer to ESTOP: not at rest within "
-                                   "7.201 s (the phase's deadline); the controller reports "
-                                   "Running at tick ",
-                                   0),
-            0u)
-      << run.report.error;
-  EXPECT_LE(run.endedMs, 1000 + kSlowStopMs + 10);
-  // Unanswered, ESTOP went out again each resend timeout.
-  EXPECT_GT(run.report.resends, 0);
+  for (const bool estop : {false, true}) {
+    ControllerScript deaf;
+    (estop ? deaf.heedsEstop : deaf.heedsStop) = false;
+    const ScriptedRun run =
+        runScripted(slowJob(), kHardware, deaf, {}, estop ? -1 : 1000, estop ? 1000 : -1);
+    EXPECT_EQ(run.report.error.rfind(std::string("timed out waiting for the answer to ") +
+                                         (estop ? "ESTOP" : "STOP") +
+                                         ": not at rest within 7.201 s (the phase's deadline); "
+                                         "the controller reports Running at tick ",
+                                     0),
+              0u)
+        << run.report.error;
+    EXPECT_GT(run.endedMs, 1000 + kSlowStopMs);
+    EXPECT_LE(run.endedMs, 1000 + kSlowStopMs + 10);
+    // Unanswered, ESTOP went out again each resend timeout (STOP: acknowledged, not resent).
+    EXPECT_EQ(run.report.resends > 0, estop);
+  }
 }
 
 TEST(HostSessionDeadlines, AHeededStopOrEstopEndsAtOnce) {
