@@ -60,18 +60,22 @@ Hello awaitHello(FrameLink& link, int timeoutMs) {
                     " turned this host away: it serves one host at a time (is another host "
                     "connected?)");
       if (frame.type != MessageType::Hello) continue;
-      Hello hello;
+      // The version first (its first field in every version): another version's HELLO may
+      // differ in everything after it.
+      const std::uint16_t version =
+          frame.payload.size() >= 2
+              ? static_cast<std::uint16_t>(frame.payload[0] | frame.payload[1] << 8)
+              : kProtocolVersion;
+      if (version != kProtocolVersion)
+        throw Error("the controller on " + link.link().name() + " speaks protocol version " +
+                    std::to_string(version) + ", TrajLab speaks version " +
+                    std::to_string(kProtocolVersion));
       try {
-        hello = decodeHello(frame.payload);
+        return decodeHello(frame.payload);
       } catch (const Error& e) {
         throw Error("refused the HELLO of the controller on " + link.link().name() + ": " +
                     e.what());
       }
-      if (hello.protocolVersion != kProtocolVersion)
-        throw Error("the controller on " + link.link().name() + " speaks protocol version " +
-                    std::to_string(hello.protocolVersion) + ", TrajLab speaks version " +
-                    std::to_string(kProtocolVersion));
-      return hello;
     }
   }
   throw Error("no HELLO from " + link.link().name() + " within " + fmt(timeoutMs / 1000.0) +

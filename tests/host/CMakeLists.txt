@@ -1,1 +1,1 @@
-trajlab_gtest(host_tests tick_stream_test.cpp host_session_deadline_test.cpp)
+trajlab_gtest(host_tests tick_stream_test.cpp host_session_deadline_test.cpp request_hello_test.cpp)
