@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "support/cli_run.h"
@@ -78,9 +80,13 @@ TEST(SweepCli, BFromBelowASweepsDownwards) {
 }
 
 TEST(SweepCli, UsageErrorsExitTwoWithTheMessage) {
-  const std::vector<std::string> base = {"--param", "knots.s", "--from", "1", "--to", "2"};
+  // --param knots.s --from 1 --to 2 and `more`, where `more` gives --from or --to instead (an
+  // option given twice is a usage error of its own).
   const auto usage = [&](std::vector<std::string> more) {
-    std::vector<std::string> args = base;
+    std::vector<std::string> args = {"--param", "knots.s"};
+    for (const char* option : {"--from", "--to"})
+      if (std::find(more.begin(), more.end(), option) == more.end())
+        args.insert(args.end(), {option, option == std::string("--from") ? "1" : "2"});
     args.insert(args.end(), more.begin(), more.end());
     const CliResult r = sweepCli(args);
     EXPECT_EQ(r.code, 2) << r.out;
