@@ -6,15 +6,11 @@
 
 namespace trajlab {
 
-namespace {
-
-std::int64_t nowMs() {
+std::int64_t hostClockMs() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
-
-}  // namespace
 
 std::vector<Frame> FrameLink::receive(int waitMs) {
   decoder_.feed(link_.read(waitMs));
@@ -40,23 +36,46 @@ void FrameLink::send(const std::vector<Frame>& frames) {
 
 namespace {
 
+// Whether `frame` is a controller's word that it serves another host.
+bool isAnotherHostServed(const Frame& frame) {
+  try {
+    return frame.type == MessageType::Nak && decodeNak(frame.payload) == kAnotherHostServed;
+  } catch (const Error&) {
+    return false;  // a bad NAK before HELLO: not the controller's word
+  }
+}
+
 // HEARTBEATs until a HELLO comes (requestHello without its LinkClosed message).
 Hello awaitHello(FrameLink& link, int timeoutMs) {
-  const std::int64_t start = nowMs();
+  const std::int64_t start = hostClockMs();
   std::int64_t nextHeartbeat = start;
-  while (nowMs() - start < timeoutMs) {
-    if (nowMs() >= nextHeartbeat) {
+  while (hostClockMs() - start < timeoutMs) {
+    if (hostClockMs() >= nextHeartbeat) {
       link.send({{MessageType::Heartbeat, 0, encodePayload(Heartbeat{0})}});
       nextHeartbeat += 100;
     }
     for (const Frame& frame : link.receive(20)) {
+      if (isAnotherHostServed(frame))
+        throw Error("the controller on " + link.link().name() +
+                    " turned this host away: it serves one host at a time (is another host "
+                    "connected?)");
       if (frame.type != MessageType::Hello) continue;
-      const Hello hello = decodeHello(frame.payload);
-      if (hello.protocolVersion != kProtocolVersion)
+      // The version first (its first field in every version): another version's HELLO may
+      // differ in everything after it.
+      const std::uint16_t version =
+          frame.payload.size() >= 2
+              ? static_cast<std::uint16_t>(frame.payload[0] | frame.payload[1] << 8)
+              : kProtocolVersion;
+      if (version != kProtocolVersion)
         throw Error("the controller on " + link.link().name() + " speaks protocol version " +
-                    std::to_string(hello.protocolVersion) + ", TrajLab speaks version " +
+                    std::to_string(version) + ", TrajLab speaks version " +
                     std::to_string(kProtocolVersion));
-      return hello;
+      try {
+        return decodeHello(frame.payload);
+      } catch (const Error& e) {
+        throw Error("refused the HELLO of the controller on " + link.link().name() + ": " +
+                    e.what());
+      }
     }
   }
   throw Error("no HELLO from " + link.link().name() + " within " + fmt(timeoutMs / 1000.0) +
@@ -68,17 +87,16 @@ Hello awaitHello(FrameLink& link, int timeoutMs) {
 Hello requestHello(FrameLink& link, int timeoutMs) {
   try {
     return awaitHello(link, timeoutMs);
-  } catch (const LinkClosed&) {
-    throw Error("the controller on " + link.link().name() +
-                " closed the link before its HELLO: it serves one host at a time (is another "
-                "host connected?)");
+  } catch (const LinkClosed& e) {
+    throw Error("no HELLO from " + link.link().name() + " before the link closed (" + e.what() +
+                "): is a TrajLab controller there?");
   }
 }
 
 StreamReport runSession(FrameLink& link, HostSession& session,
                         const std::function<void(const StreamProgress&)>& onProgress,
                         const std::atomic<int>* stopRequests) {
-  std::int64_t nextProgress = nowMs();
+  std::int64_t nextProgress = hostClockMs();
   int stopsSeen = 0;
   while (!session.finished()) {
     // The user's stops: the first a STOP, the next an ESTOP.
@@ -92,12 +110,14 @@ StreamReport runSession(FrameLink& link, HostSession& session,
       }
     }
     try {
-      link.send(session.poll(nowMs()));
-      for (const Frame& frame : link.receive(2)) session.receive(frame, nowMs());
+      link.send(session.poll(hostClockMs()));
+      for (const Frame& frame : link.receive(2)) session.receive(frame, hostClockMs());
     } catch (const LinkClosed& e) {
-      session.linkLost(std::string("link lost: ") + e.what(), nowMs());
+      session.linkLost(std::string("link lost: ") + e.what(), hostClockMs());
     }
-    if (onProgress && nowMs() >= nextProgress) {
+    // A third ends the session at once, once its ESTOP went out.
+    if (stopsSeen >= 3) session.abandon(hostClockMs());
+    if (onProgress && hostClockMs() >= nextProgress) {
       onProgress(session.progress());
       nextProgress += 100;
     }
