@@ -10,7 +10,7 @@
 int main(int argc, char** argv) {
   return trajlab::runWithLastResort("trajlab-cli", std::cerr, [&] {
     trajlab::keepFreedMemory();
-    trajlab::removeTemporariesOnSignal();
+    trajlab::guardFileWrites();
     return trajlab::cli::run({argv + 1, argv + argc}, std::cout, std::cerr);
   });
 }

@@ -11,6 +11,7 @@
 //                                           exit cleanly left (default ask; keep with --screenshot)
 
 #include <QCommandLineParser>
+#include <QFileInfo>
 #include <QTimer>
 #include <cstdio>
 #include <iostream>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "common/last_resort.h"
 #include "common/live_temporaries.h"
 #include "common/memory_policy.h"
@@ -27,6 +29,7 @@
 #include "project/project.h"
 #include "project/recovery_store.h"
 #include "scenario/scenario_file.h"
+#include "shared/image_export.h"
 #include "timeline/timeline.h"
 #include "view3d/gl_support.h"
 #include "view3d/robot_view.h"
@@ -68,7 +71,7 @@ std::optional<trajlab::Dialogs::RecoveryChoice> recoveryAnswer(const QString& wo
 
 int runGui(int& argc, char** argv) {
   trajlab::keepFreedMemory();
-  trajlab::removeTemporariesOnSignal();
+  trajlab::guardFileWrites();
   trajlab::useMujocoGlFormat();  // before the QApplication exists
   QApplication::setHighDpiScaleFactorRoundingPolicy(
       Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
@@ -122,6 +125,15 @@ int runGui(int& argc, char** argv) {
                  qPrintable(parser.value(recovery)));
     return 2;
   }
+  // A screenshot is a PNG image: anything else is refused before the window is made.
+  if (shooting && QFileInfo(parser.value(screenshot)).suffix().toLower() != "png") {
+    std::fprintf(stderr,
+                 "trajlab: --screenshot %s: unknown image format '.%s' (a screenshot is a PNG: use "
+                 ".png)\n",
+                 qPrintable(parser.value(screenshot)),
+                 qPrintable(QFileInfo(parser.value(screenshot)).suffix()));
+    return 2;
+  }
   app.setInteractive(!shooting);
 
   // Screenshots use the default layout, not the user's remembered one.
@@ -166,10 +178,16 @@ int runGui(int& argc, char** argv) {
     }
     QTimer::singleShot(200, &app, [&] {
       const QImage image = shot == "3d" ? window.robotView()->grabImage() : window.grab().toImage();
-      const bool ok = !image.isNull() && image.save(parser.value(screenshot));
-      if (!ok)
-        std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(parser.value(screenshot)));
-      app.exit(ok ? 0 : 1);
+      try {
+        if (image.isNull())
+          throw trajlab::Error("cannot write " + parser.value(screenshot).toStdString() +
+                               ": the window could not be drawn");
+        trajlab::writePngImage(parser.value(screenshot), image);  // atomically
+        app.exit(0);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "trajlab: %s\n", e.what());
+        app.exit(1);
+      }
     });
     return app.exec();
   }

@@ -17,7 +17,8 @@ namespace trajlab::cli {
 
 namespace {
 
-// --stream: rows written as they are sampled, to FILE.csv (atomically) or to standard output ("-").
+// --stream: rows written as they are sampled, to FILE.csv (atomically; through, when it is a FIFO
+// or a device) or to standard output ("-").
 // Everything that can be refused is refused before the first row: the size is bounded (and must
 // fit in the file system), and standard output, which cannot be withdrawn, gets its rows only
 // after the whole stream has been planned and checked once. What the scenario causes names it.
@@ -41,8 +42,12 @@ int runStream(const Args& args, const Scenario& given, std::optional<Method> met
   writer.requireSpace(std::strlen(kTrajectoryCsvHeader) + size.samples * kMaxTrajectoryCsvRowBytes,
                       std::to_string(size.samples) + " samples of at most " +
                           fmt(kMaxTrajectoryCsvRowBytes) + " bytes");
+  // A FIFO or a device (written through) cannot take rows back: planned and checked first, as
+  // standard output is.
+  const StreamOutput output =
+      writer.writesThrough() ? StreamOutput::Final : StreamOutput::Withdrawable;
   const StreamSummary summary = onScenario(args, [&] {
-    return streamTrajectoryCsv(scenario, method, writer.stream(), file, StreamOutput::Withdrawable);
+    return streamTrajectoryCsv(scenario, method, writer.stream(), file, output);
   });
   writer.commit();
   out << file << ": " << summary.samples << " samples, " << summary.pieces << " pieces of "
@@ -88,8 +93,8 @@ Command planCommand() {
       "before the first row: more than " +
           std::to_string(static_cast<long>(limits::kMaxStreamedSamples)) +
           " samples, more than the free space of the file's\n"
-          "file system (at 225 bytes a row), and for --out - whatever planning finds (the stream\n"
-          "is planned once without writing first).\n",
+          "file system (at 225 bytes a row), and for --out - (or a FIFO or a device, written\n"
+          "through) whatever planning finds (the stream is planned once without writing first).\n",
       {{"--method", "--out"}, {"--stream"}},
       runPlan};
 }

@@ -129,11 +129,7 @@ void savePlot(const SweepResult& result, const std::string& metric, const std::s
   SweepPlot plot;
   plot.resize(kPlotWidth, kPlotHeight);
   plot.setResult(result, metric);
-  try {
-    plot.exportTo(QString::fromStdString(file), QSize(kPlotWidth, kPlotHeight));
-  } catch (const Error& e) {
-    throw Error(std::string("--plot ") + e.what());  // "--plot FILE: why"
-  }
+  plot.exportTo(QString::fromStdString(file), QSize(kPlotWidth, kPlotHeight));  // atomically
 }
 
 int runSweep(const Args& args, std::ostream& out, std::ostream& err) {

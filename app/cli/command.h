@@ -29,11 +29,14 @@ const std::vector<Command>& commands();
 Scenario scenarioArgument(const Args& args);
 
 // Runs `step` (planning the scenario of `args`) so that an Error it throws names the scenario
-// file in front, as every error found while loading does.
+// file in front, as every error found while loading does; a WriteError (the file written while
+// planning, a stream's) names its own file and passes as it is.
 template <class Step>
 auto onScenario(const Args& args, Step&& step) -> decltype(step()) {
   try {
     return step();
+  } catch (const WriteError&) {
+    throw;
   } catch (const Error& e) {
     throw Error(printable(args.positional.at(0), 200) + ": " + e.what());
   }

@@ -12,6 +12,13 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& message) : std::runtime_error(message) {}
 };
 
+// An Error of writing a file ("cannot write FILE: reason"): it names the file written, so a command
+// reports it as it is, never as a fault of the input it was working on.
+class WriteError : public Error {
+ public:
+  using Error::Error;
+};
+
 // Formats a double with up to 6 significant digits for messages ("0.5", "1e-07").
 std::string fmt(double value);
 

@@ -26,7 +26,19 @@ struct Slot {
 
 Slot slots[kMaxLiveTemporaries];
 
-constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+// The signals whose default action ends the program (with or without a core dump) and that can be
+// caught, but the real-time ones and SIGXFSZ (ignored instead).
+constexpr int kEndingSignals[] = {SIGHUP,  SIGINT,  SIGQUIT,   SIGILL,  SIGTRAP, SIGABRT, SIGBUS,
+                                  SIGFPE,  SIGUSR1, SIGSEGV,   SIGUSR2, SIGPIPE, SIGALRM, SIGTERM,
+                                  SIGSTKFLT, SIGXCPU, SIGVTALRM, SIGPROF, SIGIO, SIGPWR, SIGSYS};
+
+// Installs `action` for `signal` only where the program left the default action.
+void replaceDefault(int signal, const struct sigaction& action) {
+  struct sigaction previous {};
+  const bool defaultAction = ::sigaction(signal, nullptr, &previous) == 0 &&
+                             !(previous.sa_flags & SA_SIGINFO) && previous.sa_handler == SIG_DFL;
+  if (defaultAction) ::sigaction(signal, &action, nullptr);
+}
 
 // Async-signal-safe: atomic loads, unlink and raise only.
 void removeLiveTemporaries(int signal) {
@@ -43,7 +55,7 @@ LiveTemporary::LiveTemporary(const std::string& path, const std::string& file) {
   std::error_code ec;
   const std::string absolute = std::filesystem::absolute(path, ec).string();
   if (ec || absolute.size() >= PATH_MAX)
-    throw Error("cannot write " + file + ": " + std::strerror(ec ? ec.value() : ENAMETOOLONG));
+    throw WriteError("cannot write " + file + ": " + std::strerror(ec ? ec.value() : ENAMETOOLONG));
   for (int i = 0; i < kMaxLiveTemporaries; ++i) {
     int expected = kFree;
     if (!slots[i].state.compare_exchange_strong(expected, kFilling, std::memory_order_acquire))
@@ -53,7 +65,7 @@ LiveTemporary::LiveTemporary(const std::string& path, const std::string& file) {
     slot_ = i;
     return;
   }
-  throw Error("cannot write " + file + ": more than " + std::to_string(kMaxLiveTemporaries) +
+  throw WriteError("cannot write " + file + ": more than " + std::to_string(kMaxLiveTemporaries) +
               " files are being written at once");
 }
 
@@ -63,18 +75,20 @@ void LiveTemporary::forget() {
   slot_ = -1;
 }
 
-void removeTemporariesOnSignal() {
+void guardFileWrites() {
+  // A file size limit: write() fails with EFBIG and the writer says so.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  replaceDefault(SIGXFSZ, ignore);
+  // The ending signals: the temporaries removed, then the default action. Every signal is blocked
+  // while the handler runs, so that a second one cannot end the program halfway through.
   struct sigaction action {};
   action.sa_handler = removeLiveTemporaries;
   action.sa_flags = SA_RESETHAND;
-  sigemptyset(&action.sa_mask);
-  for (int signal : kSignals) sigaddset(&action.sa_mask, signal);
-  for (int signal : kSignals) {
-    struct sigaction previous {};
-    const bool defaultAction = ::sigaction(signal, nullptr, &previous) == 0 &&
-                               !(previous.sa_flags & SA_SIGINFO) && previous.sa_handler == SIG_DFL;
-    if (defaultAction) ::sigaction(signal, &action, nullptr);
-  }
+  sigfillset(&action.sa_mask);
+  for (int signal : kEndingSignals) replaceDefault(signal, action);
+  for (int signal = SIGRTMIN; signal <= SIGRTMAX; ++signal) replaceDefault(signal, action);
 }
 
 }  // namespace trajlab

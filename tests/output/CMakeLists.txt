@@ -1,6 +1,8 @@
-# Output files: atomic writes, streamed output, finite numbers, interrupts.
+# Output files: atomic writes, streamed output, finite numbers, interrupts, what a writer's target
+# and process can be.
 trajlab_gtest(output_tests atomic_file_writer_test.cpp finite_output_test.cpp
-              stream_output_test.cpp stream_interrupt_test.cpp comparison_markdown_test.cpp)
+              stream_output_test.cpp stream_interrupt_test.cpp comparison_markdown_test.cpp
+              writers_test.cpp)
 target_link_libraries(output_tests PRIVATE trajlab_cli)
-# The interrupt tests run the real program in a child process.
+# The interrupt and writer tests run the real program in a child process.
 add_dependencies(output_tests trajlab-cli)

@@ -1,13 +1,16 @@
-// SIGINT / SIGTERM during trajlab-cli plan --stream: the temporary file is removed and the program
-// ends by the signal (it used to leave a temporary of up to gigabytes behind). The program runs in
-// a child process; the test waits for its temporary to appear, then sends the signal.
+// A signal that ends trajlab-cli during plan --stream: the temporary file is removed and the
+// program ends by the signal (SIGINT and SIGTERM used to leave a temporary of up to gigabytes
+// behind; SIGQUIT, SIGUSR1, SIGPIPE and the other ending signals still did). The program runs in a
+// child process; the test waits for its temporary to appear, then sends the signal.
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <thread>
 
 #include "common/resource_dir.h"
@@ -19,11 +22,15 @@ namespace {
 
 const std::string kPaper = paperExampleFile();
 
-// Starts trajlab-cli streaming about 3 million samples into `file`.
+// Starts trajlab-cli streaming about 3 million samples into `file`, every signal at its default
+// action, no core dump (SIGQUIT's and others' default dumps core).
 pid_t startLongStream(const std::string& file) {
   const std::string cli = builtProgram("trajlab-cli");
   const pid_t pid = ::fork();
   if (pid == 0) {
+    const rlimit noCore{0, 0};
+    ::setrlimit(RLIMIT_CORE, &noCore);
+    for (int signal = 1; signal < NSIG; ++signal) ::signal(signal, SIG_DFL);
     ::execl(cli.c_str(), cli.c_str(), "plan", kPaper.c_str(), "--stream", "--out", file.c_str(),
             "--set", "timing.speed=0.0002", static_cast<char*>(nullptr));
     ::_exit(127);
@@ -38,6 +45,7 @@ bool running(pid_t pid) {
 }
 
 void expectSignalRemovesTemporary(int signal) {
+  SCOPED_TRACE(strsignal(signal));
   const TestFolder folder;
   const std::string file = folder.file("long.csv");
   const pid_t pid = startLongStream(file);
@@ -67,6 +75,27 @@ TEST(StreamInterrupt, StreamRemovesTemporaryOnSigint) {
 
 TEST(StreamInterrupt, StreamRemovesTemporaryOnSigterm) {
   expectSignalRemovesTemporary(SIGTERM);
+}
+
+TEST(StreamInterrupt, SigquitRemovesTheTemporary) {
+  expectSignalRemovesTemporary(SIGQUIT);
+}
+
+TEST(StreamInterrupt, Sigusr1RemovesTheTemporary) {
+  expectSignalRemovesTemporary(SIGUSR1);
+}
+
+TEST(StreamInterrupt, SigpipeRemovesTheTemporary) {
+  expectSignalRemovesTemporary(SIGPIPE);
+}
+
+// Every signal whose default action ends the program and that can be caught (signal(7)), SIGXFSZ
+// apart (ignored: a file size limit is reported as an error, tests/output/writers_test.cpp).
+TEST(StreamInterrupt, EveryEndingSignalRemovesTheTemporary) {
+  for (int signal : {SIGHUP, SIGILL, SIGTRAP, SIGABRT, SIGBUS, SIGFPE, SIGSEGV, SIGUSR2, SIGALRM,
+                     SIGSTKFLT, SIGXCPU, SIGVTALRM, SIGPROF, SIGIO, SIGPWR, SIGSYS})
+    expectSignalRemovesTemporary(signal);
+  for (int signal = SIGRTMIN; signal <= SIGRTMAX; ++signal) expectSignalRemovesTemporary(signal);
 }
 
 }  // namespace

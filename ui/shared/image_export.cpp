@@ -2,50 +2,76 @@
 
 #include <qcustomplot.h>
 
+#include <QBuffer>
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QPageSize>
 #include <QPainter>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 
 #include "common/error.h"
+#include "common/file_io.h"
 
 namespace trajlab {
+
+namespace {
+
+// The bytes drawn into memory, written to `file` atomically (and through a FIFO or a device).
+void writeBytes(const QString& file, const QByteArray& bytes) {
+  writeFileAtomically(QFile::encodeName(file).toStdString(), bytes.toStdString());
+}
+
+// `image` encoded as a PNG. Throws WriteError when Qt cannot encode it.
+QByteArray pngOf(const QString& file, const QImage& image) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG"))
+    throw WriteError("cannot write " + QFile::encodeName(file).toStdString() +
+                     ": could not encode the PNG image");
+  return bytes;
+}
+
+}  // namespace
 
 void exportImage(const QString& file, QSize size,
                  const std::function<void(QPaintDevice& device, bool vector)>& paint) {
   const QString ext = QFileInfo(file).suffix().toLower();
-  auto fail = [&](const QString& why) {
-    throw Error(QString("%1: %2").arg(file, why).toStdString());
-  };
   if (ext != "png" && ext != "pdf" && ext != "svg")
-    fail(QString("unknown image format '.%1' (use .png, .pdf or .svg)").arg(ext));
+    throw Error(QString("%1: unknown image format '.%2' (use .png, .pdf or .svg)")
+                    .arg(file, ext)
+                    .toStdString());
 
-  QSaveFile out(file);
-  if (!out.open(QIODevice::WriteOnly)) fail(out.errorString());
+  // Drawn into memory: the painter's devices report no write errors, so a file is written only
+  // by writeBytes, which does.
   if (ext == "png") {
     QImage image(size * 2, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(2);
     image.fill(Qt::white);
     paint(image, false);
-    if (!image.save(&out, "PNG")) fail("could not encode the PNG image");
-  } else if (ext == "pdf") {
-    QPdfWriter pdf(&out);
+    writeBytes(file, pngOf(file, image));
+    return;
+  }
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (ext == "pdf") {
+    QPdfWriter pdf(&buffer);
     pdf.setResolution(72);  // one logical pixel = one point
     pdf.setPageSize(QPageSize(QSizeF(size), QPageSize::Point));
     pdf.setPageMargins(QMarginsF(0, 0, 0, 0));
-    paint(pdf, true);
+    paint(pdf, true);  // the document is complete when the painter ends
   } else {
     QSvgGenerator svg;
-    svg.setOutputDevice(&out);
+    svg.setOutputDevice(&buffer);
     svg.setSize(size);
     svg.setViewBox(QRect(QPoint(0, 0), size));
     svg.setTitle(QFileInfo(file).completeBaseName());
     paint(svg, true);
   }
-  if (!out.commit()) fail(out.errorString());
+  writeBytes(file, bytes);
 }
 
 void exportPlot(const QString& file, QCustomPlot& plot, QSize size) {
@@ -55,6 +81,10 @@ void exportPlot(const QString& file, QCustomPlot& plot, QSize size) {
     // toPainter lays the plot out for the size and back, changing nothing shown.
     plot.toPainter(&painter, size.width(), size.height());
   });
+}
+
+void writePngImage(const QString& file, const QImage& image) {
+  writeBytes(file, pngOf(file, image));
 }
 
 }  // namespace trajlab

@@ -1,0 +1,236 @@
+// Every writer (core's AtomicFileWriter, which the CLI's and the window's files go through) against
+// what its target and its process can be: a file size limit (ulimit -f) used to kill trajlab-cli
+// with SIGXFSZ (exit 153, no message, a temporary left); the SVG and PDF plots ignored write errors
+// (a full disk left a truncated image, exit 0); the temporary was renamed over whatever the target
+// was (a device, a FIFO, a symbolic link). The real programs run in child processes.
+
+#include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/stat.h>
+#include <sys/un.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "common/error.h"
+#include "common/file_io.h"
+#include "common/resource_dir.h"
+#include "support/error_of.h"
+#include "support/program_run.h"
+#include "support/test_folder.h"
+
+namespace trajlab {
+namespace {
+
+const std::string kPaper = paperExampleFile();
+
+// A limit below every file the commands write (the smallest, a JSON trajectory, is ~1 MB).
+constexpr long long kLimitBytes = 1024;
+
+const std::string kLimitMessage = ": File too large (the file size limit, ulimit -f, is 1024 bytes)";
+
+// trajlab-cli ARGUMENTS, then FILE.
+std::vector<std::string> withFile(std::vector<std::string> arguments, const std::string& file) {
+  arguments.push_back(file);
+  return arguments;
+}
+
+// The commands that write a file, each without the file name that ends it.
+std::vector<std::vector<std::string>> fileWriters() {
+  return {{"plan", kPaper, "--out"},
+          {"plan", kPaper, "--stream", "--out"},
+          {"simulate", kPaper, "--out"},
+          {"sweep", kPaper, "--param", "knots.s", "--from", "1", "--to", "2", "--steps", "2",
+           "--methods", "lspb", "--plot"}};
+}
+
+// The file name each of fileWriters() writes.
+std::vector<std::string> fileNames() {
+  return {"trajectory.csv", "stream.csv", "simulation.csv", "sweep.png"};
+}
+
+bool isSymbolicLink(const std::string& file) {
+  struct stat info {};
+  return ::lstat(file.c_str(), &info) == 0 && S_ISLNK(info.st_mode);
+}
+
+TEST(Writers, AFileSizeLimitIsReportedNotKilled) {
+  const auto writers = fileWriters();
+  const auto names = fileNames();
+  for (size_t i = 0; i < writers.size(); ++i) {
+    SCOPED_TRACE(writers[i][0] + " " + names[i]);
+    const TestFolder folder;
+    const std::string file = folder.file(names[i]);
+    writeFileAtomically(file, "old");
+    const ProgramRun run =
+        runProgram("trajlab-cli", withFile(writers[i], file), {.fileSizeBytes = kLimitBytes});
+    EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
+    EXPECT_EQ(run.lastErrorLine(), "cannot write " + file + kLimitMessage);
+    EXPECT_EQ(readFile(file), "old");
+    EXPECT_EQ(folder.names(), std::set<std::string>{names[i]});  // no temporary
+  }
+}
+
+TEST(Writers, SvgAndPdfPlotsOnAFullFileAreRefusedAndTheOldFileKept) {
+  for (const std::string name : {"sweep.svg", "sweep.pdf"}) {
+    SCOPED_TRACE(name);
+    const TestFolder folder;
+    const std::string file = folder.file(name);
+    writeFileAtomically(file, "old");
+    const ProgramRun run = runProgram("trajlab-cli", withFile(fileWriters().back(), file),
+                                      {.fileSizeBytes = kLimitBytes});
+    EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
+    EXPECT_EQ(run.lastErrorLine(), "cannot write " + file + kLimitMessage);
+    EXPECT_EQ(readFile(file), "old");
+    EXPECT_EQ(folder.names(), std::set<std::string>{name});
+
+    // A device that is always full: the plot says so (it used to exit 0).
+    const std::string full = folder.file("full-" + name);
+    ASSERT_EQ(::symlink("/dev/full", full.c_str()), 0);
+    const ProgramRun onFull = runProgram("trajlab-cli", withFile(fileWriters().back(), full));
+    EXPECT_EQ(onFull.code(), 1) << onFull.err;
+    EXPECT_EQ(onFull.lastErrorLine(), "cannot write " + full + ": No space left on device");
+    EXPECT_TRUE(isSymbolicLink(full));
+  }
+}
+
+// A symbolic link to /dev/null stands for /dev/null itself (which a test run as root must never
+// risk replacing): the writers write through it, and the link, the device and the folder stay
+// as they were. A link to /dev/full shows that what is written through is reported.
+TEST(Writers, ADeviceTargetIsNeverRenamedOver) {
+  const auto writers = fileWriters();
+  const auto names = fileNames();
+  for (size_t i = 0; i < writers.size(); ++i) {
+    SCOPED_TRACE(writers[i][0] + " " + names[i]);
+    const TestFolder folder;
+    const std::string null = folder.file(names[i]);
+    ASSERT_EQ(::symlink("/dev/null", null.c_str()), 0);
+    const ProgramRun run = runProgram("trajlab-cli", withFile(writers[i], null));
+    EXPECT_EQ(run.code(), 0) << run.err;
+    EXPECT_TRUE(isSymbolicLink(null));
+    EXPECT_EQ(folder.names(), std::set<std::string>{names[i]});
+    struct stat device {};
+    ASSERT_EQ(::stat("/dev/null", &device), 0);
+    EXPECT_TRUE(S_ISCHR(device.st_mode));
+
+    const std::string full = folder.file("full-" + names[i]);
+    ASSERT_EQ(::symlink("/dev/full", full.c_str()), 0);
+    const ProgramRun onFull = runProgram("trajlab-cli", withFile(writers[i], full));
+    EXPECT_EQ(onFull.code(), 1) << onFull.err;
+    EXPECT_EQ(onFull.lastErrorLine(), "cannot write " + full + ": No space left on device");
+    EXPECT_TRUE(isSymbolicLink(full));
+  }
+}
+
+// Reads a FIFO (opened before any writer, without waiting) until its writer has closed it.
+class FifoReader {
+ public:
+  explicit FifoReader(const std::string& fifo)
+      : fd_(::open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)), thread_([this] { read(); }) {}
+  ~FifoReader() { finish(); }
+  // Everything read, once the writer is done.
+  const std::string& finish() {
+    writerDone_ = true;
+    if (thread_.joinable()) thread_.join();
+    return text_;
+  }
+
+ private:
+  void read() {
+    char buffer[1 << 16];
+    while (fd_ >= 0) {
+      const ssize_t n = ::read(fd_, buffer, sizeof buffer);
+      if (n > 0) text_.append(buffer, static_cast<size_t>(n));
+      if (n == 0 && writerDone_) break;  // before any writer came, 0 too: wait for it
+      if (n <= 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int fd_;
+  std::atomic<bool> writerDone_{false};
+  std::string text_;
+  std::thread thread_;
+};
+
+TEST(Writers, AFifoIsWrittenThroughNotReplaced) {
+  const TestFolder folder;
+  const std::string fifo = folder.file("trajectory.csv"), file = folder.file("file.csv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string stream : {"", "--stream"}) {
+    SCOPED_TRACE(stream);
+    std::vector<std::string> arguments{"plan", kPaper, "--out"};
+    if (!stream.empty()) arguments.insert(arguments.begin() + 2, stream);
+    ASSERT_EQ(runProgram("trajlab-cli", withFile(arguments, file)).code(), 0);
+    FifoReader reader(fifo);
+    const ProgramRun run = runProgram("trajlab-cli", withFile(arguments, fifo));
+    EXPECT_EQ(run.code(), 0) << run.err;
+    EXPECT_EQ(reader.finish(), readFile(file));  // what a file gets, row for row
+    struct stat info {};
+    ASSERT_EQ(::lstat(fifo.c_str(), &info), 0);
+    EXPECT_TRUE(S_ISFIFO(info.st_mode));
+    EXPECT_EQ(folder.names(), (std::set<std::string>{"trajectory.csv", "file.csv"}));
+  }
+}
+
+// Opening a FIFO for writing waits until a program reads it: the writer refuses instead (the
+// window would hang).
+TEST(Writers, AFifoNoProgramReadsIsRefusedNotWaitedFor) {
+  const TestFolder folder;
+  const std::string fifo = folder.file("ticks.csv");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(errorOf([&] { writeFileAtomically(fifo, "x"); }),
+            "cannot write " + fifo + ": it is a FIFO no program is reading (start the reader first)");
+  EXPECT_EQ(folder.names(), std::set<std::string>{"ticks.csv"});
+}
+
+TEST(Writers, AFolderOrASocketIsRefusedNamingWhatItIs) {
+  const TestFolder folder;
+  const std::string dir = folder.file("plots.svg");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0700), 0);
+  EXPECT_EQ(errorOf([&] { writeFileAtomically(dir, "x"); }),
+            "cannot write " + dir + ": it is a folder");
+
+  const std::string socketFile = folder.file("socket.csv");
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un address{};
+  address.sun_family = AF_UNIX;
+  ASSERT_LT(socketFile.size(), sizeof address.sun_path);
+  std::copy(socketFile.begin(), socketFile.end(), address.sun_path);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  EXPECT_EQ(errorOf([&] { writeFileAtomically(socketFile, "x"); }),
+            "cannot write " + socketFile +
+                ": it is a socket; TrajLab replaces regular files and writes through FIFOs and "
+                "character devices (such as /dev/null) only");
+  ::close(fd);
+  EXPECT_EQ(folder.names(), (std::set<std::string>{"plots.svg", "socket.csv"}));
+}
+
+// A symbolic link used to be replaced by the file written; the file it names is replaced instead
+// (atomically, its temporary beside it).
+TEST(Writers, ASymbolicLinkKeepsPointingAtTheFileItNames) {
+  const TestFolder folder;
+  const std::filesystem::path elsewhere = folder.file("elsewhere");
+  std::filesystem::create_directory(elsewhere);
+  const std::string link = folder.file("scenario.json");
+  const std::string real = (elsewhere / "real.json").string();
+  writeFileAtomically(real, "old");
+  ASSERT_EQ(::chmod(real.c_str(), 0600), 0);
+  ASSERT_EQ(::symlink(real.c_str(), link.c_str()), 0);
+  writeFileAtomically(link, "new");
+  EXPECT_TRUE(isSymbolicLink(link));
+  EXPECT_EQ(readFile(real), "new");
+  EXPECT_EQ(folder.names(), (std::set<std::string>{"scenario.json", "elsewhere"}));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(elsewhere),
+                          std::filesystem::directory_iterator()),
+            1);  // no temporary beside the file either
+  struct stat info {};
+  ASSERT_EQ(::stat(real.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 0777, 0600u);
+}
+
+}  // namespace
+}  // namespace trajlab
