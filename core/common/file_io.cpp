@@ -71,15 +71,19 @@ std::string readFile(const std::string& file) {
   return text;
 }
 
-namespace {
-
-// "cannot write FILE: reason"; EFBIG names the file size limit that caused it (ulimit -f).
-WriteError writeFailure(const std::string& file, int error) {
+std::string writeFailureReason(int error) {
   std::string why = std::strerror(error);
   struct rlimit limit {};
   if (error == EFBIG && ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
     why += " (the file size limit, ulimit -f, is " + std::to_string(limit.rlim_cur) + " bytes)";
-  return WriteError("cannot write " + file + ": " + why);
+  return why;
+}
+
+namespace {
+
+// "cannot write FILE: reason".
+WriteError writeFailure(const std::string& file, int error) {
+  return WriteError("cannot write " + file + ": " + writeFailureReason(error));
 }
 
 }  // namespace

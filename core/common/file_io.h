@@ -65,6 +65,10 @@ class AtomicFileWriter {
   bool committed_ = false;
 };
 
+// Why a write failed, for "cannot write X: …": strerror(error), and for EFBIG the file size limit
+// that caused it ("File too large (the file size limit, ulimit -f, is 1024 bytes)").
+std::string writeFailureReason(int error);
+
 // Writes `text` to `file` atomically (an AtomicFileWriter, committed).
 void writeFileAtomically(const std::string& file, const std::string& text);
 

@@ -2,7 +2,8 @@
 // what its target and its process can be: a file size limit (ulimit -f) used to kill trajlab-cli
 // with SIGXFSZ (exit 153, no message, a temporary left); the SVG and PDF plots ignored write errors
 // (a full disk left a truncated image, exit 0); the temporary was renamed over whatever the target
-// was (a device, a FIFO, a symbolic link). The real programs run in child processes.
+// was (a device, a FIFO, a symbolic link); with SIGXFSZ ignored, standard output cut short must
+// not end in exit 0. The real programs run in child processes.
 
 #include <gtest/gtest.h>
 #include <sys/socket.h>
@@ -19,6 +20,7 @@
 #include "common/error.h"
 #include "common/file_io.h"
 #include "common/resource_dir.h"
+#include "support/device_node.h"
 #include "support/error_of.h"
 #include "support/program_run.h"
 #include "support/test_folder.h"
@@ -30,6 +32,8 @@ const std::string kPaper = paperExampleFile();
 
 // A limit below every file the commands write (the smallest, a JSON trajectory, is ~1 MB).
 constexpr long long kLimitBytes = 1024;
+
+const ProgramSetup kLimited{kLimitBytes, ""};
 
 const std::string kLimitMessage = ": File too large (the file size limit, ulimit -f, is 1024 bytes)";
 
@@ -67,7 +71,7 @@ TEST(Writers, AFileSizeLimitIsReportedNotKilled) {
     const std::string file = folder.file(names[i]);
     writeFileAtomically(file, "old");
     const ProgramRun run =
-        runProgram("trajlab-cli", withFile(writers[i], file), {.fileSizeBytes = kLimitBytes});
+        runProgram("trajlab-cli", withFile(writers[i], file), kLimited);
     EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
     EXPECT_EQ(run.lastErrorLine(), "cannot write " + file + kLimitMessage);
     EXPECT_EQ(readFile(file), "old");
@@ -82,7 +86,7 @@ TEST(Writers, SvgAndPdfPlotsOnAFullFileAreRefusedAndTheOldFileKept) {
     const std::string file = folder.file(name);
     writeFileAtomically(file, "old");
     const ProgramRun run = runProgram("trajlab-cli", withFile(fileWriters().back(), file),
-                                      {.fileSizeBytes = kLimitBytes});
+                                      kLimited);
     EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
     EXPECT_EQ(run.lastErrorLine(), "cannot write " + file + kLimitMessage);
     EXPECT_EQ(readFile(file), "old");
@@ -90,17 +94,17 @@ TEST(Writers, SvgAndPdfPlotsOnAFullFileAreRefusedAndTheOldFileKept) {
 
     // A device that is always full: the plot says so (it used to exit 0).
     const std::string full = folder.file("full-" + name);
-    ASSERT_EQ(::symlink("/dev/full", full.c_str()), 0);
+    ASSERT_TRUE(makeDeviceNode(full, MemoryDevice::Full));
     const ProgramRun onFull = runProgram("trajlab-cli", withFile(fileWriters().back(), full));
     EXPECT_EQ(onFull.code(), 1) << onFull.err;
     EXPECT_EQ(onFull.lastErrorLine(), "cannot write " + full + ": No space left on device");
-    EXPECT_TRUE(isSymbolicLink(full));
+    EXPECT_TRUE(isCharacterDevice(full));
   }
 }
 
-// A symbolic link to /dev/null stands for /dev/null itself (which a test run as root must never
-// risk replacing): the writers write through it, and the link, the device and the folder stay
-// as they were. A link to /dev/full shows that what is written through is reported.
+// A device node like /dev/null in the test's folder (support/device_node.h: never the machine's
+// own): the writers write through it, and it stays the device it was, alone in its folder. One
+// like /dev/full shows that what is written through is reported.
 TEST(Writers, ADeviceTargetIsNeverRenamedOver) {
   const auto writers = fileWriters();
   const auto names = fileNames();
@@ -108,22 +112,31 @@ TEST(Writers, ADeviceTargetIsNeverRenamedOver) {
     SCOPED_TRACE(writers[i][0] + " " + names[i]);
     const TestFolder folder;
     const std::string null = folder.file(names[i]);
-    ASSERT_EQ(::symlink("/dev/null", null.c_str()), 0);
+    ASSERT_TRUE(makeDeviceNode(null, MemoryDevice::Null));
     const ProgramRun run = runProgram("trajlab-cli", withFile(writers[i], null));
     EXPECT_EQ(run.code(), 0) << run.err;
-    EXPECT_TRUE(isSymbolicLink(null));
+    EXPECT_TRUE(isCharacterDevice(null));
     EXPECT_EQ(folder.names(), std::set<std::string>{names[i]});
-    struct stat device {};
-    ASSERT_EQ(::stat("/dev/null", &device), 0);
-    EXPECT_TRUE(S_ISCHR(device.st_mode));
 
     const std::string full = folder.file("full-" + names[i]);
-    ASSERT_EQ(::symlink("/dev/full", full.c_str()), 0);
+    ASSERT_TRUE(makeDeviceNode(full, MemoryDevice::Full));
     const ProgramRun onFull = runProgram("trajlab-cli", withFile(writers[i], full));
     EXPECT_EQ(onFull.code(), 1) << onFull.err;
     EXPECT_EQ(onFull.lastErrorLine(), "cannot write " + full + ": No space left on device");
-    EXPECT_TRUE(isSymbolicLink(full));
+    EXPECT_TRUE(isCharacterDevice(full));
   }
+}
+
+// Standard output redirected to a file under the limit: it used to be killed (SIGXFSZ), and with
+// the signal ignored it would have ended with exit 0 and the output cut short.
+TEST(Writers, StandardOutputCutShortIsReported) {
+  const TestFolder folder;
+  const std::string file = folder.file("stream.csv");
+  const ProgramRun run =
+      runProgram("trajlab-cli", {"plan", kPaper, "--stream", "--out", "-"},
+                 {kLimitBytes, file});
+  EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
+  EXPECT_EQ(run.lastErrorLine(), "trajlab-cli: cannot write standard output" + kLimitMessage);
 }
 
 // Reads a FIFO (opened before any writer, without waiting) until its writer has closed it.

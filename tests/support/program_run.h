@@ -33,14 +33,15 @@ struct ProgramRun {
   }
 };
 
-// Limits of the child's process, applied before it starts.
-struct ProgramLimits {
+// How the child's process is set up before the program starts.
+struct ProgramSetup {
   long long fileSizeBytes = -1;  // RLIMIT_FSIZE (ulimit -f) [bytes]; -1: none set
+  std::string outputFile;        // standard output into this file (made or emptied), not read
 };
 
 // Runs the built program `name` with `arguments` (standard input empty) and waits for its end.
 inline ProgramRun runProgram(const std::string& name, const std::vector<std::string>& arguments,
-                             ProgramLimits limits = {}) {
+                             const ProgramSetup& setup = {}) {
   const std::string program = builtProgram(name);
   std::vector<char*> argv{const_cast<char*>(program.c_str())};
   for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
@@ -50,13 +51,16 @@ inline ProgramRun runProgram(const std::string& name, const std::vector<std::str
   const pid_t pid = ::fork();
   if (pid == 0) {
     // The child: its outputs into the pipes, the limits, the default signal actions, the program.
-    ::dup2(out[1], STDOUT_FILENO);
+    const int output = setup.outputFile.empty()
+                           ? out[1]
+                           : ::open(setup.outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(output, STDOUT_FILENO);
     ::dup2(err[1], STDERR_FILENO);
     const int none = ::open("/dev/null", O_RDONLY);
     ::dup2(none, STDIN_FILENO);
-    if (limits.fileSizeBytes >= 0) {
-      const rlimit size{static_cast<rlim_t>(limits.fileSizeBytes),
-                        static_cast<rlim_t>(limits.fileSizeBytes)};
+    if (setup.fileSizeBytes >= 0) {
+      const rlimit size{static_cast<rlim_t>(setup.fileSizeBytes),
+                        static_cast<rlim_t>(setup.fileSizeBytes)};
       ::setrlimit(RLIMIT_FSIZE, &size);
     }
     for (int signal = 1; signal < NSIG; ++signal) ::signal(signal, SIG_DFL);

@@ -489,5 +489,35 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
   EXPECT_EQ(w->project()->fileName(), QFileInfo(scenarioFile).absoluteFilePath());
 }
 
+// A window killed before it had unsaved work left its lock and no copy, and every next start
+// left that lock where it was: the next start recognises it at once (its process is gone) and
+// removes it.
+TEST_F(RecoveryTest, AKilledWindowsLockIsRemovedAtTheNextStart) {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("QT_QPA_PLATFORM", "offscreen");
+  env.insert("TRAJLAB_RECOVERY_DIR", recoveryDir);
+  env.insert("XDG_CONFIG_HOME", dir.filePath("config"));
+  env.insert("XDG_DATA_HOME", dir.filePath("data"));
+  QProcess gui;
+  gui.setProcessEnvironment(env);
+  gui.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+  gui.start(QString::fromStdString(builtProgram("trajlab")), {scenarioFile});
+  ASSERT_TRUE(gui.waitForStarted(10000));
+  const auto locks = [&] { return QDir(recoveryDir).entryList({"*.lock"}, QDir::Files); };
+  QElapsedTimer clock;
+  clock.start();
+  while (locks().isEmpty() && clock.elapsed() < 30000) QTest::qWait(50);
+  ASSERT_EQ(locks().size(), 1) << "no lock after 30 s";
+  const QString killed = locks().front();
+  gui.kill();  // SIGKILL: no clean exit, the lock left behind
+  ASSERT_TRUE(gui.waitForFinished(10000));
+  ASSERT_EQ(locks(), QStringList{killed});
+  EXPECT_TRUE(copies().isEmpty());
+
+  // The next start: only its own lock is left.
+  const RecoveryStore next(recoveryDir);
+  EXPECT_EQ(locks(), QStringList{QFileInfo(next.copyFile()).fileName() + ".lock"});
+}
+
 }  // namespace
 }  // namespace trajlab

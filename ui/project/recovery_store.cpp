@@ -13,6 +13,25 @@
 
 namespace trajlab {
 
+namespace {
+
+// The locks in `dir` whose copy is gone and whose process no longer runs (a window killed before
+// it had unsaved work leaves its lock and nothing else), removed at once: QLockFile recognises a
+// lock as stale when its process has ended, and unlocking the lock taken over deletes it. The
+// locks of running instances (`own` included) are left alone.
+void removeAbandonedLocks(const QString& dir, const QString& own) {
+  const QString suffix = ".lock";
+  for (const QFileInfo& entry : QDir(dir).entryInfoList({"*.json" + suffix}, QDir::Files)) {
+    const QString lockFile = entry.absoluteFilePath();
+    if (lockFile == own || QFileInfo::exists(lockFile.chopped(suffix.size()))) continue;
+    QLockFile lock(lockFile);
+    lock.setStaleLockTime(0);  // stale only when its process is gone
+    if (lock.tryLock(0)) lock.unlock();
+  }
+}
+
+}  // namespace
+
 RecoveryStore::RecoveryStore(const QString& dir) : dir_(QDir(dir).absolutePath()) {
   const auto fail = [&](const QString& why) {
     return Error("cannot keep recovery copies in " + dir_.toStdString() + ": " + why.toStdString());
@@ -29,6 +48,7 @@ RecoveryStore::RecoveryStore(const QString& dir) : dir_(QDir(dir).absolutePath()
   if (!lock_->tryLock(0))
     throw fail(lock_->error() == QLockFile::PermissionError ? "the folder is not writable"
                                                             : "its lock cannot be taken");
+  removeAbandonedLocks(dir_, copyFile_ + ".lock");
 }
 
 RecoveryStore::~RecoveryStore() = default;

@@ -19,8 +19,9 @@ namespace trajlab {
 
 class RecoveryStore {
  public:
-  // Keeps copies in DIR (made when missing) and takes this instance's lock there. Throws Error
-  // "cannot keep recovery copies in DIR: reason".
+  // Keeps copies in DIR (made when missing) and takes this instance's lock there; removes the
+  // locks of instances that ended without a copy (killed before they had unsaved work). Throws
+  // Error "cannot keep recovery copies in DIR: reason".
   explicit RecoveryStore(const QString& dir);
   ~RecoveryStore();  // releases the lock; the copy stays unless remove() was called (clean exit)
   RecoveryStore(const RecoveryStore&) = delete;

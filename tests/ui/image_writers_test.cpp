@@ -1,0 +1,71 @@
+// The window's image writers say why they cannot write: an export (File ▸ Export plots/canvas)
+// on a full device used to show "FILE: Unknown error" or nothing at all (the SVG and PDF writers
+// reported no errors), and `trajlab --screenshot X.svg` printed "cannot write X.svg" with no
+// reason. The screenshot runs the real trajlab in a child process.
+
+#include "support/device_node.h"
+#include "support/program_run.h"
+#include "window_fixture.h"
+
+namespace trajlab {
+namespace {
+
+// Exports through the File menu's `action` into a device like /dev/full (always full; in the test's
+// folder, support/device_node.h); the dialog names the file and the reason, the device stays.
+void expectFullDeviceReported(MainWindow& window, RecordingDialogs& dialogs, const QString& action,
+                              const QString& what, const QString& file) {
+  SCOPED_TRACE(file.toStdString());
+  ASSERT_TRUE(makeDeviceNode(file.toStdString(), MemoryDevice::Full));
+  QAction* exportAction = menuAction(window, "&File", action);
+  ASSERT_NE(exportAction, nullptr);
+  dialogs.errors.clear();
+  dialogs.saveAnswer = file;
+  exportAction->trigger();
+  dialogs.saveAnswer.clear();
+  ASSERT_EQ(dialogs.errors.size(), 1u);
+  EXPECT_EQ(dialogs.errors[0].toStdString(),
+            "Cannot export the " + what.toStdString() + "\ncannot write " + file.toStdString() +
+                ": No space left on device");
+  EXPECT_TRUE(isCharacterDevice(file.toStdString()));
+}
+
+TEST_F(WindowTest, AnExportOnAFullDeviceSaysWhy) {
+  for (const char* name : {"plots.svg", "plots.pdf", "plots.png"})
+    expectFullDeviceReported(*window, *dialogs, "Export &plots (PNG/PDF/SVG)…", "plots",
+                             dir.filePath(name));
+  expectFullDeviceReported(*window, *dialogs, "Export ca&nvas (PNG/PDF/SVG)…", "canvas",
+                           dir.filePath("canvas.svg"));
+}
+
+TEST(Writers, TheScreenshotSaysWhyItCannotBeWritten) {
+  const QTemporaryDir dir;
+  qputenv("TRAJLAB_RECOVERY_DIR", dir.filePath("recovery").toLocal8Bit());
+  // Not a PNG: refused before the window is made.
+  const std::string svg = dir.filePath("shot.svg").toStdString();
+  const ProgramRun asSvg = runProgram("trajlab", {"--screenshot", svg});
+  EXPECT_EQ(asSvg.code(), 2) << asSvg.err;
+  EXPECT_EQ(asSvg.lastErrorLine(), "trajlab: --screenshot " + svg +
+                                       ": unknown image format '.svg' (a screenshot is a PNG: use "
+                                       ".png)");
+  // No such folder.
+  const std::string nowhere = "/nonexistent-trajlab-folder/shot.png";
+  const ProgramRun missing = runProgram("trajlab", {"--screenshot", nowhere});
+  EXPECT_EQ(missing.code(), 1) << missing.err;
+  EXPECT_EQ(missing.lastErrorLine(),
+            "trajlab: cannot write " + nowhere + ": No such file or directory");
+  // A file size limit: reported, the old screenshot kept, no temporary.
+  const QString shot = dir.filePath("shot.png");
+  writeFile(shot, "old");
+  const ProgramRun limited =
+      runProgram("trajlab", {"--screenshot", shot.toStdString()}, {1024, ""});
+  EXPECT_EQ(limited.code(), 1) << "status " << limited.status << ": " << limited.err;
+  EXPECT_EQ(limited.lastErrorLine(),
+            "trajlab: cannot write " + shot.toStdString() +
+                ": File too large (the file size limit, ulimit -f, is 1024 bytes)");
+  EXPECT_EQ(readFile(shot), "old");
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"shot.png"});
+  qunsetenv("TRAJLAB_RECOVERY_DIR");
+}
+
+}  // namespace
+}  // namespace trajlab
