@@ -85,7 +85,7 @@ TEST(SweepPlotCli, AnUnwritablePathIsRefusedNamingIt) {
   const std::string file = "/nonexistent-trajlab-folder/sweep.png";
   const CliResult r = sweepPlot(file);
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("--plot " + file + ": "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err, "cannot write " + file + ": No such file or directory\n");
 }
 
 }  // namespace
