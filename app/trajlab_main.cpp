@@ -11,6 +11,7 @@
 //                                           exit cleanly left (default ask; keep with --screenshot)
 // The options are read with trajlab-cli's rules (window_options.h): a usage error exits 2.
 
+#include <QFileInfo>
 #include <QTimer>
 #include <cstdio>
 #include <iostream>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "cli/args.h"
+#include "common/error.h"
 #include "common/last_resort.h"
 #include "common/live_temporaries.h"
 #include "common/memory_policy.h"
@@ -28,6 +30,7 @@
 #include "project/project.h"
 #include "project/recovery_store.h"
 #include "scenario/scenario_file.h"
+#include "shared/image_export.h"
 #include "timeline/timeline.h"
 #include "view3d/gl_support.h"
 #include "view3d/robot_view.h"
@@ -68,7 +71,7 @@ std::optional<trajlab::Dialogs::RecoveryChoice> recoveryAnswer(const std::string
 
 int runGui(int& argc, char** argv) {
   trajlab::keepFreedMemory();
-  trajlab::removeTemporariesOnSignal();
+  trajlab::guardFileWrites();
   trajlab::useMujocoGlFormat();  // before the QApplication exists
   QApplication::setHighDpiScaleFactorRoundingPolicy(
       Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);
@@ -96,6 +99,15 @@ int runGui(int& argc, char** argv) {
   const bool shooting = options.screenshot.has_value();
   const QString shot = QString::fromStdString(options.view);
   const auto answer = recoveryAnswer(options.recovery.value_or(shooting ? "keep" : "ask"));
+  // A screenshot is a PNG image: anything else is refused before the window is made.
+  const QString screenshotFile = QString::fromStdString(options.screenshot.value_or(""));
+  if (shooting && QFileInfo(screenshotFile).suffix().toLower() != "png") {
+    std::fprintf(stderr,
+                 "trajlab: --screenshot %s: unknown image format '.%s' (a screenshot is a PNG: use "
+                 ".png)\n",
+                 qPrintable(screenshotFile), qPrintable(QFileInfo(screenshotFile).suffix()));
+    return 2;
+  }
   app.setInteractive(!shooting);
 
   // Screenshots use the default layout, not the user's remembered one, and simulate Table 2's
@@ -143,10 +155,16 @@ int runGui(int& argc, char** argv) {
     }
     QTimer::singleShot(200, &app, [&] {
       const QImage image = shot == "3d" ? window.robotView()->grabImage() : window.grab().toImage();
-      const QString out = QString::fromStdString(*options.screenshot);
-      const bool ok = !image.isNull() && image.save(out);
-      if (!ok) std::fprintf(stderr, "trajlab: cannot write %s\n", qPrintable(out));
-      app.exit(ok ? 0 : 1);
+      try {
+        if (image.isNull())
+          throw trajlab::Error("cannot write " + screenshotFile.toStdString() +
+                               ": the window could not be drawn");
+        trajlab::writePngImage(screenshotFile, image);  // atomically
+        app.exit(0);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "trajlab: %s\n", e.what());
+        app.exit(1);
+      }
     });
     return app.exec();
   }
