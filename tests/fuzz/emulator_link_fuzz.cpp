@@ -11,9 +11,10 @@
 
 namespace {
 
-// Timer periods one input may run: 10 s of the emulated 1 ms timer, three times the paper
-// example's run.
-constexpr long kMaxPeriods = 10'000;
+// Timer periods one input may run: 2 s of the emulated 1 ms timer, three times the run of the
+// recorded sessions (link_job.h) and twice the ~1 000 ticks a 4 KB input holds. Time costs: each
+// period is a timer interrupt, every 100th a STATUS.
+constexpr long kMaxPeriods = 2'000;
 
 }  // namespace
 

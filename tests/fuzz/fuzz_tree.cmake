@@ -21,3 +21,11 @@ add_link_options(-fsanitize=${TRAJLAB_FUZZ_SANITIZERS})
 
 add_subdirectory(core)
 add_subdirectory(tests/fuzz)
+
+# --- Hot loops without libFuzzer's coverage (still with both sanitizers): their branches say
+# nothing about the input, and the coverage callbacks in them cost much of an execution ---
+# The frame CRC: eight bit steps per byte of every frame read or written (a fifth of a link
+# target's time).
+set_source_files_properties(
+  ${PROJECT_SOURCE_DIR}/core/link/crc16.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/core
+  PROPERTIES COMPILE_OPTIONS "-fno-sanitize-coverage=inline-8bit-counters,trace-cmp,pc-table,indirect-calls")

@@ -1,12 +1,17 @@
 // Fuzz target `host_link`: the first byte chooses the run (bit 0: knot mode, bit 1: Cartesian
 // knots), the rest is a controller's script (link_script.h) played to the host as `stream` and
 // the window play a controller to it: the HELLO asked for (requestHello, through FrameLink's
-// decoder), the job made for the paper example on that HELLO (makeStreamJob), then a HostSession
+// decoder), the job made for a short stretch of the paper example on that HELLO (link_job.h,
+// makeStreamJob; a timer period under kMinTimerPeriodUs is not streamed), then a HostSession
 // fed every frame that arrives and polled after every step, on a clock the script's waits move;
 // actions: even a STOP, odd an ESTOP. The end of the input is the link closing. Bad controller
 // bytes must end in trajlab::Error (a refused HELLO or job, the session's own report otherwise).
 
+#include <map>
+#include <variant>
+
 #include "emulator/controller.h"
+#include "fuzz/link_job.h"
 #include "fuzz/link_script.h"
 #include "host/host_loop.h"
 #include "host/stream_job.h"
@@ -14,6 +19,10 @@
 namespace {
 
 using namespace trajlab;
+
+// The shortest timer period streamed [µs]: the run's 600 ticks of 1 ms become 12 000 (at 1 µs a
+// HELLO would ask for 600 000, seconds of work per input).
+constexpr std::uint32_t kMinTimerPeriodUs = 50;
 
 // A link whose peer is the script: a read gives the next step's bytes, or acts out a wait or an
 // action and gives nothing; past the end the peer has closed. What the host writes is checked to
@@ -38,20 +47,28 @@ class ScriptLink : public ByteLink {
   std::function<void(const fuzz::Step&)> onStep_;
 };
 
-// The job of the paper example in mode `flags` for `hello` (the last one made, kept: most inputs
-// ask for the same).
+// The job of the run `flags` for `hello`, or makeStreamJob's refusal, thrown again. A job costs
+// milliseconds to plan whatever its length (the joint path is walked at 512 points at least), and
+// the inputs the fuzzer mutates share a few hundred HELLOs: up to kCachedJobs answers are kept
+// (all dropped when full).
 const StreamJob& jobFor(std::uint8_t flags, const Hello& hello) {
-  static std::optional<std::pair<std::uint8_t, Hello>> key;
-  static StreamJob job;
-  if (!key || key->first != flags || !(key->second == hello)) {
-    StreamSettings settings;
-    settings.mode = flags & 1 ? StreamMode::Knots : StreamMode::Ticks;
-    settings.space = flags & 2 ? KnotSpace::Cartesian : KnotSpace::Joint;
-    key.reset();
-    job = makeStreamJob(paperExample(), settings, hello);
-    key.emplace(flags, hello);
+  constexpr std::size_t kCachedJobs = 512;  // at most 512 × 48 KB (12 000 ticks)
+  static std::map<std::vector<std::uint8_t>, std::variant<StreamJob, std::string>> answers;
+  std::vector<std::uint8_t> key = encodePayload(hello);
+  key.push_back(flags);
+  auto found = answers.find(key);
+  if (found == answers.end()) {
+    if (answers.size() == kCachedJobs) answers.clear();
+    std::variant<StreamJob, std::string> answer;
+    try {
+      answer = makeStreamJob(fuzz::linkScenario(), fuzz::linkSettings(flags), hello);
+    } catch (const Error& e) {
+      answer = std::string(e.what());
+    }
+    found = answers.emplace(std::move(key), std::move(answer)).first;
   }
-  return job;
+  if (const auto* refusal = std::get_if<std::string>(&found->second)) throw Error(*refusal);
+  return std::get<StreamJob>(found->second);
 }
 
 }  // namespace
@@ -71,6 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FrameLink frames(link);
   try {
     const Hello hello = requestHello(frames);
+    if (hello.timerPeriodUs < kMinTimerPeriodUs) return 0;
     HostSession host(jobFor(data[0] & 3, hello), hello, HostOptions{}, nowMs);
     session = &host;
     while (!host.finished()) {

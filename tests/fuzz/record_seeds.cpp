@@ -1,7 +1,7 @@
 // record_seeds OUT: writes the seeds the fuzz targets start from that are not files of resources/
 // (./trajlab.sh fuzz copies those itself) into OUT/TARGET/ (tests/fuzz/seeds is OUT):
-// - host_link/, emulator_link/: real sessions of the paper example (ticks, joint knots, Cartesian
-//   knots, and a STOP half-way), HostSession and ControllerEmulator exchanging frames on a 1 ms
+// - host_link/, emulator_link/: real sessions of the link targets' run (link_job.h: ticks, joint
+//   knots, Cartesian knots, and a STOP half-way), HostSession and ControllerEmulator exchanging frames on a 1 ms
 //   clock, each side's input recorded as a link script (link_script.h);
 // - tick_file/: the tick stream of the tick session, as `stream --export-ticks` saves it;
 // - scenario/, mjcf/: the paper example as TrajLab saves it (every key, robot.dynamics and servo
@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "emulator/controller.h"
+#include "fuzz/link_job.h"
 #include "fuzz/link_script.h"
 #include "host/host_session.h"
 #include "io/tick_file.h"
@@ -41,16 +42,14 @@ void write(const std::filesystem::path& file, const std::vector<std::uint8_t>& b
   std::cout << file.string() << ": " << bytes.size() << " bytes\n";
 }
 
-// A session of the paper example in run `flags` (host_link's first byte), to its end; with
+// A session of the link targets' run `flags` (host_link's first byte), to its end; with
 // `stopAtMs` the host asks for a STOP then [ms]. Writes both sides' scripts as NAME.
 void recordSession(const std::filesystem::path& out, const std::string& name, std::uint8_t flags,
                    std::optional<long> stopAtMs = std::nullopt) {
   const Hello hello = emulatedHardware();
-  StreamSettings settings;
-  settings.mode = flags & 1 ? StreamMode::Knots : StreamMode::Ticks;
-  settings.space = flags & 2 ? KnotSpace::Cartesian : KnotSpace::Joint;
+  const StreamSettings settings = fuzz::linkSettings(flags);
   ControllerEmulator controller(hello);
-  const StreamJob job = makeStreamJob(paperExample(), settings, hello);
+  const StreamJob job = makeStreamJob(fuzz::linkScenario(), settings, hello);
   HostSession host(job, hello, HostOptions{}, 0);
   Recording toHost, toController;
   toHost.script.push_back(flags);
@@ -93,7 +92,7 @@ int main(int argc, char** argv) {
     recordSession(out, "ticks", 0);
     recordSession(out, "knots-joint", 1);
     recordSession(out, "knots-cartesian", 3);
-    recordSession(out, "ticks-stop", 0, 700);
+    recordSession(out, "ticks-stop", 0, 300);
     const std::string saved = scenarioToJson(paperExample());
     for (const char* target : {"scenario", "mjcf"})
       write(out / target / "paper-example-saved.json", {saved.begin(), saved.end()});
