@@ -1,8 +1,8 @@
 // record_seeds OUT: writes the seeds the fuzz targets start from that are not files of resources/
 // (./trajlab.sh fuzz copies those itself) into OUT/TARGET/ (tests/fuzz/seeds is OUT):
 // - host_link/, emulator_link/: real sessions of the link targets' run (link_job.h: ticks, joint
-//   knots, Cartesian knots, and a STOP half-way), HostSession and ControllerEmulator exchanging frames on a 1 ms
-//   clock, each side's input recorded as a link script (link_script.h);
+//   knots, Cartesian knots, and a STOP half-way), HostSession and ControllerEmulator exchanging
+//   frames on a 1 ms clock, each side's input recorded as a link script (link_script.h);
 // - tick_file/: the tick stream of the tick session, as `stream --export-ticks` saves it;
 // - scenario/, mjcf/: the paper example as TrajLab saves it (every key, robot.dynamics and servo
 //   included).
