@@ -33,7 +33,8 @@ inline double plannedSamples(const Scenario& scenario) {
   const Path path = scenario.path.build();
   const KnotPlacement placement(path, knots);
   double duration = 0;
-  for (int k = 1; k <= placement.segments(); ++k) duration += placement.duration(k, scenario.timing);
+  for (int k = 1; k <= placement.segments(); ++k)
+    duration += placement.duration(k, scenario.timing);
   return duration / scenario.servoPeriod;
 }
 
