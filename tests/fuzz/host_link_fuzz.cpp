@@ -7,10 +7,8 @@
 // actions: even a STOP, odd an ESTOP. The end of the input is the link closing. Bad controller
 // bytes must end in trajlab::Error (a refused HELLO or job, the session's own report otherwise).
 
-#include <map>
-#include <variant>
-
 #include "emulator/controller.h"
+#include "fuzz/answer_cache.h"
 #include "fuzz/link_job.h"
 #include "fuzz/link_script.h"
 #include "host/host_loop.h"
@@ -49,26 +47,14 @@ class ScriptLink : public ByteLink {
 
 // The job of the run `flags` for `hello`, or makeStreamJob's refusal, thrown again. A job costs
 // milliseconds to plan whatever its length (the joint path is walked at 512 points at least), and
-// the inputs the fuzzer mutates share a few hundred HELLOs: up to kCachedJobs answers are kept
-// (all dropped when full).
+// the inputs the fuzzer mutates share a few hundred HELLOs: up to 512 answers are kept, at most
+// 512 × 48 KB (12 000 ticks).
 const StreamJob& jobFor(std::uint8_t flags, const Hello& hello) {
-  constexpr std::size_t kCachedJobs = 512;  // at most 512 × 48 KB (12 000 ticks)
-  static std::map<std::vector<std::uint8_t>, std::variant<StreamJob, std::string>> answers;
+  static fuzz::AnswerCache<std::vector<std::uint8_t>, StreamJob> jobs(512);
   std::vector<std::uint8_t> key = encodePayload(hello);
   key.push_back(flags);
-  auto found = answers.find(key);
-  if (found == answers.end()) {
-    if (answers.size() == kCachedJobs) answers.clear();
-    std::variant<StreamJob, std::string> answer;
-    try {
-      answer = makeStreamJob(fuzz::linkScenario(), fuzz::linkSettings(flags), hello);
-    } catch (const Error& e) {
-      answer = std::string(e.what());
-    }
-    found = answers.emplace(std::move(key), std::move(answer)).first;
-  }
-  if (const auto* refusal = std::get_if<std::string>(&found->second)) throw Error(*refusal);
-  return std::get<StreamJob>(found->second);
+  return jobs.answer(
+      key, [&] { return makeStreamJob(fuzz::linkScenario(), fuzz::linkSettings(flags), hello); });
 }
 
 }  // namespace

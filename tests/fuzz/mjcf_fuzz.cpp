@@ -6,9 +6,7 @@
 // MuJoCo's errors must come back as trajlab::Error (core/sim/mujoco_handlers.h), never an abort or
 // an exit.
 
-#include <map>
-#include <variant>
-
+#include "fuzz/answer_cache.h"
 #include "fuzz/bounded_plan.h"
 #include "fuzz/scenario_input.h"
 #include "scenario/scenario_file.h"
@@ -27,25 +25,12 @@ constexpr double kMaxFuzzSteps = 500;
 // The model of `mjcf` (scaraMjcf's text) as SimModel::fromMjcf loads it, or its refusal thrown
 // again. A load costs ~100 ms under the instrumentation (MuJoCo's 2 MB virtual file system zeroed,
 // the XML compiled) and a clone ~60 ms (its 10 MB stack copied), while the MJCF holds only the
-// robot, its dynamics and the timestep, which most inputs share: up to kCachedModels answers are
-// kept (all dropped when full), each simulated again as the window simulates its view's model
-// again (simulateServo resets the state and sets the timestep first).
+// robot, its dynamics and the timestep, which most inputs share: up to 32 models are kept (~10 MB
+// each), each simulated again as the window simulates its view's model again (simulateServo
+// resets the state and sets the timestep first).
 SimModel& modelFor(const std::string& mjcf) {
-  constexpr std::size_t kCachedModels = 32;  // a model and its data: ~10 MB each
-  static std::map<std::string, std::variant<SimModel, std::string>> answers;
-  auto found = answers.find(mjcf);
-  if (found == answers.end()) {
-    if (answers.size() == kCachedModels) answers.clear();
-    std::variant<SimModel, std::string> answer = std::string();
-    try {
-      answer = SimModel::fromMjcf(mjcf);
-    } catch (const Error& e) {
-      answer = std::string(e.what());
-    }
-    found = answers.emplace(mjcf, std::move(answer)).first;
-  }
-  if (const auto* refusal = std::get_if<std::string>(&found->second)) throw Error(*refusal);
-  return std::get<SimModel>(found->second);
+  static fuzz::AnswerCache<std::string, SimModel> models(32);
+  return models.answer(mjcf, [&] { return SimModel::fromMjcf(mjcf); });
 }
 
 }  // namespace
