@@ -8,8 +8,9 @@
 #                              faults; not in CI)
 #   ./trajlab.sh cli ARGS...   runs trajlab-cli ARGS...
 #   ./trajlab.sh bench ARGS... runs the benchmarks (trajlab-bench ARGS...)
-#   ./trajlab.sh fuzz TARGET [SECONDS]  runs a libFuzzer target (default 1800 s) in build-fuzz
-#                              (clang; corpus build-fuzz/corpus/TARGET, crashes build-fuzz/artifacts/TARGET)
+#   ./trajlab.sh fuzz TARGET [SECONDS [RUNS]]  runs a libFuzzer target for SECONDS (default 1800 s)
+#                              or RUNS executions, whichever ends first, in build-fuzz (clang; corpus
+#                              build-fuzz/corpus/TARGET, crashes build-fuzz/artifacts/TARGET)
 #   ./trajlab.sh fuzz list     lists the targets
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -79,7 +80,7 @@ build() {
 
 # --- Fuzzing: one libFuzzer target of tests/fuzz in the clang tree build-fuzz (TRAJLAB_FUZZ) ---
 fuzz() {
-  local target=${1:-list} seconds=${2:-1800}
+  local target=${1:-list} seconds=${2:-1800} runs=${3:--1}
   if [ "$target" = list ] || [[ ! " ${FUZZ_TARGETS[*]} " =~ " $target " ]]; then
     [ "$target" = list ] || say "unknown fuzz target '$target'"
     printf '%s\n' "${FUZZ_TARGETS[@]}"
@@ -96,7 +97,7 @@ fuzz() {
   cp -n tests/fuzz/seeds/"$target"/* "$corpus"/ 2>/dev/null || true
   case "$target" in scenario|mjcf) cp -n resources/scenarios/*.json "$corpus"/ 2>/dev/null || true ;; esac
   local log=$BUILD_DIR/fuzz-$target.log status
-  say "fuzzing $target for $seconds s (log $log)"
+  say "fuzzing $target for $seconds s$([ "$runs" = -1 ] || echo " or $runs runs") (log $log)"
   # -timeout=30: the largest job an input may ask for (a stream of limits::kMaxStreamedSamples
   # ticks, planned and checked) takes seconds under the fuzzer's instrumentation; a hang does not
   # end. libFuzzer's timeout is wall time: on a machine busy with other work, TRAJLAB_FUZZ_TIMEOUT
@@ -104,8 +105,8 @@ fuzz() {
   local timeout=${TRAJLAB_FUZZ_TIMEOUT:-30}
   set +e
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$BUILD_DIR/bin/fuzz_$target" "$corpus" -max_total_time="$seconds" -rss_limit_mb=2048 \
-    -timeout="$timeout" -dict="tests/fuzz/$target.dict" -artifact_prefix="$artifacts" \
+    "$BUILD_DIR/bin/fuzz_$target" "$corpus" -max_total_time="$seconds" -runs="$runs" \
+    -rss_limit_mb=2048 -timeout="$timeout" -dict="tests/fuzz/$target.dict" -artifact_prefix="$artifacts" \
     -print_final_stats=1 2>&1 | tee "$log"
   status=${PIPESTATUS[0]}
   set -e
