@@ -18,8 +18,8 @@ namespace {
 
 using namespace trajlab;
 
-// The shortest timer period streamed [µs]: the run's 600 ticks of 1 ms become 12 000 (at 1 µs a
-// HELLO would ask for 600 000, seconds of work per input).
+// The shortest timer period streamed [µs]: the run's 553 ticks of 1 ms become 11 060 (at 1 µs a
+// HELLO would ask for 553 000, seconds of work per input).
 constexpr std::uint32_t kMinTimerPeriodUs = 50;
 
 // A link whose peer is the script: a read gives the next step's bytes, or acts out a wait or an
@@ -48,7 +48,7 @@ class ScriptLink : public ByteLink {
 // The job of the run `flags` for `hello`, or makeStreamJob's refusal, thrown again. A job costs
 // milliseconds to plan whatever its length (the joint path is walked at 512 points at least), and
 // the inputs the fuzzer mutates share a few hundred HELLOs: up to 512 answers are kept, at most
-// 512 × 48 KB (12 000 ticks).
+// 512 × 44 KB (11 060 ticks).
 const StreamJob& jobFor(std::uint8_t flags, const Hello& hello) {
   static fuzz::AnswerCache<std::vector<std::uint8_t>, StreamJob> jobs(512);
   std::vector<std::uint8_t> key = encodePayload(hello);

@@ -11,7 +11,8 @@
 namespace trajlab::fuzz {
 
 // The paper example's robot, knots, timing and method on the first 100 mm of its line: a run of
-// about 0.6 s (600 ticks of 1 ms: three TICKS frames, START once 500 of them are sent; 9 knots).
+// 0.55 s (553 ticks of 1 ms: TICKS frames of 254, 254 and 45, START after the second; 9 knots,
+// one KNOTS frame).
 inline Scenario linkScenario() {
   Scenario scenario = paperExample();
   scenario.name = "Paper Fig. 6, its first 100 mm";

@@ -26,8 +26,8 @@ constexpr double kMaxFuzzSteps = 500;
 // again. A load costs ~100 ms under the instrumentation (MuJoCo's 2 MB virtual file system zeroed,
 // the XML compiled) and a clone ~60 ms (its 10 MB stack copied), while the MJCF holds only the
 // robot, its dynamics and the timestep, which most inputs share: up to 32 models are kept (~10 MB
-// each), each simulated again as the window simulates its view's model again (simulateServo
-// resets the state and sets the timestep first).
+// each) and reused from input to input (simulateServo resets the state and sets the timestep
+// first: a run does not depend on the one before).
 SimModel& modelFor(const std::string& mjcf) {
   static fuzz::AnswerCache<std::string, SimModel> models(32);
   return models.answer(mjcf, [&] { return SimModel::fromMjcf(mjcf); });
