@@ -10,6 +10,16 @@
 //                       1.2× of that at 100)
 //   CompareStored/<knots> the same through the stored pipeline the window uses (prepare +
 //                       compareMethods: every sample of every method kept for the plots)
+//   CompareGrowth/<method> one method of CompareAll alone (measureMethods on this thread, the
+//                       scenario prepared once), per knot at 100 and at 10 000 knots, timed
+//                       alternately in the same loop: counters us_per_knot_100, us_per_knot_10000,
+//                       growth (wall, 10 000 / 100) and cpu_growth (this thread's CPU time)
+//   CompareGrowth/stage:<stage> the same for a stage of every method's on-line measuring, alone:
+//                       prepare (prepareMeasuring: the path, its joint walk and nearest-point
+//                       tree), knots (KnotStream), desired (DesiredCursor on the 1 ms grid: p_d
+//                       and its joint values), geometric (SampleMeter on samples 0.5 mm off the
+//                       path at p_d: the nearest path point and the joint path there); a method's
+//                       growth beyond its stages' is its planner's and sampling's
 //   CompareMemory       peak RSS of trajlab-cli compare --json on the paper example with 10⁴ and
 //                       10⁶ knot segments, the 14 on-line methods (counter ratio = 10⁶ / 10⁴;
 //                       target within 1 ± 0.1), and all 15 (rss_all_*)
@@ -46,6 +56,8 @@
 
 #include "common/resource_dir.h"
 #include "emulator/stream_support.h"
+#include "compare_growth.h"
+#include "compare_scenario.h"
 #include "eval/evaluate_piece.h"
 #include "pipeline/compare.h"
 #include "pipeline/stream_plan.h"
@@ -148,23 +160,6 @@ double processCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// The paper example, or a taught wave of `knots` vertices (knots at the vertices, 20 ms each).
-Scenario compareScenario(int knots) {
-  Scenario s = paperExample();
-  if (knots == 0) return s;
-  std::vector<Vec2> points;
-  for (int k = 0; k < knots; ++k) {
-    const double u = static_cast<double>(k) / (knots - 1);
-    points.push_back({0.45 + 0.02 * std::sin(40 * kPi * u), 0.25 - 0.5 * u});
-  }
-  s.path.type = PathSpec::Type::Polyline;
-  s.path.points = points;
-  s.knots.mode = KnotSpec::Mode::Vertices;
-  s.timing.mode = TimingSpec::Mode::Equal;
-  s.timing.segmentTime = 0.02;
-  return s;
 }
 
 // {knots} through the on-line pipeline (stored = false) or the stored one.
@@ -402,6 +397,7 @@ void registerAll() {
         ->UseRealTime()
         ->MinTime(2.0)
         ->Unit(benchmark::kMillisecond);
+  registerCompareGrowth();
   benchmark::RegisterBenchmark("CompareMemory", compareMemory)
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
