@@ -28,7 +28,7 @@ DesiredState DesiredCursor::at(double t) {
   else
     d.arcLength = arcLengthBetween(knots_[0].time, knots_[1].time, knots_[0].arcLength,
                                    knots_[1].arcLength, t);
-  d.point = jointPath_.path().pointAt(d.arcLength);
+  d.point = jointPath_.path().pointAt(d.arcLength, pathCursor_);
   d.q = jointPath_.at(d.arcLength, d.point, cursor_);
   return d;
 }

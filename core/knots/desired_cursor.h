@@ -43,8 +43,9 @@ class DesiredCursor {
   const JointPath& jointPath_;
   std::deque<KnotTime> knots_;  // from the knot at or before the last t on
   bool finished_ = false;
-  double lastT_ = -1e300;   // the last t asked for [s]
-  std::size_t cursor_ = 0;  // where the joint path's last lookup ended
+  double lastT_ = -1e300;       // the last t asked for [s]
+  std::size_t pathCursor_ = 0;  // where the path's last lookup ended
+  std::size_t cursor_ = 0;      // where the joint path's last lookup ended
 };
 
 }  // namespace trajlab

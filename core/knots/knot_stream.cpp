@@ -1,5 +1,6 @@
 #include "knots/knot_stream.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -133,11 +134,13 @@ Knot KnotStream::next() {
   knot.index = k_;
   knot.arcLength = placement_.arcLength(k_);
   if (k_ > 0) knot.time = previous_.time + placement_.duration(k_, timing_);
-  knot.point = path_.pointAt(knot.arcLength);
+  // Both lookups walk on from the previous knot's (JointPath::at(s) there, bit for bit).
+  const double s = std::clamp(knot.arcLength, 0.0, path_.length());
+  knot.point = path_.pointAt(s, pathCursor_);
 
   // Joint values: the joint path's, θ1 continuous along the path.
   try {
-    knot.q = jointPath_.at(knot.arcLength);
+    knot.q = jointPath_.at(s, knot.point, jointCursor_);
   } catch (const Error& e) {
     throw Error("knot " + std::to_string(k_) + ": " + e.what());
   }

@@ -3,6 +3,7 @@
 // joint values. The one implementation of knot placement and timing: buildKnots collects it, the
 // streaming planner consumes it knot by knot (memory independent of the knot count).
 
+#include <cstddef>
 #include <memory>
 
 #include "common/vec2.h"
@@ -66,6 +67,7 @@ class KnotStream {
   TimingSpec timing_;
   int k_ = 0;  // the next knot
   Knot previous_;
+  std::size_t pathCursor_ = 0, jointCursor_ = 0;  // where the last knot's lookups ended
 };
 
 // Duration [s] of a segment of `length` [m] on a path of `pathLength` [m] (timing not checked).

@@ -41,10 +41,9 @@ void accumulate(ErrorStats& stats, double value) {
 // --- Samples ---
 void SampleMeter::add(const Sample& s, const Joints& desiredQ) {
   accumulate(sums_.cartesianError, (s.tool - s.desired).norm());
-  const Path::Nearest near = jointPath_.path().nearest(s.tool, nearS_);
-  nearS_ = near.s;
-  accumulate(sums_.geometricCartesianError, near.distance);
-  const Joints nearQ = jointPath_.at(near.s, near.point, cursor_);
+  near_ = jointPath_.path().nearest(s.tool, near_);
+  accumulate(sums_.geometricCartesianError, near_.distance);
+  const Joints nearQ = jointPath_.at(near_.s, near_.point, cursor_);
   for (int j = 0; j < kJoints; ++j) {
     JointMetrics& jm = sums_.joints[j];
     accumulate(jm.pathError, std::abs(s.q[j] - desiredQ[j]));

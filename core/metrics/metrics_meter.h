@@ -13,6 +13,7 @@
 #include "eval/sample.h"
 #include "eval/trajectory.h"
 #include "metrics/metrics.h"
+#include "path/path.h"
 
 namespace trajlab {
 
@@ -38,8 +39,8 @@ class SampleMeter {
 
  private:
   const JointPath& jointPath_;
-  Metrics sums_;  // the sums of the means, the maxima
-  double nearS_ = 0;
+  Metrics sums_;            // the sums of the means, the maxima
+  Path::Nearest near_;      // the last sample's nearest path point
   std::size_t cursor_ = 0;  // where the joint path's last lookup ended
   long count_ = 0;
 };

@@ -107,29 +107,47 @@ void Path::buildPolyline() {
   for (size_t i = 1; i < vertices_.size(); ++i)
     cumulative_.push_back(cumulative_.back() + (vertices_[i] - vertices_[i - 1]).norm());
   length_ = cumulative_.back();
+  // The boxes of the vertices up to and from each vertex, for the nodes' before and after.
+  const size_t count = vertices_.size();
+  std::vector<Extent> prefix(count), suffix(count);
+  Extent running;
+  for (size_t i = 0; i < count; ++i) {
+    running.add(vertices_[i]);
+    prefix[i] = running;
+  }
+  running = Extent{};
+  for (size_t i = count; i-- > 0;) {
+    running.add(vertices_[i]);
+    suffix[i] = running;
+  }
   boxes_.clear();
-  buildBoxes(0, static_cast<int>(vertices_.size()) - 1);
+  leaves_.clear();
+  buildBoxes(0, static_cast<int>(count) - 1, -1, prefix, suffix);
 }
 
-int Path::buildBoxes(int first, int last) {
-  // Segments per leaf: below this a scan is cheaper than descending.
-  constexpr int kLeafSegments = 8;
+int Path::buildBoxes(int first, int last, int parent, const std::vector<Extent>& prefix,
+                     const std::vector<Extent>& suffix) {
   const int index = static_cast<int>(boxes_.size());
   Box box;
   box.first = first;
   box.last = last;
-  box.lo = box.hi = vertices_[first];
-  for (int i = first + 1; i <= last; ++i) {
-    box.lo = box.lo.cwiseMin(vertices_[i]);
-    box.hi = box.hi.cwiseMax(vertices_[i]);
-  }
+  box.parent = parent;
+  for (int i = first; i <= last; ++i) box.extent.add(vertices_[i]);
+  // The segments outside: those before `first` lie in the box of vertices 0 … first, those from
+  // `last` on in that of vertices last … end.
+  if (first > 0) box.before = prefix[first];
+  if (last < static_cast<int>(vertices_.size()) - 1) box.after = suffix[last];
   boxes_.push_back(box);
   if (last - first > kLeafSegments) {
-    const int middle = first + (last - first) / 2;
-    const int left = buildBoxes(first, middle);
-    const int right = buildBoxes(middle, last);
+    // Whole leaves on each side, the left side the larger half.
+    const int leaves = (last - first + kLeafSegments - 1) / kLeafSegments;
+    const int middle = first + kLeafSegments * ((leaves + 1) / 2);
+    const int left = buildBoxes(first, middle, index, prefix, suffix);
+    const int right = buildBoxes(middle, last, index, prefix, suffix);
     boxes_[index].left = left;
     boxes_[index].right = right;
+  } else {
+    leaves_.push_back(index);
   }
   return index;
 }
@@ -140,17 +158,40 @@ int Path::segmentAt(double s) const {
   return std::clamp(i, 0, static_cast<int>(vertices_.size()) - 2);
 }
 
+int Path::segmentNear(double s, std::size_t& cursor) const {
+  // From the cursor's segment to the last one starting at or before s (segmentAt's answer): a few
+  // steps for a sequence of nearby s, a binary search for a jump.
+  constexpr int kWalk = 16;
+  const int last = static_cast<int>(vertices_.size()) - 2;
+  int i = static_cast<int>(std::min<std::size_t>(cursor, static_cast<std::size_t>(last)));
+  int steps = 0;
+  while (i < last && cumulative_[i + 1] <= s && steps < kWalk) ++i, ++steps;
+  while (i > 0 && cumulative_[i] > s && steps < kWalk) --i, ++steps;
+  if (steps == kWalk) i = segmentAt(s);
+  cursor = static_cast<std::size_t>(i);
+  return i;
+}
+
+Vec2 Path::pointOnSegment(int i, double s) const {
+  const double seg = cumulative_[i + 1] - cumulative_[i];
+  const double u = (s - cumulative_[i]) / seg;
+  if (u >= 1) return vertices_[i + 1];
+  return vertices_[i] + u * (vertices_[i + 1] - vertices_[i]);
+}
+
 Vec2 Path::pointAt(double s) const {
   s = std::clamp(s, 0.0, length_);
   if (kind_ == Kind::Arc) {
     const double a = start_ + sweep_ * (s / length_);
     return center_ + radius_ * Vec2(std::cos(a), std::sin(a));
   }
-  const int i = segmentAt(s);
-  const double seg = cumulative_[i + 1] - cumulative_[i];
-  const double u = (s - cumulative_[i]) / seg;
-  if (u >= 1) return vertices_[i + 1];
-  return vertices_[i] + u * (vertices_[i + 1] - vertices_[i]);
+  return pointOnSegment(segmentAt(s), s);
+}
+
+Vec2 Path::pointAt(double s, std::size_t& cursor) const {
+  if (kind_ == Kind::Arc) return pointAt(s);
+  s = std::clamp(s, 0.0, length_);
+  return pointOnSegment(segmentNear(s, cursor), s);
 }
 
 Vec2 Path::tangentAt(double s) const {
@@ -168,8 +209,10 @@ Path::Nearest Path::nearest(const Vec2& p) const {
   return kind_ == Kind::Arc ? nearestOnArc(p) : nearestOnPolyline(p, 0);
 }
 
-Path::Nearest Path::nearest(const Vec2& p, double nearS) const {
-  return kind_ == Kind::Arc ? nearestOnArc(p) : nearestOnPolyline(p, segmentAt(nearS));
+Path::Nearest Path::nearest(const Vec2& p, const Nearest& previous) const {
+  if (kind_ == Kind::Arc) return nearestOnArc(p);
+  return nearestOnPolyline(p,
+                           std::clamp(previous.segment, 0, static_cast<int>(vertices_.size()) - 2));
 }
 
 Path::Nearest Path::nearestOnArc(const Vec2& p) const {
@@ -189,12 +232,12 @@ Path::Nearest Path::nearestOnArc(const Vec2& p) const {
 }
 
 // The closest projection on a segment, the first such segment on a tie (as a scan of every
-// segment in order finds it), from the seed segment on, visiting the nearer box first and
-// skipping the boxes that cannot hold a closer point.
+// segment in order finds it): the seed's leaf scanned, then the tree climbed from it while a
+// segment outside the node reached could be closer, each sibling searched on the way, visiting
+// the nearer box first and skipping the boxes that cannot hold a closer point.
 Path::Nearest Path::nearestOnPolyline(const Vec2& p, int seed) const {
   Nearest best;
   best.distance = INFINITY;
-  int bestSegment = -1;
   // Projection on segment i; kept when closer, or as close and earlier.
   const auto consider = [&](int i) {
     const Vec2 a = vertices_[i], ab = vertices_[i + 1] - a;
@@ -202,17 +245,16 @@ Path::Nearest Path::nearestOnPolyline(const Vec2& p, int seed) const {
     const double u = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
     const Vec2 q = a + u * ab;
     const double dist = (p - q).norm();
-    if (dist < best.distance || (dist == best.distance && i < bestSegment)) {
+    if (dist < best.distance || (dist == best.distance && i < best.segment)) {
       best.distance = dist;
       best.point = q;
       best.s = cumulative_[i] + u * std::sqrt(len2);
-      bestSegment = i;
+      best.segment = i;
     }
   };
-  consider(seed);
-  // Squared distance from p to a box [m²]; a box is skipped when farther than the best distance
-  // by more than rounding can explain.
-  const auto boxDistance2 = [&](const Box& box) {
+  // Squared distance from p to a box [m²] (infinite to an empty one); a box is skipped when
+  // farther than the best distance by more than rounding can explain.
+  const auto boxDistance2 = [&](const Extent& box) {
     return (box.lo - p).cwiseMax(p - box.hi).cwiseMax(0.0).squaredNorm();
   };
   constexpr double kMargin = 1e-9;  // [m]
@@ -220,28 +262,39 @@ Path::Nearest Path::nearestOnPolyline(const Vec2& p, int seed) const {
     const double bound = best.distance + kMargin;
     return distance2 > bound * bound;
   };
-  struct Visit {
-    int box;
-    double distance2;  // [m²]
-  };
-  Visit stack[64];
-  int depth = 0;
-  stack[depth++] = {0, boxDistance2(boxes_[0])};
-  while (depth > 0) {
-    const Visit visit = stack[--depth];
-    if (skip(visit.distance2)) continue;
-    const Box& box = boxes_[visit.box];
-    if (box.left >= 0) {
-      // The nearer child next, the other after it.
-      const Visit left{box.left, boxDistance2(boxes_[box.left])};
-      const Visit right{box.right, boxDistance2(boxes_[box.right])};
-      const bool leftFirst = left.distance2 <= right.distance2;
-      stack[depth++] = leftFirst ? right : left;
-      stack[depth++] = leftFirst ? left : right;
-      continue;
+  // Every segment under a node that may be closer.
+  const auto search = [&](int node) {
+    struct Visit {
+      int box;
+      double distance2;  // [m²]
+    };
+    Visit stack[64];
+    int depth = 0;
+    stack[depth++] = {node, boxDistance2(boxes_[node].extent)};
+    while (depth > 0) {
+      const Visit visit = stack[--depth];
+      if (skip(visit.distance2)) continue;
+      const Box& box = boxes_[visit.box];
+      if (box.left >= 0) {
+        // The nearer child next, the other after it.
+        const Visit left{box.left, boxDistance2(boxes_[box.left].extent)};
+        const Visit right{box.right, boxDistance2(boxes_[box.right].extent)};
+        const bool leftFirst = left.distance2 <= right.distance2;
+        stack[depth++] = leftFirst ? right : left;
+        stack[depth++] = leftFirst ? left : right;
+        continue;
+      }
+      for (int i = box.first; i < box.last; ++i) consider(i);
     }
-    for (int i = box.first; i < box.last; ++i)
-      if (i != seed) consider(i);
+  };
+  int node = leaves_[static_cast<size_t>(seed / kLeafSegments)];
+  for (int i = boxes_[node].first; i < boxes_[node].last; ++i) consider(i);
+  while (boxes_[node].parent >= 0) {
+    const Box& box = boxes_[node];
+    if (skip(boxDistance2(box.before)) && skip(boxDistance2(box.after))) break;
+    const Box& parent = boxes_[box.parent];
+    search(parent.left == node ? parent.right : parent.left);
+    node = box.parent;
   }
   return best;
 }

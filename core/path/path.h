@@ -2,6 +2,8 @@
 // A Cartesian path for the tool: polyline, circular arc or freehand stroke, parametrised by arc
 // length s ∈ [0, length()] [m]. A value type; copying is cheap enough for GUI edits.
 
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "common/vec2.h"
@@ -25,18 +27,25 @@ class Path {
   Kind kind() const { return kind_; }
   double length() const { return length_; }  // [m]
 
-  Vec2 pointAt(double s) const;    // s clamped to [0, length()]
+  Vec2 pointAt(double s) const;  // s clamped to [0, length()]
+  // The same for a sequence of nearby arc lengths (servo samples, knots): `cursor` remembers the
+  // segment the last lookup found (start it at 0), so that a lookup walks a few segments instead
+  // of searching the whole path. The same point as pointAt(s), bit for bit.
+  Vec2 pointAt(double s, std::size_t& cursor) const;
   Vec2 tangentAt(double s) const;  // unit tangent in the direction of travel
 
   struct Nearest {
     double s = 0;         // arc length of the nearest path point [m]
     Vec2 point;           // the nearest path point
     double distance = 0;  // distance from the query point [m]
+    int segment = 0;      // the polyline segment it lies on (0 on an arc)
   };
   Nearest nearest(const Vec2& p) const;
-  // The same point, found faster when it is near arc length `nearS` [m] (e.g. the answer for the
-  // previous of a sequence of close points): the search starts from the path there.
-  Nearest nearest(const Vec2& p, double nearS) const;
+  // The same point, found faster when it is near `previous` (the answer for the previous of a
+  // sequence of close points): the search starts at its segment and widens only as far as a
+  // closer point could lie, so that its cost depends on how far the answer moved, not on the
+  // path's length or vertex count.
+  Nearest nearest(const Vec2& p, const Nearest& previous) const;
 
   // Polyline and freehand: the (processed) vertices and their arc lengths. Arc: empty.
   const std::vector<Vec2>& vertices() const { return vertices_; }
@@ -48,22 +57,42 @@ class Path {
  private:
   Path() = default;
   void buildPolyline();
-  int segmentAt(double s) const;        // polyline segment containing s
-  int buildBoxes(int first, int last);  // the tree node over segments first … last − 1
+  int segmentAt(double s) const;  // polyline segment containing s (s within [0, length()])
+  // The same, walking from segment `cursor` (left at the answer).
+  int segmentNear(double s, std::size_t& cursor) const;
+  Vec2 pointOnSegment(int i, double s) const;  // polyline: the point at s on segment i
   Nearest nearestOnArc(const Vec2& p) const;
-  // Polyline: the nearest point, the search seeded with segment `seed` (any segment).
+  // Polyline: the nearest point, the search started from the leaf holding segment `seed` (any).
   Nearest nearestOnPolyline(const Vec2& p, int seed) const;
 
-  // nearest() on a polyline: a binary tree of bounding boxes over ranges of consecutive segments,
-  // so that a query visits about log(segments) boxes instead of every segment.
-  struct Box {
-    Vec2 lo, hi;    // corners of the box holding the segments' vertices [m]
-    int first = 0;  // first segment
-    int last = 0;   // one past the last segment
-    int left = -1;  // child nodes (−1: a leaf, its segments are scanned)
-    int right = -1;
+  // nearest() on a polyline: a binary tree of bounding boxes over ranges of consecutive segments.
+  // A query starts at the leaf of a segment near the answer and climbs the tree, searching each
+  // sibling it passes (skipping the boxes that cannot hold a closer point), until the boxes of
+  // every vertex before and after its node's range are all farther than the best point found:
+  // then no other segment can be closer.
+  struct Extent {
+    Vec2 lo = Vec2::Constant(INFINITY), hi = Vec2::Constant(-INFINITY);  // corners [m]; none: empty
+    void add(const Vec2& p) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
   };
-  std::vector<Box> boxes_;  // boxes_[0] is the root
+  struct Box {
+    Extent extent;              // the box holding the segments' vertices
+    Extent before, after;       // the boxes of the path's vertices up to `first`, from `last` on
+    int first = 0;              // first segment
+    int last = 0;               // one past the last segment
+    int left = -1, right = -1;  // child nodes (−1: a leaf, its segments are scanned)
+    int parent = -1;            // −1 at the root
+  };
+  static constexpr int kLeafSegments = 8;  // at most, per leaf: below this a scan is cheaper
+  // The node over segments first … last − 1 (first a multiple of kLeafSegments), its children
+  // and their leaves, in segment order; `prefix`, `suffix`: the boxes of vertices 0 … i and
+  // i … end, for every vertex i.
+  int buildBoxes(int first, int last, int parent, const std::vector<Extent>& prefix,
+                 const std::vector<Extent>& suffix);
+  std::vector<Box> boxes_;   // boxes_[0] is the root
+  std::vector<int> leaves_;  // leaves_[k]: the leaf over segments k·kLeafSegments …
 
   Kind kind_ = Kind::Polyline;
   double length_ = 0;

@@ -55,9 +55,9 @@
 #include <vector>
 
 #include "common/resource_dir.h"
-#include "emulator/stream_support.h"
 #include "compare_growth.h"
 #include "compare_scenario.h"
+#include "emulator/stream_support.h"
 #include "eval/evaluate_piece.h"
 #include "pipeline/compare.h"
 #include "pipeline/stream_plan.h"
