@@ -17,9 +17,9 @@
 //   CompareGrowth/stage:<stage> the same for a stage of every method's on-line measuring, alone:
 //                       prepare (prepareMeasuring: the path, its joint walk and nearest-point
 //                       tree), knots (KnotStream), desired (DesiredCursor on the 1 ms grid: p_d
-//                       and its joint values), geometric (SampleMeter on samples 0.5 mm off the
-//                       path at p_d: the nearest path point and the joint path there); a method's
-//                       growth beyond its stages' is its planner's and sampling's
+//                       and its joint values), geometric (SampleMeter on 3-3…3's samples: the
+//                       nearest path point and the joint path there); a method's growth beyond
+//                       its stages' is its planner's and sampling's
 //   CompareMemory       peak RSS of trajlab-cli compare --json on the paper example with 10⁴ and
 //                       10⁶ knot segments, the 14 on-line methods (counter ratio = 10⁶ / 10⁴;
 //                       target within 1 ± 0.1), and all 15 (rss_all_*)

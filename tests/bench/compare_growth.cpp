@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "compare_scenario.h"
-#include "eval/servo_sampler.h"
 #include "knots/desired_cursor.h"
 #include "knots/knot_stream.h"
 #include "metrics/metrics_meter.h"
 #include "pipeline/compare.h"
+#include "pipeline/plan_result.h"
 
 namespace trajlab {
 namespace {
@@ -88,39 +88,20 @@ const char* stageName(Stage stage) {
   return "";
 }
 
-// One scenario's inputs to the stages, made before timing: the knots' times and arc lengths, the
-// 1 ms grid, and the samples the geometric error is measured on (the tool 0.5 mm to the left of
-// p_d, the desired joint values at p_d).
+// One scenario's inputs to the stages, made before timing: the scenario as measureMethods gets
+// it, and stored (prepare: its knots, servo grid and desired joint values), with the samples of its
+// own method (3-3…3) that the geometric error is measured on.
 struct StageInput {
   OnlineScenario online;
-  std::vector<Knot> knots;
-  std::vector<double> grid;  // servo times [s]
-  std::vector<Sample> samples;
-  std::vector<Joints> desiredQ;  // [rad]
+  PreparedScenario prepared;
+  PlanResult plan;
 };
 
 StageInput stageInput(int knots) {
-  StageInput in{prepareMeasuring(compareScenario(knots)), {}, {}, {}, {}};
-  const Scenario& s = in.online.scenario;
-  KnotStream stream(in.online.jointPath, s.knots, s.timing);
-  while (!stream.done()) in.knots.push_back(stream.next());
-  in.grid = servoTimes(0, in.knots.back().time, s.servoPeriod);
-  DesiredCursor desired(in.online.jointPath);
-  for (const Knot& k : in.knots) desired.addKnot(k.time, k.arcLength);
-  desired.finish();
-  const Path& path = in.online.jointPath.path();
-  for (const double t : in.grid) {
-    const DesiredState d = desired.at(t);
-    const Vec2 tangent = path.tangentAt(d.arcLength);
-    Sample sample;
-    sample.t = t;
-    sample.q = d.q;
-    sample.desired = d.point;
-    sample.tool = d.point + 0.0005 * Vec2(-tangent.y(), tangent.x());
-    in.samples.push_back(sample);
-    in.desiredQ.push_back(d.q);
-  }
-  return in;
+  const Scenario scenario = compareScenario(knots);
+  PreparedScenario prepared = prepare(scenario);
+  PlanResult plan = planMethod(prepared);
+  return {prepareMeasuring(scenario), std::move(prepared), std::move(plan)};
 }
 
 void stageGrowth(benchmark::State& state, Stage stage) {
@@ -140,18 +121,22 @@ void stageGrowth(benchmark::State& state, Stage stage) {
       }
       case Stage::Desired: {
         // Knots added as the pipeline adds them: each before the grid times it covers.
+        const KnotSet& knots = in.prepared.knots;
+        const std::vector<double>& grid = in.prepared.reference.t;
         DesiredCursor desired(in.online.jointPath);
         size_t i = 0;
-        for (const Knot& k : in.knots) {
-          desired.addKnot(k.time, k.arcLength);
-          for (; i < in.grid.size() && in.grid[i] <= k.time; ++i)
-            benchmark::DoNotOptimize(desired.at(in.grid[i]));
+        for (size_t k = 0; k < knots.time.size(); ++k) {
+          desired.addKnot(knots.time[k], knots.arcLength[k]);
+          for (; i < grid.size() && grid[i] <= knots.time[k]; ++i)
+            benchmark::DoNotOptimize(desired.at(grid[i]));
         }
         break;
       }
       case Stage::Geometric: {
         SampleMeter meter(in.online.jointPath);
-        for (size_t i = 0; i < in.samples.size(); ++i) meter.add(in.samples[i], in.desiredQ[i]);
+        const std::vector<Sample>& samples = in.plan.samples;
+        for (size_t i = 0; i < samples.size(); ++i)
+          meter.add(samples[i], in.prepared.reference.q[i]);
         Metrics m;
         meter.finishInto(m);
         benchmark::DoNotOptimize(m);
