@@ -15,7 +15,6 @@ add_library(trajlab_ui STATIC
   project/recovery_copy.cpp
   project/recovery_keeper.cpp
   project/recovery_store.cpp
-  project/view_state.cpp
   canvas/tool_icons.cpp
   canvas/workspace_canvas.cpp
   plots/plot_panel.cpp

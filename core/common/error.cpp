@@ -1,13 +1,34 @@
 #include "common/error.h"
 
+#include <charconv>
 #include <cstdio>
 
 namespace trajlab {
 
-std::string fmt(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", value);
+namespace {
+
+std::string withDigits(double value, int digits) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, value);
   return buf;
+}
+
+}  // namespace
+
+std::string fmt(double value) {
+  return withDigits(value, 6);
+}
+
+std::string fmtBeside(double value, double bound) {
+  // Both rounded alike while that tells them apart (rounding keeps their order), else each in
+  // its shortest form that reads back exactly (different for different doubles, in their order);
+  // that form too where it is the shorter one.
+  char buf[40];
+  const std::string exact(buf, std::to_chars(buf, buf + sizeof buf, value).ptr);
+  for (int digits = 6; digits < 17; ++digits)
+    if (std::string text = withDigits(value, digits); text != withDigits(bound, digits))
+      return exact.size() < text.size() ? exact : text;
+  return exact;
 }
 
 std::string countText(double count) {

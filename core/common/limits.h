@@ -65,6 +65,11 @@ constexpr double kMaxStreamedSamples = 1e7;
 
 // The simulated robot (robot.dynamics), upper bounds; masses and inertias must be positive, the
 // payload, friction and rotor inertia zero or positive. [kg], [kg·m²], [N·m·s/rad], [N·m].
+// Link masses and inertias, lower bounds: MuJoCo refuses a moving body whose mass or any of its
+// principal inertias is below mjMINVAL (1e-15); a link's inertia about its long axis is a tenth of
+// link_inertia (sim/scara_mjcf.cpp), and these keep a factor of 10⁵ above that.
+constexpr double kMinLinkMass = 1e-9;     // link masses [kg] (1 µg)
+constexpr double kMinLinkInertia = 1e-9;  // link inertias about their centre of mass [kg·m²]
 constexpr double kMaxMass = 1000.0;            // link masses, payload [kg]
 constexpr double kMaxInertia = 1000.0;         // link inertias about their centre of mass [kg·m²]
 constexpr double kMaxRotorInertia = 1.0;       // motor rotor inertia [kg·m²]
@@ -87,5 +92,10 @@ constexpr int kMaxCostSegments = 10'000;
 
 // Values one sweep (trajlab-cli sweep, tune/sweep.h) plans the scenario at: from 2 to this many.
 constexpr int kMaxSweepSteps = 1001;
+// Knots and servo samples one sweep or optimisation plans and measures, over all its values and
+// methods (tune/tune_work.h): checked from the two ends before it starts, and value by value.
+// Each costs 0.2–0.7 µs here (a knot of linear to one of cubic; a sample), so that a sweep at the
+// limit takes about 20–70 s.
+constexpr double kMaxTuneWork = 1e8;
 
 }  // namespace trajlab::limits

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "common/error.h"
 #include "common/limits.h"
@@ -13,30 +14,43 @@ namespace trajlab {
 
 namespace {
 
-void requirePositive(double value, const char* key, const char* unit, double most) {
+// The problem of a value that must be positive and at most `most`, or "" when it is.
+std::string positiveProblem(double value, const char* key, const char* unit, double most) {
   if (!(value > 0) || !std::isfinite(value))
-    throw Error(std::string(key) + " = " + fmt(value) + " must be positive [" + unit + "]");
+    return std::string(key) + " = " + fmt(value) + " must be positive [" + unit + "]";
   if (!(value <= most))
-    throw Error(std::string(key) + " = " + fmt(value) + " must be at most " + fmt(most) + " [" +
-                unit + "]");
+    return std::string(key) + " = " + fmtBeside(value, most) + " must be at most " +
+           fmtBeside(most, value) + " [" + unit + "]";
+  return "";
+}
+
+// The problems among `found` (empty texts are none); throws the first.
+std::vector<std::string> listed(std::initializer_list<std::string> found) {
+  std::vector<std::string> problems;
+  for (const std::string& p : found)
+    if (!p.empty()) problems.push_back(p);
+  return problems;
+}
+void throwFirst(const std::vector<std::string>& problems) {
+  if (!problems.empty()) throw Error(problems.front());
 }
 
 }  // namespace
 
+std::vector<std::string> timingProblems(const TimingSpec& timing) {
+  // Every mode's value: a file or a --set may hold them all, and a mode switch uses them.
+  return listed(
+      {positiveProblem(timing.speed, "timing.speed", "m/s", limits::kMaxSpeed),
+       positiveProblem(timing.duration, "timing.duration", "s", limits::kMaxDuration),
+       positiveProblem(timing.segmentTime, "timing.segment_time", "s", limits::kMaxSegmentTime)});
+}
+
 void checkTiming(const TimingSpec& timing) {
-  switch (timing.mode) {
-    case TimingSpec::Mode::Speed:
-      return requirePositive(timing.speed, "timing.speed", "m/s", limits::kMaxSpeed);
-    case TimingSpec::Mode::Duration:
-      return requirePositive(timing.duration, "timing.duration", "s", limits::kMaxDuration);
-    case TimingSpec::Mode::Equal:
-      return requirePositive(timing.segmentTime, "timing.segment_time", "s",
-                             limits::kMaxSegmentTime);
-  }
+  throwFirst(timingProblems(timing));
 }
 
 void checkServoPeriod(double servoPeriod) {
-  requirePositive(servoPeriod, "servo_period", "s", limits::kMaxServoPeriod);
+  throwFirst(listed({positiveProblem(servoPeriod, "servo_period", "s", limits::kMaxServoPeriod)}));
 }
 
 double segmentDuration(double length, double pathLength, const TimingSpec& timing) {
@@ -51,18 +65,26 @@ double segmentDuration(double length, double pathLength, const TimingSpec& timin
   return timing.segmentTime;
 }
 
-void checkKnotSpec(const KnotSpec& spec) {
-  if (spec.mode == KnotSpec::Mode::Vertices) return;
-  if (spec.mode == KnotSpec::Mode::Segments &&
-      (spec.segments < 1 || spec.segments > limits::kMaxSegments))
-    throw Error("knots.segments = " + std::to_string(spec.segments) + " " +
-                integerRangeRule(1, limits::kMaxSegments));
+std::vector<std::string> knotSpecProblems(const KnotSpec& spec) {
+  // Every mode's value, as timingProblems.
+  const std::string segments =
+      spec.segments < 1 || spec.segments > limits::kMaxSegments
+          ? "knots.segments = " + std::to_string(spec.segments) + " " +
+                integerRangeRule(1, limits::kMaxSegments)
+          : "";
+  std::string s;
   if (!(spec.s >= 1) || !std::isfinite(spec.s))
-    throw Error("knots.s = " + fmt(spec.s) + " must be at least 1");
-  if (!(spec.s <= limits::kMaxEndFactor))
-    throw Error("knots.s = " + fmt(spec.s) + " must be at most " + fmt(limits::kMaxEndFactor));
-  if (spec.mode == KnotSpec::Mode::Deviation)
-    requirePositive(spec.toleranceCm, "knots.tolerance_cm", "cm", limits::kMaxToleranceCm);
+    s = "knots.s = " + fmtBeside(spec.s, 1) + " must be at least 1";
+  else if (!(spec.s <= limits::kMaxEndFactor))
+    s = "knots.s = " + fmtBeside(spec.s, limits::kMaxEndFactor) + " must be at most " +
+        fmtBeside(limits::kMaxEndFactor, spec.s);
+  return listed({segments, s,
+                 positiveProblem(spec.toleranceCm, "knots.tolerance_cm", "cm",
+                                 limits::kMaxToleranceCm)});
+}
+
+void checkKnotSpec(const KnotSpec& spec) {
+  throwFirst(knotSpecProblems(spec));
 }
 
 KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(path), spec_(spec) {
@@ -98,8 +120,8 @@ double KnotPlacement::duration(int k, const TimingSpec& timing) const {
   const double T = segmentDuration(arcLength(k) - arcLength(k - 1), path_.length(), timing);
   if (!(T >= limits::kMinSegmentDuration))
     throw Error("knots: segment " + std::to_string(k) + " (P" + std::to_string(k - 1) + " to P" +
-                std::to_string(k) + ") would last " + fmt(T) + " s, less than the " +
-                fmt(limits::kMinSegmentDuration) +
+                std::to_string(k) + ") would last " + fmtBeside(T, limits::kMinSegmentDuration) +
+                " s, less than the " + fmtBeside(limits::kMinSegmentDuration, T) +
                 " s TrajLab plans (fewer segments, a smaller knots.s or a lower speed)");
   return T;
 }

@@ -4,6 +4,8 @@
 // streaming planner consumes it knot by knot (memory independent of the knot count).
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "common/vec2.h"
 #include "knots/knot_spec.h"
@@ -70,15 +72,19 @@ class KnotStream {
 
 // Duration [s] of a segment of `length` [m] on a path of `pathLength` [m] (timing not checked).
 double segmentDuration(double length, double pathLength, const TimingSpec& timing);
-// The checks of a knot spec that need no path, for its mode: knots.segments within
-// 1 … limits::kMaxSegments (Segments), knots.s within 1 … limits::kMaxEndFactor (Segments and
-// Deviation), knots.tolerance_cm positive and at most limits::kMaxToleranceCm (Deviation). Throws
-// Error "knots.tolerance_cm = 0 must be positive [cm]" (and likewise).
+// The checks of a knot spec that need no path, of every mode's keys whatever the mode (a file
+// holds them, a mode switch uses them): knots.segments within 1 … limits::kMaxSegments, knots.s
+// within 1 … limits::kMaxEndFactor, knots.tolerance_cm positive and at most
+// limits::kMaxToleranceCm. Every problem, e.g. "knots.tolerance_cm = 0 must be positive [cm]"
+// (empty: ok); checkKnotSpec throws the first.
+std::vector<std::string> knotSpecProblems(const KnotSpec& spec);
 void checkKnotSpec(const KnotSpec& spec);
-// Throws Error "timing.speed = -1 must be positive [m/s]" (and likewise) for bad timing.
+// The same for timing, every mode's value: "timing.speed = -1 must be positive [m/s]" (and
+// likewise); checkTiming throws the first.
+std::vector<std::string> timingProblems(const TimingSpec& timing);
 void checkTiming(const TimingSpec& timing);
-// Throws Error "servo_period = 0 must be positive [s]" unless the servo period is positive and
-// finite.
+// Throws Error "servo_period = 0 must be positive [s]" unless the servo period is positive,
+// finite and at most limits::kMaxServoPeriod.
 void checkServoPeriod(double servoPeriod);
 
 }  // namespace trajlab

@@ -9,6 +9,19 @@
 
 namespace trajlab {
 
+namespace {
+
+// A point beyond ±limits::kMaxCoordinate, each coordinate with the digits that tell it from the
+// bound of its sign: "(1000.0000000001, 0)".
+std::string beyondCoordinates(const Vec2& p) {
+  const auto shown = [](double v) {
+    return fmtBeside(v, std::copysign(limits::kMaxCoordinate, v));
+  };
+  return "(" + shown(p.x()) + ", " + shown(p.y()) + ")";
+}
+
+}  // namespace
+
 Path Path::polyline(std::vector<Vec2> points) {
   // Validate: enough points, all finite, no zero-length segment.
   if (points.size() < 2)
@@ -19,9 +32,8 @@ Path Path::polyline(std::vector<Vec2> points) {
                 std::to_string(limits::kMaxPathPoints) + " TrajLab takes");
   for (size_t i = 0; i < points.size(); ++i) {
     if (!(points[i].cwiseAbs().maxCoeff() <= limits::kMaxCoordinate))
-      throw Error("path.points[" + std::to_string(i) + "] = (" + fmt(points[i].x()) + ", " +
-                  fmt(points[i].y()) + ") must have coordinates within ±" +
-                  fmt(limits::kMaxCoordinate) + " m");
+      throw Error("path.points[" + std::to_string(i) + "] = " + beyondCoordinates(points[i]) +
+                  " must have coordinates within ±" + fmt(limits::kMaxCoordinate) + " m");
     if (i > 0 && points[i] == points[i - 1])
       throw Error("path.points[" + std::to_string(i) + "] = (" + fmt(points[i].x()) + ", " +
                   fmt(points[i].y()) + ") repeats the previous point: segments must have length");
@@ -35,16 +47,18 @@ Path Path::polyline(std::vector<Vec2> points) {
 
 Path Path::arc(const Vec2& center, double radius, double startAngle, double endAngle, bool ccw) {
   if (!(radius > 0 && radius <= limits::kMaxCoordinate))
-    throw Error("path.radius = " + fmt(radius) + " must be positive and at most " +
-                fmt(limits::kMaxCoordinate) + " [m]");
+    throw Error("path.radius = " + fmtBeside(radius, limits::kMaxCoordinate) +
+                " must be positive and at most " + fmtBeside(limits::kMaxCoordinate, radius) +
+                " [m]");
   if (!(center.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate))
-    throw Error("path.center = (" + fmt(center.x()) + ", " + fmt(center.y()) +
-                ") must have coordinates within ±" + fmt(limits::kMaxCoordinate) + " m");
+    throw Error("path.center = " + beyondCoordinates(center) + " must have coordinates within ±" +
+                fmt(limits::kMaxCoordinate) + " m");
   for (const auto& [key, angle] :
        {std::pair{"path.start_deg", startAngle}, {"path.end_deg", endAngle}})
     if (!(std::abs(angle) <= degToRad(limits::kMaxAngleDeg)))
-      throw Error(std::string(key) + " = " + fmt(radToDeg(angle)) + " must lie within ±" +
-                  fmt(limits::kMaxAngleDeg) + " [deg]");
+      throw Error(std::string(key) + " = " +
+                  fmtBeside(radToDeg(angle), std::copysign(limits::kMaxAngleDeg, angle)) +
+                  " must lie within ±" + fmt(limits::kMaxAngleDeg) + " [deg]");
   // Sweep modulo one turn, into (0, 2π]: equal start and end angles mean a full circle.
   double sweep = ccw ? endAngle - startAngle : startAngle - endAngle;
   sweep = std::fmod(sweep, 2 * kPi);
@@ -61,8 +75,8 @@ Path Path::arc(const Vec2& center, double radius, double startAngle, double endA
 
 Path Path::freehand(const std::vector<Vec2>& raw, double smoothing) {
   if (!(smoothing >= 0 && smoothing <= limits::kMaxSmoothing))
-    throw Error("path.smoothing = " + fmt(smoothing) + " must be from 0 to " +
-                fmt(limits::kMaxSmoothing) + " [m]");
+    throw Error("path.smoothing = " + fmtBeside(smoothing, limits::kMaxSmoothing) +
+                " must be from 0 to " + fmtBeside(limits::kMaxSmoothing, smoothing) + " [m]");
   // Drop repeated points (a mouse reports the same pixel many times).
   std::vector<Vec2> points;
   for (const Vec2& p : raw)
@@ -202,7 +216,9 @@ Path::Nearest Path::nearestOnPolyline(const Vec2& p, int seed) const {
     const double u = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
     const Vec2 q = a + u * ab;
     const double dist = (p - q).norm();
-    if (dist < best.distance || (dist == best.distance && i < bestSegment)) {
+    // The first one considered is kept whatever its distance (NaN for a point that is not
+    // finite), so that the answer is always a point of the path.
+    if (bestSegment < 0 || dist < best.distance || (dist == best.distance && i < bestSegment)) {
       best.distance = dist;
       best.point = q;
       best.s = cumulative_[i] + u * std::sqrt(len2);

@@ -19,6 +19,7 @@ struct KnotSearch {
   int smallestN = 1;                 // the fewest segments the method takes
   int scannedTo = 0;  // every n from smallestN to scannedTo was planned (the most such)
   int plans = 0;      // segment counts planned in all
+  double work = 0;    // servo samples and knots planned in all
 
   // Whether n is the smallest n ≥ smallestN that meets the tolerance: every smaller n was planned
   // and fails. Otherwise n meets it and n − 1 does not, and an n from scannedTo + 1 to n − 2 may

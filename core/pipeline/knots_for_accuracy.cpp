@@ -57,22 +57,36 @@ class Trials {
   bool meets(int n) { return at(n).error <= tolerance_; }
   bool tried(int n) const { return tried_.count(n) > 0; }
   int plans() const { return static_cast<int>(tried_.size()); }
+  // The servo samples and knots planned for every n tried.
+  double work() const {
+    double sum = 0;
+    for (const auto& [n, trial] : tried_) sum += trial.work;
+    return sum;
+  }
 
   // "knots.tolerance_cm = 0.05 (time-synchronous)"
-  std::string spec() const {
-    return "knots.tolerance_cm = " + fmt(scenario_.knots.toleranceCm) + " (" + kind_ + ")";
+  std::string spec() const { return "knots.tolerance_cm = " + tolerance() + " (" + kind_ + ")"; }
+  // The tolerance [cm], with the digits that tell it from the smallest error reached.
+  std::string tolerance() const {
+    const double cm = scenario_.knots.toleranceCm;
+    return tried_.empty() ? fmt(cm) : fmtBeside(cm, smallest()->second.error * kCmPerM);
   }
   // The smallest error of every n tried, and where: "the smallest reached: 0.0123 cm, at n = 64".
   std::string best() const {
-    const auto it = std::min_element(
-        tried_.begin(), tried_.end(),
-        [](const auto& a, const auto& b) { return a.second.error < b.second.error; });
-    return "the smallest reached: " + fmt(it->second.error * kCmPerM) +
-           " cm, at n = " + std::to_string(it->first);
+    const auto it = smallest();
+    return "the smallest reached: " +
+           fmtBeside(it->second.error * kCmPerM, scenario_.knots.toleranceCm) + " cm, at n = " +
+           std::to_string(it->first);
   }
   const std::string& kind() const { return kind_; }
 
  private:
+  std::map<int, Trial>::const_iterator smallest() const {
+    return std::min_element(
+        tried_.begin(), tried_.end(),
+        [](const auto& a, const auto& b) { return a.second.error < b.second.error; });
+  }
+
   const Scenario& scenario_;
   const CancelToken* token_;
   double tolerance_;  // [m]
@@ -108,6 +122,7 @@ KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token,
     if (n > found.smallestN) found.errorBelow = trials.at(n - 1).error;
     while (trials.tried(found.scannedTo + 1)) ++found.scannedTo;
     found.plans = trials.plans();
+    found.work = trials.work();
     return found;
   };
 
@@ -133,7 +148,7 @@ KnotSearch knotsForAccuracy(const Scenario& scenario, const CancelToken* token,
     failing = next;
   }
   if (passing == 0)
-    throw Error("knots.tolerance_cm = " + fmt(scenario.knots.toleranceCm) + " cannot be met: the " +
+    throw Error("knots.tolerance_cm = " + trials.tolerance() + " cannot be met: the " +
                 trials.kind() + " Cartesian error of method '" +
                 std::string(methodInfo(found.method).id) +
                 "' stays above it at every n tried up to the limit of " +

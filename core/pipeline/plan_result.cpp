@@ -11,6 +11,7 @@
 #include "metrics/metrics_meter.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "plan/batch.h"
+#include "scenario/sim_checks.h"
 
 namespace trajlab {
 
@@ -56,18 +57,24 @@ void checkStoredSamples(double duration, double servoPeriod) {
 }
 
 std::vector<std::string> planningProblems(const Scenario& given) {
-  // The checks of prepare() in its order, then the knot count of the scenario's method; a
-  // deviation spec first becomes the Segments spec it asks for.
+  // The checks of prepare() in its order, then the scenario's method planned as planMethod()
+  // plans it (the knot count, blends and accelerations the planner refuses); a deviation spec
+  // first becomes the Segments spec it asks for.
   try {
     const Scenario scenario = resolveKnots(given).scenario;
     checkServoPeriod(scenario.servoPeriod);
     KnotStream knots(scenario.path.build(), scenario.knots, scenario.timing,
                      Scara(scenario.robot.params()));
     checkStoredSegments(knots.segments());
-    double duration = 0;
-    while (!knots.done()) duration = knots.next().time;
+    std::vector<JointKnot<double>> jointKnots;
+    while (!knots.done()) {
+      const Knot knot = knots.next();
+      jointKnots.push_back({knot.time, {knot.q[0], knot.q[1]}});
+    }
+    const double duration = jointKnots.back().t;
     checkStoredSamples(duration, scenario.servoPeriod);
-    validate(scenario.planner, knots.segments());
+    checkSimulationSteps(duration, scenario);
+    const Trajectory planned(planBatch(scenario.planner, jointKnots));
   } catch (const Error& e) {
     return {e.what()};
   }
@@ -99,6 +106,7 @@ PreparedScenario prepare(const Scenario& scenario, const CancelToken* token) {
   KnotSet knots = buildKnots(jointPath, scenario.knots, scenario.timing);
   if (token) token->check();
   checkStoredSamples(knots.duration(), scenario.servoPeriod);
+  checkSimulationSteps(knots.duration(), scenario);
 
   std::vector<JointKnot<double>> jointKnots = jointKnotsOf(knots);
   Reference reference = buildReference(knots, jointPath, scenario.servoPeriod, token);

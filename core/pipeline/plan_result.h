@@ -44,8 +44,9 @@ std::vector<JointKnot<double>> jointKnotsOf(const KnotSet& knots);
 
 // The checks prepare() makes, in this order: a positive, finite servo period [s]; a path the robot
 // follows within reach and joint limits everywhere (JointPath); the knots, at most
-// limits::kMaxStoredSegments of them; then no more samples than it stores. Each throws Error
-// naming the value and the rule.
+// limits::kMaxStoredSegments of them; then no more samples than it stores and no more MuJoCo steps
+// than a simulation takes (scenario/sim_checks.h: checkSimulationSteps). Each throws Error naming
+// the value and the rule.
 // The stored pipeline keeps every knot and piece: Error "knots.segments = 1000000: the stored
 // pipeline … at most 100000 segments (…)" beyond limits::kMaxStoredSegments.
 void checkStoredSegments(int segments);
@@ -54,9 +55,10 @@ void checkStoredSegments(int segments);
 void checkStoredSamples(double duration, double servoPeriod);
 
 // Every problem prepare() and planMethod() (the scenario's own method) would refuse the scenario
-// for, found without planning but for a deviation spec, which it resolves (resolveKnots: a
-// tolerance no n meets is the problem): what `validate` reports beyond the file's own checks.
-// Empty: it plans.
+// for: prepare()'s checks, then the scenario's method planned (not sampled) on its knots, as
+// planMethod() plans it; a deviation spec is resolved first (resolveKnots: a tolerance no n meets
+// is the problem). What `validate` reports beyond the file's own checks. Empty: it plans, and
+// simulate and the window take it.
 std::vector<std::string> planningProblems(const Scenario& scenario);
 
 // Builds robot, path and knots; throws Error (the first problem) when the scenario is bad. A

@@ -36,9 +36,9 @@ void throwAlphaTooSmall(double alpha, double tf, std::array<double, kJoints> del
   double least = std::numeric_limits<double>::infinity();
   for (double tb : candidates)
     if (tb > 0 && tb <= half) least = std::min(least, peak(tb));
-  throw Error("planner.alpha = " + fmt(alpha) + " is too small for the " + std::string(segment) +
-              " segment: blends of at most tf/2 = " + fmt(half) + " s need at least " + fmt(least) +
-              " [rad/s^2]");
+  throw Error("planner.alpha = " + fmtBeside(alpha, least) + " is too small for the " +
+              std::string(segment) + " segment: blends of at most tf/2 = " + fmt(half) +
+              " s need at least " + fmtBeside(least, alpha) + " [rad/s^2]");
 }
 
 }  // namespace trajlab

@@ -73,10 +73,13 @@ std::string methodLabel(const PlannerSettings& settings) {
 void validateSettings(const PlannerSettings& settings) {
   const double r = settings.blendRatio;
   if (!(r > 0 && r <= 0.5))
-    throw Error("planner.blend_ratio = " + fmt(r) + " is out of range (0, 0.5]");
-  if (settings.alpha && !(*settings.alpha > 0 && *settings.alpha <= limits::kMaxAlpha))
-    throw Error("planner.alpha = " + fmt(*settings.alpha) + " must be positive and at most " +
-                fmt(limits::kMaxAlpha) + " [rad/s^2]");
+    throw Error("planner.blend_ratio = " + fmtBeside(r, 0.5) + " is out of range (0, " +
+                fmtBeside(0.5, r) + "]");
+  if (const double alpha = settings.alpha.value_or(1);
+      !(alpha > 0 && alpha <= limits::kMaxAlpha))
+    throw Error("planner.alpha = " + fmtBeside(alpha, limits::kMaxAlpha) +
+                " must be positive and at most " + fmtBeside(limits::kMaxAlpha, alpha) +
+                " [rad/s^2]");
   if (settings.blockSize < 1 || settings.blockSize > limits::kMaxSegments)
     throw Error("planner.block_size = " + std::to_string(settings.blockSize) + " " +
                 integerRangeRule(1, limits::kMaxSegments));

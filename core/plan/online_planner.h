@@ -8,7 +8,8 @@
 //
 // The arithmetic is generic over the number type T: T needs + − * /, comparisons, construction
 // from double, an unqualified sqrt (found by ADL or std::sqrt) and explicit conversion to double
-// (error messages only), so that an operation-counting type runs this very code.
+// (error messages and the checks behind them only), so that an operation-counting type runs this
+// very code.
 //
 // Each method, as paper-notes "The methods and the readings TrajLab follows" (n segments):
 // - linear: a line per segment.
@@ -41,6 +42,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "plan/blend_alpha.h"
 #include "plan/hermite.h"
 #include "plan/lspb.h"
@@ -118,6 +120,9 @@ class OnlinePlanner {
   void emitLine(int s);
   void emitLspb(int s, const Values& v0, const Values& v1, T tb);
   T endBlendTime(int s, const Values& v0, const Values& v1) const;
+  // tb [s] of segment P_sP_{s+1}, or Error when it lasts less than limits::kMinSegmentDuration
+  // (from the blend ratio, or with `fromAlpha` from planner.alpha).
+  T checkedBlend(int s, T tb, bool fromAlpha) const;
   // Solves the block of shape.segments segments from P_s and emits its first `emitted` segments;
   // returns the velocity at P_{s+emitted}.
   Values planVelocityBlock(int s, const BlockShape& shape, const Values& v0, const Values& vEnd,
@@ -327,7 +332,7 @@ bool OnlinePlanner<T>::stepLspb() {
   if (!last || (!*last && !has(s + 2))) return false;
   const Values v1 = *last ? Values{} : averaged(s + 1);
   const double r = settings_.method == Method::Bbpb ? 0.5 : settings_.blendRatio;
-  emitLspb(s, v_, v1, T(r) * segment(s + 1).duration);
+  emitLspb(s, v_, v1, checkedBlend(s, T(r) * segment(s + 1).duration, false));
   advance(s + 1, v1);
   return true;
 }
@@ -537,11 +542,29 @@ void OnlinePlanner<T>::emitLspb(int s, const Values& v0, const Values& v1, T tb)
 template <class T>
 T OnlinePlanner<T>::endBlendTime(int s, const Values& v0, const Values& v1) const {
   const Segment<T>& seg = segment(s + 1);
-  if (!settings_.alpha) return T(settings_.blendRatio) * seg.duration;
+  if (!settings_.alpha) return checkedBlend(s, T(settings_.blendRatio) * seg.duration, false);
   Values w;
   for (int j = 0; j < kJoints; ++j) w[j] = (v0[j] + v1[j]) * T(0.5);
-  return blendTimeForAcceleration(seg.duration, seg.delta, w, T(*settings_.alpha),
-                                  s == 0 ? "first" : "last");
+  return checkedBlend(s,
+                      blendTimeForAcceleration(seg.duration, seg.delta, w, T(*settings_.alpha),
+                                               s == 0 ? "first" : "last"),
+                      true);
+}
+
+template <class T>
+T OnlinePlanner<T>::checkedBlend(int s, T tb, bool fromAlpha) const {
+  // Compared in double, so that the operation counts (cost/) count only the planning.
+  const double blend = static_cast<double>(tb), floor = limits::kMinSegmentDuration;
+  if (blend >= floor) return tb;
+  const std::string cause =
+      fromAlpha ? "planner.alpha = " + fmt(*settings_.alpha)
+      : settings_.method == Method::Bbpb
+          ? std::string("bbpb (blends of half a segment)")
+          : "planner.blend_ratio = " + fmtBeside(settings_.blendRatio, 0.5);
+  throw Error(cause + " makes the blends of knot segment " + std::to_string(s + 1) + " (P" +
+              std::to_string(s) + " to P" + std::to_string(s + 1) + ") last " +
+              fmtBeside(blend, floor) + " s, less than the " + fmtBeside(floor, blend) +
+              " s TrajLab plans (" + (fromAlpha ? "a smaller planner.alpha" : "a larger blend ratio or longer segments") + ")");
 }
 
 template <class T>

@@ -24,16 +24,23 @@ Scara::Scara(const ScaraParams& params) : params_(params) {
   // Reject a robot that cannot exist before anything is computed with it.
   for (const auto& [key, length] : {std::pair{"robot.l1", params.l1}, {"robot.l2", params.l2}})
     if (!(length > 0 && length <= limits::kMaxLinkLength))
-      throw Error(std::string(key) + " = " + fmt(length) + " must be positive and at most " +
-                  fmt(limits::kMaxLinkLength) + " [m]");
+      throw Error(std::string(key) + " = " + fmtBeside(length, limits::kMaxLinkLength) +
+                  " must be positive and at most " + fmtBeside(limits::kMaxLinkLength, length) +
+                  " [m]");
   if (params.elbow != 1 && params.elbow != -1)
     throw Error("robot.elbow = " + std::to_string(params.elbow) + " must be 1 or -1");
   for (int j = 0; j < 2; ++j) {
     const JointLimit& lim = params.limits[j];
     const double most = degToRad(limits::kMaxAngleDeg);
-    if (!(std::abs(lim.lo) <= most && std::abs(lim.hi) <= most))
-      throw Error("robot.joint_limits_deg[" + std::to_string(j) + "] = " + limitText(lim) +
-                  ": limits must lie within ±" + fmt(limits::kMaxAngleDeg) + " deg");
+    if (!(std::abs(lim.lo) <= most && std::abs(lim.hi) <= most)) {
+      // Each limit with the digits that tell it from the bound.
+      const auto shown = [](double rad) {
+        return fmtBeside(radToDeg(rad), std::copysign(limits::kMaxAngleDeg, rad));
+      };
+      throw Error("robot.joint_limits_deg[" + std::to_string(j) + "] = [" + shown(lim.lo) + ", " +
+                  shown(lim.hi) + "] deg: limits must lie within ±" +
+                  fmt(limits::kMaxAngleDeg) + " deg");
+    }
     if (!(lim.lo <= lim.hi))
       throw Error("robot.joint_limits_deg[" + std::to_string(j) + "] = " + limitText(lim) +
                   ": the lower limit must not exceed the upper one");

@@ -1,5 +1,6 @@
 #include "scenario/scenario_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "path/path.h"
 #include "scenario/sim_checks.h"
 #include "scenario/strict_json.h"
+#include "scenario/view_state.h"
 
 namespace trajlab {
 
@@ -44,14 +46,19 @@ class Reader {
       problem(where.empty() ? "the file" : where, j, "must be an object");
       return false;
     }
+    // Each unknown key up to the number of problems a file lists, then their count (an object
+    // of a million keys gets a short answer in little memory).
+    std::size_t unknown = 0;
     for (const auto& [key, value] : j.items()) {
-      if (!known.count(key)) {
-        std::string list;
-        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-        problems_.push_back(printable(jsonPath(where, key), 80) + ": unknown key (known: " + list +
-                            ")");
-      }
+      if (known.count(key) || ++unknown > kMaxProblems) continue;
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      problems_.push_back(printable(jsonPath(where, key), 80) + ": unknown key (known: " + list +
+                          ")");
     }
+    if (unknown > kMaxProblems)
+      problems_.push_back((where.empty() ? "the file" : where) + ": " +
+                          std::to_string(unknown - kMaxProblems) + " more unknown keys");
     return true;
   }
 
@@ -207,8 +214,8 @@ class Reader {
     points(j, p.points);
   }
 
-  // Every mode's keys are known in every mode (a --set of the mode keeps the others); the checks of
-  // their ranges are the mode's (checkKnotSpec).
+  // Every mode's keys are known and range-checked in every mode (a --set of the mode keeps the
+  // others; knotSpecProblems).
   void knots(const Json& j, KnotSpec& k) {
     if (!object(j, "knots", {"mode", "segments", "s", "tolerance_cm", "error"})) return;
     const int mode = choice(j, "mode", "knots", {"segments", "vertices", "deviation"});
@@ -279,10 +286,17 @@ class Reader {
     number(j, "servo_period", "", s.servoPeriod);
     if (j.contains("servo")) servo(j["servo"], s.servo);
     if (j.contains("view")) {
-      if (j["view"].is_object())
+      if (j["view"].is_object()) {
+        // The window's view state, checked by the window's own reader.
         s.viewJson = j["view"].dump();
-      else
+        try {
+          viewStateFromJson(s.viewJson);
+        } catch (const Error& e) {
+          problems_.push_back(e.what());
+        }
+      } else {
         problem("view", j["view"], "must be an object");
+      }
     }
   }
 
@@ -294,18 +308,49 @@ class Reader {
   bool pathUsable_ = true;
 };
 
-// A --set value: JSON when it is JSON, else the text as a string. JSON that breaks a rule (too
-// deep, a number beyond double range) is an error, not a string.
-Json overrideValue(const std::string& setting, const std::string& valueText) {
+// The keys whose value is text: a --set value that is not JSON is taken as a string for them
+// (--set planner.method=lspb), and refused for every other key (robot.l1=0.3.5 is a typo, not
+// the text "0.3.5").
+const std::set<std::string> kTextKeys = {"name",        "path.type",   "knots.mode",
+                                         "knots.error", "timing.mode", "planner.method"};
+
+// A --set value: JSON when it is JSON; for a text key, other text as a string. JSON that breaks
+// a rule (too deep, a number beyond double range) is an error, not a string.
+Json overrideValue(const std::string& setting, const std::string& key,
+                   const std::string& valueText) {
   try {
     return parseStrictJson(valueText);
   } catch (const JsonError& e) {
     if (e.kind() == JsonError::Kind::Rule)
       throw Error("--set " + printable(setting) + ": " + e.what());
   }
+  if (!kTextKeys.count(key)) {
+    std::string list;
+    for (const std::string& k : kTextKeys) list += (list.empty() ? "" : ", ") + k;
+    throw Error("--set " + printable(setting) + ": the value is not JSON (a number, true, false, " +
+                "null, [ … ], { … } or \"text\" in quotes; bare text is a string only for " +
+                list + ")");
+  }
   if (!isValidUtf8(valueText))
     throw Error("--set " + printable(setting) + ": the value is not valid UTF-8 text");
   return valueText;
+}
+
+// How deep JSON nests: 0 for a number or text, 1 for [1, 2], 2 for [[1]]. `value` is within the
+// file's depth limit (parseStrictJson checked it), so the recursion is too.
+int nestingDepth(const Json& value) {
+  int depth = 0;
+  if (value.is_structured())
+    for (const Json& item : value) depth = std::max(depth, nestingDepth(item));
+  return value.is_structured() ? depth + 1 : 0;
+}
+
+// The scenario as saved with every default (Scenario{}), where a --set that reaches into an array
+// the file does not hold finds the defaults (robot.dynamics.link_mass.0=1 without a dynamics
+// block), as it does in a scenario the window or a sweep saved.
+const Json& defaultTree() {
+  static const Json tree = Json::parse(scenarioToJson(Scenario{}));
+  return tree;
 }
 
 // Applies one "key.path=value" override to the JSON tree.
@@ -316,15 +361,27 @@ void applyOverride(Json& root, const std::string& setting) {
   const std::string key = setting.substr(0, eq);
   if (!isValidUtf8(key))
     throw Error("--set " + printable(setting) + ": the key is not valid UTF-8 text");
-  const Json value = overrideValue(setting, setting.substr(eq + 1));
+  const Json value = overrideValue(setting, key, setting.substr(eq + 1));
+  // The file's nesting limit holds for what a --set makes: the root object and the objects and
+  // arrays along the key path, then the value's own.
+  const std::size_t parts = static_cast<std::size_t>(std::count(key.begin(), key.end(), '.')) + 1;
+  const int depth = nestingDepth(value);
+  if (parts + depth > static_cast<std::size_t>(limits::kMaxJsonDepth))
+    throw Error("--set " + printable(setting) + ": nested deeper than " +
+                std::to_string(limits::kMaxJsonDepth) + " levels (a key path of " +
+                std::to_string(parts) + " parts" +
+                (depth ? " and a value nested " + std::to_string(depth) + " deep" : "") + ")");
 
   Json* node = &root;
+  const Json* defaults = &defaultTree();
   size_t start = 0;
   while (true) {
     const size_t dot = key.find('.', start);
     const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
     if (part.empty())
       throw Error("--set " + printable(setting) + ": empty part in key '" + printable(key) + "'");
+    // A missing array takes its default, so that an index into it means what it means there.
+    if (node->is_null() && defaults && defaults->is_array()) *node = *defaults;
     const bool index = part.find_first_not_of("0123456789") == std::string::npos;
     if (index && node->is_array()) {
       // Compared as text first, so that an index of any length is refused, never converted.
@@ -334,9 +391,15 @@ void applyOverride(Json& root, const std::string& setting) {
       if (digits.size() > size.size() || (digits.size() == size.size() && digits >= size))
         throw Error("--set " + printable(setting) + ": index " + printable(part) +
                     " is past the end (size " + size + ")");
-      node = &(*node)[std::stoul(digits)];
+      const std::size_t at = std::stoul(digits);
+      node = &(*node)[at];
+      defaults = defaults && defaults->is_array() && at < defaults->size() ? &(*defaults)[at]
+                                                                           : nullptr;
     } else if (node->is_object() || node->is_null()) {
       node = &(*node)[part];
+      defaults = defaults && defaults->is_object() && defaults->contains(part)
+                     ? &(*defaults)[part]
+                     : nullptr;
     } else {
       throw Error("--set " + printable(setting) + ": '" +
                   printable(key.substr(0, start ? start - 1 : 0)) + "' is not an object");
@@ -457,18 +520,15 @@ std::vector<std::string> meaningProblems(const Scenario& s, bool pathUsable) {
   std::optional<Path> path;
   check([&] { robot.emplace(s.robot.params()); });
   if (pathUsable) check([&] { path.emplace(s.path.build()); });
-  if (!robot || !path) {
-    check([&] { checkTiming(s.timing); });
-    return problems;
-  }
-  // A deviation spec: its own ranges and the path within reach and limits everywhere; its knots
-  // come from planning (planningProblems).
+  // Every knot and timing key, whichever mode uses it.
+  const size_t before = problems.size();
+  for (const auto& list : {knotSpecProblems(s.knots), timingProblems(s.timing)})
+    problems.insert(problems.end(), list.begin(), list.end());
+  if (!robot || !path || problems.size() > before) return problems;
+  // A deviation spec: the path within reach and limits everywhere; its knots come from planning
+  // (planningProblems).
   if (s.knots.mode == KnotSpec::Mode::Deviation) {
-    check([&] { checkKnotSpec(s.knots); });
-    check([&] {
-      const JointPath walked(*path, *robot);
-      checkTiming(s.timing);
-    });
+    check([&] { const JointPath walked(*path, *robot); });
     return problems;
   }
   // The path within reach and limits everywhere, every knot made one at a time (a 10⁵-knot
@@ -550,7 +610,7 @@ std::string scenarioToJson(const Scenario& s) {
                    {"acceleration_feedforward", s.servo.accelerationFeedForward},
                    {"pulses_per_rad", s.servo.pulsesPerRad},
                    {"timestep", s.servo.timestep}};
-  if (!s.viewJson.empty()) root["view"] = Json::parse(s.viewJson);
+  if (!s.viewJson.empty()) root["view"] = parseStrictJson(s.viewJson);
   requireWritable(root, "");
   return root.dump(2) + "\n";
 }

@@ -23,7 +23,12 @@ class ScenarioError : public Error {
 // Parses scenario JSON text; `source` (a file name) prefixes every message. Throws ScenarioError.
 Scenario parseScenario(const std::string& text, const std::string& source,
                        const std::vector<std::string>& overrides = {});
-// Reads a file; `overrides` are "key.path=value" settings applied before validation (--set).
+// Reads a file; `overrides` are "key.path=value" settings applied before validation (--set). A
+// value is JSON; bare text (not JSON) is a string only for the keys whose value is text (name,
+// path.type, knots.mode, knots.error, timing.mode, planner.method) and refused elsewhere. The key
+// path and the value together nest at most limits::kMaxJsonDepth deep, as a file may. An index
+// into an array the file does not hold reaches into its default (robot.dynamics.link_mass.0=1
+// without a dynamics block), as in the scenario as saved.
 Scenario loadScenario(const std::string& file, const std::vector<std::string>& overrides = {});
 
 // The file text (2-space indented JSON, doubles in shortest round-trip form).

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario.h"
 #include "sim/dynamics.h"
 
 namespace trajlab {
@@ -15,5 +16,14 @@ namespace trajlab {
 std::vector<std::string> dynamicsProblems(const RobotDynamics& dynamics);
 // Every problem of servo (empty: ok).
 std::vector<std::string> servoProblems(const ServoSettings& servo);
+
+// The MuJoCo timestep the simulation uses: the servo period divided into
+// max(1, round(servo_period / servo.timestep)) whole steps [s].
+double simulationTimestep(const Scenario& scenario);
+// Throws Error "simulating 300 s at a 1e-05 s timestep takes 30000000 MuJoCo steps; TrajLab
+// simulates at most 20000000 (raise servo.timestep)" when a motion of `duration` [s] takes more
+// than limits::kMaxSimulationSteps: the stored pipeline's check (prepare), so that a scenario
+// that plans also simulates.
+void checkSimulationSteps(double duration, const Scenario& scenario);
 
 }  // namespace trajlab

@@ -49,63 +49,6 @@ void checkDepth(std::string_view text) {
   }
 }
 
-// Where the parser is: the chain of open objects (with their current key) and arrays (with the
-// index of the element being read).
-class PathTracker {
- public:
-  std::string path() const {
-    std::string text;
-    for (const Frame& f : frames_) {
-      if (f.isArray)
-        text += "[" + std::to_string(f.index) + "]";
-      else if (f.hasKey)
-        text = jsonPath(text, f.key);
-    }
-    return text;
-  }
-
-  bool onEvent(Json::parse_event_t event, const Json& parsed) {
-    using Event = Json::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        frames_.emplace_back().isArray = event == Event::array_start;
-        break;
-      case Event::key: {
-        Frame& f = frames_.back();
-        f.key = parsed.get<std::string>();
-        f.hasKey = true;
-        if (!f.keys.insert(f.key).second)
-          throw JsonError(JsonError::Kind::Rule,
-                          printable(path(), 200) + ": the key appears twice in one object");
-        break;
-      }
-      case Event::object_end:
-      case Event::array_end:
-        frames_.pop_back();
-        elementDone();
-        break;
-      case Event::value:
-        elementDone();
-        break;
-    }
-    return true;
-  }
-
- private:
-  struct Frame {
-    bool isArray = false;
-    std::size_t index = 0;  // arrays: the element being read
-    bool hasKey = false;    // objects: the key being read
-    std::string key;
-    std::set<std::string> keys;
-  };
-  void elementDone() {
-    if (!frames_.empty() && frames_.back().isArray) ++frames_.back().index;
-  }
-  std::vector<Frame> frames_;
-};
-
 // nlohmann's message without its "[json.exception.parse_error.101] parse error at " prefix.
 std::string plainMessage(const std::string& what) {
   std::string text = what;
@@ -115,6 +58,94 @@ std::string plainMessage(const std::string& what) {
   if (text.rfind("parse error at ", 0) == 0) text = text.substr(15);
   return printable(text, 200);
 }
+
+// Builds the tree as the parser reads it, in time linear in the text: a key is appended to its
+// object without nlohmann's search of the keys before it (ordered_json looks each key up in a
+// list, which made 10⁵ keys in one object take seconds), duplicates are found in a set per open
+// object. It knows where it is (the chain of open objects with their current key, and arrays with
+// the index of the element being read) for the messages.
+class TreeBuilder {
+ public:
+  explicit TreeBuilder(Json& root) : root_(root) {}
+
+  std::string path() const {
+    // In an array the element being read is the next one, or the last when it is an open
+    // container itself.
+    std::string text;
+    for (const Frame& f : frames_) {
+      if (f.node->is_array())
+        text += "[" + std::to_string(f.node->size() - (&f == &frames_.back() ? 0 : 1)) + "]";
+      else if (f.hasKey)
+        text = jsonPath(text, f.key);
+    }
+    return text;
+  }
+
+  // nlohmann::json_sax's events.
+  bool null() { return add(nullptr); }
+  bool boolean(bool value) { return add(value); }
+  bool number_integer(Json::number_integer_t value) { return add(value); }
+  bool number_unsigned(Json::number_unsigned_t value) { return add(value); }
+  bool number_float(Json::number_float_t value, const std::string&) { return add(value); }
+  bool string(std::string& value) { return add(std::move(value)); }
+  bool binary(Json::binary_t&) { return false; }  // JSON text has none
+  bool start_object(std::size_t) { return open(Json::object()); }
+  bool start_array(std::size_t) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(std::string& key) {
+    Frame& f = frames_.back();
+    f.key = key;
+    f.hasKey = true;
+    if (!f.keys.insert(key).second)
+      throw JsonError(JsonError::Kind::Rule,
+                      printable(path(), 200) + ": the key appears twice in one object");
+    return true;
+  }
+  // A number beyond double range is nlohmann's error 406, its token the number as written.
+  bool parse_error(std::size_t, const std::string& token, const nlohmann::detail::exception& e) {
+    if (e.id == 406) {
+      const std::string where = path().empty() ? "the value" : path();
+      throw JsonError(JsonError::Kind::Rule,
+                      printable(where, 200) + " = " + printable(token, 40) +
+                          ": the number is beyond the range of a double (±1.8e308)");
+    }
+    throw JsonError(JsonError::Kind::Syntax, "not valid JSON: " + plainMessage(e.what()));
+  }
+
+ private:
+  struct Frame {
+    Json* node;           // the open object or array
+    bool hasKey = false;  // objects: the key being read
+    std::string key;
+    std::set<std::string> keys;
+  };
+
+  // Places a value where the parser is (the root, the end of an array, under an object's key)
+  // and returns it.
+  Json& place(Json&& value) {
+    if (frames_.empty()) return root_ = std::move(value);
+    Json& parent = *frames_.back().node;
+    if (parent.is_array()) return parent.get_ref<Json::array_t&>().emplace_back(std::move(value));
+    // The key is new (checked in key()): appended, not searched for.
+    return parent.get_ref<Json::object_t&>().emplace_back(frames_.back().key, std::move(value)).second;
+  }
+  bool add(Json&& value) {
+    place(std::move(value));
+    return true;
+  }
+  bool open(Json&& container) {
+    frames_.push_back({&place(std::move(container)), false, {}, {}});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+
+  Json& root_;
+  std::vector<Frame> frames_;
+};
 
 }  // namespace
 
@@ -134,24 +165,10 @@ std::string shownJson(const Json& value) {
 
 Json parseStrictJson(std::string_view text) {
   checkDepth(text);
-  PathTracker tracker;
-  try {
-    return Json::parse(text, [&](int, Json::parse_event_t event, Json& parsed) {
-      return tracker.onEvent(event, parsed);
-    });
-  } catch (const Json::out_of_range& e) {
-    // The one out_of_range the parser raises: a number beyond double range (406).
-    std::string what = e.what();
-    const std::size_t open = what.find('\''), close = what.rfind('\'');
-    const std::string number =
-        open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
-    const std::string where = tracker.path().empty() ? "the value" : tracker.path();
-    throw JsonError(JsonError::Kind::Rule,
-                    printable(where, 200) + " = " + printable(number, 40) +
-                        ": the number is beyond the range of a double (±1.8e308)");
-  } catch (const Json::exception& e) {
-    throw JsonError(JsonError::Kind::Syntax, "not valid JSON: " + plainMessage(e.what()));
-  }
+  Json root;
+  TreeBuilder builder(root);
+  Json::sax_parse(text, &builder);
+  return root;
 }
 
 }  // namespace trajlab

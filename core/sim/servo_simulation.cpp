@@ -95,12 +95,6 @@ TrackingStats trackingStats(const std::vector<TrackedSample>& actual,
 
 }  // namespace
 
-double simulationTimestep(const Scenario& scenario) {
-  const double period = scenario.servoPeriod;
-  const double perPeriod = std::max(1.0, std::round(period / scenario.servo.timestep));
-  return period / perPeriod;
-}
-
 SimulationResult simulateServo(SimModel& sim, const PreparedScenario& prepared,
                                const PlanResult& plan, const CancelToken* token) {
   const Scenario& scenario = prepared.scenario;
@@ -108,11 +102,7 @@ SimulationResult simulateServo(SimModel& sim, const PreparedScenario& prepared,
   SimulationResult result;
   result.timestep = simulationTimestep(scenario);
   const double h = result.timestep;
-  const double duration = planned.back().t - planned.front().t;
-  if (!(duration / h <= limits::kMaxSimulationSteps))
-    throw Error("simulating " + fmt(duration) + " s at a " + fmt(h) + " s timestep takes " +
-                countText(std::ceil(duration / h)) + " MuJoCo steps; TrajLab simulates at most " +
-                countText(limits::kMaxSimulationSteps) + " (raise servo.timestep)");
+  checkSimulationSteps(planned.back().t - planned.front().t, scenario);
 
   // The robot at rest at the first sample.
   mjModel* m = sim.model();

@@ -17,6 +17,7 @@
 #include "common/vec2.h"
 #include "metrics/metrics.h"
 #include "pipeline/plan_result.h"
+#include "scenario/sim_checks.h"
 #include "sim/sim_model.h"
 
 namespace trajlab {
@@ -50,10 +51,6 @@ struct SimulationResult {
   double timestep = 0;  // MuJoCo timestep used: servo period / whole steps per period [s]
   long long steps = 0;  // MuJoCo steps taken
 };
-
-// The MuJoCo timestep the simulation uses: the servo period divided into
-// max(1, round(servo_period / servo.timestep)) whole steps [s].
-double simulationTimestep(const Scenario& scenario);
 
 // Simulates `plan` (planned on `prepared`) on `sim`, whose state and timestep it overwrites: the
 // robot starts at rest at the first sample. Throws Error when the run would take more than

@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "tune/metric_path.h"
 #include "tune/swept_key.h"
+#include "tune/tune_work.h"
 #include "tune/value_rows.h"
 
 namespace trajlab {
@@ -29,8 +30,9 @@ struct Evaluation {
 // Plans the method at a value, once: a value asked again is the stored evaluation.
 class Evaluator {
  public:
-  Evaluator(const SweptKey& key, const OptimizeSpec& spec, const CancelToken* token)
-      : key_(key), spec_(spec), token_(token) {}
+  Evaluator(const SweptKey& key, const OptimizeSpec& spec, TuneWork& work,
+            const CancelToken* token)
+      : key_(key), spec_(spec), work_(work), token_(token) {}
 
   const Evaluation& at(double value) {
     const double v = key_.valueAt(value);
@@ -38,7 +40,7 @@ class Evaluator {
     if (token_) token_->check();
     Evaluation e;
     e.value = v;
-    const nlohmann::ordered_json row = rowsAt(key_, v, {spec_.method}).front();
+    const nlohmann::ordered_json row = rowsAt(key_, v, {spec_.method}, &work_).front();
     if (row.contains("error")) {
       e.error = row["error"].get<std::string>();
     } else {
@@ -58,6 +60,7 @@ class Evaluator {
  private:
   const SweptKey& key_;
   const OptimizeSpec& spec_;
+  TuneWork& work_;
   const CancelToken* token_;
   std::map<double, Evaluation> done_;
 };
@@ -151,10 +154,13 @@ OptimizeResult optimize(const Scenario& base, const std::string& source, const O
                         const CancelToken* token) {
   checkSpec(spec);
   const SweptKey key(base, source, spec.key, spec.from);
-  Evaluator evaluator(key, spec, token);
+  const std::vector<double> scan = scanValues(spec, key.integer());
+  TuneWork work("optimize " + rangeText(spec) + " for " + std::string(methodInfo(spec.method).id),
+                key, spec.from, spec.to,
+                static_cast<int>(scan.size()) + kOptimizeMaxRefineEvaluations, 1, spec.maxWork);
+  Evaluator evaluator(key, spec, work, token);
 
   // Bracket: the scan, and its best value that meets the limits.
-  const std::vector<double> scan = scanValues(spec, key.integer());
   int best = -1;
   for (int i = 0; i < static_cast<int>(scan.size()); ++i) {
     const Evaluation& e = evaluator.at(scan[i]);

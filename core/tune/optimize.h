@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/cancel_token.h"
+#include "common/limits.h"
 #include "plan/method.h"
 #include "scenario/scenario.h"
 
@@ -39,6 +40,7 @@ struct OptimizeSpec {
   Method method = Method::LinearOverlapped;     // the method planned at every value
   std::string objective = "max_path_error_cm";  // the metric minimised
   std::vector<MetricLimit> limits{};            // every one must hold at the answer
+  double maxWork = limits::kMaxTuneWork;        // knots and samples in all (tune/tune_work.h)
 };
 
 // A limit and the metric's value at the answer.
@@ -62,7 +64,10 @@ struct OptimizeResult {
 // Searches. Throws Error before planning for bad ends ("knots.s from 5 to 1: the lower end must
 // be below the upper one", "… the ends must be finite numbers", "no integer value of
 // knots.segments from 2.2 to 2.8"), an unknown metric (tune/metric_path.h), a limit that is not
-// finite, and what SweptKey refuses the key for (probed at A); after the scan, when the method
+// finite, what SweptKey refuses the key for (probed at A), and a search whose work at its costlier
+// end, times the scan values and refinements it may plan, is beyond limits::kMaxTuneWork
+// (tune/tune_work.h; a value beyond it while searching is one the method cannot run at); after
+// the scan, when the method
 // runs at no scanned value ("cubic cannot run at any value of knots.segments from 1 to 2 (2 values
 // tried): …") or none meets the limits ("no value of knots.s from 1 to 5 meets
 // joints.1.max_acc_deg_s2 <= 100 for cubic (21 values tried); the least violating is knots.s = 1:

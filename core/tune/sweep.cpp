@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "common/limits.h"
 #include "tune/swept_key.h"
+#include "tune/tune_work.h"
 #include "tune/value_rows.h"
 
 namespace trajlab {
@@ -40,12 +41,15 @@ SweepResult sweep(const Scenario& base, const std::string& source, const SweepSp
   const SweptKey key(base, source, spec.key, spec.from);
   SweepResult result{spec.key, key.integer(), sweepValues(spec, key.integer()), {}};
   for (Method m : spec.methods) result.methods.push_back({m, {}});
+  TuneWork work("sweep of " + spec.key + " from " + fmt(spec.from) + " to " + fmt(spec.to), key,
+                spec.from, spec.to, spec.steps, static_cast<int>(spec.methods.size()),
+                spec.maxWork);
 
   // Value after value, the token checked in between.
   const int total = static_cast<int>(result.values.size());
   for (int i = 0; i < total; ++i) {
     if (token) token->check();
-    const std::vector<nlohmann::ordered_json> rows = rowsAt(key, result.values[i], spec.methods);
+    const std::vector<nlohmann::ordered_json> rows = rowsAt(key, result.values[i], spec.methods, &work);
     for (size_t m = 0; m < rows.size(); ++m) result.methods[m].rows.push_back(rows[m]);
     if (token) token->report(static_cast<double>(i + 1) / total);
     if (progress) progress(i + 1, total);

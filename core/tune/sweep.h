@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/cancel_token.h"
+#include "common/limits.h"
 #include "plan/method.h"
 #include "scenario/scenario.h"
 
@@ -21,6 +22,7 @@ struct SweepSpec {
   double to = 0;                  // the last value B (finite); below A, the sweep runs downwards
   int steps = 0;                  // how many values: 2 … limits::kMaxSweepSteps
   std::vector<Method> methods{};  // compared at every value, in this order (at least one)
+  double maxWork = limits::kMaxTuneWork;  // knots and samples in all (tune/tune_work.h)
 };
 
 // One method's rows, one per value.
@@ -49,8 +51,9 @@ std::vector<double> sweepValues(const SweepSpec& spec, bool integer);
 // Runs the sweep on `base` (left as it is), `source` naming it in messages (the file name). Throws
 // Error before any value is planned: "sweep steps = 1 must be an integer from 2 to 1001",
 // "knots.s from nan to 5: the ends must be finite numbers", "a sweep needs at least one method",
-// and what SweptKey refuses the key for (probed at A). A value the scenario or a method refuses
-// is a row {"error": message}, not a throw. `token` is checked before each value (throws Cancelled
+// what SweptKey refuses the key for (probed at A), and a sweep whose work, estimated from its ends,
+// is beyond limits::kMaxTuneWork (tune/tune_work.h). A value the scenario or a method refuses,
+// or whose work would take the sweep past that limit, is a row {"error": message}, not a throw. `token` is checked before each value (throws Cancelled
 // once cancelled: no value is planned after that) and hears the fraction done after each one, as
 // `progress` hears (done, total).
 SweepResult sweep(const Scenario& base, const std::string& source, const SweepSpec& spec,

@@ -14,7 +14,7 @@ namespace trajlab {
 SweptKey::SweptKey(const Scenario& base, std::string source, std::string key, double probe)
     : text_(scenarioToJson(base)), source_(std::move(source)), key_(std::move(key)) {
   // The kind from the value the saved scenario holds.
-  const Json saved = Json::parse(text_);
+  const Json saved = parseStrictJson(text_);
   if (const Json* value = findKeyPath(saved, key_)) {
     if (!value->is_number())
       throw Error(key_ + " = " + shownJson(*value) + ": the swept key must be a number");

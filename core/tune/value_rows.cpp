@@ -10,7 +10,8 @@ namespace trajlab {
 
 using json = nlohmann::ordered_json;
 
-std::vector<json> rowsAt(const SweptKey& key, double value, const std::vector<Method>& methods) {
+std::vector<json> rowsAt(const SweptKey& key, double value, const std::vector<Method>& methods,
+                         TuneWork* work) {
   // The scenario and what every method shares; refused, every method gets why.
   std::optional<OnlineScenario> online;
   try {
@@ -20,6 +21,7 @@ std::vector<json> rowsAt(const SweptKey& key, double value, const std::vector<Me
     } catch (const Error& e) {
       throw Error(printable(key.source(), 200) + ": " + e.what());  // as compare names the file
     }
+    if (work) work->spend(value, *online);
   } catch (const Error& e) {
     return std::vector<json>(methods.size(), json{{"error", e.what()}});
   }

@@ -7,6 +7,7 @@
 
 #include "plan/method.h"
 #include "tune/swept_key.h"
+#include "tune/tune_work.h"
 
 namespace trajlab {
 
@@ -16,7 +17,10 @@ namespace trajlab {
 // gives), or when the scenario itself is refused at this value (then every method gets the
 // message `compare --set KEY=value` exits with, the file named in front). Other exceptions
 // (Cancelled, memory exhausted) propagate.
+// With `work`, the value's work is counted there first (TuneWork::spend): beyond its limit every
+// method gets that message.
 std::vector<nlohmann::ordered_json> rowsAt(const SweptKey& key, double value,
-                                           const std::vector<Method>& methods);
+                                           const std::vector<Method>& methods,
+                                           TuneWork* work = nullptr);
 
 }  // namespace trajlab

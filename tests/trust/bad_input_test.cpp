@@ -193,7 +193,7 @@ TEST_F(BadInput, TenMillionKnotsTookMinutesAndGigabytes) {
 TEST_F(BadInput, AMillionKnotsAreComparedOnLineWithCountsInsteadOfLists) {
   const CliResult r =
       runCli({"compare", kPaper, "--json", "--methods", "linear,lspb+cubic,global-spline", "--set",
-              "knots.segments=1000000", "--set", "knots.s=1"});
+              "knots.segments=1000000", "--set", "knots.s=1", "--set", "timing.speed=0.01"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto methods = nlohmann::json::parse(r.out)["methods"];
   ASSERT_EQ(methods.size(), 3u);

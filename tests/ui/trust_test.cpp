@@ -20,7 +20,7 @@
 #include "compare/comparison_table.h"
 #include "compare/paper_table.h"
 #include "compare/ranking_chart.h"
-#include "project/view_state.h"
+#include "scenario/view_state.h"
 #include "window/quick_start.h"
 
 #include "common/resource_dir.h"

@@ -11,7 +11,7 @@
 
 #include "project/commands.h"
 #include "project/planning.h"
-#include "project/view_state.h"
+#include "scenario/view_state.h"
 #include "shared/display_units.h"
 #include "shared/palette.h"
 

@@ -30,15 +30,10 @@ void Project::reset(const Scenario& scenario, const QString& fileName) {
 }
 
 ViewState Project::load(const QString& file) {
+  // The file's checks (loadScenario) include its view's.
   const Scenario loaded = loadScenario(file.toStdString());
-  ViewState view;
-  try {
-    view = viewStateFromJson(loaded.viewJson);
-  } catch (const Error& e) {
-    throw Error(file.toStdString() + ": " + e.what());
-  }
   reset(loaded, QFileInfo(file).absoluteFilePath());
-  return view;
+  return viewStateFromJson(loaded.viewJson);
 }
 
 void Project::save(const QString& file, const std::string& viewJson) {

@@ -6,7 +6,7 @@
 #include <QString>
 #include <QUndoStack>
 
-#include "project/view_state.h"
+#include "scenario/view_state.h"
 #include "scenario/scenario.h"
 
 namespace trajlab {

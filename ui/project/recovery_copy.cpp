@@ -7,7 +7,6 @@
 
 #include "common/error.h"
 #include "common/file_io.h"
-#include "project/view_state.h"
 #include "scenario/scenario_file.h"
 #include "scenario/strict_json.h"
 
@@ -76,11 +75,6 @@ RecoveryCopy readRecoveryCopy(const QString& fileName) {
   if (!root["scenario"].is_object())
     throw badValue(file, "scenario", root["scenario"], "a scenario object");
   copy.scenario = parseScenario(root["scenario"].dump(), source);
-  try {
-    viewStateFromJson(copy.scenario.viewJson);
-  } catch (const Error& e) {
-    throw Error(source + ": " + e.what());
-  }
   return copy;
 }
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <optional>
 
-#include "project/view_state.h"
+#include "scenario/view_state.h"
 #include "window/dialogs.h"
 
 class QActionGroup;

@@ -5,7 +5,7 @@
 
 #include "project/project.h"
 #include "project/recovery_keeper.h"
-#include "project/view_state.h"
+#include "scenario/view_state.h"
 #include "window/main_window.h"
 
 namespace trajlab {
