@@ -46,9 +46,8 @@ int runStream(const Args& args, const Scenario& given, std::optional<Method> met
   // standard output is.
   const StreamOutput output =
       writer.writesThrough() ? StreamOutput::Final : StreamOutput::Withdrawable;
-  const StreamSummary summary = onScenario(args, [&] {
-    return streamTrajectoryCsv(scenario, method, writer.stream(), file, output);
-  });
+  const StreamSummary summary = onScenario(
+      args, [&] { return streamTrajectoryCsv(scenario, method, writer.stream(), file, output); });
   writer.commit();
   out << file << ": " << summary.samples << " samples, " << summary.pieces << " pieces of "
       << methodInfo(method ? *method : scenario.planner.method).name << " over " << summary.segments

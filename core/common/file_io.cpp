@@ -1,8 +1,8 @@
 #include "common/file_io.h"
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
@@ -178,7 +178,8 @@ const char* otherKind(mode_t mode) {
 
 Target targetOf(const std::string& file) {
   struct stat info {};
-  if (::stat(file.c_str(), &info) != 0) return {file};  // new (or unreachable: the creation says why)
+  // None yet (or unreachable: creating the temporary says why).
+  if (::stat(file.c_str(), &info) != 0) return {file};
   if (S_ISREG(info.st_mode)) {
     // A symbolic link stays one: the file it names is replaced.
     struct stat link {};
@@ -189,8 +190,7 @@ Target targetOf(const std::string& file) {
     std::free(resolved);
     return target;
   }
-  if (S_ISFIFO(info.st_mode) || S_ISCHR(info.st_mode))
-    return {file, true, S_ISFIFO(info.st_mode)};
+  if (S_ISFIFO(info.st_mode) || S_ISCHR(info.st_mode)) return {file, true, S_ISFIFO(info.st_mode)};
   if (S_ISDIR(info.st_mode)) throw WriteError("cannot write " + file + ": it is a folder");
   throw WriteError("cannot write " + file + ": it is " + otherKind(info.st_mode) +
                    "; TrajLab replaces regular files and writes through FIFOs and character "

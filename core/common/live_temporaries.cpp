@@ -28,9 +28,9 @@ Slot slots[kMaxLiveTemporaries];
 
 // The signals whose default action ends the program (with or without a core dump) and that can be
 // caught, but the real-time ones and SIGXFSZ (ignored instead).
-constexpr int kEndingSignals[] = {SIGHUP,  SIGINT,  SIGQUIT,   SIGILL,  SIGTRAP, SIGABRT, SIGBUS,
-                                  SIGFPE,  SIGUSR1, SIGSEGV,   SIGUSR2, SIGPIPE, SIGALRM, SIGTERM,
-                                  SIGSTKFLT, SIGXCPU, SIGVTALRM, SIGPROF, SIGIO, SIGPWR, SIGSYS};
+constexpr int kEndingSignals[] = {SIGHUP,    SIGINT,  SIGQUIT,   SIGILL,  SIGTRAP, SIGABRT, SIGBUS,
+                                  SIGFPE,    SIGUSR1, SIGSEGV,   SIGUSR2, SIGPIPE, SIGALRM, SIGTERM,
+                                  SIGSTKFLT, SIGXCPU, SIGVTALRM, SIGPROF, SIGIO,   SIGPWR,  SIGSYS};
 
 // Installs `action` for `signal` only where the program left the default action.
 void replaceDefault(int signal, const struct sigaction& action) {
@@ -66,7 +66,7 @@ LiveTemporary::LiveTemporary(const std::string& path, const std::string& file) {
     return;
   }
   throw WriteError("cannot write " + file + ": more than " + std::to_string(kMaxLiveTemporaries) +
-              " files are being written at once");
+                   " files are being written at once");
 }
 
 void LiveTemporary::forget() {

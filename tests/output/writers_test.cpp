@@ -35,26 +35,55 @@ constexpr long long kLimitBytes = 1024;
 
 const ProgramSetup kLimited{kLimitBytes, ""};
 
-const std::string kLimitMessage = ": File too large (the file size limit, ulimit -f, is 1024 bytes)";
+const std::string kLimitMessage =
+    ": File too large (the file size limit, ulimit -f, is 1024 bytes)";
 
-// trajlab-cli ARGUMENTS, then FILE.
-std::vector<std::string> withFile(std::vector<std::string> arguments, const std::string& file) {
-  arguments.push_back(file);
-  return arguments;
+// A command that writes a file: its arguments but the file name that ends them, and that name.
+struct FileWriter {
+  std::vector<std::string> arguments;
+  std::string name;
+  // The arguments with `file` at their end.
+  std::vector<std::string> writing(const std::string& file) const {
+    std::vector<std::string> all = arguments;
+    all.push_back(file);
+    return all;
+  }
+};
+
+// A sweep of two values, drawn with --plot.
+const std::vector<std::string> kSweep{"sweep",     kPaper, "--param", "knots.s", "--from",
+                                      "1",         "--to", "2",       "--steps", "2",
+                                      "--methods", "lspb", "--plot"};
+
+// The commands that write a file.
+const std::vector<FileWriter> kFileWriters{{{"plan", kPaper, "--out"}, "trajectory.csv"},
+                                           {{"plan", kPaper, "--stream", "--out"}, "stream.csv"},
+                                           {{"simulate", kPaper, "--out"}, "simulation.csv"},
+                                           {kSweep, "sweep.png"}};
+
+// `writer` under the file size limit, its file holding "old" before: refused naming the limit,
+// the old file kept, no temporary left.
+void expectLimitReported(const FileWriter& writer) {
+  SCOPED_TRACE(writer.arguments[0] + " " + writer.name);
+  const TestFolder folder;
+  const std::string file = folder.file(writer.name);
+  writeFileAtomically(file, "old");
+  const ProgramRun run = runProgram("trajlab-cli", writer.writing(file), kLimited);
+  EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
+  EXPECT_EQ(run.lastErrorLine(), "cannot write " + file + kLimitMessage);
+  EXPECT_EQ(readFile(file), "old");
+  EXPECT_EQ(folder.names(), std::set<std::string>{writer.name});
 }
 
-// The commands that write a file, each without the file name that ends it.
-std::vector<std::vector<std::string>> fileWriters() {
-  return {{"plan", kPaper, "--out"},
-          {"plan", kPaper, "--stream", "--out"},
-          {"simulate", kPaper, "--out"},
-          {"sweep", kPaper, "--param", "knots.s", "--from", "1", "--to", "2", "--steps", "2",
-           "--methods", "lspb", "--plot"}};
-}
-
-// The file name each of fileWriters() writes.
-std::vector<std::string> fileNames() {
-  return {"trajectory.csv", "stream.csv", "simulation.csv", "sweep.png"};
+// `writer` into a device like /dev/full (always full) in `folder`: the reason reported, the device
+// kept.
+void expectFullDeviceReported(const FileWriter& writer, const TestFolder& folder) {
+  const std::string full = folder.file("full-" + writer.name);
+  ASSERT_TRUE(makeDeviceNode(full, MemoryDevice::Full));
+  const ProgramRun run = runProgram("trajlab-cli", writer.writing(full));
+  EXPECT_EQ(run.code(), 1) << run.err;
+  EXPECT_EQ(run.lastErrorLine(), "cannot write " + full + ": No space left on device");
+  EXPECT_TRUE(isCharacterDevice(full));
 }
 
 bool isSymbolicLink(const std::string& file) {
@@ -63,42 +92,16 @@ bool isSymbolicLink(const std::string& file) {
 }
 
 TEST(Writers, AFileSizeLimitIsReportedNotKilled) {
-  const auto writers = fileWriters();
-  const auto names = fileNames();
-  for (size_t i = 0; i < writers.size(); ++i) {
-    SCOPED_TRACE(writers[i][0] + " " + names[i]);
-    const TestFolder folder;
-    const std::string file = folder.file(names[i]);
-    writeFileAtomically(file, "old");
-    const ProgramRun run =
-        runProgram("trajlab-cli", withFile(writers[i], file), kLimited);
-    EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
-    EXPECT_EQ(run.lastErrorLine(), "cannot write " + file + kLimitMessage);
-    EXPECT_EQ(readFile(file), "old");
-    EXPECT_EQ(folder.names(), std::set<std::string>{names[i]});  // no temporary
-  }
+  for (const FileWriter& writer : kFileWriters) expectLimitReported(writer);
 }
 
+// The plot used to exit 0 on a full disk with a truncated image in place of the old one.
 TEST(Writers, SvgAndPdfPlotsOnAFullFileAreRefusedAndTheOldFileKept) {
-  for (const std::string name : {"sweep.svg", "sweep.pdf"}) {
-    SCOPED_TRACE(name);
+  for (const FileWriter& plot :
+       {FileWriter{kSweep, "sweep.svg"}, FileWriter{kSweep, "sweep.pdf"}}) {
+    expectLimitReported(plot);
     const TestFolder folder;
-    const std::string file = folder.file(name);
-    writeFileAtomically(file, "old");
-    const ProgramRun run = runProgram("trajlab-cli", withFile(fileWriters().back(), file),
-                                      kLimited);
-    EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
-    EXPECT_EQ(run.lastErrorLine(), "cannot write " + file + kLimitMessage);
-    EXPECT_EQ(readFile(file), "old");
-    EXPECT_EQ(folder.names(), std::set<std::string>{name});
-
-    // A device that is always full: the plot says so (it used to exit 0).
-    const std::string full = folder.file("full-" + name);
-    ASSERT_TRUE(makeDeviceNode(full, MemoryDevice::Full));
-    const ProgramRun onFull = runProgram("trajlab-cli", withFile(fileWriters().back(), full));
-    EXPECT_EQ(onFull.code(), 1) << onFull.err;
-    EXPECT_EQ(onFull.lastErrorLine(), "cannot write " + full + ": No space left on device");
-    EXPECT_TRUE(isCharacterDevice(full));
+    expectFullDeviceReported(plot, folder);
   }
 }
 
@@ -106,24 +109,16 @@ TEST(Writers, SvgAndPdfPlotsOnAFullFileAreRefusedAndTheOldFileKept) {
 // own): the writers write through it, and it stays the device it was, alone in its folder. One
 // like /dev/full shows that what is written through is reported.
 TEST(Writers, ADeviceTargetIsNeverRenamedOver) {
-  const auto writers = fileWriters();
-  const auto names = fileNames();
-  for (size_t i = 0; i < writers.size(); ++i) {
-    SCOPED_TRACE(writers[i][0] + " " + names[i]);
+  for (const FileWriter& writer : kFileWriters) {
+    SCOPED_TRACE(writer.arguments[0] + " " + writer.name);
     const TestFolder folder;
-    const std::string null = folder.file(names[i]);
+    const std::string null = folder.file(writer.name);
     ASSERT_TRUE(makeDeviceNode(null, MemoryDevice::Null));
-    const ProgramRun run = runProgram("trajlab-cli", withFile(writers[i], null));
+    const ProgramRun run = runProgram("trajlab-cli", writer.writing(null));
     EXPECT_EQ(run.code(), 0) << run.err;
     EXPECT_TRUE(isCharacterDevice(null));
-    EXPECT_EQ(folder.names(), std::set<std::string>{names[i]});
-
-    const std::string full = folder.file("full-" + names[i]);
-    ASSERT_TRUE(makeDeviceNode(full, MemoryDevice::Full));
-    const ProgramRun onFull = runProgram("trajlab-cli", withFile(writers[i], full));
-    EXPECT_EQ(onFull.code(), 1) << onFull.err;
-    EXPECT_EQ(onFull.lastErrorLine(), "cannot write " + full + ": No space left on device");
-    EXPECT_TRUE(isCharacterDevice(full));
+    EXPECT_EQ(folder.names(), std::set<std::string>{writer.name});
+    expectFullDeviceReported(writer, folder);
   }
 }
 
@@ -133,8 +128,7 @@ TEST(Writers, StandardOutputCutShortIsReported) {
   const TestFolder folder;
   const std::string file = folder.file("stream.csv");
   const ProgramRun run =
-      runProgram("trajlab-cli", {"plan", kPaper, "--stream", "--out", "-"},
-                 {kLimitBytes, file});
+      runProgram("trajlab-cli", {"plan", kPaper, "--stream", "--out", "-"}, {kLimitBytes, file});
   EXPECT_EQ(run.code(), 1) << "status " << run.status << ": " << run.err;
   EXPECT_EQ(run.lastErrorLine(), "trajlab-cli: cannot write standard output" + kLimitMessage);
 }
@@ -170,22 +164,20 @@ class FifoReader {
 };
 
 TEST(Writers, AFifoIsWrittenThroughNotReplaced) {
-  const TestFolder folder;
-  const std::string fifo = folder.file("trajectory.csv"), file = folder.file("file.csv");
-  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  for (const std::string stream : {"", "--stream"}) {
-    SCOPED_TRACE(stream);
-    std::vector<std::string> arguments{"plan", kPaper, "--out"};
-    if (!stream.empty()) arguments.insert(arguments.begin() + 2, stream);
-    ASSERT_EQ(runProgram("trajlab-cli", withFile(arguments, file)).code(), 0);
+  for (const FileWriter& writer : {kFileWriters[0], kFileWriters[1]}) {  // plan, plan --stream
+    SCOPED_TRACE(writer.name);
+    const TestFolder folder;
+    const std::string fifo = folder.file(writer.name), file = folder.file("file.csv");
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    ASSERT_EQ(runProgram("trajlab-cli", writer.writing(file)).code(), 0);
     FifoReader reader(fifo);
-    const ProgramRun run = runProgram("trajlab-cli", withFile(arguments, fifo));
+    const ProgramRun run = runProgram("trajlab-cli", writer.writing(fifo));
     EXPECT_EQ(run.code(), 0) << run.err;
     EXPECT_EQ(reader.finish(), readFile(file));  // what a file gets, row for row
     struct stat info {};
     ASSERT_EQ(::lstat(fifo.c_str(), &info), 0);
     EXPECT_TRUE(S_ISFIFO(info.st_mode));
-    EXPECT_EQ(folder.names(), (std::set<std::string>{"trajectory.csv", "file.csv"}));
+    EXPECT_EQ(folder.names(), (std::set<std::string>{writer.name, "file.csv"}));
   }
 }
 
@@ -195,8 +187,9 @@ TEST(Writers, AFifoNoProgramReadsIsRefusedNotWaitedFor) {
   const TestFolder folder;
   const std::string fifo = folder.file("ticks.csv");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  EXPECT_EQ(errorOf([&] { writeFileAtomically(fifo, "x"); }),
-            "cannot write " + fifo + ": it is a FIFO no program is reading (start the reader first)");
+  EXPECT_EQ(
+      errorOf([&] { writeFileAtomically(fifo, "x"); }),
+      "cannot write " + fifo + ": it is a FIFO no program is reading (start the reader first)");
   EXPECT_EQ(folder.names(), std::set<std::string>{"ticks.csv"});
 }
 

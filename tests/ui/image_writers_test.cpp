@@ -23,9 +23,9 @@ void expectFullDeviceReported(MainWindow& window, RecordingDialogs& dialogs, con
   exportAction->trigger();
   dialogs.saveAnswer.clear();
   ASSERT_EQ(dialogs.errors.size(), 1u);
-  EXPECT_EQ(dialogs.errors[0].toStdString(),
-            "Cannot export the " + what.toStdString() + "\ncannot write " + file.toStdString() +
-                ": No space left on device");
+  EXPECT_EQ(dialogs.errors[0].toStdString(), "Cannot export the " + what.toStdString() +
+                                                 "\ncannot write " + file.toStdString() +
+                                                 ": No space left on device");
   EXPECT_TRUE(isCharacterDevice(file.toStdString()));
 }
 

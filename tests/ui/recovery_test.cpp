@@ -85,6 +85,19 @@ class RecoveryTest : public ::testing::Test {
     EXPECT_EQ(w->project()->scenario(), edited());
   }
 
+  // Starts `process` as a real trajlab with `arguments`, on the offscreen platform with its own
+  // settings and recovery folders (those of this test).
+  void startGui(QProcess& process, const QStringList& arguments) {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", "offscreen");
+    env.insert("TRAJLAB_RECOVERY_DIR", recoveryDir);
+    env.insert("XDG_CONFIG_HOME", dir.filePath("config"));
+    env.insert("XDG_DATA_HOME", dir.filePath("data"));
+    process.setProcessEnvironment(env);
+    process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    process.start(QString::fromStdString(builtProgram("trajlab")), arguments);
+  }
+
   QTemporaryDir dir;
   QString recoveryDir, scenarioFile;
 };
@@ -446,17 +459,9 @@ TEST_F(RecoveryTest, OfferDialogNamesTheWorkAndOffersRestoreDiscardLater) {
 // --- Done when: unsaved work survives kill -9 ---
 
 TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
-  // A real trajlab with an unsaved edit (--set), its own settings and recovery folders.
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("QT_QPA_PLATFORM", "offscreen");
-  env.insert("TRAJLAB_RECOVERY_DIR", recoveryDir);
-  env.insert("XDG_CONFIG_HOME", dir.filePath("config"));
-  env.insert("XDG_DATA_HOME", dir.filePath("data"));
+  // A real trajlab with an unsaved edit (--set).
   QProcess gui;
-  gui.setProcessEnvironment(env);
-  gui.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-  gui.start(QString::fromStdString(builtProgram("trajlab")),
-            {"--set", "knots.s=1.5", scenarioFile});
+  startGui(gui, {"--set", "knots.s=1.5", scenarioFile});
   ASSERT_TRUE(gui.waitForStarted(10000));
   QElapsedTimer clock;
   clock.start();
@@ -471,10 +476,7 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
 
   // A second process restores it (and, ending without a clean exit, keeps it as its own copy).
   QProcess second;
-  second.setProcessEnvironment(env);
-  second.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-  second.start(QString::fromStdString(builtProgram("trajlab")),
-               {"--recovery", "restore", "--screenshot", dir.filePath("shot.png")});
+  startGui(second, {"--recovery", "restore", "--screenshot", dir.filePath("shot.png")});
   ASSERT_TRUE(second.waitForFinished(60000));
   EXPECT_EQ(second.exitCode(), 0);
   ASSERT_EQ(copies().size(), 1);
@@ -493,15 +495,8 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
 // left that lock where it was: the next start recognises it at once (its process is gone) and
 // removes it.
 TEST_F(RecoveryTest, AKilledWindowsLockIsRemovedAtTheNextStart) {
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert("QT_QPA_PLATFORM", "offscreen");
-  env.insert("TRAJLAB_RECOVERY_DIR", recoveryDir);
-  env.insert("XDG_CONFIG_HOME", dir.filePath("config"));
-  env.insert("XDG_DATA_HOME", dir.filePath("data"));
   QProcess gui;
-  gui.setProcessEnvironment(env);
-  gui.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-  gui.start(QString::fromStdString(builtProgram("trajlab")), {scenarioFile});
+  startGui(gui, {scenarioFile});
   ASSERT_TRUE(gui.waitForStarted(10000));
   const auto locks = [&] { return QDir(recoveryDir).entryList({"*.lock"}, QDir::Files); };
   QElapsedTimer clock;
