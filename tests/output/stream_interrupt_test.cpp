@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstring>
 #include <thread>
+#include <vector>
 
 #include "common/resource_dir.h"
 #include "support/built_program.h"
@@ -89,13 +90,22 @@ TEST(StreamInterrupt, SigpipeRemovesTheTemporary) {
   expectSignalRemovesTemporary(SIGPIPE);
 }
 
+// AddressSanitizer handles SIGSEGV, SIGBUS and SIGFPE itself (its report, exit 1), and
+// guardFileWrites keeps a handler it finds: under the sanitizers those are not asked.
+#ifdef __SANITIZE_ADDRESS__
+constexpr bool kSanitizerHandlesFaults = true;
+#else
+constexpr bool kSanitizerHandlesFaults = false;
+#endif
+
 // Every signal whose default action ends the program and that can be caught (signal(7)), SIGXFSZ
 // apart (ignored: a file size limit is reported as an error, tests/output/writers_test.cpp).
 TEST(StreamInterrupt, EveryEndingSignalRemovesTheTemporary) {
-  for (int signal : {SIGHUP, SIGILL, SIGTRAP, SIGABRT, SIGBUS, SIGFPE, SIGSEGV, SIGUSR2, SIGALRM,
-                     SIGSTKFLT, SIGXCPU, SIGVTALRM, SIGPROF, SIGIO, SIGPWR, SIGSYS})
-    expectSignalRemovesTemporary(signal);
-  for (int signal = SIGRTMIN; signal <= SIGRTMAX; ++signal) expectSignalRemovesTemporary(signal);
+  std::vector<int> signals{SIGHUP,  SIGILL,    SIGTRAP, SIGABRT, SIGUSR2, SIGALRM, SIGSTKFLT,
+                           SIGXCPU, SIGVTALRM, SIGPROF, SIGIO,   SIGPWR,  SIGSYS};
+  if (!kSanitizerHandlesFaults) signals.insert(signals.end(), {SIGBUS, SIGFPE, SIGSEGV});
+  for (int signal = SIGRTMIN; signal <= SIGRTMAX; ++signal) signals.push_back(signal);
+  for (int signal : signals) expectSignalRemovesTemporary(signal);
 }
 
 }  // namespace
