@@ -23,7 +23,7 @@ std::uint64_t hashOf(const std::vector<std::uint8_t>& bytes) {
 
 // A draw in [0, 1) from `key`, one per `salt` (the drop, the corruption, the bit).
 double uniform(std::uint64_t key, std::uint64_t salt) {
-  return static_cast<double>(mix(key ^ mix(salt)) >> 11) * 0x1.0p-53;
+  return static_cast<double>(mix(key ^ salt) >> 11) * 0x1.0p-53;
 }
 
 }  // namespace
@@ -33,13 +33,15 @@ FaultInjector::FaultInjector(const FaultSettings& settings) : settings_(settings
 std::optional<std::vector<std::uint8_t>> FaultInjector::pass(FrameDirection direction,
                                                              std::vector<std::uint8_t> frame) {
   if (settings_.drop <= 0 && settings_.corrupt <= 0) return frame;
-  // The frame's key: the seed, the direction, its bytes and the times they passed before.
+  // The frame's key: the seed, the direction, its bytes and the times they passed before, each
+  // mixed in before the next (a key linear in two of them would tie one sending's draws to
+  // another's: a resend corrupted, say, to the next one's drop).
   Seen& seen = seen_[static_cast<int>(direction)];
   if (seen.size() >= kRemembered) seen.clear();
   const std::uint64_t bytes = hashOf(frame);
   const std::uint32_t before = seen[bytes]++;
   const std::uint64_t key =
-      mix(mix(mix(settings_.seed) ^ static_cast<std::uint64_t>(direction)) ^ bytes) ^ mix(before);
+      mix(mix(mix(mix(settings_.seed) ^ static_cast<std::uint64_t>(direction)) ^ bytes) ^ before);
   if (settings_.drop > 0 && uniform(key, 1) < settings_.drop) {
     ++dropped_;
     return std::nullopt;

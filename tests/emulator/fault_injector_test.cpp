@@ -77,6 +77,29 @@ TEST(FaultInjector, TheSameSeedGivesTheSameFaultsHoweverTheDirectionsInterleave)
   EXPECT_NE(otherHost, firstHost);
 }
 
+// Each sending of a frame is lost (dropped, or corrupted: rejected by the CRC) with the same
+// probability, 0.2 + 0.8 · 0.2 = 0.36 here, whatever befell the one before: a first version drew
+// a sending's drop from the same value as the previous sending's corruption (and its corruption
+// from the other's drop), so a frame lost at its second sending was lost again at its third, and
+// streams under faults waited out many more resend timeouts.
+TEST(FaultInjector, EachSendingOfAFrameMeetsAnIndependentFate) {
+  FaultInjector faults(lossy(3));
+  long lost = 0, lostAgain = 0;
+  for (std::uint16_t s = 0; s < 2000; ++s) {
+    const Bytes frame = encodeFrame({MessageType::Ticks, s, encodePayload(Ticks{s, {{1, 2}}})});
+    bool before = false;
+    for (int sending = 0; sending < 5; ++sending) {
+      const Fate fate = faults.pass(FrameDirection::ToController, frame);
+      const bool now = !fate || *fate != frame;
+      if (sending > 0) lost += before, lostAgain += before && now;
+      before = now;
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(lost) / (2000 * 4), 0.36, 0.03);
+  // Lost again after a loss: as often as at all (with the tie, about half the time).
+  EXPECT_NEAR(static_cast<double>(lostAgain) / lost, 0.36, 0.04);
+}
+
 TEST(FaultInjector, AResentFrameMeetsAFateOfItsOwn) {
   const Bytes frame = hostFrames()[3];
   FaultInjector faults(lossy(5));
