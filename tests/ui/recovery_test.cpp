@@ -521,7 +521,7 @@ TEST_F(RecoveryTest, UnsavedWorkSurvivesKillDashNine) {
 TEST_F(RecoveryTest, AKilledWindowsLockIsRemovedAtTheNextStart) {
   QProcess gui;
   startGui(gui, {scenarioFile});
-  ASSERT_TRUE(gui.waitForStarted(10000));
+  ASSERT_TRUE(gui.waitForStarted(kHangMs));
   const auto locks = [&] { return QDir(recoveryDir).entryList({"*.lock"}, QDir::Files); };
   QElapsedTimer clock;
   clock.start();
@@ -529,7 +529,7 @@ TEST_F(RecoveryTest, AKilledWindowsLockIsRemovedAtTheNextStart) {
   ASSERT_EQ(locks().size(), 1) << "no lock after 30 s";
   const QString killed = locks().front();
   gui.kill();  // SIGKILL: no clean exit, the lock left behind
-  ASSERT_TRUE(gui.waitForFinished(10000));
+  ASSERT_TRUE(gui.waitForFinished(kHangMs));
   ASSERT_EQ(locks(), QStringList{killed});
   EXPECT_TRUE(copies().isEmpty());
 
