@@ -17,8 +17,8 @@ std::string fmt(double value);
 
 // A value in a message beside the bound it is checked against: with the fewest significant digits,
 // at least fmt's 6, at which the value and the bound read differently, and where 16 do not
-// suffice, or where it is shorter, in its shortest form that reads back exactly (as it was typed:
-// "5e-324"), so that a value never seems to meet the rule it breaks: "servo.timestep =
+// suffice, or where that has fewer significant digits, in its shortest form that reads back
+// exactly (as it was typed: "5e-324", not "4.94066e-324"), so that a value never seems to meet the rule it breaks: "servo.timestep =
 // 0.010000000000000002 must be at most 0.01". fmtBeside(bound, value) prints the bound alike
 // (trailing zeros dropped: "0.01").
 std::string fmtBeside(double value, double bound);

@@ -35,18 +35,33 @@ void throwFirst(const std::vector<std::string>& problems) {
   if (!problems.empty()) throw Error(problems.front());
 }
 
+// Each timing value's problem, or "".
+std::string speedProblem(const TimingSpec& t) {
+  return positiveProblem(t.speed, "timing.speed", "m/s", limits::kMaxSpeed);
+}
+std::string durationProblem(const TimingSpec& t) {
+  return positiveProblem(t.duration, "timing.duration", "s", limits::kMaxDuration);
+}
+std::string segmentTimeProblem(const TimingSpec& t) {
+  return positiveProblem(t.segmentTime, "timing.segment_time", "s", limits::kMaxSegmentTime);
+}
+
 }  // namespace
 
 std::vector<std::string> timingProblems(const TimingSpec& timing) {
   // Every mode's value: a file or a --set may hold them all, and a mode switch uses them.
-  return listed(
-      {positiveProblem(timing.speed, "timing.speed", "m/s", limits::kMaxSpeed),
-       positiveProblem(timing.duration, "timing.duration", "s", limits::kMaxDuration),
-       positiveProblem(timing.segmentTime, "timing.segment_time", "s", limits::kMaxSegmentTime)});
+  return listed({speedProblem(timing), durationProblem(timing), segmentTimeProblem(timing)});
 }
 
 void checkTiming(const TimingSpec& timing) {
-  throwFirst(timingProblems(timing));
+  switch (timing.mode) {
+    case TimingSpec::Mode::Speed:
+      return throwFirst(listed({speedProblem(timing)}));
+    case TimingSpec::Mode::Duration:
+      return throwFirst(listed({durationProblem(timing)}));
+    case TimingSpec::Mode::Equal:
+      return throwFirst(listed({segmentTimeProblem(timing)}));
+  }
 }
 
 void checkServoPeriod(double servoPeriod) {
@@ -65,26 +80,42 @@ double segmentDuration(double length, double pathLength, const TimingSpec& timin
   return timing.segmentTime;
 }
 
+namespace {
+
+// Each knot value's problem, or "".
+std::string segmentsProblem(const KnotSpec& spec) {
+  if (spec.segments >= 1 && spec.segments <= limits::kMaxSegments) return "";
+  return "knots.segments = " + std::to_string(spec.segments) + " " +
+         integerRangeRule(1, limits::kMaxSegments);
+}
+std::string endFactorProblem(const KnotSpec& spec) {
+  if (!(spec.s >= 1) || !std::isfinite(spec.s))
+    return "knots.s = " + fmtBeside(spec.s, 1) + " must be at least 1";
+  if (!(spec.s <= limits::kMaxEndFactor))
+    return "knots.s = " + fmtBeside(spec.s, limits::kMaxEndFactor) + " must be at most " +
+           fmtBeside(limits::kMaxEndFactor, spec.s);
+  return "";
+}
+std::string toleranceProblem(const KnotSpec& spec) {
+  return positiveProblem(spec.toleranceCm, "knots.tolerance_cm", "cm", limits::kMaxToleranceCm);
+}
+
+}  // namespace
+
 std::vector<std::string> knotSpecProblems(const KnotSpec& spec) {
   // Every mode's value, as timingProblems.
-  const std::string segments =
-      spec.segments < 1 || spec.segments > limits::kMaxSegments
-          ? "knots.segments = " + std::to_string(spec.segments) + " " +
-                integerRangeRule(1, limits::kMaxSegments)
-          : "";
-  std::string s;
-  if (!(spec.s >= 1) || !std::isfinite(spec.s))
-    s = "knots.s = " + fmtBeside(spec.s, 1) + " must be at least 1";
-  else if (!(spec.s <= limits::kMaxEndFactor))
-    s = "knots.s = " + fmtBeside(spec.s, limits::kMaxEndFactor) + " must be at most " +
-        fmtBeside(limits::kMaxEndFactor, spec.s);
-  return listed({segments, s,
-                 positiveProblem(spec.toleranceCm, "knots.tolerance_cm", "cm",
-                                 limits::kMaxToleranceCm)});
+  return listed({segmentsProblem(spec), endFactorProblem(spec), toleranceProblem(spec)});
 }
 
 void checkKnotSpec(const KnotSpec& spec) {
-  throwFirst(knotSpecProblems(spec));
+  switch (spec.mode) {
+    case KnotSpec::Mode::Vertices:
+      return;
+    case KnotSpec::Mode::Segments:
+      return throwFirst(listed({segmentsProblem(spec), endFactorProblem(spec)}));
+    case KnotSpec::Mode::Deviation:
+      return throwFirst(listed({endFactorProblem(spec), toleranceProblem(spec)}));
+  }
 }
 
 KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(path), spec_(spec) {

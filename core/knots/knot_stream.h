@@ -72,15 +72,16 @@ class KnotStream {
 
 // Duration [s] of a segment of `length` [m] on a path of `pathLength` [m] (timing not checked).
 double segmentDuration(double length, double pathLength, const TimingSpec& timing);
-// The checks of a knot spec that need no path, of every mode's keys whatever the mode (a file
-// holds them, a mode switch uses them): knots.segments within 1 … limits::kMaxSegments, knots.s
-// within 1 … limits::kMaxEndFactor, knots.tolerance_cm positive and at most
-// limits::kMaxToleranceCm. Every problem, e.g. "knots.tolerance_cm = 0 must be positive [cm]"
-// (empty: ok); checkKnotSpec throws the first.
+// The checks of a knot spec that need no path: knots.segments within 1 … limits::kMaxSegments,
+// knots.s within 1 … limits::kMaxEndFactor, knots.tolerance_cm positive and at most
+// limits::kMaxToleranceCm. knotSpecProblems checks every mode's keys whatever the mode (a file
+// holds them, a mode switch uses them) and returns every problem, e.g. "knots.tolerance_cm = 0
+// must be positive [cm]" (empty: ok): the scenario file's check. checkKnotSpec throws the first
+// problem of the keys the spec's mode uses (Segments: segments, s; Deviation: s, tolerance_cm).
 std::vector<std::string> knotSpecProblems(const KnotSpec& spec);
 void checkKnotSpec(const KnotSpec& spec);
-// The same for timing, every mode's value: "timing.speed = -1 must be positive [m/s]" (and
-// likewise); checkTiming throws the first.
+// The same for timing ("timing.speed = -1 must be positive [m/s]" and likewise): every mode's
+// value, or (checkTiming) the first problem of the mode's own.
 std::vector<std::string> timingProblems(const TimingSpec& timing);
 void checkTiming(const TimingSpec& timing);
 // Throws Error "servo_period = 0 must be positive [s]" unless the servo period is positive,

@@ -6,7 +6,6 @@
 #include <cmath>
 
 #include "common/error.h"
-#include "common/limits.h"
 #include "metrics/compute_metrics.h"
 
 namespace trajlab {
@@ -102,7 +101,6 @@ SimulationResult simulateServo(SimModel& sim, const PreparedScenario& prepared,
   SimulationResult result;
   result.timestep = simulationTimestep(scenario);
   const double h = result.timestep;
-  checkSimulationSteps(planned.back().t - planned.front().t, scenario);
 
   // The robot at rest at the first sample.
   mjModel* m = sim.model();

@@ -53,9 +53,9 @@ struct SimulationResult {
 };
 
 // Simulates `plan` (planned on `prepared`) on `sim`, whose state and timestep it overwrites: the
-// robot starts at rest at the first sample. Throws Error when the run would take more than
-// limits::kMaxSimulationSteps steps, or when the simulation diverges (naming the time and what to
-// lower).
+// robot starts at rest at the first sample. It takes at most limits::kMaxSimulationSteps steps
+// (prepare() refuses a scenario that would take more: checkSimulationSteps). Throws Error when the
+// simulation diverges (naming the time and what to lower).
 // With a token, it is checked every 1024 servo samples (throws Cancelled once cancelled).
 SimulationResult simulateServo(SimModel& sim, const PreparedScenario& prepared,
                                const PlanResult& plan, const CancelToken* token = nullptr);

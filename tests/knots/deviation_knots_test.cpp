@@ -227,7 +227,9 @@ INSTANTIATE_TEST_SUITE_P(
                 kPaper + ": knots.tolerance_cm = -1 must be positive [cm]"},
         BadCase{"NaN",
                 {"knots.tolerance_cm=NaN"},
-                kPaper + ": knots.tolerance_cm = \"NaN\": must be a number"},
+                "--set knots.tolerance_cm=NaN: the value is not JSON (a number, true, false, "
+                "null, [ … ], { … } or \"text\" in quotes; bare text is a string only for "
+                "knots.error, knots.mode, name, path.type, planner.method, timing.mode)"},
         BadCase{"beyond a double",
                 {"knots.tolerance_cm=1e400"},
                 "--set knots.tolerance_cm=1e400: the value = 1e400: the number is beyond the "

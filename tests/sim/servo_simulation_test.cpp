@@ -134,14 +134,12 @@ TEST(SimServo, FreeSwingConservesEnergy) {
   }
 }
 
+// Refused by prepare(), the stored pipeline's checks, so that validate and plan refuse it too.
 TEST(SimServo, AnOverlongSimulationIsRefused) {
   Scenario s = atSpeed(0.0001);  // 5740 s
   s.servoPeriod = 0.01;
   s.servo.timestep = 1e-5;
-  const PreparedScenario prepared = prepare(s);
-  const PlanResult plan = planMethod(prepared, Method::Linear);
-  SimModel model(s);
-  EXPECT_EQ(errorOf([&] { simulateServo(model, prepared, plan); }),
+  EXPECT_EQ(errorOf([&] { prepare(s); }),
             "simulating 5740 s at a 1e-05 s timestep takes 574000000 MuJoCo steps; TrajLab "
             "simulates at most 20000000 (raise servo.timestep)");
 }

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include "common/limits.h"
 #include "robot/scara.h"
+#include "scenario/sim_checks.h"
 #include "sim/mujoco_handlers.h"
 #include "sim/scara_mjcf.h"
 #include "sim/sim_model.h"
@@ -90,6 +92,29 @@ TEST(SimModel, ModelTheEngineCannotRunIsAnError) {
   mj_deleteData(d);
   mj_deleteModel(m);
   EXPECT_EQ(message, "MuJoCo: Stack overflow");
+}
+
+// MuJoCo refuses a moving body lighter than mjMINVAL (1e-15) with its raw message and an MJCF
+// line; the scenario checks refuse such masses and inertias first, with a margin.
+TEST(SimModel, MassesAndInertiasBelowMujocosMinimumAreTheScenarioChecksToRefuse) {
+  Scenario s = paperExample();
+  s.robot.dynamics.linkMass = {limits::kMinLinkMass, limits::kMinLinkMass};
+  s.robot.dynamics.linkInertia = {limits::kMinLinkInertia, limits::kMinLinkInertia};
+  s.robot.dynamics.payload = 0;
+  EXPECT_TRUE(dynamicsProblems(s.robot.dynamics).empty());
+  const SimModel atTheMinimum(s);  // MuJoCo takes it
+  std::string mjcf = scaraMjcf(s);
+  const std::string mass = "mass=\"1.0000000000000001e-09\"";
+  ASSERT_NE(mjcf.find(mass), std::string::npos);
+  mjcf.replace(mjcf.find(mass), mass.size(), "mass=\"1e-16\"");
+  const std::string message = errorOf([&] { SimModel::fromMjcf(mjcf); });
+  EXPECT_NE(message.find("mass and inertia of moving bodies must be larger than mjMINVAL"),
+            std::string::npos)
+      << message;
+  s.robot.dynamics.linkMass[0] = 1e-16;
+  EXPECT_EQ(dynamicsProblems(s.robot.dynamics),
+            std::vector<std::string>{
+                "robot.dynamics.link_mass[0] = 1e-16 must be at least 1e-09 [kg]"});
 }
 
 TEST(SimModel, MujocoWarningsAreKept) {
