@@ -13,6 +13,7 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QTimer>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -72,6 +73,9 @@ std::optional<trajlab::Dialogs::RecoveryChoice> recoveryAnswer(const QString& wo
 int runGui(int& argc, char** argv) {
   trajlab::keepFreedMemory();
   trajlab::guardFileWrites();
+  // A reader that goes away (of a FIFO exported to) is an error the writer reports ("Broken
+  // pipe"), never the end of the window and its unsaved work.
+  ::signal(SIGPIPE, SIG_IGN);
   trajlab::useMujocoGlFormat();  // before the QApplication exists
   QApplication::setHighDpiScaleFactorRoundingPolicy(
       Qt::HighDpiScaleFactorRoundingPolicy::PassThrough);

@@ -5,7 +5,9 @@
 // was (a device, a FIFO, a symbolic link); with SIGXFSZ ignored, standard output cut short must
 // not end in exit 0. The real programs run in child processes.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/un.h>
@@ -191,6 +193,22 @@ TEST(Writers, AFifoNoProgramReadsIsRefusedNotWaitedFor) {
       errorOf([&] { writeFileAtomically(fifo, "x"); }),
       "cannot write " + fifo + ": it is a FIFO no program is reading (start the reader first)");
   EXPECT_EQ(folder.names(), std::set<std::string>{"ticks.csv"});
+}
+
+// The window ignores SIGPIPE (trajlab-cli ends by it, as any program in a pipeline): a FIFO whose
+// reader goes away is then an error, reported.
+TEST(Writers, AFifoWhoseReaderLeavesIsReported) {
+  const TestFolder folder;
+  const std::string fifo = folder.file("plots.svg");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  ASSERT_GE(reader, 0);
+  AtomicFileWriter writer(fifo);
+  ::close(reader);
+  const auto previous = ::signal(SIGPIPE, SIG_IGN);
+  EXPECT_EQ(errorOf([&] { writer.stream() << std::string(1 << 17, 'x') << std::flush; }),
+            "cannot write " + fifo + ": Broken pipe");
+  ::signal(SIGPIPE, previous);
 }
 
 TEST(Writers, AFolderOrASocketIsRefusedNamingWhatItIs) {

@@ -3,6 +3,9 @@
 // reported no errors), and `trajlab --screenshot X.svg` printed "cannot write X.svg" with no
 // reason. The screenshot runs the real trajlab in a child process.
 
+#include <QProcess>
+#include <cstring>
+
 #include "support/device_node.h"
 #include "support/program_run.h"
 #include "window_fixture.h"
@@ -65,6 +68,46 @@ TEST(Writers, TheScreenshotSaysWhyItCannotBeWritten) {
   EXPECT_EQ(readFile(shot), "old");
   EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"shot.png"});
   qunsetenv("TRAJLAB_RECOVERY_DIR");
+}
+
+// The signal mask `field` ("SigIgn", "SigCgt") of process `pid` in /proc, 0 when unreadable.
+unsigned long long signalMask(qint64 pid, const QString& field) {
+  QFile status(QString("/proc/%1/status").arg(pid));
+  if (!status.open(QIODevice::ReadOnly)) return 0;
+  for (const QByteArray& line : status.readAll().split('\n'))
+    if (line.startsWith(field.toLatin1() + ":"))
+      return line.mid(field.size() + 1).trimmed().toULongLong(nullptr, 16);
+  return 0;
+}
+
+bool has(unsigned long long mask, int signal) {
+  return (mask >> (signal - 1)) & 1;
+}
+
+// The window ends by none of SIGPIPE (a FIFO's reader gone: the export reports "Broken pipe") and
+// SIGXFSZ (a file size limit: reported as above), and removes its temporaries on the others.
+TEST(Writers, TheWindowIgnoresSigpipeAndSigxfszAndCatchesTheEndingSignals) {
+  const QTemporaryDir dir;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert("TRAJLAB_RECOVERY_DIR", dir.filePath("recovery"));
+  env.insert("XDG_CONFIG_HOME", dir.filePath("config"));
+  QProcess gui;
+  gui.setProcessEnvironment(env);
+  gui.start(QString::fromStdString(builtProgram("trajlab")), QStringList{});
+  ASSERT_TRUE(gui.waitForStarted(10000));
+  // Its main sets the signals first: wait until the handlers are there.
+  QElapsedTimer clock;
+  clock.start();
+  while (!has(signalMask(gui.processId(), "SigCgt"), SIGQUIT) && clock.elapsed() < 30000)
+    QTest::qWait(20);
+  const unsigned long long ignored = signalMask(gui.processId(), "SigIgn");
+  const unsigned long long caught = signalMask(gui.processId(), "SigCgt");
+  gui.kill();
+  gui.waitForFinished(10000);
+  EXPECT_TRUE(has(ignored, SIGPIPE));
+  EXPECT_TRUE(has(ignored, SIGXFSZ));
+  for (int signal : {SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM})
+    EXPECT_TRUE(has(caught, signal)) << strsignal(signal);
 }
 
 }  // namespace
