@@ -166,9 +166,13 @@ TEST(Limits, DenormalBlendRatioReadUninitialisedMemory) {
 
 TEST(Limits, NearestPointOfANaNToolPointWasLeftUninitialised) {
   const Path path = Path::polyline({Vec2(0.4, 0.1), Vec2(0.5, 0.1), Vec2(0.5, 0.2)});
-  const Path::Nearest near = path.nearest(Vec2(NAN, NAN), 0.05);
-  EXPECT_TRUE(std::isnan(near.distance));
-  EXPECT_TRUE(std::isnan(near.point.x()));
+  Path::Nearest previous;
+  previous.segment = 1;
+  for (const Path::Nearest& near :
+       {path.nearest(Vec2(NAN, NAN)), path.nearest(Vec2(NAN, NAN), previous)}) {
+    EXPECT_TRUE(std::isnan(near.distance));
+    EXPECT_TRUE(std::isnan(near.point.x()));
+  }
 }
 
 // --- messages and --set values ---
