@@ -108,6 +108,8 @@ class RecoveryTest : public ::testing::Test {
 // Broke under load: five edits 40 ms apart took longer than the 300 ms delay, and the time of the
 // write was asserted in wall-clock milliseconds. Here the delay is an hour: the write is due, not
 // done, later changes do not put it off, and writeNow() is what the timer calls when it is due.
+// Broke again in CI: the write was due 3 600 491 ms after the change — Qt's coarse timer may be
+// 5 % late; the keeper's timer is precise, and the due time never exceeds the delay.
 TEST_F(RecoveryTest, KeeperWritesOneCopyAtTheDelayAfterTheFirstChangeWithTheLastEdit) {
   constexpr int kHourMs = 3600 * 1000;
   Project project;

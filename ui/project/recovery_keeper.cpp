@@ -11,6 +11,9 @@ RecoveryKeeper::RecoveryKeeper(Project* project, std::unique_ptr<RecoveryStore> 
     : project_(project), store_(std::move(store)), viewJson_(std::move(viewJson)) {
   timer_.setSingleShot(true);
   timer_.setInterval(delayMs);
+  // Precise: the delay is a bound on how old unwritten work can be (a coarse timer may fire 5 %
+  // late — three minutes on an hour's delay, and pendingWriteMs said so).
+  timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, &RecoveryKeeper::writeNow);
   // Edits, undo and redo change the scenario; save, open and new the file state.
   connect(project_, &Project::scenarioChanged, this, &RecoveryKeeper::projectChanged);
