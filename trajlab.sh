@@ -4,6 +4,9 @@
 #   ./trajlab.sh test          runs the whole test suite but the long runs (exit status is the suite's)
 #   ./trajlab.sh test-sanitized the suite again in a tree built with AddressSanitizer and
 #                              UndefinedBehaviorSanitizer (build-sanitize; no OpenGL tests, no bench)
+#   ./trajlab.sh stress [sanitized]  the suites that wait on threads, processes and links, three
+#                              times in a row under stress-ng on every core (in build, or in
+#                              build-sanitize)
 #   ./trajlab.sh long-runs     the long runs (1 000 window edits, half an hour of streaming under
 #                              faults; not in CI)
 #   ./trajlab.sh cli ARGS...   runs trajlab-cli ARGS...
@@ -117,6 +120,25 @@ fuzz() {
   return "$status"
 }
 
+# --- The sanitizer tree: built, and the environment that makes every report fatal ---
+# The one-minute stream runs in the normal tree (60 000 ticks through the instrumented link would
+# take minutes here and test nothing the paper example's streams do not).
+SANITIZED_EXCLUDED=OneMinute
+sanitized_tree() {
+  BUILD_DIR=${TRAJLAB_SANITIZE_BUILD_DIR:-build-sanitize}
+  # -O1 -g1: faster to build than -O2 -g, and still line numbers in every report.
+  build -DTRAJLAB_SANITIZE=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+  # Every report is fatal; leaks are reported (the suppressions name the libraries' own).
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
+}
+
+# The suites whose tests wait on threads, processes, timers and links (ctest labels: the tests'
+# folders): the window and its docks (recovery, tour, sweep and controller panels), the emulator,
+# the host, streaming, the link and its transports, sweeps. `stress` runs them under load.
+STRESS_AREAS=(ui emulator host stream link transport tune)
+
 # --- 3. Run a GUI program, under xvfb-run when there is no display ---
 run_gui() {
   if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
@@ -142,16 +164,29 @@ case "$cmd" in
   test-sanitized)
     shift
     install_packages
-    BUILD_DIR=${TRAJLAB_SANITIZE_BUILD_DIR:-build-sanitize}
-    # -O1 -g1: faster to build than -O2 -g, and still line numbers in every report.
-    build -DTRAJLAB_SANITIZE=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
-    # Every report is fatal; leaks are reported (the suppressions name the libraries' own).
-    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1
-    export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0
-    # The one-minute stream runs in the normal tree (60 000 ticks through the instrumented link
-    # would take minutes here and test nothing the paper example's streams do not).
-    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -E "OneMinute" "$@"
+    sanitized_tree
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" -E "$SANITIZED_EXCLUDED" "$@"
+    ;;
+  stress)
+    shift
+    install_packages
+    excluded=()
+    if [ "${1:-}" = sanitized ]; then
+      shift
+      sanitized_tree
+      excluded=(-E "$SANITIZED_EXCLUDED")
+    else
+      build
+    fi
+    # The load: one stress-ng worker per core for as long as the suites run.
+    stress-ng --cpu "$(nproc)" --quiet &
+    stressor=$!
+    trap 'kill "$stressor" 2>/dev/null || true' EXIT
+    say "the suites ${STRESS_AREAS[*]} three times in a row, under stress-ng --cpu $(nproc)"
+    status=0
+    ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$(nproc)" --repeat until-fail:3 \
+      -L "^($(IFS='|'; echo "${STRESS_AREAS[*]}"))\$" -LE long "${excluded[@]}" "$@" || status=$?
+    exit "$status"
     ;;
   long-runs)
     shift
@@ -181,7 +216,7 @@ case "$cmd" in
     fuzz "$@"
     ;;
   -h|--help|help)
-    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     [ "$cmd" = gui ] && shift || true

@@ -1,11 +1,14 @@
 include(GoogleTest)
 
+# Every test carries its folder's name as a ctest label (`ctest -L '^(ui|stream)$'`: those areas;
+# ./trajlab.sh stress runs the load-bearing ones under load).
 # trajlab_gtest(NAME src...): a GoogleTest binary on trajlab_core, each test registered with ctest.
 function(trajlab_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE trajlab_core GTest::gtest GTest::gtest_main trajlab_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  get_filename_component(area ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS ${area})
 endfunction()
 
 # One folder per area of the code.

@@ -8,4 +8,4 @@ target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(app_tests PRIVATE trajlab_args trajlab_core Qt6::Widgets GTest::gtest
                       GTest::gtest_main trajlab_warnings)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 60 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  PROPERTIES TIMEOUT 60 LABELS app ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

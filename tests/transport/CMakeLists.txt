@@ -10,7 +10,7 @@ function(trajlab_transport_test name)
   target_link_libraries(${name} PRIVATE trajlab_transport Qt6::Core GTest::gtest trajlab_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(${name} fake_ctl_sim)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS transport)
 endfunction()
 
 # transport_tests: with a QCoreApplication (never run), as a program that opens serial links has.

@@ -8,4 +8,4 @@ add_test(NAME cli.sweep_without_display
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY QT_QPA_PLATFORM=xcb
           $<TARGET_FILE:trajlab-cli> sweep ${TRAJLAB_RESOURCE_DIR}/scenarios/paper-fig6.json
           --param knots.s --from 1 --to 2 --steps 2 --methods lspb)
-set_tests_properties(cli.sweep_without_display PROPERTIES TIMEOUT 60)
+set_tests_properties(cli.sweep_without_display PROPERTIES TIMEOUT 60 LABELS tune)

@@ -21,13 +21,13 @@ target_link_libraries(ui_tests PRIVATE trajlab_ui trajlab_cli QCustomPlotQt6::QC
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(ui_tests trajlab-ctl-sim trajlab)
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 # `trajlab --screenshot` writes a non-empty PNG.
 add_test(NAME ui.screenshot
   COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot.png
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
-set_tests_properties(ui.screenshot PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+set_tests_properties(ui.screenshot PROPERTIES LABELS ui TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 # `trajlab --screenshot OUT --view V` with V's dock raised (tour: the tour started) writes a PNG.
 foreach(view sweep explain tour)
@@ -35,7 +35,7 @@ foreach(view sweep explain tour)
     COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab>
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-${view}.png "-DARGS=--view;${view}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
-  set_tests_properties(ui.screenshot_${view} PROPERTIES
+  set_tests_properties(ui.screenshot_${view} PROPERTIES LABELS ui
     TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endforeach()
 
@@ -44,7 +44,7 @@ endforeach()
 add_test(NAME ui.screenshot_bad_file_exits
   COMMAND $<TARGET_FILE:trajlab> --screenshot ${CMAKE_CURRENT_BINARY_DIR}/bad.png
           ${CMAKE_CURRENT_BINARY_DIR}/no-such-scenario.json)
-set_tests_properties(ui.screenshot_bad_file_exits PROPERTIES
+set_tests_properties(ui.screenshot_bad_file_exits PROPERTIES LABELS ui
   TIMEOUT 120 WILL_FAIL TRUE ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
 # Regression: the window's options were read by QCommandLineParser: `--time nan` ended in an
@@ -56,7 +56,7 @@ function(trajlab_usage_error_test name expected)
     COMMAND ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab>
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/usage-${name}.png "-DARGS=${args}"
             "-DEXPECTED=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_usage_error.cmake)
-  set_tests_properties(ui.usage_error_${name} PROPERTIES
+  set_tests_properties(ui.usage_error_${name} PROPERTIES LABELS ui
     TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 trajlab_usage_error_test(time_nan "--time nan: must be a finite number" --time nan)
@@ -78,21 +78,21 @@ if(NOT TRAJLAB_SANITIZE)
   target_include_directories(ui_gl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   add_test(NAME ui.gl
     COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:ui_gl_tests>)
-  set_tests_properties(ui.gl PROPERTIES TIMEOUT 600 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  set_tests_properties(ui.gl PROPERTIES LABELS ui TIMEOUT 600 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
   # `trajlab --screenshot OUT --view 3d` writes the 3D view alone (OpenGL: under Xvfb).
   add_test(NAME ui.screenshot_3d
     COMMAND xvfb-run -a -s "-screen 0 1280x800x24"
             ${CMAKE_COMMAND} -DTRAJLAB=$<TARGET_FILE:trajlab> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/screenshot-3d.png
             "-DARGS=--view;3d;--time;1.5" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_screenshot.cmake)
-  set_tests_properties(ui.screenshot_3d PROPERTIES
+  set_tests_properties(ui.screenshot_3d PROPERTIES LABELS ui
     TIMEOUT 300 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
   # The same at twice the pixels (high DPI): the viewport, the offscreen buffer and the image follow.
   add_test(NAME ui.gl_high_dpi
     COMMAND xvfb-run -a -s "-screen 0 2560x1600x24" $<TARGET_FILE:ui_gl_tests>
             --gtest_filter=-*FrameRate*)
-  set_tests_properties(ui.gl_high_dpi PROPERTIES
+  set_tests_properties(ui.gl_high_dpi PROPERTIES LABELS ui
     TIMEOUT 600 RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb;QT_SCALE_FACTOR=2")
 
   # The window's long run (issue 12): scripted edits with the 3D view, memory and GL objects flat.
@@ -106,10 +106,10 @@ if(NOT TRAJLAB_SANITIZE)
     COMMAND xvfb-run -a -s "-screen 0 1440x900x24" $<TARGET_FILE:ui_long_run_tests>
             --gtest_filter=*AHundredEdits*)
   set_tests_properties(ui.gl_long_run_short PROPERTIES
-    TIMEOUT 600 LABELS long RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+    TIMEOUT 600 LABELS "ui;long" RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
   add_test(NAME ui.gl_long_run
     COMMAND xvfb-run -a -s "-screen 0 1440x900x24" $<TARGET_FILE:ui_long_run_tests>
             --gtest_filter=*AThousandEdits*)
   set_tests_properties(ui.gl_long_run PROPERTIES
-    TIMEOUT 3600 LABELS long RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+    TIMEOUT 3600 LABELS "ui;long" RESOURCE_LOCK xvfb ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()
