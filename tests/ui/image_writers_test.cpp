@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "support/device_node.h"
+#include "support/hang_deadline.h"
 #include "support/program_run.h"
 #include "window_fixture.h"
 
@@ -94,16 +95,16 @@ TEST(Writers, TheWindowIgnoresSigpipeAndSigxfszAndCatchesTheEndingSignals) {
   QProcess gui;
   gui.setProcessEnvironment(env);
   gui.start(QString::fromStdString(builtProgram("trajlab")), QStringList{});
-  ASSERT_TRUE(gui.waitForStarted(10000));
+  ASSERT_TRUE(gui.waitForStarted(kHangMs));
   // Its main sets the signals first: wait until the handlers are there.
   QElapsedTimer clock;
   clock.start();
-  while (!has(signalMask(gui.processId(), "SigCgt"), SIGQUIT) && clock.elapsed() < 30000)
+  while (!has(signalMask(gui.processId(), "SigCgt"), SIGQUIT) && clock.elapsed() < kHangMs)
     QTest::qWait(20);
   const unsigned long long ignored = signalMask(gui.processId(), "SigIgn");
   const unsigned long long caught = signalMask(gui.processId(), "SigCgt");
   gui.kill();
-  gui.waitForFinished(10000);
+  gui.waitForFinished(kHangMs);
   EXPECT_TRUE(has(ignored, SIGPIPE));
   EXPECT_TRUE(has(ignored, SIGXFSZ));
   for (int signal : {SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGUSR1, SIGUSR2, SIGALRM})

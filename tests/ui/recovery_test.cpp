@@ -527,8 +527,8 @@ TEST_F(RecoveryTest, AKilledWindowsLockIsRemovedAtTheNextStart) {
   const auto locks = [&] { return QDir(recoveryDir).entryList({"*.lock"}, QDir::Files); };
   QElapsedTimer clock;
   clock.start();
-  while (locks().isEmpty() && clock.elapsed() < 30000) QTest::qWait(50);
-  ASSERT_EQ(locks().size(), 1) << "no lock after 30 s";
+  while (locks().isEmpty() && clock.elapsed() < kHangMs) QTest::qWait(50);
+  ASSERT_EQ(locks().size(), 1) << "no lock after the hang deadline";
   const QString killed = locks().front();
   gui.kill();  // SIGKILL: no clean exit, the lock left behind
   ASSERT_TRUE(gui.waitForFinished(kHangMs));
