@@ -95,32 +95,15 @@ std::string CostFormula::text() const {
 }
 
 std::optional<CostFormula> paperTable1(Method method) {
-  // Table 1 of the paper, transcribed: per operation {A, B, C, D} of [(A + B·h)n + C + D·h].
-  const auto f = [](LinearCount a, LinearCount m, LinearCount d) {
-    CostFormula c;
-    c.add = a, c.mul = m, c.div = d;
-    return c;
+  // The descriptor's transcription of Table 1: per operation {A, B, C, D}.
+  const std::optional<PaperCostRow>& row = methodInfo(method).paperTable1;
+  if (!row) return std::nullopt;
+  const auto count = [](const std::array<double, 4>& c) {
+    return LinearCount{c[0], c[1], c[2], c[3]};
   };
-  switch (method) {
-    case Method::Linear:
-      return f({1, 0, 0, 0}, {}, {});
-    case Method::Cubic:
-      return f({6, 3, 0, 0}, {10, 6, 0, 0}, {1, 0, 0, 0});
-    case Method::CubicQuarticEnds:
-      return f({6, 3, 12, 5}, {10, 6, 32, 14}, {1, 0, 6, 0});
-    case Method::Overlapped:
-      return f({7, 3, 0, 0}, {14, 6, 0, 0}, {4, 0, 0, 0});
-    case Method::OverlappedQuarticEnds:
-      return f({7, 3, 14, 2}, {14, 6, 37, 8}, {4, 0, 1, 0});
-    case Method::Block434:
-      return f({14, 4, 0, 0}, {23, 9, 0, 0}, {9, 0, 0, 0});
-    case Method::Block353:
-      return f({9, 4, 0, 0}, {20, 9, 0, 0}, {2, 0, 0, 0});
-    case Method::Lspb:
-      return f({9, 2, 0, 0}, {9, 3, 0, 0}, {5, 0, 0, 0});
-    default:
-      return std::nullopt;
-  }
+  CostFormula f;
+  f.add = count(row->add), f.mul = count(row->mul), f.div = count(row->div);
+  return f;
 }
 
 std::int64_t mc68000Clocks(const OpCounts& c) {

@@ -16,7 +16,9 @@ inline constexpr std::uint16_t kProtocolVersion = 1;   // the version this codec
 inline constexpr std::size_t kAxes = 2;                // axes of a version-1 controller
 inline constexpr std::size_t kMaxKnotsPerFrame = 42;   // (1024 − 8) / 24
 inline constexpr std::size_t kMaxTicksPerFrame = 254;  // (1024 − 8) / 4
-inline constexpr std::uint8_t kMaxMethodCode = 14;     // method codes are 1 … 14 (spec table)
+// The largest method code (spec table), the methods' descriptors' (link/method_code.cpp).
+std::uint8_t maxMethodCode();
+inline const std::uint8_t kMaxMethodCode = maxMethodCode();
 // What a HELLO may announce (spec, HELLO): the longest timer period [µs] and the resolution's
 // range [pulses/rad].
 inline constexpr std::uint32_t kMaxTimerPeriodUs = 1'000'000;

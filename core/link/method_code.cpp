@@ -1,17 +1,28 @@
 #include "link/method_code.h"
 
+#include <algorithm>
+
 #include "link/messages.h"
 
 namespace trajlab {
 
 std::optional<std::uint8_t> methodCode(Method method) {
-  if (method == Method::GlobalSpline) return std::nullopt;
-  return static_cast<std::uint8_t>(static_cast<int>(method) + 1);
+  const int code = methodInfo(method).wireCode;
+  if (code == 0) return std::nullopt;
+  return static_cast<std::uint8_t>(code);
 }
 
 std::optional<Method> methodOfCode(std::uint8_t code) {
-  if (code < 1 || code > kMaxMethodCode) return std::nullopt;
-  return static_cast<Method>(code - 1);
+  if (code == 0) return std::nullopt;
+  for (const MethodInfo& info : allMethods())
+    if (info.wireCode == code) return info.method;
+  return std::nullopt;
+}
+
+std::uint8_t maxMethodCode() {
+  int code = 0;
+  for (const MethodInfo& info : allMethods()) code = std::max(code, info.wireCode);
+  return static_cast<std::uint8_t>(code);
 }
 
 }  // namespace trajlab

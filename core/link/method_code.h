@@ -1,6 +1,7 @@
 #pragma once
-// The method codes of CONFIG (spec "CONFIG"): 1 … 14 in the order of plan/method.h, every method
-// but global-spline, which is off-line by definition and cannot run on a controller.
+// The method codes of CONFIG (spec "CONFIG"): each method's descriptor's wire code (plan/method.h),
+// 1 … 14 today, for every method but global-spline, which is off-line by definition and cannot run
+// on a controller.
 
 #include <cstdint>
 #include <optional>

@@ -86,8 +86,8 @@ class OnlinePlanner {
 
  private:
   using Values = std::array<T, kJoints>;  // one value per joint
-  enum class Family { Linear, Lspb, SplineBlock, Overlapped, ThreeSegment };
-  enum class Ends { Rest, Linear, Lspb };  // how the path's first and last segments are planned
+  using Family = PlannerFamily;
+  using Ends = EndRule;
 
   // --- Window access (global knot indices) ---
   const HeldKnot<T>& held(int k) const { return window_[head_ + (k - first_)]; }
@@ -131,10 +131,11 @@ class OnlinePlanner {
   void advance(int k, const Values& v);
 
   PlannerSettings settings_;
-  Family family_ = Family::Linear;
-  Ends ends_ = Ends::Rest;
-  bool quarticEnds_ = false;  // 4-3…4 and 4-3-2(3)…4
-  int m_ = 2;                 // spline block size [segments] (global-spline: beyond any n)
+  const MethodInfo* method_;  // the method's descriptor
+  Family family_;
+  Ends ends_;
+  bool quarticEnds_;  // 4-3…4 and 4-3-2(3)…4
+  int m_;             // block size [segments] (the whole path: beyond any n)
 
   // Knots P_first_ … P_{pushed_−1} are window_[head_ …]; the dropped front is erased once it is
   // at least half the vector, so that the storage is reused, not reallocated.
@@ -155,81 +156,34 @@ class OnlinePlanner {
   size_t outHead_ = 0;
 };
 
-// --- Construction: the method's family and ends ---
+// --- Construction: the method's family and ends, from its descriptor ---
 template <class T>
 OnlinePlanner<T>::OnlinePlanner(const PlannerSettings& settings, std::optional<int> segments)
-    : settings_(settings), expected_(segments) {
+    : settings_(settings),
+      method_(&methodInfo(settings.method)),
+      family_(method_->family),
+      ends_(method_->ends),
+      quarticEnds_(method_->quarticEnds),
+      m_(method_->tunesBlockSize()          ? settings.blockSize
+         : method_->blockSize == kWholePath ? std::numeric_limits<int>::max() / 4
+                                            : method_->blockSize),
+      expected_(segments) {
   if (segments) {
     validate(settings, *segments);
   } else {
     validateSettings(settings);
   }
   n_ = expected_;
-  // Family, block size, ends.
-  switch (settings.method) {
-    case Method::Linear:
-      family_ = Family::Linear;
-      break;
-    case Method::Lspb:
-    case Method::Bbpb:
-      family_ = Family::Lspb;
-      break;
-    case Method::Cubic:
-    case Method::CubicQuarticEnds:
-    case Method::SplineBlock:
-    case Method::GlobalSpline:
-    case Method::LinearCubic:
-    case Method::LspbCubic:
-      family_ = Family::SplineBlock;
-      break;
-    case Method::Overlapped:
-    case Method::OverlappedQuarticEnds:
-    case Method::LinearOverlapped:
-    case Method::LspbOverlapped:
-      family_ = Family::Overlapped;
-      break;
-    case Method::Block434:
-    case Method::Block353:
-      family_ = Family::ThreeSegment;
-      break;
-  }
-  const Method m = settings.method;
-  m_ = m == Method::SplineBlock    ? settings.blockSize
-       : m == Method::GlobalSpline ? std::numeric_limits<int>::max() / 4
-                                   : 2;
-  quarticEnds_ = m == Method::CubicQuarticEnds || m == Method::OverlappedQuarticEnds;
-  if (m == Method::LinearCubic || m == Method::LinearOverlapped) ends_ = Ends::Linear;
-  if (m == Method::LspbCubic || m == Method::LspbOverlapped) ends_ = Ends::Lspb;
 }
 
 template <class T>
 int OnlinePlanner<T>::lookahead() const {
-  switch (settings_.method) {
-    case Method::Linear:
-    case Method::Overlapped:
-    case Method::GlobalSpline:
-      return 0;
-    case Method::LinearCubic:
-      return 2;
-    default:
-      return 1;
-  }
+  return method_->lookahead;
 }
 
 template <class T>
 int OnlinePlanner<T>::blockSize() const {
-  switch (family_) {
-    case Family::Linear:
-    case Family::Lspb:
-      return 1;
-    case Family::Overlapped:
-      return 2;
-    case Family::ThreeSegment:
-      return 3;
-    case Family::SplineBlock:
-      break;
-  }
-  return settings_.method == Method::GlobalSpline ? 0 : m_;
+  return method_->blockSize == kWholePath ? 0 : m_;
 }
 
 // --- Input and output ---
@@ -312,7 +266,8 @@ bool OnlinePlanner<T>::step() {
       return stepSplineBlock();
     case Family::Overlapped:
       return stepOverlapped();
-    case Family::ThreeSegment:
+    case Family::Block434:
+    case Family::Block353:
       return stepThreeSegment();
   }
   return false;
@@ -331,7 +286,7 @@ bool OnlinePlanner<T>::stepLspb() {
   const std::optional<bool> last = endsBy(s + 1);
   if (!last || (!*last && !has(s + 2))) return false;
   const Values v1 = *last ? Values{} : averaged(s + 1);
-  const double r = settings_.method == Method::Bbpb ? 0.5 : settings_.blendRatio;
+  const double r = method_->fixedBlendRatio.value_or(settings_.blendRatio);
   emitLspb(s, v_, v1, checkedBlend(s, T(r) * segment(s + 1).duration, false));
   advance(s + 1, v1);
   return true;
@@ -474,7 +429,7 @@ bool OnlinePlanner<T>::stepThreeSegment() {
     for (int j = 0; j < kJoints; ++j)
       c[j] = quintic(seg.duration, knot(s).q[j], seg.slope[j], v_[j], T(0), vEnd[j], T(0), inv);
     emit(s, knot(s).t, seg.duration, 5, c, true);
-  } else if (settings_.method == Method::Block434) {
+  } else if (family_ == Family::Block434) {
     using K = SegmentKind;
     planVelocityBlock(s, {3, K::QuarticRestStart, K::QuarticRestEnd}, v_, vEnd, 3);
   } else {
@@ -558,13 +513,14 @@ T OnlinePlanner<T>::checkedBlend(int s, T tb, bool fromAlpha) const {
   if (blend >= floor) return tb;
   const std::string cause =
       fromAlpha ? "planner.alpha = " + fmt(*settings_.alpha)
-      : settings_.method == Method::Bbpb
-          ? std::string("bbpb (blends of half a segment)")
+      : method_->fixedBlendRatio  // 1/2, the one fixed ratio (tests/plan/method_test.cpp)
+          ? std::string(method_->id) + " (blends of half a segment)"
           : "planner.blend_ratio = " + fmtBeside(settings_.blendRatio, 0.5);
-  throw Error(cause + " makes the blends of knot segment " + std::to_string(s + 1) + " (P" +
-              std::to_string(s) + " to P" + std::to_string(s + 1) + ") last " +
-              fmtBeside(blend, floor) + " s, less than the " + fmtBeside(floor, blend) +
-              " s TrajLab plans (" + (fromAlpha ? "a smaller planner.alpha" : "a larger blend ratio or longer segments") + ")");
+  throw Error(
+      cause + " makes the blends of knot segment " + std::to_string(s + 1) + " (P" +
+      std::to_string(s) + " to P" + std::to_string(s + 1) + ") last " + fmtBeside(blend, floor) +
+      " s, less than the " + fmtBeside(floor, blend) + " s TrajLab plans (" +
+      (fromAlpha ? "a smaller planner.alpha" : "a larger blend ratio or longer segments") + ")");
 }
 
 template <class T>

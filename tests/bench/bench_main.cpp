@@ -307,8 +307,7 @@ void compareMemory(benchmark::State& state) {
   const std::string scenario = paperExampleFile();
   std::string online;
   for (const MethodInfo& info : allMethods())
-    if (info.method != Method::GlobalSpline)
-      online += (online.empty() ? "" : ",") + std::string(info.id);
+    if (info.blockSize != kWholePath) online += (online.empty() ? "" : ",") + std::string(info.id);
   // `methods` empty: all of them.
   const auto rss = [&](const std::string& segments, const std::string& methods) {
     std::vector<std::string> argv = {cli,      "compare",  scenario,
@@ -382,7 +381,7 @@ void registerAll() {
     state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(times.size()));
   });
   for (const MethodInfo& info : allMethods()) {
-    if (info.method == Method::GlobalSpline) continue;  // holds the path: not an on-line method
+    if (info.blockSize == kWholePath) continue;  // holds the path: not an on-line method
     benchmark::RegisterBenchmark(("PlanKnot/" + std::string(info.id)).c_str(), planKnot,
                                  info.method);
   }

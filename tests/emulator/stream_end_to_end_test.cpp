@@ -73,7 +73,7 @@ TEST(StreamEndToEnd, CartesianKnotsAreSolvedOnTheController) {
 TEST(StreamEndToEnd, EveryControllerMethodStreamsInKnotMode) {
   const Scenario paper = loadScenario(kPaper);
   for (const MethodInfo& info : allMethods()) {
-    if (info.method == Method::GlobalSpline) continue;
+    if (info.wireCode == 0) continue;  // not streamable
     StreamSettings settings;
     settings.mode = StreamMode::Knots;
     settings.method = info.method;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/file_io.h"
+#include "plan/method.h"
 
 #include "support/cli_run.h"
 
@@ -185,7 +186,7 @@ TEST(Cli, CompareJsonHasEveryMethodBothErrorDefinitionsAndEveryJoint) {
   const CliResult r = runCli({"compare", kPaper, "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["methods"].size(), 15u);
+  ASSERT_EQ(j["methods"].size(), allMethods().size());
   for (const auto& m : j["methods"]) {
     for (const char* key : {"id", "name", "duration_s", "max_path_error_cm", "mean_path_error_cm",
                             "geometric", "joints", "continuity"})
@@ -223,7 +224,7 @@ TEST(Cli, CostJsonCountsEveryMethod) {
   const CliResult r = runCli({"cost", "--json", "--segments", "8", "--h", "10"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_EQ(j["methods"].size(), 15u);
+  ASSERT_EQ(j["methods"].size(), allMethods().size());
   for (const auto& m : j["methods"]) {
     EXPECT_TRUE(m["linear_in_n"].get<bool>()) << m["id"];
     EXPECT_GT(m["both_joints"]["planning"]["add"].get<int>(), 0) << m["id"];

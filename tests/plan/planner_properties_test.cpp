@@ -150,11 +150,12 @@ TEST(PlannerProperties, RandomKnotSets) {
 TEST(PlannerProperties, BoundedWindowOnTenThousandKnots) {
   const auto knots = test::makeKnots(test::shapes()[1], 10000, 2.0, 0.0, 2000.0);
   for (const MethodInfo& info : allMethods()) {
-    if (info.method == Method::GlobalSpline) continue;
+    if (info.blockSize == kWholePath) continue;  // holds the path by definition
     SCOPED_TRACE(std::string(info.id));
     const PlannerSettings settings = settingsFor(info.method);
     // The three-segment blocks plan on-line once they know n (their first segment depends on it).
-    const bool needsN = info.method == Method::Block434 || info.method == Method::Block353;
+    const bool needsN =
+        info.family == PlannerFamily::Block434 || info.family == PlannerFamily::Block353;
     OnlinePlanner<double> planner(settings, needsN ? std::optional<int>(10000) : std::nullopt);
     const int bound = planner.blockSize() + planner.lookahead() + 2;
     int held = 0, coveredKnot = 0;

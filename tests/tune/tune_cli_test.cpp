@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "plan/method.h"
 #include "support/cli_run.h"
 
 namespace trajlab {
@@ -208,8 +209,11 @@ TEST(CompareCli, MarkdownIsTheTableWithThePaperSRowsUnderOurs) {
                        "|             δ(t) |         38.59 -1% |\n"),
             std::string::npos)
       << r.out;
-  // 15 methods with the paper's rows for the 13 of Table 2, the header and the alignment row.
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2 + 15 + 13);
+  // Every method with the paper's rows for those of Table 2, the header and the alignment row.
+  const auto paperRows =
+      std::count_if(allMethods().begin(), allMethods().end(),
+                    [](const MethodInfo& m) { return m.paperTable2.has_value(); });
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2 + std::ssize(allMethods()) + paperRows);
   EXPECT_EQ(runCli({"compare", kPaper, "--markdown", "--json"}).code, 2);
 }
 

@@ -445,13 +445,13 @@ TEST_F(TrustTest, TheKnotsWhereTheMotionIsNotC2AreMarked) {
 TEST_F(TrustTest, TheRankingChartShowsTheTablesValuesBestFirst) {
   RankingChart* ranking = window->comparison()->ranking();
   const auto& bars = ranking->bars();
-  ASSERT_EQ(bars.size(), 15u);  // every method plans on the paper example
+  ASSERT_EQ(bars.size(), allMethods().size());  // every method plans on the paper example
   for (std::size_t i = 1; i < bars.size(); ++i) EXPECT_LE(bars[i - 1].second, bars[i].second);
   EXPECT_EQ(bars.front().first.toStdString(), "Linear + 3-2(3)…3");
   EXPECT_NEAR(bars.front().second, 0.181, 5e-4);  // θ2's max path error [°], as in Table 2
   // max |θ̈|: the methods with impulses (δ(t)) have no bar.
   ranking->columnChoice()->setCurrentIndex(3);
-  EXPECT_LT(ranking->bars().size(), 15u);
+  EXPECT_LT(ranking->bars().size(), allMethods().size());
   EXPECT_GE(ranking->bars().size(), 8u);
 }
 
@@ -502,7 +502,7 @@ TEST_F(TrustTest, Table2SwitchesBetweenPlannedAndTrackedValues) {
   const auto simulation = window->planning()->simulation();
   ASSERT_TRUE(simulation);
   ASSERT_EQ(simulation->table, window->planning()->table());
-  ASSERT_EQ(simulation->tracked.size(), 15u);
+  ASSERT_EQ(simulation->tracked.size(), allMethods().size());
   const double tracked = simulation->tracked.at(Method::Cubic).joints[1].pathError.max;
   EXPECT_EQ(cellText(Method::Cubic, ErrMaxColumn), QString::number(radToDeg(tracked), 'f', 3));
   EXPECT_NE(tracked, planned);
@@ -518,7 +518,7 @@ TEST(TrustWindow, Table2IsSimulatedWithEveryPlanByDefault) {
   const auto simulation = window.planning()->simulation();
   ASSERT_TRUE(simulation);
   EXPECT_EQ(simulation->table, window.planning()->table());
-  EXPECT_EQ(simulation->tracked.size(), 15u);
+  EXPECT_EQ(simulation->tracked.size(), allMethods().size());
 }
 
 TEST_F(TrustTest, Table2SortsByAColumnAndHighlightsTheBest) {

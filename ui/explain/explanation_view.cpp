@@ -26,7 +26,7 @@ QSize ExplanationView::sizeHint() const {
 void ExplanationView::showPlanner(const PlannerSettings& settings) {
   const bool same =
       !empty_ && settings.method == shown_.method &&
-      (settings.method != Method::SplineBlock || settings.blockSize == shown_.blockSize);
+      (!methodInfo(settings.method).tunesBlockSize() || settings.blockSize == shown_.blockSize);
   if (same) return;
   shown_ = settings;
   empty_ = false;

@@ -26,13 +26,6 @@ namespace {
 constexpr double kCm = 100.0;
 constexpr double kMs = 1000.0;
 
-bool usesBlendRatio(Method m) {
-  return m == Method::Lspb || m == Method::LspbCubic || m == Method::LspbOverlapped;
-}
-bool usesAlpha(Method m) {
-  return m == Method::LspbCubic || m == Method::LspbOverlapped;
-}
-
 QLabel* messageLabel(QWidget* parent) {
   auto* label = new QLabel(parent);
   label->setWordWrap(true);
@@ -339,7 +332,7 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
   }
   methodSummary_->setText(methodSummary(p.method));
   block_->setValue(p.blockSize);
-  blend_->setValue(p.method == Method::Bbpb ? 0.5 : p.blendRatio);
+  blend_->setValue(methodInfo(p.method).fixedBlendRatio.value_or(p.blendRatio));
   {
     const QSignalBlocker block(useAlpha_);
     useAlpha_->setChecked(p.alpha.has_value());
@@ -445,11 +438,13 @@ void ParameterPanel::updateKnotSearch() {
 }
 
 void ParameterPanel::updateEnabled() {
-  const Method m = scenario_.planner.method;
-  block_->setEnabled(m == Method::SplineBlock);
-  blend_->setEnabled(usesBlendRatio(m) && !(usesAlpha(m) && scenario_.planner.alpha));
-  useAlpha_->setEnabled(usesAlpha(m));
-  alpha_->setEnabled(usesAlpha(m) && scenario_.planner.alpha.has_value());
+  // The settings the method's descriptor says it reads.
+  const MethodInfo& method = methodInfo(scenario_.planner.method);
+  const MethodTunables& uses = method.tunables;
+  block_->setEnabled(method.tunesBlockSize());
+  blend_->setEnabled(uses.blendRatio && !(uses.alpha && scenario_.planner.alpha));
+  useAlpha_->setEnabled(uses.alpha);
+  alpha_->setEnabled(uses.alpha && scenario_.planner.alpha.has_value());
   const bool segmentsMode = scenario_.knots.mode == KnotSpec::Mode::Segments;
   segments_->setEnabled(segmentsMode);
   const bool deviation = scenario_.knots.mode == KnotSpec::Mode::Deviation;

@@ -1,18 +1,10 @@
 #include "shared/palette.h"
 
-#include <array>
-
 namespace trajlab {
 
 QColor methodColor(Method method) {
-  // One distinct colour per method (a colour-blind-friendly qualitative set, extended).
-  static const std::array<QColor, 15> colors = {
-      QColor(0x44, 0x44, 0x44), QColor(0x1f, 0x77, 0xb4), QColor(0x17, 0xbe, 0xcf),
-      QColor(0x2c, 0xa0, 0x2c), QColor(0x8c, 0x56, 0x4b), QColor(0x94, 0x67, 0xbd),
-      QColor(0xe3, 0x77, 0xc2), QColor(0xff, 0x7f, 0x0e), QColor(0xbc, 0xbd, 0x22),
-      QColor(0x6b, 0x8e, 0x23), QColor(0x00, 0x66, 0x99), QColor(0xd6, 0x27, 0x28),
-      QColor(0xc4, 0x1e, 0x6e), QColor(0x7f, 0x7f, 0x7f), QColor(0x00, 0x00, 0x00)};
-  return colors[static_cast<size_t>(method) % colors.size()];
+  // The descriptor's colour (a colour-blind-friendly qualitative set, extended).
+  return QColor::fromRgb(static_cast<QRgb>(methodInfo(method).color));
 }
 
 QColor jointColor(int joint) {
