@@ -12,11 +12,6 @@ namespace trajlab {
 
 namespace {
 
-bool sequenced(MessageType type) {
-  return type == MessageType::Config || type == MessageType::Knots || type == MessageType::Ticks ||
-         type == MessageType::Start || type == MessageType::Stop;
-}
-
 // A number within the 32 768 before the expected one: a resend whose ACK was lost.
 bool duplicate(std::uint16_t sequence, std::uint16_t expected) {
   const auto behind = static_cast<std::uint16_t>(expected - sequence);
@@ -133,7 +128,9 @@ void ControllerEmulator::receive(const Frame& frame) {
       send(MessageType::Hello, encodePayload(hello_));
     return;
   }
-  if (!sequenced(frame.type)) {
+  // The rest of a host's messages are sequenced (the message table); a controller's own message
+  // from the host is no message for it: ignored, never answered (spec, "Messages").
+  if (!describe(frame.type).sequenced) {
     if (log_) log_("ignored " + std::string(messageName(frame.type)) + " from the host");
     return;
   }

@@ -17,6 +17,24 @@ std::string countsText(const std::array<std::int64_t, kAxes>& counts) {
   return "[" + std::to_string(counts[0]) + ", " + std::to_string(counts[1]) + "]";
 }
 
+// Why a frame of type `type` cannot come from a controller (the message table's directions;
+// spec, "Messages"), or nothing when it can.
+std::optional<std::string> notAControllersMessage(MessageType type) {
+  const auto byte = static_cast<std::uint8_t>(type);
+  const MessageDescriptor* message = findMessage(byte);
+  if (message && message->direction != MessageDirection::HostToController) return std::nullopt;
+  std::string taken;
+  for (const MessageDescriptor& row : kMessages)
+    if (row.direction != MessageDirection::HostToController)
+      taken += (taken.empty() ? "" : ", ") + std::string(row.name);
+  const std::string rule = ": a host takes only a controller's messages (" + taken + ")";
+  if (!message)
+    return "the controller sent a frame of type " + typeByteText(byte) +
+           ", no message of protocol version " + std::to_string(kProtocolVersion) + rule;
+  return "the controller sent " + std::string(message->name) + " (type " + typeByteText(byte) +
+         "), a message only a host sends" + rule;
+}
+
 }  // namespace
 
 HostSession::HostSession(StreamJob job, const Hello& hello, HostOptions options, std::int64_t nowMs)
@@ -72,8 +90,14 @@ void HostSession::measured(double sampleMs) {
                           static_cast<double>(options_.ackTimeoutMs));
 }
 
-void HostSession::sendNew(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
-                          std::int64_t nowMs, std::vector<Frame>& out) {
+void HostSession::send(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
+                       std::int64_t nowMs, std::vector<Frame>& out) {
+  // Which messages are sequenced is the message table's: any other carries the number of the last
+  // sequenced frame and is not waited for.
+  if (!describe(type).sequenced) {
+    transmit({type, static_cast<std::uint16_t>(sequence_ - 1), std::move(payload)}, nowMs, out);
+    return;
+  }
   InFlight flight{{type, sequence_++, std::move(payload)}, nextEntry_, entries, nowMs, 0};
   nextEntry_ += entries;
   flight.sentMs = transmit(flight.frame, nowMs, out);
@@ -106,7 +130,7 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
   if (estopRequested_ && !estopAnswered_ && (!estopSent_ || nowMs - estopSentMs_ >= timeoutMs_)) {
     if (estopSent_) ++report_.resends;
     if (!estopSent_) stoppingSinceMs_ = nowMs;
-    transmit({MessageType::Estop, static_cast<std::uint16_t>(sequence_ - 1), {}}, nowMs, out);
+    send(MessageType::Estop, {}, 0, nowMs, out);
     estopSent_ = true;
     estopSentMs_ = nowMs;
   }
@@ -151,7 +175,7 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
   }
   // CONFIG first, alone, until it is acknowledged.
   if (!configured_) {
-    if (unacked_.empty()) sendNew(MessageType::Config, encodePayload(job_.config), 0, nowMs, out);
+    if (unacked_.empty()) send(MessageType::Config, encodePayload(job_.config), 0, nowMs, out);
     return out;
   }
   // Entries within the credit and the window.
@@ -163,26 +187,25 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
     if (credit_ <= inFlight) break;
     const std::size_t count = std::min({credit_ - inFlight, perFrame, job_.entries() - nextEntry_});
     Frame frame = dataFrame(count);
-    sendNew(frame.type, std::move(frame.payload), count, nowMs, out);
+    send(frame.type, std::move(frame.payload), count, nowMs, out);
   }
   // START once the look-ahead is buffered; STOP when asked.
   if (!started_ && !stopRequested_ && nextEntry_ >= lookahead_ &&
       static_cast<int>(unacked_.size()) < options_.window) {
-    sendNew(MessageType::Start, {}, 0, nowMs, out);
+    send(MessageType::Start, {}, 0, nowMs, out);
     started_ = true;
     progressMs_ = nowMs;
   }
   if (stopRequested_ && !stopSent_ && !estopRequested_) {
-    sendNew(MessageType::Stop, {}, 0, nowMs, out);
+    send(MessageType::Stop, {}, 0, nowMs, out);
     stopSent_ = true;
     if (!stoppingSinceMs_) stoppingSinceMs_ = nowMs;
   }
   // A heartbeat when there was nothing else to say for a quarter of the link timeout.
   const std::int64_t quiet = std::max<std::int64_t>(1, job_.config.linkTimeoutMs / 4);
   if (out.empty() && nowMs - lastSentMs_ >= quiet)
-    transmit({MessageType::Heartbeat, static_cast<std::uint16_t>(sequence_ - 1),
-              encodePayload(Heartbeat{static_cast<std::uint32_t>(nowMs)})},
-             nowMs, out);
+    send(MessageType::Heartbeat, encodePayload(Heartbeat{static_cast<std::uint32_t>(nowMs)}), 0,
+         nowMs, out);
   return out;
 }
 
@@ -227,6 +250,10 @@ void HostSession::rewind(std::uint16_t sequence) {
 void HostSession::receive(const Frame& frame, std::int64_t nowMs) {
   if (finished_) return;
   lastHeardMs_ = nowMs;
+  // A type no controller sends is a fault of the controller or the line (one that echoes the
+  // host's frames), never ignored.
+  if (const std::optional<std::string> why = notAControllersMessage(frame.type))
+    return end(*why, nowMs);
   try {
     switch (frame.type) {
       case MessageType::Ack: {
@@ -245,7 +272,7 @@ void HostSession::receive(const Frame& frame, std::int64_t nowMs) {
         onStatus(decodeStatus(frame.payload), nowMs);
         break;
       default:
-        break;  // HELLO and HEARTBEAT: the link is alive
+        break;  // HELLO (ignored during a session) and HEARTBEAT: the link is alive
     }
   } catch (const Error& e) {
     end(std::string("the controller sent a bad ") + std::string(messageName(frame.type)) + ": " +

@@ -85,8 +85,10 @@ class HostSession {
     int resends;             // times sent again
   };
 
-  void sendNew(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
-               std::int64_t nowMs, std::vector<Frame>& out);
+  // Queues a message of `type` holding `entries` entries: a sequenced one (the message table)
+  // with the next number, kept in flight until acknowledged; any other with the last number.
+  void send(MessageType type, std::vector<std::uint8_t> payload, std::size_t entries,
+            std::int64_t nowMs, std::vector<Frame>& out);
   // Queues `frame` to go out; returns when it will have left the link [ms].
   std::int64_t transmit(const Frame& frame, std::int64_t nowMs, std::vector<Frame>& out);
   // A round trip of `sampleMs` [ms] measured: the resend timeout follows it.

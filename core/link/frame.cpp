@@ -9,9 +9,10 @@ namespace trajlab {
 
 namespace {
 
-std::string hex(unsigned value, int digits) {
-  char text[16];
-  std::snprintf(text, sizeof text, "0x%0*X", digits, value);
+// A CRC as the spec writes it: "0x29B1".
+std::string crcText(std::uint16_t crc) {
+  char text[8];
+  std::snprintf(text, sizeof text, "0x%04X", crc);
   return text;
 }
 
@@ -92,7 +93,7 @@ std::optional<DecodedItem> FrameDecoder::next() {
   const std::optional<MessageType> type = messageTypeOf(typeByte);
   if (!type)
     return reject(FrameFault::UnknownType, kFrameHeaderSize,
-                  "unknown type: " + hex(typeByte, 2) + " is no message's");
+                  "unknown type: " + typeByteText(typeByte) + " is no message's");
   if (!payloadSizeFits(*type, length))
     return reject(FrameFault::BadLength, kFrameHeaderSize,
                   "bad length: " + notAllowedSize(*type, length));
@@ -103,7 +104,7 @@ std::optional<DecodedItem> FrameDecoder::next() {
   if (received != computed)
     return reject(FrameFault::BadCrc, total,
                   "bad CRC: " + std::string(messageName(*type)) + " frame says " +
-                      hex(received, 4) + ", its bytes give " + hex(computed, 4));
+                      crcText(received) + ", its bytes give " + crcText(computed));
   Frame frame{
       *type, getU16(header + 5),
       std::vector<std::uint8_t>(header + kFrameHeaderSize, header + kFrameHeaderSize + length)};

@@ -25,6 +25,19 @@ inline constexpr std::size_t kMaxPayloadSize = 1024;  // largest payload [bytes]
 inline constexpr std::size_t kMaxFrameSize =          // largest frame [bytes]: 1033
     kFrameHeaderSize + kMaxPayloadSize + kFrameTrailerSize;
 
+// Every message's largest payload fits a frame; for KNOTS and TICKS one entry more would not, so
+// a length within kMaxPayloadSize that `payloadSizeFits` holds at most `maxEntries` entries.
+constexpr bool messageSizesFitAFrame() {
+  for (const MessageDescriptor& message : kMessages) {
+    const PayloadSize size = message.size;
+    if (size.fixed + size.entry * size.maxEntries > kMaxPayloadSize) return false;
+    if (size.entry > 0 && size.fixed + size.entry * (size.maxEntries + 1) <= kMaxPayloadSize)
+      return false;
+  }
+  return true;
+}
+static_assert(messageSizesFitAFrame(), "a message's entries must be the most a frame holds");
+
 // One frame as the codec sees it: the type, the sender's sequence number and the payload.
 struct Frame {
   MessageType type;                   // the message the payload holds

@@ -14,21 +14,23 @@ WireReader reader(std::span<const std::uint8_t> payload, MessageType type) {
   return WireReader(payload, messageName(type), payloadSize(type).fixed);
 }
 
-void checkEntryCount(MessageType type, std::size_t count, std::size_t most) {
+// Refuses a KNOTS or TICKS of `count` entries when a frame cannot hold them.
+void checkEntryCount(MessageType type, std::size_t count) {
+  const std::size_t most = payloadSize(type).maxEntries;
   if (count < 1 || count > most)
     throw Error(std::string(messageName(type)) + ": " + std::to_string(count) +
                 " entries, a frame holds 1 to " + std::to_string(most));
 }
 
 // Reads the header of KNOTS or TICKS (first index, count, reserved) and checks the size.
-std::size_t readEntryHeader(WireReader& in, MessageType type, std::uint32_t& first,
-                            std::size_t most) {
+std::size_t readEntryHeader(WireReader& in, MessageType type, std::uint32_t& first) {
   first = in.u32("first");
   const std::size_t count = in.u16("count");
   in.u16("reserved");
-  if (count < 1 || count > most)
-    in.fail("count = " + std::to_string(count) + ", a frame holds 1 to " + std::to_string(most));
   const PayloadSize size = payloadSize(type);
+  if (count < 1 || count > size.maxEntries)
+    in.fail("count = " + std::to_string(count) + ", a frame holds 1 to " +
+            std::to_string(size.maxEntries));
   const std::size_t needed = size.fixed + count * size.entry;
   if (in.size() != needed)
     in.fail("count = " + std::to_string(count) + " needs " + std::to_string(needed) +
@@ -168,7 +170,7 @@ Config decodeConfig(std::span<const std::uint8_t> payload) {
 }
 
 std::vector<std::uint8_t> encodePayload(const Knots& message) {
-  checkEntryCount(MessageType::Knots, message.knots.size(), kMaxKnotsPerFrame);
+  checkEntryCount(MessageType::Knots, message.knots.size());
   WireWriter out;
   writeEntryHeader(out, message.firstIndex, message.knots.size());
   for (const Knot& knot : message.knots) {
@@ -181,8 +183,7 @@ std::vector<std::uint8_t> encodePayload(const Knots& message) {
 Knots decodeKnots(std::span<const std::uint8_t> payload) {
   WireReader in = reader(payload, MessageType::Knots);
   Knots message;
-  const std::size_t count =
-      readEntryHeader(in, MessageType::Knots, message.firstIndex, kMaxKnotsPerFrame);
+  const std::size_t count = readEntryHeader(in, MessageType::Knots, message.firstIndex);
   message.knots.resize(count);
   for (std::size_t k = 0; k < count; ++k) {
     message.knots[k].time = in.f64({"time", k});
@@ -194,7 +195,7 @@ Knots decodeKnots(std::span<const std::uint8_t> payload) {
 }
 
 std::vector<std::uint8_t> encodePayload(const Ticks& message) {
-  checkEntryCount(MessageType::Ticks, message.pulses.size(), kMaxTicksPerFrame);
+  checkEntryCount(MessageType::Ticks, message.pulses.size());
   WireWriter out;
   writeEntryHeader(out, message.firstTick, message.pulses.size());
   for (const auto& period : message.pulses)
@@ -205,8 +206,7 @@ std::vector<std::uint8_t> encodePayload(const Ticks& message) {
 Ticks decodeTicks(std::span<const std::uint8_t> payload) {
   WireReader in = reader(payload, MessageType::Ticks);
   Ticks message;
-  const std::size_t count =
-      readEntryHeader(in, MessageType::Ticks, message.firstTick, kMaxTicksPerFrame);
+  const std::size_t count = readEntryHeader(in, MessageType::Ticks, message.firstTick);
   message.pulses.resize(count);
   for (std::size_t k = 0; k < count; ++k)
     for (std::size_t i = 0; i < kAxes; ++i) message.pulses[k][i] = in.i16({"pulses", k, i});

@@ -10,13 +10,17 @@
 #include <span>
 #include <vector>
 
+#include "link/message_type.h"
+
 namespace trajlab {
 
-inline constexpr std::uint16_t kProtocolVersion = 1;   // the version this codec speaks
-inline constexpr std::size_t kAxes = 2;                // axes of a version-1 controller
-inline constexpr std::size_t kMaxKnotsPerFrame = 42;   // (1024 − 8) / 24
-inline constexpr std::size_t kMaxTicksPerFrame = 254;  // (1024 − 8) / 4
-inline constexpr std::uint8_t kMaxMethodCode = 14;     // method codes are 1 … 14 (spec table)
+inline constexpr std::uint16_t kProtocolVersion = 1;  // the version this codec speaks
+inline constexpr std::size_t kAxes = 2;               // axes of a version-1 controller
+// The most entries a frame holds (the message table): 42 knots, (1024 − 8) / 24; 254 ticks,
+// (1024 − 8) / 4.
+inline constexpr std::size_t kMaxKnotsPerFrame = describe(MessageType::Knots).size.maxEntries;
+inline constexpr std::size_t kMaxTicksPerFrame = describe(MessageType::Ticks).size.maxEntries;
+inline constexpr std::uint8_t kMaxMethodCode = 14;  // method codes are 1 … 14 (spec table)
 // What a HELLO may announce (spec, HELLO): the longest timer period [µs] and the resolution's
 // range [pulses/rad].
 inline constexpr std::uint32_t kMaxTimerPeriodUs = 1'000'000;
