@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "link/messages.h"
-
 namespace trajlab {
 
 std::optional<std::uint8_t> methodCode(Method method) {

@@ -10,10 +10,13 @@
 
 namespace trajlab {
 
-// The code of `method`, or nothing for global-spline.
+// The code of `method`, or nothing for a method a controller cannot run (global-spline).
 std::optional<std::uint8_t> methodCode(Method method);
 
 // The method of `code`, or nothing for a code no method has.
 std::optional<Method> methodOfCode(std::uint8_t code);
+
+// The largest code a method has (14 today; CONFIG refuses any code no method has).
+std::uint8_t maxMethodCode();
 
 }  // namespace trajlab

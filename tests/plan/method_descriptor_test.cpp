@@ -37,7 +37,7 @@ TEST(MethodDescriptor, WireCodesArePinned) {
     ASSERT_TRUE(codes.count(info.id)) << info.id;
     EXPECT_EQ(info.wireCode, codes.at(info.id)) << info.id;
   }
-  EXPECT_EQ(kMaxMethodCode, 14);
+  EXPECT_EQ(maxMethodCode(), 14);
 }
 
 TEST(MethodDescriptor, WireCodesAreUniqueAndRoundTrip) {
@@ -55,7 +55,7 @@ TEST(MethodDescriptor, WireCodesAreUniqueAndRoundTrip) {
     EXPECT_EQ(methodCode(info.method), info.wireCode) << info.id;
     EXPECT_EQ(methodOfCode(static_cast<std::uint8_t>(info.wireCode)), info.method) << info.id;
   }
-  EXPECT_EQ(kMaxMethodCode, largest);
+  EXPECT_EQ(maxMethodCode(), largest);
   EXPECT_EQ(methodOfCode(0), std::nullopt);
   EXPECT_EQ(methodOfCode(static_cast<std::uint8_t>(largest + 1)), std::nullopt);
 }

@@ -1,0 +1,140 @@
+// The message table (link/message_table.h) against the protocol spec and the fuzz dictionaries:
+// every type byte, name, direction, payload size and sequencing as the spec's "Messages" table
+// writes them, the method codes as its CONFIG section lists them, and every type byte in both
+// link dictionaries. A message added to one and not the other fails here.
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/file_io.h"
+#include "common/resource_dir.h"
+#include "link/message_type.h"
+#include "link/method_code.h"
+
+namespace trajlab {
+namespace {
+
+std::string specText() {
+  return readFile(resourceDir() + "/protocol/trajlab-controller-protocol.md");
+}
+
+// The rows of the spec's "Messages" table, cells trimmed.
+std::vector<std::vector<std::string>> specMessageRows() {
+  const std::string spec = specText();
+  const size_t start = spec.find("## Messages");
+  EXPECT_NE(start, std::string::npos);
+  std::istringstream in(spec.substr(start));
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("| 0x", 0) != 0) {
+      if (!rows.empty()) break;  // the table's end
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::istringstream cellsIn(line.substr(1));
+    std::string cell;
+    while (std::getline(cellsIn, cell, '|')) {
+      const size_t a = cell.find_first_not_of(' '), b = cell.find_last_not_of(' ');
+      cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::string directionText(MessageDirection direction) {
+  switch (direction) {
+    case MessageDirection::HostToController:
+      return "host → controller";
+    case MessageDirection::ControllerToHost:
+      return "controller → host";
+    case MessageDirection::Both:
+      return "both";
+  }
+  return "?";
+}
+
+std::string sizeText(const PayloadSize& size) {
+  if (size.entry == 0) return std::to_string(size.fixed);
+  return std::to_string(size.fixed) + " + " + std::to_string(size.entry) + "·k, k = 1 … " +
+         std::to_string(size.maxEntries);
+}
+
+TEST(MessageTable, EveryRowIsTheSpecs) {
+  const auto rows = specMessageRows();
+  ASSERT_EQ(rows.size(), kMessageCount);
+  for (std::size_t i = 0; i < kMessageCount; ++i) {
+    const MessageDescriptor& m = kMessages[i];
+    SCOPED_TRACE(std::string(m.name));
+    ASSERT_EQ(rows[i].size(), 5u);
+    EXPECT_EQ(rows[i][0], typeByteText(static_cast<std::uint8_t>(m.type)));
+    EXPECT_EQ(rows[i][1], m.name);
+    EXPECT_EQ(rows[i][2], directionText(m.direction));
+    EXPECT_EQ(rows[i][3], sizeText(m.size));
+    // "no (acted on at once)": the spec may say why.
+    EXPECT_EQ(rows[i][4].substr(0, m.sequenced ? 3 : 2), m.sequenced ? "yes" : "no");
+    // The section of each message names its type byte and size too.
+    EXPECT_NE(specText().find("### " + std::string(m.name) + " (" +
+                              typeByteText(static_cast<std::uint8_t>(m.type)) + ")"),
+              std::string::npos);
+  }
+}
+
+TEST(MessageTable, ThePayloadRuleIsTheTables) {
+  for (const MessageDescriptor& m : kMessages) {
+    SCOPED_TRACE(std::string(m.name));
+    EXPECT_EQ(messageTypeOf(static_cast<std::uint8_t>(m.type)), m.type);
+    EXPECT_EQ(messageName(m.type), m.name);
+    if (m.size.entry == 0) {
+      EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed));
+      EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + 1));
+      if (m.size.fixed > 0) EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed - 1));
+      continue;
+    }
+    EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed));  // k ≥ 1
+    EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed + m.size.entry));
+    EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + m.size.entry + 1));
+    EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed + m.size.entry * m.size.maxEntries));
+    EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + m.size.entry * (m.size.maxEntries + 1)));
+  }
+  EXPECT_EQ(messageTypeOf(0x00), std::nullopt);
+  EXPECT_EQ(messageTypeOf(static_cast<std::uint8_t>(kMessageCount + 1)), std::nullopt);
+}
+
+TEST(MessageTable, TheMethodCodesAreTheSpecs) {
+  // "Method codes (TrajLab's `--method` ids): 1 linear, 2 cubic, …, 14 spline-block."
+  const std::string spec = specText();
+  const size_t start = spec.find("Method codes (");
+  ASSERT_NE(start, std::string::npos);
+  const std::string list = spec.substr(start, spec.find("\n\n", start) - start);
+  std::string fromDescriptors;
+  for (int code = 1; code <= maxMethodCode(); ++code) {
+    const std::optional<Method> method = methodOfCode(static_cast<std::uint8_t>(code));
+    ASSERT_TRUE(method) << "code " << code << " has no method (the spec lists 1 … max)";
+    fromDescriptors += (code == 1 ? "" : ", ") + std::to_string(code) + " " +
+                       std::string(methodInfo(*method).id);
+  }
+  std::string flat = std::regex_replace(list.substr(list.find("): ") + 3), std::regex("\\s+"), " ");
+  EXPECT_EQ(flat, fromDescriptors + ".");
+  EXPECT_NE(spec.find("method code 1 … " + std::to_string(maxMethodCode()) + " (below)"),
+            std::string::npos);
+}
+
+TEST(MessageTable, BothLinkDictionariesHoldEveryTypeByte) {
+  for (const char* target : {"host_link", "emulator_link"}) {
+    const std::string dict = readFile(resourceDir() + "/../tests/fuzz/" + target + ".dict");
+    for (const MessageDescriptor& m : kMessages) {
+      const std::string byte = typeByteText(static_cast<std::uint8_t>(m.type)).substr(2);
+      EXPECT_NE(dict.find("type_" + byte + "=\"\\x" + byte + "\""), std::string::npos)
+          << target << ".dict lacks " << m.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace trajlab
