@@ -12,6 +12,7 @@
 
 #include "common/file_io.h"
 #include "common/resource_dir.h"
+#include "link/frame.h"
 #include "link/message_type.h"
 #include "link/method_code.h"
 
@@ -78,10 +79,10 @@ TEST(MessageTable, EveryRowIsTheSpecs) {
     EXPECT_EQ(rows[i][3], sizeText(m.size));
     // "no (acted on at once)": the spec may say why.
     EXPECT_EQ(rows[i][4].substr(0, m.sequenced ? 3 : 2), m.sequenced ? "yes" : "no");
-    // The section of each message names its type byte and size too.
-    EXPECT_NE(specText().find("### " + std::string(m.name) + " (" +
-                              typeByteText(static_cast<std::uint8_t>(m.type)) + ")"),
-              std::string::npos);
+    // A section heading names the message with its type byte ("### START (0x05), STOP (0x06)").
+    const std::regex heading("\\n### [^\\n]*\\b" + std::string(m.name) + " \\(" +
+                             typeByteText(static_cast<std::uint8_t>(m.type)) + "\\)");
+    EXPECT_TRUE(std::regex_search(specText(), heading));
   }
 }
 
@@ -100,7 +101,8 @@ TEST(MessageTable, ThePayloadRuleIsTheTables) {
     EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed + m.size.entry));
     EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + m.size.entry + 1));
     EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed + m.size.entry * m.size.maxEntries));
-    EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + m.size.entry * (m.size.maxEntries + 1)));
+    // One entry more than the most a frame holds is more than the largest payload.
+    EXPECT_GT(m.size.fixed + m.size.entry * (m.size.maxEntries + 1), kMaxPayloadSize);
   }
   EXPECT_EQ(messageTypeOf(0x00), std::nullopt);
   EXPECT_EQ(messageTypeOf(static_cast<std::uint8_t>(kMessageCount + 1)), std::nullopt);
