@@ -62,9 +62,8 @@ TEST(ComparisonExports, TheJsonIsAsBefore) {
   expectGolden("compare_paper.json", compareOutput({"--json"}));
   expectGolden("compare_two_segments.json", compareOutput(twoSegments({"--json"})));
   // Beyond the listed segments a row keeps the counts alone: its lists are null.
-  expectGolden("compare_unlisted.json",
-               compareOutput({"--json", "--methods", "linear,lspb+cubic", "--set",
-                              "knots.segments=1001"}));
+  expectGolden("compare_unlisted.json", compareOutput({"--json", "--methods", "linear,lspb+cubic",
+                                                       "--set", "knots.segments=1001"}));
 }
 
 TEST(ComparisonExports, TheCsvIsAsBefore) {
