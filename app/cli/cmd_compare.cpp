@@ -8,6 +8,7 @@
 #include "io/comparison_file.h"
 #include "io/comparison_markdown.h"
 #include "io/text_table.h"
+#include "metrics/metric_columns.h"
 #include "pipeline/compare.h"
 
 namespace trajlab::cli {
@@ -78,13 +79,20 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
   // Beyond Table 2: geometric error, jerk, impulses, continuity at the knots.
   out << "\nGeometric path error (distance to the nearest path point), jerk, impulses and the\n"
          "continuity class reached at each knot P0…Pn (against rest outside the path):\n\n";
-  TextTable extra({"method", "geo max [deg]", "geo max [cm]", "geo mean [deg]", "geo mean [cm]",
-                   "max jerk [deg/s³]", "impulses", "continuity P0…Pn"});
+  std::vector<std::string> header{"method"};
+  for (MetricId id : kBeyondTable2Columns) header.push_back(columnHeader(metricColumn(id)));
+  header.push_back("continuity P0…Pn");
+  TextTable extra(std::move(header));
   for (const MethodOutcome& o : outcomes) {
     if (!o.result) continue;
     const Metrics& m = o.result->metrics;
     const int j = shownJoint(joint, m);
-    const JointMetrics& jm = m.joints[j];
+    std::vector<std::string> cells{methodLabel(o.result->settings) +
+                                   (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "")};
+    for (MetricId id : kBeyondTable2Columns) {
+      const MetricColumn& column = metricColumn(id);
+      cells.push_back(fixedDecimals(columnValue(column, m, j), column.decimals));
+    }
     std::string continuity;
     for (Continuity c : m.continuity)
       continuity += std::string(continuity.empty() ? "" : " ") + continuityName(c);
@@ -92,13 +100,8 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
       for (Continuity c : {Continuity::C0, Continuity::C1, Continuity::C2})
         continuity += std::string(continuity.empty() ? "" : ", ") + continuityName(c) + " ×" +
                       std::to_string(m.continuityCount[static_cast<int>(c)]);
-    extra.add(
-        {methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : ""),
-         fixedDecimals(radToDeg(jm.geometricPathError.max), 3),
-         fixedDecimals(100 * m.geometricCartesianError.max, 3),
-         fixedDecimals(radToDeg(jm.geometricPathError.mean), 3),
-         fixedDecimals(100 * m.geometricCartesianError.mean, 3),
-         fixedDecimals(radToDeg(jm.maxJerk), 0), std::to_string(jm.impulseCount), continuity});
+    cells.push_back(continuity);
+    extra.add(cells);
   }
   extra.print(out);
   return kOk;

@@ -1,11 +1,14 @@
 #include "io/comparison_file.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "common/error.h"
 #include "common/file_io.h"
 #include "io/finite_values.h"
 #include "io/number_text.h"
+#include "metrics/metric_columns.h"
 
 namespace trajlab {
 
@@ -13,22 +16,30 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr double kCmPerM = 100.0;
+// The place of a column's value for `joint` in `row`, made when missing: the key path's parts
+// name object keys, "#" the joint's index in an array.
+json& slot(json& row, std::string_view key, int joint) {
+  json* node = &row;
+  for (size_t start = 0; start <= key.size();) {
+    const size_t dot = std::min(key.find('.', start), key.size());
+    const std::string_view part = key.substr(start, dot - start);
+    node = part == "#" ? &(*node)[static_cast<size_t>(joint)] : &(*node)[std::string(part)];
+    start = dot + 1;
+  }
+  return *node;
+}
 
-json jointJson(const JointMetrics& jm, bool listed) {
-  json impulses = listed ? json::array() : json();
-  for (const Impulse& i : jm.impulses)
-    impulses.push_back({{"t", i.t}, {"dv_deg_s", radToDeg(i.dv)}});
-  return {{"max_path_error_deg", radToDeg(jm.pathError.max)},
-          {"mean_path_error_deg", radToDeg(jm.pathError.mean)},
-          {"max_vel_deg_s", radToDeg(jm.maxVel)},
-          {"mean_vel_deg_s", radToDeg(jm.meanVel)},
-          {"max_acc_deg_s2", radToDeg(jm.maxAcc)},
-          {"mean_acc_deg_s2", radToDeg(jm.meanAcc)},
-          {"mean_acc_incl_impulses_deg_s2", radToDeg(jm.meanAccInclImpulses)},
-          {"impulses", impulses},
-          {"impulse_count", jm.impulseCount},
-          {"max_jerk_deg_s3", radToDeg(jm.maxJerk)}};
+// A list column: every velocity jump of the joint, or the continuity class at every knot; null
+// when the metrics keep the counts alone.
+json listJson(const MetricColumn& column, const Metrics& m, int joint) {
+  if (!m.listed) return json();
+  json list = json::array();
+  if (column.id == MetricId::Impulses)
+    for (const Impulse& i : m.joints[joint].impulses)
+      list.push_back({{"t", i.t}, {"dv_deg_s", radToDeg(i.dv)}});
+  else
+    for (Continuity c : m.continuity) list.push_back(continuityName(c));
+  return list;
 }
 
 // One method's entry of the JSON file, every number checked finite.
@@ -44,30 +55,29 @@ json methodJson(const MethodOutcome& o) {
   return entry;
 }
 
+// A CSV text field: in quotes, a quote in it doubled.
+std::string quotedField(std::string text) {
+  for (size_t at = text.find('"'); at != std::string::npos; at = text.find('"', at + 2))
+    text.insert(at, "\"");
+  return "\"" + text + "\"";
+}
+
 }  // namespace
 
 json metricsJson(const Metrics& m) {
-  json entry;
-  entry["duration_s"] = m.duration;
-  entry["max_path_error_cm"] = kCmPerM * m.cartesianError.max;
-  entry["mean_path_error_cm"] = kCmPerM * m.cartesianError.mean;
-  json geometricJoints = json::array();
-  for (const JointMetrics& jm : m.joints)
-    geometricJoints.push_back({{"max_path_error_deg", radToDeg(jm.geometricPathError.max)},
-                               {"mean_path_error_deg", radToDeg(jm.geometricPathError.mean)}});
-  entry["geometric"] = {{"max_path_error_cm", kCmPerM * m.geometricCartesianError.max},
-                        {"mean_path_error_cm", kCmPerM * m.geometricCartesianError.mean},
-                        {"joints", geometricJoints}};
-  json joints = json::array();
-  for (const JointMetrics& jm : m.joints) joints.push_back(jointJson(jm, m.listed));
-  entry["joints"] = joints;
-  json continuity = m.listed ? json::array() : json();
-  for (Continuity c : m.continuity) continuity.push_back(continuityName(c));
-  entry["continuity"] = continuity;
-  json counts = json::object();
-  for (Continuity c : {Continuity::C0, Continuity::C1, Continuity::C2})
-    counts[continuityName(c)] = m.continuityCount[static_cast<int>(c)];
-  entry["continuity_counts"] = counts;
+  json entry = json::object();
+  for (const MetricColumn& column : metricColumns()) {
+    const int joints = column.scope == MetricScope::PerJoint ? kJoints : 1;
+    for (int j = 0; j < joints; ++j) {
+      json& value = slot(entry, column.key, j);
+      if (column.kind == MetricKind::List)
+        value = listJson(column, m, j);
+      else if (column.kind == MetricKind::Count)
+        value = static_cast<long>(columnValue(column, m, j));
+      else
+        value = columnValue(column, m, j);
+    }
+  }
   return entry;
 }
 
@@ -78,44 +88,23 @@ std::string comparisonJson(const std::vector<MethodOutcome>& outcomes) {
 }
 
 std::string comparisonCsv(const std::vector<MethodOutcome>& outcomes) {
-  std::string text =
-      "id,name,joint,duration_s,max_path_error_deg,max_path_error_cm,mean_path_error_deg,"
-      "mean_path_error_cm,geometric_max_path_error_deg,geometric_max_path_error_cm,"
-      "geometric_mean_path_error_deg,geometric_mean_path_error_cm,max_vel_deg_s,mean_vel_deg_s,"
-      "max_acc_deg_s2,mean_acc_deg_s2,mean_acc_incl_impulses_deg_s2,impulses,max_jerk_deg_s3,"
-      "error\n";
+  std::string text = "id,name,joint";
+  for (MetricId id : kCsvColumns) text += "," + std::string(metricColumn(id).csv);
+  text += ",error\n";
   for (const MethodOutcome& o : outcomes) {
     const MethodInfo& info = methodInfo(o.method);
-    const std::string head = std::string(info.id) + ",\"" + std::string(info.name) + "\",";
+    const std::string head = std::string(info.id) + "," + quotedField(std::string(info.name)) + ",";
     if (!o.result) {
-      std::string quoted = o.error;
-      for (size_t at = quoted.find('"'); at != std::string::npos; at = quoted.find('"', at + 2))
-        quoted.insert(at, "\"");
-      text += head + ",,,,,,,,,,,,,,,,,\"" + quoted + "\"\n";
+      // The joint and every column empty, then the reason.
+      text += head + std::string(1 + std::size(kCsvColumns), ',') + quotedField(o.error) + "\n";
       continue;
     }
     methodJson(o);  // every number finite (the CSV holds the same ones)
     const Metrics& m = o.result->metrics;
     for (int j = 0; j < kJoints; ++j) {
-      const JointMetrics& jm = m.joints[j];
-      const double values[] = {m.duration,
-                               radToDeg(jm.pathError.max),
-                               kCmPerM * m.cartesianError.max,
-                               radToDeg(jm.pathError.mean),
-                               kCmPerM * m.cartesianError.mean,
-                               radToDeg(jm.geometricPathError.max),
-                               kCmPerM * m.geometricCartesianError.max,
-                               radToDeg(jm.geometricPathError.mean),
-                               kCmPerM * m.geometricCartesianError.mean,
-                               radToDeg(jm.maxVel),
-                               radToDeg(jm.meanVel),
-                               radToDeg(jm.maxAcc),
-                               radToDeg(jm.meanAcc),
-                               radToDeg(jm.meanAccInclImpulses),
-                               static_cast<double>(jm.impulseCount),
-                               radToDeg(jm.maxJerk)};
       text += head + std::to_string(j + 1);
-      for (double v : values) text += "," + exactNumber(v);
+      for (MetricId id : kCsvColumns)
+        text += "," + exactNumber(columnValue(metricColumn(id), m, j));
       text += ",\n";
     }
   }

@@ -6,16 +6,12 @@
 #include <utility>
 
 #include "common/error.h"
+#include "metrics/metric_columns.h"
 #include "metrics/paper_table2.h"
 
 namespace trajlab {
 
 namespace {
-
-// "δ(t)" when the joint has velocity jumps, else the number.
-std::string accCell(const JointMetrics& jm, double value) {
-  return jm.impulseCount == 0 ? fixedDecimals(radToDeg(value), 2) : "δ(t)";
-}
 
 std::string deviation(double ours, double paper) {
   const double pct = 100.0 * (ours - paper) / paper;
@@ -37,9 +33,9 @@ ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
   if (joint < 0 || joint > 2)
     throw Error("comparison table: joint = " + std::to_string(joint) +
                 " must be 0 (the worse), 1 or 2");
-  ComparisonText text{
-      TextTable({"method", "max err [deg]", "max err [cm]", "mean err [deg]", "mean err [cm]",
-                 "max vel [deg/s]", "mean vel [deg/s]", "max acc [deg/s²]", "mean acc [deg/s²]"})};
+  std::vector<std::string> header{"method"};
+  for (MetricId id : kTable2Columns) header.push_back(columnHeader(metricColumn(id)));
+  ComparisonText text{TextTable(std::move(header))};
   TextTable& table = text.table;
   // Counts a paper cell: TrajLab's value against the paper's.
   const auto compared = [&](double ours, double theirs) {
@@ -57,32 +53,30 @@ ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
     }
     const Metrics& m = o.result->metrics;
     const int j = shownJoint(joint, m);
-    const JointMetrics& jm = m.joints[j];
-    const double ours[] = {radToDeg(jm.pathError.max),  100 * m.cartesianError.max,
-                           radToDeg(jm.pathError.mean), 100 * m.cartesianError.mean,
-                           radToDeg(jm.maxVel),         radToDeg(jm.meanVel)};
-    const std::string label =
-        methodLabel(o.result->settings) + (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "");
-    table.add({label, fixedDecimals(ours[0], 3), fixedDecimals(ours[1], 3),
-               fixedDecimals(ours[2], 3), fixedDecimals(ours[3], 3), fixedDecimals(ours[4], 2),
-               fixedDecimals(ours[5], 2), accCell(jm, jm.maxAcc),
-               fixedDecimals(radToDeg(jm.meanAccInclImpulses), 2)});
+    std::vector<std::string> cells{methodLabel(o.result->settings) +
+                                   (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "")};
+    for (MetricId id : kTable2Columns) {
+      const MetricColumn& column = metricColumn(id);
+      cells.push_back(isImpulse(column, m, j)
+                          ? "δ(t)"
+                          : fixedDecimals(columnValue(column, m, j), column.decimals));
+    }
+    table.add(cells);
     const std::optional<PaperRow> row = paperTable2(o.method);
     if (!options.paper || !row || joint != 2) continue;
 
-    // The paper's row under ours, each cell with our deviation from it.
-    const double theirs[] = {row->maxPathErrorDeg, row->maxPathErrorCm, row->meanPathErrorDeg,
-                             row->meanPathErrorCm, row->maxVelDegS,     row->meanVelDegS};
-    std::vector<std::string> cells{"  paper (ours vs paper)"};
-    for (int c = 0; c < 6; ++c)
-      cells.push_back(fixedDecimals(theirs[c], c < 4 ? 3 : 2) + " " + compared(ours[c], theirs[c]));
-    const auto optCell = [&](const std::optional<double>& v, double mine) {
-      if (!v) return std::string("δ(t)");
-      return fixedDecimals(*v, 2) + " " + compared(mine, *v);
+    // The paper's row under ours, each cell with our deviation from it (ours: the finite part
+    // where ours is δ(t)).
+    const auto paperCell = [&](const MetricColumn& column) -> std::string {
+      if (!column.paperColumn) return "";
+      const std::optional<double> theirs = paperValue(column, *row);
+      if (!theirs) return "δ(t)";
+      return fixedDecimals(*theirs, column.decimals) + " " +
+             compared(columnValue(column, m, j), *theirs);
     };
-    cells.push_back(optCell(row->maxAccDegS2, radToDeg(jm.maxAcc)));
-    cells.push_back(optCell(row->meanAccDegS2, radToDeg(jm.meanAccInclImpulses)));
-    table.add(cells);
+    std::vector<std::string> paperCells{"  paper (ours vs paper)"};
+    for (MetricId id : kTable2Columns) paperCells.push_back(paperCell(metricColumn(id)));
+    table.add(paperCells);
   }
   return text;
 }

@@ -1,1 +1,2 @@
-target_sources(trajlab_core PRIVATE metrics.cpp poly_extremes.cpp metrics_meter.cpp compute_metrics.cpp paper_table2.cpp)
+target_sources(trajlab_core PRIVATE metrics.cpp poly_extremes.cpp metrics_meter.cpp compute_metrics.cpp paper_table2.cpp
+                                    metric_columns.cpp)
