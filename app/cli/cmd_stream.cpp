@@ -16,9 +16,8 @@
 #include "host/host_loop.h"
 #include "host/stream_job.h"
 #include "io/tick_file.h"
-#include "transport/link_address.h"
-#include "transport/link_open.h"
 #include "transport/local_emulator.h"
+#include "transport/stream_driver.h"
 
 namespace trajlab::cli {
 
@@ -147,18 +146,14 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
   std::unique_ptr<LocalEmulator> emulator;
   if (args.has("--emulate")) emulator = std::make_unique<LocalEmulator>(args.rest);
   const std::string address = emulator ? emulator->address() : args.value("--to");
-  // A serial line carries baud / 10 bytes a second (8N1): the resend timeout allows for it.
-  if (const LinkAddress parsed = parseLinkAddress(address); parsed.kind == LinkKind::Serial)
-    options.linkBytesPerS = parsed.baud / 10.0;
-  const std::unique_ptr<ByteLink> byteLink =
-      openLink(address, args.intValue("--connect-timeout", 3000, 1, 60000));
-  FrameLink link(*byteLink);
-  const Hello hello = requestHello(link);
+  auto driver = std::make_unique<StreamDriver>(address, options,
+                                               args.intValue("--connect-timeout", 3000, 1, 60000));
 
   // The job, checked before the first frame; the ticks saved when asked.
   const StreamJob job =
-      replay ? replayJob(*saved, hello, settings.linkTimeoutMs)
-             : onScenario(args, [&] { return makeStreamJob(*scenario, settings, hello); });
+      replay
+          ? replayJob(*saved, driver->hello(), settings.linkTimeoutMs)
+          : onScenario(args, [&] { return makeStreamJob(*scenario, settings, driver->hello()); });
   if (args.has("--export-ticks")) saveTickStream(job.ticks, args.value("--export-ticks"));
 
   // The stream, with a live line on a terminal and Ctrl+C as STOP (twice: ESTOP; a third time:
@@ -167,15 +162,14 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
   StreamReport report;
   {
     InterruptAsStop interrupts;
-    HostSession session(job, hello, options, hostClockMs());
-    report = runSession(link, session,
-                        live ? std::function<void(const StreamProgress&)>(
-                                   [&](const StreamProgress& p) { printProgress(err, p); })
-                             : std::function<void(const StreamProgress&)>(),
-                        &gStopRequests);
+    report = driver->stream(job,
+                            live ? std::function<void(const StreamProgress&)>(
+                                       [&](const StreamProgress& p) { printProgress(err, p); })
+                                 : std::function<void(const StreamProgress&)>(),
+                            &gStopRequests);
     if (live) err << "\n";
   }
-  byteLink->close();
+  driver.reset();  // the link closed
   if (emulator) {
     emulator->stop();
     std::istringstream lines(emulator->output());

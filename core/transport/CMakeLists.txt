@@ -10,7 +10,8 @@ add_library(trajlab_transport STATIC
   pty_master_link.cpp
   link_listener.cpp
   link_open.cpp
-  local_emulator.cpp)
+  local_emulator.cpp
+  stream_driver.cpp)
 target_link_libraries(trajlab_transport
   PUBLIC trajlab_core
   PRIVATE Qt6::Core Qt6::Network Qt6::SerialPort util trajlab_warnings)

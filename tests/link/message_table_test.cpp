@@ -118,8 +118,8 @@ TEST(MessageTable, TheMethodCodesAreTheSpecs) {
   for (int code = 1; code <= maxMethodCode(); ++code) {
     const std::optional<Method> method = methodOfCode(static_cast<std::uint8_t>(code));
     ASSERT_TRUE(method) << "code " << code << " has no method (the spec lists 1 … max)";
-    fromDescriptors += (code == 1 ? "" : ", ") + std::to_string(code) + " " +
-                       std::string(methodInfo(*method).id);
+    fromDescriptors +=
+        (code == 1 ? "" : ", ") + std::to_string(code) + " " + std::string(methodInfo(*method).id);
   }
   std::string flat = std::regex_replace(list.substr(list.find("): ") + 3), std::regex("\\s+"), " ");
   EXPECT_EQ(flat, fromDescriptors + ".");

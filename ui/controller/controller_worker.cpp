@@ -5,7 +5,7 @@
 #include "common/error.h"
 #include "host/host_loop.h"
 #include "link/byte_link.h"
-#include "transport/link_open.h"
+#include "transport/stream_driver.h"
 
 namespace trajlab {
 
@@ -22,46 +22,37 @@ ControllerWorker::ControllerWorker(std::shared_ptr<const std::atomic<int>> stopR
   connect(idle_, &QTimer::timeout, this, &ControllerWorker::drain);
 }
 
-ControllerWorker::~ControllerWorker() {
-  frames_.reset();
-  if (link_) link_->close();
-}
+ControllerWorker::~ControllerWorker() = default;
 
 // --- The link ---
 
 void ControllerWorker::open(const std::string& address) {
-  if (link_) close();
+  if (driver_) close();
   try {
-    std::unique_ptr<ByteLink> link = openLink(address, kConnectTimeoutMs);
-    auto frames = std::make_unique<FrameLink>(*link);
-    hello_ = requestHello(*frames);
-    link_ = std::move(link);
-    frames_ = std::move(frames);
+    driver_ = std::make_unique<StreamDriver>(address, HostOptions{}, kConnectTimeoutMs);
   } catch (const std::exception& e) {
     emit openFailed(QString::fromStdString(e.what()));
     return;
   }
   idle_->start();
-  emit opened(QString::fromStdString(link_->name()), hello_);
+  emit opened(QString::fromStdString(driver_->name()), driver_->hello());
 }
 
 void ControllerWorker::close() {
-  if (!link_) return;
+  if (!driver_) return;
   drop({});
 }
 
 void ControllerWorker::drop(const QString& why) {
   idle_->stop();
-  frames_.reset();
-  link_->close();
-  link_.reset();
+  driver_.reset();
   emit closed(why);
 }
 
 void ControllerWorker::drain() {
-  if (!frames_) return;
+  if (!driver_) return;
   try {
-    frames_->receive(0);  // STATUS and HEARTBEATs of no session: nothing to act on
+    driver_->drain();  // STATUS and HEARTBEATs of no session: nothing to act on
   } catch (const LinkClosed& e) {
     drop(QString::fromStdString(e.what()));
   }
@@ -71,12 +62,12 @@ void ControllerWorker::drain() {
 
 std::shared_ptr<const StreamJob> ControllerWorker::makeJob(const Scenario& scenario,
                                                            const StreamSettings& settings) {
-  if (!frames_) {
+  if (!driver_) {
     emit jobRefused(tr("not connected to a controller"));
     return nullptr;
   }
   try {
-    return std::make_shared<const StreamJob>(makeStreamJob(scenario, settings, hello_));
+    return std::make_shared<const StreamJob>(makeStreamJob(scenario, settings, driver_->hello()));
   } catch (const std::exception& e) {
     emit jobRefused(QString::fromStdString(e.what()));
     return nullptr;
@@ -93,27 +84,21 @@ void ControllerWorker::stream(const Scenario& scenario, const StreamSettings& se
   emit jobReady(job, true);
   idle_->stop();
 
-  // The session, its progress passed on at most every kProgressIntervalMs.
+  // The session, its progress passed on at most every kProgressIntervalMs and once at the end.
   const std::int64_t start = hostClockMs();
   std::int64_t lastProgress = start - kProgressIntervalMs;
-  HostSession session(*job, hello_, HostOptions{}, start);
-  StreamReport report;
-  try {
-    report = runSession(
-        *frames_, session,
-        [&](const StreamProgress& progress) {
-          const std::int64_t now = hostClockMs();
-          if (now - lastProgress < kProgressIntervalMs) return;
-          lastProgress = now;
-          emit progressed(progress, now - start);
-        },
-        stopRequests_.get());
-  } catch (const std::exception& e) {  // not the link's closing (the session reports that)
-    report = session.report();
-    report.ok = false;
-    report.error = e.what();
-  }
-  emit progressed(session.progress(), hostClockMs() - start);
+  StreamProgress last;
+  const StreamReport report = driver_->stream(
+      *job,
+      [&](const StreamProgress& progress) {
+        last = progress;
+        const std::int64_t now = hostClockMs();
+        if (now - lastProgress < kProgressIntervalMs) return;
+        lastProgress = now;
+        emit progressed(progress, now - start);
+      },
+      stopRequests_.get());
+  emit progressed(last, hostClockMs() - start);
   emit finished(report);
 
   // The link may have gone with the session.

@@ -1,10 +1,10 @@
 #pragma once
-// The Controller dock's link thread: a worker object, moved to a QThread, that owns the ByteLink
-// and does everything that blocks — opening the link (core's openLink), asking for the HELLO
-// (requestHello), making the job (makeStreamJob) and running the session (HostSession +
-// runSession) — so the window never waits. Call its slots queued (QMetaObject::invokeMethod with
-// the worker as context); it answers with queued signals. Between streams it drains what the
-// controller sends and notices when the link closes.
+// The Controller dock's link thread: a worker object, moved to a QThread, that owns the link and
+// does everything that blocks — opening it and asking for the HELLO, making the job
+// (makeStreamJob) and streaming it, through the StreamDriver the CLI uses too
+// (transport/stream_driver.h) — so the window never waits. Call its slots queued
+// (QMetaObject::invokeMethod with the worker as context); it answers with queued signals. Between
+// streams it drains what the controller sends and notices when the link closes.
 
 #include <QObject>
 #include <QString>
@@ -21,8 +21,7 @@ class QTimer;
 
 namespace trajlab {
 
-class ByteLink;
-class FrameLink;
+class StreamDriver;
 
 // How long a TCP connection may take to open [ms].
 inline constexpr int kConnectTimeoutMs = 3000;
@@ -74,10 +73,8 @@ class ControllerWorker : public QObject {
   void drop(const QString& why);
 
   std::shared_ptr<const std::atomic<int>> stopRequests_;
-  std::unique_ptr<ByteLink> link_;
-  std::unique_ptr<FrameLink> frames_;
-  Hello hello_;
-  QTimer* idle_;  // drains the link between streams
+  std::unique_ptr<StreamDriver> driver_;  // the open link, or null
+  QTimer* idle_;                          // drains the link between streams
 };
 
 }  // namespace trajlab
