@@ -235,9 +235,15 @@ TEST_F(ControllerPanelTest, StopDuringARealTimeStreamEndsStopped) {
       },
       kWaitMs));
   // The window is not blocked: progress arrives while streaming, with a tick rate. (Not asked to
-  // be near 1 kHz: CI's busy sanitizer tree measured 69 Hz in the first second.)
-  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->gauges()->tickRate().has_value(); }, kWaitMs));
-  EXPECT_GT(*panel->gauges()->tickRate(), 0);
+  // be near 1 kHz: CI's busy sanitizer tree measured 69 Hz in the first second; and waited for,
+  // not asserted at its first value: under stress-ng two progress samples can fall in one
+  // period, a rate of 0.)
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        const std::optional<double> rate = panel->gauges()->tickRate();
+        return rate && *rate > 0;
+      },
+      kWaitMs));
   QTest::mouseClick(panel->stopButton(), Qt::LeftButton);
   ASSERT_TRUE(finished.wait(kWaitMs));
   const StreamReport report = *panel->report();
