@@ -18,11 +18,13 @@ add_library(trajlab_ui STATIC
   canvas/tool_icons.cpp
   canvas/workspace_canvas.cpp
   plots/plot_panel.cpp
+  compare/comparison_model.cpp
   compare/comparison_table.cpp
   compare/cost_table_view.cpp
   compare/knots_needed_view.cpp
   compare/paper_table.cpp
   compare/ranking_chart.cpp
+  compare/reason_delegate.cpp
   controller/controller_panel.cpp
   controller/controller_text.cpp
   controller/controller_worker.cpp
@@ -43,6 +45,7 @@ add_library(trajlab_ui STATIC
   shared/image_export.cpp
   shared/method_text.cpp
   shared/palette.cpp
+  shared/sort_last_proxy.cpp
   sweep/sweep_job.cpp
   sweep/sweep_panel.cpp
   sweep/sweep_plot.cpp

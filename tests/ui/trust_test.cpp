@@ -12,7 +12,7 @@
 #include <QMenuBar>
 #include <QScrollBar>
 #include <QStandardItemModel>
-#include <QTableWidget>
+#include <QTableView>
 #include <cmath>
 
 #include "common/limits.h"
@@ -39,15 +39,20 @@ class TrustTest : public WindowTest {
     QApplication::setActiveWindow(window.get());
     QApplication::processEvents();
   }
-  // The row of method m in Table 2 as shown (sorted or not).
+  // Table 2 as shown (sorted or not): the view's model.
+  QAbstractItemModel* shownTable() { return window->comparison()->view()->model(); }
+  // The row of method m in Table 2 as shown.
   int rowOf(Method m) {
-    QTableWidget* t = window->comparison()->table();
+    QAbstractItemModel* t = shownTable();
     for (int row = 0; row < t->rowCount(); ++row)
-      if (t->item(row, NameColumn)->data(Qt::UserRole).toInt() == static_cast<int>(m)) return row;
+      if (t->index(row, NameColumn).data(Qt::UserRole).toInt() == static_cast<int>(m)) return row;
     return -1;
   }
-  QString cellText(Method m, int column) {
-    return window->comparison()->table()->item(rowOf(m), column)->text();
+  QModelIndex cell(Method m, int column) { return shownTable()->index(rowOf(m), column); }
+  QString cellText(Method m, int column) { return cell(m, column).data().toString(); }
+  // Whether the cell at `row`, `column` of Table 2 as shown is bold.
+  bool bold(int row, int column) {
+    return shownTable()->index(row, column).data(Qt::FontRole).value<QFont>().bold();
   }
   Scenario withSegments(int n) {
     Scenario s = project()->scenario();
@@ -475,12 +480,10 @@ TEST_F(TrustTest, MaxAccelerationOfLinearReadsDeltaItRead0) {
 TEST_F(TrustTest, TickingAMethodKeepsTheTableWhereItWasItScrolledBack) {
   window->resize(1000, 700);
   QApplication::processEvents();
-  QTableWidget* t = window->comparison()->table();
-  QScrollBar* bar = t->verticalScrollBar();
+  QScrollBar* bar = window->comparison()->view()->verticalScrollBar();
   ASSERT_GT(bar->maximum(), 0) << "the table must scroll for this test";
   bar->setValue(bar->maximum());
-  const int row = rowOf(Method::GlobalSpline);
-  t->item(row, ShowColumn)->setCheckState(Qt::Checked);
+  shownTable()->setData(cell(Method::GlobalSpline, ShowColumn), Qt::Checked, Qt::CheckStateRole);
   settle();
   EXPECT_EQ(bar->value(), bar->maximum());
   EXPECT_EQ(window->comparison()->overlay(), std::vector<Method>{Method::GlobalSpline});
@@ -522,25 +525,26 @@ TEST(TrustWindow, Table2IsSimulatedWithEveryPlanByDefault) {
 }
 
 TEST_F(TrustTest, Table2SortsByAColumnAndHighlightsTheBest) {
-  QTableWidget* t = window->comparison()->table();
-  t->horizontalHeader()->sectionClicked(ErrMaxColumn);
+  QHeaderView* header = window->comparison()->view()->horizontalHeader();
+  QAbstractItemModel* t = shownTable();
+  header->sectionClicked(ErrMaxColumn);
   settle();
   double previous = -1;
   int planned = 0;
   for (int row = 0; row < t->rowCount(); ++row) {
     bool ok = false;
-    const double v = t->item(row, ErrMaxColumn)->text().toDouble(&ok);
+    const double v = t->index(row, ErrMaxColumn).data().toString().toDouble(&ok);
     if (!ok) continue;
     EXPECT_GE(v, previous) << "row " << row;
     previous = v;
     ++planned;
   }
   EXPECT_GT(planned, 10);
-  EXPECT_TRUE(t->item(0, ErrMaxColumn)->font().bold());  // the smallest error, highlighted
-  EXPECT_FALSE(t->item(t->rowCount() - 1, ErrMaxColumn)->font().bold());
-  t->horizontalHeader()->sectionClicked(ErrMaxColumn);  // again: descending
+  EXPECT_TRUE(bold(0, ErrMaxColumn));  // the smallest error, highlighted
+  EXPECT_FALSE(bold(t->rowCount() - 1, ErrMaxColumn));
+  header->sectionClicked(ErrMaxColumn);  // again: descending
   settle();
-  EXPECT_TRUE(t->item(planned - 1, ErrMaxColumn)->font().bold());
+  EXPECT_TRUE(bold(planned - 1, ErrMaxColumn));
 }
 
 TEST_F(TrustTest, TheWorseJointShowsTheLargerOfTheTwo) {

@@ -10,7 +10,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QSlider>
-#include <QTableWidget>
+#include <QTableView>
 #include <algorithm>
 #include <iostream>
 #include <random>
@@ -204,16 +204,16 @@ class WindowLongRun : public GlWindowTest {
 
   // A method's ✓ in Table 2 ticked, or one ticked before unticked when enough are shown.
   void tickOverlay(std::mt19937& random) {
-    QTableWidget* table = window->comparison()->table();
-    std::vector<QTableWidgetItem*> ticked, free;
+    QAbstractItemModel* table = window->comparison()->view()->model();
+    std::vector<QModelIndex> ticked, free;
     for (int row = 0; row < table->rowCount(); ++row)
-      if (QTableWidgetItem* item = table->item(row, 0); item && item->flags() & Qt::ItemIsEnabled)
-        (item->checkState() == Qt::Checked ? ticked : free).push_back(item);
+      if (const QModelIndex item = table->index(row, 0); table->flags(item) & Qt::ItemIsEnabled)
+        (item.data(Qt::CheckStateRole).toInt() == Qt::Checked ? ticked : free).push_back(item);
     const bool untick = ticked.size() >= kMostOverlaid || free.empty();
-    std::vector<QTableWidgetItem*>& from = untick ? ticked : free;
+    std::vector<QModelIndex>& from = untick ? ticked : free;
     if (from.empty()) return;
-    from[std::uniform_int_distribution<size_t>(0, from.size() - 1)(random)]->setCheckState(
-        untick ? Qt::Unchecked : Qt::Checked);
+    table->setData(from[std::uniform_int_distribution<size_t>(0, from.size() - 1)(random)],
+                   untick ? Qt::Unchecked : Qt::Checked, Qt::CheckStateRole);
   }
 
   // The background simulation let finish, then watched: the time cursor at a few places and

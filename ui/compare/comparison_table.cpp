@@ -7,93 +7,32 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QScrollBar>
-#include <QSignalBlocker>
 #include <QSplitter>
 #include <QTabWidget>
-#include <QTableWidget>
+#include <QTableView>
 #include <QVBoxLayout>
-#include <algorithm>
-#include <cmath>
-#include <limits>
 
 #include "compare/cost_table_view.h"
 #include "compare/knots_needed_view.h"
 #include "compare/paper_table.h"
 #include "compare/ranking_chart.h"
+#include "compare/reason_delegate.h"
 #include "io/comparison_markdown.h"
-#include "shared/display_units.h"
-#include "shared/palette.h"
-#include "shared/sort_item.h"
+#include "shared/sort_last_proxy.h"
 
 namespace trajlab {
 
 namespace {
 
-constexpr double kCm = 100.0;
-constexpr double kDelta = std::numeric_limits<double>::infinity();  // an impulse: δ(t)
-constexpr int kMethodRole = Qt::UserRole;
-
-enum Column {
-  Show,
-  Name,
-  ErrMax,
-  ErrMean,
-  CartMax,
-  CartMean,
-  VelMax,
-  AccMax,
-  AccMean,
-  Impulses,
-  Smooth,
-  Limits,
-  About,
-  ColumnCount
-};
-
-// The value of a joint column for joint j [display units]; kDelta for an impulsive max |θ̈|.
-double jointValue(const Metrics& m, int column, int j, bool geometric) {
-  const JointMetrics& jm = m.joints[j];
-  const ErrorStats& err = geometric ? jm.geometricPathError : jm.pathError;
-  switch (column) {
-    case ErrMax:
-      return radToDeg(err.max);
-    case ErrMean:
-      return radToDeg(err.mean);
-    case VelMax:
-      return radToDeg(jm.maxVel);
-    case AccMax:
-      return jm.impulseCount == 0 ? radToDeg(jm.maxAcc) : kDelta;
-    case AccMean:
-      return radToDeg(jm.meanAccInclImpulses);
-    case Impulses:
-      return static_cast<double>(jm.impulseCount);
-    default:
-      return 0;
+// The ranking chart's choices: kRankedColumns, titled by their headers on one line.
+std::vector<RankingChart::Choice> rankedChoices(const ComparisonModel& model) {
+  std::vector<RankingChart::Choice> choices;
+  for (MetricId id : kRankedColumns) {
+    const int column = ComparisonModel::columnOf(id);
+    choices.push_back(
+        {column, model.headerData(column, Qt::Horizontal).toString().replace('\n', ' ')});
   }
-}
-
-// How far joint j's samples leave its limits [deg] (0 when they stay within).
-double limitExcessDeg(const PlanResult& result, const PlanTable& table, int j) {
-  double excess = 0;
-  for (const Sample& s : result.samples) {
-    const double q = radToDeg(s.q[j]);
-    excess = std::max({excess, table.limitsDeg[j][0] - q, q - table.limitsDeg[j][1]});
-  }
-  return excess;
-}
-
-int decimalsOf(int column) {
-  switch (column) {
-    case ErrMax:
-    case ErrMean:
-    case CartMax:
-    case CartMean:
-      return 3;
-    case Impulses:
-      return 0;
-    default:
-      return 1;
-  }
+  return choices;
 }
 
 }  // namespace
@@ -103,15 +42,12 @@ ComparisonTable::ComparisonTable(QWidget* parent)
       joint_(new QComboBox(this)),
       definition_(new QComboBox(this)),
       values_(new QComboBox(this)),
-      table_(new QTableWidget(this)),
+      model_(new ComparisonModel(this)),
+      proxy_(new SortLastProxy(ComparisonModel::SortRole, ComparisonModel::ReasonRole, this)),
+      view_(new QTableView(this)),
       note_(new QLabel(this)),
       paper_(new PaperTable(this)),
-      ranking_(new RankingChart({{ErrMax, tr("path error max [°]")},
-                                 {ErrMean, tr("path error mean [°]")},
-                                 {CartMax, tr("Cartesian error max [cm]")},
-                                 {AccMax, tr("max |θ̈| [°/s²]")},
-                                 {Impulses, tr("impulses δ")}},
-                                this)),
+      ranking_(new RankingChart(rankedChoices(*model_), this)),
       cost_(new CostTableView(this)),
       knots_(new KnotsNeededView(this)),
       tabs_(new QTabWidget(this)) {
@@ -139,27 +75,22 @@ ComparisonTable::ComparisonTable(QWidget* parent)
       tr("✓ = overlay · double-click = make current · click a header to sort · best in green"),
       this));
 
-  table_->setColumnCount(ColumnCount);
-  table_->setHorizontalHeaderLabels(
-      {tr("show"), tr("method"), tr("path err\nmax [°]"), tr("path err\nmean [°]"),
-       tr("Cartesian\nmax [cm]"), tr("Cartesian\nmean [cm]"), tr("max |θ̇|\n[°/s]"),
-       tr("max |θ̈|\n[°/s²]"), tr("mean |θ̈| incl. δ\n[°/s²]"), tr("impulses\nδ"),
-       tr("weakest\nknot"), tr("joint\nlimits"), tr("about the method")});
-  table_->horizontalHeaderItem(AccMax)->setToolTip(
-      tr("Largest finite acceleration; δ(t) where the velocity jumps (impulses)"));
-  table_->horizontalHeaderItem(Limits)->setToolTip(
-      tr("Whether both joints stay within their limits along the planned motion"));
-  table_->verticalHeader()->hide();
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->setSelectionMode(QAbstractItemView::SingleSelection);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->horizontalHeader()->setStretchLastSection(true);
-  // Sorted by hand (the table refills on every plan): a click sorts by that column, again reverses.
-  table_->horizontalHeader()->setSectionsClickable(true);
-  table_->horizontalHeader()->setSortIndicatorShown(false);
-  table_->setAlternatingRowColors(true);
+  // The model through the sorting proxy; the reasons written across the value columns.
+  proxy_->setSourceModel(model_);
+  view_->setModel(proxy_);
+  view_->setItemDelegate(new ReasonDelegate(view_, ComparisonModel::ReasonRole,
+                                            ComparisonModel::FirstValue, ComparisonModel::Limits));
+  view_->verticalHeader()->hide();
+  view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 6);
+  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  view_->setSelectionMode(QAbstractItemView::SingleSelection);
+  view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  view_->horizontalHeader()->setStretchLastSection(true);
+  // Sorted by the proxy: a click sorts by that column, again reverses.
+  view_->horizontalHeader()->setSectionsClickable(true);
+  view_->horizontalHeader()->setSortIndicatorShown(false);
+  view_->setAlternatingRowColors(true);
   note_->setWordWrap(true);
   note_->setStyleSheet("color: #8a4b00;");
   // Reserved: two lines always, so that the table does not jump when a note appears.
@@ -167,7 +98,7 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   note_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
 
   auto* split = new QSplitter(Qt::Horizontal, this);
-  split->addWidget(table_);
+  split->addWidget(view_);
   auto* paperBox = new QWidget(split);
   auto* paperLayout = new QVBoxLayout(paperBox);
   paperLayout->setContentsMargins(0, 0, 0, 0);
@@ -198,28 +129,21 @@ ComparisonTable::ComparisonTable(QWidget* parent)
     emit trackedValuesShown(index == TrackedValues);
     refill();
   });
-  connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-    if (item->column() != Show) return;
-    const auto m = static_cast<Method>(item->data(kMethodRole).toInt());
-    if (item->checkState() == Qt::Checked)
-      overlay_.insert(m);
-    else
-      overlay_.erase(m);
-    emit overlayChanged();
+  connect(model_, &ComparisonModel::overlayChanged, this, &ComparisonTable::overlayChanged);
+  connect(view_->horizontalHeader(), &QHeaderView::sectionClicked, this, [this](int column) {
+    if (column == ComparisonModel::About) return;
+    const Qt::SortOrder order =
+        column == proxy_->sortColumn() && proxy_->sortOrder() == Qt::AscendingOrder
+            ? Qt::DescendingOrder
+            : Qt::AscendingOrder;
+    view_->horizontalHeader()->setSortIndicatorShown(true);
+    view_->horizontalHeader()->setSortIndicator(column, order);
+    proxy_->sort(column, order);
   });
-  connect(table_->horizontalHeader(), &QHeaderView::sectionClicked, this, [this](int column) {
-    if (column == About) return;
-    sortOrder_ = column == sortColumn_ && sortOrder_ == Qt::AscendingOrder ? Qt::DescendingOrder
-                                                                           : Qt::AscendingOrder;
-    sortColumn_ = column;
-    table_->horizontalHeader()->setSortIndicatorShown(true);
-    table_->horizontalHeader()->setSortIndicator(column, sortOrder_);
-    refill();
+  connect(view_, &QTableView::doubleClicked, this, [this](const QModelIndex& index) {
+    emit methodActivated(static_cast<Method>(index.data(ComparisonModel::MethodRole).toInt()));
   });
-  connect(table_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
-    if (const QTableWidgetItem* name = table_->item(row, Name))
-      emit methodActivated(static_cast<Method>(name->data(kMethodRole).toInt()));
-  });
+  ranking_->setModel(model_, ComparisonModel::Name, ComparisonModel::SortRole);
 }
 
 void ComparisonTable::setTable(std::shared_ptr<const PlanTable> table, const QString& staleReason) {
@@ -241,13 +165,12 @@ std::string ComparisonTable::markdown() const {
 std::vector<Method> ComparisonTable::overlay() const {
   std::vector<Method> methods;
   for (const MethodInfo& info : allMethods())
-    if (overlay_.count(info.method)) methods.push_back(info.method);
+    if (model_->overlay().count(info.method)) methods.push_back(info.method);
   return methods;
 }
 
 void ComparisonTable::setOverlay(const std::vector<Method>& methods) {
-  overlay_ = std::set<Method>(methods.begin(), methods.end());
-  refill();
+  model_->setOverlay(std::set<Method>(methods.begin(), methods.end()));
 }
 
 void ComparisonTable::setJoint(JointChoice joint) {
@@ -268,130 +191,41 @@ void ComparisonTable::setValues(ValuesChoice values) {
 }
 
 void ComparisonTable::refill() {
-  const QSignalBlocker block(table_);
-  const int scroll = table_->verticalScrollBar()->value();
-  table_->clearContents();
-  table_->clearSpans();
-  const std::vector<MethodOutcome> none;
-  const std::vector<MethodOutcome>& outcomes = data_ ? data_->outcomes : none;
+  const int scroll = view_->verticalScrollBar()->value();
   const Method current = data_ ? data_->own : Method::Linear;
+  model_->show({data_, simulation_, static_cast<JointChoice>(joint_->currentIndex()),
+                definition_->currentIndex() == 1, values_->currentIndex() == TrackedValues,
+                !stale_.isEmpty()});
+  note_->setText(noteText());
+
+  // The current method's row is selected; the view keeps the user's scroll position (a ✓ must not
+  // scroll the next row away) and brings the current method into view only when it changed.
+  view_->selectionModel()->clearSelection();
+  if (const int row = model_->rowOf(current); row >= 0) {
+    const QModelIndex at = proxy_->mapFromSource(model_->index(row, ComparisonModel::Name));
+    view_->selectionModel()->select(at, QItemSelectionModel::Select | QItemSelectionModel::Rows);
+    if (current != shownCurrent_) view_->scrollTo(at.siblingAtColumn(ComparisonModel::Show));
+  }
+  if (current == shownCurrent_) view_->verticalScrollBar()->setValue(scroll);
+  shownCurrent_ = current;
+}
+
+QString ComparisonTable::noteText() const {
+  // What the joint not shown hides (its limits left, its larger error), and what is not tracked.
   const int choice = joint_->currentIndex();
-  const bool geometric = definition_->currentIndex() == 1;
-  const QColor greyed(150, 150, 155);
-  table_->setRowCount(static_cast<int>(outcomes.size()));
-
+  const MetricColumn& error =
+      metricColumn(model_->metricAt(ComparisonModel::columnOf(MetricId::PathErrorMax)));
   QStringList hiddenFails, hiddenWorse, untracked;
-  int planned = 0;
-  for (int row = 0; row < static_cast<int>(outcomes.size()); ++row) {
-    const MethodOutcome& o = outcomes[row];
-    auto* show = new SortItem;
-    show->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
-    show->setCheckState(overlay_.count(o.method) ? Qt::Checked : Qt::Unchecked);
-    show->setData(kMethodRole, static_cast<int>(o.method));
-    show->setData(Qt::DecorationRole, methodColor(o.method));
-    show->setData(kSortRole, overlay_.count(o.method) ? 0 : 1);
-    table_->setItem(row, Show, show);
-    auto* nameItem = new SortItem(o.result ? QString::fromStdString(methodLabel(o.result->settings))
-                                           : methodName(o.method));
-    nameItem->setData(kMethodRole, static_cast<int>(o.method));
-    nameItem->setData(kSortRole, row);
-    nameItem->setToolTip(methodId(o.method));
-    QFont f = table_->font();
-    f.setBold(o.method == current);
-    nameItem->setFont(f);
-    table_->setItem(row, Name, nameItem);
-    auto* about =
-        new SortItem(methodSummary(o.method) +
-                     (methodInfo(o.method).inPaper ? QString() : tr(" (beyond the paper)")));
-    about->setForeground(QColor(90, 90, 100));
-    table_->setItem(row, About, about);
-    if (!o.result) {
-      // Not planned: the reason across the number columns, sorted after every planned row.
-      table_->setItem(row, ErrMax,
-                      reasonCell(tr("cannot run here: %1").arg(inDisplayUnits(o.error))));
-      for (int c = ErrMean; c < About; ++c) {
-        auto* blank = new SortItem;
-        blank->setData(kSortRole, kDelta);
-        table_->setItem(row, c, blank);
-      }
-      table_->setSpan(row, ErrMax, 1, About - ErrMax);
-      continue;
-    }
-    ++planned;
-    // Tracked values where the simulation of this very table has them; planned ones otherwise.
-    const bool tracked = values_->currentIndex() == TrackedValues && simulation_ &&
-                         simulation_->table == data_ && simulation_->tracked.count(o.method);
-    if (values_->currentIndex() == TrackedValues && !tracked) untracked << methodName(o.method);
-    const Metrics& m = tracked ? simulation_->tracked.at(o.method) : o.result->metrics;
-    for (int c : {ErrMax, ErrMean, VelMax, AccMax, AccMean, Impulses}) {
-      const double v = choice == WorseJoint ? std::max(jointValue(m, c, 0, geometric),
-                                                       jointValue(m, c, 1, geometric))
-                                            : jointValue(m, c, choice, geometric);
-      SortItem* item = numberCell(
-          std::isinf(v) ? QStringLiteral("δ(t)") : QString::number(v, 'f', decimalsOf(c)), v);
-      if (c == AccMax && std::isinf(v))
-        item->setToolTip(
-            tr("Velocity jumps (impulses); largest finite part %1 °/s²")
-                .arg(radToDeg(std::max(m.joints[0].maxAcc, m.joints[1].maxAcc)), 0, 'f', 1));
-      table_->setItem(row, c, item);
-    }
-    const ErrorStats& cart = geometric ? m.geometricCartesianError : m.cartesianError;
-    table_->setItem(row, CartMax,
-                    numberCell(QString::number(cart.max * kCm, 'f', 3), cart.max * kCm));
-    table_->setItem(row, CartMean,
-                    numberCell(QString::number(cart.mean * kCm, 'f', 3), cart.mean * kCm));
-    Continuity weakest = Continuity::C2;
-    for (Continuity c : m.continuity) weakest = std::min(weakest, c);
-    SortItem* smooth = numberCell(continuityName(weakest), -static_cast<int>(weakest));  // C2 first
-    smooth->setTextAlignment(Qt::AlignCenter);
-    smooth->setToolTip(tr("The weakest smoothness over the knots P0 … Pn (ends against rest)"));
-    table_->setItem(row, Smooth, smooth);
-    // Joint limits: both joints, whatever the table shows.
-    QStringList over;
-    double worstExcess = 0;
-    for (int j = 0; j < 2; ++j) {
-      const double excess = limitExcessDeg(*o.result, *data_, j);
-      worstExcess = std::max(worstExcess, excess);
-      if (excess > 0) {
-        over << tr("θ%1 by %2°").arg(j + 1).arg(excess, 0, 'f', 1);
-        if (choice != WorseJoint && j != choice) hiddenFails << methodName(o.method);
-      }
-    }
-    SortItem* limits = numberCell(
-        over.isEmpty() ? tr("within") : tr("leaves: %1").arg(over.join(", ")), worstExcess);
-    limits->setTextAlignment(Qt::AlignCenter);
-    if (!over.isEmpty()) limits->setForeground(QColor(176, 0, 32));
-    table_->setItem(row, Limits, limits);
-    if (choice != WorseJoint &&
-        jointValue(m, ErrMax, 1 - choice, geometric) > jointValue(m, ErrMax, choice, geometric))
-      hiddenWorse << methodName(o.method);
+  for (int row = 0; row < model_->rowCount(); ++row) {
+    const Metrics* m = model_->metrics(row);
+    if (!m) continue;
+    const QString name = methodName(model_->method(row));
+    if (values_->currentIndex() == TrackedValues && !model_->showsTracked(row)) untracked << name;
+    if (choice == WorseJoint) continue;
+    if (model_->limitExcessDeg(row, 1 - choice) > 0) hiddenFails << name;
+    if (columnValue(error, *m, 1 - choice) > columnValue(error, *m, choice)) hiddenWorse << name;
   }
 
-  // The best value of each column (the smallest; for smoothness the strongest), in green.
-  if (planned >= 2 && stale_.isEmpty()) {
-    for (int c :
-         {ErrMax, ErrMean, CartMax, CartMean, VelMax, AccMax, AccMean, Impulses, Smooth, Limits}) {
-      double best = kDelta;
-      for (int row = 0; row < table_->rowCount(); ++row)
-        if (outcomes[row].result)
-          best = std::min(best, table_->item(row, c)->data(kSortRole).toDouble());
-      if (std::isinf(best)) continue;
-      for (int row = 0; row < table_->rowCount(); ++row) {
-        QTableWidgetItem* item = table_->item(row, c);
-        if (!outcomes[row].result || item->data(kSortRole).toDouble() != best) continue;
-        item->setBackground(QColor(200, 236, 204));
-        QFont bold = item->font();
-        bold.setBold(true);
-        item->setFont(bold);
-      }
-    }
-  }
-  if (!stale_.isEmpty())
-    for (int row = 0; row < table_->rowCount(); ++row)
-      for (int c = Name; c < ColumnCount; ++c)
-        if (QTableWidgetItem* item = table_->item(row, c)) item->setForeground(greyed);
-
-  // The note: stale values, and what the joint not shown hides.
   QStringList notes;
   if (!stale_.isEmpty())
     notes << tr("Not planned: %1 — greyed: the values of the last scenario that could be planned.")
@@ -399,29 +233,15 @@ void ComparisonTable::refill() {
   const QString hidden = tr("θ%1").arg(choice == Joint1 ? 2 : 1);
   if (!hiddenFails.isEmpty())
     notes << tr("%1, not shown, leaves its limits with %2.").arg(hidden, hiddenFails.join(", "));
-  if (!hiddenWorse.isEmpty() && choice != WorseJoint)
+  if (!hiddenWorse.isEmpty())
     notes << tr("%1, not shown, has the larger max path error for %2 of %3 methods (choose 'worse "
                 "of θ1, θ2' to see it).")
                  .arg(hidden)
                  .arg(hiddenWorse.size())
-                 .arg(planned);
-  if (values_->currentIndex() == TrackedValues && !untracked.isEmpty())
+                 .arg(model_->plannedCount());
+  if (!untracked.isEmpty())
     notes << tr("Not simulated (yet), planned values shown: %1.").arg(untracked.join(", "));
-  note_->setText(notes.join(' '));
-
-  if (sortColumn_ >= 0) table_->sortItems(sortColumn_, sortOrder_);
-  // The current method's row is selected; the view keeps the user's scroll position (a ✓ must not
-  // scroll the next row away) and brings the current method into view only when it changed.
-  table_->selectionModel()->clearSelection();
-  for (int row = 0; row < table_->rowCount(); ++row) {
-    if (table_->item(row, Name)->data(kMethodRole).toInt() != static_cast<int>(current)) continue;
-    table_->selectionModel()->select(table_->model()->index(row, Name),
-                                     QItemSelectionModel::Select | QItemSelectionModel::Rows);
-    if (current != shownCurrent_) table_->scrollToItem(table_->item(row, Show));  // keeps ✓ in view
-  }
-  if (current == shownCurrent_) table_->verticalScrollBar()->setValue(scroll);
-  shownCurrent_ = current;
-  ranking_->showTable(table_, Name, kSortRole);
+  return notes.join(' ');
 }
 
 }  // namespace trajlab

@@ -8,19 +8,23 @@
 // paper's example the paper's own Table 2 is shown beside it. Tabs beside it: the paper's Table 1
 // (operation counts, MC68000 time, real-time verdict) and the knots each method needs for the
 // same accuracy, both for the same scenario.
+//
+// Table 2 is a ComparisonModel (the values) behind a SortLastProxy (the order: a header click
+// sorts by that column's numbers, again reverses; the methods that cannot run stay last) in a
+// QTableView whose ReasonDelegate writes why a method cannot run across that row's value columns.
 
 #include <QWidget>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
+#include "compare/comparison_model.h"
 #include "project/planning.h"
 
 class QComboBox;
 class QLabel;
 class QTabWidget;
-class QTableWidget;
+class QTableView;
 
 namespace trajlab {
 
@@ -28,11 +32,14 @@ class CostTableView;
 class KnotsNeededView;
 class PaperTable;
 class RankingChart;
+class SortLastProxy;
 
 class ComparisonTable : public QWidget {
   Q_OBJECT
  public:
-  enum JointChoice { Joint1, Joint2, WorseJoint };
+  // The joint shown: Joint1, Joint2 (the paper's) or WorseJoint (the larger of the two per cell).
+  using JointChoice = ComparisonModel::JointChoice;
+  using enum ComparisonModel::JointChoice;
 
   explicit ComparisonTable(QWidget* parent = nullptr);
 
@@ -47,7 +54,10 @@ class ComparisonTable : public QWidget {
   std::vector<Method> overlay() const;  // in table order
   void setOverlay(const std::vector<Method>& methods);
   void setJoint(JointChoice joint);
-  QTableWidget* table() const { return table_; }
+  // Table 2: the values (a row per method, in the PlanTable's order), and the view showing them
+  // through the sorting proxy (its rows in the order shown).
+  ComparisonModel* model() const { return model_; }
+  QTableView* view() const { return view_; }
   PaperTable* paperTable() const { return paper_; }
   CostTableView* costTable() const { return cost_; }
   KnotsNeededView* knotsNeeded() const { return knots_; }
@@ -68,19 +78,20 @@ class ComparisonTable : public QWidget {
   void trackedValuesShown(bool shown);
 
  private:
+  // Shows the newest data with the choices made; the note under the table from what it shows.
   void refill();
+  QString noteText() const;
 
   std::shared_ptr<const PlanTable> data_;
   std::shared_ptr<const ShownSimulation> simulation_;
   QString stale_;
   Method shownCurrent_ = Method::Linear;  // the current method the view last scrolled to
-  int sortColumn_ = -1;                   // -1: table order
-  Qt::SortOrder sortOrder_ = Qt::AscendingOrder;
-  std::set<Method> overlay_;
   QComboBox* joint_;
   QComboBox* definition_;
   QComboBox* values_;  // planned, or tracked by the simulated SCARA
-  QTableWidget* table_;
+  ComparisonModel* model_;
+  SortLastProxy* proxy_;  // the order shown: none (the table's) until a header is clicked
+  QTableView* view_;
   QLabel* note_;
   PaperTable* paper_;
   RankingChart* ranking_;  // one column of the table as bars

@@ -2,9 +2,10 @@
 
 #include <qcustomplot.h>
 
+#include <QAbstractItemModel>
 #include <QComboBox>
+#include <QFont>
 #include <QLabel>
-#include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -31,33 +32,45 @@ RankingChart::RankingChart(std::vector<Choice> choices, QWidget* parent)
   connect(choice_, &QComboBox::currentIndexChanged, this, &RankingChart::redraw);
 }
 
-void RankingChart::showTable(const QTableWidget* table, int nameColumn, int sortRole) {
-  table_ = table;
+void RankingChart::setModel(const QAbstractItemModel* model, int nameColumn, int sortRole) {
+  if (model_) disconnect(model_, nullptr, this, nullptr);
+  model_ = model;
   nameColumn_ = nameColumn;
   sortRole_ = sortRole;
+  // Every change of the model redraws the chart.
+  connect(model_, &QAbstractItemModel::modelReset, this, &RankingChart::redraw);
+  connect(model_, &QAbstractItemModel::layoutChanged, this, &RankingChart::redraw);
+  connect(model_, &QAbstractItemModel::dataChanged, this, &RankingChart::redraw);
+  connect(model_, &QAbstractItemModel::rowsInserted, this, &RankingChart::redraw);
+  connect(model_, &QAbstractItemModel::rowsRemoved, this, &RankingChart::redraw);
+  connect(model_, &QObject::destroyed, this, [this] {
+    model_ = nullptr;
+    redraw();
+  });
   redraw();
 }
 
 void RankingChart::redraw() {
   bars_.clear();
   plot_->clearPlottables();
-  if (!table_ || choice_->currentIndex() < 0) return plot_->replot();
+  if (!model_ || choice_->currentIndex() < 0) return plot_->replot();
   const int column = choices_[static_cast<std::size_t>(choice_->currentIndex())].column;
 
   // The values the table sorts by; the rows without one are named below.
   QStringList without;
   QString current;
-  for (int row = 0; row < table_->rowCount(); ++row) {
-    const QTableWidgetItem* name = table_->item(row, nameColumn_);
-    const QTableWidgetItem* cell = table_->item(row, column);
-    if (!name) continue;
-    if (name->font().bold()) current = name->text();
+  for (int row = 0; row < model_->rowCount(); ++row) {
+    const QModelIndex name = model_->index(row, nameColumn_);
+    const QModelIndex cell = model_->index(row, column);
+    const QString text = name.data().toString();
+    if (name.data(Qt::FontRole).value<QFont>().bold()) current = text;
+    const QVariant key = cell.data(sortRole_);
     bool number = false;
-    const double v = cell ? cell->data(sortRole_).toDouble(&number) : 0;
-    if (number && std::isfinite(v) && !cell->text().isEmpty()) {
-      bars_.push_back({name->text(), v});
+    const double v = key.isValid() ? key.toDouble(&number) : 0;
+    if (number && std::isfinite(v) && !cell.data().toString().isEmpty()) {
+      bars_.push_back({text, v});
     } else {
-      without << name->text();
+      without << text;
     }
   }
   std::stable_sort(bars_.begin(), bars_.end(),

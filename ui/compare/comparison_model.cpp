@@ -1,0 +1,312 @@
+#include "compare/comparison_model.h"
+
+#include <QBrush>
+#include <QFont>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "common/vec2.h"
+#include "plan/method.h"
+#include "shared/display_units.h"
+#include "shared/method_text.h"
+#include "shared/palette.h"
+
+namespace trajlab {
+
+namespace {
+
+constexpr double kDelta = std::numeric_limits<double>::infinity();  // an impulse: δ(t) sorts last
+const QColor kGreyed(150, 150, 155);
+const QColor kBest(200, 236, 204);
+const QColor kReason(150, 0, 30);
+const QColor kOverLimits(176, 0, 32);
+const QColor kAbout(90, 90, 100);
+
+// The number cells' alignment.
+constexpr Qt::Alignment kRight = Qt::AlignRight | Qt::AlignVCenter;
+
+// The window's header of a metric column: "path err\nmax [°]", "max |θ̇|\n[°/s]", "impulses\nδ".
+QString valueHeader(const MetricColumn& column) {
+  const QString label = QString::fromUtf8(column.windowLabel.data(),
+                                          static_cast<qsizetype>(column.windowLabel.size()));
+  const std::string unit = unitSymbol(column);
+  if (unit.empty()) return label;
+  return label + (label.contains('\n') ? " [" : "\n[") + QString::fromStdString(unit) + "]";
+}
+
+// How far joint j of `result`'s samples leaves its limits [deg] (0 when they stay within).
+double limitExcessOf(const PlanResult& result, const PlanTable& table, int j) {
+  double excess = 0;
+  for (const Sample& s : result.samples) {
+    const double q = radToDeg(s.q[j]);
+    excess = std::max({excess, table.limitsDeg[j][0] - q, q - table.limitsDeg[j][1]});
+  }
+  return excess;
+}
+
+}  // namespace
+
+ComparisonModel::ComparisonModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+int ComparisonModel::columnOf(MetricId id) {
+  const auto* at = std::find(std::begin(kWindowColumns), std::end(kWindowColumns), id);
+  if (at == std::end(kWindowColumns)) return -1;
+  return FirstValue + static_cast<int>(at - std::begin(kWindowColumns));
+}
+
+MetricId ComparisonModel::metricAt(int column) const {
+  const MetricId id = kWindowColumns[column - FirstValue];
+  return shown_.geometric ? metricColumn(id).geometric : id;
+}
+
+void ComparisonModel::show(Shown shown) {
+  shown_ = std::move(shown);
+  std::vector<Row> rows;
+  if (shown_.table)
+    for (std::size_t i = 0; i < shown_.table->outcomes.size(); ++i)
+      rows.push_back(makeRow(shown_.table->outcomes[i], static_cast<int>(i)));
+  // The same methods in the same order (a new plan of the scenario): the values change in place,
+  // so that the view keeps its selection and scroll position; other methods: a reset.
+  const bool sameRows = std::equal(rows.begin(), rows.end(), rows_.begin(), rows_.end(),
+                                   [](const Row& a, const Row& b) { return a.method == b.method; });
+  if (!sameRows) beginResetModel();
+  rows_ = std::move(rows);
+  if (plannedCount() >= 2 && !shown_.stale) markBest();
+  if (!sameRows) return endResetModel();
+  if (!rows_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+  emit headerDataChanged(Qt::Horizontal, 0, ColumnCount - 1);
+}
+
+void ComparisonModel::setOverlay(std::set<Method> methods) {
+  overlay_ = std::move(methods);
+  if (!rows_.empty()) emit dataChanged(index(0, Show), index(rowCount() - 1, Show));
+}
+
+ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index) const {
+  Row row;
+  row.method = o.method;
+  const PlanTable& table = *shown_.table;
+
+  // The method: its label as planned, bold for the scenario's own; a line about it.
+  Cell& name = row.cells[Name];
+  name.text =
+      o.result ? QString::fromStdString(methodLabel(o.result->settings)) : methodName(o.method);
+  name.sortKey = static_cast<double>(index);
+  name.toolTip = methodId(o.method);
+  Cell& about = row.cells[About];
+  about.text = methodSummary(o.method) +
+               (methodInfo(o.method).inPaper ? QString() : tr(" (beyond the paper)"));
+  about.foreground = kAbout;
+
+  // Not planned: the reason in the first value cell (a delegate writes it across the values).
+  if (!o.result) {
+    row.reason = tr("cannot run here: %1").arg(inDisplayUnits(o.error));
+    Cell& reason = row.cells[FirstValue];
+    reason.text = row.reason;
+    reason.foreground = kReason;
+    for (int c = FirstValue; c < About; ++c) row.cells[c].toolTip = row.reason;
+    return row;
+  }
+
+  // Tracked values where the simulation of this very table has them; planned ones otherwise.
+  const ShownSimulation* simulation = shown_.simulation.get();
+  row.tracked = shown_.tracked && simulation && simulation->table == shown_.table &&
+                simulation->tracked.count(o.method);
+  row.metrics = row.tracked ? &simulation->tracked.at(o.method) : &o.result->metrics;
+  const Metrics& m = *row.metrics;
+  for (int c = FirstValue; c < Smooth; ++c) row.cells[c] = valueCell(m, c);
+
+  // The weakest smoothness over the knots, C2 first.
+  Continuity weakest = Continuity::C2;
+  for (Continuity c : m.continuity) weakest = std::min(weakest, c);
+  Cell& smooth = row.cells[Smooth];
+  smooth.text = continuityName(weakest);
+  smooth.sortKey = -static_cast<double>(weakest);
+  smooth.alignment = Qt::AlignCenter;
+  smooth.toolTip = tr("The weakest smoothness over the knots P0 … Pn (ends against rest)");
+
+  // Joint limits: both joints, whatever the table shows.
+  QStringList over;
+  for (int j = 0; j < 2; ++j) {
+    row.limitExcessDeg[j] = limitExcessOf(*o.result, table, j);
+    if (row.limitExcessDeg[j] > 0)
+      over << tr("θ%1 by %2°").arg(j + 1).arg(row.limitExcessDeg[j], 0, 'f', 1);
+  }
+  Cell& limits = row.cells[Limits];
+  limits.text = over.isEmpty() ? tr("within") : tr("leaves: %1").arg(over.join(", "));
+  limits.sortKey = std::max(row.limitExcessDeg[0], row.limitExcessDeg[1]);
+  limits.alignment = Qt::AlignCenter;
+  if (!over.isEmpty()) limits.foreground = kOverLimits;
+  return row;
+}
+
+ComparisonModel::Cell ComparisonModel::valueCell(const Metrics& m, int column) const {
+  const MetricColumn& metric = metricColumn(metricAt(column));
+  // The joint shown, or the larger of the two (an impulse where either joint has one).
+  const int joint = shown_.joint == WorseJoint ? 0 : static_cast<int>(shown_.joint);
+  double value = columnValue(metric, m, joint);
+  bool impulse = isImpulse(metric, m, joint);
+  if (shown_.joint == WorseJoint) {
+    value = std::max(value, columnValue(metric, m, 1));
+    impulse = impulse || isImpulse(metric, m, 1);
+  }
+  Cell cell;
+  cell.alignment = kRight;
+  if (!impulse) {
+    cell.text = QString::number(value, 'f', metric.windowDecimals);
+    cell.sortKey = value;
+    return cell;
+  }
+  // An impulse: δ(t), sorted after every finite value; the largest finite part in the tooltip.
+  cell.text = QStringLiteral("δ(t)");
+  cell.sortKey = kDelta;
+  cell.toolTip = tr("Velocity jumps (impulses); largest finite part %1 %2")
+                     .arg(std::max(columnValue(metric, m, 0), columnValue(metric, m, 1)), 0, 'f',
+                          metric.windowDecimals)
+                     .arg(QString::fromStdString(unitSymbol(metric)));
+  return cell;
+}
+
+void ComparisonModel::markBest() {
+  for (int c = FirstValue; c < About; ++c) {
+    double best = kDelta;
+    for (const Row& row : rows_)
+      if (row.metrics) best = std::min(best, row.cells[c].sortKey.toDouble());
+    if (std::isinf(best)) continue;
+    for (Row& row : rows_)
+      if (row.metrics && row.cells[c].sortKey.toDouble() == best) row.cells[c].best = true;
+  }
+}
+
+Method ComparisonModel::method(int row) const {
+  return rows_.at(static_cast<std::size_t>(row)).method;
+}
+
+const Metrics* ComparisonModel::metrics(int row) const {
+  return rows_.at(static_cast<std::size_t>(row)).metrics;
+}
+
+bool ComparisonModel::showsTracked(int row) const {
+  return rows_.at(static_cast<std::size_t>(row)).tracked;
+}
+
+double ComparisonModel::limitExcessDeg(int row, int joint) const {
+  return rows_.at(static_cast<std::size_t>(row)).limitExcessDeg.at(static_cast<std::size_t>(joint));
+}
+
+int ComparisonModel::rowOf(Method method) const {
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    if (rows_[r].method == method) return static_cast<int>(r);
+  return -1;
+}
+
+int ComparisonModel::plannedCount() const {
+  return static_cast<int>(
+      std::count_if(rows_.begin(), rows_.end(), [](const Row& row) { return row.metrics; }));
+}
+
+int ComparisonModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
+}
+
+int ComparisonModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const Row& row = rows_[static_cast<std::size_t>(index.row())];
+  const int column = index.column();
+  const bool ticked = overlay_.count(row.method) > 0;
+  if (role == MethodRole) return static_cast<int>(row.method);
+  if (role == ReasonRole) return row.reason;
+
+  // The overlay tick: its check state, the method's colour; ticked ones sort first.
+  if (column == Show) {
+    switch (role) {
+      case Qt::CheckStateRole:
+        return ticked ? Qt::Checked : Qt::Unchecked;
+      case Qt::DecorationRole:
+        return methodColor(row.method);
+      case SortRole:
+        return ticked ? 0.0 : 1.0;
+      default:
+        return {};
+    }
+  }
+
+  // The other columns, as computed.
+  const Cell& cell = row.cells[static_cast<std::size_t>(column)];
+  const bool bold =
+      cell.best || (column == Name && shown_.table && row.method == shown_.table->own);
+  switch (role) {
+    case Qt::DisplayRole:
+      return cell.text;
+    case SortRole:
+      return cell.sortKey;
+    case Qt::ToolTipRole:
+      return cell.toolTip.isEmpty() ? QVariant() : cell.toolTip;
+    case Qt::TextAlignmentRole:
+      return cell.alignment.toInt();
+    case Qt::ForegroundRole:
+      if (shown_.stale) return QBrush(kGreyed);
+      return cell.foreground.isValid() ? QBrush(cell.foreground) : QVariant();
+    case Qt::BackgroundRole:
+      return cell.best ? QBrush(kBest) : QVariant();
+    case Qt::FontRole: {
+      if (!bold) return {};
+      QFont font;
+      font.setBold(true);
+      return font;
+    }
+    default:
+      return {};
+  }
+}
+
+bool ComparisonModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+  if (!index.isValid() || index.column() != Show || role != Qt::CheckStateRole) return false;
+  const Method m = method(index.row());
+  if (static_cast<Qt::CheckState>(value.toInt()) == Qt::Checked)
+    overlay_.insert(m);
+  else
+    overlay_.erase(m);
+  emit dataChanged(index, index);
+  emit overlayChanged();
+  return true;
+}
+
+Qt::ItemFlags ComparisonModel::flags(const QModelIndex& index) const {
+  if (!index.isValid()) return Qt::NoItemFlags;
+  if (index.column() == Show) return Qt::ItemIsUserCheckable | Qt::ItemIsEnabled;
+  return Qt::ItemIsSelectable | Qt::ItemIsEnabled;
+}
+
+QVariant ComparisonModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || section < 0 || section >= ColumnCount) return {};
+  const bool value = section >= FirstValue && section < Smooth;
+  if (role == Qt::ToolTipRole) {
+    if (value && metricColumn(metricAt(section)).impulsive)
+      return tr("Largest finite acceleration; δ(t) where the velocity jumps (impulses)");
+    if (section == Limits)
+      return tr("Whether both joints stay within their limits along the planned motion");
+    return {};
+  }
+  if (role != Qt::DisplayRole) return {};
+  if (value) return valueHeader(metricColumn(metricAt(section)));
+  switch (section) {
+    case Show:
+      return tr("show");
+    case Name:
+      return tr("method");
+    case Smooth:
+      return tr("weakest\nknot");
+    case Limits:
+      return tr("joint\nlimits");
+    default:
+      return tr("about the method");
+  }
+}
+
+}  // namespace trajlab

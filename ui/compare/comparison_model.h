@@ -1,0 +1,124 @@
+#pragma once
+// The paper's Table 2 as a Qt model: a row per method of a PlanTable (in its order), its value
+// columns generated from core's metric column schema (kWindowColumns, each showing its geometric
+// twin under the geometric error definition), between the overlay tick and the method's name
+// before them and the weakest knot, the joint limits and a line about the method after them.
+// DisplayRole is the text shown, SortRole the number a column sorts by (none where the method
+// cannot run); ReasonRole says, on every column of a row, why its method cannot run. The best
+// value of each column (the smallest; for smoothness the strongest) is bold on green.
+
+#include <QAbstractTableModel>
+#include <QColor>
+#include <QString>
+#include <array>
+#include <iterator>
+#include <memory>
+#include <set>
+#include <vector>
+
+#include "metrics/metric_columns.h"
+#include "project/planning.h"
+
+namespace trajlab {
+
+class ComparisonModel : public QAbstractTableModel {
+  Q_OBJECT
+ public:
+  // The columns; the value columns are kWindowColumns, from FirstValue on, in their order.
+  enum Column : int {
+    Show,  // the overlay tick (check state), the method's colour
+    Name,
+    FirstValue,
+    Smooth = FirstValue + static_cast<int>(std::size(kWindowColumns)),  // the weakest knot
+    Limits,                                                             // both joints' limits
+    About,
+    ColumnCount
+  };
+  enum Role : int {
+    MethodRole = Qt::UserRole,  // the row's Method (as an int), on every column
+    SortRole,                   // the number the column sorts by (a double); none: not planned
+    ReasonRole,                 // why the row's method cannot run; empty when it ran
+  };
+  // The joint the value columns show.
+  enum JointChoice { Joint1, Joint2, WorseJoint };
+
+  // What the table shows.
+  struct Shown {
+    std::shared_ptr<const PlanTable> table;
+    // Tracked metrics, shown where `tracked` is set and the simulation is of this very table.
+    std::shared_ptr<const ShownSimulation> simulation;
+    JointChoice joint = Joint2;
+    bool geometric = false;  // the geometric path error (distance to the path) for the errors
+    bool tracked = false;    // the simulated SCARA's values where there are some
+    bool stale = false;      // the values of an older scenario: greyed, no best highlighted
+  };
+
+  explicit ComparisonModel(QObject* parent = nullptr);
+
+  // Shows `shown` (a model reset).
+  void show(Shown shown);
+  const Shown& shown() const { return shown_; }
+  // The methods ticked for the overlay; a tick in the Show column changes them too.
+  const std::set<Method>& overlay() const { return overlay_; }
+  void setOverlay(std::set<Method> methods);
+
+  // The column of a kWindowColumns id (-1 for another id).
+  static int columnOf(MetricId id);
+  // The metric of a value column, as the definition chosen shows it (its geometric twin under
+  // the geometric definition).
+  MetricId metricAt(int column) const;
+
+  // Row `row`'s method; the metrics shown in it (planned or tracked), null where it cannot run.
+  Method method(int row) const;
+  const Metrics* metrics(int row) const;
+  // Whether row `row` shows the tracked values of the simulated SCARA.
+  bool showsTracked(int row) const;
+  // How far joint `joint`'s planned samples of row `row` leave the joint's limits [deg], 0 within.
+  double limitExcessDeg(int row, int joint) const;
+  // The row of `method`, -1 for none.
+  int rowOf(Method method) const;
+  // How many rows have values.
+  int plannedCount() const;
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  QVariant headerData(int section, Qt::Orientation orientation,
+                      int role = Qt::DisplayRole) const override;
+
+ signals:
+  // A tick in the Show column changed overlay().
+  void overlayChanged();
+
+ private:
+  // One cell, as computed when the table is shown.
+  struct Cell {
+    QString text;
+    QVariant sortKey;  // a double; invalid: none
+    QString toolTip;
+    QColor foreground;  // invalid: the view's
+    Qt::Alignment alignment = Qt::AlignLeft | Qt::AlignVCenter;
+    bool best = false;
+  };
+  // One method's row, as computed when the table is shown.
+  struct Row {
+    Method method = Method::Linear;
+    QString reason;                    // non-empty: cannot run here
+    const Metrics* metrics = nullptr;  // shown: planned or tracked
+    bool tracked = false;
+    std::array<double, 2> limitExcessDeg{};
+    std::array<Cell, ColumnCount> cells;
+  };
+
+  Row makeRow(const MethodOutcome& outcome, int index) const;
+  Cell valueCell(const Metrics& m, int column) const;
+  void markBest();
+
+  Shown shown_;
+  std::set<Method> overlay_;
+  std::vector<Row> rows_;
+};
+
+}  // namespace trajlab
