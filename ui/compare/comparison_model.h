@@ -44,9 +44,9 @@ class ComparisonModel : public QAbstractTableModel {
 
   // What the table shows.
   struct Shown {
-    std::shared_ptr<const PlanTable> table;
+    std::shared_ptr<const PlanTable> table{};
     // Tracked metrics, shown where `tracked` is set and the simulation is of this very table.
-    std::shared_ptr<const ShownSimulation> simulation;
+    std::shared_ptr<const ShownSimulation> simulation{};
     JointChoice joint = Joint2;
     bool geometric = false;  // the geometric path error (distance to the path) for the errors
     bool tracked = false;    // the simulated SCARA's values where there are some
