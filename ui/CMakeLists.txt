@@ -44,6 +44,7 @@ add_library(trajlab_ui STATIC
   shared/display_units.cpp
   shared/image_export.cpp
   shared/method_text.cpp
+  shared/cell_table_model.cpp
   shared/palette.cpp
   shared/sort_last_proxy.cpp
   sweep/sweep_job.cpp

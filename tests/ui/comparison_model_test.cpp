@@ -184,7 +184,7 @@ TEST(ComparisonModel, TheSortRoleHoldsEachCellsNumberAndTheMethodsThatCannotRunS
   for (int row = 0; row < model.rowCount(); ++row) {
     const MethodOutcome& o = table->outcomes[static_cast<std::size_t>(row)];
     SCOPED_TRACE(methodInfo(o.method).id);
-    EXPECT_EQ(model.method(row), o.method);
+    EXPECT_EQ(model.row(row).method, o.method);
     for (int i = 0; i < static_cast<int>(std::size(kWindowColumns)); ++i) {
       const QVariant key = model.index(row, Model::FirstValue + i).data(Model::SortRole);
       if (!o.result) {

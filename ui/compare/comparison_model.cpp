@@ -1,7 +1,5 @@
 #include "compare/comparison_model.h"
 
-#include <QBrush>
-#include <QFont>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -47,7 +45,25 @@ double limitExcessOf(const PlanResult& result, const PlanTable& table, int j) {
 
 }  // namespace
 
-ComparisonModel::ComparisonModel(QObject* parent) : QAbstractTableModel(parent) {}
+ComparisonModel::ComparisonModel(QObject* parent) : CellTableModel(ColumnCount, parent) {
+  setHeader(Show, tr("show"));
+  setHeader(Name, tr("method"));
+  setHeader(Smooth, tr("weakest\nknot"));
+  setHeader(Limits, tr("joint\nlimits"),
+            tr("Whether both joints stay within their limits along the planned motion"));
+  setHeader(About, tr("about the method"));
+  setValueHeaders();
+}
+
+void ComparisonModel::setValueHeaders() {
+  for (int c = FirstValue; c < Smooth; ++c) {
+    const MetricColumn& metric = metricColumn(metricAt(c));
+    setHeader(c, valueHeader(metric),
+              metric.impulsive
+                  ? tr("Largest finite acceleration; δ(t) where the velocity jumps (impulses)")
+                  : QString());
+  }
+}
 
 int ComparisonModel::columnOf(MetricId id) {
   const auto* at = std::find(std::begin(kWindowColumns), std::end(kWindowColumns), id);
@@ -62,30 +78,30 @@ MetricId ComparisonModel::metricAt(int column) const {
 
 void ComparisonModel::show(Shown shown) {
   shown_ = std::move(shown);
+  setValueHeaders();
   std::vector<Row> rows;
+  std::vector<RowMetrics> metrics;
   if (shown_.table)
     for (std::size_t i = 0; i < shown_.table->outcomes.size(); ++i)
-      rows.push_back(makeRow(shown_.table->outcomes[i], static_cast<int>(i)));
-  // The same methods in the same order (a new plan of the scenario): the values change in place,
-  // so that the view keeps its selection and scroll position; other methods: a reset.
-  const bool sameRows = std::equal(rows.begin(), rows.end(), rows_.begin(), rows_.end(),
-                                   [](const Row& a, const Row& b) { return a.method == b.method; });
-  if (!sameRows) beginResetModel();
-  rows_ = std::move(rows);
-  if (plannedCount() >= 2 && !shown_.stale) markBest();
-  if (!sameRows) return endResetModel();
-  if (!rows_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
-  emit headerDataChanged(Qt::Horizontal, 0, ColumnCount - 1);
+      rows.push_back(
+          makeRow(shown_.table->outcomes[i], static_cast<int>(i), metrics.emplace_back()));
+  metrics_ = std::move(metrics);
+  if (plannedCount() >= 2 && !shown_.stale) markBest(rows);
+  // Stale values greyed, whatever their colour.
+  if (shown_.stale)
+    for (Row& row : rows)
+      for (int c = Name; c < ColumnCount; ++c) row.cells[c].foreground = kGreyed;
+  setRows(std::move(rows));
 }
 
 void ComparisonModel::setOverlay(std::set<Method> methods) {
   overlay_ = std::move(methods);
-  if (!rows_.empty()) emit dataChanged(index(0, Show), index(rowCount() - 1, Show));
+  if (rowCount() > 0) emit dataChanged(index(0, Show), index(rowCount() - 1, Show));
 }
 
-ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index) const {
-  Row row;
-  row.method = o.method;
+ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index,
+                                              RowMetrics& shown) const {
+  Row row{o.method, {}, std::vector<Cell>(ColumnCount)};
   const PlanTable& table = *shown_.table;
 
   // The method: its label as planned, bold for the scenario's own; a line about it.
@@ -94,6 +110,7 @@ ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index)
       o.result ? QString::fromStdString(methodLabel(o.result->settings)) : methodName(o.method);
   name.sortKey = static_cast<double>(index);
   name.toolTip = methodId(o.method);
+  name.bold = o.method == table.own;
   Cell& about = row.cells[About];
   about.text = methodSummary(o.method) +
                (methodInfo(o.method).inPaper ? QString() : tr(" (beyond the paper)"));
@@ -111,10 +128,10 @@ ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index)
 
   // Tracked values where the simulation of this very table has them; planned ones otherwise.
   const ShownSimulation* simulation = shown_.simulation.get();
-  row.tracked = shown_.tracked && simulation && simulation->table == shown_.table &&
-                simulation->tracked.count(o.method);
-  row.metrics = row.tracked ? &simulation->tracked.at(o.method) : &o.result->metrics;
-  const Metrics& m = *row.metrics;
+  shown.tracked = shown_.tracked && simulation && simulation->table == shown_.table &&
+                  simulation->tracked.count(o.method);
+  shown.metrics = shown.tracked ? &simulation->tracked.at(o.method) : &o.result->metrics;
+  const Metrics& m = *shown.metrics;
   for (int c = FirstValue; c < Smooth; ++c) row.cells[c] = valueCell(m, c);
 
   // The weakest smoothness over the knots, C2 first.
@@ -129,13 +146,13 @@ ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index)
   // Joint limits: both joints, whatever the table shows.
   QStringList over;
   for (int j = 0; j < 2; ++j) {
-    row.limitExcessDeg[j] = limitExcessOf(*o.result, table, j);
-    if (row.limitExcessDeg[j] > 0)
-      over << tr("θ%1 by %2°").arg(j + 1).arg(row.limitExcessDeg[j], 0, 'f', 1);
+    shown.limitExcessDeg[j] = limitExcessOf(*o.result, table, j);
+    if (shown.limitExcessDeg[j] > 0)
+      over << tr("θ%1 by %2°").arg(j + 1).arg(shown.limitExcessDeg[j], 0, 'f', 1);
   }
   Cell& limits = row.cells[Limits];
   limits.text = over.isEmpty() ? tr("within") : tr("leaves: %1").arg(over.join(", "));
-  limits.sortKey = std::max(row.limitExcessDeg[0], row.limitExcessDeg[1]);
+  limits.sortKey = std::max(shown.limitExcessDeg[0], shown.limitExcessDeg[1]);
   limits.alignment = Qt::AlignCenter;
   if (!over.isEmpty()) limits.foreground = kOverLimits;
   return row;
@@ -168,98 +185,50 @@ ComparisonModel::Cell ComparisonModel::valueCell(const Metrics& m, int column) c
   return cell;
 }
 
-void ComparisonModel::markBest() {
+void ComparisonModel::markBest(std::vector<Row>& rows) const {
   for (int c = FirstValue; c < About; ++c) {
     double best = kDelta;
-    for (const Row& row : rows_)
-      if (row.metrics) best = std::min(best, row.cells[c].sortKey.toDouble());
+    for (const Row& row : rows)
+      if (row.reason.isEmpty()) best = std::min(best, row.cells[c].sortKey.toDouble());
     if (std::isinf(best)) continue;
-    for (Row& row : rows_)
-      if (row.metrics && row.cells[c].sortKey.toDouble() == best) row.cells[c].best = true;
+    for (Row& row : rows)
+      if (row.reason.isEmpty() && row.cells[c].sortKey.toDouble() == best) {
+        row.cells[c].bold = true;
+        row.cells[c].background = kBest;
+      }
   }
-}
-
-Method ComparisonModel::method(int row) const {
-  return rows_.at(static_cast<std::size_t>(row)).method;
 }
 
 const Metrics* ComparisonModel::metrics(int row) const {
-  return rows_.at(static_cast<std::size_t>(row)).metrics;
+  return metrics_.at(static_cast<std::size_t>(row)).metrics;
 }
 
 bool ComparisonModel::showsTracked(int row) const {
-  return rows_.at(static_cast<std::size_t>(row)).tracked;
+  return metrics_.at(static_cast<std::size_t>(row)).tracked;
 }
 
 double ComparisonModel::limitExcessDeg(int row, int joint) const {
-  return rows_.at(static_cast<std::size_t>(row)).limitExcessDeg.at(static_cast<std::size_t>(joint));
-}
-
-int ComparisonModel::rowOf(Method method) const {
-  for (std::size_t r = 0; r < rows_.size(); ++r)
-    if (rows_[r].method == method) return static_cast<int>(r);
-  return -1;
+  return metrics_.at(static_cast<std::size_t>(row))
+      .limitExcessDeg.at(static_cast<std::size_t>(joint));
 }
 
 int ComparisonModel::plannedCount() const {
-  return static_cast<int>(
-      std::count_if(rows_.begin(), rows_.end(), [](const Row& row) { return row.metrics; }));
-}
-
-int ComparisonModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
-}
-
-int ComparisonModel::columnCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : ColumnCount;
+  return static_cast<int>(std::count_if(metrics_.begin(), metrics_.end(),
+                                        [](const RowMetrics& row) { return row.metrics; }));
 }
 
 QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
-  if (!index.isValid() || index.row() >= rowCount()) return {};
-  const Row& row = rows_[static_cast<std::size_t>(index.row())];
-  const int column = index.column();
-  const bool ticked = overlay_.count(row.method) > 0;
-  if (role == MethodRole) return static_cast<int>(row.method);
-  if (role == ReasonRole) return row.reason;
-
-  // The overlay tick: its check state, the method's colour; ticked ones sort first.
-  if (column == Show) {
-    switch (role) {
-      case Qt::CheckStateRole:
-        return ticked ? Qt::Checked : Qt::Unchecked;
-      case Qt::DecorationRole:
-        return methodColor(row.method);
-      case SortRole:
-        return ticked ? 0.0 : 1.0;
-      default:
-        return {};
-    }
-  }
-
-  // The other columns, as computed.
-  const Cell& cell = row.cells[static_cast<std::size_t>(column)];
-  const bool bold =
-      cell.best || (column == Name && shown_.table && row.method == shown_.table->own);
+  if (!index.isValid() || index.column() != Show || role == MethodRole || role == ReasonRole)
+    return CellTableModel::data(index, role);
+  const Method method = row(index.row()).method;
+  const bool ticked = overlay_.count(method) > 0;
   switch (role) {
-    case Qt::DisplayRole:
-      return cell.text;
+    case Qt::CheckStateRole:
+      return ticked ? Qt::Checked : Qt::Unchecked;
+    case Qt::DecorationRole:
+      return methodColor(method);
     case SortRole:
-      return cell.sortKey;
-    case Qt::ToolTipRole:
-      return cell.toolTip.isEmpty() ? QVariant() : cell.toolTip;
-    case Qt::TextAlignmentRole:
-      return cell.alignment.toInt();
-    case Qt::ForegroundRole:
-      if (shown_.stale) return QBrush(kGreyed);
-      return cell.foreground.isValid() ? QBrush(cell.foreground) : QVariant();
-    case Qt::BackgroundRole:
-      return cell.best ? QBrush(kBest) : QVariant();
-    case Qt::FontRole: {
-      if (!bold) return {};
-      QFont font;
-      font.setBold(true);
-      return font;
-    }
+      return ticked ? 0.0 : 1.0;
     default:
       return {};
   }
@@ -267,7 +236,7 @@ QVariant ComparisonModel::data(const QModelIndex& index, int role) const {
 
 bool ComparisonModel::setData(const QModelIndex& index, const QVariant& value, int role) {
   if (!index.isValid() || index.column() != Show || role != Qt::CheckStateRole) return false;
-  const Method m = method(index.row());
+  const Method m = row(index.row()).method;
   if (static_cast<Qt::CheckState>(value.toInt()) == Qt::Checked)
     overlay_.insert(m);
   else
@@ -278,35 +247,8 @@ bool ComparisonModel::setData(const QModelIndex& index, const QVariant& value, i
 }
 
 Qt::ItemFlags ComparisonModel::flags(const QModelIndex& index) const {
-  if (!index.isValid()) return Qt::NoItemFlags;
-  if (index.column() == Show) return Qt::ItemIsUserCheckable | Qt::ItemIsEnabled;
-  return Qt::ItemIsSelectable | Qt::ItemIsEnabled;
-}
-
-QVariant ComparisonModel::headerData(int section, Qt::Orientation orientation, int role) const {
-  if (orientation != Qt::Horizontal || section < 0 || section >= ColumnCount) return {};
-  const bool value = section >= FirstValue && section < Smooth;
-  if (role == Qt::ToolTipRole) {
-    if (value && metricColumn(metricAt(section)).impulsive)
-      return tr("Largest finite acceleration; δ(t) where the velocity jumps (impulses)");
-    if (section == Limits)
-      return tr("Whether both joints stay within their limits along the planned motion");
-    return {};
-  }
-  if (role != Qt::DisplayRole) return {};
-  if (value) return valueHeader(metricColumn(metricAt(section)));
-  switch (section) {
-    case Show:
-      return tr("show");
-    case Name:
-      return tr("method");
-    case Smooth:
-      return tr("weakest\nknot");
-    case Limits:
-      return tr("joint\nlimits");
-    default:
-      return tr("about the method");
-  }
+  if (index.isValid() && index.column() == Show) return Qt::ItemIsUserCheckable | Qt::ItemIsEnabled;
+  return CellTableModel::flags(index);
 }
 
 }  // namespace trajlab

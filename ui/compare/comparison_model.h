@@ -7,9 +7,6 @@
 // cannot run); ReasonRole says, on every column of a row, why its method cannot run. The best
 // value of each column (the smallest; for smoothness the strongest) is bold on green.
 
-#include <QAbstractTableModel>
-#include <QColor>
-#include <QString>
 #include <array>
 #include <iterator>
 #include <memory>
@@ -18,10 +15,11 @@
 
 #include "metrics/metric_columns.h"
 #include "project/planning.h"
+#include "shared/cell_table_model.h"
 
 namespace trajlab {
 
-class ComparisonModel : public QAbstractTableModel {
+class ComparisonModel : public CellTableModel {
   Q_OBJECT
  public:
   // The columns; the value columns are kWindowColumns, from FirstValue on, in their order.
@@ -33,11 +31,6 @@ class ComparisonModel : public QAbstractTableModel {
     Limits,                                                             // both joints' limits
     About,
     ColumnCount
-  };
-  enum Role : int {
-    MethodRole = Qt::UserRole,  // the row's Method (as an int), on every column
-    SortRole,                   // the number the column sorts by (a double); none: not planned
-    ReasonRole,                 // why the row's method cannot run; empty when it ran
   };
   // The joint the value columns show.
   enum JointChoice { Joint1, Joint2, WorseJoint };
@@ -55,7 +48,7 @@ class ComparisonModel : public QAbstractTableModel {
 
   explicit ComparisonModel(QObject* parent = nullptr);
 
-  // Shows `shown` (a model reset).
+  // Shows `shown` (in place when the methods are the same, else a reset).
   void show(Shown shown);
   const Shown& shown() const { return shown_; }
   // The methods ticked for the overlay; a tick in the Show column changes them too.
@@ -68,57 +61,41 @@ class ComparisonModel : public QAbstractTableModel {
   // the geometric definition).
   MetricId metricAt(int column) const;
 
-  // Row `row`'s method; the metrics shown in it (planned or tracked), null where it cannot run.
-  Method method(int row) const;
+  // The metrics row `row` shows (planned or tracked), null where its method cannot run.
   const Metrics* metrics(int row) const;
   // Whether row `row` shows the tracked values of the simulated SCARA.
   bool showsTracked(int row) const;
   // How far joint `joint`'s planned samples of row `row` leave the joint's limits [deg], 0 within.
   double limitExcessDeg(int row, int joint) const;
-  // The row of `method`, -1 for none.
-  int rowOf(Method method) const;
   // How many rows have values.
   int plannedCount() const;
 
-  int rowCount(const QModelIndex& parent = {}) const override;
-  int columnCount(const QModelIndex& parent = {}) const override;
+  // The Show column: a check state, the method's colour, ticked ones sorted first.
   QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
   Qt::ItemFlags flags(const QModelIndex& index) const override;
-  QVariant headerData(int section, Qt::Orientation orientation,
-                      int role = Qt::DisplayRole) const override;
 
  signals:
   // A tick in the Show column changed overlay().
   void overlayChanged();
 
  private:
-  // One cell, as computed when the table is shown.
-  struct Cell {
-    QString text;
-    QVariant sortKey;  // a double; invalid: none
-    QString toolTip;
-    QColor foreground;  // invalid: the view's
-    Qt::Alignment alignment = Qt::AlignLeft | Qt::AlignVCenter;
-    bool best = false;
-  };
-  // One method's row, as computed when the table is shown.
-  struct Row {
-    Method method = Method::Linear;
-    QString reason;                    // non-empty: cannot run here
-    const Metrics* metrics = nullptr;  // shown: planned or tracked
+  // What a row shows beyond its cells.
+  struct RowMetrics {
+    const Metrics* metrics = nullptr;  // planned or tracked; null: cannot run here
     bool tracked = false;
     std::array<double, 2> limitExcessDeg{};
-    std::array<Cell, ColumnCount> cells;
   };
 
-  Row makeRow(const MethodOutcome& outcome, int index) const;
+  // The value columns' headers: the metrics as the definition chosen shows them.
+  void setValueHeaders();
+  Row makeRow(const MethodOutcome& outcome, int index, RowMetrics& shown) const;
   Cell valueCell(const Metrics& m, int column) const;
-  void markBest();
+  void markBest(std::vector<Row>& rows) const;
 
   Shown shown_;
   std::set<Method> overlay_;
-  std::vector<Row> rows_;
+  std::vector<RowMetrics> metrics_;  // per row
 };
 
 }  // namespace trajlab

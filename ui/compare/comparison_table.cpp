@@ -219,7 +219,7 @@ QString ComparisonTable::noteText() const {
   for (int row = 0; row < model_->rowCount(); ++row) {
     const Metrics* m = model_->metrics(row);
     if (!m) continue;
-    const QString name = methodName(model_->method(row));
+    const QString name = methodName(model_->row(row).method);
     if (values_->currentIndex() == TrackedValues && !model_->showsTracked(row)) untracked << name;
     if (choice == WorseJoint) continue;
     if (model_->limitExcessDeg(row, 1 - choice) > 0) hiddenFails << name;
