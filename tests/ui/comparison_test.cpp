@@ -9,7 +9,7 @@
 #include <QHeaderView>
 #include <QRegularExpression>
 #include <QTabWidget>
-#include <QTableWidget>
+#include <QTableView>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -69,10 +69,14 @@ class ComparisonTest : public WindowTest {
       if (a->text().contains("comparison")) a->trigger();
     dialogs->saveAnswer.clear();
   }
+  // The text of the cell at `row`, `column` of `table` (a view's model: rows as shown).
+  static QString cellText(const QAbstractItemModel* table, int row, int column) {
+    return table->index(row, column).data().toString();
+  }
   // The row of `name` in `table` (-1: none).
-  static int rowOf(QTableWidget* table, const QString& name) {
+  static int rowOf(const QAbstractItemModel* table, const QString& name) {
     for (int r = 0; r < table->rowCount(); ++r)
-      if (table->item(r, 0) && table->item(r, 0)->text() == name) return r;
+      if (cellText(table, r, 0) == name) return r;
     return -1;
   }
   // The window, then the Comparison dock floating at a size to read it, as images to look at.
@@ -89,7 +93,7 @@ TEST_F(ComparisonTest, Table1ShowsWhatTheCostCommandPrints) {
   comparison()->tabs()->setCurrentWidget(comparison()->costTable());
   window->findChild<QDockWidget*>("comparison")->raise();
   QApplication::processEvents();
-  QTableWidget* table = comparison()->costTable()->table();
+  const QAbstractItemModel* table = comparison()->costTable()->view()->model();
   ASSERT_EQ(table->rowCount(), static_cast<int>(allMethods().size()));
 
   const CliResult cli = runCli({"cost", "--all"});
@@ -103,7 +107,7 @@ TEST_F(ComparisonTest, Table1ShowsWhatTheCostCommandPrints) {
     SCOPED_TRACE(name.toStdString());
     const int r = rowOf(table, name);
     ASSERT_GE(r, 0);
-    const auto cell = [&](int column) { return table->item(r, column)->text(); };
+    const auto cell = [&](int column) { return cellText(table, r, column); };
     // times: TrajLab, paper ×2, MC68000 [ms], paper ×2 [ms], plan/seg [ms], servo step [µs],
     // CPU load, real-time.
     const QStringList& t = times.at(name);
@@ -126,13 +130,12 @@ TEST_F(ComparisonTest, Table1ShowsWhatTheCostCommandPrints) {
   const CliResult json = runCli({"cost", "--method", "cubic", "--json"});
   const auto parsed = nlohmann::json::parse(json.out)["methods"][0];
   const auto& planning = parsed["both_joints"]["planning"];
-  EXPECT_EQ(table->item(cubic, CostTableView::Planning)->text(),
-            QString("%1a %2m %3d")
-                .arg(planning["add"].get<int>())
-                .arg(planning["mul"].get<int>())
-                .arg(planning["div"].get<int>()));
-  EXPECT_EQ(table->item(cubic, CostTableView::RealTime)->text(), "yes");
-  EXPECT_EQ(table->item(cubic, CostTableView::PaperFormula)->text(), "[(6+3h)a + (10+6h)m + 1d]n");
+  EXPECT_EQ(cellText(table, cubic, CostTableView::Planning), QString("%1a %2m %3d")
+                                                                 .arg(planning["add"].get<int>())
+                                                                 .arg(planning["mul"].get<int>())
+                                                                 .arg(planning["div"].get<int>()));
+  EXPECT_EQ(cellText(table, cubic, CostTableView::RealTime), "yes");
+  EXPECT_EQ(cellText(table, cubic, CostTableView::PaperFormula), "[(6+3h)a + (10+6h)m + 1d]n");
   // The line above names n and the shortest segment as `cost` does.
   const QRegularExpressionMatch shortest =
       QRegularExpression("segment of ([0-9.]+) ms").match(QString::fromStdString(cli.out));
@@ -142,10 +145,10 @@ TEST_F(ComparisonTest, Table1ShowsWhatTheCostCommandPrints) {
       << comparison()->costTable()->summary().toStdString();
 
   // Sortable: by the MC68000 time, the cheapest first.
-  table->sortByColumn(CostTableView::Mc68000Ms, Qt::AscendingOrder);
+  comparison()->costTable()->view()->sortByColumn(CostTableView::Mc68000Ms, Qt::AscendingOrder);
   for (int r = 1; r < table->rowCount(); ++r)
-    EXPECT_LE(table->item(r - 1, CostTableView::Mc68000Ms)->text().toDouble(),
-              table->item(r, CostTableView::Mc68000Ms)->text().toDouble());
+    EXPECT_LE(cellText(table, r - 1, CostTableView::Mc68000Ms).toDouble(),
+              cellText(table, r, CostTableView::Mc68000Ms).toDouble());
   shoot("compare-table1");
 }
 
@@ -160,13 +163,12 @@ TEST_F(ComparisonTest, Table1FollowsTheScenario) {
   const CliResult cli = runCli(
       {"cost", kPaper, "--all", "--set", "knots.segments=14", "--set", "servo_period=0.0001"});
   const auto times = cliTables(cli.out)[1];
-  QTableWidget* table = comparison()->costTable()->table();
+  const QAbstractItemModel* table = comparison()->costTable()->view()->model();
   for (const MethodInfo& info : allMethods()) {
     const int r = rowOf(table, methodName(info.method));
     ASSERT_GE(r, 0);
-    EXPECT_EQ(table->item(r, CostTableView::Total)->text(), times.at(methodName(info.method))[0]);
-    EXPECT_EQ(table->item(r, CostTableView::RealTime)->text(),
-              times.at(methodName(info.method))[7]);
+    EXPECT_EQ(cellText(table, r, CostTableView::Total), times.at(methodName(info.method))[0]);
+    EXPECT_EQ(cellText(table, r, CostTableView::RealTime), times.at(methodName(info.method))[7]);
   }
 }
 
@@ -253,27 +255,25 @@ TEST_F(ComparisonTest, KnotsForAnAccuracyAreCoresSearchedInTheBackground) {
   EXPECT_EQ(goal.error, KnotSpec::ErrorKind::TimeSynchronous);
   const std::vector<MethodKnots> core = knotsNeeded(loadScenario(kPaper), goal, everyMethod());
   ASSERT_EQ(view->answers().size(), core.size());
-  QTableWidget* table = view->table();
+  const QAbstractItemModel* table = view->view()->model();
   for (size_t i = 0; i < core.size(); ++i) {
     SCOPED_TRACE(methodInfo(core[i].method).id);
     const int r = rowOf(table, methodName(core[i].method));
     ASSERT_GE(r, 0);
     ASSERT_EQ(view->answers()[i].search.has_value(), core[i].search.has_value());
     if (!core[i].search) {
-      EXPECT_TRUE(table->item(r, KnotsNeededView::Segments)->text().startsWith("cannot: "));
+      EXPECT_TRUE(cellText(table, r, KnotsNeededView::Segments).startsWith("cannot: "));
       continue;
     }
-    EXPECT_EQ(table->item(r, KnotsNeededView::Segments)->text(),
-              QString::number(core[i].search->n));
-    EXPECT_EQ(table->item(r, KnotsNeededView::ErrorAtN)->text(),
+    EXPECT_EQ(cellText(table, r, KnotsNeededView::Segments), QString::number(core[i].search->n));
+    EXPECT_EQ(cellText(table, r, KnotsNeededView::ErrorAtN),
               QString::number(core[i].search->errorAtN * 100, 'f', 4));
   }
-  EXPECT_EQ(table->item(rowOf(table, methodName(Method::Cubic)), KnotsNeededView::Segments)->text(),
+  EXPECT_EQ(cellText(table, rowOf(table, methodName(Method::Cubic)), KnotsNeededView::Segments),
             "37");
-  EXPECT_EQ(
-      table->item(rowOf(table, methodName(Method::LinearOverlapped)), KnotsNeededView::Segments)
-          ->text(),
-      "7");
+  EXPECT_EQ(cellText(table, rowOf(table, methodName(Method::LinearOverlapped)),
+                     KnotsNeededView::Segments),
+            "7");
   shoot("compare-knots");
 }
 

@@ -17,12 +17,8 @@ namespace {
 constexpr double kDelta = std::numeric_limits<double>::infinity();  // an impulse: δ(t) sorts last
 const QColor kGreyed(150, 150, 155);
 const QColor kBest(200, 236, 204);
-const QColor kReason(150, 0, 30);
 const QColor kOverLimits(176, 0, 32);
 const QColor kAbout(90, 90, 100);
-
-// The number cells' alignment.
-constexpr Qt::Alignment kRight = Qt::AlignRight | Qt::AlignVCenter;
 
 // The window's header of a metric column: "path err\nmax [°]", "max |θ̇|\n[°/s]", "impulses\nδ".
 QString valueHeader(const MetricColumn& column) {
@@ -118,11 +114,7 @@ ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index,
 
   // Not planned: the reason in the first value cell (a delegate writes it across the values).
   if (!o.result) {
-    row.reason = tr("cannot run here: %1").arg(inDisplayUnits(o.error));
-    Cell& reason = row.cells[FirstValue];
-    reason.text = row.reason;
-    reason.foreground = kReason;
-    for (int c = FirstValue; c < About; ++c) row.cells[c].toolTip = row.reason;
+    setReason(row, tr("cannot run here: %1").arg(inDisplayUnits(o.error)), FirstValue, Limits);
     return row;
   }
 
@@ -168,16 +160,9 @@ ComparisonModel::Cell ComparisonModel::valueCell(const Metrics& m, int column) c
     value = std::max(value, columnValue(metric, m, 1));
     impulse = impulse || isImpulse(metric, m, 1);
   }
-  Cell cell;
-  cell.alignment = kRight;
-  if (!impulse) {
-    cell.text = QString::number(value, 'f', metric.windowDecimals);
-    cell.sortKey = value;
-    return cell;
-  }
+  if (!impulse) return numberCell(QString::number(value, 'f', metric.windowDecimals), value);
   // An impulse: δ(t), sorted after every finite value; the largest finite part in the tooltip.
-  cell.text = QStringLiteral("δ(t)");
-  cell.sortKey = kDelta;
+  Cell cell = numberCell(QStringLiteral("δ(t)"), kDelta);
   cell.toolTip = tr("Velocity jumps (impulses); largest finite part %1 %2")
                      .arg(std::max(columnValue(metric, m, 0), columnValue(metric, m, 1)), 0, 'f',
                           metric.windowDecimals)

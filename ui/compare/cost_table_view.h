@@ -3,7 +3,9 @@
 // prints): per method TrajLab's operation counts for planning and evaluation (both joints, at the
 // scenario's n and h evaluations per segment), the formula fitted to them, the paper's Table 1
 // formula (one joint) and its counts for two joints, the time on the paper's 8 MHz MC68000, and
-// the real-time verdict at the scenario's servo period. Sortable by any column (click a header).
+// the real-time verdict at the scenario's servo period. Sortable by any column (click a header);
+// a method that cannot run at n says why across its row and sorts last. A CellTableModel behind a
+// SortLastProxy in a QTableView with a ReasonDelegate, as Table 2.
 
 #include <QWidget>
 #include <memory>
@@ -13,9 +15,12 @@
 
 class QLabel;
 class QSpinBox;
-class QTableWidget;
+class QTableView;
 
 namespace trajlab {
+
+class CellTableModel;
+class SortLastProxy;
 
 class CostTableView : public QWidget {
   Q_OBJECT
@@ -44,7 +49,9 @@ class CostTableView : public QWidget {
   void setScenario(const std::optional<Scenario>& scenario);
   void setEvaluations(int h);  // h evaluations per segment (default 10, as `cost`)
 
-  QTableWidget* table() const { return table_; }
+  // Table 1: the cells (a row per method, in table order), and the view showing them sorted.
+  CellTableModel* model() const { return model_; }
+  QTableView* view() const { return view_; }
   QString summary() const;  // the line above the table (n, h, servo period, shortest segment)
 
  protected:
@@ -57,7 +64,9 @@ class CostTableView : public QWidget {
   bool stale_ = true;  // scenario_ or h changed since the table was filled
   QSpinBox* evaluations_;
   QLabel* summary_;
-  QTableWidget* table_;
+  CellTableModel* model_;
+  SortLastProxy* proxy_;
+  QTableView* view_;
   QLabel* note_;
 };
 

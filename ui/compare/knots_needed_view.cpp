@@ -7,16 +7,18 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QTableWidget>
+#include <QTableView>
 #include <QVBoxLayout>
 #include <memory>
 
 #include "common/limits.h"
+#include "compare/reason_delegate.h"
 #include "plan/method.h"
 #include "shared/background_job.h"
+#include "shared/cell_table_model.h"
 #include "shared/display_units.h"
 #include "shared/method_text.h"
-#include "shared/sort_item.h"
+#include "shared/sort_last_proxy.h"
 
 namespace trajlab {
 
@@ -43,7 +45,9 @@ KnotsNeededView::KnotsNeededView(QWidget* parent)
       cancel_(new QPushButton(tr("Cancel"), this)),
       progress_(new QProgressBar(this)),
       status_(new QLabel(this)),
-      table_(new QTableWidget(this)),
+      model_(new CellTableModel(ColumnCount, this)),
+      proxy_(new SortLastProxy(CellTableModel::SortRole, CellTableModel::ReasonRole, this)),
+      view_(new QTableView(this)),
       job_(new BackgroundJob(this)) {
   tolerance_->setDecimals(4);
   tolerance_->setRange(0.0001, limits::kMaxToleranceCm);
@@ -68,28 +72,37 @@ KnotsNeededView::KnotsNeededView(QWidget* parent)
   controls->addWidget(cancel_);
   controls->addStretch(1);
 
-  table_->setColumnCount(ColumnCount);
-  table_->setHorizontalHeaderLabels({tr("method"), tr("segments n\nneeded"),
-                                     tr("max error\nat n [cm]"), tr("max error\nat n − 1 [cm]"),
-                                     tr("n the\nsmallest?"), tr("n values\nplanned")});
-  table_->horizontalHeaderItem(Smallest)->setToolTip(
+  const QStringList labels{tr("method"),
+                           tr("segments n\nneeded"),
+                           tr("max error\nat n [cm]"),
+                           tr("max error\nat n − 1 [cm]"),
+                           tr("n the\nsmallest?"),
+                           tr("n values\nplanned")};
+  for (int c = 0; c < ColumnCount; ++c) model_->setHeader(c, labels[c]);
+  model_->setHeader(
+      Smallest, labels[Smallest],
       tr("yes: every smaller n was planned and misses the tolerance. Otherwise n meets it and "
          "n − 1 does not, but the error is not monotone in n: a smaller n may meet it too."));
-  table_->verticalHeader()->hide();
-  table_->verticalHeader()->setDefaultSectionSize(table_->fontMetrics().height() + 6);
-  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  table_->setAlternatingRowColors(true);
-  table_->setSortingEnabled(true);
-  table_->sortByColumn(-1, Qt::AscendingOrder);
+  // The model through the sorting proxy; a reason written across the row.
+  proxy_->setSourceModel(model_);
+  view_->setModel(proxy_);
+  view_->setItemDelegate(
+      new ReasonDelegate(view_, CellTableModel::ReasonRole, Segments, ColumnCount - 1));
+  view_->verticalHeader()->hide();
+  view_->verticalHeader()->setDefaultSectionSize(view_->fontMetrics().height() + 6);
+  view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  view_->setAlternatingRowColors(true);
+  view_->setSortingEnabled(true);
+  view_->sortByColumn(-1, Qt::AscendingOrder);
   status_->setWordWrap(true);
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(controls);
   layout->addWidget(status_);
-  layout->addWidget(table_, 1);
+  layout->addWidget(view_, 1);
 
   connect(tolerance_, &QDoubleSpinBox::valueChanged, this, &KnotsNeededView::goalChanged);
   connect(error_, &QComboBox::currentIndexChanged, this, &KnotsNeededView::goalChanged);
@@ -145,7 +158,7 @@ void KnotsNeededView::showEvent(QShowEvent* event) {
 void KnotsNeededView::search() {
   stale_ = false;
   answers_.clear();
-  table_->setRowCount(0);
+  model_->setRows({});
   if (!scenario_) {
     status_->setText(tr("Nothing planned yet."));
     return;
@@ -170,57 +183,53 @@ void KnotsNeededView::showAnswers(const std::vector<MethodKnots>& answers) {
                        .arg(errorKindName(goal.error))
                        .arg(goal.toleranceCm)
                        .arg(scenario_->knots.s));
-  table_->setSortingEnabled(false);
-  table_->setRowCount(0);
+  using Cell = CellTableModel::Cell;
+  std::vector<CellTableModel::Row> rows;
   for (const MethodKnots& a : answers) {
-    const int r = table_->rowCount();
-    table_->insertRow(r);
-    auto* name = new SortItem(methodName(a.method));
-    name->setToolTip(methodId(a.method));
-    name->setData(kSortRole, r);
-    table_->setItem(r, Name, name);
+    CellTableModel::Row& r = rows.emplace_back();
+    r.method = a.method;
+    r.cells.resize(ColumnCount);
+    r.cells[Name] = {.text = methodName(a.method),
+                     .sortKey = static_cast<double>(rows.size() - 1),
+                     .toolTip = methodId(a.method)};
     if (!a.search) {
-      table_->setItem(r, Segments, reasonCell(tr("cannot: %1").arg(inDisplayUnits(a.error))));
-      table_->setSpan(r, Segments, 1, ColumnCount - Segments);
+      CellTableModel::setReason(r, tr("cannot: %1").arg(inDisplayUnits(a.error)), Segments,
+                                ColumnCount - 1);
       continue;
     }
     const KnotSearch& s = *a.search;
-    table_->setItem(r, Segments, numberCell(QString::number(s.n), s.n));
-    table_->setItem(r, ErrorAtN, numberCell(cm(s.errorAtN), s.errorAtN));
-    table_->setItem(r, ErrorBelow,
-                    s.errorBelow ? numberCell(cm(*s.errorBelow), *s.errorBelow)
-                                 : numberCell(tr("— (n is the fewest the method takes)"), 0));
-    SortItem* smallest =
-        numberCell(s.smallest() ? tr("yes") : tr("n − 1 fails"), s.smallest() ? 0 : 1);
+    r.cells[Segments] = CellTableModel::numberCell(QString::number(s.n), s.n);
+    r.cells[ErrorAtN] = CellTableModel::numberCell(cm(s.errorAtN), s.errorAtN);
+    r.cells[ErrorBelow] =
+        s.errorBelow ? CellTableModel::numberCell(cm(*s.errorBelow), *s.errorBelow)
+                     : CellTableModel::numberCell(tr("— (n is the fewest the method takes)"), 0);
+    Cell& smallest = r.cells[Smallest] = CellTableModel::numberCell(
+        s.smallest() ? tr("yes") : tr("n − 1 fails"), s.smallest() ? 0 : 1);
     if (s.n == s.smallestN)
-      smallest->setToolTip(tr("n is the fewest segments the method takes"));
+      smallest.toolTip = tr("n is the fewest segments the method takes");
     else if (s.smallest())
-      smallest->setToolTip(tr("every n from %1 to %2 was planned and misses the tolerance")
-                               .arg(s.smallestN)
-                               .arg(s.n - 1));
+      smallest.toolTip = tr("every n from %1 to %2 was planned and misses the tolerance")
+                             .arg(s.smallestN)
+                             .arg(s.n - 1);
     else
-      smallest->setToolTip(tr("n − 1 misses the tolerance, and so does every n from %1 to %2; an n "
-                              "from %3 to %4 may meet it (the error is not monotone in n)")
-                               .arg(s.smallestN)
-                               .arg(s.scannedTo)
-                               .arg(s.scannedTo + 1)
-                               .arg(s.n - 2));
-    table_->setItem(r, Smallest, smallest);
-    table_->setItem(r, Plans, numberCell(QString::number(s.plans), s.plans));
+      smallest.toolTip = tr("n − 1 misses the tolerance, and so does every n from %1 to %2; an n "
+                            "from %3 to %4 may meet it (the error is not monotone in n)")
+                             .arg(s.smallestN)
+                             .arg(s.scannedTo)
+                             .arg(s.scannedTo + 1)
+                             .arg(s.n - 2);
+    r.cells[Plans] = CellTableModel::numberCell(QString::number(s.plans), s.plans);
   }
   // The fewest knots in green.
   int fewest = limits::kMaxSegments + 1;
   for (const MethodKnots& a : answers)
     if (a.search) fewest = std::min(fewest, a.search->n);
-  for (int r = 0; r < table_->rowCount(); ++r)
-    if (QTableWidgetItem* item = table_->item(r, Segments);
-        item && answers[r].search && answers[r].search->n == fewest) {
-      item->setBackground(QColor(200, 236, 204));
-      QFont bold = item->font();
-      bold.setBold(true);
-      item->setFont(bold);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (answers[i].search && answers[i].search->n == fewest) {
+      rows[i].cells[Segments].bold = true;
+      rows[i].cells[Segments].background = QColor(200, 236, 204);
     }
-  table_->setSortingEnabled(true);
+  model_->setRows(std::move(rows));
 }
 
 }  // namespace trajlab

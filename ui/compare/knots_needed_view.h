@@ -4,7 +4,8 @@
 // scenario's s, the segment count n each method needs, its errors at n and n − 1 and whether n is
 // proven the smallest; a method that cannot meet it says why. The search runs in a worker
 // (shared/background_job.h) with progress and Cancel, only while the view is shown, and starts
-// again (the run under way cancelled) when the scenario or the goal changes.
+// again (the run under way cancelled) when the scenario or the goal changes. A CellTableModel
+// behind a SortLastProxy in a QTableView with a ReasonDelegate, as Table 2.
 
 #include <QWidget>
 #include <optional>
@@ -18,11 +19,13 @@ class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
-class QTableWidget;
+class QTableView;
 
 namespace trajlab {
 
 class BackgroundJob;
+class CellTableModel;
+class SortLastProxy;
 
 class KnotsNeededView : public QWidget {
   Q_OBJECT
@@ -36,7 +39,10 @@ class KnotsNeededView : public QWidget {
   void setGoal(const AccuracyGoal& goal);  // tolerance [cm] and error kind
   AccuracyGoal goal() const;
 
-  QTableWidget* table() const { return table_; }
+  // The answers as a table: the cells (a row per method, in table order), and the view showing
+  // them sorted.
+  CellTableModel* model() const { return model_; }
+  QTableView* view() const { return view_; }
   BackgroundJob* job() const { return job_; }
   QString status() const;  // the line above the table: searching, done, cancelled, failed
   // The answers shown (empty while searching or before the first search).
@@ -58,7 +64,9 @@ class KnotsNeededView : public QWidget {
   QPushButton* cancel_;
   QProgressBar* progress_;
   QLabel* status_;
-  QTableWidget* table_;
+  CellTableModel* model_;
+  SortLastProxy* proxy_;
+  QTableView* view_;
   BackgroundJob* job_;
 };
 

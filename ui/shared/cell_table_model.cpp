@@ -12,6 +12,23 @@ CellTableModel::CellTableModel(int columns, QObject* parent)
       labels_(static_cast<std::size_t>(columns)),
       toolTips_(static_cast<std::size_t>(columns)) {}
 
+CellTableModel::Cell CellTableModel::numberCell(const QString& text, double sortKey) {
+  return {.text = text, .sortKey = sortKey, .alignment = Qt::AlignRight | Qt::AlignVCenter};
+}
+
+CellTableModel::Cell CellTableModel::textCell(const QString& text) {
+  return {.text = text, .sortKey = text};
+}
+
+void CellTableModel::setReason(Row& row, const QString& reason, int first, int last) {
+  row.reason = reason;
+  row.cells.resize(std::max(row.cells.size(), static_cast<std::size_t>(last) + 1));
+  for (int c = first; c <= last; ++c) row.cells[static_cast<std::size_t>(c)] = {.toolTip = reason};
+  Cell& shown = row.cells[static_cast<std::size_t>(first)];
+  shown.text = reason;
+  shown.foreground = QColor(150, 0, 30);
+}
+
 void CellTableModel::setHeader(int column, const QString& label, const QString& toolTip) {
   labels_.at(static_cast<std::size_t>(column)) = label;
   toolTips_.at(static_cast<std::size_t>(column)) = toolTip;

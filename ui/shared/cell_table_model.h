@@ -23,11 +23,11 @@ class CellTableModel : public QAbstractTableModel {
   };
   // One cell.
   struct Cell {
-    QString text;
-    QVariant sortKey;  // a double (or a QString); invalid: none
-    QString toolTip;
-    QColor foreground;  // invalid: the view's
-    QColor background;  // invalid: the view's
+    QString text{};
+    QVariant sortKey{};  // a double (or a QString); invalid: none
+    QString toolTip{};
+    QColor foreground{};  // invalid: the view's
+    QColor background{};  // invalid: the view's
     Qt::Alignment alignment = Qt::AlignLeft | Qt::AlignVCenter;
     bool bold = false;
   };
@@ -39,6 +39,15 @@ class CellTableModel : public QAbstractTableModel {
   };
 
   explicit CellTableModel(int columns, QObject* parent = nullptr);
+
+  // A right-aligned number cell: `text` shown, sorted by `sortKey`.
+  static Cell numberCell(const QString& text, double sortKey);
+  // A cell that sorts as its text.
+  static Cell textCell(const QString& text);
+  // Marks `row` as a method's that cannot run: `reason` as its ReasonRole, in red in column
+  // `first` (a ReasonDelegate writes it across the columns after) and as the tooltip of the
+  // columns `first` … `last`, which keep no value.
+  static void setReason(Row& row, const QString& reason, int first, int last);
 
   // The header of `column`: its label and tooltip.
   void setHeader(int column, const QString& label, const QString& toolTip = {});
