@@ -18,9 +18,11 @@
 #include "compare/comparison_table.h"
 #include "compare/cost_table_view.h"
 #include "compare/knots_needed_view.h"
+#include "cost/cost_table.h"
 #include "scenario/scenario_file.h"
 #include "screenshot.h"
 #include "shared/background_job.h"
+#include "shared/cell_table_model.h"
 #include "shared/method_text.h"
 #include "support/cli_run.h"
 #include "tune/knots_needed.h"
@@ -170,6 +172,45 @@ TEST_F(ComparisonTest, Table1FollowsTheScenario) {
     EXPECT_EQ(cellText(table, r, CostTableView::Total), times.at(methodName(info.method))[0]);
     EXPECT_EQ(cellText(table, r, CostTableView::RealTime), times.at(methodName(info.method))[7]);
   }
+}
+
+// Broke as Table 2 did: a method that cannot run at n wrote its reason into merged cells, which
+// stayed on their rows when the table was sorted. At n = 2, sorted by the MC68000 time (the
+// largest first): every row shows its own method's counts (core's costTable), and the methods
+// that cannot run say why, after all the others.
+TEST_F(ComparisonTest, Table1SortedWithMethodsThatCannotRunShowsEachRowItsOwnMethods) {
+  comparison()->tabs()->setCurrentWidget(comparison()->costTable());
+  QApplication::processEvents();
+  Scenario s = project()->scenario();
+  s.knots.segments = 2;
+  project()->edit(s, "n = 2");
+  settle();
+  comparison()->costTable()->view()->sortByColumn(CostTableView::Mc68000Ms, Qt::DescendingOrder);
+  const Scenario& planned = window->planning()->table()->scenario;
+  const QAbstractItemModel* table = comparison()->costTable()->view()->model();
+  ASSERT_EQ(table->rowCount(), static_cast<int>(allMethods().size()));
+  int cannot = 0;
+  for (int r = 0; r < table->rowCount(); ++r) {
+    const auto method =
+        static_cast<Method>(table->index(r, 0).data(CellTableModel::MethodRole).toInt());
+    SCOPED_TRACE(std::string(methodInfo(method).id) + " in row " + std::to_string(r));
+    EXPECT_EQ(cellText(table, r, CostTableView::Name), methodName(method));
+    try {
+      const CostRow row = costTable(planned, 2, 10, {method}).rows.front();
+      EXPECT_EQ(cannot, 0) << "a method that can run after one that cannot";
+      EXPECT_EQ(cellText(table, r, CostTableView::Total).toStdString(), countsText(row.total));
+      EXPECT_TRUE(table->index(r, CostTableView::Planning)
+                      .data(CellTableModel::ReasonRole)
+                      .toString()
+                      .isEmpty());
+    } catch (const std::exception&) {
+      ++cannot;
+      EXPECT_TRUE(cellText(table, r, CostTableView::Planning).startsWith("cannot run here: "));
+      for (int c = CostTableView::Evaluation; c < CostTableView::ColumnCount; ++c)
+        EXPECT_EQ(cellText(table, r, c), "") << c;
+    }
+  }
+  EXPECT_GT(cannot, 0);
 }
 
 TEST_F(ComparisonTest, ExportsReadBackAsTheOutcomes) {

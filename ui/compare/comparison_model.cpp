@@ -15,6 +15,7 @@ namespace trajlab {
 namespace {
 
 constexpr double kDelta = std::numeric_limits<double>::infinity();  // an impulse: δ(t) sorts last
+// The colours: stale values, the best value's background, a joint limit left, the line about it.
 const QColor kGreyed(150, 150, 155);
 const QColor kBest(200, 236, 204);
 const QColor kOverLimits(176, 0, 32);
