@@ -75,6 +75,8 @@ MetricId ComparisonModel::metricAt(int column) const {
 
 void ComparisonModel::show(Shown shown) {
   shown_ = std::move(shown);
+  // The simulation is held only while its values are shown (it holds a scenario's plans).
+  if (!shown_.tracked) shown_.simulation.reset();
   setValueHeaders();
   std::vector<Row> rows;
   std::vector<RowMetrics> metrics;

@@ -38,7 +38,8 @@ class ComparisonModel : public CellTableModel {
   // What the table shows.
   struct Shown {
     std::shared_ptr<const PlanTable> table{};
-    // Tracked metrics, shown where `tracked` is set and the simulation is of this very table.
+    // Tracked metrics, shown where `tracked` is set and the simulation is of this very table
+    // (held only then).
     std::shared_ptr<const ShownSimulation> simulation{};
     JointChoice joint = Joint2;
     bool geometric = false;  // the geometric path error (distance to the path) for the errors
