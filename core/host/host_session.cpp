@@ -124,14 +124,18 @@ std::size_t HostSession::entriesInFlight() const {
 
 std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
   std::vector<Frame> out;
-  if (finished_) return out;
-  // ESTOP goes out at once, ahead of everything, and again each resend timeout until a STATUS
-  // shows the controller acted on it (it is not acknowledged, and may be lost).
-  if (estopRequested_ && !estopAnswered_ && (!estopSent_ || nowMs - estopSentMs_ >= timeoutMs_)) {
-    if (estopSent_) ++report_.resends;
-    if (!estopSent_) stoppingSinceMs_ = nowMs;
+  if (finished()) return out;
+  // EstopAsked -> EstopSent: ESTOP goes out at once, ahead of everything (the stopping phase
+  // begins), and again each resend timeout until a STATUS shows the controller acted on it (it
+  // is not acknowledged, and may be lost).
+  if (stop_ == StopPhase::EstopAsked ||
+      (stop_ == StopPhase::EstopSent && nowMs - estopSentMs_ >= timeoutMs_)) {
+    if (stop_ == StopPhase::EstopSent)
+      ++report_.resends;
+    else
+      stoppingSinceMs_ = nowMs;
     send(MessageType::Estop, {}, 0, nowMs, out);
-    estopSent_ = true;
+    stop_ = StopPhase::EstopSent;
     estopSentMs_ = nowMs;
   }
   if (nowMs - lastHeardMs_ > kSilenceMs) {
@@ -143,9 +147,10 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
     end(*refusal_, nowMs);
     return out;
   }
-  // The run is accepted whole: the controller has its remaining time, doubled, and the floor to
-  // report the end.
-  if (!finishingSinceMs_ && started_ && nextEntry_ == job_.entries() && unacked_.empty()) {
+  // Running -> Finishing: the run is accepted whole; the controller has its remaining time,
+  // doubled, and the floor to report the end.
+  if (phase_ == SessionPhase::Running && nextEntry_ == job_.entries() && unacked_.empty()) {
+    phase_ = SessionPhase::Finishing;
     finishingSinceMs_ = nowMs;
     finishMs_ = deadlines_.finishMs(
         job_.ticks.pulses.size() -
@@ -173,15 +178,15 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
     // Until a frame sent once is acknowledged, each timeout waits twice as long (Karn).
     timeoutMs_ = std::min(2 * timeoutMs_, static_cast<double>(options_.ackTimeoutMs));
   }
-  // CONFIG first, alone, until it is acknowledged.
-  if (!configured_) {
+  // CONFIG first, alone, until it is acknowledged (Configuring -> Filling in acknowledge()).
+  if (phase_ == SessionPhase::Configuring) {
     if (unacked_.empty()) send(MessageType::Config, encodePayload(job_.config), 0, nowMs, out);
     return out;
   }
   // Entries within the credit and the window.
   const std::size_t perFrame =
       job_.config.mode == StreamMode::Ticks ? kMaxTicksPerFrame : kMaxKnotsPerFrame;
-  while (!stopRequested_ && !refusal_ && nextEntry_ < job_.entries() &&
+  while (stop_ == StopPhase::None && !refusal_ && nextEntry_ < job_.entries() &&
          static_cast<int>(unacked_.size()) < options_.window) {
     const std::size_t inFlight = entriesInFlight();
     if (credit_ <= inFlight) break;
@@ -189,16 +194,18 @@ std::vector<Frame> HostSession::poll(std::int64_t nowMs) {
     Frame frame = dataFrame(count);
     send(frame.type, std::move(frame.payload), count, nowMs, out);
   }
-  // START once the look-ahead is buffered; STOP when asked.
-  if (!started_ && !stopRequested_ && nextEntry_ >= lookahead_ &&
+  // Filling -> Running: START once the look-ahead is buffered (never after a stop was asked).
+  if (phase_ == SessionPhase::Filling && stop_ == StopPhase::None && nextEntry_ >= lookahead_ &&
       static_cast<int>(unacked_.size()) < options_.window) {
     send(MessageType::Start, {}, 0, nowMs, out);
-    started_ = true;
+    phase_ = SessionPhase::Running;
     progressMs_ = nowMs;
   }
-  if (stopRequested_ && !stopSent_ && !estopRequested_) {
+  // StopAsked -> StopSent: STOP, once configured; the stopping phase begins unless a safe stop
+  // began it.
+  if (stop_ == StopPhase::StopAsked) {
     send(MessageType::Stop, {}, 0, nowMs, out);
-    stopSent_ = true;
+    stop_ = StopPhase::StopSent;
     if (!stoppingSinceMs_) stoppingSinceMs_ = nowMs;
   }
   // A heartbeat when there was nothing else to say for a quarter of the link timeout.
@@ -217,9 +224,11 @@ bool HostSession::acknowledge(std::uint16_t sequence, std::int64_t nowMs) {
   });
   if (found == unacked_.end()) return false;
   // Before START, each frame accepted is the progress of configuring and filling.
-  if (!started_) progressMs_ = nowMs;
+  if (phase_ == SessionPhase::Configuring || phase_ == SessionPhase::Filling) progressMs_ = nowMs;
   for (auto it = unacked_.begin(); it <= found; ++it) {
-    if (it->frame.type == MessageType::Config) configured_ = true;
+    // Configuring -> Filling: CONFIG acknowledged.
+    if (it->frame.type == MessageType::Config && phase_ == SessionPhase::Configuring)
+      phase_ = SessionPhase::Filling;
     if (rewoundTo_ == it->frame.sequence) rewoundTo_.reset();
   }
   unacked_.erase(unacked_.begin(), found + 1);
@@ -236,9 +245,13 @@ void HostSession::rewind(std::uint16_t sequence) {
   report_.resends += static_cast<long>(unacked_.end() - found);
   nextEntry_ = found->firstEntry;
   sequence_ = sequence;
+  // Running -> Filling and StopSent -> StopAsked: START or STOP was not accepted, and goes
+  // again (START only while no stop is asked).
   for (auto it = found; it != unacked_.end(); ++it) {
-    if (it->frame.type == MessageType::Start) started_ = false;
-    if (it->frame.type == MessageType::Stop) stopSent_ = false;
+    if (it->frame.type == MessageType::Start && phase_ == SessionPhase::Running)
+      phase_ = SessionPhase::Filling;
+    if (it->frame.type == MessageType::Stop && stop_ == StopPhase::StopSent)
+      stop_ = StopPhase::StopAsked;
   }
   if (found->frame.type == MessageType::Config) {
     unacked_.clear();  // CONFIG itself is sent again by poll()
@@ -248,7 +261,7 @@ void HostSession::rewind(std::uint16_t sequence) {
 }
 
 void HostSession::receive(const Frame& frame, std::int64_t nowMs) {
-  if (finished_) return;
+  if (finished()) return;
   lastHeardMs_ = nowMs;
   // A type no controller sends is a fault of the controller or the line (one that echoes the
   // host's frames), never ignored.
@@ -308,15 +321,16 @@ void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
 }
 
 void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
-  if (!configured_) return;  // a STATUS of the session before ours
+  if (phase_ == SessionPhase::Configuring) return;  // a STATUS of the session before ours
   // A period executed is the progress of running; a safe stop (or a stop's start) begins the
-  // stopping phase; a STATUS of a controller stopping answers ESTOP.
+  // stopping phase; EstopSent -> EstopAnswered: a STATUS of a controller stopping answers ESTOP.
   if (status.executedTicks > (status_ ? status_->executedTicks : 0)) progressMs_ = nowMs;
   const bool stopping = status.state == ControllerState::Stopping ||
                         status.state == ControllerState::Stopped ||
                         status.state == ControllerState::Faulted;
   if (status.state == ControllerState::Stopping && !stoppingSinceMs_) stoppingSinceMs_ = nowMs;
-  if (estopSent_ && (stopping || (status.faults & kFaultEstop))) estopAnswered_ = true;
+  if (stop_ == StopPhase::EstopSent && (stopping || (status.faults & kFaultEstop)))
+    stop_ = StopPhase::EstopAnswered;
   status_ = status;
   for (std::size_t i = 0; i < kAxes; ++i) report_.controllerPulses[i] = status.pulses[i];
   // STATUS is a cumulative acknowledgement: a lost ACK need not be resent for.
@@ -337,8 +351,8 @@ void HostSession::onStatus(const Status& status, std::int64_t nowMs) {
   // Stopped short of the plan's end: entries not yet sent or accepted, or a STOP that came after
   // the whole run was buffered (a run that ended before its STOP took effect is at the counts).
   if (nextEntry_ < job_.entries() || !unacked_.empty() ||
-      (stopRequested_ && (status.executedTicks != job_.ticks.pulses.size() ||
-                          report_.controllerPulses != report_.expectedPulses))) {
+      (stop_ != StopPhase::None && (status.executedTicks != job_.ticks.pulses.size() ||
+                                    report_.controllerPulses != report_.expectedPulses))) {
     end("stopped at tick " + std::to_string(status.executedTicks) + " of " +
             std::to_string(job_.ticks.pulses.size()) + " (STOP); encoder at " +
             countsText(report_.controllerPulses),
@@ -366,12 +380,15 @@ void HostSession::linkLost(const std::string& why, std::int64_t nowMs) {
 }
 
 void HostSession::requestStop() {
-  stopRequested_ = true;
+  // None -> StopAsked; a stop already asked (or an ESTOP) stays as it is.
+  if (stop_ == StopPhase::None) stop_ = StopPhase::StopAsked;
 }
 
 void HostSession::requestEstop() {
-  stopRequested_ = true;
-  estopRequested_ = true;
+  // None, StopAsked or StopSent -> EstopAsked (an ESTOP supersedes a STOP); an ESTOP already
+  // asked stays as it is.
+  if (stop_ == StopPhase::None || stop_ == StopPhase::StopAsked || stop_ == StopPhase::StopSent)
+    stop_ = StopPhase::EstopAsked;
 }
 
 void HostSession::abandon(std::int64_t nowMs) {
@@ -397,17 +414,19 @@ std::optional<std::string> HostSession::overdue(std::int64_t nowMs) {
   };
   if (stoppingSinceMs_) {
     if (nowMs - *stoppingSinceMs_ <= deadlines_.stopMs) return std::nullopt;
-    const char* answer = estopSent_  ? "the answer to ESTOP"
-                         : stopSent_ ? "the answer to STOP"
-                                     : "the end of the controller's safe stop";
+    // (poll() sends an ESTOP asked before it looks at the deadlines: never EstopAsked here.)
+    const bool estopSent = stop_ == StopPhase::EstopSent || stop_ == StopPhase::EstopAnswered;
+    const char* answer = estopSent                      ? "the answer to ESTOP"
+                         : stop_ == StopPhase::StopSent ? "the answer to STOP"
+                                                        : "the end of the controller's safe stop";
     return late(std::string("waiting for ") + answer, "not at rest", deadlines_.stopMs,
                 controllerAt());
   }
-  if (!configured_) {
+  if (phase_ == SessionPhase::Configuring) {
     if (nowMs - progressMs_ <= deadlines_.linkMs) return std::nullopt;
     return late("configuring", "no ACK of CONFIG", deadlines_.linkMs, controllerAt());
   }
-  if (!started_) {
+  if (phase_ == SessionPhase::Filling) {
     if (nowMs - progressMs_ <= deadlines_.linkMs) return std::nullopt;
     return late("waiting for credit", "no entry accepted", deadlines_.linkMs,
                 std::to_string(nextEntry_) + " of " + std::to_string(job_.entries()) +
@@ -418,15 +437,16 @@ std::optional<std::string> HostSession::overdue(std::int64_t nowMs) {
   const bool allExecuted = status_ && status_->executedTicks >= job_.ticks.pulses.size();
   if (!allExecuted && nowMs - progressMs_ > deadlines_.runMs)
     return late("waiting for execution", "no period executed", deadlines_.runMs, controllerAt());
-  if (finishingSinceMs_ && nowMs - *finishingSinceMs_ > finishMs_)
+  if (phase_ == SessionPhase::Finishing && nowMs - finishingSinceMs_ > finishMs_)
     return late("waiting for the final STATUS", "no Stopped at the end of the run", finishMs_,
                 controllerAt());
   return std::nullopt;
 }
 
 void HostSession::end(const std::string& error, std::int64_t nowMs) {
-  if (finished_) return;
-  finished_ = true;
+  // Any phase -> Finished, once.
+  if (finished()) return;
+  phase_ = SessionPhase::Finished;
   report_.error = error;
   report_.durationS = (nowMs - startMs_) * 1e-3;
 }
@@ -438,6 +458,8 @@ StreamProgress HostSession::progress() const {
   p.ticks = job_.ticks.pulses.size();
   p.bufferCapacity = hello_.bufferCapacity;
   p.resends = report_.resends;
+  // Acknowledged: every entry before the oldest frame still in flight.
+  p.ticksAccepted = job_.ticksOf(unacked_.empty() ? nextEntry_ : unacked_.front().firstEntry);
   if (status_) {
     p.state = status_->state;
     p.executedTicks = status_->executedTicks;

@@ -43,12 +43,34 @@ struct StreamProgress {
   ControllerState state = ControllerState::Idle;  // the controller's, from its last STATUS
   std::size_t entriesSent = 0;                    // entries sent at least once
   std::size_t entries = 0;                        // entries of the run
+  std::size_t ticksAccepted = 0;                  // periods the acknowledged entries settle
   std::uint32_t executedTicks = 0;                // periods the controller executed
   std::size_t ticks = 0;                          // periods of the run
   std::uint32_t bufferFill = 0;                   // [entries]
   std::uint32_t bufferCapacity = 0;               // [entries]
   std::array<std::int32_t, kAxes> pulses{};       // the controller's encoder counts [pulses]
   long resends = 0;                               // frames sent again
+};
+
+// Where a session's run is. Each step happens once, in this order, except that a NAK naming START
+// sends it again (Running back to Filling); any phase may end (Finished).
+enum class SessionPhase {
+  Configuring,  // CONFIG sent, until it is acknowledged
+  Filling,      // entries sent within the credit until the look-ahead is buffered
+  Running,      // START queued: entries sent as the controller executes
+  Finishing,    // every entry and START accepted: the final STATUS awaited
+  Finished,     // ended: the report says how
+};
+
+// What the user asked to stop, and how far the host got with it (apart from the run's phase: a
+// stop may come in any of them). An ESTOP supersedes a STOP; nothing goes back to None.
+enum class StopPhase {
+  None,           // no stop asked
+  StopAsked,      // STOP to send (once configured), or to send again after a NAK named it
+  StopSent,       // STOP queued
+  EstopAsked,     // ESTOP to send at the next poll
+  EstopSent,      // ESTOP sent, sent again every resend timeout until a STATUS answers it
+  EstopAnswered,  // a STATUS showed the controller stopping
 };
 
 class HostSession {
@@ -70,7 +92,9 @@ class HostSession {
   // saying where the controller was.
   void abandon(std::int64_t nowMs);
 
-  bool finished() const { return finished_; }
+  bool finished() const { return phase_ == SessionPhase::Finished; }
+  SessionPhase phase() const { return phase_; }
+  StopPhase stopPhase() const { return stop_; }
   const StreamReport& report() const { return report_; }
   StreamProgress progress() const;
   const SessionDeadlines& deadlines() const { return deadlines_; }
@@ -120,12 +144,8 @@ class HostSession {
   std::size_t nextEntry_ = 0;     // the run index of the next entry to put in a frame
   std::uint32_t credit_ = 0;      // free entries after the last acknowledged frame
   std::size_t lookahead_ = 0;     // entries to buffer before START [entries]
-  bool configured_ = false;       // CONFIG acknowledged
-  bool started_ = false;          // START queued
-  bool stopRequested_ = false;
-  bool estopRequested_ = false;
-  bool estopSent_ = false;
-  bool stopSent_ = false;
+  SessionPhase phase_ = SessionPhase::Configuring;
+  StopPhase stop_ = StopPhase::None;
   // The number the last NAK rewound to, until it is acknowledged: later NAKs naming it answer
   // frames sent before the rewind and are not acted on again.
   std::optional<std::uint16_t> rewoundTo_;
@@ -137,18 +157,16 @@ class HostSession {
   double timeoutMs_ = 0;                // the resend timeout now [ms]
   std::int64_t lastHeardMs_ = 0;        // the last frame from the controller [ms]
   std::optional<Status> status_;        // the controller's last STATUS
-  bool finished_ = false;
 
   // The phases' deadlines and when each phase last progressed.
   SessionDeadlines deadlines_;
   // Configuring, filling and running: since the session began, CONFIG's ACK, the last entry
   // accepted before START, START, or the last period executed [ms].
   std::int64_t progressMs_ = 0;
-  std::optional<std::int64_t> stoppingSinceMs_;   // STOP or ESTOP sent, or a safe stop seen [ms]
-  std::optional<std::int64_t> finishingSinceMs_;  // every entry and START accepted [ms]
-  std::int64_t finishMs_ = 0;                     // the finishing deadline then [ms]
-  std::int64_t estopSentMs_ = 0;                  // ESTOP's last sending [ms]
-  bool estopAnswered_ = false;                    // a STATUS showed the controller stopping
+  std::optional<std::int64_t> stoppingSinceMs_;  // STOP or ESTOP sent, or a safe stop seen [ms]
+  std::int64_t finishingSinceMs_ = 0;            // when Finishing began [ms]
+  std::int64_t finishMs_ = 0;                    // the finishing deadline then [ms]
+  std::int64_t estopSentMs_ = 0;                 // ESTOP's last sending [ms]
 };
 
 }  // namespace trajlab

@@ -1,5 +1,6 @@
 #include "host/stream_job.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
@@ -118,6 +119,16 @@ StreamJob makeStreamJob(const Scenario& given, const StreamSettings& settings, c
   checkAxisLimits(job.ticks, limitsOf(hello));
   requireMotion(job.ticks);
   return job;
+}
+
+std::size_t StreamJob::ticksOf(std::size_t entries) const {
+  const std::size_t all = ticks.pulses.size();
+  if (config.mode == StreamMode::Ticks) return std::min(entries, all);
+  if (entries >= knots.size()) return all;
+  if (entries == 0) return 0;
+  // Knot times lie on the timer grid: the rounding of the division is not a period.
+  const double periods = knots[entries - 1].time / (ticks.timerPeriodUs * 1e-6);
+  return std::min(all, static_cast<std::size_t>(std::floor(periods + 1e-6)));
 }
 
 StreamJob replayJob(const TickStream& ticks, const Hello& hello, std::uint32_t linkTimeoutMs) {

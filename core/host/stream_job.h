@@ -33,6 +33,9 @@ struct StreamJob {
   std::size_t entries() const {
     return config.mode == StreamMode::Ticks ? ticks.pulses.size() : knots.size();
   }
+  // The periods the first `entries` entries of the run settle: as many ticks, or in knot mode
+  // those that end by the time of the last of these knots (all of them for the whole run).
+  std::size_t ticksOf(std::size_t entries) const;
   // The encoder counts the controller must end at [pulses].
   std::array<std::int64_t, kAxes> expectedPulses() const { return ticks.endPulses(); }
 };

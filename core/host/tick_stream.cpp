@@ -1,5 +1,6 @@
 #include "host/tick_stream.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,6 +39,12 @@ std::array<std::int64_t, kAxes> TickStream::endPulses() const {
   for (const auto& period : pulses)
     for (std::size_t i = 0; i < kAxes; ++i) end[i] += period[i];
   return end;
+}
+
+TickStream TickStream::first(std::size_t periods) const {
+  TickStream head = *this;
+  head.pulses.resize(std::min(periods, pulses.size()));
+  return head;
 }
 
 TickStream planTicks(const Scenario& scenario, std::optional<Method> method,

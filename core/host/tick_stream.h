@@ -25,6 +25,8 @@ struct TickStream {
   // The commanded count after the last period [pulses]: start plus every period's pulses.
   std::array<std::int64_t, kAxes> endPulses() const;
   double duration() const { return pulses.size() * (timerPeriodUs * 1e-6); }  // [s]
+  // The first `periods` periods (all of them when there are fewer): a run cut short.
+  TickStream first(std::size_t periods) const;
   bool operator==(const TickStream&) const = default;
 };
 
