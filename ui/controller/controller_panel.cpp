@@ -35,6 +35,11 @@ const char* kOkStyle = "color: #1b7d2b;";
 const char* kErrorStyle = "color: #b00020;";
 constexpr int kMaxLogChars = 100000;  // the emulator's log shown at most (its end) [chars]
 
+// Sets `widget`'s style sheet when it changes (setting one restyles the widget).
+void setSheet(QWidget* widget, const QString& sheet) {
+  if (widget->styleSheet() != sheet) widget->setStyleSheet(sheet);
+}
+
 // A label for messages: wraps, selectable, plain text.
 QLabel* messageLabel() {
   auto* label = new QLabel;
@@ -120,7 +125,7 @@ ControllerPanel::ControllerPanel(const Project* project, QWidget* parent)
 
   if (project_) connect(project_, &Project::scenarioChanged, this, &ControllerPanel::updateMethod);
   updateMethod();
-  updateControls();
+  showPhase();
 }
 
 ControllerPanel::~ControllerPanel() {
@@ -185,7 +190,6 @@ QWidget* ControllerPanel::buildLinkGroup() {
   linkRow->addWidget(connect_, 0, Qt::AlignTop);
   linkRow->addWidget(disconnect_, 0, Qt::AlignTop);
   layout->addLayout(linkRow);
-  linkStatus_->setText(tr("not connected"));
 
   // The local emulator: start/stop, fast, its own options, its log.
   auto* emulatorRow = new QHBoxLayout;
@@ -205,7 +209,6 @@ QWidget* ControllerPanel::buildLinkGroup() {
   emulatorRow->addWidget(showLog_);
   layout->addLayout(emulatorRow);
   // What the link and the emulator are.
-  emulatorStatus_->setText(tr("no emulator running"));
   auto* statusRow = new QHBoxLayout;
   statusRow->addWidget(linkStatus_, 1);
   statusRow->addWidget(emulatorStatus_, 1);
@@ -237,7 +240,7 @@ QWidget* ControllerPanel::buildLinkGroup() {
     if (connect_->isEnabled()) connectToController();
   });
   connect(emulator_, &QPushButton::clicked, this, [this] {
-    if (emulatorRunning_)
+    if (emulatorRunning())
       stopEmulator();
     else
       startEmulator();
@@ -292,7 +295,7 @@ QWidget* ControllerPanel::buildStreamGroup() {
   layout->addWidget(gauges_);
   layout->addWidget(result_);
 
-  connect(mode_, &QComboBox::currentIndexChanged, this, &ControllerPanel::updateControls);
+  connect(mode_, &QComboBox::currentIndexChanged, this, &ControllerPanel::showPhase);
   connect(stream_, &QPushButton::clicked, this, &ControllerPanel::startStream);
   connect(stop_, &QPushButton::clicked, this, &ControllerPanel::stopStream);
   connect(estop_, &QPushButton::clicked, this, &ControllerPanel::emergencyStop);
@@ -300,166 +303,168 @@ QWidget* ControllerPanel::buildStreamGroup() {
   return box;
 }
 
-// --- The workers' answers ---
+// --- The workers' answers: the phases' transitions ---
 
 void ControllerPanel::wireWorkers() {
-  // The link.
+  // Connecting -> Connected: a new link, nothing of the last one's stream kept.
   connect(worker_, &ControllerWorker::opened, this,
           [this](const QString& address, const Hello& hello) {
-            connecting_ = false;
-            connected_ = true;
+            phase_ = Phase::Connected;
             hello_ = hello;
-            form_->showProblem({});
             linkAddress_ = address;
-            linkStatus_->setText(tr("connected to %1").arg(address));
-            helloLabel_->setText(helloText(hello));
-            helloLabel_->show();
-            updateControls();
+            run_.reset();
+            progress_.reset();
+            refusal_.clear();
+            form_->showProblem({});
+            showPhase();
             emit connectionChanged(true);
           });
+  // Connecting -> Idle: the open failed (why, under the form); the gauges blank.
   connect(worker_, &ControllerWorker::openFailed, this, [this](const QString& error) {
-    connecting_ = false;
+    phase_ = Phase::Idle;
+    progress_.reset();
     form_->showProblem(error);
-    linkStatus_->setText(tr("not connected"));
-    updateControls();
+    showPhase();
   });
+  // Any -> Idle (closed on request) or LinkLost (unasked, why): no controller's state is known
+  // any more; the last stream stays, to export. An emulator waiting for it stops now.
   connect(worker_, &ControllerWorker::closed, this, [this](const QString& why) {
-    connecting_ = false;
-    connected_ = false;
+    phase_ = why.isEmpty() ? Phase::Idle : Phase::LinkLost;
+    closedWhy_ = why;
     linkAddress_.clear();
     hello_.reset();
-    linkStatus_->setText(why.isEmpty() ? tr("not connected") : tr("disconnected: %1").arg(why));
-    helloLabel_->clear();
-    helloLabel_->hide();
-    updateControls();
-    emit connectionChanged(false);
-    if (stopEmulatorOnClose_) {
-      stopEmulatorOnClose_ = false;
+    progress_.reset();
+    if (emulatorPhase_ == EmulatorPhase::ClosingLink) {
+      emulatorPhase_ = EmulatorPhase::Stopping;
       QMetaObject::invokeMethod(emulatorWorker_, [worker = emulatorWorker_] { worker->stop(); });
     }
+    showPhase();
+    emit connectionChanged(false);
   });
 
-  // The job and the stream.
+  // Planning -> Running (a stop asked while planning stays asked); Exporting -> Connected, the
+  // job handed to the window.
   connect(worker_, &ControllerWorker::jobReady, this,
           [this](std::shared_ptr<const StreamJob> job, bool streaming) {
             job_ = job;
             if (streaming) {
+              run_ = Run{job, 0, std::nullopt};
               plot_->setCommanded(job->ticks);
-              showResult(tr("streaming %1 entries (%2 ticks)…")
-                             .arg(job->entries())
-                             .arg(job->ticks.pulses.size()),
-                         Tone::Neutral);
+              if (phase_ == Phase::Planning) phase_ = Phase::Running;
+              showPhase();
               return;
             }
-            exporting_ = false;
-            busy_ = false;
-            updateControls();
-            emit exportTicksRequested(job);
+            phase_ = Phase::Connected;
+            showPhase();
+            emit exportTicksRequested(job, job->ticks.pulses.size());
           });
+  // Planning, Stopping, Estopping or Exporting -> Connected: the job refused, nothing sent.
   connect(worker_, &ControllerWorker::jobRefused, this, [this](const QString& error) {
-    busy_ = false;
-    exporting_ = false;
-    showResult(error + "\n" + tr("Nothing was sent to the controller."), Tone::Error);
-    updateControls();
+    if (phase_ != Phase::Exporting) run_.reset();
+    phase_ = Phase::Connected;
+    refusal_ = error;
+    showPhase();
     emit jobRefused(error);
   });
   connect(worker_, &ControllerWorker::progressed, this,
           [this](const StreamProgress& progress, qint64 elapsedMs) {
-            state_ = progress.state;
-            gauges_->show(progress, elapsedMs);
+            progress_ = progress;
+            progressMs_ = elapsedMs;
+            if (run_) run_->ticksAccepted = progress.ticksAccepted;
             plot_->addReported(progress);
+            showPhase();
           });
+  // Running, Stopping or Estopping -> Connected: the end, coloured by how it came (a STOP the
+  // controller came to rest on, with no fault, is the user's, not a fault).
   connect(worker_, &ControllerWorker::finished, this, [this](const StreamReport& report) {
-    busy_ = false;
-    report_ = report;
-    const std::size_t ticks = job_ ? job_->ticks.pulses.size() : 0;
-    const std::uint32_t period = job_ ? job_->ticks.timerPeriodUs : 0;
-    showResult(reportText(report, ticks, period), report.ok ? Tone::Ok : Tone::Error);
-    updateControls();
+    const bool restedOnStop = phase_ == Phase::Stopping && report.faults.empty() && progress_ &&
+                              progress_->state == ControllerState::Stopped;
+    const Ending ending = report.ok ? Ending::Ok : restedOnStop ? Ending::Stopped : Ending::Failed;
+    if (run_) run_->end = RunEnd{report, ending};
+    phase_ = Phase::Connected;
+    showPhase();
     emit streamFinished(report);
   });
 
-  // The emulator.
+  // The emulator. Starting -> Running, and connected to unless a link is open or opening.
   connect(emulatorWorker_, &EmulatorWorker::started, this,
           [this](const QString& address, const QString& program) {
-            emulatorBusy_ = false;
-            emulatorRunning_ = true;
+            emulatorPhase_ = EmulatorPhase::Running;
             emulatorAddress_ = address;
-            emulatorStatus_->setStyleSheet({});
-            emulatorStatus_->setText(tr("emulator running on %1").arg(address));
-            emulatorStatus_->setToolTip(program);
+            emulatorProgram_ = program;
             log_->clear();
             form_->setTcp(address);
-            updateControls();
+            showPhase();
             emit emulatorChanged(true);
-            if (!connected_ && !connecting_) connectToController();
+            if (phase_ == Phase::Idle || phase_ == Phase::LinkLost) connectToController();
           });
+  // Starting -> Failed: why.
   connect(emulatorWorker_, &EmulatorWorker::startFailed, this, [this](const QString& error) {
-    emulatorBusy_ = false;
-    emulatorStatus_->setStyleSheet(kErrorStyle);
-    emulatorStatus_->setText(error);
-    updateControls();
+    emulatorPhase_ = EmulatorPhase::Failed;
+    emulatorNote_ = error;
+    showPhase();
   });
   connect(emulatorWorker_, &EmulatorWorker::output, this, [this](const QString& text) {
     log_->setPlainText(text.right(kMaxLogChars));
     log_->verticalScrollBar()->setValue(log_->verticalScrollBar()->maximum());
   });
+  // Any -> Off: its totals.
   connect(emulatorWorker_, &EmulatorWorker::stopped, this, [this](const QString& text) {
-    emulatorBusy_ = false;
-    emulatorRunning_ = false;
+    emulatorPhase_ = EmulatorPhase::Off;
     log_->setPlainText(text.right(kMaxLogChars));
     log_->verticalScrollBar()->setValue(log_->verticalScrollBar()->maximum());
     const QString totals = totalsLine(text);
-    emulatorStatus_->setText(totals.isEmpty() ? tr("emulator stopped")
-                                              : tr("emulator stopped; %1").arg(totals));
-    updateControls();
+    emulatorNote_ =
+        totals.isEmpty() ? tr("emulator stopped") : tr("emulator stopped; %1").arg(totals);
+    showPhase();
     emit emulatorChanged(false);
   });
 }
 
-// --- Actions ---
+// --- Actions: the user's transitions ---
 
 void ControllerPanel::connectToController() {
-  if (connected_ || connecting_) return;
+  // Idle or LinkLost -> Connecting.
+  if (phase_ != Phase::Idle && phase_ != Phase::LinkLost) return;
   const std::optional<std::string> address = form_->address();
   if (!address) return;  // the form shows why
-  connecting_ = true;
-  linkStatus_->setText(tr("connecting to %1…").arg(QString::fromStdString(*address)));
-  updateControls();
+  phase_ = Phase::Connecting;
+  linkAddress_ = QString::fromStdString(*address);
+  showPhase();
   QMetaObject::invokeMethod(worker_, [worker = worker_, a = *address] { worker->open(a); });
 }
 
 void ControllerPanel::disconnectFromController() {
-  if (!connected_ || busy_) return;
+  // Connected, until the worker says it closed.
+  if (phase_ != Phase::Connected) return;
   QMetaObject::invokeMethod(worker_, [worker = worker_] { worker->close(); });
 }
 
 void ControllerPanel::startEmulator() {
-  if (emulatorRunning_ || emulatorBusy_) return;
+  // Off or Failed -> Starting.
+  if (emulatorPhase_ != EmulatorPhase::Off && emulatorPhase_ != EmulatorPhase::Failed) return;
   std::vector<std::string> arguments;
   if (fast_->isChecked()) arguments.push_back("--fast");
   for (const QString& option : QProcess::splitCommand(emulatorOptions_->text()))
     arguments.push_back(option.toStdString());
-  emulatorBusy_ = true;
-  emulatorStatus_->setStyleSheet({});
-  emulatorStatus_->setText(tr("starting the emulator…"));
-  updateControls();
+  emulatorPhase_ = EmulatorPhase::Starting;
+  showPhase();
   QMetaObject::invokeMethod(emulatorWorker_,
                             [worker = emulatorWorker_, arguments] { worker->start(arguments); });
 }
 
 void ControllerPanel::stopEmulator() {
-  if (!emulatorRunning_ || emulatorBusy_ || busy_) return;
-  emulatorBusy_ = true;
-  emulatorStatus_->setText(tr("stopping the emulator…"));
-  updateControls();
-  // Our link to it is closed first, so that its end is not reported as a lost link.
-  if (connected_ && linkAddress_ == emulatorAddress_) {
-    stopEmulatorOnClose_ = true;
+  // Running -> ClosingLink when our link is to it (closed first, so that its end is not reported
+  // as a lost link), else Stopping; never under a stream.
+  if (emulatorPhase_ != EmulatorPhase::Running || isStreaming()) return;
+  if (isConnected() && linkAddress_ == emulatorAddress_) {
+    emulatorPhase_ = EmulatorPhase::ClosingLink;
     QMetaObject::invokeMethod(worker_, [worker = worker_] { worker->close(); });
-    return;
+  } else {
+    emulatorPhase_ = EmulatorPhase::Stopping;
+    QMetaObject::invokeMethod(emulatorWorker_, [worker = emulatorWorker_] { worker->stop(); });
   }
-  QMetaObject::invokeMethod(emulatorWorker_, [worker = emulatorWorker_] { worker->stop(); });
+  showPhase();
 }
 
 StreamSettings ControllerPanel::settings() const {
@@ -470,45 +475,80 @@ StreamSettings ControllerPanel::settings() const {
 }
 
 void ControllerPanel::startStream() {
-  if (!connected_ || busy_ || !project_) return;
+  // Connected -> Planning: a new stream, nothing of the last one kept but its curves' axes.
+  if (phase_ != Phase::Connected || !project_) return;
   // A copy: later edits do not reach this stream.
   const Scenario scenario = project_->scenario();
   const StreamSettings chosen = settings();
   stopRequests_->store(0);
-  busy_ = true;
-  report_.reset();
-  state_.reset();
-  gauges_->reset();
+  phase_ = Phase::Planning;
+  run_ = Run{};
+  progress_.reset();
+  refusal_.clear();
   plot_->clear();
-  showResult(tr("planning the job for this controller…"), Tone::Neutral);
-  updateControls();
+  showPhase();
   QMetaObject::invokeMethod(
       worker_, [worker = worker_, scenario, chosen] { worker->stream(scenario, chosen); });
 }
 
 void ControllerPanel::stopStream() {
-  if (!busy_ || exporting_) return;
+  // Planning or Running -> Stopping.
+  if (phase_ != Phase::Planning && phase_ != Phase::Running) return;
   int none = 0;
   stopRequests_->compare_exchange_strong(none, 1);
+  phase_ = Phase::Stopping;
+  showPhase();
 }
 
 void ControllerPanel::emergencyStop() {
-  if (!busy_ || exporting_) return;
+  // Planning, Running or Stopping -> Estopping.
+  if (phase_ != Phase::Planning && phase_ != Phase::Running && phase_ != Phase::Stopping) return;
   stopRequests_->store(2);
+  phase_ = Phase::Estopping;
+  showPhase();
 }
 
 void ControllerPanel::exportTicks() {
-  if (!connected_ || busy_ || !project_) return;
+  // Not connected: the last stream's acknowledged ticks, at once (no phase changes).
+  if ((phase_ == Phase::Idle || phase_ == Phase::LinkLost) && run_ && run_->job) {
+    emit exportTicksRequested(run_->job, run_->ticksAccepted);
+    return;
+  }
+  // Connected -> Exporting: the job of the scenario now.
+  if (phase_ != Phase::Connected || !project_) return;
   const Scenario scenario = project_->scenario();
   const StreamSettings chosen = settings();
-  busy_ = true;
-  exporting_ = true;
-  updateControls();
+  phase_ = Phase::Exporting;
+  refusal_.clear();
+  showPhase();
   QMetaObject::invokeMethod(
       worker_, [worker = worker_, scenario, chosen] { worker->prepare(scenario, chosen); });
 }
 
 // --- What is shown ---
+
+bool ControllerPanel::isConnected() const {
+  return phase_ != Phase::Idle && phase_ != Phase::Connecting && phase_ != Phase::LinkLost;
+}
+
+bool ControllerPanel::isStreaming() const {
+  return isConnected() && phase_ != Phase::Connected;
+}
+
+bool ControllerPanel::emulatorRunning() const {
+  return emulatorPhase_ == EmulatorPhase::Running || emulatorPhase_ == EmulatorPhase::ClosingLink ||
+         emulatorPhase_ == EmulatorPhase::Stopping;
+}
+
+std::optional<StreamReport> ControllerPanel::report() const {
+  if (!run_ || !run_->end) return std::nullopt;
+  return run_->end->report;
+}
+
+std::optional<ControllerState> ControllerPanel::state() const {
+  if (!progress_) return std::nullopt;
+  return progress_->state;
+}
 
 QString ControllerPanel::resultText() const {
   return result_->text();
@@ -518,9 +558,37 @@ QString ControllerPanel::emulatorLog() const {
   return log_->toPlainText();
 }
 
-void ControllerPanel::showResult(const QString& text, Tone tone) {
-  result_->setText(text);
-  result_->setStyleSheet(tone == Tone::Ok ? kOkStyle : tone == Tone::Error ? kErrorStyle : "");
+std::pair<QString, ControllerPanel::Tone> ControllerPanel::result() const {
+  // While a stream is planned or runs: what it does.
+  const bool streaming =
+      phase_ == Phase::Running || phase_ == Phase::Stopping || phase_ == Phase::Estopping;
+  if (phase_ == Phase::Planning || (streaming && !(run_ && run_->job)))
+    return {tr("planning the job for this controller…"), Tone::Neutral};
+  if (streaming) {
+    QString text = tr("streaming %1 entries (%2 ticks)…")
+                       .arg(run_->job->entries())
+                       .arg(run_->job->ticks.pulses.size());
+    if (phase_ == Phase::Stopping) text += "\n" + tr("STOP asked: the axes ramp down to rest…");
+    if (phase_ == Phase::Estopping) text += "\n" + tr("E-stop asked: the axes stop at once…");
+    return {text, Tone::Neutral};
+  }
+  // Otherwise the last refusal, or the last stream's end.
+  if (!refusal_.isEmpty())
+    return {refusal_ + "\n" + tr("Nothing was sent to the controller."), Tone::Error};
+  if (!run_ || !run_->end) return {};
+  const StreamJob& job = *run_->job;
+  const std::size_t ticks = job.ticks.pulses.size();
+  QString text = reportText(run_->end->report, ticks, job.ticks.timerPeriodUs);
+  // Without a link, what Export ticks… saves of a run cut short.
+  if (!isConnected() && phase_ != Phase::Connecting && run_->ticksAccepted < ticks)
+    text += "\n" + tr("Export ticks… saves the %1 of %2 ticks the controller acknowledged: a "
+                      "partial run.")
+                       .arg(run_->ticksAccepted)
+                       .arg(ticks);
+  const Ending ending = run_->end->ending;
+  return {text, ending == Ending::Ok        ? Tone::Ok
+                : ending == Ending::Stopped ? Tone::Neutral
+                                            : Tone::Error};
 }
 
 void ControllerPanel::updateMethod() {
@@ -531,22 +599,79 @@ void ControllerPanel::updateMethod() {
                           .arg(methodId(method), methodSummary(method)));
 }
 
-void ControllerPanel::updateControls() {
-  const bool streaming = busy_ && !exporting_;
-  form_->setEditable(!connected_ && !connecting_);
-  connect_->setEnabled(!connected_ && !connecting_);
-  disconnect_->setEnabled(connected_ && !busy_);
-  emulator_->setText(emulatorRunning_ ? tr("Stop emulator") : tr("Start local emulator"));
-  emulator_->setEnabled(!emulatorBusy_ && !(emulatorRunning_ && busy_) &&
-                        (emulatorRunning_ || (!connected_ && !connecting_)));
-  fast_->setEnabled(!emulatorRunning_ && !emulatorBusy_);
-  emulatorOptions_->setEnabled(!emulatorRunning_ && !emulatorBusy_);
-  mode_->setEnabled(!busy_);
-  space_->setEnabled(!busy_ && mode_->currentData().toInt() == static_cast<int>(StreamMode::Knots));
-  stream_->setEnabled(connected_ && !busy_);
+void ControllerPanel::showPhase() {
+  const bool busy = isStreaming();
+  const bool unlinked = phase_ == Phase::Idle || phase_ == Phase::LinkLost;
+  const bool streaming = phase_ == Phase::Planning || phase_ == Phase::Running;
+  const bool emulatorOff =
+      emulatorPhase_ == EmulatorPhase::Off || emulatorPhase_ == EmulatorPhase::Failed;
+
+  // The link: the form and Connect without one, Disconnect between streams.
+  form_->setEditable(unlinked);
+  connect_->setEnabled(unlinked);
+  disconnect_->setEnabled(phase_ == Phase::Connected);
+  switch (phase_) {
+    case Phase::Idle:
+      linkStatus_->setText(tr("not connected"));
+      break;
+    case Phase::Connecting:
+      linkStatus_->setText(tr("connecting to %1…").arg(linkAddress_));
+      break;
+    case Phase::LinkLost:
+      linkStatus_->setText(tr("disconnected: %1").arg(closedWhy_));
+      break;
+    default:
+      linkStatus_->setText(tr("connected to %1").arg(linkAddress_));
+  }
+  if (hello_) helloLabel_->setText(helloText(*hello_));
+  if (!hello_) helloLabel_->clear();
+  helloLabel_->setVisible(hello_.has_value());
+
+  // The emulator: started without a link, stopped when no stream runs.
+  emulator_->setText(emulatorRunning() ? tr("Stop emulator") : tr("Start local emulator"));
+  emulator_->setEnabled((emulatorPhase_ == EmulatorPhase::Running && !busy) ||
+                        (emulatorOff && unlinked));
+  fast_->setEnabled(emulatorOff);
+  emulatorOptions_->setEnabled(emulatorOff);
+  const bool failed = emulatorPhase_ == EmulatorPhase::Failed;
+  setSheet(emulatorStatus_, failed ? kErrorStyle : "");
+  emulatorStatus_->setToolTip(emulatorPhase_ == EmulatorPhase::Running ? emulatorProgram_
+                                                                       : QString());
+  switch (emulatorPhase_) {
+    case EmulatorPhase::Off:
+      emulatorStatus_->setText(emulatorNote_.isEmpty() ? tr("no emulator running") : emulatorNote_);
+      break;
+    case EmulatorPhase::Failed:
+      emulatorStatus_->setText(emulatorNote_);
+      break;
+    case EmulatorPhase::Starting:
+      emulatorStatus_->setText(tr("starting the emulator…"));
+      break;
+    case EmulatorPhase::Running:
+      emulatorStatus_->setText(tr("emulator running on %1").arg(emulatorAddress_));
+      break;
+    case EmulatorPhase::ClosingLink:
+    case EmulatorPhase::Stopping:
+      emulatorStatus_->setText(tr("stopping the emulator…"));
+  }
+
+  // The stream: Stream and Export between streams (Export also without a link, for the last
+  // stream), Stop while it runs, E-stop until it is asked.
+  mode_->setEnabled(!busy);
+  space_->setEnabled(!busy && mode_->currentData().toInt() == static_cast<int>(StreamMode::Knots));
+  stream_->setEnabled(phase_ == Phase::Connected);
   stop_->setEnabled(streaming);
-  estop_->setEnabled(streaming);
-  export_->setEnabled(connected_ && !busy_);
+  estop_->setEnabled(streaming || phase_ == Phase::Stopping);
+  export_->setEnabled(phase_ == Phase::Connected || (unlinked && run_ && run_->job));
+
+  // The result line, and the gauges of this link's stream (blank without one).
+  const auto [text, tone] = result();
+  result_->setText(text);
+  setSheet(result_, tone == Tone::Ok ? kOkStyle : tone == Tone::Error ? kErrorStyle : "");
+  if (progress_)
+    gauges_->show(*progress_, progressMs_);
+  else
+    gauges_->reset();
 }
 
 }  // namespace trajlab

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "host/host_session.h"
 #include "host/stream_job.h"
@@ -39,23 +40,50 @@ class StreamPlot;
 class ControllerPanel : public QWidget {
   Q_OBJECT
  public:
+  // Where the panel is: the link and a stream on it. Everything shown — the buttons, the link's
+  // status, the result line and its colour, the gauges — follows from it (showPhase).
+  enum class Phase {
+    Idle,        // no link: none opened yet, closed on request, or an open that failed
+    Connecting,  // opening the link and waiting for the HELLO
+    Connected,   // the link open, ready (the last stream's end shown, if one ran on it)
+    Exporting,   // making the job of Export ticks…
+    Planning,    // making the job of a stream
+    Running,     // streaming
+    Stopping,    // streaming, STOP asked: the axes ramp down
+    Estopping,   // streaming, ESTOP asked
+    LinkLost,    // the link closed unasked (the last stream can be exported as far as it went)
+  };
+  // The local emulator's own phase (it runs whether or not the link is to it).
+  enum class EmulatorPhase {
+    Off,          // not running: never started, or stopped (its totals shown)
+    Failed,       // not running: its start failed (why, in red)
+    Starting,     // the program starting
+    Running,      // running on emulatorAddress_
+    ClosingLink,  // to stop: our link to it closes first, so that its end is no lost link
+    Stopping,     // the program stopping
+  };
+
   // Streams `project`'s scenario (a copy taken when Stream is pressed).
   explicit ControllerPanel(const Project* project, QWidget* parent = nullptr);
   // An E-stop to a running stream, then the link closed and the emulator stopped (waits for the
   // worker threads).
   ~ControllerPanel() override;
 
-  bool isConnected() const { return connected_; }
-  bool isStreaming() const { return busy_; }
-  bool emulatorRunning() const { return emulatorRunning_; }
+  Phase phase() const { return phase_; }
+  EmulatorPhase emulatorPhase() const { return emulatorPhase_; }
+  bool isConnected() const;
+  // A job being made (to stream or export) or streamed.
+  bool isStreaming() const;
+  bool emulatorRunning() const;
   // The connected controller's HELLO (none when not connected).
   const std::optional<Hello>& hello() const { return hello_; }
   // The last job made (streamed or exported), or null.
   std::shared_ptr<const StreamJob> job() const { return job_; }
-  // The last stream's report (none before the first ends).
-  const std::optional<StreamReport>& report() const { return report_; }
-  // The controller's state from the last progress update.
-  std::optional<ControllerState> state() const { return state_; }
+  // The last stream's report on this link (none before it ends, and after a new link opened).
+  std::optional<StreamReport> report() const;
+  // The controller's state from the last progress update (none without a stream on this link,
+  // and once the link closed).
+  std::optional<ControllerState> state() const;
   // The result line as shown: the report, or why nothing was sent.
   QString resultText() const;
   // The emulator's output as shown (its log, then its totals once stopped).
@@ -93,7 +121,9 @@ class ControllerPanel : public QWidget {
   // STOP (controlled deceleration) and ESTOP.
   void stopStream();
   void emergencyStop();
-  // Makes the job of the scenario now and asks for a file (exportTicksRequested).
+  // Connected: makes the job of the scenario now and asks for a file (exportTicksRequested).
+  // Not connected (the link closed or lost): the last stream's ticks the controller
+  // acknowledged, all of them or a partial run.
   void exportTicks();
 
  signals:
@@ -103,8 +133,9 @@ class ControllerPanel : public QWidget {
   void streamFinished(const trajlab::StreamReport& report);
   // makeStreamJob refused the scenario: its message (also shown); nothing was sent.
   void jobRefused(const QString& error);
-  // Export ticks…: the window asks for a file and saves `job`'s ticks (io/tick_file.h).
-  void exportTicksRequested(std::shared_ptr<const trajlab::StreamJob> job);
+  // Export ticks…: the window asks for a file and saves the first `ticks` of `job`'s ticks
+  // (io/tick_file.h): all of them, or fewer for a partial run (the window says so).
+  void exportTicksRequested(std::shared_ptr<const trajlab::StreamJob> job, std::size_t ticks);
   // The emulator started (true) or stopped (false).
   void emulatorChanged(bool running);
 
@@ -120,11 +151,15 @@ class ControllerPanel : public QWidget {
   QWidget* buildLinkGroup();
   QWidget* buildStreamGroup();
   StreamSettings settings() const;
-  // How the result line is coloured: plain while it runs, green ok, red otherwise.
+  // How the result line is coloured: plain while it runs and after the user's STOP, green ok,
+  // red otherwise.
   enum class Tone { Neutral, Ok, Error };
-  void showResult(const QString& text, Tone tone);
+  // The result line now, and its colour.
+  std::pair<QString, Tone> result() const;
   void updateMethod();
-  void updateControls();
+  // Shows the phases: every button's enabled state, the status texts and colours, the HELLO, the
+  // result line and the gauges. The one place any of them is set.
+  void showPhase();
   void wireWorkers();
 
   // The two workers, each in its own thread.
@@ -135,20 +170,35 @@ class ControllerPanel : public QWidget {
   ControllerWorker* worker_;
   EmulatorWorker* emulatorWorker_;
 
+  // How a stream ended, for its colour: ok (green), at rest on the user's STOP (neutral), or
+  // otherwise — a fault (E-stop's too), a lost link, a timeout (red).
+  enum class Ending { Ok, Stopped, Failed };
+  struct RunEnd {
+    StreamReport report;
+    Ending ending;
+  };
+  // The last stream on this link: its job once made, the ticks the controller acknowledged of
+  // it, and its end once it ended.
+  struct Run {
+    std::shared_ptr<const StreamJob> job;  // null while it is planned
+    std::size_t ticksAccepted = 0;         // [periods]
+    std::optional<RunEnd> end;
+  };
+
   // What the panel knows.
-  bool connecting_ = false;
-  bool connected_ = false;
-  bool busy_ = false;  // a job being made or streamed
-  bool exporting_ = false;
-  bool emulatorBusy_ = false;  // starting or stopping
-  bool emulatorRunning_ = false;
-  bool stopEmulatorOnClose_ = false;  // the emulator stops once our link to it is closed
-  QString emulatorAddress_;           // the running emulator's, "tcp://127.0.0.1:40123"
-  QString linkAddress_;               // the open link's
+  Phase phase_ = Phase::Idle;
+  EmulatorPhase emulatorPhase_ = EmulatorPhase::Off;
+  QString linkAddress_;      // the open link's, or the one being opened
+  QString closedWhy_;        // LinkLost: why the link closed
+  QString refusal_;          // makeStreamJob's refusal of the last job asked for, until the next
+  QString emulatorAddress_;  // the running emulator's, "tcp://127.0.0.1:40123"
+  QString emulatorProgram_;  // its program
+  QString emulatorNote_;     // Off: its totals when it stopped; Failed: why
   std::optional<Hello> hello_;
   std::shared_ptr<const StreamJob> job_;
-  std::optional<StreamReport> report_;
-  std::optional<ControllerState> state_;
+  std::optional<Run> run_;
+  std::optional<StreamProgress> progress_;  // the last of this link's stream, for the gauges
+  qint64 progressMs_ = 0;                   // its time since the stream began [ms]
 
   // The widgets.
   QSplitter* splitter_ = nullptr;  // controls above, plot below

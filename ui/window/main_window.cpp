@@ -195,12 +195,23 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(tour_, &TourPanel::viewRequested, this,
           [this](TourView view) { raiseDock(dockOf(view)); });
   connect(tour_, &TourPanel::leaveRequested, this, &MainWindow::leaveTour);
-  // The controller's Export ticks…: a file dialog, then the job's ticks saved (atomically).
+  // The controller's Export ticks…: a file dialog, then the job's ticks saved (atomically), or
+  // the first of them, of a run cut short (the file format has no room for a note: the status
+  // bar says it is partial).
   connect(controller_, &ControllerPanel::exportTicksRequested, this,
-          [this](std::shared_ptr<const StreamJob> job) {
+          [this](std::shared_ptr<const StreamJob> job, std::size_t ticks) {
+            const std::size_t all = job->ticks.pulses.size();
+            const QString note =
+                ticks < all ? tr("a partial run, the %1 of %2 ticks the controller acknowledged")
+                                  .arg(ticks)
+                                  .arg(all)
+                            : QString();
             exportFile(
                 tr("ticks"), "ticks.csv", tr("Tick stream (*.csv);;All files (*)"),
-                [&](const QString& file) { saveTickStream(job->ticks, file.toStdString()); });
+                [&](const QString& file) {
+                  saveTickStream(job->ticks.first(ticks), file.toStdString());
+                },
+                note);
           });
   connect(canvas_, &WorkspaceCanvas::cursorMoved, cursorLabel_, &QLabel::setText);
   connect(canvas_, &WorkspaceCanvas::message, this,
@@ -675,17 +686,19 @@ bool MainWindow::saveTo(const QString& file) {
 
 // --- Exports ---
 
-// Asks for a file name, writes it with `write`, then remembers the folder and reports; a failed
-// write says why and leaves nothing half-written (the writers are atomic).
+// Asks for a file name, writes it with `write`, then remembers the folder and reports ("Exported
+// FILE", and `note` after it when there is one); a failed write says why and leaves nothing half-written (the writers are atomic).
 void MainWindow::exportFile(const QString& what, const QString& suggestion, const QString& filter,
-                            const std::function<void(const QString&)>& write) {
+                            const std::function<void(const QString&)>& write, const QString& note) {
   const QString file = dialogs_->saveFileName(this, tr("Export %1").arg(what),
                                               QDir(lastDir()).filePath(suggestion), filter);
   if (file.isEmpty()) return;
   try {
     write(file);
     rememberDir(file);
-    statusBar()->showMessage(tr("Exported %1").arg(file), 4000);
+    statusBar()->showMessage(
+        note.isEmpty() ? tr("Exported %1").arg(file) : tr("Exported %1: %2").arg(file, note),
+        note.isEmpty() ? 4000 : 15000);
   } catch (const std::exception& e) {
     showError(tr("Cannot export the %1").arg(what), inDisplayUnits(e.what()));
   }

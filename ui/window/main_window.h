@@ -119,7 +119,7 @@ class MainWindow : public QMainWindow {
   void exportCanvas();
   void leaveTour();
   void exportFile(const QString& what, const QString& suggestion, const QString& filter,
-                  const std::function<void(const QString&)>& write);
+                  const std::function<void(const QString&)>& write, const QString& note = {});
   std::shared_ptr<const PlanSet> plansToExport();
   void addRecentFile(const QString& file);
   void rememberDir(const QString& file);
