@@ -18,6 +18,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <chrono>
@@ -48,6 +49,9 @@ namespace {
 constexpr int kWaitMs = kHangMs;  // the longest any wait here may take [ms]
 const QString kPaper = QString::fromStdString(paperExampleFile());
 
+using Phase = ControllerPanel::Phase;
+const QString kFaultRed = "#b00020";  // the colour of a fault in the result line
+
 // The emulator the build made, unless the environment names another.
 void useBuiltEmulator() {
   if (qEnvironmentVariableIsEmpty("TRAJLAB_CTL_SIM"))
@@ -63,6 +67,53 @@ std::string refusalOf(const Scenario& scenario, const StreamSettings& settings,
     return e.what();
   }
   return "";
+}
+
+// trajlab-ctl-sim in real time on a free TCP port, started apart from the dock so that a test can
+// kill it; `address` is where it listens.
+void startOwnEmulator(QProcess& emulator, QString* address) {
+  emulator.start(QString::fromStdString(LocalEmulator::programPath()),
+                 {"--listen", "tcp://127.0.0.1:0", "--quiet"});
+  ASSERT_TRUE(emulator.waitForStarted(kWaitMs)) << emulator.errorString().toStdString();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return emulator.canReadLine(); }, kWaitMs));
+  const QString line = QString::fromUtf8(emulator.readLine()).trimmed();
+  ASSERT_TRUE(line.startsWith("listening on tcp://")) << line.toStdString();
+  *address = line.mid(QString("listening on ").size());
+}
+
+// Connects `panel` to an emulator of its own, streams the project's motion (make it long) until
+// the controller runs with entries in its buffer, and kills the emulator: the link lost
+// mid-stream. `executed`: the ticks the gauges showed executed just before.
+void loseTheLinkMidStream(ControllerPanel* panel, QProcess& emulator, std::uint32_t* executed) {
+  QString address;
+  ASSERT_NO_FATAL_FAILURE(startOwnEmulator(emulator, &address));
+  panel->linkForm()->setTcp(address);
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
+      << panel->linkForm()->problem().toStdString();
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        return panel->state() == ControllerState::Running &&
+               panel->gauges()->bufferBar()->value() > 0;
+      },
+      kWaitMs));
+  *executed = panel->gauges()->ticksLabel()->text().section(' ', 0, 0).toUInt();
+  emulator.kill();
+  ASSERT_TRUE(emulator.waitForFinished(kWaitMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->phase() == Phase::LinkLost; }, kWaitMs))
+      << panel->resultText().toStdString();
+}
+
+// The gauges as they are without a stream on the link: nothing of a controller shown.
+void expectBlankGauges(const ControllerPanel* panel) {
+  const StreamGauges* gauges = panel->gauges();
+  EXPECT_FALSE(panel->state().has_value());
+  EXPECT_EQ(gauges->stateLabel()->text(), "—");
+  EXPECT_EQ(gauges->bufferBar()->value(), 0);
+  EXPECT_EQ(gauges->bufferBar()->format(), "—");
+  EXPECT_EQ(gauges->ticksLabel()->text(), "—");
+  EXPECT_FALSE(gauges->tickRate().has_value());
 }
 
 class ControllerPanelTest : public ::testing::Test {
@@ -412,6 +463,107 @@ TEST_F(ControllerPanelTest, ExportTicksHandsOverTheJob) {
   EXPECT_EQ(job->ticks, makeStreamJob(project.scenario(), StreamSettings{}, *panel->hello()).ticks);
 }
 
+// Issue 21: after the link was lost mid-stream the gauges kept the controller's last "Running"
+// and a half-full buffer. Without a link no controller's state is known: they are blank, and the
+// end is the lost link's, in red.
+TEST_F(ControllerPanelTest, ALostLinkBlanksTheRunningStateAndTheBufferGauge) {
+  useALongMotion();
+  QProcess emulator;
+  std::uint32_t executed = 0;
+  ASSERT_NO_FATAL_FAILURE(loseTheLinkMidStream(panel.get(), emulator, &executed));
+  expectBlankGauges(panel.get());
+  EXPECT_TRUE(panel->linkStatusLabel()->text().startsWith("disconnected: "))
+      << panel->linkStatusLabel()->text().toStdString();
+  ASSERT_TRUE(panel->report().has_value());
+  EXPECT_FALSE(panel->report()->ok);
+  EXPECT_TRUE(panel->resultText().startsWith("link lost")) << panel->resultText().toStdString();
+  EXPECT_TRUE(panel->resultLabel()->styleSheet().contains(kFaultRed));
+  EXPECT_TRUE(panel->connectButton()->isEnabled());
+  EXPECT_FALSE(panel->streamButton()->isEnabled());
+  EXPECT_FALSE(panel->stopButton()->isEnabled());
+  EXPECT_FALSE(panel->estopButton()->isEnabled());
+}
+
+// Issue 21: a connect that failed after a lost link left the last "Running" and buffer shown.
+TEST_F(ControllerPanelTest, AFailedConnectShowsNoControllerState) {
+  useALongMotion();
+  QProcess emulator;
+  std::uint32_t executed = 0;
+  ASSERT_NO_FATAL_FAILURE(loseTheLinkMidStream(panel.get(), emulator, &executed));
+  // Nobody listens where the killed emulator did.
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->linkForm()->problem().isEmpty(); }, kWaitMs));
+  EXPECT_EQ(panel->phase(), Phase::Idle);
+  EXPECT_EQ(panel->linkStatusLabel()->text(), "not connected");
+  expectBlankGauges(panel.get());
+  EXPECT_FALSE(panel->streamButton()->isEnabled());
+  EXPECT_TRUE(panel->connectButton()->isEnabled());
+}
+
+// Issue 21: a new link showed the last link's stream (its state, buffer, ticks, result). It
+// starts blank.
+TEST_F(ControllerPanelTest, ANewLinkStartsWithBlankGaugesAndNoResult) {
+  startEmulator(true);
+  ASSERT_TRUE(streamToTheEnd().ok) << panel->resultText().toStdString();
+  EXPECT_EQ(panel->gauges()->stateLabel()->text(), "Stopped");
+  EXPECT_GT(panel->gauges()->bufferBar()->maximum(), 1);
+  stopEmulator();
+  startEmulator(true);
+  EXPECT_EQ(panel->phase(), Phase::Connected);
+  expectBlankGauges(panel.get());
+  EXPECT_FALSE(panel->report().has_value());
+  EXPECT_EQ(panel->resultText(), "");
+  EXPECT_TRUE(panel->streamButton()->isEnabled());
+}
+
+// Issue 21: a STOP the user asked for was shown in the red of a fault. The controller at rest on
+// it is neutral; an E-stop (the controller faults) stays red.
+TEST_F(ControllerPanelTest, ARequestedStopIsShownNeutralNotInTheRedOfAFault) {
+  useALongMotion();
+  startEmulator(false);
+  for (const bool estop : {false, true}) {
+    SCOPED_TRACE(estop ? "E-stop" : "Stop");
+    QSignalSpy finished(panel.get(), &ControllerPanel::streamFinished);
+    QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+    ASSERT_TRUE(
+        QTest::qWaitFor([&] { return panel->state() == ControllerState::Running; }, kWaitMs));
+    QTest::mouseClick(estop ? panel->estopButton() : panel->stopButton(), Qt::LeftButton);
+    EXPECT_EQ(panel->phase(), estop ? Phase::Estopping : Phase::Stopping);
+    EXPECT_FALSE(panel->resultLabel()->styleSheet().contains(kFaultRed));
+    ASSERT_TRUE(finished.wait(kWaitMs));
+    EXPECT_FALSE(panel->report()->ok);
+    EXPECT_EQ(panel->state(), estop ? ControllerState::Faulted : ControllerState::Stopped);
+    EXPECT_EQ(panel->resultLabel()->styleSheet().contains(kFaultRed), estop)
+        << panel->resultText().toStdString();
+    EXPECT_FALSE(panel->resultLabel()->styleSheet().contains("#1b7d2b"));  // nor ok's green
+  }
+}
+
+// Issue 21: Export ticks… was greyed once the link was lost, so the run could not be saved. It
+// hands over the run's job and the ticks the controller acknowledged: at least those it executed,
+// fewer than the run's; the result line says it is a partial run.
+TEST_F(ControllerPanelTest, ExportTicksAfterALostLinkHandsOverThePartialRun) {
+  useALongMotion();
+  QProcess emulator;
+  std::uint32_t executed = 0;
+  ASSERT_NO_FATAL_FAILURE(loseTheLinkMidStream(panel.get(), emulator, &executed));
+  ASSERT_TRUE(panel->exportButton()->isEnabled());
+  QSignalSpy requested(panel.get(), &ControllerPanel::exportTicksRequested);
+  QTest::mouseClick(panel->exportButton(), Qt::LeftButton);
+  ASSERT_EQ(requested.count(), 1);
+  const auto job = requested.first().at(0).value<std::shared_ptr<const StreamJob>>();
+  const auto ticks = requested.first().at(1).value<std::size_t>();
+  ASSERT_EQ(job, panel->job());
+  EXPECT_GE(ticks, executed);
+  EXPECT_GT(ticks, 0u);
+  EXPECT_LT(ticks, job->ticks.pulses.size());
+  EXPECT_TRUE(panel->resultText().contains(
+      QString("Export ticks… saves the %1 of %2 ticks the controller acknowledged: a partial run.")
+          .arg(ticks)
+          .arg(job->ticks.pulses.size())))
+      << panel->resultText().toStdString();
+}
+
 // Destroying the dock mid-stream ends the stream (E-stop) and the emulator at once.
 TEST_F(ControllerPanelTest, DestroyingThePanelWhileStreamingEndsPromptly) {
   useALongMotion();
@@ -477,6 +629,72 @@ TEST(ControllerWindow, DockInTheViewMenuExportsTicks) {
   ASSERT_TRUE(requested.wait(kWaitMs));
   EXPECT_TRUE(dialogs->errors.empty());
   EXPECT_EQ(loadTickStream(dialogs->file.toStdString()), panel->job()->ticks);
+}
+
+// Issue 21 in the window: the partial run of a lost link saved, as far as the controller
+// acknowledged it, and the status bar says it is partial (the file format has no comments).
+TEST(ControllerWindow, ExportTicksAfterALostLinkSavesThePartialRunAndSaysSo) {
+  ExportDialogs* dialogs = nullptr;
+  const auto window = controllerWindow(&dialogs);
+  Scenario s = window->project()->scenario();
+  s.timing.mode = TimingSpec::Mode::Duration;
+  s.timing.duration = 120;
+  window->project()->edit(s, "two minutes");
+  ControllerPanel* panel = window->controller();
+  QProcess emulator;
+  std::uint32_t executed = 0;
+  ASSERT_NO_FATAL_FAILURE(loseTheLinkMidStream(panel, emulator, &executed));
+  QTemporaryDir dir;
+  dialogs->file = dir.filePath("partial.csv");
+  QSignalSpy requested(panel, &ControllerPanel::exportTicksRequested);
+  QTest::mouseClick(panel->exportButton(), Qt::LeftButton);
+  ASSERT_EQ(requested.count(), 1);
+  const auto ticks = requested.first().at(1).value<std::size_t>();
+  EXPECT_TRUE(dialogs->errors.empty());
+  const TickStream saved = loadTickStream(dialogs->file.toStdString());
+  EXPECT_EQ(saved, panel->job()->ticks.first(ticks));
+  EXPECT_LT(saved.pulses.size(), panel->job()->ticks.pulses.size());
+  EXPECT_EQ(window->statusBar()->currentMessage(),
+            QString("Exported %1: a partial run, the %2 of %3 ticks the controller acknowledged")
+                .arg(dialogs->file)
+                .arg(ticks)
+                .arg(panel->job()->ticks.pulses.size()));
+}
+
+// The dock in the window at a classroom projector's 1366×768, in its phases: idle, running,
+// stopped (on the user's STOP) and after the link was lost. Written to $TRAJLAB_SCREENSHOT_DIR
+// when it is set (to look at them).
+TEST(ControllerWindow, ScreenshotsOfThePhasesAt1366x768) {
+  ExportDialogs* dialogs = nullptr;
+  const auto window = controllerWindow(&dialogs);
+  window->resize(1366, 768);
+  Scenario s = window->project()->scenario();
+  s.timing.mode = TimingSpec::Mode::Duration;
+  s.timing.duration = 120;
+  window->project()->edit(s, "two minutes");
+  ControllerPanel* panel = window->controller();
+  saveScreenshot(window.get(), "controller-1366-idle.png");
+  QProcess emulator;
+  QString address;
+  ASSERT_NO_FATAL_FAILURE(startOwnEmulator(emulator, &address));
+  panel->linkForm()->setTcp(address);
+  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs));
+  QSignalSpy finished(panel, &ControllerPanel::streamFinished);
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return panel->plot()->reported(0)->dataCount() > 12; }, kWaitMs));
+  saveScreenshot(window.get(), "controller-1366-running.png");
+  QTest::mouseClick(panel->stopButton(), Qt::LeftButton);
+  ASSERT_TRUE(finished.wait(kWaitMs));
+  saveScreenshot(window.get(), "controller-1366-stopped.png");
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return panel->plot()->reported(0)->dataCount() > 12; }, kWaitMs));
+  emulator.kill();
+  ASSERT_TRUE(emulator.waitForFinished(kWaitMs));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->phase() == Phase::LinkLost; }, kWaitMs));
+  saveScreenshot(window.get(), "controller-1366-link-lost.png");
 }
 
 // Screenshots of the dock in the window: mid-stream (real time) and after, and at the dock's
