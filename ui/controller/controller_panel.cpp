@@ -575,7 +575,7 @@ std::pair<QString, ControllerPanel::Tone> ControllerPanel::result() const {
   // Otherwise the last refusal, or the last stream's end.
   if (!refusal_.isEmpty())
     return {refusal_ + "\n" + tr("Nothing was sent to the controller."), Tone::Error};
-  if (!run_ || !run_->end) return {};
+  if (!run_ || !run_->end || !run_->job) return {};
   const StreamJob& job = *run_->job;
   const std::size_t ticks = job.ticks.pulses.size();
   QString text = reportText(run_->end->report, ticks, job.ticks.timerPeriodUs);
