@@ -15,18 +15,13 @@
 #include "host/stream_job.h"
 #include "scenario/scenario.h"
 #include "support/memory_link.h"
+#include "support/paper_job.h"
 #include "support/scripted_controller.h"
 
 namespace trajlab {
 namespace {
 
 const Hello kHardware = emulatedHardware();
-
-// The paper example in tick mode on the emulated hardware: 3172 ticks, 3.172 s.
-const StreamJob& paperJob() {
-  static const StreamJob job = makeStreamJob(paperExample(), {}, kHardware);
-  return job;
-}
 
 // The paper example slowed to a run that outlasts every deadline (48.6 s).
 const StreamJob& slowJob() {

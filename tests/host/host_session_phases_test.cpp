@@ -16,18 +16,13 @@
 #include "host/host_session.h"
 #include "host/stream_job.h"
 #include "scenario/scenario.h"
+#include "support/paper_job.h"
 #include "support/scripted_controller.h"
 
 namespace trajlab {
 namespace {
 
 const Hello kHardware = emulatedHardware();
-
-// The paper example in tick mode on the emulated hardware: 3172 ticks, 3.172 s.
-const StreamJob& paperJob() {
-  static const StreamJob job = makeStreamJob(paperExample(), {}, kHardware);
-  return job;
-}
 
 std::string name(SessionPhase phase) {
   switch (phase) {

@@ -69,28 +69,48 @@ std::string refusalOf(const Scenario& scenario, const StreamSettings& settings,
   return "";
 }
 
-// trajlab-ctl-sim in real time on a free TCP port, started apart from the dock so that a test can
-// kill it; `address` is where it listens.
-void startOwnEmulator(QProcess& emulator, QString* address) {
-  emulator.start(QString::fromStdString(LocalEmulator::programPath()),
-                 {"--listen", "tcp://127.0.0.1:0", "--quiet"});
+// `project`'s motion made two minutes long: a real-time stream of it is under way for that long
+// (the paper example takes 3.2 s, which a loaded machine can spend before a test acts).
+void makeTheMotionLong(Project& project) {
+  Scenario s = project.scenario();
+  s.timing.mode = TimingSpec::Mode::Duration;
+  s.timing.duration = 120;
+  project.edit(s, "two minutes");
+}
+
+// trajlab-ctl-sim with `arguments`, started apart from the dock (so that a test can kill it);
+// `where`: its first line after `prefix`, which the line must begin with.
+void startEmulatorProcess(QProcess& emulator, const QStringList& arguments, const QString& prefix,
+                          QString* where) {
+  emulator.start(QString::fromStdString(LocalEmulator::programPath()), arguments);
   ASSERT_TRUE(emulator.waitForStarted(kWaitMs)) << emulator.errorString().toStdString();
   ASSERT_TRUE(QTest::qWaitFor([&] { return emulator.canReadLine(); }, kWaitMs));
   const QString line = QString::fromUtf8(emulator.readLine()).trimmed();
-  ASSERT_TRUE(line.startsWith("listening on tcp://")) << line.toStdString();
-  *address = line.mid(QString("listening on ").size());
+  ASSERT_TRUE(line.startsWith(prefix)) << line.toStdString();
+  *where = line.mid(prefix.size());
 }
 
-// Connects `panel` to an emulator of its own, streams the project's motion (make it long) until
-// the controller runs with entries in its buffer, and kills the emulator: the link lost
-// mid-stream. `executed`: the ticks the gauges showed executed just before.
-void loseTheLinkMidStream(ControllerPanel* panel, QProcess& emulator, std::uint32_t* executed) {
+// trajlab-ctl-sim in real time on a free TCP port; `address` is where it listens.
+void startOwnEmulator(QProcess& emulator, QString* address) {
+  startEmulatorProcess(emulator, {"--listen", "tcp://127.0.0.1:0", "--quiet"}, "listening on ",
+                       address);
+}
+
+// Connects `panel`, as a user does, to an emulator of its own (startOwnEmulator).
+void connectToOwnEmulator(ControllerPanel* panel, QProcess& emulator) {
   QString address;
   ASSERT_NO_FATAL_FAILURE(startOwnEmulator(emulator, &address));
   panel->linkForm()->setTcp(address);
   QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
   ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
       << panel->linkForm()->problem().toStdString();
+}
+
+// Connects `panel` to an emulator of its own, streams the project's motion (make it long) until
+// the controller runs with entries in its buffer, and kills the emulator: the link lost
+// mid-stream. `executed`: the ticks the gauges showed executed just before.
+void loseTheLinkMidStream(ControllerPanel* panel, QProcess& emulator, std::uint32_t* executed) {
+  ASSERT_NO_FATAL_FAILURE(connectToOwnEmulator(panel, emulator));
   QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
   ASSERT_TRUE(QTest::qWaitFor(
       [&] {
@@ -137,14 +157,7 @@ class ControllerPanelTest : public ::testing::Test {
     ASSERT_TRUE(panel->hello().has_value());
   }
 
-  // The project's motion made two minutes long: a real-time stream of it is under way for that
-  // long (the paper example takes 3.2 s, which a loaded machine can spend before a test acts).
-  void useALongMotion() {
-    Scenario s = project.scenario();
-    s.timing.mode = TimingSpec::Mode::Duration;
-    s.timing.duration = 120;
-    project.edit(s, "two minutes");
-  }
+  void useALongMotion() { makeTheMotionLong(project); }
 
   // Picks the mode (and knot space) as a user does.
   void chooseMode(StreamMode mode, KnotSpace space = KnotSpace::Joint) {
@@ -381,13 +394,10 @@ TEST_F(ControllerPanelTest, BadAddressesShowTheirErrors) {
 // Serial: the emulator on a pseudo-terminal (not listed, so typed), opened by the link's thread.
 TEST_F(ControllerPanelTest, SerialOverAPseudoTerminalEndsAtThePlannedCounts) {
   QProcess emulator;
-  emulator.start(QString::fromStdString(LocalEmulator::programPath()),
-                 {"--pty", "--fast", "--quiet"});
-  ASSERT_TRUE(emulator.waitForStarted(kWaitMs)) << emulator.errorString().toStdString();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return emulator.canReadLine(); }, kWaitMs));
-  const QString line = QString::fromUtf8(emulator.readLine()).trimmed();
-  ASSERT_TRUE(line.startsWith("pty /dev/")) << line.toStdString();
-  const QString device = line.mid(4);
+  QString device;
+  ASSERT_NO_FATAL_FAILURE(
+      startEmulatorProcess(emulator, {"--pty", "--fast", "--quiet"}, "pty ", &device));
+  ASSERT_TRUE(device.startsWith("/dev/")) << device.toStdString();
   panel->linkForm()->setSerial(device, 115200);
   QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
   ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
@@ -433,16 +443,7 @@ TEST_F(ControllerPanelTest, StoppingTheEmulatorDisconnectsQuietly) {
 // A controller that goes away between streams is noticed: the dock says the link closed and why.
 TEST_F(ControllerPanelTest, AControllerThatGoesAwayIsNoticed) {
   QProcess emulator;
-  emulator.start(QString::fromStdString(LocalEmulator::programPath()),
-                 {"--listen", "tcp://127.0.0.1:0", "--quiet"});
-  ASSERT_TRUE(emulator.waitForStarted(kWaitMs)) << emulator.errorString().toStdString();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return emulator.canReadLine(); }, kWaitMs));
-  const QString line = QString::fromUtf8(emulator.readLine()).trimmed();
-  ASSERT_TRUE(line.startsWith("listening on tcp://")) << line.toStdString();
-  panel->linkForm()->setTcp(line.mid(QString("listening on ").size()));
-  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
-  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
-      << panel->linkForm()->problem().toStdString();
+  ASSERT_NO_FATAL_FAILURE(connectToOwnEmulator(panel.get(), emulator));
   emulator.closeWriteChannel();  // it exits
   ASSERT_TRUE(emulator.waitForFinished(kWaitMs));
   ASSERT_TRUE(QTest::qWaitFor([&] { return !panel->isConnected(); }, kWaitMs));
@@ -636,10 +637,7 @@ TEST(ControllerWindow, DockInTheViewMenuExportsTicks) {
 TEST(ControllerWindow, ExportTicksAfterALostLinkSavesThePartialRunAndSaysSo) {
   ExportDialogs* dialogs = nullptr;
   const auto window = controllerWindow(&dialogs);
-  Scenario s = window->project()->scenario();
-  s.timing.mode = TimingSpec::Mode::Duration;
-  s.timing.duration = 120;
-  window->project()->edit(s, "two minutes");
+  makeTheMotionLong(*window->project());
   ControllerPanel* panel = window->controller();
   QProcess emulator;
   std::uint32_t executed = 0;
@@ -668,18 +666,11 @@ TEST(ControllerWindow, ScreenshotsOfThePhasesAt1366x768) {
   ExportDialogs* dialogs = nullptr;
   const auto window = controllerWindow(&dialogs);
   window->resize(1366, 768);
-  Scenario s = window->project()->scenario();
-  s.timing.mode = TimingSpec::Mode::Duration;
-  s.timing.duration = 120;
-  window->project()->edit(s, "two minutes");
+  makeTheMotionLong(*window->project());
   ControllerPanel* panel = window->controller();
   saveScreenshot(window.get(), "controller-1366-idle.png");
   QProcess emulator;
-  QString address;
-  ASSERT_NO_FATAL_FAILURE(startOwnEmulator(emulator, &address));
-  panel->linkForm()->setTcp(address);
-  QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
-  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs));
+  ASSERT_NO_FATAL_FAILURE(connectToOwnEmulator(panel, emulator));
   QSignalSpy finished(panel, &ControllerPanel::streamFinished);
   QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
   ASSERT_TRUE(
