@@ -33,6 +33,7 @@ add_library(trajlab_ui STATIC
   controller/stream_gauges.cpp
   controller/stream_plot.cpp
   explain/explanation_html.cpp
+  explain/math_html.cpp
   explain/explanation_view.cpp
   lookahead/lookahead_strip.cpp
   parameters/number_field.cpp

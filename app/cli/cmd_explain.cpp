@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "teach/math_markup.h"
 #include "teach/method_explanation.h"
 
 namespace trajlab::cli {
@@ -19,32 +20,53 @@ std::string indented(const std::string& text, const std::string& indent) {
   return out;
 }
 
+// Prose and equations of the explanation as plain Unicode (θᵢ₋₁, a/b, cases after a brace).
+std::string plain(const std::string& prose) {
+  return plainText(parseProse(prose));
+}
+
+std::vector<std::string> plain(const std::vector<std::string>& prose) {
+  std::vector<std::string> out;
+  for (const std::string& p : prose) out.push_back(plain(p));
+  return out;
+}
+
+std::string plainEquation(const Equation& eq) {
+  return plainText(parseEquation(eq.text));
+}
+
 nlohmann::ordered_json explanationJson(const MethodInfo& info, const MethodExplanation& e) {
   nlohmann::ordered_json equations = nlohmann::ordered_json::array();
   for (const Equation& eq : e.equations)
-    equations.push_back({{"name", eq.name}, {"text", eq.text}});
-  return {{"id", std::string(info.id)},      {"name", std::string(info.name)},
-          {"in_paper", info.inPaper},        {"summary", e.summary},
-          {"segments", e.segments},          {"boundary_conditions", e.boundaryConditions},
-          {"continuity", e.continuity},      {"lookahead_knots", e.lookaheadKnots},
-          {"lookahead_why", e.lookaheadWhy}, {"equations", equations},
-          {"misprints", e.misprints},        {"paper_finding", e.paperFinding}};
+    equations.push_back({{"name", plain(eq.name)}, {"text", plainEquation(eq)}});
+  return {{"id", std::string(info.id)},
+          {"name", std::string(info.name)},
+          {"in_paper", info.inPaper},
+          {"summary", plain(e.summary)},
+          {"segments", plain(e.segments)},
+          {"boundary_conditions", plain(e.boundaryConditions)},
+          {"continuity", plain(e.continuity)},
+          {"lookahead_knots", e.lookaheadKnots},
+          {"lookahead_why", plain(e.lookaheadWhy)},
+          {"equations", equations},
+          {"misprints", plain(e.misprints)},
+          {"paper_finding", plain(e.paperFinding)}};
 }
 
 void printExplanation(const MethodInfo& info, const MethodExplanation& e, std::ostream& out) {
   out << info.name << " (" << info.id << ")" << (info.inPaper ? "" : " — TrajLab's extension")
       << "\n\n"
-      << e.summary << "\n\nSegments:\n";
-  for (const std::string& s : e.segments) out << "  - " << s << "\n";
-  out << "\nBoundary conditions:\n" << indented(e.boundaryConditions, "  ") << "\n";
-  out << "\nContinuity:\n" << indented(e.continuity, "  ") << "\n";
-  out << "\nLook-ahead: " << e.lookaheadWhy << "\n\nEquations:\n";
+      << plain(e.summary) << "\n\nSegments:\n";
+  for (const std::string& s : e.segments) out << "  - " << plain(s) << "\n";
+  out << "\nBoundary conditions:\n" << indented(plain(e.boundaryConditions), "  ") << "\n";
+  out << "\nContinuity:\n" << indented(plain(e.continuity), "  ") << "\n";
+  out << "\nLook-ahead: " << plain(e.lookaheadWhy) << "\n\nEquations:\n";
   for (const Equation& eq : e.equations)
-    out << "  " << eq.name << ":\n" << indented(eq.text, "      ") << "\n";
+    out << "  " << plain(eq.name) << ":\n" << indented(plainEquation(eq), "      ") << "\n";
   out << "\nThe paper's misprints:\n";
   if (e.misprints.empty()) out << "  (none concern this method)\n";
-  for (const std::string& m : e.misprints) out << "  - " << m << "\n";
-  out << "\nTable 2:\n" << indented(e.paperFinding, "  ") << "\n";
+  for (const std::string& m : e.misprints) out << "  - " << plain(m) << "\n";
+  out << "\nTable 2:\n" << indented(plain(e.paperFinding), "  ") << "\n";
 }
 
 int runExplain(const Args& args, std::ostream& out, std::ostream&) {
@@ -59,7 +81,7 @@ int runExplain(const Args& args, std::ostream& out, std::ostream&) {
       if (json)
         list.push_back(explanationJson(info, e));
       else
-        out << info.id << std::string(width + 2 - info.id.size(), ' ') << e.summary << "\n";
+        out << info.id << std::string(width + 2 - info.id.size(), ' ') << plain(e.summary) << "\n";
     }
     if (json)
       out << nlohmann::ordered_json{{"methods", list}}.dump(2) << "\n";

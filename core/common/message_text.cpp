@@ -4,10 +4,7 @@
 
 namespace trajlab {
 
-namespace {
-
-// Length in bytes of the valid UTF-8 character at text[i], or 0 when the bytes there are not one.
-std::size_t characterLength(std::string_view text, std::size_t i) {
+std::size_t utf8CharacterLength(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
   const unsigned char lead = byte(i);
   if (lead < 0x80) return 1;
@@ -31,11 +28,9 @@ std::size_t characterLength(std::string_view text, std::size_t i) {
   return length;
 }
 
-}  // namespace
-
 bool isValidUtf8(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
-    const std::size_t length = characterLength(text, i);
+    const std::size_t length = utf8CharacterLength(text, i);
     if (length == 0) return false;
     i += length;
   }
@@ -47,7 +42,7 @@ std::string printable(std::string_view text, std::size_t maxChars) {
   std::size_t shown = 0;
   for (std::size_t i = 0; i < text.size();) {
     if (shown == maxChars) return out + "…";
-    const std::size_t length = characterLength(text, i);
+    const std::size_t length = utf8CharacterLength(text, i);
     const auto lead = static_cast<unsigned char>(text[i]);
     if (length == 0 || lead < 0x20 || lead == 0x7F) {
       char escaped[8];

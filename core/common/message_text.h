@@ -12,6 +12,9 @@ namespace trajlab {
 // cut at a character boundary and ends with "…".
 std::string printable(std::string_view text, std::size_t maxChars = 60);
 
+// Length in bytes of the valid UTF-8 character at text[i], or 0 when the bytes there are not one.
+std::size_t utf8CharacterLength(std::string_view text, std::size_t i);
+
 // Whether `text` is valid UTF-8 (no overlong forms, no surrogates, nothing past U+10FFFF).
 bool isValidUtf8(std::string_view text);
 

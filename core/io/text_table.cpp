@@ -7,12 +7,6 @@ namespace trajlab {
 
 namespace {
 
-// Display width in code points (the table holds UTF-8 such as "θ1" and "…").
-size_t width(const std::string& s) {
-  return static_cast<size_t>(
-      std::count_if(s.begin(), s.end(), [](char c) { return (c & 0xC0) != 0x80; }));
-}
-
 // The text of a Markdown cell: blanks around it dropped, '|' escaped.
 std::string markdownCell(const std::string& text) {
   const size_t first = text.find_first_not_of(' ');
@@ -26,18 +20,23 @@ std::string markdownCell(const std::string& text) {
 
 }  // namespace
 
+size_t displayWidth(std::string_view text) {
+  return static_cast<size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
 void TextTable::print(std::ostream& out) const {
   std::vector<size_t> widths(header_.size(), 0);
   const auto measure = [&](const std::vector<std::string>& row) {
     for (size_t c = 0; c < row.size() && c < widths.size(); ++c)
-      widths[c] = std::max(widths[c], width(row[c]));
+      widths[c] = std::max(widths[c], displayWidth(row[c]));
   };
   measure(header_);
   for (const auto& row : rows_) measure(row);
 
   const auto line = [&](const std::vector<std::string>& row) {
     for (size_t c = 0; c < row.size() && c < widths.size(); ++c) {
-      const std::string pad(widths[c] - width(row[c]), ' ');
+      const std::string pad(widths[c] - displayWidth(row[c]), ' ');
       out << (c ? "  " : "") << (c ? pad + row[c] : row[c] + pad);
     }
     out << "\n";
@@ -60,12 +59,12 @@ void TextTable::printMarkdown(std::ostream& out) const {
   for (const auto& row : rows_) rows.push_back(cells(row));
   std::vector<size_t> widths(header_.size(), 3);  // "--:" at least
   for (const auto& row : rows)
-    for (size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], width(row[c]));
+    for (size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], displayWidth(row[c]));
 
   // Header, alignment row, rows.
   const auto line = [&](const std::vector<std::string>& row) {
     for (size_t c = 0; c < row.size(); ++c) {
-      const std::string pad(widths[c] - width(row[c]), ' ');
+      const std::string pad(widths[c] - displayWidth(row[c]), ' ');
       out << "| " << (c ? pad + row[c] : row[c] + pad) << " ";
     }
     out << "|\n";

@@ -4,6 +4,7 @@
 
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace trajlab {
@@ -23,6 +24,9 @@ class TextTable {
   std::vector<std::string> header_;
   std::vector<std::vector<std::string>> rows_;
 };
+
+// Display width in code points (the tables hold UTF-8 such as "θ1" and "…").
+size_t displayWidth(std::string_view text);
 
 // A number with a fixed count of decimals, as printf "%.*f": fixedDecimals(3.14159, 3) == "3.142".
 std::string fixedDecimals(double value, int decimals);

@@ -2,7 +2,8 @@
 // A plain-words explanation of every planning method (issue 11, "Teach"): its pieces, boundary
 // conditions, continuity, look-ahead, the corrected equations and the paper's misprints that
 // concern it, as /work/shared/notes/paper-notes.md gives them. Shown by `trajlab-cli explain`
-// and the window's Explain dock.
+// (as plain Unicode) and the window's Explain dock (typeset). Every text is in the markup of
+// teach/math_markup.h: an equation's text is a formula, the rest prose with formulas in $…$.
 
 #include <string>
 #include <vector>
@@ -13,8 +14,8 @@ namespace trajlab {
 
 // One equation a method uses, in its corrected form.
 struct Equation {
-  std::string name;  // "Block-end velocity (eq. 11)"
-  std::string text;  // plain text with Unicode symbols; lines separated by '\n'
+  std::string name;  // prose: "Start block [quartic, cubic], $a_0 = 0$"
+  std::string text;  // a formula: lines ('\n') of cells aligned at '&' (parseEquation)
 };
 
 // What a method does, in plain words.

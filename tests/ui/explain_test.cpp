@@ -69,5 +69,25 @@ TEST(ExplainDock, Screenshots) {
   saveScreenshot(dock, "explain-dock-minimum-lspb.png");
 }
 
+// The whole explanation of methods with fractions, cases and aligned lines (4-3-4…, LSPB + 3-3…3,
+// 3-2(3)…3), in the dock at its width in the window at 1366×768, as tall as the text.
+TEST(ExplainDock, TypesetScreenshots) {
+  const auto window = makeWindow(nullptr);
+  auto* dock = window->findChild<QDockWidget*>("explain");
+  dock->setFloating(true);
+  for (const auto& [method, name] :
+       {std::pair{Method::Block434, "block-434"}, std::pair{Method::LspbCubic, "lspb-cubic"},
+        std::pair{Method::Overlapped, "overlapped"}}) {
+    Scenario s = window->project()->scenario();
+    s.planner.method = method;
+    window->project()->edit(s, "Method");
+    ExplanationView* view = window->explanation();
+    dock->resize(540, 600);
+    view->document()->setTextWidth(view->viewport()->width());
+    dock->resize(540, static_cast<int>(view->document()->size().height()) + 60);
+    saveScreenshot(dock, QString("explain-typeset-%1.png").arg(name));
+  }
+}
+
 }  // namespace
 }  // namespace trajlab

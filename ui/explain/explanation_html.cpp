@@ -2,6 +2,7 @@
 
 #include <QObject>
 
+#include "explain/math_html.h"
 #include "shared/palette.h"
 #include "teach/method_explanation.h"
 
@@ -17,23 +18,28 @@ QString heading(const QString& text) {
   return "<h3>" + text + "</h3>";
 }
 
+// Prose of the explanation, its formulas typeset (math_html.h).
+QString prose(const std::string& text) {
+  return QString::fromStdString(proseHtml(parseProse(text)));
+}
+
 QString paragraph(const std::string& text) {
-  return "<p>" + escaped(text) + "</p>";
+  return "<p>" + prose(text) + "</p>";
 }
 
 QString list(const std::vector<std::string>& items) {
   QString html = "<ul>";
-  for (const std::string& item : items) html += "<li>" + escaped(item) + "</li>";
+  for (const std::string& item : items) html += "<li>" + prose(item) + "</li>";
   return html + "</ul>";
 }
 
-// An equation: its name, then its text in a shaded monospace block that wraps at the dock's width.
+// An equation: its name, then the typeset formula in a shaded block.
 QString equation(const Equation& eq) {
-  return "<p><b>" + escaped(eq.name) +
+  return "<p><b>" + prose(eq.name) +
          "</b></p>"
-         "<table width=\"100%\" cellpadding=\"6\" cellspacing=\"0\" bgcolor=\"#f1f3f6\">"
-         "<tr><td style=\"font-family: 'DejaVu Sans Mono', monospace; white-space: pre-wrap;\">" +
-         escaped(eq.text) + "</td></tr></table>";
+         "<table width=\"100%\" cellpadding=\"8\" cellspacing=\"0\" bgcolor=\"#f1f3f6\">"
+         "<tr><td>" +
+         QString::fromStdString(equationHtml(parseEquation(eq.text))) + "</td></tr></table>";
 }
 
 }  // namespace
@@ -48,7 +54,7 @@ QString explanationHtml(const PlannerSettings& settings) {
       QString("<p style=\"color: #666\">%1%2</p>")
           .arg(QString::fromUtf8(info.id.data(), static_cast<int>(info.id.size())),
                info.inPaper ? QString() : QObject::tr(" — TrajLab's extension, not in the paper"));
-  html += "<p><b>" + escaped(e.summary) + "</b></p>";
+  html += "<p><b>" + prose(e.summary) + "</b></p>";
   html += heading(QObject::tr("Segments")) + list(e.segments);
   html += heading(QObject::tr("Boundary conditions")) + paragraph(e.boundaryConditions);
   html += heading(QObject::tr("Continuity")) + paragraph(e.continuity);
