@@ -279,7 +279,7 @@ std::string mapped(std::string_view text, const CharacterMap& map) {
   return out;
 }
 
-// A script as Unicode sub/superscript characters, else as markup: "_b", "_{left}".
+// A script as Unicode sub/superscript characters, else as markup: "_b", "_left", "_{b,1}".
 std::string scriptPlain(const MathRow& script, const CharacterMap& map, char mark) {
   const std::string text = inlinePlain(script);
   const bool symbolsOnly = std::all_of(script.begin(), script.end(), [](const MathNode& n) {
@@ -287,7 +287,9 @@ std::string scriptPlain(const MathRow& script, const CharacterMap& map, char mar
   });
   if (const std::string unicode = symbolsOnly ? mapped(text, map) : ""; !unicode.empty())
     return unicode;
-  return displayWidth(text) == 1 ? mark + text : mark + ("{" + text + "}");
+  const bool word = std::all_of(text.begin(), text.end(),
+                                [](char c) { return std::isalnum(static_cast<unsigned char>(c)); });
+  return word ? mark + text : mark + ("{" + text + "}");
 }
 
 // Whether `text` is one bracketed group: "(…)" or "[…]" whose first bracket closes at the end.

@@ -56,7 +56,8 @@ MathRow parseProse(std::string_view text);
 MathGrid parseEquation(std::string_view text);
 
 // Plain Unicode, one line: sub- and superscripts as Unicode's sub/superscript characters where it
-// has them all (θᵢ₋₁, u²), else kept as markup (t_b).
+// has them all (θᵢ₋₁, u²), else kept as markup (t_b, m_left; braces only around more than
+// letters and digits).
 std::string plainText(const MathRow& prose);
 
 // Plain Unicode lines ('\n' between them): cells padded into columns, a fraction as a/b (an

@@ -26,8 +26,12 @@ TEST(ExplainCli, OneMethodAsText) {
   for (const char* heading :
        {"Segments:", "Continuity:", "Look-ahead: 2 knots", "Equations:", "misprints", "Table 2:"})
     EXPECT_NE(r.out.find(heading), std::string::npos) << heading;
-  // Equations are indented, every line of them.
-  EXPECT_NE(r.out.find("\n      C0 = Θ_{m−1}"), std::string::npos) << r.out;
+  // Equations are indented, every line of them, and aligned at '=' (f(u) above); formulas are
+  // plain Unicode, no markup.
+  EXPECT_NE(r.out.find("\n      f(u) = C₀ + C₁u + C₂u² + C₃u³\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\n        C₀ = Θₘ₋₁,    C₁ = T·vₘ₋₁\n"), std::string::npos) << r.out;
+  for (const char* markup : {"$", "\\", "_{", "^{", "`"})
+    EXPECT_EQ(r.out.find(markup), std::string::npos) << markup;
 }
 
 TEST(ExplainCli, OneMethodAsJson) {
