@@ -4,6 +4,8 @@
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QScrollBar>
+#include <QTextBlock>
+#include <QTextDocument>
 
 #include "explain/explanation_view.h"
 #include "screenshot.h"
@@ -51,6 +53,70 @@ TEST(ExplainDock, TabbedOnTheRightAndInTheViewMenu) {
   EXPECT_TRUE(inViewMenu);
 }
 
+// Every fragment of the text the view shows, with its format.
+std::vector<QTextFragment> fragments(const ExplanationView* view) {
+  std::vector<QTextFragment> out;
+  for (QTextBlock b = view->document()->begin(); b.isValid(); b = b.next())
+    for (auto it = b.begin(); !it.atEnd(); ++it) out.push_back(it.fragment());
+  return out;
+}
+
+void showMethod(MainWindow* window, Method method) {
+  Scenario s = window->project()->scenario();
+  s.planner.method = method;
+  window->project()->edit(s, "Method");
+}
+
+// Every method's page typeset: no markup left in the text (setting keys, in a monospace font,
+// keep their underscores), sub- and superscripts and italic variables where formulas are, and no
+// font size of its own anywhere (the text follows the application's font).
+TEST(ExplainDock, EveryMethodTypesetWithoutMarkup) {
+  const auto window = makeWindow(nullptr);
+  for (const MethodInfo& info : allMethods()) {
+    SCOPED_TRACE(std::string(info.id));
+    showMethod(window.get(), info.method);
+    ASSERT_EQ(window->explanation()->method(), info.method);
+    int scripts = 0, italics = 0;
+    for (const QTextFragment& f : fragments(window->explanation())) {
+      const QTextCharFormat format = f.charFormat();
+      EXPECT_FALSE(format.hasProperty(QTextFormat::FontPointSize)) << f.text().toStdString();
+      EXPECT_FALSE(format.hasProperty(QTextFormat::FontPixelSize)) << f.text().toStdString();
+      scripts += format.verticalAlignment() == QTextCharFormat::AlignSubScript ||
+                 format.verticalAlignment() == QTextCharFormat::AlignSuperScript;
+      italics += format.fontItalic();
+      if (QFontInfo(format.font()).fixedPitch()) continue;  // a setting key
+      for (const char* markup : {"_", "^", "\\", "{", "}", "$", "`"})
+        EXPECT_FALSE(f.text().contains(markup)) << markup << " in " << f.text().toStdString();
+    }
+    EXPECT_GT(scripts, 0);
+    EXPECT_GT(italics, 0);
+  }
+}
+
+// A larger application font (the presentation mode) enlarges the whole page, formulas included.
+TEST(ExplainDock, FollowsALargerFont) {
+  const auto window = makeWindow(nullptr);
+  showMethod(window.get(), Method::LspbCubic);
+  ExplanationView* view = window->explanation();
+  view->document()->setTextWidth(2000);  // no wrapping: the height is the lines'
+  const double normal = view->document()->size().height();
+  QFont large = view->font();
+  large.setPointSizeF(large.pointSizeF() * 2);
+  view->setFont(large);
+  EXPECT_EQ(view->document()->defaultFont().pointSizeF(), large.pointSizeF());
+  view->document()->setTextWidth(2000);
+  EXPECT_GT(view->document()->size().height(),
+            1.5 * normal);  // margins and rules keep their pixels
+  // As a teacher would see it at 1.5 times the font (the LSPB cases and eq. 10's fractions).
+  large.setPointSizeF(large.pointSizeF() * 0.75);
+  view->setFont(large);
+  auto* dock = window->findChild<QDockWidget*>("explain");
+  dock->setFloating(true);
+  dock->resize(700, 900);
+  view->verticalScrollBar()->setValue(view->verticalScrollBar()->maximum() / 2);
+  saveScreenshot(dock, "explain-typeset-large-font.png");
+}
+
 // The window with the Explain tab raised, and the dock alone at its smallest size.
 TEST(ExplainDock, Screenshots) {
   const auto window = makeWindow(nullptr);
@@ -78,9 +144,7 @@ TEST(ExplainDock, TypesetScreenshots) {
   for (const auto& [method, name] :
        {std::pair{Method::Block434, "block-434"}, std::pair{Method::LspbCubic, "lspb-cubic"},
         std::pair{Method::Overlapped, "overlapped"}}) {
-    Scenario s = window->project()->scenario();
-    s.planner.method = method;
-    window->project()->edit(s, "Method");
+    showMethod(window.get(), method);
     ExplanationView* view = window->explanation();
     dock->resize(540, 600);
     view->document()->setTextWidth(view->viewport()->width());

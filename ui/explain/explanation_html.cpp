@@ -33,13 +33,10 @@ QString list(const std::vector<std::string>& items) {
   return html + "</ul>";
 }
 
-// An equation: its name, then the typeset formula in a shaded block.
+// An equation: its name, then the typeset formula, shaded.
 QString equation(const Equation& eq) {
-  return "<p><b>" + prose(eq.name) +
-         "</b></p>"
-         "<table width=\"100%\" cellpadding=\"8\" cellspacing=\"0\" bgcolor=\"#f1f3f6\">"
-         "<tr><td>" +
-         QString::fromStdString(equationHtml(parseEquation(eq.text))) + "</td></tr></table>";
+  return "<p><b>" + prose(eq.name) + "</b></p>" +
+         QString::fromStdString(equationHtml(parseEquation(eq.text), "#f1f3f6"));
 }
 
 }  // namespace

@@ -14,11 +14,13 @@ constexpr const char* kSerif = "font-family: 'DejaVu Serif', serif;";
 // Wide spaces that a QTextDocument keeps at a cell's start (it drops an em space there).
 constexpr const char* kQuad = "&nbsp;&nbsp;&nbsp;&nbsp;";
 constexpr const char* kThinSpace = "&#8201;";
+// A formula never wraps inside: too narrow a dock scrolls sideways rather than break a fraction.
+constexpr const char* kNoWrap = " style=\"white-space: nowrap;\"";
 
-// A table in the formulas' font that adds `padding` pixels around its cells' contents.
-std::string tableOpen(const std::string& style = "", int padding = 0) {
-  return "<table cellspacing=\"0\" cellpadding=\"" + std::to_string(padding) + "\" style=\"" +
-         kSerif + style + "\">";
+// A table in the formulas' font that adds no space around its cells' contents.
+std::string tableOpen(const std::string& style = "") {
+  return std::string("<table cellspacing=\"0\" cellpadding=\"0\" style=\"") + kSerif + style +
+         "\">";
 }
 
 std::string escaped(const std::string& text) {
@@ -111,15 +113,16 @@ std::string keptEdges(std::string html) {
 std::string cellHtml(const MathRow& row);
 
 std::string middleCell(const std::string& html) {
-  return "<td valign=\"middle\">" + html + "</td>";
+  return std::string("<td valign=\"middle\"") + kNoWrap + ">" + html + "</td>";
 }
 
 // The numerator over a rule over the denominator; a thin space each side lets the rule stand out.
 std::string fractionHtml(const MathNode& fraction) {
   return tableOpen(" border-collapse: collapse;") +
-         "<tr><td align=\"center\" style=\"border-bottom: 1px solid;\">" + kThinSpace +
-         cellHtml(fraction.parts[0]) + kThinSpace + "</td></tr><tr><td align=\"center\">" +
-         kThinSpace + cellHtml(fraction.parts[1]) + kThinSpace + "</td></tr></table>";
+         "<tr><td align=\"center\" style=\"white-space: nowrap; border-bottom: 1px solid;\">" +
+         kThinSpace + cellHtml(fraction.parts[0]) + kThinSpace +
+         "</td></tr><tr><td align=\"center\"" + kNoWrap + ">" + kThinSpace +
+         cellHtml(fraction.parts[1]) + kThinSpace + "</td></tr></table>";
 }
 
 // How many text lines a row of \cases takes: two with a fraction in it, else one.
@@ -150,8 +153,8 @@ std::string casesHtml(const MathNode& cases) {
     rows += "</tr>";
   }
   // width 1: the brace's cell as narrow as its glyphs (else the table widens it).
-  return "<td valign=\"middle\" width=\"1\">" + braceHtml(lines) + "</td>" +
-         middleCell(rows + "</table>");
+  return std::string("<td valign=\"middle\" width=\"1\"") + kNoWrap + ">" + braceHtml(lines) +
+         "</td>" + middleCell(rows + "</table>");
 }
 
 // A cell of a formula: its run as it is, or, with a fraction or cases in it, a one-row table of
@@ -188,10 +191,15 @@ std::string proseHtml(const MathRow& prose) {
   return runHtml(prose);
 }
 
-std::string equationHtml(const MathGrid& equation) {
+std::string equationHtml(const MathGrid& equation, const std::string& background) {
   size_t columns = 0;
   for (const auto& line : equation) columns = std::max(columns, line.size());
-  std::string out = tableOpen("", 2);  // 2 px between the lines
+  // 3 px around every cell, on `background`. The table stands at the left edge of the page: Qt
+  // misplaces right-aligned cells of a table that is indented or nested in another's cell when a
+  // line holds a fraction (a one-row table), so the shading is this table's own.
+  std::string out = std::string("<table width=\"1\" cellspacing=\"0\" cellpadding=\"3\"") +
+                    (background.empty() ? "" : " bgcolor=\"" + background + "\"") + " style=\"" +
+                    kSerif + "\">";
   for (const auto& line : equation) {
     out += "<tr>";
     for (size_t c = 0; c < line.size(); ++c) {
@@ -199,7 +207,7 @@ std::string equationHtml(const MathGrid& equation) {
       const bool right = line.size() > 1 && c % 2 == 0;
       const size_t span = c + 1 == line.size() ? columns - c : 1;
       out += std::string("<td valign=\"middle\" align=\"") + (right ? "right" : "left") + "\"" +
-             (span > 1 ? " colspan=\"" + std::to_string(span) + "\"" : "") + ">" +
+             (span > 1 ? " colspan=\"" + std::to_string(span) + "\"" : "") + kNoWrap + ">" +
              cellHtml(line[c]) + "</td>";
     }
     out += "</tr>";

@@ -16,7 +16,9 @@ namespace trajlab {
 // Prose with inline formulas, as HTML inside a paragraph (escaped; keys as <code>).
 std::string proseHtml(const MathRow& prose);
 
-// An equation as one HTML table (a block).
-std::string equationHtml(const MathGrid& equation);
+// An equation as one HTML table (a block) as wide as the formula, shaded with `background`
+// ("#f1f3f6"; empty: none). Put it at the page's left edge, not in a table's cell or an indented
+// block (see the .cpp).
+std::string equationHtml(const MathGrid& equation, const std::string& background = "");
 
 }  // namespace trajlab
