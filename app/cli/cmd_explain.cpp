@@ -107,6 +107,8 @@ Command explainCommand() {
           "Without METHOD_ID: one line for every method. With it: the method's pieces, boundary\n"
           "conditions, continuity, look-ahead (the planner's own), the corrected equations, the\n"
           "paper's misprints that concern it and what the paper's Table 2 shows for it.\n"
+          "Formulas are plain Unicode: θᵢ₋₁ where Unicode has the sub/superscript, else t_b;\n"
+          "fractions as a/b; cases one row a line after a brace.\n"
           "--json prints the same fields as JSON.\n",
           {{}, {"--json"}},
           runExplain};
