@@ -27,6 +27,16 @@ MathNode textNode(Kind kind, std::string text) {
   return node;
 }
 
+// Characters gathered for a text node of `kind`, appended to a row when something else comes.
+struct PendingText {
+  Kind kind;
+  std::string text;
+  void flushInto(MathRow& row) {
+    if (!text.empty()) row.push_back(textNode(kind, std::move(text)));
+    text.clear();
+  }
+};
+
 // Where a row of a formula stands: what ends it and what it may hold.
 struct Context {
   std::string_view stops;  // characters that end the row (left for the caller)
@@ -50,11 +60,8 @@ class Parser {
 
   MathRow prose() {
     MathRow out;
-    std::string plain;
-    const auto flush = [&] {
-      if (!plain.empty()) out.push_back(textNode(Kind::Text, std::move(plain)));
-      plain.clear();
-    };
+    PendingText plain{Kind::Text, {}};
+    const auto flush = [&] { plain.flushInto(out); };
     while (!atEnd()) {
       const char c = peek();
       if (c == '$') {
@@ -74,7 +81,7 @@ class Parser {
       } else if (std::string_view("_^\\{}").find(c) != std::string_view::npos) {
         fail(std::string("'") + c + "' outside a formula (formulas go between $ and $)");
       } else {
-        plain += take();
+        plain.text += take();
       }
     }
     flush();
@@ -117,11 +124,8 @@ class Parser {
   // A formula row up to one of the context's stops (or the end of the text).
   MathRow row(const Context& context) {
     MathRow out;
-    std::string symbols;
-    const auto flush = [&] {
-      if (!symbols.empty()) out.push_back(textNode(Kind::Symbols, std::move(symbols)));
-      symbols.clear();
-    };
+    PendingText symbols{Kind::Symbols, {}};
+    const auto flush = [&] { symbols.flushInto(out); };
     while (!atEnd()) {
       const char c = peek();
       if (context.stops.find(c) != std::string_view::npos) break;
@@ -156,10 +160,10 @@ class Parser {
           fail("a line break inside a formula");
         case '-':
           ++pos_;
-          symbols += "−";
+          symbols.text += "−";
           break;
         default:
-          symbols += take();
+          symbols.text += take();
       }
     }
     flush();
