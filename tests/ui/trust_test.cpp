@@ -20,6 +20,7 @@
 #include "compare/comparison_table.h"
 #include "compare/paper_table.h"
 #include "compare/ranking_chart.h"
+#include "metrics/metric_columns.h"
 #include "scenario/view_state.h"
 #include "window/quick_start.h"
 
@@ -458,6 +459,26 @@ TEST_F(TrustTest, TheRankingChartShowsTheTablesValuesBestFirst) {
   ranking->columnChoice()->setCurrentIndex(3);
   EXPECT_LT(ranking->bars().size(), allMethods().size());
   EXPECT_GE(ranking->bars().size(), 8u);
+}
+
+// Issue 21: each bar carries its value, written with the column's decimals (as Table 2 writes it).
+TEST_F(TrustTest, TheRankingBarsCarryTheirValuesTheyHadNone) {
+  RankingChart* ranking = window->comparison()->ranking();
+  const std::pair<int, MetricId> shownColumns[] = {{0, MetricId::PathErrorMax},
+                                                   {3, MetricId::MaxAcc}};
+  for (const auto& [choice, id] : shownColumns) {
+    ranking->columnChoice()->setCurrentIndex(choice);
+    const auto& bars = ranking->bars();
+    const QStringList& labels = ranking->valueLabels();
+    ASSERT_EQ(labels.size(), static_cast<int>(bars.size()));
+    for (std::size_t i = 0; i < bars.size(); ++i)
+      EXPECT_EQ(labels[static_cast<int>(i)],
+                QString::number(bars[i].second, 'f', metricColumn(id).windowDecimals))
+          << bars[i].first.toStdString();
+  }
+  ranking->columnChoice()->setCurrentIndex(0);
+  EXPECT_EQ(ranking->valueLabels().front().toStdString(), "0.181");  // θ2's max error [°]
+  EXPECT_EQ(ranking->valueLabels().front(), cellText(Method::LinearOverlapped, ErrMaxColumn));
 }
 
 TEST_F(TrustTest, DeltaLabelsDoNotPileUpTheyOverlapped) {

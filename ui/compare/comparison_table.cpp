@@ -29,8 +29,9 @@ std::vector<RankingChart::Choice> rankedChoices(const ComparisonModel& model) {
   std::vector<RankingChart::Choice> choices;
   for (MetricId id : kRankedColumns) {
     const int column = ComparisonModel::columnOf(id);
-    choices.push_back(
-        {column, model.headerData(column, Qt::Horizontal).toString().replace('\n', ' ')});
+    choices.push_back({column,
+                       model.headerData(column, Qt::Horizontal).toString().replace('\n', ' '),
+                       metricColumn(id).windowDecimals});
   }
   return choices;
 }

@@ -52,9 +52,12 @@ void RankingChart::setModel(const QAbstractItemModel* model, int nameColumn, int
 
 void RankingChart::redraw() {
   bars_.clear();
+  valueLabels_.clear();
   plot_->clearPlottables();
+  plot_->clearItems();
   if (!model_ || choice_->currentIndex() < 0) return plot_->replot();
-  const int column = choices_[static_cast<std::size_t>(choice_->currentIndex())].column;
+  const Choice& choice = choices_[static_cast<std::size_t>(choice_->currentIndex())];
+  const int column = choice.column;
 
   // The values the table sorts by; the rows without one are named below.
   QStringList without;
@@ -100,11 +103,23 @@ void RankingChart::redraw() {
   };
   addBars(keys, values, QColor(120, 150, 200));
   addBars(currentKey, currentValue, QColor(40, 70, 140));
+  // The value at the end of each bar, as the table writes it (the column's decimals).
+  for (int i = 0; i < n; ++i) {
+    const double value = bars_[static_cast<std::size_t>(i)].second;
+    auto* label = new QCPItemText(plot_);
+    label->position->setAxes(plot_->xAxis, plot_->yAxis);
+    label->position->setCoords(value, n - i);
+    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    label->setPadding(QMargins(4, 0, 0, 0));
+    label->setFont(font());
+    label->setText(QString::number(value, 'f', choice.decimals));
+    valueLabels_ << label->text();
+  }
   plot_->yAxis->setTicker(ticker);
   plot_->yAxis->setRange(0.4, n + 0.6);
   plot_->yAxis->grid()->setVisible(false);
   const double top = n > 0 ? bars_.back().second : 1;
-  plot_->xAxis->setRange(0, top > 0 ? 1.08 * top : 1);
+  plot_->xAxis->setRange(0, top > 0 ? 1.3 * top : 1);  // room for the longest bar's value
   plot_->xAxis->setLabel(choice_->currentText());
   missing_->setText(without.isEmpty()
                         ? QString()

@@ -3,9 +3,10 @@
 // the top, the current method's bar darker, so that a ranking is seen, not read. It observes the
 // table's model and reads the numbers the table itself sorts by, so the chart and the table never
 // disagree; a method that cannot run, or whose value is an impulse (δ(t)), has no bar and is named
-// under the chart.
+// under the chart. Each bar carries its value at its end, with the column's decimals.
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <utility>
 #include <vector>
@@ -20,10 +21,12 @@ namespace trajlab {
 class RankingChart : public QWidget {
   Q_OBJECT
  public:
-  // One column a ranking can show: the model's column index and its title with the unit.
+  // One column a ranking can show: the model's column index, its title with the unit and the
+  // decimals its values are written with (the metric column schema's window decimals).
   struct Choice {
     int column;
     QString title;
+    int decimals;
   };
 
   // `choices`: the columns offered, the first shown at the start.
@@ -37,6 +40,8 @@ class RankingChart : public QWidget {
 
   // The bars drawn, best first: (method, value) — for tests.
   const std::vector<std::pair<QString, double>>& bars() const { return bars_; }
+  // The value written on each bar, in the order of bars().
+  const QStringList& valueLabels() const { return valueLabels_; }
   QCustomPlot* plot() const { return plot_; }
   QComboBox* columnChoice() const { return choice_; }
 
@@ -51,6 +56,7 @@ class RankingChart : public QWidget {
   int nameColumn_ = 0;
   int sortRole_ = 0;
   std::vector<std::pair<QString, double>> bars_;
+  QStringList valueLabels_;
 };
 
 }  // namespace trajlab
