@@ -17,6 +17,7 @@ add_library(trajlab_ui STATIC
   project/recovery_store.cpp
   canvas/tool_icons.cpp
   canvas/workspace_canvas.cpp
+  plots/impulse_labels.cpp
   plots/plot_panel.cpp
   compare/comparison_model.cpp
   compare/comparison_table.cpp

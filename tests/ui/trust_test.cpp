@@ -10,6 +10,7 @@
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QScrollBar>
 #include <QStandardItemModel>
 #include <QTableView>
@@ -481,14 +482,54 @@ TEST_F(TrustTest, TheRankingBarsCarryTheirValuesTheyHadNone) {
   EXPECT_EQ(ranking->valueLabels().front(), cellText(Method::LinearOverlapped, ErrMaxColumn));
 }
 
-TEST_F(TrustTest, DeltaLabelsDoNotPileUpTheyOverlapped) {
+// The box a QCPItemText draws its text in [px], from the item as QCustomPlot lays it out.
+QRectF drawnBox(const QCPItemText& item) {
+  const QRect text =
+      QFontMetrics(item.font())
+          .boundingRect(QRect(), Qt::TextDontClip | item.textAlignment(), item.text());
+  const QSizeF size = text.marginsAdded(item.padding()).size();
+  const Qt::Alignment at = item.positionAlignment();
+  QPointF topLeft = item.position->pixelPosition();
+  if (at & Qt::AlignHCenter) topLeft.rx() -= size.width() / 2;
+  if (at & Qt::AlignRight) topLeft.rx() -= size.width();
+  if (at & Qt::AlignVCenter) topLeft.ry() -= size.height() / 2;
+  if (at & Qt::AlignBottom) topLeft.ry() -= size.height();
+  return {topLeft, size};
+}
+
+// Issue 21: on linear interpolation (an impulse at every knot, both joints) the δ labels
+// overlapped; now no two label boxes meet, every box lies in the acceleration row, and the labels
+// together name every impulse (a merged label its count, "δθ1 ×3, max 32.7°/s").
+TEST_F(TrustTest, DeltaLabelsNeverOverlapAndNameEveryImpulseTheyOverlapped) {
   pickMethod(Method::Linear);
-  const auto& joints = shown().main.metrics.joints;
-  const int impulses = static_cast<int>(joints[0].impulses.size() + joints[1].impulses.size());
-  const int labels = window->plots()->impulseLabels().size();
-  EXPECT_GE(labels, 2);
-  EXPECT_LT(labels, impulses);  // 18 arrows, not 18 labels on top of each other
-  EXPECT_EQ(window->plots()->impulseArrows(), impulses);
+  for (int segments : {8, 30}) {
+    project()->edit(withSegments(segments), "segments");
+    settle();
+    SCOPED_TRACE(segments);
+    const auto& joints = shown().main.metrics.joints;
+    const int impulses = static_cast<int>(joints[0].impulses.size() + joints[1].impulses.size());
+    ASSERT_GE(impulses, 2 * (segments - 1));  // every interior knot, both joints
+    std::vector<QRectF> boxes;
+    int named = 0;
+    QCustomPlot* plot = window->plots()->plot();
+    const QRect row = plot->axisRects().at(PlotPanel::Acceleration)->rect();
+    for (int i = 0; i < plot->itemCount(); ++i) {
+      const auto* text = qobject_cast<QCPItemText*>(plot->item(i));
+      if (!text || !text->text().startsWith("δ")) continue;
+      boxes.push_back(drawnBox(*text));
+      const QRegularExpressionMatch count = QRegularExpression("×(\\d+)").match(text->text());
+      named += count.hasMatch() ? count.captured(1).toInt() : 1;
+      EXPECT_TRUE(QRectF(row).contains(boxes.back())) << text->text().toStdString();
+    }
+    EXPECT_EQ(static_cast<int>(boxes.size()), window->plots()->impulseLabels().size());
+    EXPECT_EQ(named, impulses);
+    for (std::size_t a = 0; a < boxes.size(); ++a)
+      for (std::size_t b = a + 1; b < boxes.size(); ++b)
+        EXPECT_FALSE(boxes[a].intersects(boxes[b]))
+            << window->plots()->impulseLabels()[static_cast<int>(a)].toStdString() << " / "
+            << window->plots()->impulseLabels()[static_cast<int>(b)].toStdString();
+    EXPECT_EQ(window->plots()->impulseArrows(), impulses);
+  }
 }
 
 // --- Table 2 ---

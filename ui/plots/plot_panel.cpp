@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 
+#include "plots/impulse_labels.h"
 #include "project/planning.h"
 #include "shared/image_export.h"
 #include "shared/palette.h"
@@ -23,7 +24,6 @@ const char* kMarksLayer = "marks";  // knot lines and block shading, under the c
 // Marks drawn at most, whatever the knot count (a file may have 100 000 knots).
 constexpr int kMaxKnotLines = 200;
 constexpr int kMaxBands = 100;
-constexpr int kMaxImpulseLabels = 8;
 constexpr double kLegendColumnPx = 190;  // width of one legend column
 
 QString jointName(int joint) {
@@ -156,6 +156,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   connect(plot_, &QCustomPlot::mouseWheel, this, [this] { userZoomed_ = true; });
   connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] { resetView(); });
   connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { showValuesAt(e); });
+  connect(plot_, &QCustomPlot::afterLayout, this, &PlotPanel::placeImpulseLabels);
   remark_.setSingleShot(true);
   remark_.setInterval(150);
   connect(&remark_, &QTimer::timeout, this, [this] {
@@ -188,6 +189,8 @@ void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
   limitLines_.clear();
   impulseLabels_.clear();
   impulseArrows_ = 0;
+  impulseMarks_.clear();
+  impulseTexts_.clear();  // deleted with the plot's items
   if (!plans_) return plot_->replot();
 
   const bool overlay = std::any_of(plans_->overlays.begin(), plans_->overlays.end(),
@@ -475,7 +478,8 @@ void PlotPanel::addImpulses(const PlanSet& plans, const QFont& small) {
   }
   impulseExtent_ = 0;
   impulseArrows_ = 0;
-  impulseLabels_.clear();
+  impulseMarks_.clear();
+  impulseTexts_.clear();  // deleted with the plot's items
   if (maxJump <= 0) return;
   const double height = maxAcc > 1e-9 ? 0.9 * radToDeg(maxAcc) : 100.0;
   const double perJump = height / radToDeg(maxJump);
@@ -502,45 +506,45 @@ void PlotPanel::addImpulses(const PlanSet& plans, const QFont& small) {
       }
     }
   }
-  // Labels: the current method's largest jumps first; one is dropped when it comes closer than a
-  // label's width to one already placed on the same side of zero. Inside the plot, clear of the
-  // axes: left of the arrow in the later half, right of it in the earlier half.
-  struct Jump {
-    int joint;
-    Impulse impulse;
-  };
-  std::vector<Jump> jumps;
+  // The current method's jumps, labelled once the layout is known (placeImpulseLabels).
   for (int j = 0; j < 2; ++j)
-    for (const Impulse& imp : plans.main.metrics.joints[j].impulses) jumps.push_back({j, imp});
-  std::sort(jumps.begin(), jumps.end(), [](const Jump& a, const Jump& b) {
-    return std::abs(a.impulse.dv) > std::abs(b.impulse.dv);
-  });
-  const double t0 = plans.main.samples.front().t, t1 = plans.main.samples.back().t;
-  const double minGap = (t1 - t0) / kMaxImpulseLabels;
-  std::vector<Jump> placed;
-  for (const Jump& jump : jumps) {
-    if (static_cast<int>(placed.size()) == kMaxImpulseLabels) break;
-    const bool up = jump.impulse.dv >= 0;
-    const bool clash = std::any_of(placed.begin(), placed.end(), [&](const Jump& other) {
-      return (other.impulse.dv >= 0) == up && std::abs(other.impulse.t - jump.impulse.t) < minGap;
-    });
-    if (clash) continue;
-    placed.push_back(jump);
-    const double tip = radToDeg(jump.impulse.dv) * perJump;
+    for (const Impulse& imp : plans.main.metrics.joints[j].impulses)
+      impulseMarks_.push_back({imp.t, j, radToDeg(imp.dv)});
+  impulseFont_ = small;
+}
+
+// After every layout (a new plan, a resize, a zoom or pan): the δ labels laid out in pixels in the
+// band at the top of the acceleration row (plots/impulse_labels.h), as texts in the joints'
+// colours on a light box, so that an arrow passing under one does not hide it.
+void PlotPanel::placeImpulseLabels() {
+  for (QCPItemText* text : impulseTexts_) plot_->removeItem(text);
+  impulseTexts_.clear();
+  impulseLabels_.clear();
+  if (impulseMarks_.empty()) return;
+  QCPAxisRect* acc = rows_[Acceleration];
+  QCPAxis* time = acc->axis(QCPAxis::atBottom);
+  const QRect area = acc->rect();
+  ImpulseLabelBand band{[time](double t) { return time->coordToPixel(t); },
+                        area.left() + 2.0,
+                        area.right() - 2.0,
+                        area.top() + 2,
+                        6,
+                        QMargins(3, 0, 3, 0),
+                        QStringLiteral("°/s")};
+  for (const ImpulseLabel& label :
+       layOutImpulseLabels(impulseMarks_, band, QFontMetrics(impulseFont_))) {
     auto* text = new QCPItemText(plot_);
     text->setClipAxisRect(acc);
-    text->position->setAxisRect(acc);
-    text->position->setAxes(acc->axis(QCPAxis::atBottom), acc->axis(QCPAxis::atLeft));
-    text->position->setCoords(jump.impulse.t, tip);
-    const bool late = jump.impulse.t > 0.5 * (t0 + t1);
-    text->setPositionAlignment((up ? Qt::AlignBottom : Qt::AlignTop) |
-                               (late ? Qt::AlignRight : Qt::AlignLeft));
-    text->setPadding(QMargins(6, 1, 6, 1));
-    text->setText(
-        QString("δ θ%1 %2°/s").arg(jump.joint + 1).arg(radToDeg(jump.impulse.dv), 0, 'f', 1));
-    text->setFont(small);
-    text->setColor(jointColor(jump.joint));
-    impulseLabels_.push_back(text->text());
+    text->position->setType(QCPItemPosition::ptAbsolute);
+    text->position->setCoords(label.box.left() + 0.5 * label.box.width(), label.box.top());
+    text->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
+    text->setPadding(band.padding);
+    text->setText(label.text);
+    text->setFont(impulseFont_);
+    text->setColor(jointColor(label.joint));
+    text->setBrush(QColor(255, 255, 255, 200));
+    impulseTexts_.push_back(text);
+    impulseLabels_.push_back(label.text);
   }
 }
 
@@ -559,8 +563,8 @@ void PlotPanel::fitRows(bool keepTime) {
       if (axis->graphs().isEmpty()) continue;
       axis->rescale(true);
       QCPRange range = axis->range();
-      // Room above and below the δ arrows for their labels.
-      if (r == Acceleration) range.expand(QCPRange(-1.6 * impulseExtent_, 1.6 * impulseExtent_));
+      // Room above the δ arrows for their labels (two lines), and some below.
+      if (r == Acceleration) range.expand(QCPRange(-1.3 * impulseExtent_, 2.2 * impulseExtent_));
       if (r == PathError) range.lower = 0;
       if (range.size() < 1e-9) range = QCPRange(range.center() - 1, range.center() + 1);
       const double pad = 0.08 * range.size();

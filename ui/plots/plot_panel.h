@@ -3,6 +3,7 @@
 // acceleration and path error against time, with knot lines, block shading, impulse arrows (δ)
 // and the time cursor. Several methods overlay in their colours with a legend.
 
+#include <QFont>
 #include <QStringList>
 #include <QTimer>
 #include <QWidget>
@@ -13,11 +14,13 @@
 #include <vector>
 
 #include "plan/method.h"
+#include "plots/impulse_labels.h"
 
 class QCustomPlot;
 class QCPAxisRect;
 class QCPGraph;
 class QCPItemLine;
+class QCPItemText;
 class QCPLegend;
 class QCPTextElement;
 class QMouseEvent;
@@ -57,7 +60,8 @@ class PlotPanel : public QWidget {
   QCPGraph* graph(Row row, Method method, int joint) const;
   QCustomPlot* plot() const { return plot_; }
   // What is drawn, for tests: the joint-limit lines (joint, value [deg]) in the position row, the
-  // number of δ arrows (every shown method) and the δ labels.
+  // number of δ arrows (every shown method) and the texts of the δ labels (the current method's,
+  // one per knot or merged where they would crowd: plots/impulse_labels.h).
   const std::vector<std::pair<int, double>>& limitLines() const { return limitLines_; }
   int impulseArrows() const { return impulseArrows_; }
   const QStringList& impulseLabels() const { return impulseLabels_; }
@@ -83,6 +87,7 @@ class PlotPanel : public QWidget {
   void addLimits(const PlanSet& plans, const QFont& small);
   void addImpulses(const PlanSet& plans, const QFont& small);
   void addContinuity(const PlanSet& plans, const QFont& small);
+  void placeImpulseLabels();  // after each layout: the labels of impulseMarks_
   void fitRows(bool keepTime);
   void showNote();  // the plans' note, and a line for the simulated curves when shown
   void showValuesAt(QMouseEvent* event);
@@ -101,6 +106,9 @@ class PlotPanel : public QWidget {
   std::vector<std::pair<int, double>> limitLines_;
   int impulseArrows_ = 0;
   QStringList impulseLabels_;
+  std::vector<ImpulseMark> impulseMarks_;   // the current method's jumps [°/s]
+  std::vector<QCPItemText*> impulseTexts_;  // their labels, owned by the plot
+  QFont impulseFont_;
   std::vector<std::pair<int, QString>> continuityMarks_;
   double impulseExtent_ = 0;  // |y| reached by the δ arrows in the acceleration row [deg/s²]
   double time_ = 0;
