@@ -38,6 +38,13 @@ std::string SweptKey::valueText(double value) const {
   return buf;
 }
 
+std::optional<double> savedKeyValue(const Scenario& scenario, const std::string& key) {
+  const Json saved = parseStrictJson(scenarioToJson(scenario));
+  const Json* value = findKeyPath(saved, key);
+  if (!value || !value->is_number()) return std::nullopt;
+  return value->get<double>();
+}
+
 nlohmann::ordered_json keyValueJson(double value, bool integer) {
   if (integer && std::abs(value) < 9e15) return static_cast<long long>(value);
   return value;

@@ -5,6 +5,7 @@
 // the override), so that every value is checked by the file's own rules.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "scenario/scenario.h"
@@ -44,6 +45,11 @@ class SweptKey {
   std::string key_;     // the key path
   bool integer_ = false;
 };
+
+// The number `key` holds in `scenario` as saved (scenarioToJson, every key written), as the sweep
+// plot marks it: none when the saved scenario holds no number there (an unknown key, a key that
+// is not a number, planner.alpha while unset).
+std::optional<double> savedKeyValue(const Scenario& scenario, const std::string& key);
 
 // A value of a swept key as a JSON number: an integer for an integer key (up to 9·10^15, beyond
 // which a double holds no fractions anyway), else the double.

@@ -10,6 +10,7 @@
 #include "support/cli_run.h"
 #include "support/error_of.h"
 #include "tune/sweep.h"
+#include "tune/swept_key.h"
 
 namespace trajlab {
 namespace {
@@ -46,6 +47,16 @@ TEST(Sweep, RowsAreExactlyThoseOfCompareAtEachValue) {
       EXPECT_EQ(r.methods[m].rows[v], rows[m]) << "value " << r.values[v] << ", method " << m;
     }
   }
+}
+
+// The sweep plot's mark of the current value: the number the scenario as saved holds at the key.
+TEST(Sweep, TheSavedKeyValueIsTheScenariosNumberAndNoneForOtherKeys) {
+  const Scenario paper = loadScenario(kPaper);
+  EXPECT_EQ(savedKeyValue(paper, "knots.s"), paper.knots.s);
+  EXPECT_EQ(savedKeyValue(paper, "knots.segments"), paper.knots.segments);
+  EXPECT_EQ(savedKeyValue(paper, "robot.joint_limits_deg.1.0"), paper.robot.jointLimitsDeg[1][0]);
+  EXPECT_EQ(savedKeyValue(paper, "knots.no_such_key"), std::nullopt);
+  EXPECT_EQ(savedKeyValue(paper, "planner.method"), std::nullopt);  // not a number
 }
 
 TEST(Sweep, AnIntegerKeyIsRoundedAndAMethodThatCannotRunGetsCompareSError) {

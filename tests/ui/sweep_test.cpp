@@ -157,5 +157,48 @@ TEST_F(SweepTest, ApplyOfAnOptimumIsOneUndoableEdit) {
   EXPECT_DOUBLE_EQ(project()->scenario().knots.s, before.knots.s);
 }
 
+// Issue 21: the sweep plot marks the scenario's current value and, once optimised, the optimum
+// (a line at the best value, a point at its objective); Apply moves the current value's line onto
+// the optimum.
+TEST_F(SweepTest, TheSweepPlotMarksTheCurrentValueAndTheOptimumTheyWereNotMarked) {
+  const std::string metric = "max_path_error_cm";
+  setUpSweep("knots.s", 1, 5, 5, {Method::LinearOverlapped, Method::Cubic},
+             QString::fromStdString(metric));
+  SweepPlot* plot = panel()->sweepPlot();
+  QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+  waitForSweep();
+  ASSERT_NE(plot->currentLine(), nullptr);
+  const double s = project()->scenario().knots.s;
+  EXPECT_DOUBLE_EQ(plot->currentLine()->point1->coords().x(), s);
+  EXPECT_DOUBLE_EQ(plot->currentLine()->point2->coords().x(), s);
+  EXPECT_EQ(plot->optimumLine(), nullptr);  // not optimised yet
+
+  panel()->optimizeMethodBox()->setCurrentIndex(
+      panel()->optimizeMethodBox()->findData(static_cast<int>(Method::LinearOverlapped)));
+  QTest::mouseClick(panel()->optimizeButton(), Qt::LeftButton);
+  waitForSweep();
+  ASSERT_TRUE(panel()->lastOptimize().has_value()) << panel()->statusLabel()->text().toStdString();
+  const OptimizeResult& best = *panel()->lastOptimize();
+  ASSERT_NE(plot->optimumLine(), nullptr);
+  EXPECT_DOUBLE_EQ(plot->optimumLine()->point1->coords().x(), best.bestValue);
+  EXPECT_DOUBLE_EQ(plot->optimumLine()->point2->coords().x(), best.bestValue);
+  ASSERT_NE(plot->optimumPoint(), nullptr);  // the metric optimised is the one plotted
+  EXPECT_DOUBLE_EQ(plot->optimumPoint()->position->coords().x(), best.bestValue);
+  EXPECT_DOUBLE_EQ(plot->optimumPoint()->position->coords().y(), best.objective);
+
+  // Another metric plotted: the optimum's line stays, its point (of another metric) goes.
+  panel()->metricBox()->setCurrentText("joints.1.max_acc_deg_s2");
+  ASSERT_NE(plot->optimumLine(), nullptr);
+  EXPECT_EQ(plot->optimumPoint(), nullptr);
+  panel()->metricBox()->setCurrentText(QString::fromStdString(metric));
+
+  QTest::mouseClick(panel()->applyButton(), Qt::LeftButton);
+  settle();
+  ASSERT_NE(plot->currentLine(), nullptr);
+  EXPECT_DOUBLE_EQ(plot->currentLine()->point1->coords().x(), best.bestValue);
+  ASSERT_TRUE(window->raiseDock("sweep"));
+  saveScreenshot(window.get(), "sweep-marks-window.png");
+}
+
 }  // namespace
 }  // namespace trajlab

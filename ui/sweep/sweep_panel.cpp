@@ -86,6 +86,7 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
   connect(job_, &SweepJob::sweepDone, this, [this](const SweepResult& result) {
     lastSweep_ = result;
     lastMetric_ = metric_->currentText().toStdString();
+    plot_->setCurrentValue(savedKeyValue(project_->scenario(), result.key));
     plot_->setResult(result, lastMetric_);
     showStatus(tr("%1 values of %2 × %3 methods")
                    .arg(result.values.size())
@@ -95,6 +96,8 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
   });
   connect(job_, &SweepJob::optimizeDone, this, [this](const OptimizeResult& r) {
     lastOptimize_ = r;
+    plot_->setOptimum(
+        SweepOptimum{r.key, optimized_.method, r.bestValue, optimized_.objective, r.objective});
     const QString value = QString::fromStdString(keyValueJson(r.bestValue, r.integer).dump());
     QString text =
         tr("Best %1 = %2: %3 = %4 (%5 values planned)")
@@ -114,6 +117,10 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
   connect(job_, &SweepJob::failed, this,
           [this](const QString& message) { showStatus(message, true); });
   connect(job_, &SweepJob::cancelled, this, [this] { showStatus(tr("Cancelled"), false); });
+  // The current value's mark follows the scenario (an edit, Apply, Undo).
+  connect(project_, &Project::scenarioChanged, this, [this] {
+    if (lastSweep_) plot_->setCurrentValue(savedKeyValue(project_->scenario(), lastSweep_->key));
+  });
   setRunning(false);
 }
 
@@ -315,6 +322,8 @@ void SweepPanel::runOptimize() {
     spec.limits.push_back(
         {limitMetric_->currentText().trimmed().toStdString(), limitValue_->value()});
   lastOptimize_.reset();
+  optimized_ = spec;
+  plot_->setOptimum(std::nullopt);
   lastMetric_ = spec.objective;
   apply_->setEnabled(false);
   optResult_->clear();

@@ -94,6 +94,7 @@ class SweepPanel : public QWidget {
   std::optional<SweepResult> lastSweep_;
   std::string lastMetric_;  // the metric lastSweep_ is plotted with
   std::optional<OptimizeResult> lastOptimize_;
+  OptimizeSpec optimized_;  // of the last optimisation started
 };
 
 }  // namespace trajlab

@@ -53,15 +53,19 @@ SweepPlot::SweepPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
 
 void SweepPlot::clear() {
   plot_->clearGraphs();
+  key_.clear();
+  metric_.clear();
   plot_->legend->setVisible(false);
   errors_.clear();
   errorList_->setText(tr("No errors."));
   errorScroll_->hide();
-  plot_->replot();
+  drawMarks();  // none without a sweep; replots
 }
 
 void SweepPlot::setResult(const SweepResult& result, const std::string& metric) {
   clear();
+  key_ = result.key;
+  metric_ = metric;
   const QString key = QString::fromStdString(result.key);
   plot_->xAxis->setLabel(key);
   plot_->yAxis->setLabel(QString::fromStdString(metric));
@@ -111,6 +115,73 @@ void SweepPlot::setResult(const SweepResult& result, const std::string& metric) 
     const QCPRange r = axis->range();
     const double pad = r.size() > 0 ? 0.05 * r.size() : 0.5;
     axis->setRange(r.lower - pad, r.upper + pad);
+  }
+  drawMarks();
+}
+
+void SweepPlot::setCurrentValue(std::optional<double> value) {
+  current_ = value;
+  drawMarks();
+}
+
+void SweepPlot::setOptimum(std::optional<SweepOptimum> optimum) {
+  optimum_ = std::move(optimum);
+  drawMarks();
+}
+
+namespace {
+
+// A vertical line at x = `value` with a label at the top of the axes (`row` 0) or a line lower
+// (`row` 1), on the side of the line with more room.
+QCPItemStraightLine* markLine(QCustomPlot* plot, double value, const QPen& pen,
+                              const QString& label, int row) {
+  auto* line = new QCPItemStraightLine(plot);
+  line->point1->setCoords(value, 0);
+  line->point2->setCoords(value, 1);
+  line->setPen(pen);
+  auto* text = new QCPItemText(plot);
+  text->position->setTypeX(QCPItemPosition::ptPlotCoords);
+  text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  text->position->setCoords(value, 0.13 * row);
+  const bool rightHalf = value > plot->xAxis->range().center();
+  text->setPositionAlignment(Qt::AlignTop | (rightHalf ? Qt::AlignRight : Qt::AlignLeft));
+  text->setPadding(QMargins(4, 2, 4, 2));
+  text->setText(label);
+  text->setColor(pen.color().darker(120));
+  text->setBrush(QColor(255, 255, 255, 210));
+  return line;
+}
+
+}  // namespace
+
+void SweepPlot::drawMarks() {
+  plot_->clearItems();
+  currentLine_ = nullptr;
+  optimumLine_ = nullptr;
+  optimumPoint_ = nullptr;
+  if (!key_.empty()) {
+    const QString key = QString::fromStdString(key_);
+    // The current value's label at the top, the optimum's a line lower, so that near each other
+    // they do not cover each other.
+    if (current_)
+      currentLine_ = markLine(plot_, *current_, QPen(QColor(90, 90, 100), 1.2, Qt::DashLine),
+                              tr("now %1 = %2").arg(key).arg(*current_, 0, 'g', 6), 0);
+    if (optimum_ && optimum_->key == key_) {
+      const QColor green(0, 140, 60);
+      optimumLine_ = markLine(
+          plot_, optimum_->value, QPen(green, 1.6),
+          tr("optimum (%1) %2").arg(methodName(optimum_->method)).arg(optimum_->value, 0, 'g', 6),
+          1);
+      if (optimum_->metric == metric_) {
+        optimumPoint_ = new QCPItemTracer(plot_);
+        optimumPoint_->setGraph(nullptr);
+        optimumPoint_->position->setCoords(optimum_->value, optimum_->objective);
+        optimumPoint_->setStyle(QCPItemTracer::tsCircle);
+        optimumPoint_->setSize(11);
+        optimumPoint_->setPen(QPen(green, 2));
+        optimumPoint_->setBrush(QColor(0, 140, 60, 90));
+      }
+    }
   }
   plot_->replot();
 }
