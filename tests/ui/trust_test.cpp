@@ -532,6 +532,44 @@ TEST_F(TrustTest, DeltaLabelsNeverOverlapAndNameEveryImpulseTheyOverlapped) {
   }
 }
 
+// Issue 21: with many knots the canvas's knot labels crowded, and at the canvas's edge they were
+// cut. Now no two labels meet, every one lies inside the canvas, the first and last are labelled,
+// also when the path runs along the canvas's edge.
+TEST_F(TrustTest, KnotLabelsAreThinnedAndKeptInsideTheCanvasTheyCrowdedAndWereCut) {
+  const auto expectReadable = [&](const char* what) -> std::size_t {
+    SCOPED_TRACE(what);
+    WorkspaceCanvas* canvas = window->canvas();
+    const auto labels = canvas->knotLabels();
+    const int n = shown().prepared.knots.segments();
+    EXPECT_GE(labels.size(), 2u);
+    if (labels.size() < 2) return labels.size();
+    EXPECT_EQ(labels.front().knot, 0);
+    EXPECT_EQ(labels.back().knot, n);
+    for (std::size_t a = 0; a < labels.size(); ++a) {
+      EXPECT_TRUE(QRectF(canvas->rect()).contains(labels[a].box)) << "P" << labels[a].knot;
+      for (std::size_t b = a + 1; b < labels.size(); ++b)
+        EXPECT_FALSE(labels[a].box.intersects(labels[b].box))
+            << "P" << labels[a].knot << " / P" << labels[b].knot;
+    }
+    return labels.size();
+  };
+  project()->edit(withSegments(200), "segments");
+  settle();
+  const std::size_t fitted = expectReadable("fitted");
+  EXPECT_LT(fitted, 100u);  // thinned
+  EXPECT_GE(fitted, 3u);
+  // The path (x ≈ const on the paper example) 3 px from the canvas's right edge.
+  WorkspaceCanvas* canvas = window->canvas();
+  const double knotX = shown().prepared.knots.point.front().x();
+  const double scale = canvas->viewScale();
+  canvas->setView({knotX - (canvas->width() / 2.0 - 3) / scale, canvas->viewCenter().y()}, scale);
+  expectReadable("at the right edge");
+  project()->edit(withSegments(8), "segments");
+  settle();
+  canvas->fitToView();
+  EXPECT_EQ(expectReadable("8 knots"), 9u);  // room for every one
+}
+
 // --- Table 2 ---
 
 TEST_F(TrustTest, MaxAccelerationOfLinearReadsDeltaItRead0) {

@@ -313,18 +313,94 @@ void WorkspaceCanvas::paintToolPaths(QPainter& p) const {
   draw(plans_->main, 2.2);
 }
 
+QFont WorkspaceCanvas::knotFont() const {
+  return QFont(font().family(), std::max(7, font().pointSize() - 1));
+}
+
+// The knot labels: beside each knot on the side of the path away from the knots' centroid
+// (outside a curve), moved inside the widget. Every k-th knot in view is labelled, k the smallest
+// of 1, 2, 5, 10, 20, 50… that spaces the labels by at least a label on average, and always the
+// first and the last; a label that would still meet one already placed (a curve folding back) tries
+// the other side of the path, else it is left out. The first and last are placed first (the last
+// on the other side when it would meet the first, as on a closed path).
+std::vector<WorkspaceCanvas::KnotLabel> WorkspaceCanvas::knotLabels() const {
+  std::vector<KnotLabel> labels;
+  if (!plans_) return labels;
+  const KnotSet& knots = plans_->prepared.knots;
+  const Path& path = plans_->prepared.path;
+  const int n = knots.segments();
+  if (n < 0 || knots.point.empty()) return labels;
+  const QFontMetricsF fm(knotFont());
+  const QRectF inside = QRectF(rect()).adjusted(2, 2, -2, -2);
+  Vec2 centroid = Vec2::Zero();
+  for (const Vec2& q : knots.point) centroid += q / static_cast<double>(knots.point.size());
+  const auto boxOf = [&](int k, bool otherSide) {
+    const QPointF c = toScreen(knots.point[k]);
+    const Vec2 t = path.tangentAt(knots.arcLength[k]);
+    Vec2 side(-t.y(), t.x());
+    if (side.dot(knots.point[k] - centroid) < -1e-9) side = -side;
+    if (otherSide) side = -side;
+    const QPointF normal(side.x(), -side.y());  // screen y points down
+    const QString text = QString("P%1").arg(k);
+    const QSizeF size(fm.horizontalAdvance(text) + 4, fm.height());
+    QRectF box(QPointF(), size);
+    // Clear of the dot (radius 4.5): the box's half extent along the normal, and a little more.
+    const double half =
+        0.5 * (std::abs(normal.x()) * size.width() + std::abs(normal.y()) * size.height());
+    box.moveCenter(c + normal * (7.0 + half));
+    // Inside the widget (a box wider than the widget keeps its left edge in).
+    box.moveLeft(std::max(inside.left(), std::min(box.left(), inside.right() - box.width())));
+    box.moveTop(std::max(inside.top(), std::min(box.top(), inside.bottom() - box.height())));
+    return box;
+  };
+
+  // The knots in view and their mean spacing on screen.
+  std::vector<int> visible;
+  double length = 0;
+  for (int k = 0; k <= n; ++k) {
+    if (!rect().contains(toScreen(knots.point[k]).toPoint())) continue;
+    if (!visible.empty() && visible.back() == k - 1)
+      length += QLineF(toScreen(knots.point[k - 1]), toScreen(knots.point[k])).length();
+    visible.push_back(k);
+  }
+  if (visible.empty()) return labels;
+  const double spacing = length / std::max<std::size_t>(1, visible.size() - 1);
+  const double extent = fm.horizontalAdvance(QString("P%1").arg(n)) + 6;
+  int stride = 1, mantissa = 1, decade = 1;  // stride = mantissa · decade: 1, 2, 5, 10, 20, 50…
+  while (stride * spacing < extent && stride < n) {
+    if (mantissa == 5) decade *= 10;
+    mantissa = mantissa == 1 ? 2 : (mantissa == 2 ? 5 : 1);
+    stride = mantissa * decade;
+  }
+  // Placed in order: the first and last in view, then every stride-th.
+  std::vector<int> order{visible.front()};
+  if (visible.back() != visible.front()) order.push_back(visible.back());
+  for (int k : visible)
+    if (k % stride == 0 && k != visible.front() && k != visible.back()) order.push_back(k);
+  const auto meets = [&](const QRectF& box) {
+    return std::any_of(labels.begin(), labels.end(),
+                       [&](const KnotLabel& l) { return l.box.intersects(box); });
+  };
+  for (int k : order) {
+    const bool end = k == visible.front() || k == visible.back();
+    QRectF box = boxOf(k, false);
+    if (meets(box)) box = boxOf(k, true);
+    if (meets(box) && !end) continue;
+    labels.push_back({k, box});
+  }
+  std::sort(labels.begin(), labels.end(),
+            [](const KnotLabel& a, const KnotLabel& b) { return a.knot < b.knot; });
+  return labels;
+}
+
 void WorkspaceCanvas::paintKnots(QPainter& p) const {
   if (!plans_) return;
   const KnotSet& knots = plans_->prepared.knots;
-  const Path& path = plans_->prepared.path;
-  p.setFont(QFont(font().family(), std::max(7, font().pointSize() - 1)));
+  p.setFont(knotFont());
   const int n = knots.segments();
-  // Labels go on the side of the path away from the knots' centroid (outside a curve).
-  Vec2 centroid = Vec2::Zero();
-  for (const Vec2& q : knots.point) centroid += q / static_cast<double>(knots.point.size());
-  // Knots closer on screen than a dot to the last one drawn are skipped, labels closer than a label
-  // to the last label: a file may have 100 000 knots.
-  QPointF lastDot(1e9, 1e9), lastLabel(1e9, 1e9);
+  // Knots closer on screen than a dot to the last one drawn are skipped: a file may have 100 000
+  // knots.
+  QPointF lastDot(1e9, 1e9);
   for (int k = 0; k <= n; ++k) {
     const QPointF c = toScreen(knots.point[k]);
     const bool highlighted =
@@ -334,20 +410,10 @@ void WorkspaceCanvas::paintKnots(QPainter& p) const {
     p.setPen(QPen(QColor(20, 20, 20), highlighted ? 2.0 : 1.2));
     p.setBrush(highlighted ? QColor(255, 210, 80) : QColor(255, 255, 255));
     p.drawEllipse(c, 4.5, 4.5);
-    // Label on the left of the direction of travel, when knots are not crowded.
-    if (QLineF(c, lastLabel).length() >= 14) {
-      lastLabel = c;
-      const Vec2 t = path.tangentAt(knots.arcLength[k]);
-      Vec2 side(-t.y(), t.x());
-      if (side.dot(knots.point[k] - centroid) < -1e-9) side = -side;
-      const QPointF normal(side.x(), -side.y());  // screen y points down
-      const QPointF at = c + normal * 14.0;
-      const QString label = QString("P%1").arg(k);
-      const QRectF box(at.x() - 14, at.y() - 8, 28, 16);
-      p.setPen(QColor(20, 20, 20));
-      p.drawText(box, Qt::AlignCenter, label);
-    }
   }
+  p.setPen(QColor(20, 20, 20));
+  for (const KnotLabel& label : knotLabels())
+    p.drawText(label.box, Qt::AlignCenter, QString("P%1").arg(label.knot));
 }
 
 void WorkspaceCanvas::paintArm(QPainter& p) const {

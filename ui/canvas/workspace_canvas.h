@@ -3,9 +3,12 @@
 // the desired path with its numbered knots, the planned tool path(s) with the path error magnified,
 // and the drawing and editing tools. Edits leave as whole scenarios (undoable by the project).
 
+#include <QFont>
 #include <QImage>
+#include <QRectF>
 #include <QWidget>
 #include <memory>
+#include <vector>
 
 #include "scenario/scenario.h"
 
@@ -48,6 +51,14 @@ class WorkspaceCanvas : public QWidget {
 
   QSize sizeHint() const override { return {640, 560}; }
 
+  // A knot's label as drawn: the knot's index and the label's box in widget pixels. The labels
+  // drawn now (thinned where they would crowd, inside the widget, the first and last always).
+  struct KnotLabel {
+    int knot;
+    QRectF box;
+  };
+  std::vector<KnotLabel> knotLabels() const;
+
  signals:
   void edited(const trajlab::Scenario& scenario, const QString& text, const QString& mergeKey);
   void cursorMoved(const QString& text);  // coordinates in cm (and why unreachable)
@@ -79,6 +90,7 @@ class WorkspaceCanvas : public QWidget {
   void paintPath(QPainter& p) const;
   void paintToolPaths(QPainter& p) const;
   void paintKnots(QPainter& p) const;
+  QFont knotFont() const;
   void paintArm(QPainter& p) const;
   void paintHandles(QPainter& p) const;
   void paintDrawing(QPainter& p) const;
