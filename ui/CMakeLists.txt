@@ -53,6 +53,7 @@ add_library(trajlab_ui STATIC
   sweep/sweep_plot.cpp
   view3d/gl_support.cpp
   view3d/mujoco_view.cpp
+  view3d/overlay_legend.cpp
   view3d/polyline_simplify.cpp
   view3d/robot_view.cpp
   view3d/scene_marks.cpp)

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <iostream>
 
+#include "compare/comparison_table.h"
 #include "gl_window_fixture.h"
+#include "shared/method_text.h"
+#include "view3d/overlay_legend.h"
 
 namespace trajlab {
 namespace {
@@ -67,6 +70,42 @@ TEST_F(RobotViewTest, DrawsTheLinksWhereThePlanHasThemAndFollowsTheTimeCursor) {
   // Where link 2 was at the start is not orange at the end: the arm moved.
   EXPECT_FALSE(orange(end, link2Middle(start, t0)));
   EXPECT_NE(start, end);
+}
+
+// Issue 21: the ghost arms could not be told apart. The legend above the view lists exactly the
+// methods shown, the current one first, each in its descriptor's colour.
+TEST_F(RobotViewTest, TheLegendNamesTheCurrentMethodAndEveryGhostInItsColour) {
+  const auto expectLegend = [&](const std::vector<Method>& ghosts) {
+    const auto& entries = window->robotView()->legend()->entries();
+    ASSERT_EQ(entries.size(), ghosts.size() + 1);
+    std::vector<Method> listed;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      EXPECT_EQ(entries[i].ghost, i > 0);
+      EXPECT_EQ(entries[i].color, QColor::fromRgb(methodInfo(entries[i].method).color));
+      EXPECT_TRUE(window->robotView()->legend()->text().contains(entries[i].color.name()));
+      EXPECT_TRUE(window->robotView()->legend()->text().contains(
+          methodName(entries[i].method).toHtmlEscaped()));
+      if (i > 0) listed.push_back(entries[i].method);
+    }
+    EXPECT_EQ(entries.front().method, project()->scenario().planner.method);
+    EXPECT_EQ(listed, ghosts);
+    EXPECT_TRUE(window->robotView()->legend()->isVisible());
+  };
+  expectLegend({});
+  window->comparison()->setOverlay({Method::Cubic, Method::Lspb});
+  emit window->comparison()->overlayChanged();
+  settle();
+  std::vector<Method> shownGhosts;
+  for (const MethodOutcome& o : shown().overlays)
+    if (o.result) shownGhosts.push_back(o.method);
+  ASSERT_EQ(shownGhosts.size(), 2u);
+  expectLegend(shownGhosts);
+  if (const char* dir = std::getenv("TRAJLAB_TEST_IMAGES"))
+    window->grab().save(QString(dir) + "/robot_view_legend.png");
+  window->comparison()->setOverlay({});
+  emit window->comparison()->overlayChanged();
+  settle();
+  expectLegend({});
 }
 
 TEST_F(RobotViewTest, DoubleClickCentresOnTheLinkAndResetComesBack) {

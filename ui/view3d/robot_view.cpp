@@ -14,6 +14,7 @@
 #include "sim/sim_model.h"
 #include "view3d/gl_support.h"
 #include "view3d/mujoco_view.h"
+#include "view3d/overlay_legend.h"
 #include "view3d/polyline_simplify.h"
 
 namespace trajlab {
@@ -100,6 +101,8 @@ RobotView::RobotView(QWidget* parent)
   problem_->setWordWrap(true);
   problem_->hide();
   layout->addWidget(problem_);
+  legend_ = new OverlayLegend;
+  layout->addWidget(legend_);
   view_ = new MujocoView;
   layout->addWidget(view_, 1);
   view_->setDecorator(
@@ -120,6 +123,7 @@ void RobotView::setPlans(std::shared_ptr<const PlanSet> plans) {
   if (!view_) return;
   const bool newRobot = showModel();
   if (sim_) makeGhosts();
+  updateLegend();
   buildMarks();
   if (newRobot) resetCamera();
   updatePose();
@@ -192,6 +196,13 @@ void RobotView::makeGhosts() {
   for (const MethodOutcome& o : plans_->overlays)
     if (o.result)
       ghosts_.push_back(std::make_unique<Ghost>(Ghost{&*o.result, nullptr, sim_->clone(), {}, {}}));
+}
+
+void RobotView::updateLegend() {
+  if (!plans_ || !sim_) return legend_->clear();
+  std::vector<Method> ghosts;
+  for (const auto& ghost : ghosts_) ghosts.push_back(ghost->result->settings.method);
+  legend_->setMethods(plans_->main.settings.method, ghosts);
 }
 
 std::vector<Point3> RobotView::traceOf(const PlanResult& plan,

@@ -22,6 +22,7 @@ class QLabel;
 namespace trajlab {
 
 class MujocoView;
+class OverlayLegend;
 struct PlanResult;
 struct PlanSet;
 class SimModel;
@@ -46,6 +47,9 @@ class RobotView : public QWidget {
   QImage grabImage();
   QAction* resetViewAction() const { return resetView_; }
   QAction* topViewAction() const { return topView_; }
+  // The legend above the view: the current method and each ghost in its colour. Null without
+  // OpenGL.
+  OverlayLegend* legend() const { return legend_; }
 
  signals:
   void stepRequested(int direction);  // ← / → in the view: one servo period back / on
@@ -67,6 +71,8 @@ class RobotView : public QWidget {
   QAction* resetView_;
   QAction* topView_;
   QLabel* problem_ = nullptr;  // why there is no model
+  OverlayLegend* legend_ = nullptr;
+  void updateLegend();  // of plans_ and ghosts_
   std::shared_ptr<const PlanSet> plans_;
   std::shared_ptr<const ShownSimulation> simulation_;  // of plans_, or null
   double time_ = 0;
