@@ -17,6 +17,7 @@ add_library(trajlab_ui STATIC
   project/recovery_store.cpp
   canvas/tool_icons.cpp
   canvas/workspace_canvas.cpp
+  plots/impulse_labels.cpp
   plots/plot_panel.cpp
   compare/comparison_model.cpp
   compare/comparison_table.cpp
@@ -53,6 +54,7 @@ add_library(trajlab_ui STATIC
   sweep/sweep_plot.cpp
   view3d/gl_support.cpp
   view3d/mujoco_view.cpp
+  view3d/overlay_legend.cpp
   view3d/polyline_simplify.cpp
   view3d/robot_view.cpp
   view3d/scene_marks.cpp)

@@ -10,6 +10,7 @@
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QScrollBar>
 #include <QStandardItemModel>
 #include <QTableView>
@@ -20,6 +21,7 @@
 #include "compare/comparison_table.h"
 #include "compare/paper_table.h"
 #include "compare/ranking_chart.h"
+#include "metrics/metric_columns.h"
 #include "scenario/view_state.h"
 #include "window/quick_start.h"
 
@@ -460,14 +462,112 @@ TEST_F(TrustTest, TheRankingChartShowsTheTablesValuesBestFirst) {
   EXPECT_GE(ranking->bars().size(), 8u);
 }
 
-TEST_F(TrustTest, DeltaLabelsDoNotPileUpTheyOverlapped) {
+// Issue 21: each bar carries its value, written with the column's decimals (as Table 2 writes it).
+TEST_F(TrustTest, TheRankingBarsCarryTheirValuesTheyHadNone) {
+  RankingChart* ranking = window->comparison()->ranking();
+  const std::pair<int, MetricId> shownColumns[] = {{0, MetricId::PathErrorMax},
+                                                   {3, MetricId::MaxAcc}};
+  for (const auto& [choice, id] : shownColumns) {
+    ranking->columnChoice()->setCurrentIndex(choice);
+    const auto& bars = ranking->bars();
+    const QStringList& labels = ranking->valueLabels();
+    ASSERT_EQ(labels.size(), static_cast<int>(bars.size()));
+    for (std::size_t i = 0; i < bars.size(); ++i)
+      EXPECT_EQ(labels[static_cast<int>(i)],
+                QString::number(bars[i].second, 'f', metricColumn(id).windowDecimals))
+          << bars[i].first.toStdString();
+  }
+  ranking->columnChoice()->setCurrentIndex(0);
+  EXPECT_EQ(ranking->valueLabels().front().toStdString(), "0.181");  // θ2's max error [°]
+  EXPECT_EQ(ranking->valueLabels().front(), cellText(Method::LinearOverlapped, ErrMaxColumn));
+}
+
+// The box a QCPItemText draws its text in [px], from the item as QCustomPlot lays it out.
+QRectF drawnBox(const QCPItemText& item) {
+  const QRect text =
+      QFontMetrics(item.font())
+          .boundingRect(QRect(), Qt::TextDontClip | item.textAlignment(), item.text());
+  const QSizeF size = text.marginsAdded(item.padding()).size();
+  const Qt::Alignment at = item.positionAlignment();
+  QPointF topLeft = item.position->pixelPosition();
+  if (at & Qt::AlignHCenter) topLeft.rx() -= size.width() / 2;
+  if (at & Qt::AlignRight) topLeft.rx() -= size.width();
+  if (at & Qt::AlignVCenter) topLeft.ry() -= size.height() / 2;
+  if (at & Qt::AlignBottom) topLeft.ry() -= size.height();
+  return {topLeft, size};
+}
+
+// Issue 21: on linear interpolation (an impulse at every knot, both joints) the δ labels
+// overlapped; now no two label boxes meet, every box lies in the acceleration row, and the labels
+// together name every impulse (a merged label its count, "δθ1 ×3, max 32.7°/s").
+TEST_F(TrustTest, DeltaLabelsNeverOverlapAndNameEveryImpulseTheyOverlapped) {
   pickMethod(Method::Linear);
-  const auto& joints = shown().main.metrics.joints;
-  const int impulses = static_cast<int>(joints[0].impulses.size() + joints[1].impulses.size());
-  const int labels = window->plots()->impulseLabels().size();
-  EXPECT_GE(labels, 2);
-  EXPECT_LT(labels, impulses);  // 18 arrows, not 18 labels on top of each other
-  EXPECT_EQ(window->plots()->impulseArrows(), impulses);
+  for (int segments : {8, 30}) {
+    project()->edit(withSegments(segments), "segments");
+    settle();
+    SCOPED_TRACE(segments);
+    const auto& joints = shown().main.metrics.joints;
+    const int impulses = static_cast<int>(joints[0].impulses.size() + joints[1].impulses.size());
+    ASSERT_GE(impulses, 2 * (segments - 1));  // every interior knot, both joints
+    std::vector<QRectF> boxes;
+    int named = 0;
+    QCustomPlot* plot = window->plots()->plot();
+    const QRect row = plot->axisRects().at(PlotPanel::Acceleration)->rect();
+    for (int i = 0; i < plot->itemCount(); ++i) {
+      const auto* text = qobject_cast<QCPItemText*>(plot->item(i));
+      if (!text || !text->text().startsWith("δ")) continue;
+      boxes.push_back(drawnBox(*text));
+      const QRegularExpressionMatch count = QRegularExpression("×(\\d+)").match(text->text());
+      named += count.hasMatch() ? count.captured(1).toInt() : 1;
+      EXPECT_TRUE(QRectF(row).contains(boxes.back())) << text->text().toStdString();
+    }
+    EXPECT_EQ(static_cast<int>(boxes.size()), window->plots()->impulseLabels().size());
+    EXPECT_EQ(named, impulses);
+    for (std::size_t a = 0; a < boxes.size(); ++a)
+      for (std::size_t b = a + 1; b < boxes.size(); ++b)
+        EXPECT_FALSE(boxes[a].intersects(boxes[b]))
+            << window->plots()->impulseLabels()[static_cast<int>(a)].toStdString() << " / "
+            << window->plots()->impulseLabels()[static_cast<int>(b)].toStdString();
+    EXPECT_EQ(window->plots()->impulseArrows(), impulses);
+  }
+}
+
+// Issue 21: with many knots the canvas's knot labels crowded, and at the canvas's edge they were
+// cut. Now no two labels meet, every one lies inside the canvas, the first and last are labelled,
+// also when the path runs along the canvas's edge.
+TEST_F(TrustTest, KnotLabelsAreThinnedAndKeptInsideTheCanvasTheyCrowdedAndWereCut) {
+  const auto expectReadable = [&](const char* what) -> std::size_t {
+    SCOPED_TRACE(what);
+    WorkspaceCanvas* canvas = window->canvas();
+    const auto labels = canvas->knotLabels();
+    const int n = shown().prepared.knots.segments();
+    EXPECT_GE(labels.size(), 2u);
+    if (labels.size() < 2) return labels.size();
+    EXPECT_EQ(labels.front().knot, 0);
+    EXPECT_EQ(labels.back().knot, n);
+    for (std::size_t a = 0; a < labels.size(); ++a) {
+      EXPECT_TRUE(QRectF(canvas->rect()).contains(labels[a].box)) << "P" << labels[a].knot;
+      for (std::size_t b = a + 1; b < labels.size(); ++b)
+        EXPECT_FALSE(labels[a].box.intersects(labels[b].box))
+            << "P" << labels[a].knot << " / P" << labels[b].knot;
+    }
+    return labels.size();
+  };
+  project()->edit(withSegments(200), "segments");
+  settle();
+  const std::size_t fitted = expectReadable("fitted");
+  EXPECT_LT(fitted, 100u);  // thinned
+  EXPECT_GE(fitted, 3u);
+  // The path (x ≈ const on the paper example) 3 px from the canvas's right edge.
+  WorkspaceCanvas* canvas = window->canvas();
+  const double knotX = shown().prepared.knots.point.front().x();
+  const double scale = canvas->viewScale();
+  canvas->setView({knotX - (canvas->width() / 2.0 - 3) / scale, canvas->viewCenter().y()}, scale);
+  expectReadable("at the right edge");
+  project()->edit(withSegments(8), "segments");
+  settle();
+  canvas->fitToView();
+  EXPECT_EQ(expectReadable("8 knots"), 9u);  // room for every one
 }
 
 // --- Table 2 ---
