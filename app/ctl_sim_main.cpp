@@ -18,6 +18,7 @@
 #include "emulator/controller.h"
 #include "emulator/emulator_options.h"
 #include "link/message_names.h"
+#include "pipeline/prepared_scenario.h"
 #include "scenario/scenario_file.h"
 #include "sim/executed_simulation.h"
 #include "transport/link_listener.h"

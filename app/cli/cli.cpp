@@ -4,6 +4,7 @@
 #include "common/error.h"
 #include "common/last_resort.h"
 #include "scenario/scenario_file.h"
+#include "scenario/scenario.h"
 
 namespace trajlab::cli {
 

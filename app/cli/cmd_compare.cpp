@@ -10,6 +10,9 @@
 #include "io/text_table.h"
 #include "metrics/metric_columns.h"
 #include "pipeline/compare.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
+#include "pipeline/online_scenario.h"
 
 namespace trajlab::cli {
 

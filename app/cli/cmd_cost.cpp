@@ -9,6 +9,7 @@
 #include "cost/cost_table.h"
 #include "io/text_table.h"
 #include "pipeline/knots_for_accuracy.h"
+#include "plan/method_info.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab::cli {

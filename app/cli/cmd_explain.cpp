@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.h"
+#include "plan/method_info.h"
 #include "teach/method_explanation.h"
 
 namespace trajlab::cli {

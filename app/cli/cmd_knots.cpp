@@ -7,6 +7,7 @@
 #include "knots/knot_set.h"
 #include "path/path.h"
 #include "pipeline/knots_for_accuracy.h"
+#include "plan/method_info.h"
 #include "robot/scara.h"
 
 namespace trajlab::cli {

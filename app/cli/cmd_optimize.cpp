@@ -2,6 +2,7 @@
 // to limits (core/tune/optimize.h).
 
 #include "cli/command.h"
+#include "plan/method_info.h"
 #include "tune/metric_path.h"
 #include "tune/optimize.h"
 

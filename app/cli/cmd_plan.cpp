@@ -11,7 +11,9 @@
 #include "io/trajectory_file.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
 #include "pipeline/stream_plan.h"
+#include "plan/method_info.h"
 
 namespace trajlab::cli {
 

@@ -9,6 +9,9 @@
 #include "io/finite_values.h"
 #include "io/text_table.h"
 #include "pipeline/compare.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "sim/servo_simulation.h"
 #include "sim/simulation_file.h"
 

@@ -16,6 +16,7 @@
 #include "host/host_loop.h"
 #include "host/stream_job.h"
 #include "io/tick_file.h"
+#include "plan/method_info.h"
 #include "transport/local_emulator.h"
 #include "transport/stream_driver.h"
 

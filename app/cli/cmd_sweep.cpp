@@ -16,10 +16,12 @@
 #include "common/limits.h"
 #include "io/number_text.h"
 #include "io/text_table.h"
+#include "plan/method_info.h"
 #include "sweep/sweep_plot.h"
 #include "tune/metric_path.h"
 #include "tune/sweep.h"
 #include "tune/swept_key.h"
+#include "scenario/scenario.h"
 
 namespace trajlab::cli {
 

@@ -3,6 +3,7 @@
 #include "cli/command.h"
 #include "common/message_text.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab::cli {

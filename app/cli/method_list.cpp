@@ -4,6 +4,7 @@
 
 #include "common/message_text.h"
 #include "pipeline/compare.h"
+#include "plan/method_info.h"
 
 namespace trajlab::cli {
 

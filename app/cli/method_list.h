@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "cli/args.h"
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab::cli {
 

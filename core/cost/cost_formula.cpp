@@ -1,4 +1,5 @@
 #include "cost/cost_formula.h"
+#include "plan/method_info.h"
 
 #include <cmath>
 

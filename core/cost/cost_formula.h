@@ -6,7 +6,7 @@
 #include <string>
 
 #include "cost/op_counts.h"
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 

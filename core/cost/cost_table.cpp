@@ -7,6 +7,8 @@
 #include "knots/knot_set.h"
 #include "path/path.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

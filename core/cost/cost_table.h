@@ -10,9 +10,10 @@
 #include <vector>
 
 #include "cost/method_cost.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 // What the 1989 controller could afford: the CPU load of planning and servo evaluation, both
 // joints, on the MC68000.

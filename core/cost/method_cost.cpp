@@ -6,6 +6,7 @@
 #include "cost/counted.h"
 #include "eval/evaluate_piece.h"
 #include "plan/batch.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

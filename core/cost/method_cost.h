@@ -8,7 +8,8 @@
 
 #include "cost/cost_formula.h"
 #include "plan/joint_knot.h"
-#include "plan/method.h"
+#include "plan/method_id.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 
@@ -16,7 +17,7 @@ namespace trajlab {
 using KnotSource = std::function<std::vector<JointKnot<double>>(int segments)>;
 
 struct MethodCost {
-  Method method = Method::Linear;
+  Method method{};
   int segments = 0;     // n of the measured run
   int evaluations = 0;  // h per segment of the measured run
   OpCounts planning;    // planning all n segments, both joints

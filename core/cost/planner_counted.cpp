@@ -1,6 +1,7 @@
 // The planner on the operation-counting number type, compiled once, here.
 #include "cost/counted.h"
 #include "plan/batch.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

@@ -4,6 +4,7 @@
 #include "common/limits.h"
 #include "eval/evaluate_piece.h"
 #include "link/method_code.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

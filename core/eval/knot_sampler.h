@@ -7,6 +7,7 @@
 
 #include "eval/servo_sampler.h"
 #include "plan/online_planner.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

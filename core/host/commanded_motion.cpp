@@ -2,6 +2,7 @@
 
 #include "common/error.h"
 #include "metrics/compute_metrics.h"
+#include "pipeline/prepared_scenario.h"
 
 namespace trajlab {
 

@@ -11,6 +11,8 @@
 
 namespace trajlab {
 
+struct PreparedScenario;
+
 // The samples of `ticks` on `prepared` (planned at the ticks' period: its reference times are the
 // period boundaries; periods beyond the reference, a safe stop's ramp, follow at the period and
 // keep the last desired point). Sample k: q = count_k / ppr, dq = (count_{k+1} − count_k) /

@@ -8,7 +8,10 @@
 #include "link/method_code.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
 #include "pipeline/stream_plan.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "robot/scara.h"
 
 namespace trajlab {

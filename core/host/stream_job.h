@@ -11,10 +11,11 @@
 
 #include "host/tick_stream.h"
 #include "link/messages.h"
-#include "plan/method.h"
-#include "scenario/scenario.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 // How the user wants it streamed.
 struct StreamSettings {

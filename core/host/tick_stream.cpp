@@ -10,6 +10,7 @@
 #include "link/pulse_quantizer.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "pipeline/stream_plan.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

@@ -11,10 +11,11 @@
 
 #include "link/messages.h"
 #include "plan/joint_knot.h"
-#include "plan/method.h"
-#include "scenario/scenario.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 struct TickStream {
   std::uint32_t timerPeriodUs = 0;                      // one period [µs]

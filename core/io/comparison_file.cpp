@@ -9,6 +9,7 @@
 #include "io/finite_values.h"
 #include "io/number_text.h"
 #include "metrics/metric_columns.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

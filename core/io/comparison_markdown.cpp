@@ -8,6 +8,8 @@
 #include "common/error.h"
 #include "metrics/metric_columns.h"
 #include "metrics/paper_table2.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

@@ -8,6 +8,8 @@
 #include "common/file_io.h"
 #include "io/finite_values.h"
 #include "io/number_text.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

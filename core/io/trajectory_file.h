@@ -11,6 +11,8 @@
 
 namespace trajlab {
 
+struct PreparedScenario;
+
 // The CSV header line (with its newline) and one sample's row (appended, with its newline).
 constexpr const char* kTrajectoryCsvHeader = "t,q1,q2,dq1,dq2,ddq1,ddq2,x,y\n";
 void appendCsvRow(std::string& text, const Sample& sample);

@@ -1,4 +1,5 @@
 #include "link/method_code.h"
+#include "plan/method_info.h"
 
 #include <algorithm>
 

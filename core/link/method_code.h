@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "common/vec2.h"
 #include "metrics/paper_table2.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "metrics/metrics.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

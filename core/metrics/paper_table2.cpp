@@ -1,4 +1,5 @@
 #include "metrics/paper_table2.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

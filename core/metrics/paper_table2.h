@@ -4,7 +4,7 @@
 
 #include <optional>
 
-#include "plan/method.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

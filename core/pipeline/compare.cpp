@@ -11,6 +11,11 @@
 #include "knots/desired_cursor.h"
 #include "knots/knot_stream.h"
 #include "metrics/metrics_meter.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
+#include "pipeline/online_scenario.h"
 
 namespace trajlab {
 

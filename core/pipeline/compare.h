@@ -6,10 +6,13 @@
 #include <vector>
 
 #include "common/cancel_token.h"
-#include "pipeline/online_scenario.h"
 #include "pipeline/plan_result.h"
 
 namespace trajlab {
+
+struct OnlineScenario;
+struct PreparedScenario;
+struct Scenario;
 
 struct MethodOutcome {
   Method method;

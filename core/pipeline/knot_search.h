@@ -6,13 +6,13 @@
 #include <optional>
 
 #include "knots/knot_spec.h"
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 
 struct KnotSearch {
   KnotSpec spec;                     // the deviation spec searched for (tolerance, s, error kind)
-  Method method = Method::Linear;    // the scenario's own method, whose error was measured
+  Method method{};                   // the scenario's own method, whose error was measured
   int n = 0;                         // the segment count chosen
   double errorAtN = 0;               // the error kind's maximum Cartesian path error at n [m]
   std::optional<double> errorBelow;  // the same at n − 1 [m]; none when n is smallestN

@@ -9,6 +9,9 @@
 #include "joint_path/joint_path.h"
 #include "knots/knot_stream.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 
@@ -75,16 +78,16 @@ class Trials {
   std::string best() const {
     const auto it = smallest();
     return "the smallest reached: " +
-           fmtBeside(it->second.error * kCmPerM, scenario_.knots.toleranceCm) + " cm, at n = " +
-           std::to_string(it->first);
+           fmtBeside(it->second.error * kCmPerM, scenario_.knots.toleranceCm) +
+           " cm, at n = " + std::to_string(it->first);
   }
   const std::string& kind() const { return kind_; }
 
  private:
   std::map<int, Trial>::const_iterator smallest() const {
-    return std::min_element(
-        tried_.begin(), tried_.end(),
-        [](const auto& a, const auto& b) { return a.second.error < b.second.error; });
+    return std::min_element(tried_.begin(), tried_.end(), [](const auto& a, const auto& b) {
+      return a.second.error < b.second.error;
+    });
   }
 
   const Scenario& scenario_;

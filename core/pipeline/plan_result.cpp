@@ -1,4 +1,5 @@
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
 
 #include <cmath>
 
@@ -11,6 +12,7 @@
 #include "metrics/metrics_meter.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "plan/batch.h"
+#include "plan/planner_settings.h"
 #include "scenario/sim_checks.h"
 
 namespace trajlab {

@@ -2,6 +2,7 @@
 
 #include "eval/knot_sampler.h"
 #include "knots/knot_stream.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

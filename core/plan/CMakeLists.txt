@@ -1,1 +1,2 @@
-target_sources(trajlab_core PRIVATE method.cpp blend_alpha.cpp planner_double.cpp)
+target_sources(
+    trajlab_core PRIVATE method_info.cpp planner_settings.cpp blend_alpha.cpp planner_double.cpp)

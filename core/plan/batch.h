@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "plan/online_planner.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

@@ -1,20 +1,15 @@
 #pragma once
 // The planning methods TrajLab offers: the paper's, plus a block spline of any size and the offline
-// global spline. A method is chosen by its id (files, CLI) and shown by its paper notation (GUI).
-// Everything TrajLab knows about a method is its descriptor (MethodInfo) in method.cpp's table;
-// the rest of the code reads the descriptor instead of naming methods.
+// global spline. This list is the only place that names them all; everything TrajLab knows about a
+// method is its descriptor (plan/method_info.h, the table in method.cpp), and the rest of the code
+// reads the descriptor instead of naming methods. Include it only where a method is named.
 
-#include <array>
-#include <cstdint>
-#include <optional>
-#include <string>
-#include <string_view>
-#include <vector>
+#include "plan/method_id.h"
 
 namespace trajlab {
 
 // A method's identity; its position means nothing (the wire code is the descriptor's).
-enum class Method {
+enum class Method : std::uint8_t {
   Linear,                 // linear interpolation
   Cubic,                  // 3-3…3
   CubicQuarticEnds,       // 4-3…4
@@ -31,104 +26,5 @@ enum class Method {
   SplineBlock,            // cubic spline with block size m (beyond the paper)
   GlobalSpline,           // offline clamped cubic spline through all knots (the baseline)
 };
-
-// How the on-line planner plans the segments between the path's first and last (plan/
-// online_planner.h has the rules of each).
-enum class PlannerFamily {
-  Linear,       // a line per segment
-  Lspb,         // an LSPB per segment, knot velocities by eq. 11
-  SplineBlock,  // cubic spline blocks, block-end velocities by eq. 11
-  Overlapped,   // cubics with knot velocities from overlapped cubic + quadratic windows (eq. 14)
-  Block434,     // blocks of three segments: quartic, cubic, quartic
-  Block353,     // blocks of three segments: cubic, quintic, cubic
-};
-
-// How the path's first and last segments are planned.
-enum class EndRule {
-  Rest,    // by the family, from and to rest
-  Linear,  // lines at the end slopes (constant-velocity start and stop)
-  Lspb,    // LSPBs from and to rest (tb by planner.blend_ratio or planner.alpha)
-};
-
-// Values of MethodInfo::blockSize besides a number of segments.
-inline constexpr int kWholePath = 0;        // one block over the whole path (offline)
-inline constexpr int kTunedBlockSize = -1;  // planner.block_size
-
-// The settings of PlannerSettings a method reads (the parameter panel greys the others).
-struct MethodTunables {
-  bool blendRatio = false;  // planner.blend_ratio
-  bool alpha = false;       // planner.alpha (the LSPB ends' acceleration)
-};
-
-// The paper's Table 1 formula: per operation the {A, B, C, D} of [(A + B·h)n + C + D·h].
-struct PaperCostRow {
-  std::array<double, 4> add, mul, div;
-};
-
-// The paper's Table 2 row (joint θ2, the Fig. 6 example). Units as printed: deg, cm, deg/s,
-// deg/s². An impulsive acceleration is printed as δ(t).
-struct PaperRow {
-  double maxPathErrorDeg;              // max path error, joint space [deg]
-  double maxPathErrorCm;               // max path error, Cartesian space [cm]
-  double meanPathErrorDeg;             // mean path error, joint space [deg]
-  double meanPathErrorCm;              // mean path error, Cartesian space [cm]
-  double maxVelDegS;                   // max joint velocity [deg/s]
-  double meanVelDegS;                  // mean joint velocity [deg/s]
-  std::optional<double> maxAccDegS2;   // max joint acceleration [deg/s²]; empty: δ(t)
-  std::optional<double> meanAccDegS2;  // mean joint acceleration [deg/s²]; empty: δ(t)
-};
-
-// A method's descriptor. The members without a default must be given (the compiler warns of a
-// missing one, tests/plan/method_test.cpp checks every descriptor is complete).
-struct MethodInfo {
-  Method method;
-  std::string_view id;       // "lspb+cubic"
-  std::string_view name;     // the paper's notation, "LSPB + 3-3…3"
-  std::string_view summary;  // one line for tooltips and --help
-  int minSegments;           // fewest knot segments n the method accepts
-  bool inPaper;              // false for spline-block and global-spline
-  int wireCode;              // CONFIG's method code (1 … 255), fixed forever; 0: not streamable
-  std::uint32_t color;       // 0xRRGGBB, the method's colour in every view
-  // The planner: family, end rules, look-ahead [knots beyond a block's last knot] and block size
-  // [segments] (kWholePath, kTunedBlockSize).
-  PlannerFamily family;
-  EndRule ends;
-  bool quarticEnds;  // first and last segments quartics at zero acceleration (4-3…4, 4-3-2(3)…4)
-  int lookahead;
-  int blockSize;
-  std::optional<double> fixedBlendRatio = {};  // r = tb/tf the method fixes (bbpb: 1/2)
-  MethodTunables tunables = {};
-  std::optional<PaperCostRow> paperTable1 = {};  // the paper's Table 1 formula, if it has one
-  std::optional<PaperRow> paperTable2 = {};      // the paper's Table 2 row, if it has one
-
-  bool tunesBlockSize() const { return blockSize == kTunedBlockSize; }
-};
-
-// Every method, in the order of the paper's Table 2 followed by the extensions.
-const std::vector<MethodInfo>& allMethods();
-const MethodInfo& methodInfo(Method method);
-// Throws Error "unknown planner method 'x' (known: linear, cubic, …)".
-Method methodFromId(std::string_view id);
-
-// What a user tunes about the planner (scenario key "planner").
-struct PlannerSettings {
-  Method method = Method::LinearOverlapped;
-  double blendRatio = 0.25;  // r = tb/tf of the LSPB family, in (0, 0.5]
-  std::optional<double>
-      alpha;  // start/stop acceleration of the LSPB ends of the mixed methods [rad/s²], > 0
-  int blockSize = 2;  // m of spline-block, ≥ 1
-};
-
-// The method's name with its tunable filled in where the name has one: "Spline block (m = 3)".
-std::string methodLabel(const PlannerSettings& settings);
-
-// Throws Error naming the bad setting, its value and its range:
-//   "planner.blend_ratio = 0.7 is out of range (0, 0.5]", "planner.block_size = 0 must be at least
-//   1", "planner.alpha = -1 must be positive [rad/s^2]". Every setting is checked, whatever the
-//   method.
-void validateSettings(const PlannerSettings& settings);
-// validateSettings, then the knot segment count n against the method's minimum:
-//   "method 'block-434' needs at least 3 knot segments, got 2".
-void validate(const PlannerSettings& settings, int segments);
 
 }  // namespace trajlab

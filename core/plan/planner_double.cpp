@@ -1,5 +1,6 @@
 // The double planner is compiled once, here.
 #include "plan/batch.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

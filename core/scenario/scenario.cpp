@@ -1,6 +1,7 @@
 #include "scenario/scenario.h"
 
 #include "path/path.h"
+#include "plan/method.h"
 
 namespace trajlab {
 

@@ -9,7 +9,7 @@
 
 #include "common/vec2.h"
 #include "knots/knot_spec.h"
-#include "plan/method.h"
+#include "plan/planner_settings.h"
 #include "robot/scara.h"
 #include "sim/dynamics.h"
 

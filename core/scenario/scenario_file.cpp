@@ -12,9 +12,12 @@
 #include "joint_path/joint_path.h"
 #include "knots/knot_stream.h"
 #include "path/path.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "scenario/sim_checks.h"
 #include "scenario/strict_json.h"
 #include "scenario/view_state.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 
@@ -328,8 +331,8 @@ Json overrideValue(const std::string& setting, const std::string& key,
     std::string list;
     for (const std::string& k : kTextKeys) list += (list.empty() ? "" : ", ") + k;
     throw Error("--set " + printable(setting) + ": the value is not JSON (a number, true, false, " +
-                "null, [ … ], { … } or \"text\" in quotes; bare text is a string only for " +
-                list + ")");
+                "null, [ … ], { … } or \"text\" in quotes; bare text is a string only for " + list +
+                ")");
   }
   if (!isValidUtf8(valueText))
     throw Error("--set " + printable(setting) + ": the value is not valid UTF-8 text");
@@ -393,13 +396,12 @@ void applyOverride(Json& root, const std::string& setting) {
                     " is past the end (size " + size + ")");
       const std::size_t at = std::stoul(digits);
       node = &(*node)[at];
-      defaults = defaults && defaults->is_array() && at < defaults->size() ? &(*defaults)[at]
-                                                                           : nullptr;
+      defaults =
+          defaults && defaults->is_array() && at < defaults->size() ? &(*defaults)[at] : nullptr;
     } else if (node->is_object() || node->is_null()) {
       node = &(*node)[part];
-      defaults = defaults && defaults->is_object() && defaults->contains(part)
-                     ? &(*defaults)[part]
-                     : nullptr;
+      defaults = defaults && defaults->is_object() && defaults->contains(part) ? &(*defaults)[part]
+                                                                               : nullptr;
     } else {
       throw Error("--set " + printable(setting) + ": '" +
                   printable(key.substr(0, start ? start - 1 : 0)) + "' is not an object");

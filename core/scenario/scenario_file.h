@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "common/error.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 // Every problem found in a scenario, one message each.
 class ScenarioError : public Error {

@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "common/limits.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 

@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "scenario/scenario.h"
 #include "sim/dynamics.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 // Every problem of robot.dynamics (empty: ok).
 std::vector<std::string> dynamicsProblems(const RobotDynamics& dynamics);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "plan/method_info.h"
 #include "scenario/strict_json.h"
 
 namespace trajlab {

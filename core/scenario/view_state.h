@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "common/vec2.h"
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 

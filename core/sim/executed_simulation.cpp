@@ -2,6 +2,7 @@
 
 #include "host/commanded_motion.h"
 #include "pipeline/knots_for_accuracy.h"
+#include "pipeline/prepared_scenario.h"
 
 namespace trajlab {
 

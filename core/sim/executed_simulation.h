@@ -9,6 +9,8 @@
 
 namespace trajlab {
 
+struct PreparedScenario;
+
 // `scenario` as the controller runs it: sampled at `ticks`' period, the servo's encoder at their
 // resolution (the first axis's: the simulation has one), on the knots a deviation spec finds at
 // the scenario's own servo period. Throws Error as prepare() does.

@@ -7,6 +7,7 @@
 #include "robot/scara.h"
 #include "scara_template.h"
 #include "scenario/sim_checks.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 

@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "scenario/scenario.h"
-
 namespace trajlab {
+
+struct Scenario;
 
 // The model of `scenario` as MJCF text. Throws Error for a robot or dynamics setting out of range
 // (the scenario checks' messages), so that no bad number reaches MuJoCo.

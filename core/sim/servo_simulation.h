@@ -22,6 +22,8 @@
 
 namespace trajlab {
 
+struct PreparedScenario;
+
 // One servo sample of the simulated motion, at the plan's sample time. The commanded velocity and
 // acceleration are the plan's sample itself (PlanResult::samples, same index); the commanded angle
 // differs from it only by the pulse quantisation.

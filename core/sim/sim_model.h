@@ -7,13 +7,14 @@
 #include <string>
 
 #include "common/vec2.h"
-#include "scenario/scenario.h"
 
 // MuJoCo's types, declared as <mujoco/mujoco.h> does (include it to use them).
 typedef struct mjModel_ mjModel;
 typedef struct mjData_ mjData;
 
 namespace trajlab {
+
+struct Scenario;
 
 class SimModel {
  public:

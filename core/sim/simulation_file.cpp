@@ -5,6 +5,7 @@
 #include "io/finite_values.h"
 #include "io/number_text.h"
 #include "io/trajectory_file.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

@@ -1,8 +1,10 @@
 #include "teach/guided_tour.h"
 
 #include "common/resource_dir.h"
+#include "plan/method.h"
 #include "scenario/scenario_file.h"
 #include "teach/method_explanation.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 

@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "plan/method.h"
-#include "scenario/scenario.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 // The view a step is best seen in; the window raises it.
 enum class TourView {
@@ -25,9 +26,9 @@ enum class TourView {
 struct TourStep {
   std::string title;  // a few words: "Linear interpolation: impulses at every knot"
   std::string text;   // a paragraph of plain words; names the method by its paper notation
-  Method method = Method::Linear;  // planner.method to set
-  double s = 2.97;                 // knots.s to set, the end-segment factor (≥ 1)
-  int segments = 8;                // knots.segments to set, n (knots.mode = segments)
+  Method method{};    // planner.method to set
+  double s = 2.97;    // knots.s to set, the end-segment factor (≥ 1)
+  int segments = 8;   // knots.segments to set, n (knots.mode = segments)
   TourView view = TourView::Plots;
 };
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "plan/online_planner.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "plan/joint_knot.h"
-#include "plan/method.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

@@ -3,7 +3,9 @@
 #include <map>
 
 #include "common/error.h"
+#include "plan/method.h"
 #include "plan/online_planner.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

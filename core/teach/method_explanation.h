@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 

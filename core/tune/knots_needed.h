@@ -11,9 +11,11 @@
 
 #include "common/cancel_token.h"
 #include "pipeline/knot_search.h"
-#include "scenario/scenario.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 struct AccuracyGoal {
   double toleranceCm = 0.1;  // the largest maximum Cartesian path error allowed, > 0 [cm]
@@ -22,7 +24,7 @@ struct AccuracyGoal {
 
 // One method's answer.
 struct MethodKnots {
-  Method method = Method::Linear;
+  Method method{};
   std::optional<KnotSearch> search;  // n, the errors at n and n − 1, whether n is the smallest
   std::string error;                 // why the method cannot meet the goal here, else empty
 };

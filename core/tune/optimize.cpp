@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "common/error.h"
+#include "plan/method_info.h"
 #include "tune/metric_path.h"
 #include "tune/swept_key.h"
 #include "tune/tune_work.h"
@@ -30,8 +31,7 @@ struct Evaluation {
 // Plans the method at a value, once: a value asked again is the stored evaluation.
 class Evaluator {
  public:
-  Evaluator(const SweptKey& key, const OptimizeSpec& spec, TuneWork& work,
-            const CancelToken* token)
+  Evaluator(const SweptKey& key, const OptimizeSpec& spec, TuneWork& work, const CancelToken* token)
       : key_(key), spec_(spec), work_(work), token_(token) {}
 
   const Evaluation& at(double value) {

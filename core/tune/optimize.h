@@ -11,10 +11,11 @@
 
 #include "common/cancel_token.h"
 #include "common/limits.h"
-#include "plan/method.h"
-#include "scenario/scenario.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 // The search's bounds.
 // Values scanned first (evenly spaced from A to B, both included).
@@ -37,7 +38,7 @@ struct OptimizeSpec {
   std::string key;                              // the scenario key path ("knots.s")
   double from = 0;                              // A, the lower end (finite), key's unit
   double to = 0;                                // B, the upper end (finite, above A)
-  Method method = Method::LinearOverlapped;     // the method planned at every value
+  Method method = defaultMethod();              // the method planned at every value
   std::string objective = "max_path_error_cm";  // the metric minimised
   std::vector<MetricLimit> limits{};            // every one must hold at the answer
   double maxWork = limits::kMaxTuneWork;        // knots and samples in all (tune/tune_work.h)

@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "common/limits.h"
+#include "plan/method_info.h"
 #include "tune/swept_key.h"
 #include "tune/tune_work.h"
 #include "tune/value_rows.h"
@@ -49,7 +50,8 @@ SweepResult sweep(const Scenario& base, const std::string& source, const SweepSp
   const int total = static_cast<int>(result.values.size());
   for (int i = 0; i < total; ++i) {
     if (token) token->check();
-    const std::vector<nlohmann::ordered_json> rows = rowsAt(key, result.values[i], spec.methods, &work);
+    const std::vector<nlohmann::ordered_json> rows =
+        rowsAt(key, result.values[i], spec.methods, &work);
     for (size_t m = 0; m < rows.size(); ++m) result.methods[m].rows.push_back(rows[m]);
     if (token) token->report(static_cast<double>(i + 1) / total);
     if (progress) progress(i + 1, total);

@@ -11,10 +11,11 @@
 
 #include "common/cancel_token.h"
 #include "common/limits.h"
-#include "plan/method.h"
-#include "scenario/scenario.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 struct SweepSpec {
   std::string key;                // the scenario key path, as --set writes it ("knots.s")
@@ -53,9 +54,9 @@ std::vector<double> sweepValues(const SweepSpec& spec, bool integer);
 // "knots.s from nan to 5: the ends must be finite numbers", "a sweep needs at least one method",
 // what SweptKey refuses the key for (probed at A), and a sweep whose work, estimated from its ends,
 // is beyond limits::kMaxTuneWork (tune/tune_work.h). A value the scenario or a method refuses,
-// or whose work would take the sweep past that limit, is a row {"error": message}, not a throw. `token` is checked before each value (throws Cancelled
-// once cancelled: no value is planned after that) and hears the fraction done after each one, as
-// `progress` hears (done, total).
+// or whose work would take the sweep past that limit, is a row {"error": message}, not a throw.
+// `token` is checked before each value (throws Cancelled once cancelled: no value is planned after
+// that) and hears the fraction done after each one, as `progress` hears (done, total).
 SweepResult sweep(const Scenario& base, const std::string& source, const SweepSpec& spec,
                   const SweepProgress& progress = {}, const CancelToken* token = nullptr);
 

@@ -8,6 +8,7 @@
 #include "scenario/scenario_file.h"
 #include "scenario/strict_json.h"
 #include "tune/metric_path.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 

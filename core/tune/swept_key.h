@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "scenario/scenario.h"
-
 namespace trajlab {
+
+struct Scenario;
 
 class SweptKey {
  public:

@@ -5,6 +5,7 @@
 #include "io/comparison_file.h"
 #include "io/finite_values.h"
 #include "pipeline/compare.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

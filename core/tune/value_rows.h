@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 #include "tune/swept_key.h"
 #include "tune/tune_work.h"
 

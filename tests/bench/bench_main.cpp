@@ -60,8 +60,12 @@
 #include "emulator/stream_support.h"
 #include "eval/evaluate_piece.h"
 #include "pipeline/compare.h"
+#include "pipeline/prepared_scenario.h"
 #include "pipeline/stream_plan.h"
 #include "plan/batch.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "sim/servo_simulation.h"
 #include "tune/sweep.h"
 

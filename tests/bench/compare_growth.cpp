@@ -14,6 +14,9 @@
 #include "metrics/metrics_meter.h"
 #include "pipeline/compare.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method_info.h"
+#include "pipeline/online_scenario.h"
 
 namespace trajlab {
 namespace {

@@ -11,6 +11,10 @@
 #include "cost/method_cost.h"
 #include "eval/evaluate_piece.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 namespace {

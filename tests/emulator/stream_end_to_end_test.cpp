@@ -9,6 +9,8 @@
 #include "common/resource_dir.h"
 #include "emulator/stream_support.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method_info.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab {

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "common/file_io.h"
-#include "plan/method.h"
 
 #include "support/cli_run.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 namespace {

@@ -8,7 +8,9 @@
 
 #include "common/file_io.h"
 #include "common/resource_dir.h"
+#include "plan/method.h"
 #include "scenario/scenario_file.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

@@ -11,6 +11,7 @@
 #include "knots/knot_stream.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
 #include "scenario/scenario.h"
 
 namespace trajlab::fuzz {

@@ -9,6 +9,7 @@
 #include "fuzz/answer_cache.h"
 #include "fuzz/bounded_plan.h"
 #include "fuzz/scenario_input.h"
+#include "pipeline/prepared_scenario.h"
 #include "scenario/scenario_file.h"
 #include "sim/scara_mjcf.h"
 #include "sim/servo_simulation.h"

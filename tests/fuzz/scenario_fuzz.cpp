@@ -9,6 +9,7 @@
 
 #include "fuzz/bounded_plan.h"
 #include "fuzz/scenario_input.h"
+#include "pipeline/prepared_scenario.h"
 #include "scenario/scenario_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

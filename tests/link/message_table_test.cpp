@@ -15,6 +15,7 @@
 #include "link/frame.h"
 #include "link/message_type.h"
 #include "link/method_code.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 namespace {

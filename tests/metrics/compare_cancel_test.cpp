@@ -9,6 +9,8 @@
 
 #include "common/error.h"
 #include "pipeline/compare.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
 
 namespace trajlab {
 namespace {

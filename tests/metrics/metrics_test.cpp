@@ -7,6 +7,8 @@
 
 #include "metrics/compute_metrics.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
 
 namespace trajlab {
 namespace {

@@ -4,6 +4,9 @@
 
 #include "common/error.h"
 #include "pipeline/compare.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 namespace {
@@ -61,11 +64,10 @@ TEST(Pipeline, TooManySamplesToStoreAreRefusedBeforeAnyIsMade) {
     prepare(s);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(
-        e.what(),
-        "servo_period = 1e-06 s over a 3.17127 s path gives 3171272 samples per method, "
-        "more than the 1000000 TrajLab stores (raise the servo period, or stream: "
-        "trajlab-cli plan --stream)");
+    EXPECT_STREQ(e.what(),
+                 "servo_period = 1e-06 s over a 3.17127 s path gives 3171272 samples per method, "
+                 "more than the 1000000 TrajLab stores (raise the servo period, or stream: "
+                 "trajlab-cli plan --stream)");
   }
 }
 

@@ -13,6 +13,7 @@
 #include "scenario/scenario_file.h"
 #include "support/error_of.h"
 #include "support/test_folder.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

@@ -12,6 +12,7 @@
 
 #include "common/file_io.h"
 #include "io/comparison_file.h"
+#include "pipeline/prepared_scenario.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "tune/metric_path.h"

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/comparison_markdown.h"
+#include "pipeline/prepared_scenario.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "support/error_of.h"

@@ -11,6 +11,8 @@
 #include "io/comparison_file.h"
 #include "io/trajectory_file.h"
 #include "pipeline/compare.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
 #include "support/error_of.h"
 #include "support/test_folder.h"
 

@@ -8,7 +8,9 @@
 
 #include "common/error.h"
 #include "io/streamed_csv.h"
+#include "pipeline/prepared_scenario.h"
 #include "pipeline/stream_plan.h"
+#include "plan/method.h"
 #include "support/cli_run.h"
 #include "support/test_folder.h"
 

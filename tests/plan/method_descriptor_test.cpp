@@ -10,7 +10,9 @@
 #include "link/messages.h"
 #include "link/method_code.h"
 #include "metrics/paper_table2.h"
+#include "plan/method_info.h"
 #include "plan/online_planner.h"
+#include "plan/planner_settings.h"
 #include "teach/method_explanation.h"
 
 namespace trajlab {

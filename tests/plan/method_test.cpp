@@ -6,6 +6,8 @@
 #include "knot_sets.h"
 #include "plan/batch.h"
 #include "plan/method.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "support/error_of.h"
 
 namespace trajlab {

@@ -9,6 +9,7 @@
 
 #include "eval/trajectory.h"
 #include "plan/batch.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab::test {
 

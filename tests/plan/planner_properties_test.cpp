@@ -6,6 +6,9 @@
 #include <random>
 
 #include "knot_sets.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "plan_checks.h"
 
 namespace trajlab {

@@ -7,6 +7,8 @@
 
 #include "common/error.h"
 #include "knot_sets.h"
+#include "plan/method.h"
+#include "plan/planner_settings.h"
 #include "plan_checks.h"
 
 namespace trajlab {

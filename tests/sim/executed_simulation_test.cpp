@@ -6,6 +6,8 @@
 #include "common/resource_dir.h"
 #include "host/commanded_motion.h"
 #include "host/tick_stream.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
 #include "scenario/scenario_file.h"
 #include "sim/executed_simulation.h"
 

@@ -5,6 +5,8 @@
 #include <mujoco/mujoco.h>
 
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
 #include "sim/servo_simulation.h"
 #include "support/error_of.h"
 

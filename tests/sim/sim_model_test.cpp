@@ -11,6 +11,7 @@
 #include "sim/scara_mjcf.h"
 #include "sim/sim_model.h"
 #include "support/error_of.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

@@ -5,6 +5,7 @@
 
 #include "scenario/scenario_file.h"
 #include "support/error_of.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

@@ -8,7 +8,10 @@
 #include "common/resource_dir.h"
 #include "io/streamed_csv.h"
 #include "io/trajectory_file.h"
+#include "pipeline/prepared_scenario.h"
 #include "pipeline/stream_plan.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab {

@@ -10,6 +10,9 @@
 #include <set>
 
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 namespace {

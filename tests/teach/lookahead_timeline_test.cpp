@@ -9,7 +9,11 @@
 #include "common/error.h"
 #include "common/resource_dir.h"
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
 #include "plan/batch.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "scenario/scenario_file.h"
 #include "teach/method_explanation.h"
 

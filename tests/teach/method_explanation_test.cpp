@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "plan/method.h"
+#include "plan/method_info.h"
 #include "plan/online_planner.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 namespace {

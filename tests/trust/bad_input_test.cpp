@@ -13,6 +13,7 @@
 
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

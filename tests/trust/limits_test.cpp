@@ -11,10 +11,12 @@
 #include "common/error.h"
 #include "common/message_text.h"
 #include "path/path.h"
+#include "plan/method.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "tune/optimize.h"
 #include "tune/sweep.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {
@@ -32,8 +34,9 @@ TEST(Limits, KeyPathOf40PartsWasAcceptedBeyondTheFilesNestingLimit) {
   const std::string setting = deepKey(40) + "=1";
   const CliResult r = runCli({"validate", kPaper, "--set", setting});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, "--set " + printable(setting) +
-                       ": nested deeper than 32 levels (a key path of 40 parts)\n1 problem found\n");
+  EXPECT_EQ(r.err,
+            "--set " + printable(setting) +
+                ": nested deeper than 32 levels (a key path of 40 parts)\n1 problem found\n");
   // The path and the value together: 30 parts and a value 3 deep are 33 levels.
   const std::string nested = deepKey(30) + "=[[[1]]]";
   EXPECT_EQ(runCli({"validate", kPaper, "--set", nested}).err,
@@ -111,9 +114,9 @@ TEST(Limits, SweepOfAThousandValuesAtAMillionKnotsRanForFiftyMinutes) {
 }
 
 TEST(Limits, OptimizeAtAMillionKnotsWasUnbounded) {
-  const CliResult r = runCli({"optimize", kPaper, "--param", "knots.segments", "--from", "100",
-                              "--to", "1000000", "--method", "linear", "--set",
-                              "servo_period=1e-6"});
+  const CliResult r =
+      runCli({"optimize", kPaper, "--param", "knots.segments", "--from", "100", "--to", "1000000",
+              "--method", "linear", "--set", "servo_period=1e-6"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err,
             "optimize knots.segments from 100 to 1e+06 for linear: 81 values × 4171273 knots and "
@@ -190,9 +193,9 @@ TEST(Limits, MessagesRoundedTheValueUntilItSeemedToMeetTheRule) {
                        "1 problem found\n");
   EXPECT_EQ(runCli({"validate", kPaper, "--set", "knots.s=0.99999999"}).err,
             kPaper + ": knots.s = 0.99999999 must be at least 1\n1 problem found\n");
-  EXPECT_EQ(runCli({"validate", kPaper, "--set", "planner.blend_ratio=0.5000000001"}).err,
-            kPaper +
-                ": planner.blend_ratio = 0.5000000001 is out of range (0, 0.5]\n1 problem found\n");
+  EXPECT_EQ(
+      runCli({"validate", kPaper, "--set", "planner.blend_ratio=0.5000000001"}).err,
+      kPaper + ": planner.blend_ratio = 0.5000000001 is out of range (0, 0.5]\n1 problem found\n");
 }
 
 TEST(Limits, SetValueThatIsNotJsonSilentlyBecameAString) {

@@ -13,6 +13,8 @@
 #include "support/cli_run.h"
 #include "support/test_folder.h"
 #include "tune/swept_key.h"
+#include "joint_path/joint_path.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

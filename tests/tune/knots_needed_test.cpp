@@ -7,6 +7,9 @@
 #include <map>
 
 #include "pipeline/plan_result.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "support/error_of.h"

@@ -5,6 +5,8 @@
 
 #include "io/comparison_file.h"
 #include "pipeline/compare.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "support/error_of.h"

@@ -5,12 +5,14 @@
 
 #include <cmath>
 
+#include "plan/method.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "support/error_of.h"
 #include "tune/metric_path.h"
 #include "tune/optimize.h"
 #include "tune/sweep.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

@@ -6,10 +6,12 @@
 #include <cmath>
 
 #include "io/number_text.h"
+#include "plan/method.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "support/error_of.h"
 #include "tune/sweep.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "plan/method.h"
+#include "plan/method_info.h"
 #include "support/cli_run.h"
 
 namespace trajlab {

@@ -19,6 +19,8 @@
 #include "compare/cost_table_view.h"
 #include "compare/knots_needed_view.h"
 #include "cost/cost_table.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
 #include "scenario/scenario_file.h"
 #include "screenshot.h"
 #include "shared/background_job.h"

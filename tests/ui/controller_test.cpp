@@ -32,6 +32,7 @@
 #include "controller/stream_plot.h"
 #include "host/stream_job.h"
 #include "io/tick_file.h"
+#include "plan/method.h"
 #include "project/project.h"
 #include "scenario/scenario_file.h"
 #include "screenshot.h"

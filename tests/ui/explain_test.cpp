@@ -6,6 +6,7 @@
 #include <QScrollBar>
 
 #include "explain/explanation_view.h"
+#include "plan/method.h"
 #include "screenshot.h"
 #include "teach/method_explanation.h"
 #include "window_fixture.h"

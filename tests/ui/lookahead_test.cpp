@@ -3,6 +3,7 @@
 // Screenshots go to $TRAJLAB_SCREENSHOT_DIR when it is set.
 
 #include "lookahead/lookahead_strip.h"
+#include "plan/method.h"
 #include "plan/segment.h"
 #include "screenshot.h"
 #include "teach/lookahead_timeline.h"

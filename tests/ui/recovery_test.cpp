@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "common/resource_dir.h"
+#include "plan/method.h"
 #include "project/recovery_copy.h"
 #include "project/recovery_keeper.h"
 #include "project/recovery_store.h"
@@ -46,9 +47,8 @@ class RecoveryTest : public ::testing::Test {
   // `answer`.
   std::unique_ptr<MainWindow> window(Dialogs::RecoveryChoice answer,
                                      RecoveryDialogs** dialogs = nullptr) {
-    auto w = std::make_unique<MainWindow>(
-        MainWindow::Options{
-            .useSettings = false, .recoveryDir = recoveryDir, .simulateTableAlways = false});
+    auto w = std::make_unique<MainWindow>(MainWindow::Options{
+        .useSettings = false, .recoveryDir = recoveryDir, .simulateTableAlways = false});
     auto recording = std::make_unique<RecoveryDialogs>();
     recording->recoveryAnswer = answer;
     if (dialogs) *dialogs = recording.get();

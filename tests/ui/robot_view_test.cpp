@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "gl_window_fixture.h"
+#include "plan/method.h"
 
 namespace trajlab {
 namespace {

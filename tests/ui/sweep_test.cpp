@@ -2,12 +2,15 @@
 // per method; Cancel stops a sweep; the optimiser's Apply is one undoable edit; the scenario is
 // never changed by a sweep. Screenshots go to $TRAJLAB_SCREENSHOT_DIR when it is set.
 
+#include <qcustomplot.h>
+#include <QDockWidget>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <cmath>
 
+#include "plan/method.h"
 #include "screenshot.h"
 #include "shared/method_text.h"
 #include "sweep/sweep_job.h"

@@ -6,6 +6,7 @@
 #include <QPushButton>
 
 #include "explain/explanation_view.h"
+#include "plan/method.h"
 #include "screenshot.h"
 #include "shared/method_text.h"
 #include "teach/guided_tour.h"

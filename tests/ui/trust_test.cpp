@@ -1,5 +1,6 @@
 // Issue 8, the window: each test is named after what broke, and checks values.
 
+#include <qcustomplot.h>
 #include <sys/stat.h>
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -24,6 +25,9 @@
 #include "window/quick_start.h"
 
 #include "common/resource_dir.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
 #include "window_fixture.h"
 
 namespace trajlab {

@@ -19,6 +19,7 @@
 #include "compare/comparison_table.h"
 #include "gl_objects.h"
 #include "gl_window_fixture.h"
+#include "plan/method.h"
 #include "support/resident_memory.h"
 
 namespace trajlab {

@@ -3,8 +3,10 @@
 
 #include "window_fixture.h"
 
+#include <qcustomplot.h>
 #include <QSlider>
 
+#include "plan/method.h"
 #include "project/commands.h"
 
 namespace trajlab {

@@ -7,9 +7,12 @@
 #include <QWidget>
 #include <memory>
 
+#include "common/vec2.h"
 #include "scenario/scenario.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 struct PlanSet;
 

@@ -5,7 +5,9 @@
 #include <limits>
 
 #include "common/vec2.h"
-#include "plan/method.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
+#include "project/planning.h"
 #include "shared/display_units.h"
 #include "shared/method_text.h"
 #include "shared/palette.h"

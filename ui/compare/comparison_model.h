@@ -14,10 +14,13 @@
 #include <vector>
 
 #include "metrics/metric_columns.h"
-#include "project/planning.h"
 #include "shared/cell_table_model.h"
 
 namespace trajlab {
+
+struct MethodOutcome;
+struct PlanTable;
+struct ShownSimulation;
 
 class ComparisonModel : public CellTableModel {
   Q_OBJECT

@@ -1,5 +1,8 @@
 #include "compare/comparison_table.h"
+
 #include "plan/method.h"
+#include "plan/method_info.h"
+#include "project/planning.h"
 #include "shared/method_text.h"
 
 #include <QComboBox>

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "compare/comparison_model.h"
-#include "project/planning.h"
+#include "plan/method_id.h"
 
 class QComboBox;
 class QLabel;
@@ -27,6 +27,9 @@ class QTabWidget;
 class QTableView;
 
 namespace trajlab {
+
+struct PlanTable;
+struct ShownSimulation;
 
 class CostTableView;
 class KnotsNeededView;
@@ -85,7 +88,7 @@ class ComparisonTable : public QWidget {
   std::shared_ptr<const PlanTable> data_;
   std::shared_ptr<const ShownSimulation> simulation_;
   QString stale_;
-  Method shownCurrent_ = Method::Linear;  // the current method the view last scrolled to
+  Method shownCurrent_{};  // the current method the view last scrolled to
   QComboBox* joint_;
   QComboBox* definition_;
   QComboBox* values_;  // planned, or tracked by the simulated SCARA

@@ -11,10 +11,12 @@
 #include "compare/reason_delegate.h"
 #include "cost/cost_table.h"
 #include "io/text_table.h"
+#include "plan/method_info.h"
 #include "shared/cell_table_model.h"
 #include "shared/display_units.h"
 #include "shared/method_text.h"
 #include "shared/sort_last_proxy.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 

@@ -13,12 +13,13 @@
 
 #include "common/limits.h"
 #include "compare/reason_delegate.h"
-#include "plan/method.h"
+#include "plan/method_info.h"
 #include "shared/background_job.h"
 #include "shared/cell_table_model.h"
 #include "shared/display_units.h"
 #include "shared/method_text.h"
 #include "shared/sort_last_proxy.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 

@@ -4,6 +4,7 @@
 #include <QHeaderView>
 
 #include "metrics/paper_table2.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

@@ -24,6 +24,7 @@
 #include "controller/link_form.h"
 #include "controller/stream_gauges.h"
 #include "controller/stream_plot.h"
+#include "pipeline/prepared_scenario.h"
 #include "project/project.h"
 #include "shared/method_text.h"
 

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "host/host_loop.h"
 #include "link/byte_link.h"
+#include "pipeline/prepared_scenario.h"
 #include "transport/stream_driver.h"
 
 namespace trajlab {

@@ -15,11 +15,12 @@
 #include "host/host_session.h"
 #include "host/stream_job.h"
 #include "link/messages.h"
-#include "scenario/scenario.h"
 
 class QTimer;
 
 namespace trajlab {
+
+struct Scenario;
 
 class StreamDriver;
 

@@ -2,6 +2,8 @@
 
 #include <QObject>
 
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "shared/palette.h"
 #include "teach/method_explanation.h"
 

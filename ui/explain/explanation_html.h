@@ -4,7 +4,7 @@
 
 #include <QString>
 
-#include "plan/method.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

@@ -1,6 +1,8 @@
 #include "explain/explanation_view.h"
 
 #include "explain/explanation_html.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "project/project.h"
 
 namespace trajlab {

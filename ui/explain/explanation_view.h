@@ -5,7 +5,7 @@
 
 #include <QTextBrowser>
 
-#include "plan/method.h"
+#include "plan/planner_settings.h"
 
 namespace trajlab {
 

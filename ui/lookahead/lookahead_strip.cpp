@@ -3,6 +3,7 @@
 #include <QPainter>
 #include <algorithm>
 
+#include "plan/planner_settings.h"
 #include "project/planning.h"
 #include "shared/method_text.h"
 #include "shared/palette.h"

@@ -15,6 +15,7 @@
 #include "common/limits.h"
 #include "parameters/number_field.h"
 #include "path/path.h"
+#include "plan/method_info.h"
 #include "project/commands.h"
 #include "shared/display_units.h"
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 class QCustomPlot;
 class QCPAxisRect;

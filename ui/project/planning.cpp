@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "common/limits.h"
 #include "path/path.h"
+#include "pipeline/prepared_scenario.h"
 #include "shared/background_job.h"
 #include "shared/display_units.h"
 

@@ -19,6 +19,8 @@
 #include <QString>
 
 #include "pipeline/compare.h"
+#include "pipeline/prepared_scenario.h"
+#include "plan/method_id.h"
 #include "sim/servo_simulation.h"
 
 namespace trajlab {
@@ -35,7 +37,7 @@ struct PlanSet {
 struct PlanTable {
   Scenario scenario;  // as planned: a deviation spec resolved (PreparedScenario::scenario)
   std::vector<MethodOutcome> outcomes;
-  Method own = Method::Linear;                       // the scenario's own method
+  Method own{};                                      // the scenario's own method
   std::array<std::array<double, 2>, 2> limitsDeg{};  // the robot's [[lo, hi] θ1, θ2] [deg]
   bool paperExample =
       false;  // the scenario is the paper's Fig. 6 example (robot, path, knots, timing)

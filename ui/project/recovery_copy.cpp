@@ -9,6 +9,7 @@
 #include "common/file_io.h"
 #include "scenario/scenario_file.h"
 #include "scenario/strict_json.h"
+#include "scenario/scenario.h"
 
 namespace trajlab {
 

@@ -9,7 +9,7 @@
 #include <QString>
 #include <vector>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 
@@ -33,7 +33,7 @@ class CellTableModel : public QAbstractTableModel {
   };
   // One method's row: a cell per column.
   struct Row {
-    Method method = Method::Linear;
+    Method method{};
     QString reason;  // non-empty: the method cannot run here
     std::vector<Cell> cells;
   };

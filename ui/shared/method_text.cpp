@@ -1,4 +1,5 @@
 #include "shared/method_text.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

@@ -3,7 +3,7 @@
 
 #include <QString>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 

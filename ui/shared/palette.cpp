@@ -1,4 +1,5 @@
 #include "shared/palette.h"
+#include "plan/method_info.h"
 
 namespace trajlab {
 

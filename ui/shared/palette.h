@@ -4,7 +4,7 @@
 
 #include <QColor>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 
 namespace trajlab {
 

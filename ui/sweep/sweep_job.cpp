@@ -1,4 +1,5 @@
 #include "sweep/sweep_job.h"
+#include "scenario/scenario.h"
 
 #include <memory>
 

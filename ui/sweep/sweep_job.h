@@ -5,12 +5,13 @@
 
 #include <string>
 
-#include "scenario/scenario.h"
 #include "shared/background_job.h"
 #include "tune/optimize.h"
 #include "tune/sweep.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 class SweepJob : public BackgroundJob {
   Q_OBJECT

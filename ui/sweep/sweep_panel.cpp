@@ -17,6 +17,8 @@
 
 #include "common/error.h"
 #include "common/limits.h"
+#include "plan/method.h"
+#include "plan/method_info.h"
 #include "project/project.h"
 #include "shared/display_units.h"
 #include "shared/method_text.h"

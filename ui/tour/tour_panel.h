@@ -9,8 +9,8 @@
 #include <QWidget>
 #include <optional>
 
-#include "scenario/scenario.h"
 #include "teach/guided_tour.h"
+#include "scenario/scenario.h"
 
 class QLabel;
 class QPushButton;
@@ -18,6 +18,8 @@ class QTextBrowser;
 class QUndoCommand;
 
 namespace trajlab {
+
+struct Scenario;
 
 class Project;
 

@@ -39,6 +39,7 @@
 #include "io/trajectory_file.h"
 #include "lookahead/lookahead_strip.h"
 #include "parameters/parameter_panel.h"
+#include "plan/method_info.h"
 #include "plots/plot_panel.h"
 #include "project/planning.h"
 #include "project/project.h"
@@ -117,7 +118,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       progress_(new QProgressBar(this)),
       cancel_(new QPushButton(tr("Cancel"), this)) {
   planning_->setTableSimulation(options.simulateTableAlways ? Planning::TableSimulation::Eager
-                                                             : Planning::TableSimulation::OnDemand);
+                                                            : Planning::TableSimulation::OnDemand);
   // The canvas with the look-ahead strip under it, both following the time cursor.
   auto* centre = new QWidget(this);
   auto* centreLayout = new QVBoxLayout(centre);
