@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "scenario/scenario.h"
-
 namespace trajlab {
+
+struct Scenario;
 
 class SweptKey {
  public:

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "plan/method_info.h"
 #include "teach/method_explanation.h"
 
 namespace trajlab {

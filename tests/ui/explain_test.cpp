@@ -8,7 +8,9 @@
 #include <QTextDocument>
 
 #include "explain/explanation_view.h"
+#include "plan/method.h"
 #include "screenshot.h"
+#include "plan/method_info.h"
 #include "teach/method_explanation.h"
 #include "window_fixture.h"
 

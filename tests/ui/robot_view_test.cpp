@@ -8,6 +8,7 @@
 
 #include "compare/comparison_table.h"
 #include "gl_window_fixture.h"
+#include "plan/method.h"
 #include "shared/method_text.h"
 #include "view3d/overlay_legend.h"
 

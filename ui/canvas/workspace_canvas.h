@@ -10,9 +10,12 @@
 #include <memory>
 #include <vector>
 
+#include "common/vec2.h"
 #include "scenario/scenario.h"
 
 namespace trajlab {
+
+struct Scenario;
 
 struct PlanSet;
 

@@ -3,6 +3,8 @@
 #include <QObject>
 
 #include "explain/math_html.h"
+#include "plan/method_info.h"
+#include "plan/planner_settings.h"
 #include "shared/palette.h"
 #include "teach/method_explanation.h"
 

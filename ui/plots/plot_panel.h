@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "plan/method.h"
+#include "plan/method_id.h"
 #include "plots/impulse_labels.h"
 
 class QCustomPlot;
