@@ -235,7 +235,7 @@ void PlotPanel::addMethod(const PlanResult& result, const PlanSet& plans, bool o
       QCPGraph* g = plot_->addGraph(rows_[r]->axis(QCPAxis::atBottom), valueAxis);
       g->setData(t, values[r][j], true);
       QPen pen(overlay ? methodColor(m) : (j == kCartesian ? QColor(60, 60, 60) : jointColor(j)));
-      pen.setWidthF(overlay && main ? 2.2 : 1.4);
+      pen.setWidthF((overlay && main ? 2.2 : 1.4) * presentationScale_);
       pen.setStyle(j == 0 ? Qt::SolidLine
                           : (j == 1 ? (overlay ? Qt::DashLine : Qt::SolidLine) : Qt::DotLine));
       g->setPen(pen);
@@ -304,7 +304,7 @@ void PlotPanel::addSimulated(const SimulationResult& simulation, const PlanResul
           plot_->addGraph(rows_[r]->axis(QCPAxis::atBottom), rows_[r]->axis(QCPAxis::atLeft));
       g->setData(t, values[r][j], true);
       QPen pen((overlay ? methodColor(plan.settings.method) : jointColor(j)).lighter(140));
-      pen.setWidthF(1.2);
+      pen.setWidthF(1.2 * presentationScale_);
       pen.setStyle(Qt::DashDotDotLine);
       g->setPen(pen);
       if (current)
@@ -571,6 +571,28 @@ void PlotPanel::fitRows(bool keepTime) {
       axis->setRange(r == PathError ? range.lower : range.lower - pad, range.upper + pad);
     }
   }
+}
+
+void PlotPanel::setPresentationScale(double scale) {
+  // Rescale what is drawn now (lines, the axes' fonts) from the old scale to the new.
+  const double k = scale / presentationScale_;
+  presentationScale_ = scale;
+  for (int i = 0; i < plot_->graphCount(); ++i) {
+    QPen pen = plot_->graph(i)->pen();
+    pen.setWidthF(pen.widthF() * k);
+    plot_->graph(i)->setPen(pen);
+  }
+  const auto scaled = [k](QFont f) {
+    f.setPointSizeF(f.pointSizeF() * k);
+    return f;
+  };
+  for (QCPAxisRect* rect : rows_)
+    for (QCPAxis* axis : rect->axes()) {
+      axis->setTickLabelFont(scaled(axis->tickLabelFont()));
+      axis->setLabelFont(scaled(axis->labelFont()));
+    }
+  legend_->setFont(scaled(legend_->font()));
+  plot_->replot();
 }
 
 void PlotPanel::resetView() {

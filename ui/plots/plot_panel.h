@@ -52,6 +52,10 @@ class PlotPanel : public QWidget {
   const std::vector<QCPGraph*>& simulatedOverlayGraphs() const { return simulatedOverlays_; }
   void setTime(double t);  // [s]
   void resetView();        // whole trajectory, every row fitted
+  // Presentation mode: lines `scale` times thicker and the axes' fonts `scale` times larger
+  // (1: as drawn normally), for this and every later plot.
+  void setPresentationScale(double scale);
+  double presentationScale() const { return presentationScale_; }
   // Exports the stacked plots (PNG/PDF/SVG by extension); throws Error.
   void exportTo(const QString& file) const;
 
@@ -105,6 +109,7 @@ class PlotPanel : public QWidget {
   std::vector<QCPGraph*> simulatedOverlays_;            // the overlaid methods' tracking errors
   std::vector<std::pair<int, double>> limitLines_;
   int impulseArrows_ = 0;
+  double presentationScale_ = 1;
   QStringList impulseLabels_;
   std::vector<ImpulseMark> impulseMarks_;   // the current method's jumps [°/s]
   std::vector<QCPItemText*> impulseTexts_;  // their labels, owned by the plot

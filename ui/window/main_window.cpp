@@ -54,6 +54,7 @@
 #include "window/quick_start.h"
 #include "window/recovery_offer.h"
 #include "window/window_keys.h"
+#include "window/workspaces.h"
 
 namespace trajlab {
 
@@ -232,15 +233,30 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     }
   }
 
-  resize(1440, 900);
+  // 1440×900, or the screen's room when it has less; then the remembered geometry and each
+  // workspace's remembered arrangement, and the workspace last used (the first the first time).
+  resize(QSize(1440, 900).boundedTo(screen()->availableGeometry().size()));
+  QString workspace = allWorkspaces().front().id;
   if (options_.useSettings) {
-    const QSettings settings;
+    QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
-    plotsShare_ = settings.value("window/plotsShare", plotsShare_).toDouble();
-    tableShare_ = settings.value("window/tableShare", tableShare_).toDouble();
+    for (const WorkspaceInfo& w : allWorkspaces()) {
+      settings.beginGroup(QString("workspaces/") + w.id);
+      if (settings.contains("state")) {
+        WorkspaceLayout layout{settings.value("state").toByteArray(), {}};
+        const QVariantMap shares = settings.value("shares").toMap();
+        for (auto it = shares.begin(); it != shares.end(); ++it)
+          if (const double share = it.value().toDouble(); share > 0 && share < 1)
+            layout.shares[it.key()] = share;
+        workspaceLayouts_[w.id] = layout;
+      }
+      settings.endGroup();
+    }
+    if (findWorkspace(settings.value("workspace").toString()))
+      workspace = settings.value("workspace").toString();
     lastDir_ = settings.value("lastDir", QDir::homePath()).toString();
   }
+  showWorkspace(workspace);
   if (lastDir_.isEmpty() || isExampleDir(lastDir_)) lastDir_ = QDir::homePath();
   canvas_->setScenario(project_->scenario());
   parameters_->setScenario(project_->scenario());
@@ -261,57 +277,91 @@ void MainWindow::setDialogs(std::unique_ptr<Dialogs> dialogs) {
 // --- Layout ---
 
 void MainWindow::buildDocks() {
+  // Every dock's content scrolls when the window is smaller than it would like: the window's
+  // minimum size is set by no panel (a form stays at its own width and scrolls vertically).
   auto dock = [this](const QString& title, const QString& name, QWidget* content,
-                     Qt::DockWidgetArea area) {
+                     Qt::DockWidgetArea area, bool scrolls) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
+    if (scrolls) {
+      auto* scroll = new QScrollArea;
+      scroll->setWidget(content);
+      scroll->setWidgetResizable(true);
+      scroll->setFrameShape(QFrame::NoFrame);
+      content = scroll;
+    }
     d->setWidget(content);
     addDockWidget(area, d);
+    d->installEventFilter(this);
     return d;
   };
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(parameters_);
-  scroll->setWidgetResizable(true);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
-  dock(tr("Parameters"), "parameters", scroll, Qt::LeftDockWidgetArea);
-  plotsDock_ = dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea);
-  tableDock_ = dock(tr("Comparison: the methods side by side"), "comparison", comparison_,
-                    Qt::BottomDockWidgetArea);
-  // The 3D view shares the plots' place, as a tab behind them.
-  robotDock_ = dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea);
-  tabifyDockWidget(plotsDock_, robotDock_);
-  // So does the controller: streaming wants the height of the right side.
-  QDockWidget* controllerDock =
-      dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea);
-  tabifyDockWidget(robotDock_, controllerDock);
-  // Table 2 as a ranking chart: one column as bars, also on the right, behind the plots.
-  QDockWidget* rankingDock =
-      dock(tr("Ranking"), "ranking", comparison_->ranking(), Qt::RightDockWidgetArea);
-  tabifyDockWidget(controllerDock, rankingDock);
-  // And the method's explanation, read beside the canvas like the plots.
-  QDockWidget* explainDock = dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea);
-  tabifyDockWidget(rankingDock, explainDock);
-  // And the sweeps: a plot of their own, the height of the right side.
-  QDockWidget* sweepDock = dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea);
-  tabifyDockWidget(explainDock, sweepDock);
+  QDockWidget* parameters =
+      dock(tr("Parameters"), "parameters", parameters_, Qt::LeftDockWidgetArea, true);
+  auto* parameterScroll = static_cast<QScrollArea*>(parameters->widget());
+  parameterScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  parameterScroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
+  dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea, false);
+  dock(tr("Comparison: the methods side by side"), "comparison", comparison_,
+       Qt::BottomDockWidgetArea, false);
+  dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea, false);
+  dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea, true);
+  // Table 2 as a ranking chart: one column as bars.
+  dock(tr("Ranking"), "ranking", comparison_->ranking(), Qt::RightDockWidgetArea, false);
+  dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea, false);
+  dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea, true);
   // The guided tour, under the parameters, while it runs; left only by its Leave button (which
   // asks whether to return to the user's scenario).
-  QDockWidget* tourDock = dock(tr("Guided tour"), "tour", tour_, Qt::LeftDockWidgetArea);
+  QDockWidget* tourDock = dock(tr("Guided tour"), "tour", tour_, Qt::LeftDockWidgetArea, true);
   tourDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   tourDock->hide();
-  plotsDock_->raise();
-  resizeDocks({plotsDock_}, {600}, Qt::Horizontal);
-  resizeDocks({tableDock_}, {230}, Qt::Vertical);
-  plotsShare_ = 600.0 / 1440;
-  tableShare_ = 230.0 / 900;
-  plotsDock_->installEventFilter(this);
-  tableDock_->installEventFilter(this);
 
   auto* bar = new QToolBar(tr("Timeline"), this);
   bar->setObjectName("timeline");
   bar->addWidget(timeline_);
   addToolBar(Qt::BottomToolBarArea, bar);
+}
+
+// --- Workspaces ---
+
+void MainWindow::showWorkspace(const QString& id) {
+  const WorkspaceInfo* next = findWorkspace(id);
+  if (!next) return;
+  // Remember how the workspace being left was arranged, then arrange the next as it was left (or
+  // by its default the first time).
+  if (!workspace_.isEmpty()) workspaceLayouts_[workspace_] = {saveState(), shares_};
+  workspace_ = next->id;
+  if (const auto it = workspaceLayouts_.find(workspace_); it != workspaceLayouts_.end()) {
+    shares_ = it->second.shares;
+    restoringDocks_ = true;
+    restoreState(it->second.state);
+    restoringDocks_ = false;
+    applyShares();
+  } else {
+    restoringDocks_ = true;
+    shares_ = arrangeDocks(*this, *next);
+    restoringDocks_ = false;
+  }
+  for (QAction* a : workspaceActions_->actions())
+    a->setChecked(a->data().toString() == workspace_);
+}
+
+void MainWindow::resetLayout() {
+  workspaceLayouts_.erase(workspace_);
+  const QString id = workspace_;
+  workspace_.clear();
+  showWorkspace(id);
+}
+
+void MainWindow::applyShares() {
+  restoringDocks_ = true;
+  for (const auto& [name, share] : shares_) {
+    auto* d = findChild<QDockWidget*>(name);
+    if (!d || !d->isVisible()) continue;
+    const bool across = dockWidgetArea(d) == Qt::BottomDockWidgetArea;
+    resizeDocks({d}, {static_cast<int>(share * (across ? height() : width()))},
+                across ? Qt::Vertical : Qt::Horizontal);
+  }
+  restoringDocks_ = false;
 }
 
 bool MainWindow::raiseDock(const QString& objectName) {
@@ -453,7 +503,38 @@ void MainWindow::buildActions() {
   bar->addSeparator();
   bar->addWidget(errorGain_);
 
-  // Planner: every method, the first nine on Ctrl+1 … Ctrl+9.
+  // Presentation: larger fonts for a projector, and the whole screen.
+  QAction* present = view->addAction(tr("&Presentation mode"));
+  present->setCheckable(true);
+  present->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));
+  present->setToolTip(tr("Larger fonts and lines, for a projector"));
+  connect(present, &QAction::toggled, this, &MainWindow::setPresentationMode);
+  action(view, tr("&Full screen"), QKeySequence(tr("F11")),
+         [this] { isFullScreen() ? showNormal() : showFullScreen(); });
+
+  // Workspaces: one per task, Ctrl+1 … Ctrl+5, on their own toolbar too; Reset layout gives the
+  // current one its default arrangement back.
+  QMenu* workspaces = menuBar()->addMenu(tr("&Workspace"));
+  auto* workspaceBar = new QToolBar(tr("Workspaces"), this);
+  workspaceBar->setObjectName("workspaces");
+  workspaceActions_ = new QActionGroup(this);
+  int key = 0;
+  for (const WorkspaceInfo& w : allWorkspaces()) {
+    QAction* a = workspaces->addAction(tr(w.title));
+    a->setCheckable(true);
+    a->setData(QString(w.id));
+    a->setToolTip(tr(w.summary));
+    a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(++key)));
+    workspaceActions_->addAction(a);
+    workspaceBar->addAction(a);
+    const QString id = w.id;
+    connect(a, &QAction::triggered, this, [this, id] { showWorkspace(id); });
+  }
+  workspaces->addSeparator();
+  action(workspaces, tr("&Reset layout"), {}, &MainWindow::resetLayout);
+  addToolBar(Qt::TopToolBarArea, workspaceBar);
+
+  // Planner: every method, the first nine on Alt+1 … Alt+9.
   QMenu* planner = menuBar()->addMenu(tr("&Planner"));
   methodActions_ = new QActionGroup(this);
   int index = 0;
@@ -462,7 +543,7 @@ void MainWindow::buildActions() {
     a->setCheckable(true);
     a->setData(static_cast<int>(info.method));
     a->setToolTip(methodId(info.method));
-    if (++index <= 9) a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(index)));
+    if (++index <= 9) a->setShortcut(QKeySequence(QString("Alt+%1").arg(index)));
     methodActions_->addAction(a);
     const Method m = info.method;
     connect(a, &QAction::triggered, this, [this, m] {
@@ -579,8 +660,7 @@ bool MainWindow::offerRecovery() {
 }
 
 bool MainWindow::showRobotView() {
-  robotDock_->show();
-  robotDock_->raise();
+  raiseDock("view3d");
   QApplication::processEvents();
   return robotView_->view() != nullptr;
 }
@@ -776,6 +856,17 @@ void MainWindow::rememberDir(const QString& file) {
   if (options_.useSettings) QSettings().setValue("lastDir", dir);
 }
 
+// --- Presentation mode ---
+
+void MainWindow::setPresentationMode(bool on) {
+  // The application's font, 1.5 times larger (every view follows it), and thicker plot lines.
+  if (!normalFont_) normalFont_ = QApplication::font();
+  QFont font = *normalFont_;
+  if (on) font.setPointSizeF(font.pointSizeF() * 1.5);
+  QApplication::setFont(font);
+  plots_->setPresentationScale(on ? 2.0 : 1.0);
+}
+
 // --- Window events ---
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -784,9 +875,16 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   if (options_.useSettings) {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
-    settings.setValue("window/plotsShare", plotsShare_);
-    settings.setValue("window/tableShare", tableShare_);
+    workspaceLayouts_[workspace_] = {saveState(), shares_};
+    for (const auto& [id, layout] : workspaceLayouts_) {
+      settings.beginGroup("workspaces/" + id);
+      settings.setValue("state", layout.state);
+      QVariantMap shares;
+      for (const auto& [name, share] : layout.shares) shares[name] = share;
+      settings.setValue("shares", shares);
+      settings.endGroup();
+    }
+    settings.setValue("workspace", workspace_);
   }
   event->accept();
 }
@@ -794,21 +892,19 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::resizeEvent(QResizeEvent* event) {
   QMainWindow::resizeEvent(event);
   lastWindowSize_ = event->size();
-  if (!isVisible()) return;
   // Give the docks their share back (a small window squeezed them to their minimum).
-  restoringDocks_ = true;
-  resizeDocks({plotsDock_}, {static_cast<int>(plotsShare_ * width())}, Qt::Horizontal);
-  resizeDocks({tableDock_}, {static_cast<int>(tableShare_ * height())}, Qt::Vertical);
-  restoringDocks_ = false;
+  if (isVisible()) applyShares();
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
   // A dock resized while the window keeps its size (a separator moved, the layout restored or
   // first shown) sets its share; one resized by the window's own resize does not.
-  if (event->type() == QEvent::Resize && !restoringDocks_ && size() == lastWindowSize_) {
-    if (watched == plotsDock_) plotsShare_ = static_cast<double>(plotsDock_->width()) / width();
-    if (watched == tableDock_) tableShare_ = static_cast<double>(tableDock_->height()) / height();
-  }
+  if (event->type() == QEvent::Resize && !restoringDocks_ && size() == lastWindowSize_)
+    if (auto* d = qobject_cast<QDockWidget*>(watched); d && shares_.count(d->objectName())) {
+      const bool across = dockWidgetArea(d) == Qt::BottomDockWidgetArea;
+      shares_[d->objectName()] = across ? static_cast<double>(d->height()) / height()
+                                        : static_cast<double>(d->width()) / width();
+    }
   return QMainWindow::eventFilter(watched, event);
 }
 

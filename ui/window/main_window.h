@@ -5,7 +5,9 @@
 // beside them, Table 2 below and the timeline at the bottom. It owns the project and the
 // re-planning and wires every view to it.
 
+#include <QFont>
 #include <QMainWindow>
+#include <map>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -91,6 +93,15 @@ class MainWindow : public QMainWindow {
   // Raises the dock named `objectName` ("ranking", "controller", …); false when there is none.
   bool raiseDock(const QString& objectName);
 
+  // The workspaces (window/workspaces.h): shows the one with this id, arranged as the user left it
+  // (the first time: its default); ids other than the workspaces' are ignored.
+  void showWorkspace(const QString& id);
+  QString workspace() const { return workspace_; }
+  // Gives the current workspace its default arrangement back.
+  void resetLayout();
+  // View ▸ Presentation mode: the application's font 1.5 times larger, plot lines twice as thick.
+  void setPresentationMode(bool on);
+
   QString lastDir() const;  // where the next file dialog opens
   ViewState viewState() const;
   void applyViewState(const ViewState& view);
@@ -148,12 +159,19 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_;
   QPushButton* cancel_;
   QString lastDir_;
-  // The docks' shares of the window, kept while the window is squeezed and given back when it
-  // grows; a separator the user drags sets them.
-  QDockWidget* plotsDock_ = nullptr;
-  QDockWidget* tableDock_ = nullptr;
-  QDockWidget* robotDock_ = nullptr;
-  double plotsShare_ = 0, tableShare_ = 0;
+  // The current workspace, and how each one was left: its docks' state and their shares of the
+  // window (kept while the window is squeezed and given back when it grows; a separator the user
+  // drags sets them).
+  struct WorkspaceLayout {
+    QByteArray state;
+    std::map<QString, double> shares;
+  };
+  void applyShares();
+  QString workspace_;
+  std::map<QString, WorkspaceLayout> workspaceLayouts_;
+  std::map<QString, double> shares_;
+  QActionGroup* workspaceActions_ = nullptr;
+  std::optional<QFont> normalFont_;  // the font before presentation mode
   bool restoringDocks_ = false;
   QSize lastWindowSize_;  // where file dialogs open (never the built-in examples' folder)
   const void* shownPlans_ = nullptr;  // the plan set the views show, to skip redundant redraws
