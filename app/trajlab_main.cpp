@@ -1,6 +1,7 @@
 // trajlab: the GUI's thin main.
 //   trajlab [FILE]                          opens FILE (default: the paper's example)
-//   trajlab --screenshot OUT.png [--view main|3d|compare|sweep|explain|tour] [--time T] [FILE]
+//   trajlab --screenshot OUT.png [--view main|3d|compare|stream|sweep|explain|tour] [--time T]
+//   [FILE]
 //                                           renders the window (or the 3D view alone) at time T
 //                                           after loading, with that view's dock raised (tour:
 //                                           the guided tour started), writes OUT.png, exits
@@ -12,6 +13,7 @@
 // The options are read with trajlab-cli's rules (window_options.h): a usage error exits 2.
 
 #include <QFileInfo>
+#include <QScreen>
 #include <QTimer>
 #include <csignal>
 #include <cstdio>
@@ -143,10 +145,17 @@ int runGui(int& argc, char** argv) {
       window.timeline()->setTime(*options.time);
     else if (!options.file && plans)
       window.timeline()->setTime(0.45 * plans->prepared.knots.duration());
-    // compare: the window with the ranking chart raised beside Table 2; sweep, explain: their
-    // docks; tour: the guided tour's first step.
-    if (shot == "compare") window.raiseDock("ranking");
-    if (shot == "sweep" || shot == "explain") window.raiseDock(shot);
+    // At the screen's available size, in the workspace the view belongs to: compare, stream,
+    // learn (explain) and simulate (3d) are workspaces; sweep raises its dock in Draw & tune;
+    // tour: the guided tour's first step, in Learn.
+    window.resize(window.screen()->availableGeometry().size());
+    QApplication::processEvents();
+    const QString workspace = shot == "explain" || shot == "tour" ? "learn"
+                              : shot == "3d"                      ? "simulate"
+                              : shot == "main" || shot == "sweep" ? "draw"
+                                                                  : shot;
+    window.showWorkspace(workspace);
+    if (shot == "sweep") window.raiseDock(shot);
     if (shot == "tour") {
       window.startTour();
       window.planning()->waitForIdle();

@@ -26,7 +26,8 @@ std::string oneOf(const cli::Args& args, const std::string& option,
 
 std::string windowUsage() {
   return "usage: trajlab [FILE] [--set KEY=VALUE]... [--recovery ask|restore|discard|keep]\n"
-         "               [--screenshot OUT.png [--view main|3d|compare|sweep|explain|tour]]\n"
+         "               [--screenshot OUT.png [--view "
+         "main|3d|compare|stream|sweep|explain|tour]]\n"
          "               [--time SECONDS] [--help] [--version]\n\n"
          "TrajLab: on-line trajectory planners for a 2-axis SCARA. Opens FILE (default: the\n"
          "paper's example).\n"
@@ -36,8 +37,9 @@ std::string windowUsage() {
          "                      default), restore it (instead of FILE and --set), discard it, or\n"
          "                      keep it for the next start (the default with --screenshot)\n"
          "  --screenshot OUT    render the window to OUT.png and exit\n"
-         "  --view VIEW         what --screenshot renders: main (the window), 3d, or the window\n"
-         "                      with compare (the ranking), sweep, explain or tour raised\n"
+         "  --view VIEW         what --screenshot renders, at the screen's available size: main\n"
+         "                      (Draw & tune), compare, stream (workspaces), sweep (its dock),\n"
+         "                      explain or tour (Learn), or 3d (the 3D view alone)\n"
          "  --time SECONDS      put the time cursor at SECONDS (within the motion)\n"
          "Exit status: 0 ok, 1 a file or a screenshot failed, 2 usage error.\n";
 }
@@ -57,7 +59,8 @@ WindowOptions parseWindowOptions(const std::vector<std::string>& arguments) {
   if (!args.positional.empty()) options.file = args.positional[0];
   if (args.has("--screenshot")) options.screenshot = args.value("--screenshot");
   if (args.has("--view"))
-    options.view = oneOf(args, "--view", {"main", "3d", "compare", "sweep", "explain", "tour"});
+    options.view =
+        oneOf(args, "--view", {"main", "3d", "compare", "stream", "sweep", "explain", "tour"});
   if (args.has("--view") && !options.screenshot)
     throw UsageError("--view says what --screenshot renders: give --screenshot OUT.png");
   if (args.has("--time")) options.time = args.realValue("--time");

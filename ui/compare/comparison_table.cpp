@@ -75,9 +75,12 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   controls->addWidget(definition_);
   controls->addWidget(values_);
   controls->addStretch(1);
-  controls->addWidget(new QLabel(
+  // The hint under the choices, wrapped when the table is narrow (it sets no minimum width).
+  auto* hint = new QLabel(
       tr("✓ = overlay · double-click = make current · click a header to sort · best in green"),
-      this));
+      this);
+  hint->setWordWrap(true);
+  hint->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 
   // The model through the sorting proxy; the reasons written across the value columns.
   proxy_->setSourceModel(model_);
@@ -117,6 +120,7 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   auto* layout = new QVBoxLayout(table2);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addLayout(controls);
+  layout->addWidget(hint);
   layout->addWidget(split, 1);
   layout->addWidget(note_);
   tabs_->addTab(table2, tr("Table 2: errors, velocities, accelerations"));

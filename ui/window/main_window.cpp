@@ -300,9 +300,9 @@ void MainWindow::buildDocks() {
   auto* parameterScroll = static_cast<QScrollArea*>(parameters->widget());
   parameterScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   parameterScroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
-  dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea, false);
+  dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea, true);
   dock(tr("Comparison: the methods side by side"), "comparison", comparison_,
-       Qt::BottomDockWidgetArea, false);
+       Qt::BottomDockWidgetArea, true);
   dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea, false);
   dock(tr("Controller"), "controller", controller_, Qt::RightDockWidgetArea, true);
   // Table 2 as a ranking chart: one column as bars.
@@ -341,8 +341,7 @@ void MainWindow::showWorkspace(const QString& id) {
     shares_ = arrangeDocks(*this, *next);
     restoringDocks_ = false;
   }
-  for (QAction* a : workspaceActions_->actions())
-    a->setChecked(a->data().toString() == workspace_);
+  for (QAction* a : workspaceActions_->actions()) a->setChecked(a->data().toString() == workspace_);
 }
 
 void MainWindow::resetLayout() {
@@ -768,7 +767,8 @@ bool MainWindow::saveTo(const QString& file) {
 // --- Exports ---
 
 // Asks for a file name, writes it with `write`, then remembers the folder and reports ("Exported
-// FILE", and `note` after it when there is one); a failed write says why and leaves nothing half-written (the writers are atomic).
+// FILE", and `note` after it when there is one); a failed write says why and leaves nothing
+// half-written (the writers are atomic).
 void MainWindow::exportFile(const QString& what, const QString& suggestion, const QString& filter,
                             const std::function<void(const QString&)>& write, const QString& note) {
   const QString file = dialogs_->saveFileName(this, tr("Export %1").arg(what),

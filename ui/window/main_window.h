@@ -7,8 +7,8 @@
 
 #include <QFont>
 #include <QMainWindow>
-#include <map>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 

@@ -12,16 +12,16 @@ namespace trajlab {
 
 // Where a workspace puts one dock.
 struct DockPlace {
-  const char* dock;       // the dock's object name ("plots", "comparison", …)
+  const char* dock;  // the dock's object name ("plots", "comparison", …)
   Qt::DockWidgetArea area;
   const char* tabBehind;  // nullptr: the first of its area (raised); else tabbed behind that dock
   double share;           // width (left, right) or height (bottom) as a share of the window; 0: any
 };
 
 struct WorkspaceInfo {
-  const char* id;       // "compare": the settings key and the --view name
-  const char* title;    // "Compare", shown in the menu and on the toolbar
-  const char* summary;  // one line for the tooltip
+  const char* id;                // "compare": the settings key and the --view name
+  const char* title;             // "Compare", shown in the menu and on the toolbar
+  const char* summary;           // one line for the tooltip
   std::vector<DockPlace> docks;  // every dock shown; the others are hidden
 };
 
