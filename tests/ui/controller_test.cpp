@@ -17,6 +17,7 @@
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -613,7 +614,10 @@ TEST(ControllerWindow, DockInTheViewMenuExportsTicks) {
   const auto window = controllerWindow(&dialogs);
   auto* dock = window->findChild<QDockWidget*>("controller");
   ASSERT_NE(dock, nullptr);
-  EXPECT_EQ(dock->widget(), window->controller());
+  // The panel scrolls in its dock.
+  auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+  ASSERT_NE(scroll, nullptr);
+  EXPECT_EQ(scroll->widget(), window->controller());
   bool inViewMenu = false;
   for (QAction* menu : window->menuBar()->actions())
     if (menu->menu() && menu->text() == "&View")

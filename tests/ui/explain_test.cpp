@@ -9,8 +9,8 @@
 
 #include "explain/explanation_view.h"
 #include "plan/method.h"
-#include "screenshot.h"
 #include "plan/method_info.h"
+#include "screenshot.h"
 #include "teach/method_explanation.h"
 #include "window_fixture.h"
 
@@ -42,7 +42,9 @@ TEST(ExplainDock, ShowsTheCurrentMethodAndFollowsAChange) {
 }
 
 TEST(ExplainDock, TabbedOnTheRightAndInTheViewMenu) {
+  // In Learn, the workspace it belongs to.
   const auto window = makeWindow(nullptr);
+  window->showWorkspace("learn");
   auto* dock = window->findChild<QDockWidget*>("explain");
   ASSERT_NE(dock, nullptr);
   EXPECT_EQ(dock->widget(), window->explanation());
@@ -140,7 +142,9 @@ TEST(ExplainDock, Screenshots) {
 // The whole explanation of methods with fractions, cases and aligned lines (4-3-4…, LSPB + 3-3…3,
 // 3-2(3)…3), in the dock at its width in the window at 1366×768, as tall as the text.
 TEST(ExplainDock, TypesetScreenshots) {
+  // In Learn, the workspace it belongs to.
   const auto window = makeWindow(nullptr);
+  window->showWorkspace("learn");
   auto* dock = window->findChild<QDockWidget*>("explain");
   dock->setFloating(true);
   for (const auto& [method, name] :

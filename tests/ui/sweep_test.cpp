@@ -43,7 +43,7 @@ class SweepTest : public WindowTest {
 TEST_F(SweepTest, TheDockIsATabInTheViewMenu) {
   auto* dock = window->findChild<QDockWidget*>("sweep");
   ASSERT_NE(dock, nullptr);
-  EXPECT_EQ(dock->widget(), panel());
+  EXPECT_EQ(dockContent(*dock), panel());
   EXPECT_FALSE(window->tabifiedDockWidgets(dock).isEmpty());
   // Defaults: the scenario's own method and one more.
   const auto methods = panel()->checkedMethods();

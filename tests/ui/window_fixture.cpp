@@ -2,6 +2,8 @@
 
 #include <qcustomplot.h>
 
+#include <QScrollArea>
+
 #include "pipeline/plan_result.h"
 #include "pipeline/prepared_scenario.h"
 
@@ -43,6 +45,11 @@ std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs) {
   window->show();
   QApplication::processEvents();
   return window;
+}
+
+QWidget* dockContent(const QDockWidget& dock) {
+  const auto* scroll = qobject_cast<const QScrollArea*>(dock.widget());
+  return scroll ? scroll->widget() : dock.widget();
 }
 
 QAction* menuAction(const QMainWindow& window, const QString& menu, const QString& text) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFile>
@@ -58,6 +59,9 @@ struct RecordingDialogs : Dialogs {
 // The tests' window: no settings, and Table 2's tracked values simulated only while it shows them
 // (most tests need the plans only; simulating all 15 methods was most of every settle()).
 std::unique_ptr<MainWindow> makeWindow(RecordingDialogs** dialogs);
+
+// What a dock shows: its widget, or the widget its scroll area holds (panels scroll in the window).
+QWidget* dockContent(const QDockWidget& dock);
 
 // The action `text` of the menu `menu` ("&View", "&Help") of `window`; null when there is none.
 QAction* menuAction(const QMainWindow& window, const QString& menu, const QString& text);

@@ -83,7 +83,9 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(plot_);
-  setMinimumSize(360, 400);
+  // Small enough for a workspace at the minimum window size (1024×640) beside the canvas and the
+  // parameters; the legend wraps and the labels thin out at this width.
+  setMinimumSize(260, 320);
   plot_->setToolTip(QString());
   plot_->setAutoAddPlottableToLegend(false);
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);

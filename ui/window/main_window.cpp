@@ -300,7 +300,7 @@ void MainWindow::buildDocks() {
   auto* parameterScroll = static_cast<QScrollArea*>(parameters->widget());
   parameterScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   parameterScroll->setMinimumWidth(parameters_->sizeHint().width() + 24);
-  dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea, true);
+  dock(tr("Plots"), "plots", plots_, Qt::RightDockWidgetArea, false);
   dock(tr("Comparison: the methods side by side"), "comparison", comparison_,
        Qt::BottomDockWidgetArea, true);
   dock(tr("3D"), "view3d", robotView_, Qt::RightDockWidgetArea, false);
@@ -896,10 +896,17 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
   if (isVisible()) applyShares();
 }
 
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // The shares set before the window was shown (a workspace arranged at start) take effect now.
+  applyShares();
+}
+
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
-  // A dock resized while the window keeps its size (a separator moved, the layout restored or
-  // first shown) sets its share; one resized by the window's own resize does not.
-  if (event->type() == QEvent::Resize && !restoringDocks_ && size() == lastWindowSize_)
+  // A dock resized by a separator the user drags (a mouse button held, the window keeping its
+  // size) sets its share; one resized by the layout or the window's own resize does not.
+  if (event->type() == QEvent::Resize && !restoringDocks_ && size() == lastWindowSize_ &&
+      QApplication::mouseButtons() != Qt::NoButton)
     if (auto* d = qobject_cast<QDockWidget*>(watched); d && shares_.count(d->objectName())) {
       const bool across = dockWidgetArea(d) == Qt::BottomDockWidgetArea;
       shares_[d->objectName()] = across ? static_cast<double>(d->height()) / height()
