@@ -6,6 +6,7 @@ add_library(trajlab_ui STATIC
   window/dialogs.cpp
   window/main_window.cpp
   window/quick_start.cpp
+  window/quick_start_dialog.cpp
   window/idle_memory_return.cpp
   window/recovery_offer.cpp
   project/commands.cpp

@@ -3,13 +3,17 @@
 // inside the window, Table 2 in Compare shows every method's row.
 
 #include <QDockWidget>
+#include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTextBrowser>
 #include <QToolBar>
 
 #include "compare/comparison_table.h"
 #include "plan/method_info.h"
+#include "window/quick_start_dialog.h"
 #include "window/workspaces.h"
 #include "window_fixture.h"
 
@@ -118,6 +122,21 @@ TEST_F(WorkspacesTest, PresentationModeEnlargesTheFontAndGivesItBack) {
   window->setPresentationMode(false);
   EXPECT_DOUBLE_EQ(QApplication::font().pointSizeF(), normal);
   EXPECT_DOUBLE_EQ(window->plots()->presentationScale(), 1.0);
+}
+
+// Regression: the Quick start was a message box 1171 px tall, its Close button off every screen.
+TEST_F(WorkspacesTest, TheQuickStartFitsItsScreenAndScrollsItsButtonWasOffScreen) {
+  QuickStartDialog dialog(window.get());
+  dialog.show();
+  QApplication::processEvents();
+  const QRect screen = dialog.screen()->availableGeometry();
+  EXPECT_LE(dialog.height(), screen.height());
+  EXPECT_LE(dialog.width(), screen.width());
+  const QRect button(dialog.closeButton()->mapToGlobal(QPoint(0, 0)), dialog.closeButton()->size());
+  EXPECT_TRUE(dialog.closeButton()->isVisible());
+  EXPECT_LE(button.bottom() - dialog.mapToGlobal(QPoint(0, 0)).y(), screen.height());
+  EXPECT_GT(dialog.page()->verticalScrollBar()->maximum(), 0) << "the page did not need to scroll";
+  dialog.close();
 }
 
 }  // namespace

@@ -51,7 +51,7 @@
 #include "tour/tour_panel.h"
 #include "view3d/robot_view.h"
 #include "window/dialogs.h"
-#include "window/quick_start.h"
+#include "window/quick_start_dialog.h"
 #include "window/recovery_offer.h"
 #include "window/window_keys.h"
 #include "window/workspaces.h"
@@ -566,10 +566,8 @@ void MainWindow::buildActions() {
   // Help.
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   action(help, tr("&Quick start"), QKeySequence::HelpContents, [this] {
-    QMessageBox box(QMessageBox::NoIcon, tr("TrajLab quick start"), quickStartHtml(),
-                    QMessageBox::Close, this);
-    box.setTextFormat(Qt::RichText);
-    box.exec();
+    QuickStartDialog dialog(this);
+    dialog.exec();
   });
   action(help, tr("&Guided tour of the paper example"), QKeySequence(), &MainWindow::startTour);
   action(help, tr("&About TrajLab"), QKeySequence(), [this] {
