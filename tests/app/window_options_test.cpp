@@ -65,7 +65,7 @@ TEST(WindowOptions, AnUnknownOptionOrAnOptionTwiceIsAUsageError) {
 
 TEST(WindowOptions, WordsAreOneOfTheirList) {
   EXPECT_EQ(usageError({"--screenshot", "a.png", "--view", "top"}),
-            "--view top: must be main, 3d, compare, sweep, explain or tour");
+            "--view top: must be main, 3d, compare, stream, sweep, explain or tour");
   EXPECT_EQ(usageError({"--recovery", "later"}),
             "--recovery later: must be ask, restore, discard or keep");
   EXPECT_EQ(usageError({"--view", "3d"}),
