@@ -11,6 +11,7 @@ add_library(trajlab_ui STATIC
   project/commands.cpp
   project/planning.cpp
   project/project.cpp
+  project/examples.cpp
   project/claimed_copy.cpp
   project/recovery_copy.cpp
   project/recovery_keeper.cpp

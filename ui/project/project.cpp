@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "project/commands.h"
+#include "project/examples.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab {
@@ -15,6 +16,10 @@ Project::Project(QObject* parent) : QObject(parent), scenario_(paperExample()) {
 QString Project::displayName() const {
   if (!fileName_.isEmpty()) return QFileInfo(fileName_).fileName();
   return QString::fromStdString(scenario_.name);
+}
+
+bool Project::isReadOnly() const {
+  return !fileName_.isEmpty() && isInExamples(fileName_);
 }
 
 void Project::edit(const Scenario& after, const QString& text, const QString& mergeKey) {
@@ -37,6 +42,9 @@ ViewState Project::load(const QString& file) {
 }
 
 void Project::save(const QString& file, const std::string& viewJson) {
+  if (isInExamples(file))
+    throw Error(file.toStdString() +
+                ": the built-in examples are read-only: save your copy in another folder");
   Scenario toWrite = scenario_;
   toWrite.viewJson = viewJson;
   saveScenario(file.toStdString(), toWrite);

@@ -20,6 +20,8 @@ class Project : public QObject {
   const QString& fileName() const { return fileName_; }  // "" = never saved
   QString displayName() const;                           // file's base name, or the scenario name
   bool isDirty() const { return !undo_.isClean(); }
+  // The file is a built-in example (project/examples.h): Save asks where to save a copy.
+  bool isReadOnly() const;
   QUndoStack* undoStack() { return &undo_; }
 
   // Replaces the scenario through an undoable command. Consecutive edits with the same non-empty
@@ -33,7 +35,8 @@ class Project : public QObject {
   // view names its key) and then changes nothing.
   ViewState load(const QString& file);
   // Writes the scenario with `viewJson` as its view state to FILE (atomic); throws Error and then
-  // changes nothing. On success FILE becomes the project's file and the project is clean.
+  // changes nothing (also when FILE is in the built-in examples' folder: they are read-only). On
+  // success FILE becomes the project's file and the project is clean.
   void save(const QString& file, const std::string& viewJson);
   // Unsaved work brought back (a recovery copy) for FILE ("" = never saved): when FILE can be
   // read, the file as saved starts the undo history (clean) and `work` is one edit after it, so

@@ -29,7 +29,6 @@
 #include "canvas/workspace_canvas.h"
 #include "common/error.h"
 #include "common/file_io.h"
-#include "common/resource_dir.h"
 #include "compare/comparison_table.h"
 #include "compare/ranking_chart.h"
 #include "controller/controller_panel.h"
@@ -41,6 +40,7 @@
 #include "parameters/parameter_panel.h"
 #include "plan/method_info.h"
 #include "plots/plot_panel.h"
+#include "project/examples.h"
 #include "project/planning.h"
 #include "project/project.h"
 #include "project/recovery_keeper.h"
@@ -69,12 +69,6 @@ QList<QKeySequence> keysFor(QKeySequence::StandardKey key, const QString& extra)
   const QKeySequence mine(extra);
   if (!keys.contains(mine)) keys.prepend(mine);
   return keys;
-}
-
-// The built-in examples' folder is not where the user keeps files: not remembered, not offered.
-bool isExampleDir(const QString& dir) {
-  return QDir(dir).canonicalPath() ==
-         QDir(QString::fromStdString(resourceDir() + "/scenarios")).canonicalPath();
 }
 
 // The dock that shows a tour step's view.
@@ -241,7 +235,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     tableShare_ = settings.value("window/tableShare", tableShare_).toDouble();
     lastDir_ = settings.value("lastDir", QDir::homePath()).toString();
   }
-  if (lastDir_.isEmpty() || isExampleDir(lastDir_)) lastDir_ = QDir::homePath();
+  if (lastDir_.isEmpty() || isInExamples(lastDir_)) lastDir_ = QDir::homePath();
   canvas_->setScenario(project_->scenario());
   parameters_->setScenario(project_->scenario());
   replan();
@@ -339,8 +333,8 @@ void MainWindow::buildActions() {
       ->setIcon(icon(QStyle::SP_DialogOpenButton));
   file->addMenu(buildRecentMenu());
   QMenu* examples = file->addMenu(tr("Open &example"));
-  for (const QFileInfo& f : QDir(QString::fromStdString(resourceDir() + "/scenarios"))
-                                .entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+  for (const QFileInfo& f :
+       QDir(examplesDir()).entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
     const QString path = f.absoluteFilePath();
     examples->addAction(f.completeBaseName(), this, [this, path] { openFile(path); });
   }
@@ -655,18 +649,28 @@ bool MainWindow::openFile(const QString& file) {
   applyViewState(view);
   addRecentFile(project_->fileName());
   rememberDir(file);
-  statusBar()->showMessage(tr("Opened %1").arg(project_->fileName()), 4000);
+  statusBar()->showMessage(
+      project_->isReadOnly()
+          ? tr("Opened %1, a built-in example: Save asks where to keep your copy")
+                .arg(project_->fileName())
+          : tr("Opened %1").arg(project_->fileName()),
+      4000);
   return true;
 }
 
 bool MainWindow::save() {
-  return project_->fileName().isEmpty() ? saveAs() : saveTo(project_->fileName());
+  // A built-in example is read-only: Save is Save as….
+  const bool ask = project_->fileName().isEmpty() || project_->isReadOnly();
+  return ask ? saveAs() : saveTo(project_->fileName());
 }
 
 bool MainWindow::saveAs() {
+  // A copy of an example is offered in the user's folder, never in the examples'.
+  const QString name = QFileInfo(project_->fileName()).fileName();
   const QString suggestion = project_->fileName().isEmpty()
                                  ? QDir(lastDir()).filePath("scenario.json")
-                                 : project_->fileName();
+                             : project_->isReadOnly() ? QDir(lastDir()).filePath(name)
+                                                      : project_->fileName();
   const QString file =
       dialogs_->saveFileName(this, tr("Save scenario"), suggestion, tr(kProjectFilter));
   return !file.isEmpty() && saveTo(file);
@@ -771,7 +775,7 @@ QString MainWindow::lastDir() const {
 
 void MainWindow::rememberDir(const QString& file) {
   const QString dir = QFileInfo(file).absolutePath();
-  if (isExampleDir(dir)) return;
+  if (isInExamples(dir)) return;
   lastDir_ = dir;
   if (options_.useSettings) QSettings().setValue("lastDir", dir);
 }

@@ -1,0 +1,90 @@
+// Issue 21's small defects of the window: each test is named after what broke, and checks values.
+
+#include <QAction>
+#include <QDir>
+#include <QFileInfo>
+#include <QLabel>
+#include <QStatusBar>
+
+#include "project/examples.h"
+#include "window_fixture.h"
+
+namespace trajlab {
+namespace {
+
+class WindowDefectsTest : public WindowTest {
+ protected:
+  void activate() {
+    window->activateWindow();
+    QApplication::setActiveWindow(window.get());
+    QApplication::processEvents();
+  }
+  // The status bar's permanent labels (cursor, plan), joined.
+  QString statusLabels() {
+    QStringList texts;
+    for (const QLabel* l : window->statusBar()->findChildren<QLabel*>()) texts << l->text();
+    return texts.join(" | ");
+  }
+  Scenario withSegments(int n) {
+    Scenario s = project()->scenario();
+    s.knots.segments = n;
+    return s;
+  }
+};
+
+// --- Examples open read-only ---
+
+TEST_F(WindowDefectsTest, SaveOnAnExampleAsksWhereItWroteIntoTheExamplesFolder) {
+  const QString example = QDir(examplesDir()).filePath("polyline-corner.json");
+  const QByteArray shipped = readFile(example);
+  ASSERT_FALSE(shipped.isEmpty());
+  ASSERT_TRUE(window->openFile(example));
+  EXPECT_TRUE(project()->isReadOnly());
+  Scenario s = project()->scenario();
+  s.knots.s = 2.5;
+  project()->edit(s, "s");
+  settle();
+
+  // Save asks (Save as…), suggesting the example's name in the user's folder; cancelled, nothing
+  // is written and the work stays unsaved.
+  QAction* save = menuAction(*window, "&File", "&Save");
+  ASSERT_NE(save, nullptr);
+  dialogs->saveAnswer.clear();
+  save->trigger();
+  ASSERT_EQ(dialogs->saveSuggestions.size(), 1u);
+  const QFileInfo suggested(dialogs->saveSuggestions[0]);
+  EXPECT_EQ(suggested.fileName(), "polyline-corner.json");
+  EXPECT_FALSE(isInExamples(suggested.absolutePath())) << suggested.absolutePath().toStdString();
+  EXPECT_EQ(suggested.absolutePath(), QFileInfo(window->lastDir()).absoluteFilePath());
+  EXPECT_TRUE(project()->isDirty());
+  EXPECT_EQ(readFile(example), shipped);
+
+  // Answered, the copy is the project's file from then on; the example is as shipped.
+  const QString copy = dir.filePath("my-corner.json");
+  dialogs->saveAnswer = copy;
+  save->trigger();
+  EXPECT_EQ(dialogs->saveSuggestions.size(), 2u);
+  EXPECT_EQ(project()->fileName(), QFileInfo(copy).absoluteFilePath());
+  EXPECT_FALSE(project()->isReadOnly());
+  EXPECT_FALSE(project()->isDirty());
+  EXPECT_EQ(readFile(example), shipped);
+  EXPECT_TRUE(readFile(copy).contains("2.5"));
+  // The copy saves in place, without asking.
+  s.knots.s = 3;
+  project()->edit(s, "s");
+  save->trigger();
+  EXPECT_EQ(dialogs->saveSuggestions.size(), 2u);
+  EXPECT_FALSE(project()->isDirty());
+}
+
+TEST_F(WindowDefectsTest, SavingIntoTheExamplesFolderIsRefusedNamingTheRule) {
+  const QString into = QDir(examplesDir()).filePath("mine.json");
+  EXPECT_FALSE(window->saveTo(into));
+  EXPECT_FALSE(QFileInfo::exists(into));
+  ASSERT_EQ(dialogs->errors.size(), 1u);
+  EXPECT_TRUE(dialogs->errors[0].contains("the built-in examples are read-only"))
+      << dialogs->errors[0].toStdString();
+}
+
+}  // namespace
+}  // namespace trajlab
