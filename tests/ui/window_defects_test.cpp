@@ -6,6 +6,8 @@
 #include <QLabel>
 #include <QStatusBar>
 
+#include "common/limits.h"
+#include "compare/comparison_table.h"
 #include "project/examples.h"
 #include "window_fixture.h"
 
@@ -84,6 +86,35 @@ TEST_F(WindowDefectsTest, SavingIntoTheExamplesFolderIsRefusedNamingTheRule) {
   ASSERT_EQ(dialogs->errors.size(), 1u);
   EXPECT_TRUE(dialogs->errors[0].contains("the built-in examples are read-only"))
       << dialogs->errors[0].toStdString();
+}
+
+// --- Cancel leaves stale marks ---
+
+TEST_F(WindowDefectsTest, AfterCancelTheStatusKeptPlanningInTheBackgroundAndTable2WasNotStale) {
+  project()->edit(withSegments(limits::kMaxStoredSegments), "n = 100000");
+  ASSERT_TRUE(window->planning()->busy());
+  EXPECT_TRUE(statusLabels().contains("planning in the background"))
+      << statusLabels().toStdString();
+  window->planning()->cancel();
+  settle();
+  EXPECT_FALSE(window->planning()->busy());
+  EXPECT_TRUE(window->planning()->cancelled());
+  EXPECT_FALSE(statusLabels().contains("planning in the background"))
+      << statusLabels().toStdString();
+  EXPECT_TRUE(statusLabels().contains("planning cancelled")) << statusLabels().toStdString();
+  // Table 2 still holds the paper example's 8 segments: greyed, with the reason under it.
+  EXPECT_TRUE(window->planning()->tableIsStale());
+  EXPECT_EQ(window->planning()->table()->scenario.knots.segments, 8);
+  EXPECT_TRUE(window->comparison()->note().contains("Not planned: planning cancelled"))
+      << window->comparison()->note().toStdString();
+
+  // The next plan clears both.
+  project()->edit(withSegments(10), "n = 10");
+  settle();
+  EXPECT_FALSE(window->planning()->cancelled());
+  EXPECT_FALSE(window->planning()->tableIsStale());
+  EXPECT_FALSE(window->comparison()->note().contains("Not planned"));
+  EXPECT_TRUE(statusLabels().contains("planned in")) << statusLabels().toStdString();
 }
 
 }  // namespace

@@ -165,6 +165,8 @@ void Planning::cancel() {
   last_.reset();     // the same request again plans
   generation_ += 1;  // its result, if it still comes, is dropped
   error_ = tr("planning cancelled — showing the last valid result");
+  tableStale_ = true;
+  cancelled_ = true;
   setBusy(false);
   emit updated();
 }
@@ -174,6 +176,7 @@ void Planning::request(const PlanRequest& request) {
   // last one was cancelled.
   if (last_ && last_->scenario == request.scenario && last_->overlay == request.overlay) return;
   last_ = request;
+  cancelled_ = false;
   if (running_) running_->cancel();  // overtaken
   running_.reset();
   const unsigned generation = ++generation_;

@@ -77,8 +77,11 @@ class Planning : public QObject {
   ~Planning() override;
 
   void request(const PlanRequest& request);
-  // Stops the background plan under way (the last valid result stays; error() says so).
+  // Stops the background plan under way (the last valid result stays; error() says so, and
+  // Table 2 is stale: its values are of an older scenario).
   void cancel();
+  // Whether the newest request was cancelled (until the next one).
+  bool cancelled() const { return cancelled_; }
   // The last valid plans (null before the first success).
   std::shared_ptr<const PlanSet> current() const { return current_; }
   // The simulation of current(), once it is done (null before; for older plans until then).
@@ -123,6 +126,7 @@ class Planning : public QObject {
   std::shared_ptr<const PlanSet> current_;
   std::shared_ptr<const PlanTable> table_;
   bool tableStale_ = false;
+  bool cancelled_ = false;
   QString error_;
   double lastElapsedMs_ = 0;
   double msPerWork_;  // learned from the last plan: wall time per unit of plannedWork()

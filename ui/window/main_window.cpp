@@ -524,6 +524,7 @@ void MainWindow::showPlans() {
   } else {
     parameters_->showProblem(error);
     statusBar()->showMessage(tr("Not planned: %1").arg(error), 8000);
+    planLabel_->setText(planning_->cancelled() ? tr("planning cancelled") : tr("not planned"));
   }
   // Table 2 always shows the newest scenario's methods, or says its values are stale.
   comparison_->setTable(planning_->table(), planning_->tableIsStale() ? error : QString());
