@@ -117,5 +117,45 @@ TEST_F(WindowDefectsTest, AfterCancelTheStatusKeptPlanningInTheBackgroundAndTabl
   EXPECT_TRUE(statusLabels().contains("planned in")) << statusLabels().toStdString();
 }
 
+// --- The title follows the scenario ---
+
+TEST_F(WindowDefectsTest, TheTitleKeptTheNameOfTheFirstEditAfterAFreehandStroke) {
+  const QString paperName = QString::fromStdString(paperExample().name);
+  EXPECT_TRUE(window->windowTitle().startsWith(paperName + "[*]"))
+      << window->windowTitle().toStdString();
+  drawLine(Vec2(0.40, 0.25), Vec2(0.42, -0.20));
+  EXPECT_TRUE(window->windowTitle().startsWith("Drawn line[*]"))
+      << window->windowTitle().toStdString();
+  EXPECT_TRUE(window->isWindowModified());
+
+  // A freehand stroke, as the mouse draws it.
+  WorkspaceCanvas* canvas = window->canvas();
+  canvas->setTool(WorkspaceCanvas::Tool::Freehand);
+  const QPointF from = canvas->toScreen(Vec2(0.35, 0.20));
+  mouse(canvas, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+  for (int i = 1; i <= 20; ++i)
+    mouse(canvas, QEvent::MouseMove, canvas->toScreen(Vec2(0.35 + 0.005 * i, 0.20 - 0.01 * i)),
+          Qt::NoButton, Qt::LeftButton);
+  const QPointF to = canvas->toScreen(Vec2(0.45, 0.0));
+  mouse(canvas, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  settle();
+  ASSERT_EQ(project()->scenario().path.type, PathSpec::Type::Freehand);
+  EXPECT_TRUE(window->windowTitle().startsWith("Freehand stroke[*]"))
+      << window->windowTitle().toStdString();
+  EXPECT_TRUE(window->isWindowModified());
+
+  // Undone to the start: the paper example's name, clean.
+  project()->undoStack()->setIndex(0);
+  settle();
+  EXPECT_TRUE(window->windowTitle().startsWith(paperName + "[*]"))
+      << window->windowTitle().toStdString();
+  EXPECT_FALSE(window->isWindowModified());
+
+  // Saved, the file's name.
+  ASSERT_TRUE(window->saveTo(dir.filePath("mine.json")));
+  EXPECT_TRUE(window->windowTitle().startsWith("mine.json[*]"))
+      << window->windowTitle().toStdString();
+}
+
 }  // namespace
 }  // namespace trajlab

@@ -156,6 +156,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     replan();
   });
   connect(project_, &Project::fileStateChanged, this, &MainWindow::updateTitle);
+  connect(project_, &Project::scenarioChanged, this, &MainWindow::updateTitle);  // its name
   connect(planning_, &Planning::updated, this, &MainWindow::showPlans);
   connect(planning_, &Planning::simulated, this, [this] {
     const auto simulation = planning_->simulation();
