@@ -157,5 +157,33 @@ TEST_F(WindowDefectsTest, TheTitleKeptTheNameOfTheFirstEditAfterAFreehandStroke)
       << window->windowTitle().toStdString();
 }
 
+// --- Redo's keys ---
+
+TEST_F(WindowDefectsTest, CtrlYDidNotRedo) {
+  setSpin(window->parameters()->sField(), 2.0);
+  setSpin(window->parameters()->segmentsField(), 10);
+  project()->undoStack()->setIndex(0);
+  settle();
+  ASSERT_EQ(project()->scenario().knots.s, paperExample().knots.s);
+  ASSERT_EQ(project()->scenario().knots.segments, 8);
+  activate();
+  // On the window, and in a spin box whose value is committed (not being typed).
+  QTest::keyClick(window.get(), Qt::Key_Y, Qt::ControlModifier);
+  settle();
+  EXPECT_EQ(project()->scenario().knots.s, 2.0);
+  QDoubleSpinBox* spin = window->parameters()->sField()->spinBox();
+  spin->setFocus();
+  QTest::keyClick(spin, Qt::Key_Y, Qt::ControlModifier);
+  settle();
+  EXPECT_EQ(project()->scenario().knots.segments, 10);
+  EXPECT_EQ(project()->undoStack()->index(), 2);
+  // Ctrl+Shift+Z redoes as well.
+  project()->undoStack()->setIndex(0);
+  settle();
+  QTest::keyClick(window.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  settle();
+  EXPECT_EQ(project()->scenario().knots.s, 2.0);
+}
+
 }  // namespace
 }  // namespace trajlab

@@ -359,7 +359,7 @@ void MainWindow::buildActions() {
   undo->setShortcut(QKeySequence::Undo);
   undo->setIcon(icon(QStyle::SP_ArrowBack));
   QAction* redo = project_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcuts(keysFor(QKeySequence::Redo, tr("Ctrl+Shift+Z")));
+  redo->setShortcuts(WindowKeys::redoKeys());
   redo->setIcon(icon(QStyle::SP_ArrowForward));
   edit->addAction(undo);
   edit->addAction(redo);

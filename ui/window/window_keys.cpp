@@ -18,10 +18,19 @@ bool isEditingText(QObject* w) {
 
 }  // namespace
 
+QList<QKeySequence> WindowKeys::redoKeys() {
+  QList<QKeySequence> keys = {QKeySequence(Qt::CTRL | Qt::Key_Y),
+                              QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)};
+  for (const QKeySequence& k : QKeySequence::keyBindings(QKeySequence::Redo))
+    if (!keys.contains(k)) keys << k;
+  return keys;
+}
+
 bool WindowKeys::isWindowKey(const QKeyEvent& key) {
-  if (key.matches(QKeySequence::Undo) || key.matches(QKeySequence::Redo)) return true;
   const auto modifiers = key.modifiers() & ~Qt::KeypadModifier;
-  if (modifiers == (Qt::ControlModifier | Qt::ShiftModifier) && key.key() == Qt::Key_Z) return true;
+  if (key.matches(QKeySequence::Undo) ||
+      redoKeys().contains(QKeySequence(QKeyCombination(modifiers, Qt::Key(key.key())))))
+    return true;
   return modifiers == Qt::NoModifier &&
          (key.key() == Qt::Key_Space || key.key() == Qt::Key_Home || key.key() == Qt::Key_End ||
           key.key() == Qt::Key_PageUp || key.key() == Qt::Key_PageDown);
