@@ -185,5 +185,50 @@ TEST_F(WindowDefectsTest, CtrlYDidNotRedo) {
   EXPECT_EQ(project()->scenario().knots.s, 2.0);
 }
 
+// --- A restored view is fitted to the canvas ---
+
+TEST_F(WindowDefectsTest, ARestoredViewCouldSitOffTheCanvas) {
+  WorkspaceCanvas* canvas = window->canvas();
+  // Saved looking 3 m away from the path (a valid view: within the file's ranges).
+  canvas->setView(Vec2(3, 3), 400);
+  ASSERT_FALSE(canvas->showsPath());
+  const QString far = dir.filePath("far.json");
+  ASSERT_TRUE(window->saveTo(far));
+  window->newProject();
+  settle();
+  ASSERT_TRUE(window->openFile(far));
+  settle();
+  EXPECT_TRUE(canvas->showsPath());
+  EXPECT_LT(canvas->viewCenter().norm(), 1.0);
+
+  // A view that shows part of the path (zoomed in on its first point) is kept as saved.
+  const Vec2 first = project()->scenario().path.points.front();
+  canvas->setView(first, 5000);
+  ASSERT_TRUE(canvas->showsPath());
+  const QString near = dir.filePath("near.json");
+  ASSERT_TRUE(window->saveTo(near));
+  window->newProject();
+  settle();
+  ASSERT_TRUE(window->openFile(near));
+  settle();
+  EXPECT_NEAR((canvas->viewCenter() - first).norm(), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(canvas->viewScale(), 5000);
+
+  // Restored on a canvas that then shrinks so that the path leaves it: fitted again. (The paper
+  // example's path is the line x = 49.6 cm; the view's centre is 7 cm right of it.)
+  WorkspaceCanvas alone;
+  alone.setScenario(paperExample());
+  alone.resize(800, 800);
+  alone.show();
+  QApplication::processEvents();
+  alone.restoreView(Vec2(0.496 + 0.07, 0), 5000);  // the path 350 px left of the centre
+  ASSERT_TRUE(alone.showsPath());
+  ASSERT_DOUBLE_EQ(alone.viewScale(), 5000);
+  alone.resize(300, 300);
+  QApplication::processEvents();
+  EXPECT_TRUE(alone.showsPath());
+  EXPECT_LT(alone.viewScale(), 5000);
+}
+
 }  // namespace
 }  // namespace trajlab

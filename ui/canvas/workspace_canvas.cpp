@@ -113,6 +113,23 @@ void WorkspaceCanvas::setView(const Vec2& center, double pxPerM) {
   update();
 }
 
+void WorkspaceCanvas::restoreView(const Vec2& center, double pxPerM) {
+  setView(center, pxPerM);
+  autoFit_ = AutoFit::Restored;
+  if (!showsPath()) fitToView();
+}
+
+bool WorkspaceCanvas::showsPath() const {
+  try {
+    const QRectF inside = QRectF(rect()).adjusted(8, 8, -8, -8);
+    for (const Vec2& q : scenario_.path.build().sampled(256))
+      if (inside.contains(toScreen(q))) return true;
+    return false;
+  } catch (const std::exception&) {
+    return true;  // no valid path: nothing to keep in view
+  }
+}
+
 void WorkspaceCanvas::fitToView() {
   // The box around the base, the path and the circle the elbow moves on.
   const double l1 = scenario_.robot.l1;
@@ -164,6 +181,7 @@ double WorkspaceCanvas::gridStep() const {
 void WorkspaceCanvas::resizeEvent(QResizeEvent*) {
   if (autoFit_ == AutoFit::View) fitToView();
   if (autoFit_ == AutoFit::Workspace) fitToWorkspace();
+  if (autoFit_ == AutoFit::Restored && !showsPath()) fitToView();
 }
 
 // Classifies a square around the base with the core's own reachability test.

@@ -42,6 +42,12 @@ class WorkspaceCanvas : public QWidget {
   Vec2 viewCenter() const { return center_; }
   double viewScale() const { return scale_; }
   void setView(const Vec2& center, double pxPerM);
+  // A view saved with a file: set as setView does (clamped to its ranges), but fitted to the path
+  // (fitToView) when none of the path would be on the canvas; judged again on resizes until the
+  // user zooms or pans (a file saved in a larger window).
+  void restoreView(const Vec2& center, double pxPerM);
+  // Whether some of the path is on the canvas now (its samples, inside the widget).
+  bool showsPath() const;
   void fitToView();       // the path and the arm's reach, with a margin
   void fitToWorkspace();  // the whole reachable annulus
   void zoomBy(double factor);
@@ -123,7 +129,7 @@ class WorkspaceCanvas : public QWidget {
 
   Vec2 center_ = Vec2::Zero();
   double scale_ = 400;
-  enum class AutoFit { None, View, Workspace };
+  enum class AutoFit { None, View, Workspace, Restored };
   AutoFit autoFit_ = AutoFit::View;  // refit on resize and new paths until the user zooms or pans
 
   QImage workspaceImage_;         // reachable area, classified by the core's kinematics

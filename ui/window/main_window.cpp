@@ -598,7 +598,7 @@ ViewState MainWindow::viewState() const {
 
 void MainWindow::applyViewState(const ViewState& view) {
   if (view.canvasCenter)
-    canvas_->setView(*view.canvasCenter, view.canvasScale);
+    canvas_->restoreView(*view.canvasCenter, view.canvasScale);
   else
     canvas_->fitToView();
   errorGain_->setValue(static_cast<int>(view.errorGain));
