@@ -41,6 +41,7 @@ add_library(trajlab_ui STATIC
   parameters/number_field.cpp
   parameters/parameter_panel.cpp
   window/window_keys.cpp
+  window/window_geometry.cpp
   timeline/timeline.cpp
   tour/tour_panel.cpp
   shared/background_job.cpp

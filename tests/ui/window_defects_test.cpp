@@ -3,12 +3,17 @@
 #include <QAction>
 #include <QDir>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QLabel>
+#include <QMainWindow>
+#include <QScreen>
 #include <QStatusBar>
+#include <QStyle>
 
 #include "common/limits.h"
 #include "compare/comparison_table.h"
 #include "project/examples.h"
+#include "window/window_geometry.h"
 #include "window_fixture.h"
 
 namespace trajlab {
@@ -228,6 +233,54 @@ TEST_F(WindowDefectsTest, ARestoredViewCouldSitOffTheCanvas) {
   QApplication::processEvents();
   EXPECT_TRUE(alone.showsPath());
   EXPECT_LT(alone.viewScale(), 5000);
+}
+
+// --- The window's geometry is restored inside the screen ---
+
+TEST(WindowGeometry, AWindowLargerThanTheScreenIsFittedIntoIt) {
+  EXPECT_EQ(fitIntoScreen(QRect(-100, 900, 1440, 900), QRect(0, 0, 1366, 768), 30),
+            QRect(0, 30, 1366, 738));
+  EXPECT_EQ(fitIntoScreen(QRect(1000, 500, 800, 600), QRect(0, 0, 1366, 768), 30),
+            QRect(566, 168, 800, 600));
+  EXPECT_EQ(fitIntoScreen(QRect(50, 60, 800, 600), QRect(0, 0, 1366, 768), 30),
+            QRect(50, 60, 800, 600));
+}
+
+TEST(WindowGeometry, AfterTheWindowWasClosedMaximisedTheStatusBarWasBelowTheScreen) {
+  const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+  const QSize huge = available.size() + QSize(500, 400);
+  QByteArray saved;
+  {
+    QMainWindow closed;
+    closed.resize(huge);
+    closed.showMaximized();
+    QApplication::processEvents();
+    ASSERT_TRUE(closed.isMaximized());
+    saved = closed.saveGeometry();
+  }
+  QMainWindow next;
+  next.resize(huge);
+  restoreGeometryOnScreen(next, saved);
+  EXPECT_TRUE(next.windowState() & Qt::WindowMaximized);
+  EXPECT_TRUE(available.contains(next.normalGeometry())) << next.normalGeometry().width();
+  next.show();
+  QApplication::processEvents();
+  EXPECT_TRUE(next.isMaximized());
+  EXPECT_TRUE(available.contains(next.frameGeometry()));
+  // Back to normal: the saved normal size was larger than the screen; it returns fitted (the
+  // offscreen platform may shift it by its frame's few pixels: the size and the bottom count).
+  next.showNormal();
+  QApplication::processEvents();
+  EXPECT_LE(next.width(), available.width());
+  EXPECT_LE(next.geometry().bottom(), available.bottom());
+
+  // No saved geometry (the first start) and a default size larger than the screen.
+  QMainWindow first;
+  first.resize(huge);
+  restoreGeometryOnScreen(first, {});
+  EXPECT_TRUE(available.contains(first.geometry()));
+  EXPECT_GE(first.geometry().top(),
+            available.top() + first.style()->pixelMetric(QStyle::PM_TitleBarHeight));
 }
 
 }  // namespace

@@ -53,6 +53,7 @@
 #include "window/dialogs.h"
 #include "window/quick_start.h"
 #include "window/recovery_offer.h"
+#include "window/window_geometry.h"
 #include "window/window_keys.h"
 
 namespace trajlab {
@@ -230,7 +231,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   resize(1440, 900);
   if (options_.useSettings) {
     const QSettings settings;
-    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreGeometryOnScreen(*this, settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     plotsShare_ = settings.value("window/plotsShare", plotsShare_).toDouble();
     tableShare_ = settings.value("window/tableShare", tableShare_).toDouble();
