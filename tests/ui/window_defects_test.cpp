@@ -12,6 +12,7 @@
 
 #include "common/limits.h"
 #include "compare/comparison_table.h"
+#include "pipeline/knots_for_accuracy.h"
 #include "project/examples.h"
 #include "window/window_geometry.h"
 #include "window_fixture.h"
@@ -281,6 +282,40 @@ TEST(WindowGeometry, AfterTheWindowWasClosedMaximisedTheStatusBarWasBelowTheScre
   EXPECT_TRUE(available.contains(first.geometry()));
   EXPECT_GE(first.geometry().top(),
             available.top() + first.style()->pixelMetric(QStyle::PM_TitleBarHeight));
+}
+
+// --- Deviation mode's greyed n ---
+
+TEST_F(WindowDefectsTest, InDeviationModeTheGreyedSegmentsShowedTheOldN) {
+  Scenario s = paperExample();
+  s.knots.mode = KnotSpec::Mode::Deviation;
+  s.knots.toleranceCm = 0.05;
+  s.knots.error = KnotSpec::ErrorKind::TimeSynchronous;
+  const int found = knotsForAccuracy(s).n;
+  ASSERT_NE(found, s.knots.segments);
+  project()->edit(s, "deviation");
+  settle();
+  NumberField* n = window->parameters()->segmentsField();
+  EXPECT_FALSE(n->isEnabled());
+  EXPECT_EQ(n->spinBox()->text().trimmed(), QString::number(found));
+  EXPECT_TRUE(
+      window->parameters()->knotSearchLabel()->text().contains(QString("n = %1").arg(found)));
+  // The scenario's stored n is untouched, and shown again in the segments mode.
+  EXPECT_EQ(project()->scenario().knots.segments, 8);
+  s.knots.mode = KnotSpec::Mode::Segments;
+  project()->edit(s, "segments");
+  settle();
+  EXPECT_TRUE(n->isEnabled());
+  EXPECT_EQ(n->spinBox()->text().trimmed(), "8");
+}
+
+TEST(NumberFieldBlank, ABlankFieldShowsNoNumberUntilTheNextValue) {
+  NumberField field("n", 1, 100, 0, QString());
+  field.setValue(8);
+  field.setBlank();
+  EXPECT_EQ(field.spinBox()->text().trimmed(), "");
+  field.setValue(1);
+  EXPECT_EQ(field.spinBox()->text().trimmed(), "1");
 }
 
 }  // namespace

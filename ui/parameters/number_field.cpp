@@ -135,8 +135,15 @@ double NumberField::value() const {
 void NumberField::setValue(double value) {
   const QSignalBlocker blockSpin(spin_);
   const QSignalBlocker blockSlider(slider_);
+  spin_->setSpecialValueText({});
   spin_->setValue(value);
   slider_->setValue(sliderPosition(value));
+}
+
+void NumberField::setBlank() {
+  // The spin box shows its special text at its minimum.
+  setValue(spin_->minimum());
+  spin_->setSpecialValueText(" ");
 }
 
 void NumberField::refuseTyped(double typed) {

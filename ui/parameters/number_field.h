@@ -25,6 +25,8 @@ class NumberField : public QWidget {
 
   double value() const;
   void setValue(double value);           // programmatic: emits nothing
+  // Shows no number (a read-only value not known yet) until the next setValue; emits nothing.
+  void setBlank();
   void setMessage(const QString& text);  // "" clears it
   QString message() const;
   QDoubleSpinBox* spinBox() const { return spin_; }

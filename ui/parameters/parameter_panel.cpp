@@ -417,6 +417,11 @@ void ParameterPanel::updateKnotSearch() {
       text += tr("\n(the fewest %1 takes)").arg(methodName(search->method));
     searchInfo_->setText(text);
   }
+  // The greyed n of a deviation spec is the n its search found, not the stored one.
+  if (deviation && search)
+    segments_->setValue(search->n);
+  else if (deviation)
+    segments_->setBlank();
 
   // Path summary: kind, length, knot count (the resolved count for a deviation spec).
   QString info = pathKindName(scenario_.path.type);
