@@ -6,6 +6,8 @@
 #include <QGuiApplication>
 #include <QLabel>
 #include <QMainWindow>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QScreen>
 #include <QStatusBar>
 #include <QStyle>
@@ -14,6 +16,8 @@
 #include "compare/comparison_table.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "project/examples.h"
+#include "sweep/sweep_job.h"
+#include "sweep/sweep_panel.h"
 #include "window/window_geometry.h"
 #include "window_fixture.h"
 
@@ -316,6 +320,29 @@ TEST(NumberFieldBlank, ABlankFieldShowsNoNumberUntilTheNextValue) {
   EXPECT_EQ(field.spinBox()->text().trimmed(), "");
   field.setValue(1);
   EXPECT_EQ(field.spinBox()->text().trimmed(), "1");
+}
+
+// --- The sweep panel ---
+
+TEST_F(WindowDefectsTest, TheSweepPanelsCancelMovedWhenARunStarted) {
+  ASSERT_TRUE(window->raiseDock("sweep"));
+  QApplication::processEvents();
+  SweepPanel* panel = window->sweep();
+  const auto where = [panel](QWidget* w) { return QRect(w->mapTo(panel, QPoint()), w->size()); };
+  const QRect run = where(panel->runButton()), cancel = where(panel->cancelButton());
+  EXPECT_FALSE(panel->cancelButton()->isEnabled());
+  EXPECT_TRUE(panel->cancelButton()->isVisible());
+  // A run starts (the job says so, as it does when it starts one) and ends.
+  emit panel->job()->busyChanged(true);
+  QApplication::processEvents();
+  EXPECT_TRUE(panel->cancelButton()->isEnabled());
+  EXPECT_TRUE(panel->progressBar()->isVisible());
+  EXPECT_EQ(where(panel->runButton()), run);
+  EXPECT_EQ(where(panel->cancelButton()), cancel);
+  emit panel->job()->busyChanged(false);
+  QApplication::processEvents();
+  EXPECT_FALSE(panel->cancelButton()->isEnabled());
+  EXPECT_EQ(where(panel->cancelButton()), cancel);
 }
 
 }  // namespace

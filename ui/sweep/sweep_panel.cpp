@@ -189,6 +189,10 @@ QWidget* SweepPanel::buildSweepForm() {
   cancel_ = new QPushButton(tr("Cancel"), box);
   progress_ = new QProgressBar(box);
   progress_->setRange(0, 100);
+  // Hidden while idle but keeping its room, so that Run and Cancel stay where they are.
+  QSizePolicy keepRoom = progress_->sizePolicy();
+  keepRoom.setRetainSizeWhenHidden(true);
+  progress_->setSizePolicy(keepRoom);
   auto* buttons = new QWidget(box);
   auto* buttonRow = new QHBoxLayout(buttons);
   buttonRow->setContentsMargins(0, 0, 0, 0);
