@@ -345,5 +345,26 @@ TEST_F(WindowDefectsTest, TheSweepPanelsCancelMovedWhenARunStarted) {
   EXPECT_EQ(where(panel->cancelButton()), cancel);
 }
 
+TEST_F(WindowDefectsTest, IntegerKeysShowedDecimalsInTheSweepPanel) {
+  SweepPanel* panel = window->sweep();
+  QComboBox* key = panel->keyBox();
+  const int segments = key->findText("knots.segments");
+  ASSERT_GE(segments, 0);
+  key->setCurrentIndex(segments);
+  emit key->textActivated("knots.segments");
+  EXPECT_EQ(panel->fromBox()->text(), "2");
+  EXPECT_EQ(panel->toBox()->text(), "20");
+  // A real key shows its decimals again; a typed integer key (robot.elbow) none.
+  key->setCurrentIndex(key->findText("planner.blend_ratio"));
+  emit key->textActivated("planner.blend_ratio");
+  EXPECT_EQ(panel->fromBox()->text(), "0.0500");
+  key->setCurrentText("robot.elbow");
+  EXPECT_EQ(panel->fromBox()->decimals(), 0);
+  key->setCurrentText("robot.l1");
+  EXPECT_EQ(panel->fromBox()->decimals(), 4);
+  key->setCurrentText("knots.no_such_key");
+  EXPECT_EQ(panel->fromBox()->decimals(), 4);
+}
+
 }  // namespace
 }  // namespace trajlab

@@ -62,10 +62,13 @@ void fillMetrics(QComboBox* box) {
   box->setMaxVisibleItems(20);
 }
 
+// A real key's values in the range boxes.
+constexpr int kValueDecimals = 4;
+
 QDoubleSpinBox* valueBox(QWidget* parent) {
   auto* box = new QDoubleSpinBox(parent);
   box->setRange(-1e9, 1e9);
-  box->setDecimals(4);
+  box->setDecimals(kValueDecimals);
   box->setKeyboardTracking(false);
   return box;
 }
@@ -152,7 +155,9 @@ QWidget* SweepPanel::buildSweepForm() {
   row->addWidget(new QLabel(tr("steps"), range));
   row->addWidget(steps_);
   connect(key_, &QComboBox::textActivated, this, &SweepPanel::keyChosen);
+  connect(key_, &QComboBox::currentTextChanged, this, &SweepPanel::showKeyKind);
   keyChosen(key_->currentText());
+  showKeyKind(key_->currentText());
 
   methods_ = new QListWidget(box);
   for (const MethodInfo& info : allMethods()) {
@@ -272,6 +277,18 @@ void SweepPanel::keyChosen(const QString& key) {
       from_->setValue(k.from);
       to_->setValue(k.to);
     }
+}
+
+void SweepPanel::showKeyKind(const QString& key) {
+  // An integer key's range in integers; a real one's (or a key still being typed) with decimals.
+  bool integer = false;
+  try {
+    integer = SweptKey(project_->scenario(), source(), key.trimmed().toStdString(), from_->value())
+                  .integer();
+  } catch (const std::exception&) {
+    // Not a numeric key (or one still being typed): shown as a real one.
+  }
+  for (QDoubleSpinBox* box : {from_, to_}) box->setDecimals(integer ? 0 : kValueDecimals);
 }
 
 std::vector<Method> SweepPanel::checkedMethods() const {

@@ -66,7 +66,8 @@ class SweepPanel : public QWidget {
   void runSweep();
   void runOptimize();
   void applyOptimum();
-  void keyChosen(const QString& key);  // the common keys' usual ranges
+  void keyChosen(const QString& key);    // the common keys' usual ranges
+  void showKeyKind(const QString& key);  // integers for an integer key (SweptKey::integer)
   void setRunning(bool running);
   void showStatus(const QString& text, bool error);
   std::string source() const;  // the name the core's messages start with
