@@ -61,8 +61,8 @@ StreamJob makeStreamJob(const Scenario& given, const StreamSettings& settings, c
   const Method method = settings.method.value_or(given.planner.method);
   const std::optional<std::uint8_t> code = methodCode(method);
   if (!code)
-    throw Error("cannot stream: " + std::string(methodInfo(method).id) +
-                " is off-line (it needs the whole path): a controller cannot run it");
+    throw Error("cannot stream: method '" + std::string(methodInfo(method).id) +
+                "' is off-line (it needs the whole path): a controller cannot run it");
   // A deviation spec becomes the Segments spec it asks for, once, with the scenario's own method
   // and servo period: every step below streams those knots.
   const Scenario scenario = resolveKnots(given).scenario;

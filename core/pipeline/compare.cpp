@@ -68,9 +68,9 @@ PlanResult measureOnline(const OnlineScenario& online, Method method, const Canc
   settings.method = method;
   KnotSampler sampler(settings, n, scenario.servoPeriod);
   if (sampler.blockSize() == 0 && n > limits::kMaxStoredSegments)
-    throw Error("knots.segments = " + std::to_string(n) + ": " +
+    throw Error("knots.segments = " + std::to_string(n) + ": method '" +
                 std::string(methodInfo(method).id) +
-                " plans the whole path as one block and holds it, so it takes at most " +
+                "' plans the whole path as one block and holds it, so it takes at most " +
                 std::to_string(limits::kMaxStoredSegments) + " segments");
 
   KnotStream knots(online.jointPath, scenario.knots, scenario.timing);

@@ -359,7 +359,7 @@ void checkMarkup(const MethodInfo& info, const MethodExplanation& e) {
       parseEquation(eq.text);
     }
   } catch (const Error& error) {
-    throw Error("the explanation of " + std::string(info.id) + ": " + error.what());
+    throw Error("the explanation of method '" + std::string(info.id) + "': " + error.what());
   }
 }
 

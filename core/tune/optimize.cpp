@@ -126,7 +126,7 @@ std::vector<double> scanValues(const OptimizeSpec& spec, bool integer) {
 
 // The error when no scanned value will do.
 Error nothingMeets(const OptimizeSpec& spec, const Evaluator& evaluator) {
-  const std::string id(methodInfo(spec.method).id);
+  const std::string id = "method '" + std::string(methodInfo(spec.method).id) + "'";
   const std::string tried = " (" + std::to_string(evaluator.count()) + " values tried)";
   const Evaluation* least = nullptr;
   const Evaluation* failed = nullptr;
@@ -155,7 +155,8 @@ OptimizeResult optimize(const Scenario& base, const std::string& source, const O
   checkSpec(spec);
   const SweptKey key(base, source, spec.key, spec.from);
   const std::vector<double> scan = scanValues(spec, key.integer());
-  TuneWork work("optimize " + rangeText(spec) + " for " + std::string(methodInfo(spec.method).id),
+  TuneWork work("optimize " + rangeText(spec) + " for method '" +
+                    std::string(methodInfo(spec.method).id) + "'",
                 key, spec.from, spec.to,
                 static_cast<int>(scan.size()) + kOptimizeMaxRefineEvaluations, 1, spec.maxWork);
   Evaluator evaluator(key, spec, work, token);

@@ -69,12 +69,12 @@ struct OptimizeResult {
 // end, times the scan values and refinements it may plan, is beyond limits::kMaxTuneWork
 // (tune/tune_work.h; a value beyond it while searching is one the method cannot run at); after
 // the scan, when the method
-// runs at no scanned value ("cubic cannot run at any value of knots.segments from 1 to 2 (2 values
-// tried): …") or none meets the limits ("no value of knots.s from 1 to 5 meets
-// joints.1.max_acc_deg_s2 <= 100 for cubic (21 values tried); the least violating is knots.s = 1:
-// joints.1.max_acc_deg_s2 = 673.2", the least violating value being the one with the smallest sum
-// of excesses, each relative to its limit). The answer is the best evaluated value that meets
-// every limit (on a tie, the smallest). `token` is checked before each evaluation.
+// runs at no scanned value ("method 'cubic' cannot run at any value of knots.segments from 1 to 2
+// (2 values tried): …") or none meets the limits ("no value of knots.s from 1 to 5 meets
+// joints.1.max_acc_deg_s2 <= 100 for method 'cubic' (21 values tried); the least violating is
+// knots.s = 1: joints.1.max_acc_deg_s2 = 673.2", the least violating value being the one with the
+// smallest sum of excesses, each relative to its limit). The answer is the best evaluated value
+// that meets every limit (on a tie, the smallest). `token` is checked before each evaluation.
 OptimizeResult optimize(const Scenario& base, const std::string& source, const OptimizeSpec& spec,
                         const CancelToken* token = nullptr);
 

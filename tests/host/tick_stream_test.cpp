@@ -81,9 +81,10 @@ TEST(TickStream, AMethodOnlyAnOfflinePlannerCanRunIsRefused) {
   const Scenario paper = loadScenario(kPaper);
   StreamSettings global;
   global.method = Method::GlobalSpline;
-  EXPECT_EQ(errorOf([&] { makeStreamJob(paper, global, emulatedHardware()); }),
-            "cannot stream: global-spline is off-line (it needs the whole path): a controller "
-            "cannot run it");
+  EXPECT_EQ(
+      errorOf([&] { makeStreamJob(paper, global, emulatedHardware()); }),
+      "cannot stream: method 'global-spline' is off-line (it needs the whole path): a controller "
+      "cannot run it");
 }
 
 TEST(TickStream, TheTickFileReadsBackExactly) {

@@ -135,9 +135,10 @@ TEST(OnlineMetrics, AMethodThatHoldsTheWholePathIsRefusedBeyondTheStoredSegments
   const std::vector<MethodOutcome> online =
       measureMethods(prepareMeasuring(s), {Method::GlobalSpline, Method::Linear});
   EXPECT_FALSE(online[0].result);
-  EXPECT_EQ(online[0].error,
-            "knots.segments = 100001: global-spline plans the whole path as one block and holds "
-            "it, so it takes at most 100000 segments");
+  EXPECT_EQ(
+      online[0].error,
+      "knots.segments = 100001: method 'global-spline' plans the whole path as one block and holds "
+      "it, so it takes at most 100000 segments");
   ASSERT_TRUE(online[1].result) << online[1].error;
   EXPECT_FALSE(online[1].result->metrics.listed);
   EXPECT_EQ(errorOf([&] { prepare(s); }),

@@ -208,7 +208,8 @@ TEST_F(BadInput, AMillionKnotsAreComparedOnLineWithCountsInsteadOfLists) {
   EXPECT_EQ(methods[0]["continuity_counts"]["C0"], 1000001);  // linear: a jump at every knot
   EXPECT_EQ(methods[0]["joints"][1]["impulse_count"], 1000001);
   EXPECT_EQ(methods[2]["error"],
-            "knots.segments = 1000000: global-spline plans the whole path as one block and holds "
+            "knots.segments = 1000000: method 'global-spline' plans the whole path as one block "
+            "and holds "
             "it, so it takes at most 100000 segments");
 }
 

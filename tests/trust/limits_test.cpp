@@ -119,7 +119,8 @@ TEST(Limits, OptimizeAtAMillionKnotsWasUnbounded) {
               "--method", "linear", "--set", "servo_period=1e-6"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err,
-            "optimize knots.segments from 100 to 1e+06 for linear: 81 values × 4171273 knots and "
+            "optimize knots.segments from 100 to 1e+06 for method 'linear': 81 values × 4171273 "
+            "knots and "
             "samples at knots.segments = 1000000 (1 method × (1000001 knots + 3171272 samples)) "
             "is about 3.37873e+08, more than the 1e+08 knots and servo samples TrajLab plans in "
             "one sweep or optimisation (fewer values or methods, or a narrower range)\n");

@@ -91,9 +91,9 @@ TEST(Optimize, AnImpossibleLimitNamesTheLeastViolatingValue) {
                         "max_path_error_cm",
                         {{"joints.1.max_acc_deg_s2", 10}}});
             }),
-            "no value of knots.s from 1 to 6 meets joints.1.max_acc_deg_s2 <= 10 for cubic (21 "
-            "values tried); the least violating is knots.s = 1: joints.1.max_acc_deg_s2 = "
-            "273.959");
+            "no value of knots.s from 1 to 6 meets joints.1.max_acc_deg_s2 <= 10 for method "
+            "'cubic' (21 values tried); the least violating is knots.s = 1: "
+            "joints.1.max_acc_deg_s2 = 273.959");
 }
 
 TEST(Optimize, AFewIntegersAreEachPlanned) {
@@ -146,9 +146,10 @@ TEST(Optimize, BadSpecsAreRefused) {
             "no integer value of knots.segments from 2.2 to 2.8");
   EXPECT_EQ(refusal({"knots.foo", 1, 2, Method::Cubic}),
             kPaper + ": knots.foo: unknown key (known: error, mode, s, segments, tolerance_cm)");
-  EXPECT_EQ(refusal({"knots.segments", 1, 2, Method::Block434}),
-            "block-434 cannot run at any value of knots.segments from 1 to 2 (2 values tried): "
-            "method 'block-434' needs at least 3 knot segments, got 1");
+  EXPECT_EQ(
+      refusal({"knots.segments", 1, 2, Method::Block434}),
+      "method 'block-434' cannot run at any value of knots.segments from 1 to 2 (2 values tried): "
+      "method 'block-434' needs at least 3 knot segments, got 1");
 }
 
 }  // namespace

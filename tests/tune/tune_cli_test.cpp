@@ -182,10 +182,11 @@ TEST(OptimizeCli, ErrorsExitWithTheMessage) {
   const CliResult impossible = run(
       {"--from", "1", "--to", "6", "--method", "cubic", "--limit", "joints.1.max_acc_deg_s2<=10"});
   EXPECT_EQ(impossible.code, 1);
-  EXPECT_EQ(impossible.err,
-            "no value of knots.s from 1 to 6 meets joints.1.max_acc_deg_s2 <= 10 for cubic (21 "
-            "values tried); the least violating is knots.s = 1: joints.1.max_acc_deg_s2 = "
-            "273.959\n");
+  EXPECT_EQ(
+      impossible.err,
+      "no value of knots.s from 1 to 6 meets joints.1.max_acc_deg_s2 <= 10 for method 'cubic' (21 "
+      "values tried); the least violating is knots.s = 1: joints.1.max_acc_deg_s2 = "
+      "273.959\n");
   const CliResult metric =
       run({"--from", "1", "--to", "6", "--minimize", "joints.2.max_vel_deg_s"});
   EXPECT_EQ(metric.code, 1);

@@ -29,11 +29,26 @@ TEST(DisplayUnits, MessagesInTheWindowWereInMetresAndRadians) {
 
 TEST(DisplayUnits, WhatHasNoSiLengthOrBracketedUnitIsLeftAsItIs) {
   for (const std::string same :
-       {"method 'block-434' needs at least 3 knot segments, got 2",
-        "knots.segments = 0 must be an integer from 1 to 1000000",
+       {"knots.segments = 0 must be an integer from 1 to 1000000",
         "knots: segment 1 (P0 to P1) would last 9.56666e-12 s, less than the 1e-06 s TrajLab plans",
         "cubic spline blocks of m segments", "servo_period = 1e-07 s over a 3.17127 s path"})
     EXPECT_EQ(shown(same), same);
+}
+
+TEST(DisplayUnits, MessagesMixedIdsWithTheNamesTheWindowShows) {
+  EXPECT_EQ(shown("method 'block-434' needs at least 3 knot segments, got 2"),
+            "4-3-4… needs at least 3 knot segments, got 2");
+  EXPECT_EQ(shown("knots.segments = 1000000: method 'global-spline' plans the whole path as one "
+                  "block and holds it, so it takes at most 100000 segments"),
+            "knots.segments = 1000000: Global clamped spline plans the whole path as one block "
+            "and holds it, so it takes at most 100000 segments");
+  EXPECT_EQ(shown("no value of knots.s from 1 to 6 meets joints.1.max_acc_deg_s2 <= 10 for method "
+                  "'cubic' (21 values tried)"),
+            "no value of knots.s from 1 to 6 meets joints.1.max_acc_deg_s2 <= 10 for 3-3…3 (21 "
+            "values tried)");
+  // A file's unknown method and the list of the ids a file may hold stay as the file has them.
+  const std::string unknown = "unknown planner method 'cubik' (known: linear, cubic, block-434)";
+  EXPECT_EQ(shown(unknown), unknown);
 }
 
 }  // namespace

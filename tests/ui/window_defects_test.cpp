@@ -1,5 +1,6 @@
 // Issue 21's small defects of the window: each test is named after what broke, and checks values.
 
+#include <QAbstractItemModel>
 #include <QAction>
 #include <QDir>
 #include <QFileInfo>
@@ -11,10 +12,12 @@
 #include <QScreen>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTableView>
 
 #include "common/limits.h"
 #include "compare/comparison_table.h"
 #include "pipeline/knots_for_accuracy.h"
+#include "plan/method.h"
 #include "project/examples.h"
 #include "sweep/sweep_job.h"
 #include "sweep/sweep_panel.h"
@@ -364,6 +367,27 @@ TEST_F(WindowDefectsTest, IntegerKeysShowedDecimalsInTheSweepPanel) {
   EXPECT_EQ(panel->fromBox()->decimals(), 4);
   key->setCurrentText("knots.no_such_key");
   EXPECT_EQ(panel->fromBox()->decimals(), 4);
+}
+
+// --- Methods by their names in messages ---
+
+TEST_F(WindowDefectsTest, MessagesMixedIdsWithTheNamesTheWindowShows) {
+  pickMethod(Method::Block434);
+  setSpin(window->parameters()->segmentsField(), 2);
+  const QString error = window->planning()->error();
+  EXPECT_EQ(error, "4-3-4… needs at least 3 knot segments, got 2");
+  // Table 2's row of the method says the same.
+  ComparisonTable* table = window->comparison();
+  const QAbstractItemModel* model = table->view()->model();
+  QStringList reasons;
+  for (int row = 0; row < model->rowCount(); ++row)
+    for (int column = 0; column < model->columnCount(); ++column)
+      if (model->index(row, column).data().toString().contains("needs at least"))
+        reasons << model->index(row, column).data().toString();
+  const QString all = reasons.join("\n");
+  EXPECT_TRUE(all.contains("cannot run here: 4-3-4… needs at least 3 knot segments, got 2"))
+      << all.toStdString();
+  EXPECT_FALSE(all.contains("method '")) << all.toStdString();
 }
 
 }  // namespace

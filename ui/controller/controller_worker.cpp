@@ -6,6 +6,7 @@
 #include "host/host_loop.h"
 #include "link/byte_link.h"
 #include "pipeline/prepared_scenario.h"
+#include "shared/method_text.h"
 #include "transport/stream_driver.h"
 
 namespace trajlab {
@@ -70,7 +71,7 @@ std::shared_ptr<const StreamJob> ControllerWorker::makeJob(const Scenario& scena
   try {
     return std::make_shared<const StreamJob>(makeStreamJob(scenario, settings, driver_->hello()));
   } catch (const std::exception& e) {
-    emit jobRefused(QString::fromStdString(e.what()));
+    emit jobRefused(withMethodNames(QString::fromStdString(e.what())));
     return nullptr;
   }
 }

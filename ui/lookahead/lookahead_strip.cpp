@@ -5,6 +5,7 @@
 
 #include "plan/planner_settings.h"
 #include "project/planning.h"
+#include "shared/display_units.h"
 #include "shared/method_text.h"
 #include "shared/palette.h"
 
@@ -82,7 +83,7 @@ void LookaheadStrip::setPlans(const std::shared_ptr<const PlanSet>& plans) {
       timeline_.emplace(plans->main.settings, plans->prepared.jointKnots);
       knotTimes_ = plans->prepared.knots.time;
     } catch (const std::exception& e) {
-      problem_ = tr("the on-line planner cannot run: %1").arg(e.what());
+      problem_ = tr("the on-line planner cannot run: %1").arg(inDisplayUnits(e.what()));
     }
   }
   updateHeight();

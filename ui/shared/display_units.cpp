@@ -3,6 +3,7 @@
 #include <QRegularExpression>
 
 #include "common/vec2.h"
+#include "shared/method_text.h"
 
 namespace trajlab {
 
@@ -33,7 +34,7 @@ QString rewrite(const QString& text, const QRegularExpression& pattern, Replace 
 }  // namespace
 
 QString inDisplayUnits(const std::string& message) {
-  QString text = QString::fromStdString(message);
+  QString text = withMethodNames(QString::fromStdString(message));
 
   // A setting's unit in brackets: its value (the first "= N") and the bound before the bracket.
   static const struct {
