@@ -40,6 +40,16 @@ class WindowDefectsTest : public WindowTest {
     for (const QLabel* l : window->statusBar()->findChildren<QLabel*>()) texts << l->text();
     return texts.join(" | ");
   }
+  // Saves the project with the view as it is to NAME in the test's folder, then opens it again
+  // after File ▸ New.
+  void saveAndReopen(const QString& name) {
+    const QString file = dir.filePath(name);
+    ASSERT_TRUE(window->saveTo(file));
+    window->newProject();
+    settle();
+    ASSERT_TRUE(window->openFile(file));
+    settle();
+  }
   Scenario withSegments(int n) {
     Scenario s = project()->scenario();
     s.knots.segments = n;
@@ -205,12 +215,7 @@ TEST_F(WindowDefectsTest, ARestoredViewCouldSitOffTheCanvas) {
   // Saved looking 3 m away from the path (a valid view: within the file's ranges).
   canvas->setView(Vec2(3, 3), 400);
   ASSERT_FALSE(canvas->showsPath());
-  const QString far = dir.filePath("far.json");
-  ASSERT_TRUE(window->saveTo(far));
-  window->newProject();
-  settle();
-  ASSERT_TRUE(window->openFile(far));
-  settle();
+  saveAndReopen("far.json");
   EXPECT_TRUE(canvas->showsPath());
   EXPECT_LT(canvas->viewCenter().norm(), 1.0);
 
@@ -218,12 +223,7 @@ TEST_F(WindowDefectsTest, ARestoredViewCouldSitOffTheCanvas) {
   const Vec2 first = project()->scenario().path.points.front();
   canvas->setView(first, 5000);
   ASSERT_TRUE(canvas->showsPath());
-  const QString near = dir.filePath("near.json");
-  ASSERT_TRUE(window->saveTo(near));
-  window->newProject();
-  settle();
-  ASSERT_TRUE(window->openFile(near));
-  settle();
+  saveAndReopen("near.json");
   EXPECT_NEAR((canvas->viewCenter() - first).norm(), 0.0, 1e-9);
   EXPECT_DOUBLE_EQ(canvas->viewScale(), 5000);
 
