@@ -19,6 +19,7 @@
 #include "pipeline/knots_for_accuracy.h"
 #include "plan/method.h"
 #include "project/examples.h"
+#include "screenshot.h"
 #include "sweep/sweep_job.h"
 #include "sweep/sweep_panel.h"
 #include "window/window_geometry.h"
@@ -305,6 +306,7 @@ TEST_F(WindowDefectsTest, InDeviationModeTheGreyedSegmentsShowedTheOldN) {
   NumberField* n = window->parameters()->segmentsField();
   EXPECT_FALSE(n->isEnabled());
   EXPECT_EQ(n->spinBox()->text().trimmed(), QString::number(found));
+  saveScreenshot(window->parameters(), "parameters-deviation-found-n.png");
   EXPECT_TRUE(
       window->parameters()->knotSearchLabel()->text().contains(QString("n = %1").arg(found)));
   // The scenario's stored n is untouched, and shown again in the segments mode.
@@ -342,6 +344,7 @@ TEST_F(WindowDefectsTest, TheSweepPanelsCancelMovedWhenARunStarted) {
   EXPECT_TRUE(panel->progressBar()->isVisible());
   EXPECT_EQ(where(panel->runButton()), run);
   EXPECT_EQ(where(panel->cancelButton()), cancel);
+  saveScreenshot(panel, "sweep-running.png");
   emit panel->job()->busyChanged(false);
   QApplication::processEvents();
   EXPECT_FALSE(panel->cancelButton()->isEnabled());
@@ -357,6 +360,7 @@ TEST_F(WindowDefectsTest, IntegerKeysShowedDecimalsInTheSweepPanel) {
   emit key->textActivated("knots.segments");
   EXPECT_EQ(panel->fromBox()->text(), "2");
   EXPECT_EQ(panel->toBox()->text(), "20");
+  saveScreenshot(panel, "sweep-integer-key.png");
   // A real key shows its decimals again; a typed integer key (robot.elbow) none.
   key->setCurrentIndex(key->findText("planner.blend_ratio"));
   emit key->textActivated("planner.blend_ratio");
