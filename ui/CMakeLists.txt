@@ -12,6 +12,7 @@ add_library(trajlab_ui STATIC
   project/commands.cpp
   project/planning.cpp
   project/project.cpp
+  project/examples.cpp
   project/claimed_copy.cpp
   project/recovery_copy.cpp
   project/recovery_keeper.cpp
@@ -42,6 +43,7 @@ add_library(trajlab_ui STATIC
   parameters/parameter_panel.cpp
   window/window_keys.cpp
   window/workspaces.cpp
+  window/window_geometry.cpp
   timeline/timeline.cpp
   tour/tour_panel.cpp
   shared/background_job.cpp
