@@ -1,19 +1,22 @@
+// trajlab-cli's dispatcher and its core commands (library trajlab_cli_core; cli/all_commands.cpp
+// adds the rest).
+
 #include "cli/cli.h"
 
 #include "cli/command.h"
 #include "common/error.h"
 #include "common/last_resort.h"
-#include "scenario/scenario_file.h"
 #include "scenario/scenario.h"
+#include "scenario/scenario_file.h"
 
 namespace trajlab::cli {
 
 namespace {
 
-void overview(std::ostream& out) {
+void overview(const std::vector<Command>& commands, std::ostream& out) {
   out << "usage: trajlab-cli COMMAND [ARGS] [--set key.path=value]...\n\n"
          "TrajLab's command line: the same core as the GUI.\n\ncommands:\n";
-  for (const Command& c : commands())
+  for (const Command& c : commands)
     out << "  " << c.name << std::string(10 - c.name.size(), ' ') << c.summary << "\n";
   out << "\n'trajlab-cli COMMAND --help' explains one command.\n"
          "Exit status: 0 ok, 1 bad input, 2 usage error, 3 stream: a safe stop.\n";
@@ -21,11 +24,10 @@ void overview(std::ostream& out) {
 
 }  // namespace
 
-const std::vector<Command>& commands() {
-  static const std::vector<Command> list = {knotsCommand(),    validateCommand(), planCommand(),
-                                            compareCommand(),  sweepCommand(),    optimizeCommand(),
-                                            simulateCommand(), costCommand(),     streamCommand(),
-                                            explainCommand()};
+const std::vector<Command>& coreCommands() {
+  static const std::vector<Command> list = {knotsCommand(),   validateCommand(), planCommand(),
+                                            compareCommand(), optimizeCommand(), costCommand(),
+                                            streamCommand(),  explainCommand()};
   return list;
 }
 
@@ -35,16 +37,17 @@ Scenario scenarioArgument(const Args& args) {
   return loadScenario(args.positional[0], args.sets);
 }
 
-int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& err) {
+int runCommands(const std::vector<Command>& commands, const std::vector<std::string>& argv,
+                std::ostream& out, std::ostream& err) {
   if (argv.empty()) {
-    overview(err);
+    overview(commands, err);
     return kUsage;
   }
   if (argv[0] == "--help" || argv[0] == "-h" || argv[0] == "help") {
-    overview(out);
+    overview(commands, out);
     return kOk;
   }
-  for (const Command& command : commands()) {
+  for (const Command& command : commands) {
     if (command.name != argv[0]) continue;
     // Usage errors exit 2, bad input 1, and anything else (a bug, memory exhausted) 1 as well,
     // with a last-resort message.
@@ -66,7 +69,7 @@ int run(const std::vector<std::string>& argv, std::ostream& out, std::ostream& e
     });
   }
   err << "trajlab-cli: unknown command '" << argv[0] << "'\n\n";
-  overview(err);
+  overview(commands, err);
   return kUsage;
 }
 

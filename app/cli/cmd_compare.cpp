@@ -10,9 +10,10 @@
 #include "io/text_table.h"
 #include "metrics/metric_columns.h"
 #include "pipeline/compare.h"
+#include "pipeline/online_scenario.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
-#include "pipeline/online_scenario.h"
+#include "scenario/scenario.h"
 
 namespace trajlab::cli {
 

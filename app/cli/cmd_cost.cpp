@@ -10,6 +10,7 @@
 #include "io/text_table.h"
 #include "pipeline/knots_for_accuracy.h"
 #include "plan/method_info.h"
+#include "scenario/scenario.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab::cli {

@@ -9,6 +9,7 @@
 #include "pipeline/knots_for_accuracy.h"
 #include "plan/method_info.h"
 #include "robot/scara.h"
+#include "scenario/scenario.h"
 
 namespace trajlab::cli {
 

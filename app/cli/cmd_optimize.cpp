@@ -2,9 +2,13 @@
 // to limits (core/tune/optimize.h).
 
 #include "cli/command.h"
+
+#include <nlohmann/json.hpp>
 #include "plan/method_info.h"
+#include "scenario/scenario.h"
 #include "tune/metric_path.h"
 #include "tune/optimize.h"
+#include "tune/swept_key.h"
 
 namespace trajlab::cli {
 
@@ -40,7 +44,7 @@ int runOptimize(const Args& args, std::ostream& out, std::ostream&) {
     return kOk;
   }
   const MethodInfo& info = methodInfo(spec.method);
-  out << r.key << " = " << optimizeJson(r)["best_value"].dump() << " minimises " << spec.objective
+  out << r.key << " = " << keyValueText(r.bestValue, r.integer) << " minimises " << spec.objective
       << " for " << info.name << " (" << info.id << ") with " << r.key << " from " << fmt(spec.from)
       << " to " << fmt(spec.to) << ":\n  " << spec.objective << " = " << fmt(r.objective) << "\n";
   for (const LimitValue& l : r.limits)

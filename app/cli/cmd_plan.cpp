@@ -14,6 +14,7 @@
 #include "pipeline/prepared_scenario.h"
 #include "pipeline/stream_plan.h"
 #include "plan/method_info.h"
+#include "scenario/scenario.h"
 
 namespace trajlab::cli {
 

@@ -12,6 +12,7 @@
 #include "pipeline/prepared_scenario.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
+#include "scenario/scenario.h"
 #include "sim/servo_simulation.h"
 #include "sim/simulation_file.h"
 

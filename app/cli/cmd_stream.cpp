@@ -17,6 +17,7 @@
 #include "host/stream_job.h"
 #include "io/tick_file.h"
 #include "plan/method_info.h"
+#include "scenario/scenario.h"
 #include "transport/local_emulator.h"
 #include "transport/stream_driver.h"
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "cli/command.h"
 #include "cli/method_list.h"
@@ -17,11 +18,11 @@
 #include "io/number_text.h"
 #include "io/text_table.h"
 #include "plan/method_info.h"
+#include "scenario/scenario.h"
 #include "sweep/sweep_plot.h"
 #include "tune/metric_path.h"
 #include "tune/sweep.h"
 #include "tune/swept_key.h"
-#include "scenario/scenario.h"
 
 namespace trajlab::cli {
 
@@ -39,7 +40,7 @@ void printProgress(std::ostream& err, int done, int total) {
 
 // A value as the key took it: the integer's digits, or the shortest text of the double.
 std::string valueText(const SweepResult& r, double value) {
-  return r.integer ? keyValueJson(value, true).dump() : exactNumber(value);
+  return r.integer ? keyValueText(value, true) : exactNumber(value);
 }
 
 // The table: a value column, then per method the metric; a method's errors listed below it.

@@ -4,6 +4,7 @@
 #include "common/message_text.h"
 #include "pipeline/plan_result.h"
 #include "pipeline/prepared_scenario.h"
+#include "scenario/scenario.h"
 #include "scenario/scenario_file.h"
 
 namespace trajlab::cli {

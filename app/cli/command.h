@@ -9,7 +9,10 @@
 #include "cli/cli.h"
 #include "common/error.h"
 #include "common/message_text.h"
-#include "scenario/scenario.h"
+
+namespace trajlab {
+struct Scenario;
+}
 
 namespace trajlab::cli {
 
@@ -21,8 +24,6 @@ struct Command {
   int (*run)(const Args& args, std::ostream& out, std::ostream& err);
 };
 
-// The subcommands, in the order --help lists them.
-const std::vector<Command>& commands();
 
 // The scenario named by the first positional argument, with the --set overrides applied.
 // Throws UsageError when no file is given, ScenarioError when it is bad.

@@ -2,7 +2,7 @@
 // The comparison of methods (Table 2) as JSON (as `trajlab-cli compare --json` prints it) and CSV.
 // Units in the files: deg, cm, s, as the paper's table.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

@@ -1,5 +1,7 @@
 #include "io/finite_values.h"
 
+#include <nlohmann/json.hpp>
+
 #include "common/error.h"
 
 namespace trajlab {

@@ -4,7 +4,7 @@
 // first byte, and the message names the method, the column and the time.
 
 #include <cmath>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 

@@ -1,5 +1,6 @@
 #include "scenario/strict_json.h"
 
+#include <nlohmann/json.hpp>
 #include <set>
 #include <vector>
 
@@ -128,7 +129,9 @@ class TreeBuilder {
     Json& parent = *frames_.back().node;
     if (parent.is_array()) return parent.get_ref<Json::array_t&>().emplace_back(std::move(value));
     // The key is new (checked in key()): appended, not searched for.
-    return parent.get_ref<Json::object_t&>().emplace_back(frames_.back().key, std::move(value)).second;
+    return parent.get_ref<Json::object_t&>()
+        .emplace_back(frames_.back().key, std::move(value))
+        .second;
   }
   bool add(Json&& value) {
     place(std::move(value));

@@ -4,7 +4,7 @@
 // Messages say where (line and column, or the key path) and never quote more than a few dozen
 // characters of the text. Core-internal: only .cpp files include it.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 

@@ -1,6 +1,7 @@
 #include "scenario/view_state.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "plan/method_info.h"

@@ -1,5 +1,7 @@
 #include "tune/metric_path.h"
 
+#include <nlohmann/json.hpp>
+
 #include "common/error.h"
 #include "common/message_text.h"
 #include "io/comparison_file.h"

@@ -4,7 +4,7 @@
 // numbers, as --set writes scenario keys: "max_path_error_cm", "geometric.max_path_error_cm",
 // "joints.1.max_acc_deg_s2" (joints.0 is θ1, joints.1 is θ2). Units are the row's (deg, cm, s).
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

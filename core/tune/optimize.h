@@ -5,7 +5,7 @@
 // around the best scan value that meets the limits. Every value is the scenario loaded with
 // `--set KEY=value` and the method planned on it (tune/value_rows.h), as a sweep does.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

@@ -1,6 +1,7 @@
 #include "tune/sweep.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "common/limits.h"

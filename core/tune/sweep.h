@@ -3,6 +3,8 @@
 // (`trajlab-cli sweep`). Each value is the scenario loaded with `--set KEY=value`
 // (tune/swept_key.h) and each row is exactly what `compare --json --set KEY=value` prints for the
 // method.
+// The whole of nlohmann/json.hpp, not json_fwd.hpp: a SweepResult holds its rows by value and is
+// copied (a Qt signal's argument, the window's last sweep), which needs the complete type.
 
 #include <functional>
 #include <nlohmann/json.hpp>

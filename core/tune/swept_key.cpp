@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "io/number_text.h"
+#include "scenario/scenario.h"
 #include "scenario/scenario_file.h"
 #include "scenario/strict_json.h"
 #include "tune/metric_path.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
 
@@ -49,6 +50,10 @@ std::optional<double> savedKeyValue(const Scenario& scenario, const std::string&
 nlohmann::ordered_json keyValueJson(double value, bool integer) {
   if (integer && std::abs(value) < 9e15) return static_cast<long long>(value);
   return value;
+}
+
+std::string keyValueText(double value, bool integer) {
+  return keyValueJson(value, integer).dump();
 }
 
 Scenario SweptKey::scenarioAt(double value) const {

@@ -4,7 +4,7 @@
 // values, loaded the way `--set KEY=value` loads it (scenario/scenario_file.h: parseScenario with
 // the override), so that every value is checked by the file's own rules.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 
@@ -54,5 +54,7 @@ std::optional<double> savedKeyValue(const Scenario& scenario, const std::string&
 // A value of a swept key as a JSON number: an integer for an integer key (up to 9·10^15, beyond
 // which a double holds no fractions anyway), else the double.
 nlohmann::ordered_json keyValueJson(double value, bool integer);
+// keyValueJson(value, integer) as JSON text ("12", "0.25"), for messages and labels.
+std::string keyValueText(double value, bool integer);
 
 }  // namespace trajlab

@@ -2,7 +2,7 @@
 // What the methods do at one value of a swept key: their `compare --json` rows, each exactly as
 // `trajlab-cli compare SCENARIO --json --set KEY=value` prints it, without id and name.
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "plan/method_id.h"

@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "cli/cli.h"
 #include "cost/counted.h"
 #include "cost/method_cost.h"
 #include "eval/evaluate_piece.h"
@@ -15,6 +13,7 @@
 #include "plan/method.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
+#include "support/cli_run.h"
 
 namespace trajlab {
 namespace {
@@ -191,10 +190,10 @@ TEST(PaperTable1, TranscribedAsPrinted) {
 // naming the option, the value as written and the range.
 TEST(CostCli, SegmentsBeyondTheLimitAreRefused) {
   const auto refusal = [](const std::vector<std::string>& argv) {
-    std::ostringstream out, err;
-    EXPECT_EQ(cli::run(argv, out, err), 2);
-    EXPECT_EQ(out.str(), "");
-    const std::string text = err.str();
+    const CliResult r = runCoreCli(argv);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.out, "");
+    const std::string text = r.err;
     return text.substr(0, text.find('\n'));
   };
   for (const std::string n : {"2000000000", "10001", "0", "-5", "99999999999999999999999"})
@@ -207,15 +206,14 @@ TEST(CostCli, SegmentsBeyondTheLimitAreRefused) {
   EXPECT_EQ(refusal({"cost", "--set", "knots.segments=20000"}),
             "trajlab-cli cost: the scenario's knots.segments = 20000 is more than a cost count "
             "takes (10000): give --segments");
-  std::ostringstream out, err;
-  EXPECT_EQ(cli::run({"cost", "--json", "--segments", "10000", "--method", "linear"}, out, err), 0)
-      << err.str();
+  const CliResult r = runCoreCli({"cost", "--json", "--segments", "10000", "--method", "linear"});
+  EXPECT_EQ(r.code, 0) << r.err;
 }
 
 TEST(CostCli, JsonHasEveryMethodWithCountsFormulaAndVerdict) {
-  std::ostringstream out, err;
-  ASSERT_EQ(cli::run({"cost", "--json", "--segments", "8", "--h", "10"}, out, err), 0) << err.str();
-  const nlohmann::json j = nlohmann::json::parse(out.str());
+  const CliResult r = runCoreCli({"cost", "--json", "--segments", "8", "--h", "10"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["methods"].size(), allMethods().size());
   for (const nlohmann::json& m : j["methods"]) {
     SCOPED_TRACE(m["id"].get<std::string>());

@@ -3,5 +3,5 @@
 trajlab_gtest(emulator_tests controller_test.cpp emulator_options_test.cpp fault_injector_test.cpp
               stream_end_to_end_test.cpp cli_stream_test.cpp cli_peers_test.cpp
               hostile_host_test.cpp stream_driver_test.cpp)
-target_link_libraries(emulator_tests PRIVATE trajlab_cli trajlab_transport Qt6::Core)
+target_link_libraries(emulator_tests PRIVATE trajlab_cli_core trajlab_transport Qt6::Core)
 add_dependencies(emulator_tests trajlab-ctl-sim)

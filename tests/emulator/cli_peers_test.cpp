@@ -63,7 +63,7 @@ class CliPeers : public ::testing::Test {
 TEST_F(CliPeers, APeerThatClosesBeforeAnyHelloIsNotCalledABusyController) {
   LoopbackPeer peer([](ByteLink& link, const std::atomic<bool>&) { link.close(); });
   const std::string address = peer.address();
-  const CliResult r = runCli({"stream", kPaper, "--to", address});
+  const CliResult r = runCoreCli({"stream", kPaper, "--to", address});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "no HELLO from " + address + " before the link closed (link " + address +
                        " closed by the peer): is a TrajLab controller there?\n");
@@ -77,7 +77,7 @@ TEST_F(CliPeers, AHelloOfOneInTenToTheThreeHundredPulsesPerRadIsRefused) {
     serveScripted(link, controller, done);
   });
   const std::string address = peer.address();
-  const CliResult r = runCli({"stream", kPaper, "--to", address, "--json"});
+  const CliResult r = runCoreCli({"stream", kPaper, "--to", address, "--json"});
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "refused the HELLO of the controller on " + address +
@@ -86,7 +86,7 @@ TEST_F(CliPeers, AHelloOfOneInTenToTheThreeHundredPulsesPerRadIsRefused) {
   EXPECT_FALSE(controller.seenConfig());
 }
 
-// SIGINT to this process while runCli streams: InterruptAsStop counts it as the user's Ctrl+C.
+// SIGINT to this process while runCoreCli streams: InterruptAsStop counts it as the user's Ctrl+C.
 void interrupt() {
   ::kill(::getpid(), SIGINT);
 }
@@ -113,8 +113,8 @@ TEST_F(CliPeers, AThirdInterruptEndsTheStreamAtOnceWithItsReport) {
     interrupt();
   });
   // An hour's floor: no deadline can end the stream before the third interrupt.
-  const CliResult r =
-      runCli({"stream", kPaper, "--to", peer.address(), "--json", "--deadline-floor", "3600000"});
+  const CliResult r = runCoreCli(
+      {"stream", kPaper, "--to", peer.address(), "--json", "--deadline-floor", "3600000"});
   user.join();
   EXPECT_EQ(r.code, 3) << r.err;
   const json report = json::parse(r.out, nullptr, false);

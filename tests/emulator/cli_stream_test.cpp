@@ -33,7 +33,7 @@ void expectExact(const json& report) {
 TEST(CliStream, ThePaperExampleStreamsExactlyInEitherMode) {
   for (const char* mode : {"ticks", "knots"}) {
     const CliResult r =
-        runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json", "--", "--fast"});
+        runCoreCli({"stream", kPaper, "--emulate", "--mode", mode, "--json", "--", "--fast"});
     EXPECT_EQ(r.code, 0) << r.err;
     const json report = reportOf(r);
     expectExact(report);
@@ -47,34 +47,34 @@ TEST(CliStream, ThePaperExampleStreamsExactlyInEitherMode) {
 }
 
 TEST(CliStream, CartesianKnotsStreamExactly) {
-  const CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", "knots", "--knot-space",
-                              "cartesian", "--json", "--", "--fast"});
+  const CliResult r = runCoreCli({"stream", kPaper, "--emulate", "--mode", "knots", "--knot-space",
+                                  "cartesian", "--json", "--", "--fast"});
   EXPECT_EQ(r.code, 0) << r.err;
   expectExact(reportOf(r));
 }
 
 TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
   for (const char* mode : {"ticks", "knots"}) {
-    const CliResult r = runCli({"stream",
-                                kPaper,
-                                "--emulate",
-                                "--mode",
-                                mode,
-                                "--json",
-                                "--set",
-                                "knots.segments=1000",
-                                "--set",
-                                "timing.speed=0.03",
-                                "--ack-timeout",
-                                "50",
-                                "--",
-                                "--fast",
-                                "--drop",
-                                "0.1",
-                                "--corrupt",
-                                "0.1",
-                                "--seed",
-                                "11"});
+    const CliResult r = runCoreCli({"stream",
+                                    kPaper,
+                                    "--emulate",
+                                    "--mode",
+                                    mode,
+                                    "--json",
+                                    "--set",
+                                    "knots.segments=1000",
+                                    "--set",
+                                    "timing.speed=0.03",
+                                    "--ack-timeout",
+                                    "50",
+                                    "--",
+                                    "--fast",
+                                    "--drop",
+                                    "0.1",
+                                    "--corrupt",
+                                    "0.1",
+                                    "--seed",
+                                    "11"});
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     const json report = reportOf(r);
     EXPECT_TRUE(report.value("ok", false)) << report.dump();
@@ -94,8 +94,8 @@ TEST(CliStream, TenPercentDropAndCorruptionStillEndExact) {
 TEST(CliStream, ALinkWithLatencyStillEndsExact) {
   // 40 ms each way: ten times the resend timeout's floor; the measured round trip sets it.
   for (const char* mode : {"ticks", "knots"}) {
-    const CliResult r =
-        runCli({"stream", kPaper, "--emulate", "--mode", mode, "--json", "--", "--delay", "40"});
+    const CliResult r = runCoreCli(
+        {"stream", kPaper, "--emulate", "--mode", mode, "--json", "--", "--delay", "40"});
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     expectExact(reportOf(r));
   }
@@ -103,7 +103,7 @@ TEST(CliStream, ALinkWithLatencyStillEndsExact) {
 
 TEST(CliStream, ADisconnectIsASafeStopWithExitThree) {
   const CliResult r =
-      runCli({"stream", kPaper, "--emulate", "--json", "--", "--disconnect-after", "20"});
+      runCoreCli({"stream", kPaper, "--emulate", "--json", "--", "--disconnect-after", "20"});
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   const json report = reportOf(r);
   EXPECT_FALSE(report["ok"].get<bool>());
@@ -112,8 +112,8 @@ TEST(CliStream, ADisconnectIsASafeStopWithExitThree) {
 }
 
 TEST(CliStream, AStallBeyondTheLinkTimeoutNamesTheFault) {
-  const CliResult r = runCli({"stream", kPaper, "--emulate", "--json", "--link-timeout", "300",
-                              "--", "--stall", "1200", "--stall-after", "18"});
+  const CliResult r = runCoreCli({"stream", kPaper, "--emulate", "--json", "--link-timeout", "300",
+                                  "--", "--stall", "1200", "--stall-after", "18"});
   EXPECT_EQ(r.code, 3) << r.out << r.err;
   const json report = reportOf(r);
   EXPECT_EQ(report["faults"], json::array({"LinkLoss"})) << report.dump();
@@ -125,7 +125,7 @@ TEST(CliStream, AStallBeyondTheLinkTimeoutNamesTheFault) {
 
 TEST(CliStream, APlanTheAxesCannotFollowIsNeverSent) {
   const CliResult r =
-      runCli({"stream", kPaper, "--emulate", "--", "--fast", "--max-rate", "10000"});
+      runCoreCli({"stream", kPaper, "--emulate", "--", "--fast", "--max-rate", "10000"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             kPaper +
@@ -136,8 +136,9 @@ TEST(CliStream, APlanTheAxesCannotFollowIsNeverSent) {
 }
 
 TEST(CliStream, WhatValidateRefusesIsNeverSent) {
-  const CliResult r = runCli({"stream", kPaper, "--emulate", "--set", "planner.method=block-434",
-                              "--set", "knots.segments=2", "--", "--fast"});
+  const CliResult r =
+      runCoreCli({"stream", kPaper, "--emulate", "--set", "planner.method=block-434", "--set",
+                  "knots.segments=2", "--", "--fast"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             kPaper + ": method 'block-434' needs at least 3 knot segments, got 2");
@@ -146,18 +147,18 @@ TEST(CliStream, WhatValidateRefusesIsNeverSent) {
 TEST(CliStream, TheExportedTicksReplayExactly) {
   TestFolder folder;
   const std::string ticks = folder.file("paper.ticks");
-  CliResult r = runCli({"stream", kPaper, "--emulate", "--mode", "knots", "--export-ticks", ticks,
-                        "--json", "--", "--fast"});
+  CliResult r = runCoreCli({"stream", kPaper, "--emulate", "--mode", "knots", "--export-ticks",
+                            ticks, "--json", "--", "--fast"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(loadTickStream(ticks).pulses.size(), 3172u);
-  r = runCli({"stream", "--replay", ticks, "--emulate", "--json", "--", "--fast"});
+  r = runCoreCli({"stream", "--replay", ticks, "--emulate", "--json", "--", "--fast"});
   EXPECT_EQ(r.code, 0) << r.err;
   expectExact(reportOf(r));
 }
 
 TEST(CliStream, UsageErrorsAreNamed) {
   const auto usage = [](const std::vector<std::string>& argv) {
-    const CliResult r = runCli(argv);
+    const CliResult r = runCoreCli(argv);
     EXPECT_EQ(r.code, 2);
     return r.err.substr(0, r.err.find('\n'));
   };
@@ -174,10 +175,10 @@ TEST(CliStream, UsageErrorsAreNamed) {
 }
 
 TEST(CliStream, NoControllerIsBadInputNotAHang) {
-  const CliResult r = runCli({"stream", kPaper, "--to", "tcp://127.0.0.1:1"});
+  const CliResult r = runCoreCli({"stream", kPaper, "--to", "tcp://127.0.0.1:1"});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "cannot connect to tcp://127.0.0.1:1: Connection refused\n");
-  const CliResult bad = runCli({"stream", kPaper, "--emulate", "--", "--drop", "2"});
+  const CliResult bad = runCoreCli({"stream", kPaper, "--emulate", "--", "--drop", "2"});
   EXPECT_EQ(bad.code, 1);
   EXPECT_NE(bad.err.find("--drop 2: must be a probability from 0 to 1"), std::string::npos)
       << bad.err;
@@ -185,10 +186,12 @@ TEST(CliStream, NoControllerIsBadInputNotAHang) {
 
 // One minute at a 1 ms period: 60 000 ticks, fifteen times the buffer, without an underrun, as
 // fast as the emulator goes. (The same minute in real time is a wall-clock outcome, a host keeping
-// up with the clock: it runs in the long runs, LongRun.AOneMinuteRealTimeStreamRunsWithoutUnderrun.)
+// up with the clock: it runs in the long runs,
+// LongRun.AOneMinuteRealTimeStreamRunsWithoutUnderrun.)
 TEST(CliStream, AOneMinuteStreamRunsWithoutUnderrun) {
-  const CliResult r = runCli({"stream", kPaper, "--emulate", "--json", "--set",
-                              "timing.mode=duration", "--set", "timing.duration=60", "--", "--fast"});
+  const CliResult r =
+      runCoreCli({"stream", kPaper, "--emulate", "--json", "--set", "timing.mode=duration", "--set",
+                  "timing.duration=60", "--", "--fast"});
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   const json report = reportOf(r);
   EXPECT_TRUE(report.value("ok", false)) << report.dump();
@@ -201,10 +204,12 @@ TEST(CliStream, ASecondHostIsRefusedClearly) {
   EmulatorProcess emulator({"--listen", "tcp://127.0.0.1:0"}, "listening on ");
   const std::string address = emulator.where();
   CliResult firstHost;
-  std::thread stream([&] { firstHost = runCli({"stream", kPaper, "--to", address, "--json"}); });
+  std::thread stream([&] {
+    firstHost = runCoreCli({"stream", kPaper, "--to", address, "--json"});
+  });
   // The first host holds the controller once its session is configured (the emulator logs it).
   EXPECT_TRUE(emulator.waitForLog("-> Configured", kHangMs)) << emulator.log();
-  const CliResult second = runCli({"stream", kPaper, "--to", address});
+  const CliResult second = runCoreCli({"stream", kPaper, "--to", address});
   stream.join();
   EXPECT_EQ(second.code, 1);
   EXPECT_EQ(second.err, "the controller on " + address +
@@ -219,7 +224,7 @@ TEST(CliStream, ASecondHostIsRefusedClearly) {
 TEST(CliStream, AHostThatComesRightAfterThePreviousOneIsServed) {
   EmulatorProcess emulator({"--listen", "tcp://127.0.0.1:0"}, "listening on ");
   for (int run = 0; run < 3; ++run) {
-    const CliResult r = runCli({"stream", kPaper, "--to", emulator.where(), "--json"});
+    const CliResult r = runCoreCli({"stream", kPaper, "--to", emulator.where(), "--json"});
     ASSERT_EQ(r.code, 0) << "run " << run << ": " << r.err;
     expectExact(reportOf(r));
   }
@@ -229,8 +234,9 @@ TEST(CliStream, AHostThatComesRightAfterThePreviousOneIsServed) {
 TEST(CliStream, BothModesStreamOverAPseudoTerminal) {
   EmulatorProcess emulator({"--pty", "--fast"}, "pty ");
   for (const char* mode : {"ticks", "knots"}) {
-    const CliResult r = runCli({"stream", kPaper, "--to", "serial:" + emulator.where() + "@115200",
-                                "--mode", mode, "--json"});
+    const CliResult r =
+        runCoreCli({"stream", kPaper, "--to", "serial:" + emulator.where() + "@115200", "--mode",
+                    mode, "--json"});
     EXPECT_EQ(r.code, 0) << r.err;
     expectExact(reportOf(r));
   }

@@ -38,7 +38,7 @@ class HostileHost : public ::testing::Test {
   // seen it go (one host at a time: the next host finds it free).
   void expectAGoodHostStreams() {
     const long before = linksLost();
-    const CliResult r = runCli({"stream", kPaper, "--to", emulator_.where(), "--json"});
+    const CliResult r = runCoreCli({"stream", kPaper, "--to", emulator_.where(), "--json"});
     ASSERT_EQ(r.code, 0) << r.err << emulator_.log();
     const json report = json::parse(r.out);
     EXPECT_EQ(report["expected_pulses"], report["controller_pulses"]);

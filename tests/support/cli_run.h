@@ -1,5 +1,7 @@
 #pragma once
-// trajlab-cli run in-process for tests: its exit status and what it printed.
+// trajlab-cli run in-process for tests: its exit status and what it printed. runCli has every
+// command (links trajlab_cli); runCoreCli the core ones only (trajlab_cli_core: no widgets, no
+// MuJoCo), for the core-side test programs.
 
 #include <sstream>
 #include <string>
@@ -19,6 +21,12 @@ struct CliResult {
 inline CliResult runCli(const std::vector<std::string>& argv) {
   std::ostringstream out, err;
   const int code = cli::run(argv, out, err);
+  return {code, out.str(), err.str()};
+}
+
+inline CliResult runCoreCli(const std::vector<std::string>& argv) {
+  std::ostringstream out, err;
+  const int code = cli::runCommands(cli::coreCommands(), argv, out, err);
   return {code, out.str(), err.str()};
 }
 

@@ -4,12 +4,13 @@
 #include <QFile>
 #include <algorithm>
 #include <array>
+#include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "scenario/scenario.h"
 #include "scenario/scenario_file.h"
 #include "scenario/strict_json.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
 

@@ -100,7 +100,7 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
     lastOptimize_ = r;
     plot_->setOptimum(
         SweepOptimum{r.key, optimized_.method, r.bestValue, optimized_.objective, r.objective});
-    const QString value = QString::fromStdString(keyValueJson(r.bestValue, r.integer).dump());
+    const QString value = QString::fromStdString(keyValueText(r.bestValue, r.integer));
     QString text =
         tr("Best %1 = %2: %3 = %4 (%5 values planned)")
             .arg(QString::fromStdString(r.key), value, QString::fromStdString(lastMetric_))

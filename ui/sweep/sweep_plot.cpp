@@ -98,7 +98,7 @@ void SweepPlot::setResult(const SweepResult& result, const std::string& metric) 
       if (errors_.size() < kMaxListedErrors)
         errors_ << tr("%1 at %2 = %3: %4")
                        .arg(methodName(m.method), key,
-                            QString::fromStdString(keyValueJson(value, result.integer).dump()),
+                            QString::fromStdString(keyValueText(value, result.integer)),
                             why);
     }
     graph->setData(x, y, true);
