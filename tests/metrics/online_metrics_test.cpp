@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 
@@ -13,11 +14,11 @@
 #include "io/comparison_file.h"
 #include "knots/desired_cursor.h"
 #include "pipeline/compare.h"
+#include "pipeline/online_scenario.h"
 #include "pipeline/prepared_scenario.h"
 #include "plan/method.h"
 #include "plan/method_info.h"
 #include "support/error_of.h"
-#include "pipeline/online_scenario.h"
 
 namespace trajlab {
 namespace {

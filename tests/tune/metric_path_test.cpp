@@ -2,6 +2,7 @@
 // the exact errors for paths that name nothing or no number.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "io/comparison_file.h"
 #include "pipeline/compare.h"
