@@ -27,18 +27,6 @@ target_link_libraries(ui_tests PRIVATE trajlab_window_fixture trajlab_ui trajlab
                       nlohmann_json::nlohmann_json trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(ui_tests trajlab-ctl-sim trajlab)
-# GoogleTest, Qt Widgets and Qt Test precompiled once for the window tests' files: each spends
-# most of its compile time in those headers (per file about 15 s of CPU without, 6 s with, for a
-# header that takes 33 s once). Only third-party headers: a project header in it would reach every
-# file.
-target_precompile_headers(ui_tests PRIVATE <gtest/gtest.h> <QtWidgets> <QTest>)
-# ccache serves files built on a precompiled header only with these sloppiness settings (its
-# manual, "Precompiled headers"; the header is rebuilt, so new, in every fresh build tree).
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
-  set_property(TARGET ui_tests PROPERTY CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env
-    CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
-    ${CMAKE_CXX_COMPILER_LAUNCHER})
-endif()
 gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 120 LABELS ui ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
