@@ -336,6 +336,7 @@ void MainWindow::showWorkspace(const QString& id) {
     restoringDocks_ = true;
     shares_ = arrangeDocks(*this, *next);
     restoringDocks_ = false;
+    applyShares();
   }
   for (QAction* a : workspaceActions_->actions()) a->setChecked(a->data().toString() == workspace_);
 }

@@ -74,16 +74,9 @@ std::map<QString, double> arrangeDocks(QMainWindow& window, const WorkspaceInfo&
     d->show();
     if (p.share > 0) shares[p.dock] = p.share;
   }
-  // Raise the first of each area, then give the docks their shares.
+  // Raise the first of each area (the window gives the docks their shares: applyShares).
   for (const DockPlace& p : workspace.docks)
     if (!p.tabBehind && dock(p.dock)) dock(p.dock)->raise();
-  for (const auto& [name, share] : shares) {
-    QDockWidget* d = dock(name.toUtf8().constData());
-    const bool across = window.dockWidgetArea(d) == Qt::BottomDockWidgetArea ||
-                        window.dockWidgetArea(d) == Qt::TopDockWidgetArea;
-    window.resizeDocks({d}, {static_cast<int>(share * (across ? window.height() : window.width()))},
-                       across ? Qt::Vertical : Qt::Horizontal);
-  }
   return shares;
 }
 

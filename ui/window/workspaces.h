@@ -31,7 +31,8 @@ const std::vector<WorkspaceInfo>& allWorkspaces();
 const WorkspaceInfo* findWorkspace(const QString& id);
 
 // Arranges `window`'s docks as `workspace` places them (the tour's dock is left as it is); the
-// docks it does not name are hidden. Returns each placed dock's share by object name.
+// docks it does not name are hidden. Returns each placed dock's share by object name, for the
+// window to apply.
 std::map<QString, double> arrangeDocks(QMainWindow& window, const WorkspaceInfo& workspace);
 
 }  // namespace trajlab
