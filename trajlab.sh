@@ -25,6 +25,7 @@ PACKAGES=(
   libeigen3-dev libmujoco-dev libqhull-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libgl1-mesa-dev socat stress-ng
+  gcc-avr avr-libc simavr libsimavr-dev libelf-dev avrdude
 )
 
 # The fuzzing tree needs only the core's packages and clang's libFuzzer.
