@@ -15,8 +15,9 @@ namespace trajlab {
 
 namespace {
 
-std::string deviation(double ours, double paper) {
-  const double pct = 100.0 * (ours - paper) / paper;
+// A relative deviation as a whole percentage: "+3%".
+std::string percent(double relative) {
+  const double pct = 100.0 * relative;
   char buf[32];
   std::snprintf(buf, sizeof buf, "%+.0f%%", pct);
   return buf;
@@ -40,12 +41,12 @@ ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
   ComparisonText text{TextTable(std::move(header))};
   TextTable& table = text.table;
   // Counts a paper cell: TrajLab's value against the paper's.
-  const auto compared = [&](double ours, double theirs) {
-    const double rel = std::abs(ours - theirs) / theirs;
+  const auto compared = [&](const PaperDeviation& d) {
+    const double rel = std::abs(d.relative);
     ++text.paperCells;
-    text.within5 += rel <= 0.05;
-    text.within15 += rel <= 0.15;
-    return deviation(ours, theirs);
+    text.within5 += rel <= kPaperClose;
+    text.within15 += rel <= kPaperNear;
+    return percent(d.relative);
   };
   for (const MethodOutcome& o : outcomes) {
     const MethodInfo& info = methodInfo(o.method);
@@ -71,10 +72,9 @@ ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
     // where ours is δ(t)).
     const auto paperCell = [&](const MetricColumn& column) -> std::string {
       if (!column.paperColumn) return "";
-      const std::optional<double> theirs = paperValue(column, *row);
-      if (!theirs) return "δ(t)";
-      return fixedDecimals(*theirs, column.decimals) + " " +
-             compared(columnValue(column, m, j), *theirs);
+      const PaperDeviation d = *paperDeviation(column, m, j, o.method);
+      if (d.paperImpulse) return "δ(t)";
+      return fixedDecimals(d.paper, column.decimals) + " " + compared(d);
     };
     std::vector<std::string> paperCells{"  paper (ours vs paper)"};
     for (MetricId id : kTable2Columns) paperCells.push_back(paperCell(metricColumn(id)));

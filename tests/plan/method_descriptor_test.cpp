@@ -81,8 +81,12 @@ TEST(MethodDescriptor, EveryDescriptorIsComplete) {
     // The planner rule.
     EXPECT_GE(info.lookahead, 0);
     EXPECT_TRUE(info.blockSize >= 1 || info.blockSize == kWholePath || info.tunesBlockSize());
-    if (info.tunesBlockSize()) EXPECT_NE(info.name.find("(m)"), std::string_view::npos);
-    if (info.blockSize == kWholePath) EXPECT_EQ(info.wireCode, 0) << "offline, not streamable";
+    if (info.tunesBlockSize()) {
+      EXPECT_NE(info.name.find("(m)"), std::string_view::npos);
+    }
+    if (info.blockSize == kWholePath) {
+      EXPECT_EQ(info.wireCode, 0) << "offline, not streamable";
+    }
     // The tunables: a blend ratio where the method plans an LSPB with a ratio it does not fix,
     // alpha for the LSPB ends only.
     const bool lspbSegments = info.family == PlannerFamily::Lspb;
@@ -96,7 +100,9 @@ TEST(MethodDescriptor, EveryDescriptorIsComplete) {
     // The paper's rows: Table 2 for every method of the paper, none for the extensions.
     EXPECT_EQ(info.paperTable2.has_value(), info.inPaper);
     EXPECT_EQ(paperTable2(info.method).has_value(), info.inPaper);
-    if (!info.inPaper) EXPECT_FALSE(info.paperTable1);
+    if (!info.inPaper) {
+      EXPECT_FALSE(info.paperTable1);
+    }
     // The explanation, with the planner's look-ahead.
     const MethodExplanation& text = explain(info.method);
     EXPECT_FALSE(text.summary.empty());

@@ -2,6 +2,8 @@
 // against the PlanTable (core's metrics through the metric column schema), not against what the
 // table itself shows. Screenshots go to $TRAJLAB_SCREENSHOT_DIR when it is set.
 
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QHeaderView>
 #include <QTableView>
@@ -12,6 +14,7 @@
 #include "compare/comparison_model.h"
 #include "compare/comparison_table.h"
 #include "metrics/metric_columns.h"
+#include "metrics/paper_table2.h"
 #include "pipeline/compare.h"
 #include "pipeline/plan_result.h"
 #include "pipeline/prepared_scenario.h"
@@ -241,6 +244,128 @@ TEST(ComparisonModel, TheGeometricDefinitionAndTheWorseJointShowTheSchemasValues
   }
   EXPECT_EQ(model.headerData(Model::columnOf(MetricId::PathErrorMax), Qt::Horizontal).toString(),
             "path err\nmax [°]");
+}
+
+// The paper's printed value under a window column, read from the descriptor's PaperRow field by
+// field (not through the schema's paper column): empty for δ(t); no value at all (nullopt of
+// the outer optional) for a column the paper lacks.
+std::optional<std::optional<double>> printedValue(const PaperRow& row, MetricId id) {
+  switch (id) {
+    case MetricId::PathErrorMax:
+      return std::optional<double>(row.maxPathErrorDeg);
+    case MetricId::PathErrorMean:
+      return std::optional<double>(row.meanPathErrorDeg);
+    case MetricId::CartesianErrorMax:
+      return std::optional<double>(row.maxPathErrorCm);
+    case MetricId::CartesianErrorMean:
+      return std::optional<double>(row.meanPathErrorCm);
+    case MetricId::MaxVel:
+      return std::optional<double>(row.maxVelDegS);
+    case MetricId::MaxAcc:
+      return row.maxAccDegS2;
+    case MetricId::MeanAccInclImpulses:
+      return row.meanAccDegS2;
+    default:
+      return std::nullopt;
+  }
+}
+
+// Issue 21, the teacher's difference mode: on the paper's example each value cell shows ours −
+// the paper's (θ2), signed at the column's decimals, green within 5 %, orange beyond 15 %, δ(t)
+// in words, "—" where the paper has no value; the cells still sort by ours and no best is marked.
+TEST(ComparisonModel, AgainstThePaperEachCellShowsOursMinusThePapersValue) {
+  const std::shared_ptr<PlanTable> table = paperTableAt(paperExample().knots.segments);
+  Model model;
+  model.show({.table = table, .againstPaper = true});
+  int compared = 0, agreeing = 0, far = 0;
+  for (int row = 0; row < model.rowCount(); ++row) {
+    const MethodOutcome& o = table->outcomes[static_cast<std::size_t>(row)];
+    SCOPED_TRACE(methodInfo(o.method).id);
+    ASSERT_TRUE(o.result);
+    const Metrics& m = o.result->metrics;
+    const std::optional<PaperRow> paper = methodInfo(o.method).paperTable2;
+    for (MetricId id : kWindowColumns) {
+      SCOPED_TRACE(metricColumn(id).key);
+      const MetricColumn& column = metricColumn(id);
+      const QModelIndex cell = model.index(row, Model::columnOf(id));
+      EXPECT_EQ(cell.data(Model::SortRole).toDouble(), expectedKey(m, id));
+      EXPECT_FALSE(cell.data(Qt::FontRole).value<QFont>().bold());
+      const auto printed = paper ? printedValue(*paper, id) : std::nullopt;
+      if (!printed) {
+        EXPECT_EQ(cell.data().toString(), "—");
+        continue;
+      }
+      const bool oursImpulse = isImpulse(column, m, kTheta2);
+      if (oursImpulse || !*printed) {
+        EXPECT_EQ(cell.data().toString(),
+                  oursImpulse && !*printed ? "δ(t) both"
+                  : oursImpulse
+                      ? "δ(t) vs " + QString::number(**printed, 'f', column.windowDecimals)
+                      : expectedText(m, id) + " vs δ(t)");
+        continue;
+      }
+      // The difference at the column's decimals, its sign, its band's colour.
+      const double ours = columnValue(column, m, kTheta2);
+      const double difference = ours - **printed;
+      EXPECT_NEAR(cell.data().toString().toDouble(), difference,
+                  0.5 * std::pow(10.0, -column.windowDecimals) + 1e-12);
+      if (cell.data().toString().toDouble() > 0) {
+        EXPECT_TRUE(cell.data().toString().startsWith('+'));
+      }
+      EXPECT_FALSE(cell.data().toString().startsWith("-0.0") &&
+                   cell.data().toString().toDouble() == 0);
+      const double rel = std::abs(difference / **printed);
+      const QColor background = cell.data(Qt::BackgroundRole).value<QBrush>().color();
+      if (rel <= kPaperClose) {
+        EXPECT_EQ(background, QColor(200, 236, 204));
+        ++agreeing;
+      } else if (rel > kPaperNear) {
+        EXPECT_EQ(background, QColor(255, 214, 170));
+        ++far;
+      }
+      EXPECT_TRUE(cell.data(Qt::ToolTipRole).toString().startsWith("ours " + expectedText(m, id)));
+      ++compared;
+    }
+  }
+  // Every method of the paper's Table 2 compared on its seven columns; most agree.
+  EXPECT_GT(compared, 40);
+  EXPECT_GT(agreeing, compared / 2);
+  EXPECT_LT(far, compared / 4);
+}
+
+// The choice in the window: on the paper's example only; on, it holds θ2 and the paper's error
+// definition (what the paper reports) and the note says what the cells are; another scenario
+// turns it off and hides it.
+TEST_F(ComparisonModelTest,
+       OursMinusPaperIsOfferedOnThePapersExampleAndHoldsTheJointAndDefinition) {
+  ComparisonTable* compare = window->comparison();
+  QCheckBox* choice = compare->againstPaperChoice();
+  ASSERT_FALSE(choice->isHidden());
+  auto* joint = compare->findChild<QComboBox*>("table2Joint");
+  ASSERT_TRUE(joint);
+  compare->setJoint(ComparisonTable::Joint1);
+  settle();
+  choice->setChecked(true);
+  settle();
+  EXPECT_TRUE(compare->model()->shown().againstPaper);
+  EXPECT_EQ(compare->model()->shown().joint, Model::Joint2);
+  EXPECT_FALSE(compare->model()->shown().geometric);
+  EXPECT_FALSE(joint->isEnabled());
+  EXPECT_TRUE(compare->note().startsWith("Ours − the paper's Table 2"));
+  const int linear = compare->model()->rowOf(Method::Linear);
+  ASSERT_GE(linear, 0);
+  EXPECT_NE(
+      compare->model()->index(linear, Model::columnOf(MetricId::ImpulseCount)).data().toString(),
+      "");
+  saveScreenshot(window->findChild<QDockWidget*>("comparison"), "table2-against-paper.png");
+
+  // Another scenario: not the paper's example, so no differences.
+  setSpin(window->parameters()->segmentsField(), paperExample().knots.segments + 1);
+  ASSERT_FALSE(window->planning()->table()->paperExample);
+  EXPECT_TRUE(choice->isHidden());
+  EXPECT_FALSE(choice->isChecked());
+  EXPECT_FALSE(compare->model()->shown().againstPaper);
+  EXPECT_TRUE(joint->isEnabled());
 }
 
 }  // namespace

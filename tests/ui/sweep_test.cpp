@@ -52,6 +52,23 @@ TEST_F(SweepTest, TheDockIsATabInTheViewMenu) {
             methods.end());
 }
 
+// Broke: before the first sweep the plot's axes were squeezed to a sliver at the left (an empty
+// legend in QCustomPlot's layout grid takes the column's width); they fill the plot before a
+// sweep, with a hint.
+TEST(SweepPlot, BeforeAnySweepTheAxesFillThePlotAndSayWhatToDo) {
+  SweepPlot plot;
+  plot.resize(600, 360);
+  plot.show();
+  QApplication::processEvents();
+  plot.plot()->replot();
+  const QRect axes = plot.plot()->axisRect()->rect();
+  EXPECT_GT(axes.width(), plot.plot()->width() * 3 / 4);
+  ASSERT_EQ(plot.plot()->itemCount(), 1);
+  auto* hint = qobject_cast<QCPItemText*>(plot.plot()->item(0));
+  ASSERT_TRUE(hint);
+  EXPECT_TRUE(hint->text().startsWith("No sweep yet"));
+}
+
 TEST_F(SweepTest, AFiveStepSweepOfSForTwoMethodsPlotsCoresRows) {
   const std::string metric = "max_path_error_cm";
   setUpSweep("knots.s", 1, 3, 5, {Method::LinearOverlapped, Method::Cubic},

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/vec2.h"
+#include "metrics/paper_table2.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
 #include "project/planning.h"
@@ -22,6 +23,10 @@ const QColor kGreyed(150, 150, 155);
 const QColor kBest(200, 236, 204);
 const QColor kOverLimits(176, 0, 32);
 const QColor kAbout(90, 90, 100);
+// Against the paper: agreeing (within 5 %), far (beyond 15 %), no paper value.
+const QColor kAgrees(200, 236, 204);
+const QColor kFar(255, 214, 170);
+const QColor kNoPaper(150, 150, 155);
 
 // The window's header of a metric column: "path err\nmax [°]", "max |θ̇|\n[°/s]", "impulses\nδ".
 QString valueHeader(const MetricColumn& column) {
@@ -87,7 +92,7 @@ void ComparisonModel::show(Shown shown) {
       rows.push_back(
           makeRow(shown_.table->outcomes[i], static_cast<int>(i), metrics.emplace_back()));
   metrics_ = std::move(metrics);
-  if (plannedCount() >= 2 && !shown_.stale) markBest(rows);
+  if (plannedCount() >= 2 && !shown_.stale && !shown_.againstPaper) markBest(rows);
   // Stale values greyed, whatever their colour.
   if (shown_.stale)
     for (Row& row : rows)
@@ -129,7 +134,8 @@ ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index,
                   simulation->tracked.count(o.method);
   shown.metrics = shown.tracked ? &simulation->tracked.at(o.method) : &o.result->metrics;
   const Metrics& m = *shown.metrics;
-  for (int c = FirstValue; c < Smooth; ++c) row.cells[c] = valueCell(m, c);
+  for (int c = FirstValue; c < Smooth; ++c)
+    row.cells[c] = shown_.againstPaper ? paperCell(m, c, o.method) : valueCell(m, c);
 
   // The weakest smoothness over the knots, C2 first.
   Continuity weakest = Continuity::C2;
@@ -172,6 +178,49 @@ ComparisonModel::Cell ComparisonModel::valueCell(const Metrics& m, int column) c
                      .arg(std::max(columnValue(metric, m, 0), columnValue(metric, m, 1)), 0, 'f',
                           metric.windowDecimals)
                      .arg(QString::fromStdString(unitSymbol(metric)));
+  return cell;
+}
+
+ComparisonModel::Cell ComparisonModel::paperCell(const Metrics& m, int column,
+                                                 Method method) const {
+  const MetricColumn& metric = metricColumn(metricAt(column));
+  const int joint = shown_.joint == Joint1 ? 0 : 1;
+  // Sorted by ours, as without the paper (the ranking chart reads the same numbers).
+  Cell cell = valueCell(m, column);
+  const QString ours = cell.text;
+  const std::optional<PaperDeviation> d = paperDeviation(metric, m, joint, method);
+  if (!d) {
+    cell.text = QStringLiteral("—");
+    cell.foreground = kNoPaper;
+    cell.toolTip = paperTable2(method) ? tr("ours %1; the paper has no such column").arg(ours)
+                                       : tr("ours %1; not in the paper's Table 2").arg(ours);
+    return cell;
+  }
+
+  // δ(t) on either side: said in words; otherwise the signed difference, coloured by its band.
+  const QString unit = QString::fromStdString(unitSymbol(metric));
+  const int decimals = metric.windowDecimals;
+  const QString paper =
+      d->paperImpulse ? QStringLiteral("δ(t)") : QString::number(d->paper, 'f', decimals);
+  cell.toolTip = tr("ours %1, the paper's %2 %3").arg(ours, paper, unit);
+  if (d->oursImpulse || d->paperImpulse) {
+    const bool both = d->oursImpulse && d->paperImpulse;
+    cell.text = both             ? tr("δ(t) both")
+                : d->oursImpulse ? tr("δ(t) vs %1").arg(paper)
+                                 : tr("%1 vs δ(t)").arg(ours);
+    cell.background = both ? kAgrees : kFar;
+    return cell;
+  }
+  const double rel = std::abs(d->relative);
+  // Signed; a difference that rounds to 0 shown as 0 ("-0.000" is no sign a teacher can use).
+  cell.text = QString::number(d->difference, 'f', decimals);
+  if (cell.text.toDouble() == 0)
+    cell.text = QString::number(0.0, 'f', decimals);
+  else if (d->difference > 0)
+    cell.text.prepend('+');
+  cell.toolTip += tr(": %1%2 %").arg(d->relative >= 0 ? "+" : "").arg(100 * d->relative, 0, 'f', 1);
+  if (rel <= kPaperClose) cell.background = kAgrees;
+  if (rel > kPaperNear) cell.background = kFar;
   return cell;
 }
 

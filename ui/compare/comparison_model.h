@@ -5,7 +5,8 @@
 // before them and the weakest knot, the joint limits and a line about the method after them.
 // DisplayRole is the text shown, SortRole the number a column sorts by (none where the method
 // cannot run); ReasonRole says, on every column of a row, why its method cannot run. The best
-// value of each column (the smallest; for smoothness the strongest) is bold on green.
+// value of each column (the smallest; for smoothness the strongest) is bold on green. Against the
+// paper, a value cell shows ours − the paper's, green within 5 %, orange beyond 15 %.
 
 #include <array>
 #include <iterator>
@@ -48,6 +49,10 @@ class ComparisonModel : public CellTableModel {
     bool geometric = false;  // the geometric path error (distance to the path) for the errors
     bool tracked = false;    // the simulated SCARA's values where there are some
     bool stale = false;      // the values of an older scenario: greyed, no best highlighted
+    // The value cells show ours − the paper's Table 2 (its θ2, time-synchronous values: the
+    // choices of joint and definition are the caller's to match), coloured by how close; sorted
+    // still by ours; no best highlighted.
+    bool againstPaper = false;
   };
 
   explicit ComparisonModel(QObject* parent = nullptr);
@@ -95,6 +100,7 @@ class ComparisonModel : public CellTableModel {
   void setValueHeaders();
   Row makeRow(const MethodOutcome& outcome, int index, RowMetrics& shown) const;
   Cell valueCell(const Metrics& m, int column) const;
+  Cell paperCell(const Metrics& m, int column, Method method) const;
   void markBest(std::vector<Row>& rows) const;
 
   Shown shown_;

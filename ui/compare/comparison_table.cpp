@@ -5,6 +5,7 @@
 #include "project/planning.h"
 #include "shared/method_text.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -46,6 +47,7 @@ ComparisonTable::ComparisonTable(QWidget* parent)
       joint_(new QComboBox(this)),
       definition_(new QComboBox(this)),
       values_(new QComboBox(this)),
+      againstPaper_(new QCheckBox(tr("ours − paper"), this)),
       model_(new ComparisonModel(this)),
       proxy_(new SortLastProxy(ComparisonModel::SortRole, ComparisonModel::ReasonRole, this)),
       view_(new QTableView(this)),
@@ -57,6 +59,7 @@ ComparisonTable::ComparisonTable(QWidget* parent)
       tabs_(new QTabWidget(this)) {
   joint_->addItems({tr("joint θ1"), tr("joint θ2 (the paper's)"), tr("worse of θ1, θ2")});
   joint_->setCurrentIndex(Joint2);
+  joint_->setObjectName("table2Joint");
   joint_->setToolTip(
       tr("Which joint's errors, velocities and accelerations the table shows; 'worse' takes the "
          "larger of the two joints in every cell"));
@@ -69,11 +72,16 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   values_->setToolTip(
       tr("Planned: the planner's trajectory.\nTracked: the motion of the simulated SCARA "
          "following it under its servo (maxima from the samples; no velocity jumps)."));
+  againstPaper_->setToolTip(
+      tr("Each value as ours minus the paper's Table 2 (θ2, time-synchronous): green within 5 %, "
+         "orange beyond 15 %; the values themselves in the tooltips"));
+  againstPaper_->hide();
   auto* controls = new QHBoxLayout;
   controls->addWidget(new QLabel(tr("Table 2 for"), this));
   controls->addWidget(joint_);
   controls->addWidget(definition_);
   controls->addWidget(values_);
+  controls->addWidget(againstPaper_);
   controls->addStretch(1);
   // The hint under the choices, wrapped when the table is narrow (it sets no minimum width).
   auto* hint = new QLabel(
@@ -137,6 +145,16 @@ ComparisonTable::ComparisonTable(QWidget* parent)
     emit trackedValuesShown(index == TrackedValues);
     refill();
   });
+  connect(againstPaper_, &QCheckBox::toggled, this, [this](bool on) {
+    // The paper reports θ2's time-synchronous error: held so while the differences are shown.
+    if (on) {
+      joint_->setCurrentIndex(Joint2);
+      definition_->setCurrentIndex(0);
+    }
+    joint_->setEnabled(!on);
+    definition_->setEnabled(!on);
+    refill();
+  });
   connect(model_, &ComparisonModel::overlayChanged, this, &ComparisonTable::overlayChanged);
   connect(view_->horizontalHeader(), &QHeaderView::sectionClicked, this, [this](int column) {
     if (column == ComparisonModel::About) return;
@@ -154,10 +172,17 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   ranking_->setModel(model_, ComparisonModel::Name, ComparisonModel::SortRole);
 }
 
+void ComparisonTable::setAgainstPaper(bool on) {
+  againstPaper_->setChecked(on && !againstPaper_->isHidden());
+}
+
 void ComparisonTable::setTable(std::shared_ptr<const PlanTable> table, const QString& staleReason) {
   data_ = std::move(table);
   stale_ = staleReason;
-  paper_->parentWidget()->setVisible(data_ && data_->paperExample && stale_.isEmpty());
+  const bool paper = data_ && data_->paperExample && stale_.isEmpty();
+  paper_->parentWidget()->setVisible(paper);
+  againstPaper_->setVisible(paper);
+  if (!paper) againstPaper_->setChecked(false);
   const std::optional<Scenario> scenario =
       data_ ? std::optional<Scenario>(data_->scenario) : std::nullopt;
   cost_->setScenario(scenario);
@@ -203,7 +228,7 @@ void ComparisonTable::refill() {
   const Method current = data_ ? data_->own : Method::Linear;
   model_->show({data_, simulation_, static_cast<JointChoice>(joint_->currentIndex()),
                 definition_->currentIndex() == 1, values_->currentIndex() == TrackedValues,
-                !stale_.isEmpty()});
+                !stale_.isEmpty(), againstPaper_->isChecked()});
   note_->setText(noteText());
 
   // The current method's row is selected; the view keeps the user's scroll position (a ✓ must not
@@ -235,6 +260,10 @@ QString ComparisonTable::noteText() const {
   }
 
   QStringList notes;
+  if (againstPaper_->isChecked())
+    notes << tr(
+        "Ours − the paper's Table 2 (θ2, time-synchronous; the paper's Fig. 6 example): "
+        "green within 5 %, orange beyond 15 %, — where the paper has no value.");
   if (!stale_.isEmpty())
     notes << tr("Not planned: %1 — greyed: the values of the last scenario that could be planned.")
                  .arg(stale_);

@@ -5,7 +5,8 @@
 // highlighted; a method that cannot run says why in its row. The values are the planned motion's
 // or, once simulated, the tracked motion's (the simulated SCARA under its servo). The first column
 // picks the methods overlaid on the canvas and the plots; double-click makes a row current. On the
-// paper's example the paper's own Table 2 is shown beside it. Tabs beside it: the paper's Table 1
+// paper's example the paper's own Table 2 is shown beside it, and the table can show each cell's
+// difference from it. Tabs beside it: the paper's Table 1
 // (operation counts, MC68000 time, real-time verdict) and the knots each method needs for the
 // same accuracy, both for the same scenario.
 //
@@ -21,6 +22,7 @@
 #include "compare/comparison_model.h"
 #include "plan/method_id.h"
 
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QTabWidget;
@@ -57,6 +59,10 @@ class ComparisonTable : public QWidget {
   std::vector<Method> overlay() const;  // in table order
   void setOverlay(const std::vector<Method>& methods);
   void setJoint(JointChoice joint);
+  // On the paper's example: the value cells show ours − the paper's (θ2, time-synchronous: the
+  // joint and definition choices are set so and held while it is on). Off elsewhere.
+  void setAgainstPaper(bool on);
+  QCheckBox* againstPaperChoice() const { return againstPaper_; }
   // Table 2: the values (a row per method, in the PlanTable's order), and the view showing them
   // through the sorting proxy (its rows in the order shown).
   ComparisonModel* model() const { return model_; }
@@ -91,7 +97,8 @@ class ComparisonTable : public QWidget {
   Method shownCurrent_{};  // the current method the view last scrolled to
   QComboBox* joint_;
   QComboBox* definition_;
-  QComboBox* values_;  // planned, or tracked by the simulated SCARA
+  QComboBox* values_;        // planned, or tracked by the simulated SCARA
+  QCheckBox* againstPaper_;  // ours − the paper's, shown on the paper's example only
   ComparisonModel* model_;
   SortLastProxy* proxy_;  // the order shown: none (the table's) until a header is clicked
   QTableView* view_;

@@ -27,11 +27,7 @@ SweepPlot::SweepPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   plot_->setMinimumHeight(220);
-  plot_->legend->setVisible(true);
   plot_->legend->setFont(font());
-  // The legend in a row of its own under the axes, so that it never hides a line.
-  plot_->plotLayout()->addElement(1, 0, plot_->legend);
-  plot_->plotLayout()->setRowStretchFactor(1, 0.001);
   plot_->legend->setFillOrder(QCPLegend::foColumnsFirst);
   plot_->legend->setWrap(3);
   plot_->legend->setBorderPen(Qt::NoPen);
@@ -51,11 +47,26 @@ SweepPlot::SweepPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(t
   clear();
 }
 
+void SweepPlot::showLegend(bool shown) {
+  // The legend in a row of its own under the axes, so that it never hides a line; out of the
+  // layout while empty (an empty legend in QCustomPlot's grid squeezes the axes to its width).
+  QCPLayoutGrid* layout = plot_->plotLayout();
+  const bool placed = layout->hasElement(1, 0);
+  if (shown && !placed) {
+    layout->addElement(1, 0, plot_->legend);
+    layout->setRowStretchFactor(1, 0.001);
+  } else if (!shown && placed) {
+    layout->take(plot_->legend);
+    layout->simplify();
+  }
+  plot_->legend->setVisible(shown);
+}
+
 void SweepPlot::clear() {
   plot_->clearGraphs();
   key_.clear();
   metric_.clear();
-  plot_->legend->setVisible(false);
+  showLegend(false);
   errors_.clear();
   errorList_->setText(tr("No errors."));
   errorScroll_->hide();
@@ -108,7 +119,7 @@ void SweepPlot::setResult(const SweepResult& result, const std::string& metric) 
     errorList_->setText(tr("Could not run:\n") + errors_.join('\n'));
     errorScroll_->show();
   }
-  plot_->legend->setVisible(!result.methods.empty());
+  showLegend(!result.methods.empty());
   plot_->rescaleAxes();
   // A margin, so that the points at the ends and the extremes are not on the frame.
   for (QCPAxis* axis : {plot_->xAxis, plot_->yAxis}) {
@@ -182,6 +193,14 @@ void SweepPlot::drawMarks() {
         optimumPoint_->setBrush(QColor(0, 140, 60, 90));
       }
     }
+  } else {
+    // No sweep yet: what to do, where the lines will be.
+    auto* hint = new QCPItemText(plot_);
+    hint->position->setType(QCPItemPosition::ptAxisRectRatio);
+    hint->position->setCoords(0.5, 0.5);
+    hint->setText(tr("No sweep yet: choose a parameter, its range, the methods and the metric,\n"
+                     "then Run: a line per method, the metric against the parameter"));
+    hint->setColor(QColor(110, 110, 120));
   }
   plot_->replot();
 }

@@ -61,6 +61,8 @@ class SweepPlot : public QWidget {
   QCPItemTracer* optimumPoint() const { return optimumPoint_; }
 
  private:
+  void showLegend(bool shown);
+
   QCustomPlot* plot_;
   QLabel* errorList_;
   QScrollArea* errorScroll_;  // holds errorList_; hidden without errors
