@@ -146,14 +146,14 @@ int runGui(int& argc, char** argv) {
     else if (!options.file && plans)
       window.timeline()->setTime(0.45 * plans->prepared.knots.duration());
     // At the screen's available size, in the workspace the view belongs to: compare, stream,
-    // learn (explain) and simulate (3d) are workspaces; sweep raises its dock in Draw & tune;
-    // tour: the guided tour's first step, in Learn.
+    // learn (explain) and simulate (3d) are workspaces; sweep raises its dock in Learn (the
+    // lesson's sweep of s); tour: the guided tour's first step, in Learn.
     window.resize(window.screen()->availableGeometry().size());
     QApplication::processEvents();
-    const QString workspace = shot == "explain" || shot == "tour" ? "learn"
-                              : shot == "3d"                      ? "simulate"
-                              : shot == "main" || shot == "sweep" ? "draw"
-                                                                  : shot;
+    const QString workspace = shot == "explain" || shot == "tour" || shot == "sweep" ? "learn"
+                              : shot == "3d"                                         ? "simulate"
+                              : shot == "main"                                       ? "draw"
+                                                                                     : shot;
     window.showWorkspace(workspace);
     if (shot == "sweep") window.raiseDock(shot);
     if (shot == "tour") {

@@ -38,8 +38,8 @@ std::string windowUsage() {
          "                      keep it for the next start (the default with --screenshot)\n"
          "  --screenshot OUT    render the window to OUT.png and exit\n"
          "  --view VIEW         what --screenshot renders, at the screen's available size: main\n"
-         "                      (Draw & tune), compare, stream (workspaces), sweep (its dock),\n"
-         "                      explain or tour (Learn), or 3d (the 3D view alone)\n"
+         "                      (Draw & tune), compare, stream (workspaces), sweep, explain or\n"
+         "                      tour (Learn, the sweep or tour raised), or 3d (the 3D view alone)\n"
          "  --time SECONDS      put the time cursor at SECONDS (within the motion)\n"
          "Exit status: 0 ok, 1 a file or a screenshot failed, 2 usage error.\n";
 }

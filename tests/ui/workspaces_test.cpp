@@ -13,6 +13,8 @@
 
 #include "compare/comparison_table.h"
 #include "plan/method_info.h"
+#include "teach/guided_tour.h"
+#include "tour/tour_panel.h"
 #include "window/quick_start_dialog.h"
 #include "window/workspaces.h"
 #include "window_fixture.h"
@@ -84,6 +86,29 @@ TEST_F(WorkspacesTest, EveryWorkspaceFitsAt1366By768AndAtTheMinimumSize) {
       resizeTo(size);
       EXPECT_EQ(window->size(), size) << w.id;
       EXPECT_EQ(offWindow(), "") << w.id << " at " << size.width() << "×" << size.height();
+    }
+  }
+}
+
+// The lesson at 1366×768: every step of the guided tour, in Learn, keeps every dock, the tour's
+// buttons and the view the step raises inside the window, without a dock resized.
+TEST_F(WorkspacesTest, TheWholeTourRunsAt1366By768WithEveryControlInTheWindow) {
+  window->showWorkspace("learn");
+  resizeTo({1366, 768});
+  window->startTour();
+  settle();
+  TourPanel* tour = window->tour();
+  for (int k = 0; k < tour->stepCount(); ++k) {
+    SCOPED_TRACE("step " + std::to_string(k + 1));
+    if (k > 0) tour->next();
+    settle();
+    EXPECT_EQ(tour->step(), k);
+    EXPECT_EQ(offWindow(), "");
+    for (QPushButton* b : tour->findChildren<QPushButton*>()) {
+      if (!b->isVisible()) continue;
+      const QRect r(b->mapTo(window.get(), QPoint(0, 0)), b->size());
+      EXPECT_TRUE(window->rect().contains(r)) << b->text().toStdString();
+      EXPECT_FALSE(b->visibleRegion().isEmpty()) << b->text().toStdString();
     }
   }
 }

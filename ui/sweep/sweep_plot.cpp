@@ -109,8 +109,7 @@ void SweepPlot::setResult(const SweepResult& result, const std::string& metric) 
       if (errors_.size() < kMaxListedErrors)
         errors_ << tr("%1 at %2 = %3: %4")
                        .arg(methodName(m.method), key,
-                            QString::fromStdString(keyValueText(value, result.integer)),
-                            why);
+                            QString::fromStdString(keyValueText(value, result.integer)), why);
     }
     graph->setData(x, y, true);
   }
@@ -198,8 +197,9 @@ void SweepPlot::drawMarks() {
     auto* hint = new QCPItemText(plot_);
     hint->position->setType(QCPItemPosition::ptAxisRectRatio);
     hint->position->setCoords(0.5, 0.5);
-    hint->setText(tr("No sweep yet: choose a parameter, its range, the methods and the metric,\n"
-                     "then Run: a line per method, the metric against the parameter"));
+    hint->setText(
+        tr("No sweep yet: choose a parameter, its range, the methods and the metric,\n"
+           "then Run: a line per method, the metric against the parameter"));
     hint->setColor(QColor(110, 110, 120));
   }
   plot_->replot();

@@ -35,17 +35,18 @@ TourPanel::TourPanel(Project* project, QWidget* parent)
   next_->setToolTip(tr("The next step, with its settings"));
   leave_->setToolTip(tr("End the tour; you can return to the scenario you had before it"));
 
+  // Every button in the top row, so that a short dock (1366×768) scrolls the text, never them.
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(back_);
   buttons->addWidget(counter_, 1, Qt::AlignCenter);
   buttons->addWidget(next_);
+  buttons->addWidget(leave_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(buttons);
+  layout->addWidget(start_);
   layout->addWidget(title_);
   layout->addWidget(settings_);
   layout->addWidget(body_, 1);
-  layout->addWidget(start_);
-  layout->addWidget(leave_);
 
   connect(back_, &QPushButton::clicked, this, &TourPanel::back);
   connect(next_, &QPushButton::clicked, this, &TourPanel::next);
