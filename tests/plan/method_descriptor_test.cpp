@@ -39,7 +39,10 @@ TEST(MethodDescriptor, WireCodesArePinned) {
     ASSERT_TRUE(codes.count(info.id)) << info.id;
     EXPECT_EQ(info.wireCode, codes.at(info.id)) << info.id;
   }
-  EXPECT_EQ(maxMethodCode(), 14);
+  // The largest code is the pinned list's (no count of methods written down).
+  int largest = 0;
+  for (const auto& [id, code] : codes) largest = std::max(largest, code);
+  EXPECT_EQ(maxMethodCode(), largest);
 }
 
 TEST(MethodDescriptor, WireCodesAreUniqueAndRoundTrip) {

@@ -11,9 +11,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "plan/method_info.h"
+#include "scenario/scenario.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {
@@ -302,14 +303,16 @@ TEST_F(BadInput, CompareRefusedEverythingWhenTheScenariosOwnMethodCannotRun) {
     else
       planned += method.contains("duration_s");
   }
-  EXPECT_EQ(planned, 11);
-  EXPECT_EQ(refused,
-            (std::vector<std::string>{
-                "block-434: method 'block-434' needs at least 3 knot segments, got 2",
-                "block-353: method 'block-353' needs at least 3 knot segments, got 2",
-                "linear+cubic: method 'linear+cubic' needs at least 3 knot segments, got 2",
-                "linear+overlapped: method 'linear+overlapped' needs at least 3 knot "
-                "segments, got 2"}));
+  // Every method that needs more than 2 segments refused (its descriptor's fewest), the others
+  // planned.
+  std::vector<std::string> needMore;
+  for (const MethodInfo& info : allMethods())
+    if (info.minSegments > 2)
+      needMore.push_back(std::string(info.id) + ": method '" + std::string(info.id) +
+                         "' needs at least " + std::to_string(info.minSegments) +
+                         " knot segments, got 2");
+  EXPECT_EQ(refused, needMore);
+  EXPECT_EQ(planned, static_cast<int>(allMethods().size() - needMore.size()));
   // validate and plan still refuse the scenario's own method.
   std::vector<std::string> validate = {"validate", kPaper};
   validate.insert(validate.end(), sets.begin(), sets.end());

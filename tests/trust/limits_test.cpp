@@ -6,17 +6,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "common/message_text.h"
 #include "path/path.h"
 #include "plan/method.h"
+#include "plan/method_info.h"
+#include "scenario/scenario.h"
 #include "scenario/scenario_file.h"
 #include "support/cli_run.h"
 #include "tune/optimize.h"
 #include "tune/sweep.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
 namespace {
@@ -106,11 +108,16 @@ TEST(Limits, SweepOfAThousandValuesAtAMillionKnotsRanForFiftyMinutes) {
   const CliResult r = runCli({"sweep", kPaper, "--param", "knots.s", "--from", "1", "--to", "5",
                               "--steps", "1001", "--set", "knots.segments=1000000"});
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err,
-            "sweep of knots.s from 1 to 5: 1001 values × 15047610 knots and samples at knots.s = 1 "
-            "(15 methods × (1000001 knots + 3173 samples)) is about 1.50627e+10, more than the "
-            "1e+08 knots and servo samples TrajLab plans in one sweep or optimisation (fewer "
-            "values or methods, or a narrower range)\n");
+  // Every method (the sweep's default) × (1000001 knots + 3173 samples) per value.
+  const long methods = static_cast<long>(allMethods().size());
+  const long perValue = methods * (1000001 + 3173);
+  char total[32];
+  std::snprintf(total, sizeof total, "%g", 1001.0 * static_cast<double>(perValue));
+  EXPECT_EQ(r.err, "sweep of knots.s from 1 to 5: 1001 values × " + std::to_string(perValue) +
+                       " knots and samples at knots.s = 1 (" + std::to_string(methods) +
+                       " methods × (1000001 knots + 3173 samples)) is about " + total +
+                       ", more than the 1e+08 knots and servo samples TrajLab plans in one sweep "
+                       "or optimisation (fewer values or methods, or a narrower range)\n");
 }
 
 TEST(Limits, OptimizeAtAMillionKnotsWasUnbounded) {
