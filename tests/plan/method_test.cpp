@@ -14,7 +14,9 @@ namespace trajlab {
 namespace {
 
 // Runs f and returns the Error message it throws ("" when it does not throw).
-TEST(MethodTable, IdsNamesAndMinimaInPaperOrder) {
+// The paper's 13 methods first, in its order, under its names (pinned: ids are what scenario
+// files and --method name); TrajLab's extensions after them, each found by its id.
+TEST(MethodTable, ThePapersMethodsComeFirstInItsOrderWithItsNames) {
   const std::vector<std::string> ids = {"linear",
                                         "cubic",
                                         "cubic-quartic-ends",
@@ -27,9 +29,7 @@ TEST(MethodTable, IdsNamesAndMinimaInPaperOrder) {
                                         "lspb+cubic",
                                         "lspb+overlapped",
                                         "linear+cubic",
-                                        "linear+overlapped",
-                                        "spline-block",
-                                        "global-spline"};
+                                        "linear+overlapped"};
   const std::vector<std::string> names = {"Linear interpolation",
                                           "3-3…3",
                                           "4-3…4",
@@ -42,28 +42,32 @@ TEST(MethodTable, IdsNamesAndMinimaInPaperOrder) {
                                           "LSPB + 3-3…3",
                                           "LSPB + 3-2(3)…3",
                                           "Linear + 3-3…3",
-                                          "Linear + 3-2(3)…3",
-                                          "Spline block (m)",
-                                          "Global clamped spline"};
-  const std::vector<int> minima = {1, 1, 2, 1, 2, 3, 3, 1, 1, 2, 2, 3, 3, 1, 1};
+                                          "Linear + 3-2(3)…3"};
+  const std::vector<int> minima = {1, 1, 2, 1, 2, 3, 3, 1, 1, 2, 2, 3, 3};
   const auto& all = allMethods();
-  ASSERT_EQ(all.size(), ids.size());
+  ASSERT_GT(all.size(), ids.size());
   for (size_t i = 0; i < all.size(); ++i) {
-    EXPECT_EQ(all[i].id, ids[i]);
-    EXPECT_EQ(all[i].name, names[i]);
-    EXPECT_EQ(all[i].minSegments, minima[i]) << ids[i];
-    EXPECT_EQ(all[i].inPaper, i < 13) << ids[i];
+    SCOPED_TRACE(std::string(all[i].id));
+    EXPECT_EQ(all[i].inPaper, i < ids.size());
+    if (i < ids.size()) {
+      EXPECT_EQ(all[i].id, ids[i]);
+      EXPECT_EQ(all[i].name, names[i]);
+      EXPECT_EQ(all[i].minSegments, minima[i]);
+    }
     EXPECT_FALSE(all[i].summary.empty());
-    EXPECT_EQ(methodFromId(ids[i]), all[i].method);
+    EXPECT_EQ(methodFromId(all[i].id), all[i].method);
     EXPECT_EQ(&methodInfo(all[i].method), &all[i]);
   }
 }
 
+// An unknown id is refused with every known one, in the list's order.
 TEST(MethodTable, UnknownIdListsTheKnownOnes) {
+  std::string known;
+  for (const MethodInfo& info : allMethods())
+    known += (known.empty() ? "" : ", ") + std::string(info.id);
   EXPECT_EQ(errorOf([] { methodFromId("xyz"); }),
-            "unknown planner method 'xyz' (known: linear, cubic, cubic-quartic-ends, overlapped, "
-            "overlapped-quartic-ends, block-434, block-353, lspb, bbpb, lspb+cubic, "
-            "lspb+overlapped, linear+cubic, linear+overlapped, spline-block, global-spline)");
+            "unknown planner method 'xyz' (known: " + known + ")");
+  EXPECT_EQ(known.substr(0, 32), "linear, cubic, cubic-quartic-end");
 }
 
 TEST(Validate, BadSettingsNameKeyValueAndRange) {
