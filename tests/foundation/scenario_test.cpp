@@ -9,8 +9,9 @@
 #include "common/file_io.h"
 #include "common/resource_dir.h"
 #include "plan/method.h"
-#include "scenario/scenario_file.h"
+#include "plan/method_info.h"
 #include "scenario/scenario.h"
+#include "scenario/scenario_file.h"
 
 namespace trajlab {
 namespace {
@@ -89,6 +90,14 @@ TEST(Scenario, SetOverridesAnyValue) {
   }
 }
 
+// Every method's id, in the list's order, as an unknown method's message lists them.
+std::string knownMethodIds() {
+  std::string known;
+  for (const MethodInfo& info : allMethods())
+    known += (known.empty() ? "" : ", ") + std::string(info.id);
+  return known;
+}
+
 struct BadCase {
   const char* what;
   std::string override;  // applied to the paper example's file
@@ -156,10 +165,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "servo_period = -0.001 must be positive [s]"},
         BadCase{
             "unknown method", "planner.method=\"spline\"",
-            "planner.method: unknown planner method 'spline' (known: linear, cubic, "
-            "cubic-quartic-ends, overlapped, overlapped-quartic-ends, block-434, block-353, lspb, "
-            "bbpb, lspb+cubic, lspb+overlapped, linear+cubic, linear+overlapped, spline-block, "
-            "global-spline)"},
+            "planner.method: unknown planner method 'spline' (known: " + knownMethodIds() + ")"},
         BadCase{"format version", "trajlab=2", "trajlab = 2: this TrajLab reads format version 1"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string name = info.param.what;

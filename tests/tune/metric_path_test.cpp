@@ -2,9 +2,11 @@
 // the exact errors for paths that name nothing or no number.
 
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "io/comparison_file.h"
+#include "metrics/metric_columns.h"
 #include "pipeline/compare.h"
 #include "pipeline/prepared_scenario.h"
 #include "plan/method.h"
@@ -26,17 +28,24 @@ json paperRow(Method method) {
 
 TEST(MetricPath, KnownMetricsAreEveryNumberOfARowButTheImpulses) {
   const std::vector<std::string>& known = knownMetrics();
-  // 3 + geometric 2 + 2·2 per joint + joints 2·9 (impulse_count the 9th) + continuity_counts 3
-  ASSERT_EQ(known.size(), 30u);
-  EXPECT_EQ(known[0], "duration_s");
+  // Every number of the schema: a per-method column once, a per-joint one for each joint; no
+  // list (the impulses, the continuity per knot).
+  std::size_t numbers = 0;
+  for (const MetricColumn& c : metricColumns())
+    if (c.kind != MetricKind::List) numbers += c.scope == MetricScope::PerJoint ? 2 : 1;
+  EXPECT_EQ(known.size(), numbers);
+  EXPECT_EQ(known.front(), "duration_s");
   EXPECT_EQ(known[1], "max_path_error_cm");
-  EXPECT_EQ(known[3], "geometric.max_path_error_cm");
-  EXPECT_EQ(known[5], "geometric.joints.0.max_path_error_deg");
-  EXPECT_EQ(known[9], "joints.0.max_path_error_deg");
-  EXPECT_EQ(known[16], "joints.0.impulse_count");
-  EXPECT_EQ(known[26], "joints.1.max_jerk_deg_s3");
-  EXPECT_EQ(known[27], "continuity_counts.C0");
   EXPECT_EQ(known.back(), "continuity_counts.C2");
+  const auto has = [&](const char* key) {
+    return std::find(known.begin(), known.end(), key) != known.end();
+  };
+  for (const char* key : {"geometric.max_path_error_cm", "geometric.joints.0.max_path_error_deg",
+                          "joints.0.max_path_error_deg", "joints.0.impulse_count",
+                          "joints.1.max_jerk_deg_s3", "continuity_counts.C0"})
+    EXPECT_TRUE(has(key)) << key;
+  for (const char* key : {"joints.0.impulses", "continuity", "joints.2.max_vel_deg_s"})
+    EXPECT_FALSE(has(key)) << key;
 }
 
 TEST(MetricPath, ResolvesKeysAndIndicesAgainstARow) {
