@@ -22,8 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr std::string_view kListening = "listening on ";
-constexpr std::string_view kExpectedLine = "\"listening on tcp://HOST:PORT\"";
 constexpr int kPollStepMs = 20;  // how often the first line is looked for [ms]
 
 int msLeft(Clock::time_point deadline) {
@@ -38,13 +36,14 @@ std::string readAll(const std::string& path) {
   return text.str();
 }
 
-// The address a first line gives, or an empty string when it gives none.
-std::string listeningAddress(std::string line) {
+// The address a first line of a `kind` program gives, or an empty string when it gives none.
+std::string listeningAddress(std::string line, const LocalProgram& kind) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line.compare(0, kListening.size(), kListening) != 0) return "";
+  if (line.compare(0, kind.prefix.size(), kind.prefix) != 0) return "";
   try {
-    const LinkAddress address = parseLinkAddress(line.substr(kListening.size()));
-    return address.kind == LinkKind::Tcp ? address.text() : "";
+    const LinkAddress address = parseLinkAddress(line.substr(kind.prefix.size()));
+    const LinkKind expected = kind.serial ? LinkKind::Serial : LinkKind::Tcp;
+    return address.kind == expected ? address.text() : "";
   } catch (const Error&) {
     return "";
   }
@@ -80,21 +79,27 @@ struct LocalEmulator::Process {
   }
 };
 
-std::string LocalEmulator::programPath() {
-  if (const char* chosen = std::getenv("TRAJLAB_CTL_SIM"); chosen != nullptr && *chosen != '\0')
+std::string LocalEmulator::programPath(const LocalProgram& kind) {
+  if (const char* chosen = std::getenv(std::string(kind.environment).c_str());
+      chosen != nullptr && *chosen != '\0')
     return chosen;
   std::error_code failed;
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", failed);
-  if (failed) return "trajlab-ctl-sim";
-  return (self.parent_path() / "trajlab-ctl-sim").string();
+  if (failed) return std::string(kind.program);
+  return (self.parent_path() / kind.program).string();
 }
 
 // --- Starting: run it, then wait for its first stdout line ---
 LocalEmulator::LocalEmulator(const std::vector<std::string>& arguments, int startTimeoutMs)
-    : program_(programPath()), process_(std::make_unique<Process>()) {
+    : LocalEmulator(kEmulatorProgram, arguments, startTimeoutMs) {}
+
+LocalEmulator::LocalEmulator(const LocalProgram& kind, const std::vector<std::string>& arguments,
+                             int startTimeoutMs)
+    : program_(programPath(kind)), process_(std::make_unique<Process>()) {
   const std::string shown = printable(program_, 200);
+  const std::string what(kind.what), expected(kind.expected);
   const auto cannotStart = [&](const std::string& why) {
-    return Error("cannot start the controller emulator " + shown + ": " + why);
+    return Error("cannot start the " + what + " " + shown + ": " + why);
   };
   if (!process_->folder.isValid())
     throw cannotStart("no temporary folder: " + process_->folder.errorString().toStdString());
@@ -103,17 +108,18 @@ LocalEmulator::LocalEmulator(const std::vector<std::string>& arguments, int star
   process.setStandardErrorFile(QString::fromStdString(process_->stderrPath));
   QStringList qtArguments;
   for (const std::string& argument : arguments) qtArguments << QString::fromStdString(argument);
-  qtArguments << "--listen"
-              << "tcp://127.0.0.1:0";
+  for (std::string_view argument : kind.listen)
+    if (!argument.empty())
+      qtArguments << QString::fromUtf8(argument.data(), static_cast<qsizetype>(argument.size()));
   const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(startTimeoutMs);
   // A process group of its own: a terminal's Ctrl+C is the host's STOP, not the emulator's end.
   process.setChildProcessModifier([] { ::setpgid(0, 0); });
   process.start(QString::fromStdString(program_), qtArguments);
   if (!process.waitForStarted(std::max(startTimeoutMs, 1)))
-    throw cannotStart(process.errorString().toStdString() +
-                      " (set TRAJLAB_CTL_SIM to the program's path)");
+    throw cannotStart(process.errorString().toStdString() + " (set " +
+                      std::string(kind.environment) + " to the program's path)");
 
-  const std::string emulator = "controller emulator " + shown;
+  const std::string emulator = what + " " + shown;
   std::string line;
   for (;;) {
     const bool exited = process.state() == QProcess::NotRunning;
@@ -127,18 +133,17 @@ LocalEmulator::LocalEmulator(const std::vector<std::string>& arguments, int star
       const std::string how = process.exitStatus() == QProcess::CrashExit
                                   ? "crashed"
                                   : "exited with code " + std::to_string(process.exitCode());
-      throw Error(emulator + " " + how + " before it printed " + std::string(kExpectedLine) +
-                  process_->stderrPart());
+      throw Error(emulator + " " + how + " before it printed " + expected + process_->stderrPart());
     }
     if (msLeft(deadline) == 0)
-      throw Error(emulator + " did not print " + std::string(kExpectedLine) + " within " +
+      throw Error(emulator + " did not print " + expected + " within " +
                   fmt(startTimeoutMs / 1000.0) + " s" + process_->stderrPart());
     process.waitForFinished(std::min(kPollStepMs, std::max(msLeft(deadline), 1)));
   }
-  address_ = listeningAddress(line);
+  address_ = listeningAddress(line, kind);
   if (address_.empty())
-    throw Error(emulator + " printed \"" + printable(line) + "\" where " +
-                std::string(kExpectedLine) + " belongs" + process_->stderrPart());
+    throw Error(emulator + " printed \"" + printable(line) + "\" where " + expected + " belongs" +
+                process_->stderrPart());
 }
 
 LocalEmulator::~LocalEmulator() = default;

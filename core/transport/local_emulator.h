@@ -1,18 +1,50 @@
 #pragma once
-// A controller emulator (trajlab-ctl-sim) run as a local process for the host to connect to: it
-// is started with `--listen tcp://127.0.0.1:0`, its first stdout line gives its address, and it is
+// A local controller run as a process for the host to connect to — the controller emulator
+// (trajlab-ctl-sim, started with `--listen tcp://127.0.0.1:0`) or the simulated board
+// (trajlab-avr-sim, started with `--pty`): its first stdout line gives its address, and it is
 // stopped with the object. Blocking calls only (QProcess, no event loop or QCoreApplication).
 //
-// What the program must do: print "listening on tcp://HOST:PORT\n" first on stdout and flush it
-// once it really listens; exit when its stdin closes (or on SIGTERM). It runs in a process group
-// of its own, so that a terminal's Ctrl+C reaches the host only (stream: STOP). Its stdout and stderr go to
-// files (not pipes), so a long log never blocks it however rarely `output` is called.
+// What the program must do: print its address line first on stdout ("listening on
+// tcp://HOST:PORT\n", or "serial:/dev/pts/N@BAUD\n") and flush it once it really listens; exit
+// when its stdin closes (or on SIGTERM). It runs in a process group
+// of its own, so that a terminal's Ctrl+C reaches the host only (stream: STOP). Its stdout and
+// stderr go to files (not pipes), so a long log never blocks it however rarely `output` is called.
 
+#include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace trajlab {
+
+// A program that can run as a local controller: what messages call it, how it is found and
+// started, and the address line it prints first.
+struct LocalProgram {
+  std::string_view what;                   // "controller emulator", "simulated board"
+  std::string_view program;                // the file name beside the executable
+  std::string_view environment;            // the variable that chooses another path
+  std::array<std::string_view, 2> listen;  // the arguments that make it print an address ("": none)
+  std::string_view prefix;                 // what comes before the address on its line
+  std::string_view expected;               // the line, as messages show it
+  bool serial;                             // a serial address (else TCP)
+};
+// trajlab-ctl-sim: "listening on tcp://127.0.0.1:40123".
+inline constexpr LocalProgram kEmulatorProgram{"controller emulator",
+                                               "trajlab-ctl-sim",
+                                               "TRAJLAB_CTL_SIM",
+                                               {"--listen", "tcp://127.0.0.1:0"},
+                                               "listening on ",
+                                               "\"listening on tcp://HOST:PORT\"",
+                                               false};
+// trajlab-avr-sim (the firmware on a simulated Mega 2560): "serial:/dev/pts/3@500000".
+inline constexpr LocalProgram kBoardSimProgram{"simulated board",
+                                               "trajlab-avr-sim",
+                                               "TRAJLAB_AVR_SIM",
+                                               {"--pty"},
+                                               "",
+                                               "\"serial:/dev/pts/N@BAUD\"",
+                                               true};
 
 // The longest the emulator may take to print its address [ms].
 inline constexpr int kEmulatorStartTimeoutMs = 10000;
@@ -36,12 +68,16 @@ class LocalEmulator {
   // "its stderr is empty" when it printed nothing there.
   explicit LocalEmulator(const std::vector<std::string>& arguments = {},
                          int startTimeoutMs = kEmulatorStartTimeoutMs);
+  // The same for another local program (kBoardSimProgram); messages name it ("cannot start the
+  // simulated board PROGRAM: …", "… (set TRAJLAB_AVR_SIM to the program's path)").
+  LocalEmulator(const LocalProgram& kind, const std::vector<std::string>& arguments,
+                int startTimeoutMs = kEmulatorStartTimeoutMs);
   LocalEmulator(const LocalEmulator&) = delete;
   LocalEmulator& operator=(const LocalEmulator&) = delete;
   // Stops it (`stop`).
   ~LocalEmulator();
 
-  // Its address as it printed it: "tcp://127.0.0.1:40123".
+  // Its address as it printed it: "tcp://127.0.0.1:40123", "serial:/dev/pts/3@500000".
   const std::string& address() const { return address_; }
 
   // The program that runs.
@@ -58,9 +94,10 @@ class LocalEmulator {
   // totals). Complete after `stop`; before, what it has printed so far.
   std::string output() const;
 
-  // The program: $TRAJLAB_CTL_SIM when set and not empty, else trajlab-ctl-sim in the directory of
-  // the running executable (/proc/self/exe).
-  static std::string programPath();
+  // The program: $TRAJLAB_CTL_SIM (the kind's variable) when set and not empty, else
+  // trajlab-ctl-sim (the kind's program) in the directory of the running executable
+  // (/proc/self/exe).
+  static std::string programPath(const LocalProgram& kind = kEmulatorProgram);
 
   // The running process and its output files (local_emulator.cpp).
   struct Process;

@@ -431,6 +431,30 @@ TEST_F(ControllerPanelTest, AMissingEmulatorIsExplained) {
   EXPECT_TRUE(panel->emulatorButton()->isEnabled());
 }
 
+// The simulated board is the local controller's other choice: the button says so, "fast" (the
+// emulator's) is off for it, and a board program that is not there is explained by name.
+TEST_F(ControllerPanelTest, TheSimulatedBoardIsTheOtherLocalControllerAndAMissingOneIsExplained) {
+  EXPECT_EQ(panel->emulatorButton()->text(), "Start local emulator");
+  EXPECT_TRUE(panel->fastBox()->isEnabled());
+  panel->localKindBox()->setCurrentIndex(1);
+  EXPECT_EQ(panel->emulatorButton()->text(), "Start simulated board");
+  EXPECT_FALSE(panel->fastBox()->isEnabled());
+  const QByteArray built = qgetenv("TRAJLAB_AVR_SIM");
+  qputenv("TRAJLAB_AVR_SIM", "/nonexistent/trajlab-avr-sim");
+  QTest::mouseClick(panel->emulatorButton(), Qt::LeftButton);
+  const bool told = QTest::qWaitFor(
+      [&] { return panel->emulatorStatusLabel()->text().startsWith("cannot start"); }, kWaitMs);
+  qputenv("TRAJLAB_AVR_SIM", built);
+  ASSERT_TRUE(told) << panel->emulatorStatusLabel()->text().toStdString();
+  const std::string status = panel->emulatorStatusLabel()->text().toStdString();
+  EXPECT_EQ(status.rfind("cannot start the simulated board /nonexistent/trajlab-avr-sim: ", 0), 0u)
+      << status;
+  EXPECT_NE(status.find("(set TRAJLAB_AVR_SIM to the program's path)"), std::string::npos)
+      << status;
+  EXPECT_FALSE(panel->emulatorRunning());
+  EXPECT_TRUE(panel->localKindBox()->isEnabled());
+}
+
 // Stopping the emulator closes our link to it first: "not connected", not a lost link; its totals
 // are shown.
 TEST_F(ControllerPanelTest, StoppingTheEmulatorDisconnectsQuietly) {

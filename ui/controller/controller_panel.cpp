@@ -27,6 +27,8 @@
 #include "pipeline/prepared_scenario.h"
 #include "project/project.h"
 #include "shared/method_text.h"
+#include "transport/link_address.h"
+#include "transport/local_emulator.h"
 
 namespace trajlab {
 
@@ -72,6 +74,7 @@ ControllerPanel::ControllerPanel(const Project* project, QWidget* parent)
       disconnect_(new QPushButton(tr("Disconnect"))),
       linkStatus_(messageLabel()),
       emulator_(new QPushButton(tr("Start local emulator"))),
+      local_(new QComboBox),
       fast_(new QCheckBox(tr("fast"))),
       emulatorOptions_(new QLineEdit),
       showLog_(new QPushButton(tr("Show emulator log"))),
@@ -192,8 +195,16 @@ QWidget* ControllerPanel::buildLinkGroup() {
   linkRow->addWidget(disconnect_, 0, Qt::AlignTop);
   layout->addLayout(linkRow);
 
-  // The local emulator: start/stop, fast, its own options, its log.
+  // The local controller: the emulator or the simulated board; start/stop, fast (the emulator's),
+  // its own options, its log.
   auto* emulatorRow = new QHBoxLayout;
+  local_->addItem(tr("emulator"));
+  local_->addItem(tr("simulated board"));
+  local_->setToolTip(
+      tr("The emulator: trajlab-ctl-sim, TrajLab's controller on TCP.\nThe simulated board: "
+         "trajlab-avr-sim, the Mega 2560 firmware in simavr on a pseudo-terminal."));
+  connect(local_, &QComboBox::currentIndexChanged, this, [this] { showPhase(); });
+  emulatorRow->addWidget(local_);
   emulator_->setToolTip(
       tr("Run trajlab-ctl-sim, the emulated controller, on a free local TCP port and connect"));
   fast_->setToolTip(tr("The emulator's timer runs as fast as it can instead of in real time"));
@@ -394,7 +405,12 @@ void ControllerPanel::wireWorkers() {
             emulatorAddress_ = address;
             emulatorProgram_ = program;
             log_->clear();
-            form_->setTcp(address);
+            // The form shows the address (a TCP port, or the board's pseudo-terminal).
+            const LinkAddress at = parseLinkAddress(address.toStdString());
+            if (at.kind == LinkKind::Serial)
+              form_->setSerial(QString::fromStdString(at.device), at.baud);
+            else
+              form_->setTcp(address);
             showPhase();
             emit emulatorChanged(true);
             if (phase_ == Phase::Idle || phase_ == Phase::LinkLost) connectToController();
@@ -444,14 +460,17 @@ void ControllerPanel::disconnectFromController() {
 void ControllerPanel::startEmulator() {
   // Off or Failed -> Starting.
   if (emulatorPhase_ != EmulatorPhase::Off && emulatorPhase_ != EmulatorPhase::Failed) return;
+  const bool board = local_->currentIndex() == 1;
   std::vector<std::string> arguments;
-  if (fast_->isChecked()) arguments.push_back("--fast");
+  if (fast_->isChecked() && !board) arguments.push_back("--fast");
   for (const QString& option : QProcess::splitCommand(emulatorOptions_->text()))
     arguments.push_back(option.toStdString());
   emulatorPhase_ = EmulatorPhase::Starting;
   showPhase();
-  QMetaObject::invokeMethod(emulatorWorker_,
-                            [worker = emulatorWorker_, arguments] { worker->start(arguments); });
+  const LocalProgram* kind = board ? &kBoardSimProgram : &kEmulatorProgram;
+  QMetaObject::invokeMethod(emulatorWorker_, [worker = emulatorWorker_, kind, arguments] {
+    worker->start(*kind, arguments);
+  });
 }
 
 void ControllerPanel::stopEmulator() {
@@ -629,10 +648,15 @@ void ControllerPanel::showPhase() {
   helloLabel_->setVisible(hello_.has_value());
 
   // The emulator: started without a link, stopped when no stream runs.
-  emulator_->setText(emulatorRunning() ? tr("Stop emulator") : tr("Start local emulator"));
+  const bool board = local_->currentIndex() == 1;
+  const QString local = board ? tr("simulated board") : tr("emulator");
+  emulator_->setText(emulatorRunning()
+                         ? tr("Stop %1").arg(local)
+                         : (board ? tr("Start simulated board") : tr("Start local emulator")));
   emulator_->setEnabled((emulatorPhase_ == EmulatorPhase::Running && !busy) ||
                         (emulatorOff && unlinked));
-  fast_->setEnabled(emulatorOff);
+  local_->setEnabled(emulatorOff);
+  fast_->setEnabled(emulatorOff && !board);
   emulatorOptions_->setEnabled(emulatorOff);
   const bool failed = emulatorPhase_ == EmulatorPhase::Failed;
   setSheet(emulatorStatus_, failed ? kErrorStyle : "");
@@ -646,14 +670,14 @@ void ControllerPanel::showPhase() {
       emulatorStatus_->setText(emulatorNote_);
       break;
     case EmulatorPhase::Starting:
-      emulatorStatus_->setText(tr("starting the emulator…"));
+      emulatorStatus_->setText(tr("starting the %1…").arg(local));
       break;
     case EmulatorPhase::Running:
-      emulatorStatus_->setText(tr("emulator running on %1").arg(emulatorAddress_));
+      emulatorStatus_->setText(tr("%1 running on %2").arg(local, emulatorAddress_));
       break;
     case EmulatorPhase::ClosingLink:
     case EmulatorPhase::Stopping:
-      emulatorStatus_->setText(tr("stopping the emulator…"));
+      emulatorStatus_->setText(tr("stopping the %1…").arg(local));
   }
 
   // The stream: Stream and Export between streams (Export also without a link, for the last

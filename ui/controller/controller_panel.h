@@ -94,6 +94,8 @@ class ControllerPanel : public QWidget {
   QComboBox* modeBox() const { return mode_; }
   QComboBox* spaceBox() const { return space_; }
   QCheckBox* fastBox() const { return fast_; }
+  // What the local controller button starts: the emulator (0) or the simulated board (1).
+  QComboBox* localKindBox() const { return local_; }
   QLineEdit* emulatorOptionsField() const { return emulatorOptions_; }
   QPushButton* connectButton() const { return connect_; }
   QPushButton* disconnectButton() const { return disconnect_; }
@@ -210,6 +212,7 @@ class ControllerPanel : public QWidget {
   QPushButton* disconnect_;
   QLabel* linkStatus_;
   QPushButton* emulator_;
+  QComboBox* local_;  // the emulator (trajlab-ctl-sim) or the simulated board (trajlab-avr-sim)
   QCheckBox* fast_;
   QLineEdit* emulatorOptions_;
   QPushButton* showLog_;

@@ -19,10 +19,10 @@ EmulatorWorker::EmulatorWorker(QObject* parent) : QObject(parent), poll_(new QTi
 
 EmulatorWorker::~EmulatorWorker() = default;
 
-void EmulatorWorker::start(const std::vector<std::string>& arguments) {
+void EmulatorWorker::start(const LocalProgram& kind, const std::vector<std::string>& arguments) {
   if (emulator_) stop();
   try {
-    emulator_ = std::make_unique<LocalEmulator>(arguments);
+    emulator_ = std::make_unique<LocalEmulator>(kind, arguments);
   } catch (const std::exception& e) {
     emit startFailed(QString::fromStdString(e.what()));
     return;

@@ -15,6 +15,7 @@ class QTimer;
 namespace trajlab {
 
 class LocalEmulator;
+struct LocalProgram;
 
 class EmulatorWorker : public QObject {
   Q_OBJECT
@@ -23,14 +24,16 @@ class EmulatorWorker : public QObject {
   // Stops the emulator.
   ~EmulatorWorker() override;
 
-  // Starts the emulator with `arguments` (its options, "--fast", "--max-rate 10000"): `started`
-  // or `startFailed`. One already running is stopped first.
-  void start(const std::vector<std::string>& arguments);
+  // Starts the local controller `kind` (kEmulatorProgram or kBoardSimProgram, of static storage)
+  // with `arguments` (its options, "--fast", "--max-rate 10000"): `started` or `startFailed`. One
+  // already running is stopped first.
+  void start(const LocalProgram& kind, const std::vector<std::string>& arguments);
   // Stops it: `stopped` with all it printed (the totals last).
   void stop();
 
  signals:
-  // It listens on `address` ("tcp://127.0.0.1:40123"); `program` is its path.
+  // It listens on `address` ("tcp://127.0.0.1:40123", "serial:/dev/pts/3@500000"); `program` is
+  // its path.
   void started(const QString& address, const QString& program);
   // LocalEmulator's message: the program is missing, exited, printed no address…
   void startFailed(const QString& error);
