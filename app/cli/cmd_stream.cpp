@@ -151,7 +151,9 @@ int runStream(const Args& args, std::ostream& out, std::ostream& err) {
   auto driver = std::make_unique<StreamDriver>(address, options,
                                                args.intValue("--connect-timeout", 3000, 1, 60000));
 
-  // The job, checked before the first frame; the ticks saved when asked.
+  // The job, checked before the first frame (a mode the controller runs first); the ticks saved
+  // when asked.
+  driver->requireMode(replay ? StreamMode::Ticks : settings.mode);
   const StreamJob job =
       replay
           ? replayJob(*saved, driver->hello(), settings.linkTimeoutMs)
@@ -212,7 +214,8 @@ Command streamCommand() {
       "       trajlab-cli stream --replay FILE (--to ADDRESS | --emulate) [...]\n\n"
       "Streams SCENARIO planned with its own method (or ID) to a controller that speaks\n"
       "resources/protocol/trajlab-controller-protocol.md. ADDRESS: tcp://HOST:PORT or\n"
-      "serial:DEVICE[@BAUD][,PARITY][,FLOW] (a pty's /dev/pts/N works). --emulate starts\n"
+      "serial:DEVICE[@BAUD][,PARITY][,FLOW] (BAUD 500000 unless given; a pty's /dev/pts/N\n"
+      "works). --emulate starts\n"
       "trajlab-ctl-sim on a free loopback port, with the options after -- (its --help lists\n"
       "them), and prints its totals.\n"
       "Tick mode sends pulses per timer period; knot mode sends the knots and the controller\n"

@@ -22,9 +22,11 @@ bool duplicate(std::uint16_t sequence, std::uint16_t expected) {
 std::string configProblem(const Config& config, const Hello& hello) {
   for (std::size_t i = 0; i < kAxes; ++i) {
     const std::string axis = "[" + std::to_string(i) + "]";
-    if (config.axes[i].maxPulseRate > hello.axes[i].maxPulseRate)
+    if (config.axes[i].maxPulseRate < 1 ||
+        config.axes[i].maxPulseRate > hello.axes[i].maxPulseRate)
       return "max_pulse_rate" + axis + " = " + std::to_string(config.axes[i].maxPulseRate) +
-             " is beyond the axis's " + std::to_string(hello.axes[i].maxPulseRate) + " pulses/s";
+             " must be from 1 to the axis's " + std::to_string(hello.axes[i].maxPulseRate) +
+             " pulses/s";
     if (config.axes[i].maxPulseAccel < 1 ||
         config.axes[i].maxPulseAccel > hello.axes[i].maxPulseAccel)
       return "max_pulse_accel" + axis + " = " + std::to_string(config.axes[i].maxPulseAccel) +
@@ -44,6 +46,8 @@ Hello emulatedHardware() {
   hello.bufferCapacity = 4096;
   const AxisInfo axis{200000 / (2 * M_PI), 240000, 32000000};
   hello.axes = {axis, axis};
+  hello.modes = kModesAll;
+  hello.name = "trajlab-ctl-sim";
   return hello;
 }
 
@@ -178,37 +182,47 @@ void ControllerEmulator::onSequenced(const Frame& frame) {
 }
 
 void ControllerEmulator::onConfig(const Frame& frame) {
-  if (state_ == ControllerState::Running || state_ == ControllerState::Stopping) {
-    expected_ = static_cast<std::uint16_t>(frame.sequence);
-    return nak(NakReason::WrongState, "CONFIG while moving: STOP first");
-  }
+  // A refused CONFIG changes nothing: the session (if any) goes on, and the NAK names the number
+  // it expects.
+  const std::string refused = "CONFIG " + std::to_string(frame.sequence) + ": ";
+  if (state_ == ControllerState::Running || state_ == ControllerState::Stopping)
+    return nak(NakReason::WrongState, refused + "while moving: STOP first");
   Config config;
   std::string problem;
+  std::optional<TrajectoryTask> trajectory;
   try {
     config = decodeConfig(frame.payload);
+    if (!runsMode(hello_, config.mode))
+      return nak(NakReason::WrongMode,
+                 refused + (config.mode == StreamMode::Ticks ? "tick" : "knot") +
+                     " mode, this controller runs " + modesText(hello_.modes));
     problem = configProblem(config, hello_);
-    if (problem.empty() && config.mode == StreamMode::Knots) trajectory_.emplace(config, hello_);
+    if (problem.empty() && config.mode == StreamMode::Knots) trajectory.emplace(config, hello_);
   } catch (const Error& e) {
     problem = e.what();
   }
-  if (!problem.empty()) {
-    expected_ = frame.sequence;
-    return nak(NakReason::BadPayload, "CONFIG: " + problem);
-  }
-  // A new session: counters, faults and buffers reset, each axis at its start count.
+  if (!problem.empty()) return nak(NakReason::BadPayload, refused + problem);
+  // A new session: counters, faults and buffers reset, each axis set to its start count (the
+  // host's word for where the axes are: the spec's start_pulses).
+  const Status before = status();
+  if (config_ && log_ &&
+      (before.pulses[0] != config.axes[0].startPulses ||
+       before.pulses[1] != config.axes[1].startPulses))
+    log_("CONFIG sets the counts to (" + std::to_string(config.axes[0].startPulses) + ", " +
+         std::to_string(config.axes[1].startPulses) + "), they were (" +
+         std::to_string(before.pulses[0]) + ", " + std::to_string(before.pulses[1]) + ")");
   config_ = config;
+  trajectory_ = std::move(trajectory);
   if (config.mode == StreamMode::Ticks) {
-    trajectory_.reset();
     tickRing_.emplace(hello_.bufferCapacity);
   } else {
     tickRing_.reset();
   }
-  const double dt = hello_.timerPeriodUs * 1e-6;
   for (std::size_t i = 0; i < kAxes; ++i) {
     const AxisConfig& axis = config.axes[i];
     axes_[i].emplace(axis.startPulses,
                      pulseLimits(axis.maxPulseRate, axis.maxPulseAccel, hello_.timerPeriodUs),
-                     axis.maxPulseAccel * dt * dt);
+                     axis.maxPulseAccel, hello_.timerPeriodUs);
   }
   expected_ = static_cast<std::uint16_t>(frame.sequence + 1);
   lastAccepted_ = lastSequence_ = frame.sequence;

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
@@ -36,6 +37,12 @@ long long integer(const std::string& option, const std::string& text, long long 
 }  // namespace
 
 std::string emulatorUsage() {
+  // The hardware's defaults as emulatedHardware() announces them in HELLO.
+  const Hello hardware = emulatedHardware();
+  const AxisInfo& axis = hardware.axes[0];
+  char resolution[32];
+  std::snprintf(resolution, sizeof resolution, "%.2f", axis.pulsesPerRad);
+  const long turn = std::lround(axis.pulsesPerRad * 2 * M_PI);
   return "usage: trajlab-ctl-sim [--listen tcp://HOST:PORT | --pty] [--fast] [--drop P]\n"
          "                       [--corrupt P] [--delay MS] [--disconnect-after N] [--stall MS]\n"
          "                       [--disconnect-every S]\n"
@@ -62,11 +69,21 @@ std::string emulatorUsage() {
          "  --stall-after N      … N received frames (default 20)\n"
          "  --seed S             seed of the faults (default 1): whether a frame is dropped or\n"
          "                       corrupted follows from the seed, the frame and its sendings before\n"
-         "  --period-us US       timer period [us] (default 1000)\n"
-         "  --buffer N           ring buffer capacity [entries] (default 4096)\n"
-         "  --pulses-per-rad PPR resolution of both axes [pulses/rad] (default 31830.99)\n"
-         "  --max-rate R         pulse rate limit of both axes [pulses/s] (default 240000)\n"
-         "  --max-accel A        pulse ramp limit of both axes [pulses/s^2] (default 32000000)\n"
+         "  --period-us US       timer period [us] (default " +
+         std::to_string(hardware.timerPeriodUs) +
+         ")\n"
+         "  --buffer N           ring buffer capacity [entries] (default " +
+         std::to_string(hardware.bufferCapacity) +
+         ")\n"
+         "  --pulses-per-rad PPR resolution of both axes [pulses/rad] (default " +
+         resolution + ": " + std::to_string(turn) +
+         " a turn)\n"
+         "  --max-rate R         pulse rate limit of both axes [pulses/s] (default " +
+         std::to_string(axis.maxPulseRate) +
+         ")\n"
+         "  --max-accel A        pulse ramp limit of both axes [pulses/s^2] (default " +
+         std::to_string(axis.maxPulseAccel) +
+         ")\n"
          "  --simulate SCENARIO  after each run, drive the simulated SCARA of SCENARIO (MuJoCo)\n"
          "                       with the encoder counts the pulses reached, and log how it\n"
          "                       tracked them\n"

@@ -48,6 +48,8 @@ std::array<double, kAxes> pulsesPerRad(const Hello& hello) {
 
 TrajectoryTask::TrajectoryTask(const Config& config, const Hello& hello)
     : runLength_(config.runLength),
+      startPulses_{config.axes[0].startPulses, config.axes[1].startPulses},
+      pulsesPerRad_(pulsesPerRad(hello)),
       arm_(armOf(config)),
       knots_(hello.bufferCapacity),
       sampler_(plannerSettings(config), segmentsOf(config), hello.timerPeriodUs * 1e-6),
@@ -69,7 +71,18 @@ bool TrajectoryTask::acceptKnot(const Knot& knot) {
     lastTheta1_ = q[0];
     joint.q = {q[0], q[1]};
   }
-  return knots_.push(joint);
+  // The start knot is where the run starts: at the counts CONFIG set (rounded as the host does).
+  if (accepted_ == 0) {
+    const std::array<std::int64_t, kAxes> at =
+        PulseQuantizer(pulsesPerRad_, {joint.q[0], joint.q[1]}).count();
+    if (at != startPulses_)
+      throw Error("the start knot is at (" + std::to_string(at[0]) + ", " +
+                  std::to_string(at[1]) + ") pulses, CONFIG's start_pulses are (" +
+                  std::to_string(startPulses_[0]) + ", " + std::to_string(startPulses_[1]) + ")");
+  }
+  if (!knots_.push(joint)) return false;
+  ++accepted_;
+  return true;
 }
 
 void TrajectoryTask::run() {

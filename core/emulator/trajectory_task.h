@@ -30,9 +30,11 @@ class TrajectoryTask {
   TrajectoryTask(const Config& config, const Hello& hello);
 
   // CPU #1: knot `knot` of the run into the shared buffer (Cartesian: through the IK, θ1 nearest
-  // the previous knot's). False when the buffer is full; Error when the arm cannot reach it, or
-  // when its time is not from 0 to limits::kMaxStreamedSamples timer periods ("time = 1e+300 s
-  // is not from 0 to 10000 s (a knot run lasts at most 10000000 timer periods)").
+  // the previous knot's). False when the buffer is full; Error when the arm cannot reach it, when
+  // its time is not from 0 to limits::kMaxStreamedSamples timer periods ("time = 1e+300 s is not
+  // from 0 to 10000 s (a knot run lasts at most 10000000 timer periods)"), or for a start knot
+  // that is not at CONFIG's start_pulses ("the start knot is at (2000, -1500) pulses, CONFIG's
+  // start_pulses are (0, 0)").
   bool acceptKnot(const Knot& knot);
 
   // CPU #2: knots from the shared buffer into the planner while ticks are wanted. Error when the
@@ -52,6 +54,9 @@ class TrajectoryTask {
 
  private:
   std::uint32_t runLength_;              // knots of the run
+  std::array<std::int64_t, kAxes> startPulses_;  // CONFIG's: where the start knot must be
+  std::array<double, kAxes> pulsesPerRad_;       // HELLO's resolution [pulses/rad]
+  std::uint32_t accepted_ = 0;                   // knots taken by CPU #1
   std::optional<Scara> arm_;             // Cartesian knots: the IK
   RingBuffer<JointKnot<double>> knots_;  // shared by CPU #1 and CPU #2
   KnotSampler sampler_;

@@ -60,16 +60,6 @@ Hello awaitHello(FrameLink& link, int timeoutMs) {
                     " turned this host away: it serves one host at a time (is another host "
                     "connected?)");
       if (frame.type != MessageType::Hello) continue;
-      // The version first (its first field in every version): another version's HELLO may
-      // differ in everything after it.
-      const std::uint16_t version =
-          frame.payload.size() >= 2
-              ? static_cast<std::uint16_t>(frame.payload[0] | frame.payload[1] << 8)
-              : kProtocolVersion;
-      if (version != kProtocolVersion)
-        throw Error("the controller on " + link.link().name() + " speaks protocol version " +
-                    std::to_string(version) + ", TrajLab speaks version " +
-                    std::to_string(kProtocolVersion));
       try {
         return decodeHello(frame.payload);
       } catch (const Error& e) {

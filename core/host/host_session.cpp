@@ -296,6 +296,12 @@ void HostSession::receive(const Frame& frame, std::int64_t nowMs) {
 
 void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
   ++report_.naks;
+  // What was refused: CONFIG while configuring (it goes alone; a NAK names the number the
+  // controller expects, not the refused frame's), else the frame at the number named.
+  const std::string refused =
+      phase_ == SessionPhase::Configuring && !unacked_.empty()
+          ? "CONFIG " + std::to_string(unacked_.front().frame.sequence)
+          : "frame " + std::to_string(nak.sequence);
   switch (nak.reason) {
     case NakReason::OutOfSequence:
     case NakReason::NoCredit:
@@ -309,12 +315,12 @@ void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
     case NakReason::WrongState:
       // After a fault the controller refuses entries: its STATUS tells which fault.
       if (!refusal_) {
-        refusal_ = "the controller refused frame " + std::to_string(nak.sequence) + ": WrongState";
+        refusal_ = "the controller refused " + refused + ": WrongState";
         refusedMs_ = nowMs;
       }
       return;
     default:
-      end("the controller refused frame " + std::to_string(nak.sequence) + ": " +
+      end("the controller refused " + refused + ": " +
               nakReasonName(nak.reason) + " (its log says why)",
           nowMs);
   }

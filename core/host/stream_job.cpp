@@ -112,7 +112,13 @@ StreamJob makeStreamJob(const Scenario& given, const StreamSettings& settings, c
     job.config.method = *code;
     job.config.space = settings.space;
     job.config.elbow = static_cast<std::int8_t>(scenario.robot.params().elbow);
-    job.config.blockSize = static_cast<std::uint16_t>(planner.blockSize);
+    // CONFIG's block_size is a u16: spline-block's m must fit it; the other methods ignore it.
+    constexpr int kMostBlock = 65535;
+    if (methodInfo(method).tunesBlockSize() && planner.blockSize > kMostBlock)
+      throw Error("cannot stream knots: planner.block_size = " +
+                  std::to_string(planner.blockSize) + ", CONFIG's block_size holds 1 to " +
+                  std::to_string(kMostBlock) + ": stream with --mode ticks");
+    job.config.blockSize = static_cast<std::uint16_t>(std::min(planner.blockSize, kMostBlock));
     job.config.blendRatio = planner.blendRatio;
     job.config.alpha = planner.alpha.value_or(0.0);
     job.config.l1 = scenario.robot.params().l1;
@@ -132,6 +138,14 @@ std::size_t StreamJob::ticksOf(std::size_t entries) const {
   // Knot times lie on the timer grid: the rounding of the division is not a period.
   const double periods = knots[entries - 1].time / (ticks.timerPeriodUs * 1e-6);
   return std::min(all, static_cast<std::size_t>(std::floor(periods + 1e-6)));
+}
+
+void requireStreamMode(const Hello& hello, StreamMode mode, const std::string& link) {
+  if (runsMode(hello, mode)) return;
+  const bool ticks = mode == StreamMode::Ticks;
+  throw Error("controller " + (hello.name.empty() ? "" : "\"" + hello.name + "\" ") + "at " + link +
+              " runs " + (ticks ? "knot" : "tick") + " mode only (HELLO modes = " +
+              modesText(hello.modes) + "): stream with --mode " + (ticks ? "knots" : "ticks"));
 }
 
 StreamJob replayJob(const TickStream& ticks, const Hello& hello, std::uint32_t linkTimeoutMs) {

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "host/tick_stream.h"
@@ -48,6 +49,11 @@ struct StreamJob {
 // pulse at all ("… every period of the plan rounds to 0 pulses on both axes …").
 StreamJob makeStreamJob(const Scenario& scenario, const StreamSettings& settings,
                         const Hello& hello);
+
+// Throws Error unless the controller of `hello` on the link `link` ("serial:/dev/pts/3@500000")
+// runs `mode` (its HELLO's modes), naming it: `controller "mega2560-ramps" at
+// serial:/dev/pts/3@500000 runs tick mode only (HELLO modes = ticks): stream with --mode ticks`.
+void requireStreamMode(const Hello& hello, StreamMode mode, const std::string& link);
 
 // A job that sends `ticks` again as they are (stream --replay): their timer period and
 // resolution must be the controller's. Throws Error naming the mismatch, and checkAxisLimits'.

@@ -42,7 +42,7 @@ class ByteLink {
  public:
   virtual ~ByteLink() = default;
 
-  // What the link is, as the user wrote it: "tcp://127.0.0.1:4000", "serial:/dev/pts/3@115200".
+  // What the link is, as the user wrote it: "tcp://127.0.0.1:4000", "serial:/dev/pts/3@500000".
   virtual std::string name() const = 0;
 
   // Queues `bytes` and pushes them out, waiting at most a few milliseconds for the system to take

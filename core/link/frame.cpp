@@ -19,6 +19,8 @@ std::string crcText(std::uint16_t crc) {
 std::string sizeRule(MessageType type) {
   const PayloadSize size = payloadSize(type);
   if (size.entry == 0) return std::to_string(size.fixed) + " bytes";
+  if (size.minEntries == 0)  // HELLO: 44 or 60
+    return std::to_string(size.fixed) + " or " + std::to_string(size.fixed + size.entry) + " bytes";
   return std::to_string(size.fixed) + " + " + std::to_string(size.entry) + "·k bytes, k ≥ 1";
 }
 

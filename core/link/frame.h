@@ -25,13 +25,13 @@ inline constexpr std::size_t kMaxPayloadSize = 1024;  // largest payload [bytes]
 inline constexpr std::size_t kMaxFrameSize =          // largest frame [bytes]: 1033
     kFrameHeaderSize + kMaxPayloadSize + kFrameTrailerSize;
 
-// Every message's largest payload fits a frame; for KNOTS and TICKS one entry more would not, so
-// a length within kMaxPayloadSize that `payloadSizeFits` holds at most `maxEntries` entries.
+// Every message's largest payload fits a frame; for KNOTS and TICKS one entry more would not:
+// their most entries are the most a frame holds.
 constexpr bool messageSizesFitAFrame() {
   for (const MessageDescriptor& message : kMessages) {
     const PayloadSize size = message.size;
     if (size.fixed + size.entry * size.maxEntries > kMaxPayloadSize) return false;
-    if (size.entry > 0 && size.fixed + size.entry * (size.maxEntries + 1) <= kMaxPayloadSize)
+    if (size.minEntries > 0 && size.fixed + size.entry * (size.maxEntries + 1) <= kMaxPayloadSize)
       return false;
   }
   return true;

@@ -1,7 +1,5 @@
 #include "link/message_names.h"
 
-#include <utility>
-
 namespace trajlab {
 
 const char* stateName(ControllerState state) {
@@ -23,13 +21,8 @@ const char* stateName(ControllerState state) {
 }
 
 std::vector<std::string> faultNames(std::uint16_t faults) {
-  static const std::pair<std::uint16_t, const char*> kNames[] = {{kFaultUnderrun, "Underrun"},
-                                                                 {kFaultLinkLoss, "LinkLoss"},
-                                                                 {kFaultEstop, "Estop"},
-                                                                 {kFaultAxisLimit, "AxisLimit"},
-                                                                 {kFaultPlan, "Plan"}};
   std::vector<std::string> names;
-  for (const auto& [bit, name] : kNames)
+  for (const auto& [bit, name] : kFaultBitNames)
     if (faults & bit) names.push_back(name);
   return names;
 }
@@ -41,20 +34,8 @@ std::string faultText(std::uint16_t faults) {
 }
 
 const char* nakReasonName(NakReason reason) {
-  switch (reason) {
-    case NakReason::OutOfSequence:
-      return "OutOfSequence";
-    case NakReason::BadPayload:
-      return "BadPayload";
-    case NakReason::NoCredit:
-      return "NoCredit";
-    case NakReason::WrongState:
-      return "WrongState";
-    case NakReason::WrongMode:
-      return "WrongMode";
-    case NakReason::UnsupportedVersion:
-      return "UnsupportedVersion";
-  }
+  for (const auto& [code, name] : kNakReasonNames)
+    if (code == reason) return name;
   return "?";
 }
 

@@ -20,7 +20,9 @@ PayloadSize payloadSize(MessageType type) {
 bool payloadSizeFits(MessageType type, std::size_t length) {
   const PayloadSize size = payloadSize(type);
   if (size.entry == 0) return length == size.fixed;
-  return length >= size.fixed + size.entry && (length - size.fixed) % size.entry == 0;
+  if (length < size.fixed || (length - size.fixed) % size.entry != 0) return false;
+  const std::size_t entries = (length - size.fixed) / size.entry;
+  return entries >= size.minEntries && entries <= size.maxEntries;
 }
 
 std::string typeByteText(std::uint8_t byte) {

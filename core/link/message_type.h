@@ -1,5 +1,5 @@
 #pragma once
-// The message types of the controller protocol, version 1, and what the message table
+// The message types of the controller protocol, versions 1 and 2, and what the message table
 // (message_table.h) says of each: its name, its direction, whether it is sequenced, the payload
 // sizes it allows (resources/protocol/trajlab-controller-protocol.md, "Messages").
 
@@ -27,11 +27,13 @@ enum class MessageDirection : std::uint8_t {
   Both,              // either peer
 };
 
-// The payload sizes a message allows: `fixed` [bytes] plus k = 1 … `maxEntries` entries of
-// `entry` [bytes] when `entry` > 0 (KNOTS, TICKS), exactly `fixed` otherwise.
+// The payload sizes a message allows: `fixed` [bytes] plus k = `minEntries` … `maxEntries`
+// entries of `entry` [bytes] when `entry` > 0 (KNOTS and TICKS from 1; HELLO 0 or 1, its version 2
+// tail), exactly `fixed` otherwise.
 struct PayloadSize {
   std::size_t fixed;       // bytes before the entries (the whole payload when entry is 0)
   std::size_t entry;       // bytes per entry, 0 for a fixed-size payload
+  std::size_t minEntries;  // the fewest entries a frame holds, 0 for a fixed-size payload
   std::size_t maxEntries;  // the most entries a frame holds, 0 for a fixed-size payload
 };
 
@@ -47,8 +49,12 @@ struct MessageDescriptor {
 // The message table's rows in type-byte order.
 inline constexpr MessageDescriptor kMessages[] = {
 #define TRAJLAB_MESSAGE_DESCRIPTOR(enumerator, byte, name, direction, sequenced, fixed, entry, \
-                                   entries)                                                    \
-  {MessageType::enumerator, name, MessageDirection::direction, sequenced, {fixed, entry, entries}},
+                                   fewest, most)                                               \
+  {MessageType::enumerator,                                                                    \
+   name,                                                                                       \
+   MessageDirection::direction,                                                                \
+   sequenced,                                                                                  \
+   {fixed, entry, fewest, most}},
     TRAJLAB_WIRE_MESSAGES(TRAJLAB_MESSAGE_DESCRIPTOR)
 #undef TRAJLAB_MESSAGE_DESCRIPTOR
 };
@@ -85,7 +91,7 @@ PayloadSize payloadSize(MessageType type);
 // and bounded by the largest payload, frame.h).
 bool payloadSizeFits(MessageType type, std::size_t length);
 
-// A type byte as the spec writes it: "0x0B".
+// A type byte (or any byte) as the spec writes it: "0x0B".
 std::string typeByteText(std::uint8_t byte);
 
 }  // namespace trajlab

@@ -1,8 +1,10 @@
 #include "link/messages.h"
 
 #include <string>
+#include <utility>
 
 #include "common/error.h"
+#include "common/limits.h"
 #include "link/message_type.h"
 #include "link/method_code.h"
 #include "link/wire_fields.h"
@@ -53,11 +55,27 @@ Empty decodeEmpty(std::span<const std::uint8_t> payload, MessageType type) {
 
 }  // namespace
 
+bool runsMode(const Hello& hello, StreamMode mode) {
+  return (hello.modes & (mode == StreamMode::Ticks ? kModeTicks : kModeKnots)) != 0;
+}
+
+std::string modesText(std::uint8_t modes) {
+  std::string text;
+  if (modes & kModeTicks) text = "ticks";
+  if (modes & kModeKnots) text += text.empty() ? "knots" : ", knots";
+  return text.empty() ? "none" : text;
+}
+
 std::vector<std::uint8_t> encodePayload(const Hello& message) {
+  if (message.name.size() > kHelloNameSize)
+    throw Error("HELLO: name \"" + message.name + "\" has " + std::to_string(message.name.size()) +
+                " characters, at most " + std::to_string(kHelloNameSize));
   WireWriter out;
   out.u16(message.protocolVersion);
   out.u8(kAxes);
-  out.u8(0);
+  // Version 1's offset 3 is reserved; its HELLO ends after the axes.
+  const bool version1 = message.protocolVersion == kOldestProtocolVersion;
+  out.u8(version1 ? 0 : message.modes);
   out.u32(message.timerPeriodUs);
   out.u32(message.bufferCapacity);
   for (const AxisInfo& axis : message.axes) {
@@ -65,15 +83,24 @@ std::vector<std::uint8_t> encodePayload(const Hello& message) {
     out.u32(axis.maxPulseRate);
     out.u32(axis.maxPulseAccel);
   }
+  if (!version1) out.chars(message.name, kHelloNameSize);
   return out.take();
 }
 
 Hello decodeHello(std::span<const std::uint8_t> payload) {
-  WireReader in = reader(payload, MessageType::Hello);
+  // The version first (the first field of every version): it says how long the HELLO is.
+  const PayloadSize size = payloadSize(MessageType::Hello);
+  WireReader head(payload, "HELLO", size.fixed + size.entry);
+  const std::uint16_t version = head.u16("protocol_version");
+  if (version != kOldestProtocolVersion && version != kProtocolVersion)
+    head.fail("protocol_version = " + std::to_string(version) +
+              ", must be 1 or 2 (the versions TrajLab speaks)");
+  const bool version1 = version == kOldestProtocolVersion;
+  WireReader in(payload, "HELLO", version1 ? size.fixed : size.fixed + size.entry);
   Hello message;
   message.protocolVersion = in.u16("protocol_version");
   const unsigned axes = in.u8("axes");
-  in.u8("reserved");
+  const unsigned modes = in.u8(version1 ? "reserved" : "modes");
   message.timerPeriodUs = in.u32("timer_period_us");
   message.bufferCapacity = in.u32("buffer_capacity");
   for (std::size_t i = 0; i < kAxes; ++i) {
@@ -81,8 +108,13 @@ Hello decodeHello(std::span<const std::uint8_t> payload) {
     message.axes[i].maxPulseRate = in.u32({"max_pulse_rate", i});
     message.axes[i].maxPulseAccel = in.u32({"max_pulse_accel", i});
   }
+  if (!version1) message.name = in.chars("name", kHelloNameSize);
   in.finish();
-  if (axes != kAxes) in.fail("axes = " + std::to_string(axes) + ", version 1 has 2");
+  if (axes != kAxes) in.fail("axes = " + std::to_string(axes) + ", versions 1 and 2 have 2");
+  message.modes = version1 ? kModesAll : static_cast<std::uint8_t>(modes);
+  if (!version1 && (modes == 0 || (modes & ~kModesAll) != 0))
+    in.fail("modes = " + typeByteText(static_cast<std::uint8_t>(modes)) +
+            ", must set bit 0x01 (ticks), 0x02 (knots) or both, and no other bit");
   // What a controller announces bounds everything the host plans and waits for: a value outside
   // these rules (spec, HELLO) makes the plan meaningless or a deadline endless.
   const auto require = [&](bool ok, const FieldName& field, const std::string& value,
@@ -164,6 +196,22 @@ Config decodeConfig(std::span<const std::uint8_t> payload) {
   if (message.elbow != 1 && message.elbow != -1)
     in.fail("elbow = " + std::to_string(message.elbow) + " is not 1 or -1");
   if (message.alpha < 0) in.fail("alpha = " + fmt(message.alpha) + " must be 0 or positive");
+  // The planner's ranges (knot mode only: tick mode ignores these fields).
+  if (knots) {
+    if (message.blockSize < 1)
+      in.fail("block_size = 0, must be from 1 to 65535 knots in knot mode");
+    if (!(message.blendRatio > 0 && message.blendRatio <= 0.5))
+      in.fail("blend_ratio = " + fmt(message.blendRatio) +
+              ", must be above 0 and at most 0.5 in knot mode");
+    if (message.alpha > limits::kMaxAlpha)
+      in.fail("alpha = " + fmt(message.alpha) + ", must be at most " + fmt(limits::kMaxAlpha) +
+              " rad/s^2 in knot mode");
+    for (const auto& [field, length] : {std::pair{"l1", message.l1}, {"l2", message.l2}})
+      if (message.space == KnotSpace::Cartesian &&
+          !(length > 0 && length <= limits::kMaxLinkLength))
+        in.fail(std::string(field) + " = " + fmt(length) + ", must be above 0 and at most " +
+                fmt(limits::kMaxLinkLength) + " m in Cartesian knot mode");
+  }
   const std::uint32_t fewest = knots ? 2 : 1;
   if (message.runLength < fewest)
     in.fail("run_length = " + std::to_string(message.runLength) + " must be at least " +

@@ -1,21 +1,24 @@
 #pragma once
-// The messages of the controller protocol, version 1, as typed values, each with the payload it
-// is on the wire (resources/protocol/trajlab-controller-protocol.md, "Messages"). Decoding refuses
-// a payload of the wrong size or a field out of its range with an Error that names the message
-// and the field: "HELLO: payload of 43 bytes ends inside max_pulse_accel[1] (44 bytes expected)",
-// "HELLO: buffer_capacity = 0, must be at least 1 entry".
+// The messages of the controller protocol, versions 1 and 2, as typed values, each with the payload
+// it is on the wire (resources/protocol/trajlab-controller-protocol.md, "Messages"). Decoding
+// refuses a payload of the wrong size or a field out of its range with an Error that names the
+// message and the field: "HELLO: payload of 43 bytes ends inside max_pulse_accel[1] (44 bytes
+// expected)", "HELLO: buffer_capacity = 0, must be at least 1 entry".
 
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "link/message_type.h"
 
 namespace trajlab {
 
-inline constexpr std::uint16_t kProtocolVersion = 1;  // the version this codec speaks
-inline constexpr std::size_t kAxes = 2;               // axes of a version-1 controller
+inline constexpr std::uint16_t kProtocolVersion = 2;        // the version this codec sends
+inline constexpr std::uint16_t kOldestProtocolVersion = 1;  // the oldest HELLO it still reads
+inline constexpr std::size_t kAxes = 2;                     // axes of a version-1 or 2 controller
 // The most entries a frame holds (the message table): 42 knots, (1024 − 8) / 24; 254 ticks,
 // (1024 − 8) / 4.
 inline constexpr std::size_t kMaxKnotsPerFrame = describe(MessageType::Knots).size.maxEntries;
@@ -26,6 +29,13 @@ inline constexpr std::uint32_t kMaxTimerPeriodUs = 1'000'000;
 inline constexpr double kMinPulsesPerRad = 1;
 inline constexpr double kMaxPulsesPerRad = 1e9;
 
+// The bits of HELLO's `modes` (version 2): the stream modes a controller runs.
+inline constexpr std::uint8_t kModeTicks = 0x01;                    // tick mode (TICKS)
+inline constexpr std::uint8_t kModeKnots = 0x02;                    // knot mode (KNOTS)
+inline constexpr std::uint8_t kModesAll = kModeTicks | kModeKnots;  // a version 1 controller's
+// The longest name a HELLO carries [characters] (its NUL-padded `name` field).
+inline constexpr std::size_t kHelloNameSize = 16;
+
 // One axis as the controller describes it in HELLO.
 struct AxisInfo {
   double pulsesPerRad = 0;          // encoder/pulse-generator resolution [pulses/rad]
@@ -34,12 +44,15 @@ struct AxisInfo {
   bool operator==(const AxisInfo&) const = default;
 };
 
-// HELLO, controller → host: what the controller is.
+// HELLO, controller → host: what the controller is. Version 1's 44 bytes carry no modes and no
+// name (read as kModesAll and ""); version 2's 60 bytes carry both.
 struct Hello {
   std::uint16_t protocolVersion = kProtocolVersion;  // the controller's protocol version
   std::uint32_t timerPeriodUs = 0;                   // the timer interrupt's period [µs]
   std::uint32_t bufferCapacity = 0;                  // ring buffer size [entries]
   std::array<AxisInfo, kAxes> axes{};                // per axis
+  std::uint8_t modes = kModesAll;  // the stream modes it runs: kModeTicks, kModeKnots
+  std::string name;                // printable ASCII, at most kHelloNameSize; "": no name
   bool operator==(const Hello&) const = default;
 };
 
@@ -145,8 +158,8 @@ enum class NakReason : std::uint8_t {
   BadPayload = 2,          // the payload does not decode
   NoCredit = 3,            // more entries than the buffer has room for
   WrongState = 4,          // not allowed in the current state
-  WrongMode = 5,           // KNOTS in tick mode or TICKS in knot mode
-  UnsupportedVersion = 6,  // CONFIG before a HELLO of a version the host speaks
+  WrongMode = 5,           // KNOTS in tick mode, TICKS in knot mode, CONFIG of a mode not run
+  UnsupportedVersion = 6,  // reserved: no controller of versions 1 and 2 sends it
 };
 
 // NAK, controller → host.
@@ -156,6 +169,11 @@ struct Nak {
   std::uint32_t credit = 0;                     // free buffer space [entries]
   bool operator==(const Nak&) const = default;
 };
+
+// Whether the controller of `hello` runs `mode`.
+bool runsMode(const Hello& hello, StreamMode mode);
+// The modes of HELLO's `modes` as words: "ticks", "knots", "ticks, knots".
+std::string modesText(std::uint8_t modes);
 
 // What a controller that serves another host sends a host that connects before it closes that
 // host's link (spec, "One host at a time"): NAK WrongState naming sequence 0, credit 0.
@@ -178,7 +196,9 @@ struct Estop {
   bool operator==(const Estop&) const = default;
 };
 
-// The payloads. KNOTS and TICKS throw Error "TICKS: 255 entries, a frame holds 1 to 254".
+// The payloads. KNOTS and TICKS throw Error "TICKS: 255 entries, a frame holds 1 to 254"; HELLO
+// is version 1's 44 bytes for protocol version 1, else version 2's 60, and throws Error for a name
+// it cannot carry ("HELLO: name \"a-name-of-seventeen\" has 19 characters, at most 16").
 std::vector<std::uint8_t> encodePayload(const Hello& message);
 std::vector<std::uint8_t> encodePayload(const Config& message);
 std::vector<std::uint8_t> encodePayload(const Knots& message);
@@ -191,7 +211,9 @@ std::vector<std::uint8_t> encodePayload(const Ack& message);
 std::vector<std::uint8_t> encodePayload(const Nak& message);
 std::vector<std::uint8_t> encodePayload(const Heartbeat& message);
 
-// The messages from their payloads; Error naming the message and the field otherwise.
+// The messages from their payloads; Error naming the message and the field otherwise. HELLO
+// reads versions 1 and 2 ("HELLO: protocol_version = 3, must be 1 or 2 (the versions TrajLab
+// speaks)").
 Hello decodeHello(std::span<const std::uint8_t> payload);
 Config decodeConfig(std::span<const std::uint8_t> payload);
 Knots decodeKnots(std::span<const std::uint8_t> payload);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/error.h"
+#include "link/message_type.h"
 
 namespace trajlab {
 
@@ -28,6 +29,11 @@ void WireWriter::i32(std::int32_t value) {
 }
 void WireWriter::f64(double value) {
   put(std::bit_cast<std::uint64_t>(value), 8);
+}
+
+void WireWriter::chars(std::string_view text, std::size_t size) {
+  bytes_.insert(bytes_.end(), text.begin(), text.end());
+  bytes_.resize(bytes_.size() + size - text.size(), 0);
 }
 
 std::string FieldName::str() const {
@@ -72,6 +78,24 @@ double WireReader::f64(const FieldName& field) {
   const double value = std::bit_cast<double>(take(field, 8));
   if (!std::isfinite(value)) fail(field.str() + " = " + fmt(value) + " is not finite");
   return value;
+}
+
+std::string WireReader::chars(const FieldName& field, std::size_t size) {
+  if (position_ + size > bytes_.size())
+    fail("payload of " + std::to_string(bytes_.size()) + " bytes ends inside " + field.str() +
+         " (" + std::to_string(expected_) + " bytes expected)");
+  const std::span<const std::uint8_t> bytes = bytes_.subspan(position_, size);
+  position_ += size;
+  // Printable characters, then NUL to the end.
+  std::size_t length = 0;
+  while (length < size && bytes[length] != 0) ++length;
+  for (std::size_t i = 0; i < size; ++i) {
+    const std::uint8_t byte = bytes[i];
+    if (i < length ? byte >= 0x20 && byte <= 0x7E : byte == 0) continue;
+    fail(field.str() + "[" + std::to_string(i) + "] = " + typeByteText(byte) +
+         ", must be printable ASCII (0x20 to 0x7E) NUL-padded on the right");
+  }
+  return std::string(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(length));
 }
 
 void WireReader::finish() const {

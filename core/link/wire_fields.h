@@ -27,6 +27,8 @@ class WireWriter {
   void i32(std::int32_t value);
   // Appends `value` (8 bytes, IEEE 754 binary64, little-endian).
   void f64(double value);
+  // Appends `text` NUL-padded to `size` bytes (`text` at most `size` bytes).
+  void chars(std::string_view text, std::size_t size);
   // The payload written so far.
   std::vector<std::uint8_t> take() { return std::move(bytes_); }
 
@@ -70,6 +72,10 @@ class WireReader {
   std::int32_t i32(const FieldName& field);
   // The next binary64 field; Error "CONFIG: blend_ratio = nan is not finite" unless finite.
   double f64(const FieldName& field);
+  // The next `size`-byte text field, printable ASCII NUL-padded on the right, without its
+  // padding; Error "HELLO: name[3] = 0x07, must be printable ASCII (0x20 to 0x7E) NUL-padded on
+  // the right" otherwise.
+  std::string chars(const FieldName& field, std::size_t size);
 
   // Error "HELLO: payload of 45 bytes, 1 past the last field (44 bytes expected)" unless every
   // byte was read.

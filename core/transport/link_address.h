@@ -34,7 +34,8 @@ enum class AddressUse {
 // The serial baud rates a link address allows [bit/s].
 inline constexpr int kMinBaud = 50;
 inline constexpr int kMaxBaud = 4000000;
-inline constexpr int kDefaultBaud = 115200;
+// 500 000: a 16 MHz AVR divides it exactly (U2X, UBRR 3); 115 200 is 2 to 3.5 % off there.
+inline constexpr int kDefaultBaud = 500000;
 
 // A parsed link address. TCP uses host and port; serial uses device, baud, parity and flow (always
 // 8 data bits and 1 stop bit).
@@ -47,7 +48,7 @@ struct LinkAddress {
   Parity parity = Parity::None;          // serial: the parity bit
   FlowControl flow = FlowControl::None;  // serial: the flow control
 
-  // The canonical form: "tcp://127.0.0.1:4000", "tcp://[::1]:4000", "serial:/dev/pts/3@115200",
+  // The canonical form: "tcp://127.0.0.1:4000", "tcp://[::1]:4000", "serial:/dev/pts/3@500000",
   // "serial:/dev/ttyUSB0@9600,even,rtscts" (parity and flow only when not none).
   std::string text() const;
 

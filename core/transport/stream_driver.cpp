@@ -30,12 +30,17 @@ StreamDriver::~StreamDriver() {
   link_->close();
 }
 
+void StreamDriver::requireMode(StreamMode mode) const {
+  requireStreamMode(hello_, mode, name());
+}
+
 StreamReport StreamDriver::stream(const StreamJob& job,
                                   const std::function<void(const StreamProgress&)>& onProgress,
                                   const std::atomic<int>* stopRequests) {
   HostSession session(job, hello_, options_, hostClockMs());
   StreamReport report;
   try {
+    requireMode(job.config.mode);
     report = runSession(*frames_, session, onProgress, stopRequests);
   } catch (const std::exception& e) {  // the host's own error: the report says it
     report = session.report();

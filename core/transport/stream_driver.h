@@ -18,6 +18,7 @@
 #include "host/host_loop.h"
 #include "host/host_options.h"
 #include "host/host_session.h"
+#include "host/stream_job.h"
 #include "link/byte_link.h"
 #include "link/messages.h"
 
@@ -39,10 +40,15 @@ class StreamDriver {
   const HostOptions& options() const { return options_; }  // what every session runs with
   std::string name() const { return link_->name(); }       // the link as core writes it
 
+  // Throws Error unless the controller runs `mode`, naming it and the link (requireStreamMode):
+  // asked before a job is made, so that nothing is sent.
+  void requireMode(StreamMode mode) const;
+
   // Streams `job` in a new session until it finishes (host_loop.h's runSession: `onProgress`
   // every 100 ms and once more with where the session ended, may be empty; `stopRequests` 1 STOP, 2
   // ESTOP, 3 the end, may be null). An error of the host itself (not the link's closing, which the
-  // session reports) ends the report as not ok with its message.
+  // session reports) ends the report as not ok with its message; so does a job of a mode the
+  // controller does not run (requireMode), before any frame.
   StreamReport stream(const StreamJob& job,
                       const std::function<void(const StreamProgress&)>& onProgress,
                       const std::atomic<int>* stopRequests);

@@ -42,5 +42,20 @@ TEST(HostSessionMessages, AControllersMessagesKeepTheSessionGoing) {
   EXPECT_FALSE(session.finished()) << session.report().error;
 }
 
+// A NAK names the number the controller expects, not the refused frame's (spec, ACK/NAK): a
+// refused CONFIG is named as such, with its own number.
+TEST(HostSessionMessages, ARefusedConfigIsNamedWithItsOwnNumber) {
+  const Hello hardware = emulatedHardware();
+  const StreamJob job = makeStreamJob(paperExample(), {}, hardware);
+  HostSession session(job, hardware, {}, 0);
+  const std::vector<Frame> out = session.poll(0);
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_EQ(out[0].type, MessageType::Config);
+  session.receive({MessageType::Nak, 0, encodePayload(Nak{57, NakReason::BadPayload, 4096})}, 5);
+  ASSERT_TRUE(session.finished());
+  EXPECT_EQ(session.report().error,
+            "the controller refused CONFIG 0: BadPayload (its log says why)");
+}
+
 }  // namespace
 }  // namespace trajlab

@@ -1,7 +1,7 @@
 // requestHello against scripted controllers: a HELLO that breaks the spec's rules is refused
 // naming the controller, the field, the value and the rule (a buffer of 0 entries used to hold
-// the host forever waiting for credit), and another protocol version is named as such before
-// its fields are read.
+// the host forever waiting for credit), and a protocol version other than 1 and 2 is named as such
+// before its fields are read.
 
 #include <gtest/gtest.h>
 
@@ -38,12 +38,18 @@ TEST(RequestHello, AHelloThatBreaksTheRulesIsRefusedNamingTheController) {
   EXPECT_EQ(helloRefusal(emulatedHardware()), "");
 }
 
+// A host accepts HELLO versions 1 and 2 and refuses any other by name (spec, Versions), before
+// the fields that version may mean otherwise are read.
 TEST(RequestHello, AnotherProtocolVersionIsNamedBeforeItsFieldsAreRead) {
   Hello other = emulatedHardware();
-  other.protocolVersion = 2;
-  other.timerPeriodUs = 0;  // what version 1 refuses: version 2 may mean something else by it
+  other.protocolVersion = 3;
+  other.timerPeriodUs = 0;  // what versions 1 and 2 refuse: version 3 may mean something else
   EXPECT_EQ(helloRefusal(other),
-            "the controller on memory:host speaks protocol version 2, TrajLab speaks version 1");
+            "refused the HELLO of the controller on memory:host: HELLO: protocol_version = 3, "
+            "must be 1 or 2 (the versions TrajLab speaks)");
+  Hello one = emulatedHardware();
+  one.protocolVersion = 1;
+  EXPECT_EQ(helloRefusal(one), "");
 }
 
 }  // namespace

@@ -87,6 +87,39 @@ TEST(TickStream, AMethodOnlyAnOfflinePlannerCanRunIsRefused) {
       "cannot run it");
 }
 
+// A controller whose HELLO lacks a mode is refused that mode before CONFIG, named with its link
+// (spec, HELLO): the board runs ticks only.
+TEST(TickStream, AModeTheControllerDoesNotRunIsRefusedNamingIt) {
+  Hello board = emulatedHardware();
+  board.modes = kModeTicks;
+  board.name = "mega2560-ramps";
+  EXPECT_EQ(errorOf([&] {
+              requireStreamMode(board, StreamMode::Knots, "serial:/dev/pts/3@500000");
+            }),
+            "controller \"mega2560-ramps\" at serial:/dev/pts/3@500000 runs tick mode only (HELLO "
+            "modes = ticks): stream with --mode ticks");
+  EXPECT_EQ(errorOf([&] { requireStreamMode(board, StreamMode::Ticks, "x"); }), "");
+  board.modes = kModeKnots;
+  board.name = "";
+  EXPECT_EQ(errorOf([&] { requireStreamMode(board, StreamMode::Ticks, "tcp://127.0.0.1:4000"); }),
+            "controller at tcp://127.0.0.1:4000 runs knot mode only (HELLO modes = knots): stream "
+            "with --mode knots");
+}
+
+// CONFIG's block_size is a u16 (spec, CONFIG): spline-block's larger block sizes used to be cut
+// to their low 16 bits; they are refused, and the methods that ignore it send it capped.
+TEST(TickStream, ABlockSizeCONFIGCannotHoldIsRefusedForSplineBlock) {
+  StreamSettings knots;
+  knots.mode = StreamMode::Knots;
+  const Scenario big =
+      loadScenario(kPaper, {"planner.method=spline-block", "planner.block_size=70000"});
+  EXPECT_EQ(errorOf([&] { makeStreamJob(big, knots, emulatedHardware()); }),
+            "cannot stream knots: planner.block_size = 70000, CONFIG's block_size holds 1 to "
+            "65535: stream with --mode ticks");
+  const Scenario cubic = loadScenario(kPaper, {"planner.method=cubic", "planner.block_size=70000"});
+  EXPECT_EQ(makeStreamJob(cubic, knots, emulatedHardware()).config.blockSize, 65535);
+}
+
 TEST(TickStream, TheTickFileReadsBackExactly) {
   TestFolder folder;
   const TickStream ticks = planTicks(loadScenario(kPaper), std::nullopt, 1000,

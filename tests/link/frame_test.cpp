@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
+#include <string>
 
 #include "common/error.h"
 #include "link/crc16.h"
@@ -72,6 +74,33 @@ TEST(LinkFrame, TheSpecsExampleFramesAreTheseBytes) {
   EXPECT_EQ(encodeFrame({MessageType::Ticks, 2, encodePayload(Ticks{0, {{3, -2}, {5, -4}}})}),
             (Bytes{0xA5, 0x5A, 0x10, 0x00, 0x04, 0x02, 0x00, 0x00, 0x00, 0x00, 0x00, 0x02, 0x00,
                    0x00, 0x00, 0x03, 0x00, 0xFE, 0xFF, 0x05, 0x00, 0xFC, 0xFF, 0x7E, 0x70}));
+  // HELLO, version 2, of trajlab-ctl-sim's default hardware.
+  const AxisInfo axis{200000 / (2 * M_PI), 240000, 32000000};
+  const Hello hello{2, 1000, 4096, {axis, axis}, kModesAll, "trajlab-ctl-sim"};
+  const Bytes axisBytes{0x95, 0x05, 0x86, 0x45, 0xBF, 0x15, 0xDF, 0x40,
+                        0x80, 0xA9, 0x03, 0x00, 0x00, 0x48, 0xE8, 0x01};
+  Bytes expected{0xA5, 0x5A, 0x3C, 0x00, 0x01, 0x00, 0x00, 0x02, 0x00, 0x02,
+                 0x03, 0xE8, 0x03, 0x00, 0x00, 0x00, 0x10, 0x00, 0x00};
+  for (int i = 0; i < 2; ++i) expected.insert(expected.end(), axisBytes.begin(), axisBytes.end());
+  for (char c : std::string("trajlab-ctl-sim")) expected.push_back(static_cast<std::uint8_t>(c));
+  expected.insert(expected.end(), {0x00, 0x0B, 0x48});
+  EXPECT_EQ(encodeFrame({MessageType::Hello, 0, encodePayload(hello)}), expected);
+}
+
+// The frame layer passes a HELLO of 44 bytes (version 1) or 60 (version 2), no other size.
+TEST(LinkFrame, AHelloIsFortyFourOrSixtyBytes) {
+  for (std::size_t size : {44u, 60u}) {
+    const auto items = decodeAll(encodeFrame({MessageType::Hello, 0, Bytes(size)}));
+    ASSERT_EQ(items.size(), 1u);
+    EXPECT_TRUE(std::holds_alternative<Frame>(items[0])) << size;
+  }
+  try {
+    encodeFrame({MessageType::Hello, 0, Bytes(76)});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "HELLO: payload of 76 bytes is not a payload size HELLO allows (44 or 60 bytes)");
+  }
 }
 
 TEST(LinkFrame, EncodeRefusesAPayloadItsTypeDoesNotAllow) {

@@ -1,19 +1,26 @@
 // The message table (link/message_table.h) against the protocol spec and the fuzz dictionaries:
 // every type byte, name, direction, payload size and sequencing as the spec's "Messages" table
-// writes them, the method codes as its CONFIG section lists them, and every type byte in both
-// link dictionaries. A message added to one and not the other fails here.
+// writes them, the NAK reasons and fault bits as its tables list them (link/message_names.h), the
+// method codes as its CONFIG section lists them, and every type byte in both link dictionaries. A
+// message, reason or bit added to one and not the other fails here.
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <cstdio>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/error.h"
 #include "common/file_io.h"
 #include "common/resource_dir.h"
 #include "link/frame.h"
+#include "link/message_names.h"
 #include "link/message_type.h"
+#include "link/messages.h"
 #include "link/method_code.h"
 #include "plan/method_info.h"
 
@@ -24,16 +31,17 @@ std::string specText() {
   return readFile(resourceDir() + "/protocol/trajlab-controller-protocol.md");
 }
 
-// The rows of the spec's "Messages" table, cells trimmed.
-std::vector<std::vector<std::string>> specMessageRows() {
+// The body rows of the first table after `title` in the spec (rows beginning "| " + a digit),
+// cells trimmed.
+std::vector<std::vector<std::string>> specTableRows(const std::string& title) {
   const std::string spec = specText();
-  const size_t start = spec.find("## Messages");
-  EXPECT_NE(start, std::string::npos);
+  const size_t start = spec.find(title);
+  EXPECT_NE(start, std::string::npos) << title;
   std::istringstream in(spec.substr(start));
   std::vector<std::vector<std::string>> rows;
   std::string line;
   while (std::getline(in, line)) {
-    if (line.rfind("| 0x", 0) != 0) {
+    if (line.size() < 3 || line.rfind("| ", 0) != 0 || !std::isdigit(line[2])) {
       if (!rows.empty()) break;  // the table's end
       continue;
     }
@@ -63,12 +71,15 @@ std::string directionText(MessageDirection direction) {
 
 std::string sizeText(const PayloadSize& size) {
   if (size.entry == 0) return std::to_string(size.fixed);
+  if (size.minEntries == 0)  // HELLO: version 1's, or version 2's with its tail
+    return std::to_string(size.fixed) + " (version 1) or " +
+           std::to_string(size.fixed + size.entry) + " (version 2)";
   return std::to_string(size.fixed) + " + " + std::to_string(size.entry) + "·k, k = 1 … " +
          std::to_string(size.maxEntries);
 }
 
 TEST(MessageTable, EveryRowIsTheSpecs) {
-  const auto rows = specMessageRows();
+  const auto rows = specTableRows("## Messages");
   ASSERT_EQ(rows.size(), kMessageCount);
   for (std::size_t i = 0; i < kMessageCount; ++i) {
     const MessageDescriptor& m = kMessages[i];
@@ -95,7 +106,17 @@ TEST(MessageTable, ThePayloadRuleIsTheTables) {
     if (m.size.entry == 0) {
       EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed));
       EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + 1));
-      if (m.size.fixed > 0) EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed - 1));
+      if (m.size.fixed > 0) {
+        EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed - 1));
+      }
+      continue;
+    }
+    if (m.size.minEntries == 0) {  // HELLO: 44 or 60, nothing else
+      EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed));
+      EXPECT_TRUE(payloadSizeFits(m.type, m.size.fixed + m.size.entry));
+      EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + 2 * m.size.entry));
+      EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed + 1));
+      EXPECT_EQ(m.size.maxEntries, 1u);
       continue;
     }
     EXPECT_FALSE(payloadSizeFits(m.type, m.size.fixed));  // k ≥ 1
@@ -107,6 +128,43 @@ TEST(MessageTable, ThePayloadRuleIsTheTables) {
   }
   EXPECT_EQ(messageTypeOf(0x00), std::nullopt);
   EXPECT_EQ(messageTypeOf(static_cast<std::uint8_t>(kMessageCount + 1)), std::nullopt);
+}
+
+// The spec's "NAK reasons" table: code and name, row for row, as kNakReasonNames; and the codec
+// takes exactly these codes.
+TEST(MessageTable, TheNakReasonsAreTheSpecs) {
+  const auto rows = specTableRows("NAK reasons:");
+  ASSERT_EQ(rows.size(), std::size(kNakReasonNames));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& [reason, name] = kNakReasonNames[i];
+    ASSERT_EQ(rows[i].size(), 3u);
+    EXPECT_EQ(rows[i][0], std::to_string(static_cast<int>(reason)));
+    EXPECT_EQ(rows[i][1], name);
+    EXPECT_EQ(nakReasonName(reason), std::string(name));
+    EXPECT_EQ(decodeNak(encodePayload(Nak{0, reason, 0})).reason, reason);
+  }
+  std::vector<std::uint8_t> payload = encodePayload(Nak{});
+  payload[2] = static_cast<std::uint8_t>(rows.size() + 1);
+  EXPECT_THROW(decodeNak(payload), Error);
+}
+
+// The spec's "Fault bits" table: bit and name, row for row, as kFaultBitNames; the known bits
+// are exactly these.
+TEST(MessageTable, TheFaultBitsAreTheSpecs) {
+  const auto rows = specTableRows("Fault bits (");
+  ASSERT_EQ(rows.size(), std::size(kFaultBitNames));
+  std::uint16_t all = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& [bit, name] = kFaultBitNames[i];
+    ASSERT_EQ(rows[i].size(), 3u);
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%04X", bit);
+    EXPECT_EQ(rows[i][0], hex);
+    EXPECT_EQ(rows[i][1], name);
+    EXPECT_EQ(faultNames(bit), std::vector<std::string>{name});
+    all |= bit;
+  }
+  EXPECT_EQ(all, kFaultsKnown);
 }
 
 TEST(MessageTable, TheMethodCodesAreTheSpecs) {

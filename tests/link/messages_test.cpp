@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "link/frame.h"
+#include "support/error_of.h"
 
 namespace trajlab {
 namespace {
@@ -41,7 +42,8 @@ std::string refusal(Decode decode, const Bytes& payload) {
 }
 
 Hello hello() {
-  return {1, 1000, 4096, {{{2546.479, 200000, 4000000}, {1591.549, 150000, 3000000}}}};
+  return {1,         1000, 4096, {{{2546.479, 200000, 4000000}, {1591.549, 150000, 3000000}}},
+          kModesAll, ""};
 }
 
 Config config() {
@@ -166,7 +168,7 @@ TEST(LinkMessages, FieldsOutOfRangeAreRefused) {
             "down to 1 nrad)");
   Bytes payload = encodePayload(hello());
   payload[2] = 3;
-  EXPECT_EQ(refusal(decodeHello, payload), "HELLO: axes = 3, version 1 has 2");
+  EXPECT_EQ(refusal(decodeHello, payload), "HELLO: axes = 3, versions 1 and 2 have 2");
 
   payload = encodePayload(config());
   payload[0] = 7;
@@ -198,6 +200,120 @@ TEST(LinkMessages, FieldsOutOfRangeAreRefused) {
             "STATUS: faults = 32 has bits no fault has (known: 31)");
   EXPECT_EQ(refusal(decodeNak, Bytes{0, 0, 9, 0, 0, 0, 0, 0}),
             "NAK: reason = 9 is no reason (1 to 6)");
+}
+
+// Version 2's HELLO (60 bytes) carries the modes and the name; version 1's 44 bytes still decode,
+// as a controller of both modes with no name (spec, "Versions").
+TEST(LinkMessages, HelloVersionTwoCarriesModesAndNameAndVersionOneStillDecodes) {
+  Hello two = hello();
+  two.protocolVersion = 2;
+  two.modes = kModeTicks;
+  two.name = "mega2560-ramps";
+  const Bytes payload = encodePayload(two);
+  ASSERT_EQ(payload.size(), 60u);
+  EXPECT_EQ(payload[3], 0x01);
+  EXPECT_EQ(std::string(payload.begin() + 44, payload.begin() + 58), "mega2560-ramps");
+  EXPECT_EQ(payload[58], 0);
+  EXPECT_EQ(payload[59], 0);
+  expectRoundTrip(two, MessageType::Hello, decodeHello);
+  two.name = "";
+  expectRoundTrip(two, MessageType::Hello, decodeHello);
+
+  // Version 1: offset 3 is reserved (ignored), the HELLO ends at 44 bytes.
+  Bytes one = encodePayload(hello());
+  ASSERT_EQ(one.size(), 44u);
+  one[3] = 0x01;
+  const Hello read = decodeHello(one);
+  EXPECT_EQ(read.protocolVersion, 1);
+  EXPECT_EQ(read.modes, kModesAll);
+  EXPECT_EQ(read.name, "");
+  EXPECT_TRUE(runsMode(read, StreamMode::Knots));
+}
+
+TEST(LinkMessages, AHelloOfAnotherVersionOrABadModeOrNameIsRefused) {
+  Hello two = hello();
+  two.protocolVersion = 2;
+  two.name = "ctl";
+  Bytes payload = encodePayload(two);
+  payload[0] = 3;
+  EXPECT_EQ(refusal(decodeHello, payload),
+            "HELLO: protocol_version = 3, must be 1 or 2 (the versions TrajLab speaks)");
+  payload[0] = 0;
+  EXPECT_EQ(refusal(decodeHello, payload),
+            "HELLO: protocol_version = 0, must be 1 or 2 (the versions TrajLab speaks)");
+  // Each version at its own size only.
+  payload[0] = 2;
+  EXPECT_EQ(refusal(decodeHello, Bytes(payload.begin(), payload.begin() + 44)),
+            "HELLO: payload of 44 bytes ends inside name (60 bytes expected)");
+  payload[0] = 1;
+  EXPECT_EQ(refusal(decodeHello, payload),
+            "HELLO: payload of 60 bytes, 16 past the last field (44 bytes expected)");
+  payload[0] = 2;
+  for (std::uint8_t modes : {0x00, 0x04, 0x83}) {
+    payload[3] = modes;
+    EXPECT_EQ(refusal(decodeHello, payload),
+              "HELLO: modes = " + typeByteText(modes) +
+                  ", must set bit 0x01 (ticks), 0x02 (knots) or both, and no other bit");
+  }
+  payload[3] = kModeKnots;
+  EXPECT_FALSE(runsMode(decodeHello(payload), StreamMode::Ticks));
+  payload[44 + 1] = 0x07;
+  EXPECT_EQ(
+      refusal(decodeHello, payload),
+      "HELLO: name[1] = 0x07, must be printable ASCII (0x20 to 0x7E) NUL-padded on the right");
+  payload[44 + 1] = 0;  // "c", then NUL, then "l": not padding
+  EXPECT_EQ(
+      refusal(decodeHello, payload),
+      "HELLO: name[2] = 0x6C, must be printable ASCII (0x20 to 0x7E) NUL-padded on the right");
+  two.name = "a-name-of-seventeen";
+  EXPECT_EQ(errorOf([&] { encodePayload(two); }),
+            "HELLO: name \"a-name-of-seventeen\" has 19 characters, at most 16");
+  EXPECT_EQ(modesText(kModeTicks), "ticks");
+  EXPECT_EQ(modesText(kModesAll), "ticks, knots");
+}
+
+// Knot mode's CONFIG fields have the planner's ranges (spec, CONFIG): a block size of 0, a blend
+// ratio outside (0, 0.5], an alpha beyond 10^6 rad/s^2 or a Cartesian link outside (0, 10] m
+// used to reach the planner (or the IK) and come back in its words; tick mode ignores them.
+TEST(LinkMessages, KnotModeConfigFieldsHaveThePlannersRanges) {
+  const auto refused = [](const std::function<void(Config&)>& change) {
+    Config bad = config();
+    change(bad);
+    return refusal(decodeConfig, encodePayload(bad));
+  };
+  EXPECT_EQ(refused([](Config& c) { c.blockSize = 0; }),
+            "CONFIG: block_size = 0, must be from 1 to 65535 knots in knot mode");
+  EXPECT_EQ(refused([](Config& c) { c.blendRatio = 0; }),
+            "CONFIG: blend_ratio = 0, must be above 0 and at most 0.5 in knot mode");
+  EXPECT_EQ(refused([](Config& c) { c.blendRatio = 0.6; }),
+            "CONFIG: blend_ratio = 0.6, must be above 0 and at most 0.5 in knot mode");
+  EXPECT_EQ(refused([](Config& c) { c.alpha = 2e6; }),
+            "CONFIG: alpha = 2e+06, must be at most 1e+06 rad/s^2 in knot mode");
+  EXPECT_EQ(refused([](Config& c) { c.l2 = 0; }),
+            "CONFIG: l2 = 0, must be above 0 and at most 10 m in Cartesian knot mode");
+  EXPECT_EQ(refused([](Config& c) { c.l1 = 11; }),
+            "CONFIG: l1 = 11, must be above 0 and at most 10 m in Cartesian knot mode");
+  // The bounds are values a host may send; joint space ignores the links, tick mode all of it.
+  EXPECT_EQ(refused([](Config& c) {
+              c.blockSize = 65535;
+              c.blendRatio = 0.5;
+              c.alpha = 1e6;
+              c.l1 = 10;
+            }),
+            "accepted");
+  EXPECT_EQ(refused([](Config& c) {
+              c.space = KnotSpace::Joint;
+              c.l1 = c.l2 = 0;
+            }),
+            "accepted");
+  EXPECT_EQ(refused([](Config& c) {
+              c.mode = StreamMode::Ticks;
+              c.method = 0;
+              c.blockSize = 0;
+              c.blendRatio = 0;
+              c.l1 = c.l2 = 0;
+            }),
+            "accepted");
 }
 
 // The field names of entries are made only on a refusal (FieldName): they still name the entry
