@@ -22,8 +22,7 @@ bool duplicate(std::uint16_t sequence, std::uint16_t expected) {
 std::string configProblem(const Config& config, const Hello& hello) {
   for (std::size_t i = 0; i < kAxes; ++i) {
     const std::string axis = "[" + std::to_string(i) + "]";
-    if (config.axes[i].maxPulseRate < 1 ||
-        config.axes[i].maxPulseRate > hello.axes[i].maxPulseRate)
+    if (config.axes[i].maxPulseRate < 1 || config.axes[i].maxPulseRate > hello.axes[i].maxPulseRate)
       return "max_pulse_rate" + axis + " = " + std::to_string(config.axes[i].maxPulseRate) +
              " must be from 1 to the axis's " + std::to_string(hello.axes[i].maxPulseRate) +
              " pulses/s";

@@ -48,6 +48,7 @@ std::string emulatorUsage() {
          "                       [--disconnect-every S]\n"
          "                       [--stall-after N] [--seed S] [--period-us US] [--buffer N]\n"
          "                       [--pulses-per-rad PPR] [--max-rate R] [--max-accel A]\n"
+         "                       [--modes ticks|knots|both]\n"
          "                       [--simulate SCENARIO] [--quiet]\n"
          "\n"
          "Emulates TrajLab's dual-CPU pulse controller (resources/protocol/): a knot/IK CPU, a\n"
@@ -68,7 +69,8 @@ std::string emulatorUsage() {
          "  --stall MS           stop reading for MS milliseconds once, after --stall-after\n"
          "  --stall-after N      … N received frames (default 20)\n"
          "  --seed S             seed of the faults (default 1): whether a frame is dropped or\n"
-         "                       corrupted follows from the seed, the frame and its sendings before\n"
+         "                       corrupted follows from the seed, the frame and its sendings "
+         "before\n"
          "  --period-us US       timer period [us] (default " +
          std::to_string(hardware.timerPeriodUs) +
          ")\n"
@@ -84,6 +86,8 @@ std::string emulatorUsage() {
          "  --max-accel A        pulse ramp limit of both axes [pulses/s^2] (default " +
          std::to_string(axis.maxPulseAccel) +
          ")\n"
+         "  --modes M            the stream modes HELLO announces: ticks, knots or both (default\n"
+         "                       both; a CONFIG of another mode is answered NAK WrongMode)\n"
          "  --simulate SCENARIO  after each run, drive the simulated SCARA of SCENARIO (MuJoCo)\n"
          "                       with the encoder counts the pulses reached, and log how it\n"
          "                       tracked them\n"
@@ -138,6 +142,15 @@ EmulatorCommand parseEmulatorCommand(const std::vector<std::string>& arguments) 
        [&](auto& o, auto& v) {
          const auto rate = static_cast<std::uint32_t>(integer(o, v, 1, 4000000000LL));
          for (AxisInfo& axis : command.hardware.axes) axis.maxPulseRate = rate;
+       }},
+      {"--modes",
+       [&](auto& o, auto& v) {
+         const std::map<std::string, std::uint8_t> modes = {
+             {"ticks", kModeTicks}, {"knots", kModeKnots}, {"both", kModesAll}};
+         const auto found = modes.find(v);
+         if (found == modes.end())
+           throw Error(o + " " + printable(v) + ": must be ticks, knots or both");
+         command.hardware.modes = found->second;
        }},
       {"--max-accel",
        [&](auto& o, auto& v) {

@@ -76,9 +76,9 @@ bool TrajectoryTask::acceptKnot(const Knot& knot) {
     const std::array<std::int64_t, kAxes> at =
         PulseQuantizer(pulsesPerRad_, {joint.q[0], joint.q[1]}).count();
     if (at != startPulses_)
-      throw Error("the start knot is at (" + std::to_string(at[0]) + ", " +
-                  std::to_string(at[1]) + ") pulses, CONFIG's start_pulses are (" +
-                  std::to_string(startPulses_[0]) + ", " + std::to_string(startPulses_[1]) + ")");
+      throw Error("the start knot is at (" + std::to_string(at[0]) + ", " + std::to_string(at[1]) +
+                  ") pulses, CONFIG's start_pulses are (" + std::to_string(startPulses_[0]) + ", " +
+                  std::to_string(startPulses_[1]) + ")");
   }
   if (!knots_.push(joint)) return false;
   ++accepted_;

@@ -53,12 +53,12 @@ class TrajectoryTask {
   void clear();  // a fault: what is buffered is dropped
 
  private:
-  std::uint32_t runLength_;              // knots of the run
+  std::uint32_t runLength_;                      // knots of the run
   std::array<std::int64_t, kAxes> startPulses_;  // CONFIG's: where the start knot must be
   std::array<double, kAxes> pulsesPerRad_;       // HELLO's resolution [pulses/rad]
   std::uint32_t accepted_ = 0;                   // knots taken by CPU #1
-  std::optional<Scara> arm_;             // Cartesian knots: the IK
-  RingBuffer<JointKnot<double>> knots_;  // shared by CPU #1 and CPU #2
+  std::optional<Scara> arm_;                     // Cartesian knots: the IK
+  RingBuffer<JointKnot<double>> knots_;          // shared by CPU #1 and CPU #2
   KnotSampler sampler_;
   GridTicker ticker_;
   std::deque<TickPulses> ticks_;  // planned, not yet executed

@@ -298,10 +298,9 @@ void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
   ++report_.naks;
   // What was refused: CONFIG while configuring (it goes alone; a NAK names the number the
   // controller expects, not the refused frame's), else the frame at the number named.
-  const std::string refused =
-      phase_ == SessionPhase::Configuring && !unacked_.empty()
-          ? "CONFIG " + std::to_string(unacked_.front().frame.sequence)
-          : "frame " + std::to_string(nak.sequence);
+  const std::string refused = phase_ == SessionPhase::Configuring && !unacked_.empty()
+                                  ? "CONFIG " + std::to_string(unacked_.front().frame.sequence)
+                                  : "frame " + std::to_string(nak.sequence);
   switch (nak.reason) {
     case NakReason::OutOfSequence:
     case NakReason::NoCredit:
@@ -320,8 +319,8 @@ void HostSession::onNak(const Nak& nak, std::int64_t nowMs) {
       }
       return;
     default:
-      end("the controller refused " + refused + ": " +
-              nakReasonName(nak.reason) + " (its log says why)",
+      end("the controller refused " + refused + ": " + nakReasonName(nak.reason) +
+              " (its log says why)",
           nowMs);
   }
 }

@@ -115,9 +115,9 @@ StreamJob makeStreamJob(const Scenario& given, const StreamSettings& settings, c
     // CONFIG's block_size is a u16: spline-block's m must fit it; the other methods ignore it.
     constexpr int kMostBlock = 65535;
     if (methodInfo(method).tunesBlockSize() && planner.blockSize > kMostBlock)
-      throw Error("cannot stream knots: planner.block_size = " +
-                  std::to_string(planner.blockSize) + ", CONFIG's block_size holds 1 to " +
-                  std::to_string(kMostBlock) + ": stream with --mode ticks");
+      throw Error("cannot stream knots: planner.block_size = " + std::to_string(planner.blockSize) +
+                  ", CONFIG's block_size holds 1 to " + std::to_string(kMostBlock) +
+                  ": stream with --mode ticks");
     job.config.blockSize = static_cast<std::uint16_t>(std::min(planner.blockSize, kMostBlock));
     job.config.blendRatio = planner.blendRatio;
     job.config.alpha = planner.alpha.value_or(0.0);

@@ -29,16 +29,16 @@ inline constexpr int kSerialWriteWaitMs = 20;
 
 class SerialLink : public ByteLink {
  public:
-  // Takes over an open port. `name` is what messages call the link ("serial:/dev/pts/3@115200").
+  // Takes over an open port. `name` is what messages call the link ("serial:/dev/pts/3@500000").
   SerialLink(std::unique_ptr<QSerialPort> port, std::string name);
   ~SerialLink() override;
 
   std::string name() const override;
 
-  // Throws LinkClosed "link serial:/dev/pts/3@115200 closed: …" when the device fails.
+  // Throws LinkClosed "link serial:/dev/pts/3@500000 closed: …" when the device fails.
   void write(std::span<const std::uint8_t> bytes) override;
 
-  // Throws LinkClosed "link serial:/dev/pts/3@115200 closed: read error (…)" once the device is
+  // Throws LinkClosed "link serial:/dev/pts/3@500000 closed: read error (…)" once the device is
   // gone: an unplugged adapter, or a pseudo-terminal whose other side closed (EIO).
   std::vector<std::uint8_t> read(int waitMs) override;
 
@@ -54,7 +54,7 @@ class SerialLink : public ByteLink {
 
 // Opens the serial `address` and sets it up; DTR (and RTS, without RTS/CTS flow control) are
 // raised where the device has them (a pseudo-terminal has not: that is not an error). Throws Error
-// "cannot open serial:/dev/ttyUSB9@115200: No such file or directory", or "…: Permission error
+// "cannot open serial:/dev/ttyUSB9@500000: No such file or directory", or "…: Permission error
 // while locking the device (in use by another program, or no permission)" for a device that is
 // already open, or "…: baud 12345: Invalid argument" for a setting the device refuses.
 std::unique_ptr<SerialLink> openSerial(const LinkAddress& address);

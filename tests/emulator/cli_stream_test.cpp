@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <thread>
 
 #include "emulator_process.h"
@@ -133,6 +134,19 @@ TEST(CliStream, APlanTheAxesCannotFollowIsNeverSent) {
                 "beyond max_pulse_rate (at most 10 a period); that is 0.596903 rad/s, the "
                 "axis allows 0.314159 rad/s");
   EXPECT_EQ(r.out, "");
+}
+
+// Knot mode to a controller whose HELLO announces ticks only is refused before CONFIG, naming the
+// controller and its link, as a plan the axes cannot follow is (exit 1, no report).
+TEST(CliStream, KnotModeToATickOnlyControllerIsRefusedBeforeConfig) {
+  const CliResult r = runCoreCli({"stream", kPaper, "--emulate", "--mode", "knots", "--json", "--",
+                                  "--fast", "--modes", "ticks"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(std::regex_match(
+      r.err, std::regex("controller \"trajlab-ctl-sim\" at tcp://127\\.0\\.0\\.1:[0-9]+ runs tick "
+                        "mode only \\(HELLO modes = ticks\\): stream with --mode ticks\n")))
+      << r.err;
 }
 
 TEST(CliStream, WhatValidateRefusesIsNeverSent) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include "emulator/controller.h"
@@ -14,7 +15,8 @@ namespace {
 
 class ControllerTest : public ::testing::Test {
  protected:
-  ControllerTest() : controller_(hardware()) {}
+  ControllerTest()
+      : controller_(hardware(), [this](const std::string& line) { log_.push_back(line); }) {}
 
   static Hello hardware() {
     Hello hello = emulatedHardware();
@@ -22,14 +24,22 @@ class ControllerTest : public ::testing::Test {
     return hello;
   }
 
-  // CONFIG for a tick run of `ticks` periods, numbered `sequence`.
-  void configure(std::uint32_t ticks, std::uint16_t sequence = 100) {
+  // CONFIG for a tick run of `ticks` periods, numbered `sequence`, both axes `axis`.
+  static Config tickRun(std::uint32_t ticks, AxisConfig axis = {1000, 240000, 32000000}) {
     Config config;
     config.mode = StreamMode::Ticks;
     config.linkTimeoutMs = 500;
     config.runLength = ticks;
-    for (auto& axis : config.axes) axis = {1000, 240000, 32000000};
-    send({MessageType::Config, sequence, encodePayload(config)});
+    config.axes = {axis, axis};
+    return config;
+  }
+  void configure(std::uint32_t ticks, std::uint16_t sequence = 100) {
+    send({MessageType::Config, sequence, encodePayload(tickRun(ticks))});
+  }
+
+  // Whether the log has `line`.
+  bool logged(const std::string& line) const {
+    return std::find(log_.begin(), log_.end(), line) != log_.end();
   }
 
   // TICKS from `first`, every period `pulses` on both axes.
@@ -57,6 +67,7 @@ class ControllerTest : public ::testing::Test {
     return pulses;
   }
 
+  std::vector<std::string> log_;
   ControllerEmulator controller_;
 };
 
@@ -311,6 +322,205 @@ TEST(TrajectoryTaskTest, ARunLengthBeyondTheLongestKnotRunIsRefusedAtConfig) {
   ASSERT_EQ(out[0].type, MessageType::Nak);
   EXPECT_EQ(decodeNak(out[0].payload).reason, NakReason::BadPayload);
   EXPECT_EQ(controller.state(), ControllerState::Idle);
+}
+
+// The spec's rules a firmware author asked about (issue 22), one test each.
+
+// A refused CONFIG changes nothing (spec, ACK/NAK): the session goes on and the NAK names the
+// number it expects. A CONFIG refused while running, or for a bad field, used to set the expected
+// number to its own, so the running session's next frame was out of sequence.
+TEST_F(ControllerTest, ARefusedConfigChangesNothingAndItsNakNamesTheExpectedNumber) {
+  configure(1000);
+  send(ticks(101, 0, ramp(100, 20, 200)));
+  answers();
+  Config bad = tickRun(10, {0, 0, 32000000});  // max_pulse_rate 0
+  send({MessageType::Config, 500, encodePayload(bad)});
+  std::vector<Frame> out = answers();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(decodeNak(out[0].payload), (Nak{102, NakReason::BadPayload, 600 - 204}));
+  EXPECT_TRUE(
+      logged("NAK CONFIG 500: max_pulse_rate[0] = 0 must be from 1 to the axis's 240000 "
+             "pulses/s"));
+  send({MessageType::Start, 102, {}});
+  for (int n = 0; n < 10; ++n) controller_.timerInterrupt();
+  answers();
+  send({MessageType::Config, 0, encodePayload(tickRun(10))});
+  out = answers();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(decodeNak(out[0].payload).sequence, 103);
+  EXPECT_EQ(decodeNak(out[0].payload).reason, NakReason::WrongState);
+  EXPECT_TRUE(logged("NAK CONFIG 0: while moving: STOP first"));
+  // The run goes on, and STOP at the number the NAK named stops it.
+  EXPECT_EQ(controller_.state(), ControllerState::Running);
+  send({MessageType::Stop, 103, {}});
+  out = answers();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].type, MessageType::Ack);
+  EXPECT_EQ(controller_.state(), ControllerState::Stopping);
+}
+
+// In Idle a NAK names 0 (no number is expected); a refused CONFIG there leaves it at 0.
+TEST_F(ControllerTest, InIdleTheNakNamesZero) {
+  send({MessageType::Config, 9, {1, 2, 3}});  // not a CONFIG's size: BadPayload
+  send(ticks(4, 0, {1}));
+  const std::vector<Frame> out = answers();
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(decodeNak(out[0].payload), (Nak{0, NakReason::BadPayload, 600}));
+  EXPECT_EQ(decodeNak(out[1].payload), (Nak{0, NakReason::WrongState, 600}));
+  EXPECT_EQ(controller_.state(), ControllerState::Idle);
+}
+
+// A CONFIG of a mode the controller's HELLO does not announce is answered WrongMode (spec,
+// HELLO): a tick-only board refuses knot mode.
+TEST(ControllerModes, AConfigOfAModeNotAnnouncedIsWrongMode) {
+  Hello ticksOnly = emulatedHardware();
+  ticksOnly.modes = kModeTicks;
+  std::vector<std::string> log;
+  ControllerEmulator controller(ticksOnly, [&](const std::string& line) { log.push_back(line); });
+  Config knots;
+  knots.mode = StreamMode::Knots;
+  knots.method = 1;
+  knots.blockSize = 1;
+  knots.blendRatio = 0.25;
+  knots.runLength = 3;
+  for (auto& axis : knots.axes) axis = {0, 240000, 32000000};
+  controller.receive({MessageType::Config, 0, encodePayload(knots)});
+  const std::vector<Frame> out = controller.takeOutput();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(decodeNak(out[0].payload), (Nak{0, NakReason::WrongMode, 4096}));
+  EXPECT_EQ(log.back(), "NAK CONFIG 0: knot mode, this controller runs ticks");
+  EXPECT_EQ(controller.state(), ControllerState::Idle);
+}
+
+// The safe-stop ramp in the spec's exact arithmetic: from 2 pulses a period at a step of 0.1
+// pulse (10^5 pulses/s^2, 1 ms), binary64 arithmetic put pulses in other periods.
+TEST_F(ControllerTest, TheSafeStopRampIsTheSpecsExactArithmetic) {
+  send({MessageType::Config, 100, encodePayload(tickRun(100, {0, 240000, 100000}))});
+  send(ticks(101, 0, {1, 2}));
+  send({MessageType::Start, 102, {}});
+  const std::vector<std::array<std::int64_t, 2>> periods = runToRest(controller_);
+  EXPECT_EQ(controller_.status().faults, kFaultUnderrun);
+  std::vector<std::int64_t> axis0, axis1;
+  for (const auto& period : periods) {
+    axis0.push_back(period[0]);
+    axis1.push_back(period[1]);
+  }
+  const std::vector<std::int64_t> ramp{1, 2, 2, 2, 1, 1, 2, 1, 1, 1, 1, 1, 0, 1, 1, 0, 0, 0, 1, 0};
+  std::vector<std::int64_t> expected{1, 2};
+  expected.insert(expected.end(), ramp.begin(), ramp.end());
+  EXPECT_EQ(axis0, expected);
+  for (std::int64_t& p : expected) p = -p;
+  EXPECT_EQ(axis1, expected);
+  // The spec's other example: 10 pulses a period at a step of 3.
+  ControllerEmulator controller(hardware());
+  Config config = tickRun(100, {0, 240000, 3000000});
+  controller.receive({MessageType::Config, 0, encodePayload(config)});
+  controller.receive(ticks(1, 0, {3, 6, 9, 10}));
+  controller.receive({MessageType::Start, 2, {}});
+  const std::vector<std::array<std::int64_t, 2>> ten = runToRest(controller);
+  ASSERT_EQ(ten.size(), 8u);
+  EXPECT_EQ((std::vector<std::int64_t>{ten[4][0], ten[5][0], ten[6][0], ten[7][0]}),
+            (std::vector<std::int64_t>{7, 4, 1, 0}));
+}
+
+// executed_ticks counts entries executed, not the ramp's periods (spec, STATUS), and START after
+// a fault counts on.
+TEST_F(ControllerTest, ExecutedTicksCountsEntriesNotRampPeriods) {
+  configure(5000);
+  send(ticks(101, 0, ramp(200, 20, 10)));  // 19 entries
+  send({MessageType::Start, 102, {}});
+  const std::size_t periods = runToRest(controller_).size();
+  EXPECT_EQ(periods, 19u + 7u);
+  EXPECT_EQ(controller_.status().executedTicks, 19u);
+  send(ticks(103, 19, {1, 2, 3}));
+  send({MessageType::Start, 104, {}});
+  runToRest(controller_);
+  EXPECT_EQ(controller_.status().executedTicks, 22u);
+}
+
+// A run resumed after a fault starts from rest (spec, STATUS): its first entry is checked against
+// 0 pulses before it, so a run stopped at speed faults AxisLimit again, the entry not executed.
+TEST_F(ControllerTest, AResumeAtSpeedFaultsAxisLimitAtItsFirstEntry) {
+  configure(5000);
+  send(ticks(101, 0, ramp(200, 20, 10)));
+  send({MessageType::Start, 102, {}});
+  runToRest(controller_);
+  ASSERT_EQ(controller_.status().faults, kFaultUnderrun);
+  const std::int32_t held = controller_.status().pulses[0];
+  send(ticks(103, 19, {200, 200}));
+  send({MessageType::Start, 104, {}});
+  runToRest(controller_);
+  EXPECT_EQ(controller_.status().faults, kFaultAxisLimit);
+  EXPECT_EQ(controller_.status().executedTicks, 19u);
+  EXPECT_EQ(controller_.status().pulses[0], held);
+  EXPECT_TRUE(
+      logged("fault AxisLimit: axis 0 at tick 19: a change of 200 pulses between periods "
+             "(from 0 to 200) is beyond max_pulse_accel (at most 33)"));
+}
+
+// CONFIG sets the counts to start_pulses, and says so when they change (spec, CONFIG): a CONFIG
+// at (0, 0) after a run that held (1040, 960) used to reset them silently.
+TEST_F(ControllerTest, ConfigSetsTheCountsAndSaysSoWhenTheyChange) {
+  configure(6);
+  send(ticks(101, 0, {5, 10, 10, 10, 5, 0}));
+  send({MessageType::Start, 102, {}});
+  runToRest(controller_);
+  ASSERT_EQ(controller_.status().pulses, (std::array<std::int32_t, 2>{1040, 960}));
+  send({MessageType::Config, 0, encodePayload(tickRun(6, {0, 240000, 32000000}))});
+  EXPECT_EQ(controller_.status().pulses, (std::array<std::int32_t, 2>{0, 0}));
+  EXPECT_EQ(log_.back().rfind("state", 0), 0u);  // the state change after it
+  EXPECT_TRUE(logged("CONFIG sets the counts to (0, 0), they were (1040, 960)"));
+  const std::size_t lines = log_.size();
+  send({MessageType::Config, 10, encodePayload(tickRun(6, {0, 240000, 32000000}))});
+  EXPECT_EQ(
+      std::count_if(log_.begin() + static_cast<std::ptrdiff_t>(lines), log_.end(),
+                    [](const std::string& line) { return line.rfind("CONFIG sets", 0) == 0; }),
+      0);
+}
+
+// In knot mode the start knot must be at CONFIG's start_pulses (spec, CONFIG): a Plan fault
+// before anything moves, naming both.
+TEST(ControllerKnots, AStartKnotAwayFromStartPulsesIsAPlanFault) {
+  std::vector<std::string> log;
+  ControllerEmulator controller(emulatedHardware(),
+                                [&](const std::string& line) { log.push_back(line); });
+  Config config;
+  config.mode = StreamMode::Knots;
+  config.method = 1;
+  config.blockSize = 1;
+  config.blendRatio = 0.25;
+  config.runLength = 3;
+  config.axes = {AxisConfig{2000, 240000, 32000000}, AxisConfig{-1500, 240000, 32000000}};
+  controller.receive({MessageType::Config, 0, encodePayload(config)});
+  const double ppr = emulatedHardware().axes[0].pulsesPerRad;
+  Knots knots{0, {{0, {0, 0}}, {0.5, {0.1, 0.1}}}};
+  controller.receive({MessageType::Knots, 1, encodePayload(knots)});
+  EXPECT_EQ(controller.state(), ControllerState::Faulted);
+  EXPECT_EQ(controller.status().faults, kFaultPlan);
+  EXPECT_NE(std::find(log.begin(), log.end(),
+                      "fault Plan: knot 0: the start knot is at (0, 0) pulses, CONFIG's "
+                      "start_pulses are (2000, -1500)"),
+            log.end());
+  // At the counts it is taken.
+  controller.receive({MessageType::Config, 5, encodePayload(config)});
+  knots.knots[0].position = {2000 / ppr, -1500 / ppr};
+  controller.receive({MessageType::Knots, 6, encodePayload(knots)});
+  EXPECT_EQ(controller.state(), ControllerState::Configured);
+  EXPECT_EQ(controller.status().faults, 0);
+}
+
+// What trajlab-ctl-sim announces (spec, HELLO): version 2, both modes, its name.
+TEST(ControllerHello, TheEmulatorSendsHelloVersionTwoWithItsName) {
+  ControllerEmulator controller(emulatedHardware());
+  controller.linkUp();
+  const std::vector<Frame> out = controller.takeOutput();
+  ASSERT_EQ(out.size(), 1u);
+  ASSERT_EQ(out[0].payload.size(), 60u);
+  const Hello hello = decodeHello(out[0].payload);
+  EXPECT_EQ(hello.protocolVersion, 2);
+  EXPECT_EQ(hello.modes, kModesAll);
+  EXPECT_EQ(hello.name, "trajlab-ctl-sim");
+  EXPECT_DOUBLE_EQ(hello.axes[0].pulsesPerRad, 200000 / (2 * M_PI));
 }
 
 }  // namespace

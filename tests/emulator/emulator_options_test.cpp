@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "emulator/controller.h"
 #include "emulator/emulator_options.h"
 #include "support/error_of.h"
@@ -37,6 +40,8 @@ TEST(EmulatorOptions, EveryOptionReachesTheEmulator) {
                                                   "5000",
                                                   "--max-accel",
                                                   "90000",
+                                                  "--modes",
+                                                  "ticks",
                                                   "--simulate",
                                                   "a.json",
                                                   "--quiet"});
@@ -54,6 +59,7 @@ TEST(EmulatorOptions, EveryOptionReachesTheEmulator) {
   EXPECT_EQ(c.hardware.axes[1].pulsesPerRad, 100);
   EXPECT_EQ(c.hardware.axes[0].maxPulseRate, 5000u);
   EXPECT_EQ(c.hardware.axes[1].maxPulseAccel, 90000u);
+  EXPECT_EQ(c.hardware.modes, kModeTicks);
   EXPECT_EQ(c.simulate, "a.json");
   EXPECT_TRUE(c.quiet);
   EXPECT_EQ(parseEmulatorCommand({}).hardware, emulatedHardware());
@@ -78,6 +84,23 @@ TEST(EmulatorOptions, BadValuesAreRefusedWithTheRule) {
             "--listen and --pty exclude each other: a controller has one link");
   EXPECT_EQ(refusal({"--pulses-per-rad", "0.5"}),
             "--pulses-per-rad 0.5: must be a number from 1 to 1e9 (what a HELLO may announce)");
+  EXPECT_EQ(refusal({"--modes", "all"}), "--modes all: must be ticks, knots or both");
+}
+
+// --help's defaults are what HELLO announces (they once said 31830.99 while the README said
+// 31 831): the resolution to its two decimals and the pulses a turn it comes from.
+TEST(EmulatorOptions, TheHelpsDefaultsAreTheHellos) {
+  const std::string help = emulatorUsage();
+  const Hello hello = emulatedHardware();
+  EXPECT_NE(help.find("--pulses-per-rad PPR resolution of both axes [pulses/rad] (default "
+                      "31830.99: 200000 a turn)"),
+            std::string::npos);
+  EXPECT_NEAR(hello.axes[0].pulsesPerRad, 31830.99, 0.005);
+  EXPECT_EQ(hello.axes[0].pulsesPerRad, 200000 / (2 * M_PI));
+  EXPECT_NE(help.find("(default 1000)\n  --buffer N"), std::string::npos);
+  EXPECT_NE(help.find("[entries] (default 4096)"), std::string::npos);
+  EXPECT_NE(help.find("[pulses/s] (default 240000)"), std::string::npos);
+  EXPECT_NE(help.find("[pulses/s^2] (default 32000000)"), std::string::npos);
 }
 
 // An option given twice used to be taken, the last one winning, and `--pty --listen ADDRESS`

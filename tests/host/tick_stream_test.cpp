@@ -93,11 +93,10 @@ TEST(TickStream, AModeTheControllerDoesNotRunIsRefusedNamingIt) {
   Hello board = emulatedHardware();
   board.modes = kModeTicks;
   board.name = "mega2560-ramps";
-  EXPECT_EQ(errorOf([&] {
-              requireStreamMode(board, StreamMode::Knots, "serial:/dev/pts/3@500000");
-            }),
-            "controller \"mega2560-ramps\" at serial:/dev/pts/3@500000 runs tick mode only (HELLO "
-            "modes = ticks): stream with --mode ticks");
+  EXPECT_EQ(
+      errorOf([&] { requireStreamMode(board, StreamMode::Knots, "serial:/dev/pts/3@500000"); }),
+      "controller \"mega2560-ramps\" at serial:/dev/pts/3@500000 runs tick mode only (HELLO "
+      "modes = ticks): stream with --mode ticks");
   EXPECT_EQ(errorOf([&] { requireStreamMode(board, StreamMode::Ticks, "x"); }), "");
   board.modes = kModeKnots;
   board.name = "";

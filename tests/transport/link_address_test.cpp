@@ -66,9 +66,10 @@ TEST(LinkAddress, CanonicalTextParsesBackToTheSameAddress) {
       {"tcp://127.0.0.1:4000", "tcp://127.0.0.1:4000"},
       {"TCP://h:04000", "tcp://h:4000"},
       {"tcp://[::1]:4000", "tcp://[::1]:4000"},
-      {"serial:/dev/pts/3", "serial:/dev/pts/3@115200"},
+      {"serial:/dev/pts/3", "serial:/dev/pts/3@500000"},
       {"serial:/dev/x@9600,EVEN", "serial:/dev/x@9600,even"},
-      {"serial:/dev/x,rtscts", "serial:/dev/x@115200,rtscts"},
+      {"serial:/dev/x@115200", "serial:/dev/x@115200"},
+      {"serial:/dev/x,rtscts", "serial:/dev/x@500000,rtscts"},
       {"serial:/dev/x@19200,odd,xonxoff", "serial:/dev/x@19200,odd,xonxoff"},
       {"serial:/dev/x@19200,none,none", "serial:/dev/x@19200"},
   };

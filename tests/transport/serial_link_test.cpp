@@ -37,7 +37,7 @@ TEST_F(SerialLinkTest, PtyAddressAndNames) {
   ASSERT_NE(link.controller, nullptr);
   EXPECT_TRUE(std::regex_match(link.listener.address(), std::regex("/dev/pts/[0-9]+")))
       << link.listener.address();
-  EXPECT_EQ(link.host->name(), "serial:" + link.listener.address() + "@115200");
+  EXPECT_EQ(link.host->name(), "serial:" + link.listener.address() + "@500000");
   EXPECT_EQ(link.controller->name(), "pty " + link.listener.address());
 }
 
@@ -83,7 +83,7 @@ TEST_F(SerialLinkTest, PtyTakesNoParity) {
 
 TEST_F(SerialLinkTest, MissingDevice) {
   EXPECT_EQ(errorOf([] { openLink("serial:/dev/trajlab-no-such-tty", kTestDeadlineMs); }),
-            "cannot open serial:/dev/trajlab-no-such-tty@115200: No such file or directory");
+            "cannot open serial:/dev/trajlab-no-such-tty@500000: No such file or directory");
 }
 
 // QSerialPort locks the device (a lock file): a second open fails, even for root.
@@ -92,7 +92,7 @@ TEST_F(SerialLinkTest, SecondOpenOfTheSameDevice) {
   const std::string address = "serial:" + link.listener.address();
   EXPECT_EQ(errorOf([&] { openLink(address, kTestDeadlineMs); }),
             "cannot open " + address +
-                "@115200: Permission error while locking the device (in use by another program, "
+                "@500000: Permission error while locking the device (in use by another program, "
                 "or no permission)");
   // Once the first is closed the device opens again.
   link.host->close();

@@ -57,7 +57,7 @@ TEST_F(TcpLinkTest, ListenErrors) {
             "cannot listen on tcp://ctl.example:0: host \"ctl.example\" must be localhost or an IP "
             "address");
   EXPECT_EQ(errorOf([] { Listener::listenTcp("serial:/dev/ttyS0"); }),
-            "cannot listen on serial:/dev/ttyS0@115200: a listener takes tcp://HOST:PORT (or opens "
+            "cannot listen on serial:/dev/ttyS0@500000: a listener takes tcp://HOST:PORT (or opens "
             "a pseudo-terminal)");
   EXPECT_EQ(errorOf([] { Listener::listenTcp("tcp://127.0.0.1"); }),
             "link address \"tcp://127.0.0.1\" has no port: write tcp://HOST:PORT");
