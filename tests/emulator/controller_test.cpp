@@ -377,14 +377,7 @@ TEST(ControllerModes, AConfigOfAModeNotAnnouncedIsWrongMode) {
   ticksOnly.modes = kModeTicks;
   std::vector<std::string> log;
   ControllerEmulator controller(ticksOnly, [&](const std::string& line) { log.push_back(line); });
-  Config knots;
-  knots.mode = StreamMode::Knots;
-  knots.method = 1;
-  knots.blockSize = 1;
-  knots.blendRatio = 0.25;
-  knots.runLength = 3;
-  for (auto& axis : knots.axes) axis = {0, 240000, 32000000};
-  controller.receive({MessageType::Config, 0, encodePayload(knots)});
+  controller.receive({MessageType::Config, 0, encodePayload(linearKnotRun(3))});
   const std::vector<Frame> out = controller.takeOutput();
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(decodeNak(out[0].payload), (Nak{0, NakReason::WrongMode, 4096}));
@@ -484,12 +477,7 @@ TEST(ControllerKnots, AStartKnotAwayFromStartPulsesIsAPlanFault) {
   std::vector<std::string> log;
   ControllerEmulator controller(emulatedHardware(),
                                 [&](const std::string& line) { log.push_back(line); });
-  Config config;
-  config.mode = StreamMode::Knots;
-  config.method = 1;
-  config.blockSize = 1;
-  config.blendRatio = 0.25;
-  config.runLength = 3;
+  Config config = linearKnotRun(3);
   config.axes = {AxisConfig{2000, 240000, 32000000}, AxisConfig{-1500, 240000, 32000000}};
   controller.receive({MessageType::Config, 0, encodePayload(config)});
   const double ppr = emulatedHardware().axes[0].pulsesPerRad;
