@@ -43,6 +43,9 @@ std::string emulatorUsage() {
   char resolution[32];
   std::snprintf(resolution, sizeof resolution, "%.2f", axis.pulsesPerRad);
   const long turn = std::lround(axis.pulsesPerRad * 2 * M_PI);
+  const auto defaulted = [](const char* option, const std::string& value) {
+    return std::string(option) + " (default " + value + ")\n";
+  };
   return "usage: trajlab-ctl-sim [--listen tcp://HOST:PORT | --pty] [--fast] [--drop P]\n"
          "                       [--corrupt P] [--delay MS] [--disconnect-after N] [--stall MS]\n"
          "                       [--disconnect-every S]\n"
@@ -70,22 +73,17 @@ std::string emulatorUsage() {
          "  --stall-after N      … N received frames (default 20)\n"
          "  --seed S             seed of the faults (default 1): whether a frame is dropped or\n"
          "                       corrupted follows from the seed, the frame and its sendings "
-         "before\n"
-         "  --period-us US       timer period [us] (default " +
-         std::to_string(hardware.timerPeriodUs) +
-         ")\n"
-         "  --buffer N           ring buffer capacity [entries] (default " +
-         std::to_string(hardware.bufferCapacity) +
-         ")\n"
-         "  --pulses-per-rad PPR resolution of both axes [pulses/rad] (default " +
-         resolution + ": " + std::to_string(turn) +
-         " a turn)\n"
-         "  --max-rate R         pulse rate limit of both axes [pulses/s] (default " +
-         std::to_string(axis.maxPulseRate) +
-         ")\n"
-         "  --max-accel A        pulse ramp limit of both axes [pulses/s^2] (default " +
-         std::to_string(axis.maxPulseAccel) +
-         ")\n"
+         "before\n" +
+         defaulted("  --period-us US       timer period [us]",
+                   std::to_string(hardware.timerPeriodUs)) +
+         defaulted("  --buffer N           ring buffer capacity [entries]",
+                   std::to_string(hardware.bufferCapacity)) +
+         defaulted("  --pulses-per-rad PPR resolution of both axes [pulses/rad]",
+                   resolution + (": " + std::to_string(turn) + " a turn")) +
+         defaulted("  --max-rate R         pulse rate limit of both axes [pulses/s]",
+                   std::to_string(axis.maxPulseRate)) +
+         defaulted("  --max-accel A        pulse ramp limit of both axes [pulses/s^2]",
+                   std::to_string(axis.maxPulseAccel)) +
          "  --modes M            the stream modes HELLO announces: ticks, knots or both (default\n"
          "                       both; a CONFIG of another mode is answered NAK WrongMode)\n"
          "  --simulate SCENARIO  after each run, drive the simulated SCARA of SCENARIO (MuJoCo)\n"
