@@ -1,2 +1,2 @@
 trajlab_gtest(host_tests tick_stream_test.cpp host_session_deadline_test.cpp request_hello_test.cpp
-  host_session_messages_test.cpp host_session_phases_test.cpp)
+  host_session_messages_test.cpp host_session_phases_test.cpp host_session_resend_test.cpp)
