@@ -497,6 +497,37 @@ TEST(ControllerKnots, AStartKnotAwayFromStartPulsesIsAPlanFault) {
   EXPECT_EQ(controller.status().faults, 0);
 }
 
+// A duplicate's ACK carries the credit now, not its first ACK's (spec, ACK/NAK).
+TEST_F(ControllerTest, ADuplicatesAckCarriesTheCreditNow) {
+  configure(1000);
+  send(ticks(101, 0, {1, 2, 3}));
+  send(ticks(102, 3, {4, 5, 6, 7, 8}));
+  send(ticks(101, 0, {1, 2, 3}));  // its ACK was lost
+  const std::vector<Frame> out = answers();
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(decodeAck(out[1].payload), (Ack{101, 597}));
+  EXPECT_EQ(decodeAck(out[2].payload), (Ack{102, 592}));
+  EXPECT_EQ(decodeAck(out[3].payload), (Ack{101, 592}));
+}
+
+// A session outlives its link (spec, resending): a new link gets a HELLO, and the session goes on
+// at last_accepted + 1.
+TEST_F(ControllerTest, ASessionGoesOnOverANewLink) {
+  configure(1000);
+  send(ticks(101, 0, {1, 2, 3}));
+  controller_.linkLost("link closed by the peer");
+  controller_.linkUp();
+  const std::vector<Frame> out = controller_.takeOutput();
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.back().type, MessageType::Hello);
+  EXPECT_EQ(controller_.state(), ControllerState::Configured);
+  EXPECT_EQ(controller_.status().lastAccepted, 101);
+  send(ticks(102, 3, {4}));
+  const std::vector<Frame> more = answers();
+  ASSERT_EQ(more.size(), 1u);
+  EXPECT_EQ(decodeAck(more[0].payload).sequence, 102);
+}
+
 // What trajlab-ctl-sim announces (spec, HELLO): version 2, both modes, its name.
 TEST(ControllerHello, TheEmulatorSendsHelloVersionTwoWithItsName) {
   ControllerEmulator controller(emulatedHardware());
