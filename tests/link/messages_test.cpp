@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "link/frame.h"
+#include "link/method_code.h"
 #include "support/error_of.h"
 
 namespace trajlab {
@@ -174,10 +175,16 @@ TEST(LinkMessages, FieldsOutOfRangeAreRefused) {
   payload[0] = 7;
   EXPECT_EQ(refusal(decodeConfig, payload), "CONFIG: mode = 7 is not 1 (ticks) or 2 (knots)");
   payload[0] = 2;
-  payload[1] = 15;
-  EXPECT_EQ(refusal(decodeConfig, payload), "CONFIG: method = 15 is not a method code (1 to 14)");
+  // One past the largest method code (the descriptors', not a count written down).
+  ASSERT_LT(maxMethodCode(), 255);
+  const int beyond = maxMethodCode() + 1;
+  payload[1] = static_cast<std::uint8_t>(beyond);
+  EXPECT_EQ(refusal(decodeConfig, payload), "CONFIG: method = " + std::to_string(beyond) +
+                                                " is not a method code (1 to " +
+                                                std::to_string(maxMethodCode()) + ")");
   payload[0] = 1;
-  EXPECT_EQ(refusal(decodeConfig, payload), "CONFIG: method = 15 must be 0 in tick mode");
+  EXPECT_EQ(refusal(decodeConfig, payload),
+            "CONFIG: method = " + std::to_string(beyond) + " must be 0 in tick mode");
   Config badConfig = config();
   badConfig.blendRatio = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(refusal(decodeConfig, encodePayload(badConfig)),

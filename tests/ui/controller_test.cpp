@@ -266,6 +266,29 @@ TEST_F(ControllerPanelTest, ShowsTheHello) {
   // 240 000 pulses/s at 31 831 pulses/rad: 7.54 rad/s; 32 000 000 pulses/s²: 1005 rad/s².
   EXPECT_TRUE(hello.contains("(7.54 rad/s)")) << hello.toStdString();
   EXPECT_TRUE(hello.contains("(1005 rad/s²)")) << hello.toStdString();
+  // Version 2: its name and the modes it runs.
+  EXPECT_TRUE(hello.startsWith("<b>trajlab-ctl-sim</b> · runs <b>ticks, knots</b> · protocol 2"))
+      << hello.toStdString();
+}
+
+// A tick-only controller (the board, here the emulator playing one): knot mode is refused before
+// anything is planned or sent, with the host's words naming the controller and the fix.
+TEST_F(ControllerPanelTest, KnotModeToATickOnlyControllerIsRefusedNamingIt) {
+  startEmulator(true, "--modes ticks");
+  EXPECT_TRUE(panel->helloLabel()->text().contains("runs <b>ticks</b>"));
+  panel->modeBox()->setCurrentIndex(1);  // knots
+  QTest::mouseClick(panel->streamButton(), Qt::LeftButton);
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return panel->resultText().contains("tick mode only"); }, kWaitMs))
+      << panel->resultText().toStdString();
+  const std::string result = panel->resultText().toStdString();
+  EXPECT_NE(result.find("controller \"trajlab-ctl-sim\" at tcp://127.0.0.1:"), std::string::npos)
+      << result;
+  EXPECT_NE(result.find("runs tick mode only (HELLO modes = ticks): stream with --mode ticks"),
+            std::string::npos)
+      << result;
+  EXPECT_FALSE(panel->isStreaming());
+  stopEmulator();
 }
 
 // A controller whose axes are too slow for the plan: core's refusal, exactly, and nothing sent.

@@ -36,15 +36,21 @@ QString stateText(ControllerState state) {
 
 QString helloText(const Hello& hello) {
   const double periodS = hello.timerPeriodUs * 1e-6;
-  // The timer and the buffer.
-  QString html = QObject::tr(
+  // Its name and modes, then the timer and the buffer.
+  const QString name =
+      hello.name.empty()
+          ? QObject::tr("a controller without a name")
+          : QObject::tr("<b>%1</b>").arg(QString::fromStdString(hello.name).toHtmlEscaped());
+  QString html = QObject::tr("%1 · runs <b>%2</b> · protocol %3<br>")
+                     .arg(name, QString::fromStdString(modesText(hello.modes)))
+                     .arg(hello.protocolVersion) +
+                 QObject::tr(
                      "timer period <b>%1 µs</b> (%2 kHz) · buffer <b>%3 entries</b> "
-                     "(%4 s of ticks) · protocol %5")
+                     "(%4 s of ticks)")
                      .arg(grouped(hello.timerPeriodUs))
                      .arg(readable(1e-3 / periodS))
                      .arg(grouped(hello.bufferCapacity))
-                     .arg(readable(hello.bufferCapacity * periodS))
-                     .arg(hello.protocolVersion);
+                     .arg(readable(hello.bufferCapacity * periodS));
   // The axes, in pulses and in the joint's units; one line for both when they are alike.
   const auto axisLine = [](const QString& name, const AxisInfo& axis) {
     return QObject::tr(

@@ -69,6 +69,8 @@ std::shared_ptr<const StreamJob> ControllerWorker::makeJob(const Scenario& scena
     return nullptr;
   }
   try {
+    // A mode the controller does not run is refused before the job (nothing is planned or sent).
+    driver_->requireMode(settings.mode);
     return std::make_shared<const StreamJob>(makeStreamJob(scenario, settings, driver_->hello()));
   } catch (const std::exception& e) {
     emit jobRefused(withMethodNames(QString::fromStdString(e.what())));
