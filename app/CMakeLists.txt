@@ -31,3 +31,6 @@ target_link_libraries(trajlab PRIVATE trajlab_ui trajlab_args trajlab_warnings)
 # The controller emulator: a thin main over the emulator core and the transports.
 add_executable(trajlab-ctl-sim ctl_sim_main.cpp)
 target_link_libraries(trajlab-ctl-sim PRIVATE trajlab_core trajlab_sim trajlab_transport trajlab_warnings)
+
+# The board firmware (avr-g++, when found).
+add_subdirectory(firmware)

@@ -24,6 +24,9 @@ add_subdirectory(host)
 add_subdirectory(tune)
 add_subdirectory(teach)
 
+# trajlab_board (freestanding C++14, the firmware's logic) is a library of its own.
+add_subdirectory(board)
+
 # trajlab_transport (Qt Network, Qt SerialPort, POSIX pty) carries the link's bytes: the only core
 # part that links Qt (not in the fuzzing tree, which has no Qt).
 if(NOT TRAJLAB_FUZZ)

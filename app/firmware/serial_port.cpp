@@ -1,0 +1,79 @@
+#include "serial_port.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+
+#include "board/board_pins.h"
+
+namespace trajlab {
+namespace firmware {
+
+namespace {
+
+// Ring sizes: powers of two up to 256 (byte indices). 256 received bytes are 5 ms of a link
+// running flat out, the longest the main loop takes for a frame; the board sends little.
+constexpr uint8_t kRxMask = 0xFF;
+constexpr uint8_t kTxMask = 0x7F;
+
+uint8_t rxBuffer[kRxMask + 1];
+volatile uint8_t rxHead = 0;  // written by the RX interrupt
+volatile uint8_t rxTail = 0;  // written by the main loop
+uint8_t txBuffer[kTxMask + 1];
+volatile uint8_t txHead = 0;  // written by the main loop
+volatile uint8_t txTail = 0;  // written by the UDRE interrupt
+
+}  // namespace
+
+void serialBegin() {
+  static_assert(board::kDoubleSpeed && board::kCpuHz / (8UL * (board::kUbrr0 + 1)) == board::kBaud,
+                "UBRR0 gives the baud exactly");
+  UBRR0 = board::kUbrr0;
+  UCSR0A = _BV(U2X0);
+  UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);  // 8N1
+  UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
+}
+
+bool serialRead(uint8_t& byte) {
+  const uint8_t tail = rxTail;
+  if (tail == rxHead) return false;
+  byte = rxBuffer[tail];
+  rxTail = static_cast<uint8_t>((tail + 1) & kRxMask);
+  return true;
+}
+
+void serialWrite(void*, const uint8_t* bytes, uint16_t size) {
+  for (uint16_t i = 0; i < size; ++i) {
+    const uint8_t head = txHead;
+    const uint8_t next = static_cast<uint8_t>((head + 1) & kTxMask);
+    while (next == txTail) {
+    }
+    txBuffer[head] = bytes[i];
+    txHead = next;
+    UCSR0B |= _BV(UDRIE0);
+  }
+}
+
+}  // namespace firmware
+}  // namespace trajlab
+
+using namespace trajlab::firmware;
+
+ISR(USART0_RX_vect) {
+  const uint8_t byte = UDR0;
+  const uint8_t head = rxHead;
+  const uint8_t next = static_cast<uint8_t>((head + 1) & kRxMask);
+  // A full ring drops the byte: the frame's CRC then fails and the host resends it.
+  if (next == rxTail) return;
+  rxBuffer[head] = byte;
+  rxHead = next;
+}
+
+ISR(USART0_UDRE_vect) {
+  const uint8_t tail = txTail;
+  if (tail == txHead) {
+    UCSR0B &= static_cast<uint8_t>(~_BV(UDRIE0));
+    return;
+  }
+  UDR0 = txBuffer[tail];
+  txTail = static_cast<uint8_t>((tail + 1) & kTxMask);
+}
