@@ -23,9 +23,14 @@ int main() {
   sei();
   controller.linkUp(firmware::milliseconds());
   for (;;) {
-    uint8_t byte;
-    while (firmware::serialRead(byte)) controller.receive(byte, firmware::milliseconds());
-    controller.poll(firmware::milliseconds());
+    // The bytes come in chunks (a call per chunk, not per byte: the main loop keeps up with a
+    // link running flat out while the step interrupts take their share).
+    const uint32_t now = firmware::milliseconds();
+    uint8_t chunk[64];
+    for (uint8_t n = firmware::serialRead(chunk, sizeof chunk); n > 0;
+         n = firmware::serialRead(chunk, sizeof chunk))
+      controller.receive(chunk, n, now);
+    controller.poll(now);
     firmware::enableDrivers(controller.driversEnabled());
   }
 }

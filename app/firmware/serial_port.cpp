@@ -33,12 +33,16 @@ void serialBegin() {
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 }
 
-bool serialRead(uint8_t& byte) {
-  const uint8_t tail = rxTail;
-  if (tail == rxHead) return false;
-  byte = rxBuffer[tail];
-  rxTail = static_cast<uint8_t>((tail + 1) & kRxMask);
-  return true;
+uint8_t serialRead(uint8_t* bytes, uint8_t capacity) {
+  uint8_t tail = rxTail;
+  const uint8_t head = rxHead;
+  uint8_t count = 0;
+  while (tail != head && count < capacity) {
+    bytes[count++] = rxBuffer[tail];
+    tail = static_cast<uint8_t>((tail + 1) & kRxMask);
+  }
+  rxTail = tail;
+  return count;
 }
 
 void serialWrite(void*, const uint8_t* bytes, uint16_t size) {

@@ -9,8 +9,8 @@ namespace trajlab {
 namespace firmware {
 
 void serialBegin();
-// The next received byte into `byte`; false when none is waiting.
-bool serialRead(uint8_t& byte);
+// The received bytes waiting, up to `capacity`, into `bytes`; how many.
+uint8_t serialRead(uint8_t* bytes, uint8_t capacity);
 // Queues `size` bytes, waiting while the transmit ring is full.
 void serialWrite(void* context, const uint8_t* bytes, uint16_t size);
 

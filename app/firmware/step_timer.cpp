@@ -36,22 +36,24 @@ static_assert(board::kStepIdleLevel == 0 && board::kDirPositiveLevel == 1 &&
                   board::kEnableOnLevel == 0 && board::kEstopRunLevel == 0,
               "the levels below are board_pins.h's");
 
-// A compare set closer than this to the timer would be missed: it is moved to this far ahead.
+// A compare set closer than this to its timer would be missed: it is moved to this far ahead.
 // Also the least time from a DIR change to the STEP edge it precedes.
 constexpr int16_t kLateMargin =
     board::kDirSetupMinCycles + 8 > 24 ? board::kDirSetupMinCycles + 8 : 24;
 
 // What the period interrupt prepared for the next period, and the steps under way: their times
-// (on the timer) in steps0/steps1, their count left in GPIOR0/GPIOR1 (I/O registers: the step
-// interrupt counts down with in/dec/out).
+// (on the axis's timer) in steps0/steps1, their count left in GPIOR0/GPIOR1 (I/O registers: the
+// step interrupt counts down with in/dec/out).
 struct AxisPlan {
   bool negative;          // DIR low
   StepSchedule schedule;  // times from the period start
 };
 AxisPlan nextPlan[board::kAxes];
-StepSchedule steps0;  // axis 0's steps of this period
-StepSchedule steps1;  // axis 1's
+StepSchedule steps0;  // axis 0's steps of this period (Timer1)
+StepSchedule steps1;  // axis 1's (Timer3)
 volatile uint32_t msClock = 0;
+volatile bool planning = false;  // the period interrupt is making the next period's plan
+volatile uint16_t overruns = 0;  // periods that found the plan not ready (for a debugger)
 board::Motion* motionOf = nullptr;
 
 // Steps still due when a period ends (the CPU overloaded) are made at once, so none is lost.
@@ -65,9 +67,18 @@ inline __attribute__((always_inline)) void flushSteps(volatile uint8_t& left, ui
   }
 }
 
+// One axis's step timer: its counter, compare, mask and flag registers.
+struct StepTimer {
+  volatile uint16_t& count;
+  volatile uint16_t& compare;
+  volatile uint8_t& mask;
+  volatile uint8_t& flags;
+};
+
 // The compare at `when`, or kLateMargin ahead of the timer when `when` is (nearly) past.
-inline uint16_t compareTime(uint16_t when) {
-  const uint16_t now = TCNT1;
+inline __attribute__((always_inline)) uint16_t compareTime(volatile uint16_t& count,
+                                                           uint16_t when) {
+  const uint16_t now = count;
   return static_cast<int16_t>(when - now) < kLateMargin ? static_cast<uint16_t>(now + kLateMargin)
                                                         : when;
 }
@@ -83,12 +94,17 @@ void stepTimerBegin(board::Motion& motion) {
   DDRD |= kEnable0;
   DDRE &= static_cast<uint8_t>(~kEstop);
   PORTE |= kEstop;  // pull-up: an open switch or a broken wire reads high (E-stop)
-  TCCR1A = 0;
-  TCCR1B = _BV(CS10);  // normal mode, no prescaler
-  OCR1C = static_cast<uint16_t>(TCNT1 + board::kPeriodCycles);
-  TIFR1 = _BV(OCF1A) | _BV(OCF1B) | _BV(OCF1C);
   GPIOR0 = GPIOR1 = 0;
-  TIMSK1 = _BV(OCIE1C);
+  // Timer1 (axis 0) and Timer3 (axis 1) free-running at the CPU clock, their compare A the
+  // steps; Timer4 counting periods (CTC, TOP = OCR4A), its compare A the period interrupt. One
+  // timer per role: a compare written or a flag cleared on one never touches another's.
+  TCCR1A = TCCR3A = TCCR4A = 0;
+  TCCR1B = _BV(CS10);
+  TCCR3B = _BV(CS30);
+  OCR4A = board::kPeriodCycles - 1;
+  TCCR4B = _BV(WGM42) | _BV(CS40);
+  TIFR4 = _BV(OCF4A);
+  TIMSK4 = _BV(OCIE4A);
 }
 
 uint32_t milliseconds() {
@@ -118,12 +134,11 @@ using namespace trajlab::firmware;
 
 namespace {
 
-// One axis at a period boundary `begin`: its last period's steps finished, DIR set, its steps
-// armed on its compare.
+// One axis at a period boundary: its last period's steps finished, DIR set, its steps armed on
+// its timer (the boundary on that timer is its count less the period timer's).
 inline __attribute__((always_inline)) void armAxis(const AxisPlan& plan, StepSchedule& steps,
-                                                   volatile uint8_t& left, volatile uint16_t& ocr,
-                                                   uint8_t stepBit, uint8_t dirBit, uint8_t ocf,
-                                                   uint8_t ocie, uint16_t begin) {
+                                                   volatile uint8_t& left, const StepTimer& timer,
+                                                   uint8_t stepBit, uint8_t dirBit) {
   flushSteps(left, stepBit);
   if (plan.negative)
     PORTF &= static_cast<uint8_t>(~dirBit);
@@ -132,22 +147,30 @@ inline __attribute__((always_inline)) void armAxis(const AxisPlan& plan, StepSch
   steps = plan.schedule;
   if (steps.left == 0) return;
   left = steps.left;
+  const uint16_t sinceBoundary = TCNT4;
+  const uint16_t begin = static_cast<uint16_t>(timer.count - sinceBoundary);
   steps.next = static_cast<uint16_t>(steps.next + begin);
-  ocr = compareTime(steps.next);
-  TIFR1 = _BV(ocf);
-  TIMSK1 |= _BV(ocie);
+  timer.compare = compareTime(timer.count, steps.next);
+  timer.flags = _BV(OCF1A);  // a match while the interrupt was off is stale (OCFnA: bit 1)
+  timer.mask = _BV(OCIE1A);
 }
 
 }  // namespace
 
 // The period boundary.
-ISR(TIMER1_COMPC_vect) {
-  const uint16_t begin = OCR1C;
-  OCR1C = static_cast<uint16_t>(begin + board::kPeriodCycles);
-  armAxis(nextPlan[0], steps0, GPIOR0, OCR1A, kStep0, kDir0, OCF1A, OCIE1A, begin);
-  armAxis(nextPlan[1], steps1, GPIOR1, OCR1B, kStep1, kDir1, OCF1B, OCIE1B, begin);
+ISR(TIMER4_COMPA_vect) {
+  static_assert(OCF1A == OCF3A && OCIE1A == OCIE3A, "the same bits on Timer1 and Timer3");
   msClock = msClock + 1;
+  // The CPU overloaded (the last period's plan still being made, under step and serial
+  // interrupts): this period arms nothing and the plan comes a period late, every step kept.
+  if (planning) {
+    overruns = overruns + 1;
+    return;
+  }
+  armAxis(nextPlan[0], steps0, GPIOR0, StepTimer{TCNT1, OCR1A, TIMSK1, TIFR1}, kStep0, kDir0);
+  armAxis(nextPlan[1], steps1, GPIOR1, StepTimer{TCNT3, OCR3A, TIMSK3, TIFR3}, kStep1, kDir1);
   // The next period, with the step and serial interrupts free to run meanwhile.
+  planning = true;
   sei();
   int16_t pulses[board::kAxes];
   motionOf->period((PINE & kEstop) != 0, pulses);
@@ -157,6 +180,8 @@ ISR(TIMER1_COMPC_vect) {
     nextPlan[i].schedule = board::planSteps(count, board::kPeriodCycles);
     nextPlan[i].negative = negative;
   }
+  cli();
+  planning = false;
 }
 
 // One step of an axis, in assembly: a C interrupt saves ten registers and r1 whatever it uses,
@@ -176,69 +201,70 @@ constexpr uint32_t kStepHighCycles = 45;
 static_assert(board::kStepWidthMinCycles <= kStepHighCycles, "pad the step pulse");
 static_assert(kLateMargin <= 63, "adiw takes at most 63");
 
-#define TRAJLAB_STEP_ISR(vector, steps, leftRegister, stepBit, lowRegister, highRegister, ocie) \
-  ISR(vector, ISR_NAKED) {                                                                      \
-    __asm__ __volatile__(                                                                       \
-        "sbi %[port], %[bit]\n\t"                                                               \
-        "push r24\n\t"                                                                          \
-        "in r24, __SREG__\n\t"                                                                  \
-        "push r24\n\t"                                                                          \
-        "push r25\n\t"                                                                          \
-        "push r26\n\t"                                                                          \
-        "push r27\n\t"                                                                          \
-        "lds r24, %[s]+0\n\t"                                                                   \
-        "lds r25, %[s]+1\n\t"                                                                   \
-        "lds r26, %[s]+2\n\t"                                                                   \
-        "lds r27, %[s]+3\n\t"                                                                   \
-        "add r24, r26\n\t"                                                                      \
-        "adc r25, r27\n\t"                                                                      \
-        "lds r26, %[s]+4\n\t"                                                                   \
-        "lds r27, %[s]+5\n\t"                                                                   \
-        "cp r26, r27\n\t"                                                                       \
-        "brlo 1f\n\t"                                                                           \
-        "sub r26, r27\n\t"                                                                      \
-        "adiw r24, 1\n\t"                                                                       \
-        "rjmp 2f\n"                                                                             \
-        "1:\n\t"                                                                                \
-        "lds r27, %[s]+6\n\t"                                                                   \
-        "add r26, r27\n"                                                                        \
-        "2:\n\t"                                                                                \
-        "sts %[s]+4, r26\n\t"                                                                   \
-        "sts %[s]+1, r25\n\t"                                                                   \
-        "sts %[s]+0, r24\n\t"                                                                   \
-        "in r26, %[left]\n\t"                                                                   \
-        "dec r26\n\t"                                                                           \
-        "out %[left], r26\n\t"                                                                  \
-        "breq 4f\n\t"                                                                           \
-        "lds r26, %[tcntLow]\n\t"                                                               \
-        "lds r27, %[tcntHigh]\n\t"                                                              \
-        "adiw r26, %[margin]\n\t"                                                               \
-        "cp r24, r26\n\t"                                                                       \
-        "cpc r25, r27\n\t"                                                                      \
-        "brpl 3f\n\t"                                                                           \
-        "movw r24, r26\n"                                                                       \
-        "3:\n\t"                                                                                \
-        "sts %[ocrHigh], r25\n\t"                                                               \
-        "sts %[ocrLow], r24\n"                                                                  \
-        "5:\n\t"                                                                                \
-        "cbi %[port], %[bit]\n\t"                                                               \
-        "pop r27\n\t"                                                                           \
-        "pop r26\n\t"                                                                           \
-        "pop r25\n\t"                                                                           \
-        "pop r24\n\t"                                                                           \
-        "out __SREG__, r24\n\t"                                                                 \
-        "pop r24\n\t"                                                                           \
-        "reti\n"                                                                                \
-        "4:\n\t"                                                                                \
-        "lds r26, %[timsk]\n\t"                                                                 \
-        "andi r26, %[keep]\n\t"                                                                 \
-        "sts %[timsk], r26\n\t"                                                                 \
-        "rjmp 5b\n\t" ::[port] "I"(_SFR_IO_ADDR(PORTF)),                                        \
-        [bit] "I"(stepBit), [s] "i"(&steps), [tcntLow] "i"(_SFR_MEM_ADDR(TCNT1L)),              \
-        [tcntHigh] "i"(_SFR_MEM_ADDR(TCNT1H)), [margin] "I"(kLateMargin),                       \
-        [ocrLow] "i"(_SFR_MEM_ADDR(lowRegister)), [ocrHigh] "i"(_SFR_MEM_ADDR(highRegister)),   \
-        [timsk] "i"(_SFR_MEM_ADDR(TIMSK1)), [keep] "M"(0xFF & ~_BV(ocie)),                      \
-        [left] "I"(_SFR_IO_ADDR(leftRegister)));                                                \
+#define TRAJLAB_STEP_ISR(vector, steps, leftRegister, stepBit, countLow, countHigh, lowRegister, \
+                         highRegister, maskRegister)                                             \
+  ISR(vector, ISR_NAKED) {                                                                       \
+    __asm__ __volatile__(                                                                        \
+        "sbi %[port], %[bit]\n\t"                                                                \
+        "push r24\n\t"                                                                           \
+        "in r24, __SREG__\n\t"                                                                   \
+        "push r24\n\t"                                                                           \
+        "push r25\n\t"                                                                           \
+        "push r26\n\t"                                                                           \
+        "push r27\n\t"                                                                           \
+        "lds r24, %[s]+0\n\t"                                                                    \
+        "lds r25, %[s]+1\n\t"                                                                    \
+        "lds r26, %[s]+2\n\t"                                                                    \
+        "lds r27, %[s]+3\n\t"                                                                    \
+        "add r24, r26\n\t"                                                                       \
+        "adc r25, r27\n\t"                                                                       \
+        "lds r26, %[s]+4\n\t"                                                                    \
+        "lds r27, %[s]+5\n\t"                                                                    \
+        "cp r26, r27\n\t"                                                                        \
+        "brlo 1f\n\t"                                                                            \
+        "sub r26, r27\n\t"                                                                       \
+        "adiw r24, 1\n\t"                                                                        \
+        "rjmp 2f\n"                                                                              \
+        "1:\n\t"                                                                                 \
+        "lds r27, %[s]+6\n\t"                                                                    \
+        "add r26, r27\n"                                                                         \
+        "2:\n\t"                                                                                 \
+        "sts %[s]+4, r26\n\t"                                                                    \
+        "sts %[s]+1, r25\n\t"                                                                    \
+        "sts %[s]+0, r24\n\t"                                                                    \
+        "in r26, %[left]\n\t"                                                                    \
+        "dec r26\n\t"                                                                            \
+        "out %[left], r26\n\t"                                                                   \
+        "breq 4f\n\t"                                                                            \
+        "lds r26, %[tcntLow]\n\t"                                                                \
+        "lds r27, %[tcntHigh]\n\t"                                                               \
+        "adiw r26, %[margin]\n\t"                                                                \
+        "cp r24, r26\n\t"                                                                        \
+        "cpc r25, r27\n\t"                                                                       \
+        "brpl 3f\n\t"                                                                            \
+        "movw r24, r26\n"                                                                        \
+        "3:\n\t"                                                                                 \
+        "sts %[ocrHigh], r25\n\t"                                                                \
+        "sts %[ocrLow], r24\n"                                                                   \
+        "5:\n\t"                                                                                 \
+        "cbi %[port], %[bit]\n\t"                                                                \
+        "pop r27\n\t"                                                                            \
+        "pop r26\n\t"                                                                            \
+        "pop r25\n\t"                                                                            \
+        "pop r24\n\t"                                                                            \
+        "out __SREG__, r24\n\t"                                                                  \
+        "pop r24\n\t"                                                                            \
+        "reti\n"                                                                                 \
+        "4:\n\t"                                                                                 \
+        "lds r26, %[timsk]\n\t"                                                                  \
+        "andi r26, %[keep]\n\t"                                                                  \
+        "sts %[timsk], r26\n\t"                                                                  \
+        "rjmp 5b\n\t" ::[port] "I"(_SFR_IO_ADDR(PORTF)),                                         \
+        [bit] "I"(stepBit), [s] "i"(&steps), [tcntLow] "i"(_SFR_MEM_ADDR(countLow)),             \
+        [tcntHigh] "i"(_SFR_MEM_ADDR(countHigh)), [margin] "I"(kLateMargin),                     \
+        [ocrLow] "i"(_SFR_MEM_ADDR(lowRegister)), [ocrHigh] "i"(_SFR_MEM_ADDR(highRegister)),    \
+        [timsk] "i"(_SFR_MEM_ADDR(maskRegister)), [keep] "M"(0xFF & ~_BV(OCIE1A)),               \
+        [left] "I"(_SFR_IO_ADDR(leftRegister)));                                                 \
   }
-TRAJLAB_STEP_ISR(TIMER1_COMPA_vect, steps0, GPIOR0, PF0, OCR1AL, OCR1AH, OCIE1A)
-TRAJLAB_STEP_ISR(TIMER1_COMPB_vect, steps1, GPIOR1, PF6, OCR1BL, OCR1BH, OCIE1B)
+TRAJLAB_STEP_ISR(TIMER1_COMPA_vect, steps0, GPIOR0, PF0, TCNT1L, TCNT1H, OCR1AL, OCR1AH, TIMSK1)
+TRAJLAB_STEP_ISR(TIMER3_COMPA_vect, steps1, GPIOR1, PF6, TCNT3L, TCNT3H, OCR3AL, OCR3AH, TIMSK3)

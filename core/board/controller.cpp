@@ -73,16 +73,17 @@ void Controller::linkUp(uint32_t nowMs) {
   sendHello();
 }
 
-void Controller::receive(uint8_t byte, uint32_t nowMs) {
-  receiver_.push(byte, nowMs);
-  for (;;) {
-    const FrameEvent event = receiver_.next();
-    if (event == FrameEvent::None) return;
-    if (event == FrameEvent::Frame) {
-      onFrame(nowMs);
-    } else {
-      // Never answered: the sender's timeout resends.
-      ++counts_.rejections;
+void Controller::receive(const uint8_t* bytes, uint16_t size, uint32_t nowMs) {
+  for (uint16_t i = 0; i < size; ++i) {
+    receiver_.push(bytes[i], nowMs);
+    if (!receiver_.eventsDue()) continue;
+    for (FrameEvent event = receiver_.next(); event != FrameEvent::None; event = receiver_.next()) {
+      if (event == FrameEvent::Frame) {
+        onFrame(nowMs);
+      } else {
+        // Never answered: the sender's timeout resends.
+        ++counts_.rejections;
+      }
     }
   }
 }

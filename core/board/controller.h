@@ -41,8 +41,8 @@ class Controller {
 
   // The link is up (reset): HELLO, the report clock starts at `nowMs`.
   void linkUp(uint32_t nowMs);
-  // One byte from the host at `nowMs` [ms]: frames it completes are acted on at once.
-  void receive(uint8_t byte, uint32_t nowMs);
+  // `size` bytes from the host at `nowMs` [ms]: frames they complete are acted on at once.
+  void receive(const uint8_t* bytes, uint16_t size, uint32_t nowMs);
   // The main loop's turn at `nowMs`: follows Motion, the reports, the link timeout.
   void poll(uint32_t nowMs);
 

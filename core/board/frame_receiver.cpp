@@ -1,6 +1,5 @@
 #include "board/frame_receiver.h"
 
-#include "board/crc16.h"
 #include "board/wire.h"
 #include "link/message_table.h"
 
@@ -38,22 +37,22 @@ bool payloadSizeAllowed(uint8_t type, uint16_t length) {
   return (length - rule.fixed) % rule.entry == 0 && entries <= rule.maxEntries;
 }
 
-void FrameReceiver::push(uint8_t byte, uint32_t nowMs) {
+void FrameReceiver::pushAfterFrameOrSilence(uint8_t byte, uint32_t nowMs) {
   if (frameOut_) {
-    drop(static_cast<uint16_t>(kHeaderSize + payloadSize() + kCrcSize));
+    drop(whole_);
     frameOut_ = false;
   }
   // A frame begun and silent for too long is dropped whole; the new byte starts afresh.
   if (held_ > 0 && nowMs - lastByteMs_ > kInterByteTimeoutMs) {
-    held_ = 0;
+    drop(held_);
     truncated_ = true;
   }
   lastByteMs_ = nowMs;
-  // The buffer never holds more than a frame: next() resolves a frame as soon as it is whole.
-  if (held_ < kMaxFrame) buffer_[held_++] = byte;
+  append(byte);
 }
 
 void FrameReceiver::drop(uint16_t count) {
+  whole_ = 0;
   if (count >= held_) {
     held_ = 0;
     return;
@@ -64,44 +63,48 @@ void FrameReceiver::drop(uint16_t count) {
 
 FrameEvent FrameReceiver::next() {
   if (frameOut_) {
-    drop(static_cast<uint16_t>(kHeaderSize + payloadSize() + kCrcSize));
+    drop(whole_);
     frameOut_ = false;
   }
   if (truncated_) {
     truncated_ = false;
     return FrameEvent::Truncated;
   }
-  if (held_ == 0) return FrameEvent::None;
-  // Garbage: everything before the next 0xA5, or a 0xA5 not followed by 0x5A.
-  if (buffer_[0] != kSync0 || (held_ >= 2 && buffer_[1] != kSync1)) {
-    uint16_t skip = 1;
-    while (skip < held_ && buffer_[skip] != kSync0) ++skip;
-    drop(skip);
-    return FrameEvent::Garbage;
-  }
-  if (held_ < kHeaderSize) return FrameEvent::None;
-  // The header, checked before the payload is waited for.
-  const uint16_t length = payloadSize();
-  FrameEvent rejection = FrameEvent::None;
-  if (length > kMaxPayload) {
-    rejection = FrameEvent::Oversize;
-  } else if (type() < 1 || type() > kTypeCount) {
-    rejection = FrameEvent::UnknownType;
-  } else if (!payloadSizeAllowed(type(), length)) {
-    rejection = FrameEvent::BadLength;
-  } else {
-    const uint16_t whole = static_cast<uint16_t>(kHeaderSize + length + kCrcSize);
-    if (held_ < whole) return FrameEvent::None;
-    const uint16_t crc = crc16(buffer_ + 2, static_cast<uint16_t>(kHeaderSize - 2 + length));
-    if (crc == loadU16(buffer_ + kHeaderSize + length)) {
-      frameOut_ = true;
-      return FrameEvent::Frame;
+  if (whole_ == 0) {
+    if (held_ == 0) return FrameEvent::None;
+    // Garbage: everything before the next 0xA5, or a 0xA5 not followed by 0x5A.
+    if (buffer_[0] != kSync0 || (held_ >= 2 && buffer_[1] != kSync1)) {
+      uint16_t skip = 1;
+      while (skip < held_ && buffer_[skip] != kSync0) ++skip;
+      drop(skip);
+      return FrameEvent::Garbage;
     }
-    rejection = FrameEvent::BadCrc;
+    if (held_ < kHeaderSize) return FrameEvent::None;
+    // The header, checked before the payload is waited for.
+    const uint16_t length = payloadSize();
+    FrameEvent rejection = FrameEvent::None;
+    if (length > kMaxPayload)
+      rejection = FrameEvent::Oversize;
+    else if (type() < 1 || type() > kTypeCount)
+      rejection = FrameEvent::UnknownType;
+    else if (!payloadSizeAllowed(type(), length))
+      rejection = FrameEvent::BadLength;
+    if (rejection != FrameEvent::None) {
+      // The search resumes at the byte after the rejected sync.
+      drop(1);
+      return rejection;
+    }
+    whole_ = static_cast<uint16_t>(kHeaderSize + length + kCrcSize);
+    const uint16_t covered = held_ < whole_ - kCrcSize ? held_ : whole_ - kCrcSize;
+    crc_ = crc16(buffer_ + 2, static_cast<uint16_t>(covered - 2));
   }
-  // A rejection: the search resumes at the byte after the rejected sync.
+  if (held_ < whole_) return FrameEvent::None;
+  if (crc_ == loadU16(buffer_ + whole_ - kCrcSize)) {
+    frameOut_ = true;
+    return FrameEvent::Frame;
+  }
   drop(1);
-  return rejection;
+  return FrameEvent::BadCrc;
 }
 
 }  // namespace board

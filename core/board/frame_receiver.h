@@ -9,6 +9,8 @@
 
 #include <stdint.h>
 
+#include "board/crc16.h"
+
 namespace trajlab {
 namespace board {
 
@@ -38,8 +40,17 @@ bool payloadSizeAllowed(uint8_t type, uint16_t length);
 
 class FrameReceiver {
  public:
-  // One byte received at `nowMs` [ms, wrapping]. Take the events with `next` after each byte.
-  void push(uint8_t byte, uint32_t nowMs);
+  // One byte received at `nowMs` [ms, wrapping]. Take the events with `next` after each byte
+  // for which `eventsDue` holds. Inline: a frame's payload bytes take this path only (the main
+  // loop keeps up with a link running flat out while the step interrupts take their share).
+  void push(uint8_t byte, uint32_t nowMs) {
+    if (frameOut_ || (held_ > 0 && nowMs - lastByteMs_ > kInterByteTimeoutMs))
+      return pushAfterFrameOrSilence(byte, nowMs);
+    lastByteMs_ = nowMs;
+    append(byte);
+  }
+  // Whether `next` may have an event: not while the payload of a checked header is coming.
+  bool eventsDue() const { return whole_ == 0 || held_ >= whole_ || truncated_ || frameOut_; }
 
   // The next event of the bytes held; None when more bytes are needed. After Frame the frame's
   // fields are valid until the next call to push or next.
@@ -51,14 +62,30 @@ class FrameReceiver {
   const uint8_t* payload() const { return buffer_ + kHeaderSize; }
 
  private:
-  // Drops the first `count` bytes held.
+  // push after a frame was handed out (it is dropped) or after a silence (what is held is
+  // truncated).
+  void pushAfterFrameOrSilence(uint8_t byte, uint32_t nowMs);
+  // Appends a byte; the CRC goes on once the header is checked. The buffer never holds more than
+  // a frame: next() resolves a frame as soon as it is whole.
+  void append(uint8_t byte) {
+    if (held_ == kMaxFrame) return;
+    buffer_[held_++] = byte;
+    if (whole_ != 0 && held_ <= whole_ - kCrcSize) crc_ = crc16Update(crc_, byte);
+  }
+  // Drops the first `count` bytes held; the header is to be checked again.
   void drop(uint16_t count);
 
-  uint8_t buffer_[kMaxFrame];  // the bytes held, from a candidate sync on
-  uint16_t held_ = 0;          // bytes in buffer_
-  uint32_t lastByteMs_ = 0;    // when the last byte came [ms]
-  bool frameOut_ = false;      // the frame at buffer_[0] was handed out: drop it next
-  bool truncated_ = false;     // a Truncated event to report first
+  uint16_t held_ = 0;  // bytes in buffer_
+  // Once the header is checked: the whole frame's size, and the CRC of its bytes so far (each
+  // byte is added as it comes, so a frame's last byte costs no more than the others).
+  uint16_t whole_ = 0;
+  uint16_t crc_ = 0;
+  uint32_t lastByteMs_ = 0;  // when the last byte came [ms]
+  bool frameOut_ = false;    // the frame at buffer_[0] was handed out: drop it next
+  bool truncated_ = false;   // a Truncated event to report first
+  // The bytes held, from a candidate sync on; last, as the AVR reaches a member within 63 bytes
+  // of `this` in one instruction.
+  uint8_t buffer_[kMaxFrame];
 };
 
 }  // namespace board

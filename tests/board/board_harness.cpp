@@ -22,7 +22,7 @@ void BoardHarness::send(const Frame& frame) {
 }
 
 void BoardHarness::sendBytes(const std::vector<std::uint8_t>& bytes) {
-  for (std::uint8_t byte : bytes) controller_.receive(byte, nowMs_);
+  controller_.receive(bytes.data(), static_cast<std::uint16_t>(bytes.size()), nowMs_);
 }
 
 void BoardHarness::run(int ms) {

@@ -296,7 +296,9 @@ TEST(BoardController, StopRampsDownWithinTheDecelerationToStopped) {
   const auto limits = board::axisLimits(board::kMaxPulseRate, board::kMaxPulseAccel);
   int ramp = 0;
   for (std::size_t k = 0; k < board.periods.size(); ++k) {
-    if (k > 0) EXPECT_LE(std::abs(board.periods[k][0] - board.periods[k - 1][0]), limits.maxChange);
+    if (k > 0) {
+      EXPECT_LE(std::abs(board.periods[k][0] - board.periods[k - 1][0]), limits.maxChange);
+    }
     ramp += board.periods[k][0] > 0 && board.periods[k][0] < 60;
   }
   EXPECT_EQ(ramp, 19 + 29);  // the ramp up's 3 … 57 and the ramp down's 58 … 2
