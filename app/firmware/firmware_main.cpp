@@ -31,6 +31,7 @@ int main() {
          n = firmware::serialRead(chunk, sizeof chunk))
       controller.receive(chunk, n, now);
     controller.poll(now);
+    firmware::serialPump();
     firmware::enableDrivers(controller.driversEnabled());
   }
 }

@@ -19,8 +19,8 @@ uint8_t rxBuffer[kRxMask + 1];
 volatile uint8_t rxHead = 0;  // written by the RX interrupt
 volatile uint8_t rxTail = 0;  // written by the main loop
 uint8_t txBuffer[kTxMask + 1];
-volatile uint8_t txHead = 0;  // written by the main loop
-volatile uint8_t txTail = 0;  // written by the UDRE interrupt
+uint8_t txHead = 0;  // the main loop's only
+uint8_t txTail = 0;
 
 }  // namespace
 
@@ -47,14 +47,17 @@ uint8_t serialRead(uint8_t* bytes, uint8_t capacity) {
 
 void serialWrite(void*, const uint8_t* bytes, uint16_t size) {
   for (uint16_t i = 0; i < size; ++i) {
-    const uint8_t head = txHead;
-    const uint8_t next = static_cast<uint8_t>((head + 1) & kTxMask);
-    while (next == txTail) {
-    }
-    txBuffer[head] = bytes[i];
+    const uint8_t next = static_cast<uint8_t>((txHead + 1) & kTxMask);
+    while (next == txTail) serialPump();
+    txBuffer[txHead] = bytes[i];
     txHead = next;
-    UCSR0B |= _BV(UDRIE0);
   }
+}
+
+void serialPump() {
+  if (txTail == txHead || !(UCSR0A & _BV(UDRE0))) return;
+  UDR0 = txBuffer[txTail];
+  txTail = static_cast<uint8_t>((txTail + 1) & kTxMask);
 }
 
 }  // namespace firmware
@@ -70,14 +73,4 @@ ISR(USART0_RX_vect) {
   if (next == rxTail) return;
   rxBuffer[head] = byte;
   rxHead = next;
-}
-
-ISR(USART0_UDRE_vect) {
-  const uint8_t tail = txTail;
-  if (tail == txHead) {
-    UCSR0B &= static_cast<uint8_t>(~_BV(UDRIE0));
-    return;
-  }
-  UDR0 = txBuffer[tail];
-  txTail = static_cast<uint8_t>((tail + 1) & kTxMask);
 }

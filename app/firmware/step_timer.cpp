@@ -75,12 +75,20 @@ struct StepTimer {
   volatile uint8_t& flags;
 };
 
-// The compare at `when`, or kLateMargin ahead of the timer when `when` is (nearly) past.
+// The least compare value: simavr 1.6 misses a compare at 0 … 3, just after its timer wraps
+// (its overflow event runs a few cycles late and skips compares already "past"); a compare below
+// 8 is moved to 8, a step 0.5 µs late at most (on the board it only costs that).
+constexpr uint8_t kLeastCompare = 8;
+
+// The compare at `when`, or kLateMargin ahead of the timer when `when` is (nearly) past; never
+// below kLeastCompare.
 inline __attribute__((always_inline)) uint16_t compareTime(volatile uint16_t& count,
                                                            uint16_t when) {
   const uint16_t now = count;
-  return static_cast<int16_t>(when - now) < kLateMargin ? static_cast<uint16_t>(now + kLateMargin)
-                                                        : when;
+  const uint16_t at = static_cast<int16_t>(when - now) < kLateMargin
+                          ? static_cast<uint16_t>(now + kLateMargin)
+                          : when;
+  return at < kLeastCompare ? kLeastCompare : at;
 }
 
 }  // namespace
@@ -157,8 +165,9 @@ inline __attribute__((always_inline)) void armAxis(const AxisPlan& plan, StepSch
 
 }  // namespace
 
-// The period boundary.
-ISR(TIMER4_COMPA_vect) {
+// The period boundary. Interruptible from its first instruction (the step interrupts of the
+// period ending must not wait for its register saves); each axis is armed with interrupts off.
+ISR(TIMER4_COMPA_vect, ISR_NOBLOCK) {
   static_assert(OCF1A == OCF3A && OCIE1A == OCIE3A, "the same bits on Timer1 and Timer3");
   msClock = msClock + 1;
   // The CPU overloaded (the last period's plan still being made, under step and serial
@@ -167,11 +176,14 @@ ISR(TIMER4_COMPA_vect) {
     overruns = overruns + 1;
     return;
   }
-  armAxis(nextPlan[0], steps0, GPIOR0, StepTimer{TCNT1, OCR1A, TIMSK1, TIFR1}, kStep0, kDir0);
-  armAxis(nextPlan[1], steps1, GPIOR1, StepTimer{TCNT3, OCR3A, TIMSK3, TIFR3}, kStep1, kDir1);
-  // The next period, with the step and serial interrupts free to run meanwhile.
   planning = true;
+  cli();
+  armAxis(nextPlan[0], steps0, GPIOR0, StepTimer{TCNT1, OCR1A, TIMSK1, TIFR1}, kStep0, kDir0);
   sei();
+  cli();
+  armAxis(nextPlan[1], steps1, GPIOR1, StepTimer{TCNT3, OCR3A, TIMSK3, TIFR3}, kStep1, kDir1);
+  sei();
+  // The next period, with the step and serial interrupts free to run meanwhile.
   int16_t pulses[board::kAxes];
   motionOf->period((PINE & kEstop) != 0, pulses);
   for (uint8_t i = 0; i < board::kAxes; ++i) {
@@ -187,8 +199,9 @@ ISR(TIMER4_COMPA_vect) {
 // One step of an axis, in assembly: a C interrupt saves ten registers and r1 whatever it uses,
 // this one four and SREG. STEP high, next += interval, the Bresenham fraction (carry a cycle at
 // carryAt, else add), left − 1 in its GPIOR (the compare interrupt off at 0), the compare at next
-// (moved kLateMargin ahead of the timer when next is nearly past, e.g. behind another interrupt),
-// STEP low. The struct offsets are StepSchedule's (checked below).
+// (moved kLateMargin ahead of the timer when next is nearly past, e.g. behind another interrupt,
+// and never below kLeastCompare), STEP low. The struct offsets are StepSchedule's (checked
+// below).
 static_assert(offsetof(board::StepSchedule, next) == 0 &&
                   offsetof(board::StepSchedule, interval) == 2 &&
                   offsetof(board::StepSchedule, fraction) == 4 &&
@@ -244,6 +257,12 @@ static_assert(kLateMargin <= 63, "adiw takes at most 63");
         "brpl 3f\n\t"                                                                            \
         "movw r24, r26\n"                                                                        \
         "3:\n\t"                                                                                 \
+        "tst r25\n\t"                                                                            \
+        "brne 6f\n\t"                                                                            \
+        "cpi r24, %[least]\n\t"                                                                  \
+        "brsh 6f\n\t"                                                                            \
+        "ldi r24, %[least]\n"                                                                    \
+        "6:\n\t"                                                                                 \
         "sts %[ocrHigh], r25\n\t"                                                                \
         "sts %[ocrLow], r24\n"                                                                   \
         "5:\n\t"                                                                                 \
@@ -264,7 +283,7 @@ static_assert(kLateMargin <= 63, "adiw takes at most 63");
         [tcntHigh] "i"(_SFR_MEM_ADDR(countHigh)), [margin] "I"(kLateMargin),                     \
         [ocrLow] "i"(_SFR_MEM_ADDR(lowRegister)), [ocrHigh] "i"(_SFR_MEM_ADDR(highRegister)),    \
         [timsk] "i"(_SFR_MEM_ADDR(maskRegister)), [keep] "M"(0xFF & ~_BV(OCIE1A)),               \
-        [left] "I"(_SFR_IO_ADDR(leftRegister)));                                                 \
+        [left] "I"(_SFR_IO_ADDR(leftRegister)), [least] "M"(kLeastCompare));                     \
   }
 TRAJLAB_STEP_ISR(TIMER1_COMPA_vect, steps0, GPIOR0, PF0, TCNT1L, TCNT1H, OCR1AL, OCR1AH, TIMSK1)
 TRAJLAB_STEP_ISR(TIMER3_COMPA_vect, steps1, GPIOR1, PF6, TCNT3L, TCNT3H, OCR3AL, OCR3AH, TIMSK3)

@@ -203,7 +203,7 @@ NakReason Controller::onTicks() {
 }
 
 NakReason Controller::onStart() {
-  if (motion_.snapshot().estopPressed) return NakReason::WrongState;
+  if (motion_.estopPressed()) return NakReason::WrongState;
   if (state_ != State::Configured && state_ != State::Faulted) return NakReason::WrongState;
   linkLossRaised_ = false;
   motion_.start();
@@ -217,7 +217,7 @@ void Controller::onStop() {
   if (state_ == State::Running) return motion_.requestStop(0);
   if (state_ == State::Stopping) return;
   motion_.clearRing();
-  nextEntry_ = motion_.snapshot().executed;
+  nextEntry_ = motion_.executed();
   pendingFirst_ = pendingCount_ = 0;
   if (state_ == State::Configured) setState(State::Stopped);
 }
@@ -228,7 +228,7 @@ void Controller::onEstop() {
   } else if (state_ != State::Idle) {
     motion_.requestStop(kFaultEstop);
     motion_.clearRing();
-    nextEntry_ = motion_.snapshot().executed;
+    nextEntry_ = motion_.executed();
     setState(State::Faulted);
   }
   sendStatus();
@@ -251,14 +251,17 @@ void Controller::markExecuted(uint32_t executed) {
 }
 
 void Controller::follow() {
-  const Motion::Snapshot s = motion_.snapshot();
-  markExecuted(s.executed);
-  if (state_ == State::Running && s.phase == Motion::kStopping) setState(State::Stopping);
-  if ((state_ == State::Running || state_ == State::Stopping) && s.phase == Motion::kRest) {
-    if (s.faulted) {
+  // The phase before how it ended: the interrupt sets the one before the other.
+  const Motion::Phase phase = motion_.phase();
+  const bool faulted = motion_.faulted();
+  const uint32_t executed = motion_.executed();
+  markExecuted(executed);
+  if (state_ == State::Running && phase == Motion::kStopping) setState(State::Stopping);
+  if ((state_ == State::Running || state_ == State::Stopping) && phase == Motion::kRest) {
+    if (faulted) {
       // Whatever was buffered is gone; a resumed run continues at the first entry not executed.
       motion_.clearRing();
-      nextEntry_ = s.executed;
+      nextEntry_ = executed;
       pendingFirst_ = pendingCount_ = 0;
       setState(State::Faulted);
     } else {
@@ -266,7 +269,7 @@ void Controller::follow() {
     }
   }
   // The E-stop input before START: the configured run is over.
-  if (state_ == State::Configured && s.estopPressed) {
+  if (state_ == State::Configured && motion_.estopPressed()) {
     motion_.requestStop(kFaultEstop);
     motion_.clearRing();
     setState(State::Faulted);

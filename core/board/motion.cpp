@@ -84,6 +84,11 @@ Motion::Snapshot Motion::snapshot() const {
   return s;
 }
 
+uint32_t Motion::executed() const {
+  AtomicSection atomic;
+  return executed_;
+}
+
 // --- Timer interrupt ---
 
 void Motion::period(bool estopPressed, int16_t (&pulses)[kAxes]) {

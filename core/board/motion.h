@@ -83,7 +83,13 @@ class Motion {
   // A safe stop from the next period: `fault` 0 (STOP: ends Stopped) or a fault bit (ends
   // Faulted). At rest, a fault bit is recorded and nothing moves.
   void requestStop(uint16_t fault);
+  // Everything at once, in one atomic section (for STATUS; a long section delays the step
+  // interrupts, so the main loop's every turn reads the bytes and `executed` alone).
   Snapshot snapshot() const;
+  Phase phase() const { return phase_; }
+  bool faulted() const { return faulted_; }
+  bool estopPressed() const { return estopPressed_; }
+  uint32_t executed() const;
 
   // --- Timer interrupt, once a period ---
   // The pulses per axis of the period that begins; `estopPressed` is the E-stop input.

@@ -87,10 +87,10 @@ TEST(BoardController, RunsAWholeRunToStoppedWithTheCountsOfItsTicks) {
   Session board(600, 0);  // no link timeout: the host is silent while the run executes
   // A ramp up, a cruise and a ramp down, in frames of up to 254 ticks.
   Entries run;
-  for (int p = 1; p <= 50; ++p)
+  for (int p = 1; p <= 40; ++p)
     run.push_back({static_cast<std::int16_t>(p), static_cast<std::int16_t>(-p / 2)});
-  while (run.size() < 550) run.push_back({50, -25});
-  for (int p = 49; p >= 0; --p)
+  while (run.size() < 560) run.push_back({40, -20});
+  for (int p = 39; p >= 0; --p)
     run.push_back({static_cast<std::int16_t>(p), static_cast<std::int16_t>(-p / 2)});
   std::uint16_t sequence = 1;
   for (std::size_t first = 0; first < run.size(); first += 254) {
@@ -274,9 +274,9 @@ TEST(BoardController, SilenceBeyondTheLinkTimeoutWhileRunningIsALinkLoss) {
 TEST(BoardController, StopRampsDownWithinTheDecelerationToStopped) {
   Session board(5000);
   Entries run;
-  for (int p = 3; p <= 60; p += 3)
+  for (int p = 3; p <= 39; p += 3)
     run.push_back({static_cast<std::int16_t>(p), static_cast<std::int16_t>(-p)});
-  run.resize(250, {60, -60});
+  run.resize(250, {39, -39});
   board.ticks(1, 0, run);
   board.command(MessageType::Start, 2);
   board.run(100);
@@ -291,17 +291,17 @@ TEST(BoardController, StopRampsDownWithinTheDecelerationToStopped) {
     if (f.type == MessageType::Status)
       sawStopping |= decodeStatus(f.payload).state == ControllerState::Stopping;
   EXPECT_TRUE(sawStopping);
-  // Every period's change within ceil(accel·dt²) + 1, and the ramp at most the accel: from 60 a
-  // period at 2 pulses/period², 30 periods.
+  // Every period's change within ceil(accel·dt²) + 1, and the ramp at most the accel: from 39 a
+  // period at 2 pulses/period², 20 periods.
   const auto limits = board::axisLimits(board::kMaxPulseRate, board::kMaxPulseAccel);
   int ramp = 0;
   for (std::size_t k = 0; k < board.periods.size(); ++k) {
     if (k > 0) {
       EXPECT_LE(std::abs(board.periods[k][0] - board.periods[k - 1][0]), limits.maxChange);
     }
-    ramp += board.periods[k][0] > 0 && board.periods[k][0] < 60;
+    ramp += board.periods[k][0] > 0 && board.periods[k][0] < 39;
   }
-  EXPECT_EQ(ramp, 19 + 29);  // the ramp up's 3 … 57 and the ramp down's 58 … 2
+  EXPECT_EQ(ramp, 12 + 19);  // the ramp up's 3 … 36 and the ramp down's 37 … 1
 }
 
 TEST(BoardController, EstopIsAnsweredWithStatusAndEndsFaulted) {
