@@ -15,6 +15,7 @@
 #                              or RUNS executions, whichever ends first, in build-fuzz (clang; corpus
 #                              build-fuzz/corpus/TARGET, crashes build-fuzz/artifacts/TARGET)
 #   ./trajlab.sh fuzz list     lists the targets
+#   ./trajlab.sh flash PORT    flashes the board firmware to an Arduino Mega 2560 on PORT (avrdude)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -153,6 +154,22 @@ run_gui() {
   exec "$@"
 }
 
+# --- 4. Flash the board firmware through the Mega 2560's bootloader (stk500v2, 115 200 baud,
+# reset by DTR: avrdude's "wiring" programmer; -D: the bootloader erases as it writes) ---
+flash() {
+  local port=${1:-}
+  if [ -z "$port" ]; then
+    say "usage: ./trajlab.sh flash PORT (the Mega's USB serial, e.g. /dev/ttyACM0)"
+    exit 2
+  fi
+  local hex="$BUILD_DIR/bin/firmware/trajlab-mega2560.hex"
+  if [ ! -f "$hex" ]; then
+    say "no $hex: the build makes it when avr-g++ (gcc-avr, avr-libc) is installed"
+    exit 1
+  fi
+  exec avrdude -p m2560 -c wiring -P "$port" -b 115200 -D -U "flash:w:$hex:i"
+}
+
 cmd=${1:-gui}
 case "$cmd" in
   test)
@@ -216,8 +233,14 @@ case "$cmd" in
     shift
     fuzz "$@"
     ;;
+  flash)
+    shift
+    install_packages
+    build
+    flash "$@"
+    ;;
   -h|--help|help)
-    sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     [ "$cmd" = gui ] && shift || true
