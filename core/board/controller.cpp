@@ -46,22 +46,20 @@ void Controller::sendStatus() {
   status.lastAccepted = lastAccepted_;
   status.executedTicks = s.executed;
   status.bufferFill = fill;
-  status.bufferFree = reportedCredit_ = static_cast<uint16_t>(kBufferCapacity - fill);
+  status.bufferFree = static_cast<uint16_t>(kBufferCapacity - fill);
   for (uint8_t i = 0; i < kAxes; ++i) status.pulses[i] = s.counts[i];
   writeStatus(out_ + kHeaderSize, status);
   send(Type::Status, kStatusSize);
 }
 
 void Controller::ack(uint16_t sequence) {
-  reportedCredit_ = credit();
-  writeAck(out_ + kHeaderSize, sequence, reportedCredit_);
+  writeAck(out_ + kHeaderSize, sequence, credit());
   send(Type::Ack, kAckSize);
 }
 
 void Controller::nak(NakReason reason) {
   ++counts_.naks;
-  reportedCredit_ = credit();
-  writeNak(out_ + kHeaderSize, expected_, reason, reportedCredit_);
+  writeNak(out_ + kHeaderSize, expected_, reason, credit());
   send(Type::Nak, kNakSize);
 }
 
@@ -284,17 +282,17 @@ void Controller::poll(uint32_t nowMs) {
     linkLossRaised_ = true;
     motion_.requestStop(kFaultLinkLoss);
   }
-  // The reports: every 100 ms, and the credit as soon as half the buffer has drained.
-  if (static_cast<int32_t>(nowMs - nextReportMs_) >= 0) {
-    nextReportMs_ += kReportPeriodMs;
-    if (static_cast<int32_t>(nowMs - nextReportMs_) >= 0) nextReportMs_ = nowMs + kReportPeriodMs;
-    if (state_ == State::Idle) {
-      writeHeartbeat(out_ + kHeaderSize, nowMs);
-      return send(Type::Heartbeat, kHeartbeatSize);
-    }
-    return sendStatus();
-  }
-  if (state_ != State::Idle && credit() >= reportedCredit_ + kBufferCapacity / 2) sendStatus();
+  // The reports every 100 ms. (The spec's STATUS as soon as half the buffer has drained since the
+  // credit was last reported needs nothing more: at one entry a period the 100 ms STATUS always
+  // comes first.)
+  static_assert(kBufferCapacity / 2 * kTimerPeriodUs / 1000 > kReportPeriodMs,
+                "half the buffer drains within a report period: STATUS on the half-buffer rule");
+  if (static_cast<int32_t>(nowMs - nextReportMs_) < 0) return;
+  nextReportMs_ += kReportPeriodMs;
+  if (static_cast<int32_t>(nowMs - nextReportMs_) >= 0) nextReportMs_ = nowMs + kReportPeriodMs;
+  if (state_ != State::Idle) return sendStatus();
+  writeHeartbeat(out_ + kHeaderSize, nowMs);
+  send(Type::Heartbeat, kHeartbeatSize);
 }
 
 }  // namespace board

@@ -3,9 +3,9 @@
 // mode (resources/protocol/trajlab-controller-protocol.md). It takes the received bytes with
 // their time, answers frames (sequence numbers, duplicates, credit, NAKs), fills the tick ring
 // the timer interrupt's Motion empties, and reports: HELLO when the link comes up and to a
-// HEARTBEAT outside a run, STATUS every 100 ms in a session, on every state change, in answer to
-// ESTOP and when half the buffer has drained since the credit was last reported, HEARTBEAT every
-// 100 ms in Idle. It starts safe stops (STOP, ESTOP, the link timeout while Running, the E-stop
+// HEARTBEAT outside a run, STATUS every 100 ms in a session (before half the buffer can drain: the
+// spec's half-buffer STATUS), on every state change and in answer to ESTOP, HEARTBEAT every 100 ms
+// in Idle. It starts safe stops (STOP, ESTOP, the link timeout while Running, the E-stop
 // input while Configured) and follows the ones Motion starts itself (underrun, axis limit, the
 // E-stop input while moving). A knot-mode CONFIG is answered NAK WrongMode (ticks only). No clock
 // and no I/O of its own: the caller passes the time and a function that writes bytes out.
@@ -99,7 +99,6 @@ class Controller {
   uint16_t lastAccepted_ = 0;           // the last sequenced frame accepted
   uint16_t lastSequence_ = 0;           // the last frame whose entries are all executed
   uint32_t nextEntry_ = 0;              // the run index the next TICKS must start at
-  uint16_t reportedCredit_ = 0;         // the credit the host was last told
   bool linkLossRaised_ = false;         // the link timeout has asked for its stop
 
   // TICKS frames not yet executed whole: their sequence and the run index after their last
