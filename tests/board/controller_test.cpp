@@ -210,6 +210,63 @@ TEST(BoardController, AConfigBeyondTheBoardsLimitsIsABadPayload) {
   EXPECT_EQ(naks[0].reason, NakReason::BadPayload);
 }
 
+TEST(BoardController, ARefusedConfigChangesNothing) {
+  Session board(100);
+  board.ticks(1, 0, constant(5, 1, 1));
+  board.replies();
+  // A field outside its rule: the NAK names the number the session expects, which goes on.
+  Config config = tickConfig(100);
+  config.axes[0].maxPulseRate = 0;
+  board.config(7, config);
+  auto naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 1u);
+  EXPECT_EQ(naks[0].reason, NakReason::BadPayload);
+  EXPECT_EQ(naks[0].sequence, 2);
+  EXPECT_EQ(naks[0].credit, board::kBufferCapacity - 5);
+  EXPECT_EQ(board.controller().state(), board::State::Configured);
+  // A NaN in an f64 field (knot mode's, ignored in tick mode, still a bad payload) and a method
+  // in tick mode likewise.
+  std::vector<std::uint8_t> payload = encodePayload(tickConfig(100));
+  payload[12 + 6] = 0xF8;
+  payload[12 + 7] = 0x7F;  // blend_ratio: a quiet NaN
+  board.send({MessageType::Config, 8, payload});
+  payload = encodePayload(tickConfig(100));
+  payload[1] = 3;  // method
+  board.send({MessageType::Config, 9, payload});
+  naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 2u);
+  for (const Nak& nak : naks) {
+    EXPECT_EQ(nak.reason, NakReason::BadPayload);
+    EXPECT_EQ(nak.sequence, 2);
+  }
+  board.ticks(2, 5, constant(5, 1, 1));
+  EXPECT_EQ(BoardHarness::acks(board.replies()).size(), 1u);
+}
+
+TEST(BoardController, InIdleTheNakNamesSequence0) {
+  BoardHarness board;
+  board.replies();
+  board.command(MessageType::Stop, 41);
+  const auto naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 1u);
+  EXPECT_EQ(naks[0].reason, NakReason::WrongState);
+  EXPECT_EQ(naks[0].sequence, 0);
+}
+
+TEST(BoardController, AConfigWhileRunningIsTheWrongStateAndTheRunGoesOn) {
+  Session board(1000);
+  board.ticks(1, 0, constant(200, 1, 1));
+  board.command(MessageType::Start, 2);
+  board.run(10);
+  board.replies();
+  board.config(0, tickConfig(10));
+  const auto naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 1u);
+  EXPECT_EQ(naks[0].reason, NakReason::WrongState);
+  EXPECT_EQ(naks[0].sequence, 3);
+  EXPECT_EQ(board.controller().state(), board::State::Running);
+}
+
 TEST(BoardController, SequencedFramesBeforeConfigAreTheWrongState) {
   BoardHarness board;
   board.replies();
