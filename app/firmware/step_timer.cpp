@@ -142,11 +142,20 @@ using namespace trajlab::firmware;
 
 namespace {
 
+// Axis 1's steps come this much before their schedule's times: two axes at the same count step at
+// the same times, and one waits for the other's interrupt (about 86 cycles); led by half of it,
+// each waits at most half. (The earliest step of a period stays after its start: planSteps's
+// first time is at least 16 000 / 254 = 62 cycles in.)
+constexpr uint16_t kAxis1LeadCycles = 43;
+static_assert(board::kPeriodCycles / (2 * board::kMaxStepsPerPeriod) > kAxis1LeadCycles,
+              "axis 1's first step inside its period");
+
 // One axis at a period boundary: its last period's steps finished, DIR set, its steps armed on
-// its timer (the boundary on that timer is its count less the period timer's).
+// its timer (the boundary on that timer is its count less the period timer's; `lead` cycles
+// earlier).
 inline __attribute__((always_inline)) void armAxis(const AxisPlan& plan, StepSchedule& steps,
                                                    volatile uint8_t& left, const StepTimer& timer,
-                                                   uint8_t stepBit, uint8_t dirBit) {
+                                                   uint8_t stepBit, uint8_t dirBit, uint16_t lead) {
   flushSteps(left, stepBit);
   if (plan.negative)
     PORTF &= static_cast<uint8_t>(~dirBit);
@@ -157,7 +166,7 @@ inline __attribute__((always_inline)) void armAxis(const AxisPlan& plan, StepSch
   left = steps.left;
   const uint16_t sinceBoundary = TCNT4;
   const uint16_t begin = static_cast<uint16_t>(timer.count - sinceBoundary);
-  steps.next = static_cast<uint16_t>(steps.next + begin);
+  steps.next = static_cast<uint16_t>(steps.next + begin - lead);
   timer.compare = compareTime(timer.count, steps.next);
   timer.flags = _BV(OCF1A);  // a match while the interrupt was off is stale (OCFnA: bit 1)
   timer.mask = _BV(OCIE1A);
@@ -178,10 +187,11 @@ ISR(TIMER4_COMPA_vect, ISR_NOBLOCK) {
   }
   planning = true;
   cli();
-  armAxis(nextPlan[0], steps0, GPIOR0, StepTimer{TCNT1, OCR1A, TIMSK1, TIFR1}, kStep0, kDir0);
+  armAxis(nextPlan[0], steps0, GPIOR0, StepTimer{TCNT1, OCR1A, TIMSK1, TIFR1}, kStep0, kDir0, 0);
   sei();
   cli();
-  armAxis(nextPlan[1], steps1, GPIOR1, StepTimer{TCNT3, OCR3A, TIMSK3, TIFR3}, kStep1, kDir1);
+  armAxis(nextPlan[1], steps1, GPIOR1, StepTimer{TCNT3, OCR3A, TIMSK3, TIFR3}, kStep1, kDir1,
+          kAxis1LeadCycles);
   sei();
   // The next period, with the step and serial interrupts free to run meanwhile.
   int16_t pulses[board::kAxes];
