@@ -8,19 +8,20 @@ namespace board {
 
 namespace {
 
-// The payload size rule of a message: `fixed` bytes, plus 1 … maxEntries entries of `entry` bytes
-// when `entry` > 0.
+// The payload size rule of a message: `fixed` bytes, plus `fewest` … `most` entries of `entry`
+// bytes when `entry` > 0 (HELLO: 0 or 1 name of 16 bytes; KNOTS, TICKS: 1 … their most).
 struct SizeRule {
   uint16_t fixed;
   uint8_t entry;
-  uint8_t maxEntries;
+  uint8_t fewest;
+  uint8_t most;
 };
 
 // The rules in type-byte order (type 0x01 first), from the one message table.
 constexpr SizeRule kSizeRules[] = {
 #define TRAJLAB_BOARD_SIZE_RULE(enumerator, byte, name, direction, sequenced, fixed, entry, \
-                                entries)                                                    \
-  {fixed, entry, entries},
+                                fewest, most)                                               \
+  {fixed, entry, fewest, most},
     TRAJLAB_WIRE_MESSAGES(TRAJLAB_BOARD_SIZE_RULE)
 #undef TRAJLAB_BOARD_SIZE_RULE
 };
@@ -32,9 +33,9 @@ bool payloadSizeAllowed(uint8_t type, uint16_t length) {
   if (type < 1 || type > kTypeCount) return false;
   const SizeRule& rule = kSizeRules[type - 1];
   if (rule.entry == 0) return length == rule.fixed;
-  if (length < rule.fixed + rule.entry) return false;
+  if (length < rule.fixed || (length - rule.fixed) % rule.entry != 0) return false;
   const uint16_t entries = static_cast<uint16_t>((length - rule.fixed) / rule.entry);
-  return (length - rule.fixed) % rule.entry == 0 && entries <= rule.maxEntries;
+  return entries >= rule.fewest && entries <= rule.most;
 }
 
 void FrameReceiver::pushAfterFrameOrSilence(uint8_t byte, uint32_t nowMs) {

@@ -36,15 +36,9 @@ void BoardHarness::run(int ms) {
 }
 
 std::vector<Frame> BoardHarness::replies() {
-  // The board writes each frame whole; a version-2 HELLO (60 bytes) is taken apart here until
-  // core/link speaks version 2, every other frame by link's FrameDecoder.
+  // The board writes each frame whole: each is one frame of link's FrameDecoder.
   std::vector<Frame> frames;
   for (const auto& bytes : output_) {
-    if (bytes.size() == 7 + 60 + 2 && bytes[4] == 0x01) {
-      frames.push_back({MessageType::Hello, static_cast<std::uint16_t>(bytes[5] | bytes[6] << 8),
-                        std::vector<std::uint8_t>(bytes.begin() + 7, bytes.end() - 2)});
-      continue;
-    }
     FrameDecoder decoder;
     decoder.feed(bytes);
     auto item = decoder.next();

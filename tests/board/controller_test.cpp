@@ -10,7 +10,6 @@
 
 #include "board/board_limits.h"
 #include "board_harness.h"
-#include "link/wire_fields.h"
 
 namespace trajlab::board_test {
 namespace {
@@ -38,22 +37,20 @@ TEST(BoardController, GreetsWithAVersion2HelloOfTicksOnly) {
   const auto frames = board.replies();
   ASSERT_EQ(frames.size(), 1u);
   ASSERT_EQ(frames[0].type, MessageType::Hello);
-  const auto& p = frames[0].payload;
-  ASSERT_EQ(p.size(), 60u);
-  WireReader in(p, "HELLO", 60);
-  EXPECT_EQ(in.u16("protocol_version"), 2);
-  EXPECT_EQ(in.u8("axes"), 2);
-  EXPECT_EQ(in.u8("modes"), 0x01);
-  EXPECT_EQ(in.u32("timer_period_us"), board::kTimerPeriodUs);
-  EXPECT_EQ(in.u32("buffer_capacity"), board::kBufferCapacity);
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_NEAR(in.f64("pulses_per_rad"), board::kStepsPerTurn / (2 * std::numbers::pi),
+  ASSERT_EQ(frames[0].payload.size(), 60u);
+  // TrajLab's codec reads it (and checks every field's rule).
+  const Hello hello = decodeHello(frames[0].payload);
+  EXPECT_EQ(hello.protocolVersion, 2);
+  EXPECT_EQ(hello.modes, kModeTicks);
+  EXPECT_EQ(hello.name, "mega2560-ramps");
+  EXPECT_EQ(hello.timerPeriodUs, board::kTimerPeriodUs);
+  EXPECT_EQ(hello.bufferCapacity, board::kBufferCapacity);
+  for (const AxisInfo& axis : hello.axes) {
+    EXPECT_NEAR(axis.pulsesPerRad, board::kStepsPerTurn / (2 * std::numbers::pi),
                 board::kStepsPerTurn * 1e-11);
-    EXPECT_EQ(in.u32("max_pulse_rate"), board::kMaxPulseRate);
-    EXPECT_EQ(in.u32("max_pulse_accel"), board::kMaxPulseAccel);
+    EXPECT_EQ(axis.maxPulseRate, board::kMaxPulseRate);
+    EXPECT_EQ(axis.maxPulseAccel, board::kMaxPulseAccel);
   }
-  const std::string name(p.begin() + 44, p.end());
-  EXPECT_EQ(name, std::string("mega2560-ramps") + std::string(2, '\0'));
 }
 
 TEST(BoardController, IdleSendsHeartbeatsAndAnswersOneWithHello) {
