@@ -10,14 +10,18 @@ namespace firmware {
 
 namespace {
 
-// Ring sizes: powers of two up to 256 (byte indices). 256 received bytes are 5 ms of a link
-// running flat out, the longest the main loop takes for a frame; the board sends little.
-constexpr uint8_t kRxMask = 0xFF;
+// The receive ring holds 1024 bytes: a host sends a 1033-byte TICKS frame at the line's full rate
+// (50 kB/s, 20.7 ms), faster than the main loop takes bytes while the step interrupts run (about
+// 250 cycles a byte of the 320 a byte lasts, and less of the CPU is left), so the ring takes up
+// what a frame's burst leaves behind (about 640 bytes with both axes at 40 000 steps/s); the
+// frames of a stream come a quarter of a second apart. Its indices are written by one side each
+// and read whole (the main loop in an atomic section). The board sends little: 128 bytes.
+constexpr uint16_t kRxMask = 0x3FF;
 constexpr uint8_t kTxMask = 0x7F;
 
 uint8_t rxBuffer[kRxMask + 1];
-volatile uint8_t rxHead = 0;  // written by the RX interrupt
-volatile uint8_t rxTail = 0;  // written by the main loop
+volatile uint16_t rxHead = 0;  // written by the RX interrupt
+volatile uint16_t rxTail = 0;  // written by the main loop
 uint8_t txBuffer[kTxMask + 1];
 uint8_t txHead = 0;  // the main loop's only
 uint8_t txTail = 0;
@@ -34,14 +38,23 @@ void serialBegin() {
 }
 
 uint8_t serialRead(uint8_t* bytes, uint8_t capacity) {
-  uint8_t tail = rxTail;
-  const uint8_t head = rxHead;
+  uint16_t head;
+  {
+    const uint8_t sreg = SREG;
+    cli();
+    head = rxHead;
+    SREG = sreg;
+  }
+  uint16_t tail = rxTail;
   uint8_t count = 0;
   while (tail != head && count < capacity) {
     bytes[count++] = rxBuffer[tail];
-    tail = static_cast<uint8_t>((tail + 1) & kRxMask);
+    tail = static_cast<uint16_t>((tail + 1) & kRxMask);
   }
+  const uint8_t sreg = SREG;
+  cli();
   rxTail = tail;
+  SREG = sreg;
   return count;
 }
 
@@ -67,8 +80,8 @@ using namespace trajlab::firmware;
 
 ISR(USART0_RX_vect) {
   const uint8_t byte = UDR0;
-  const uint8_t head = rxHead;
-  const uint8_t next = static_cast<uint8_t>((head + 1) & kRxMask);
+  const uint16_t head = rxHead;
+  const uint16_t next = static_cast<uint16_t>((head + 1) & kRxMask);
   // A full ring drops the byte: the frame's CRC then fails and the host resends it.
   if (next == rxTail) return;
   rxBuffer[head] = byte;

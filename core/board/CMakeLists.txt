@@ -6,7 +6,7 @@ set(TRAJLAB_BOARD_DRIVER "drv8825" CACHE STRING "Step driver timing preset: a498
 set_property(CACHE TRAJLAB_BOARD_DRIVER PROPERTY STRINGS a4988 drv8825 tmc2209)
 set(TRAJLAB_BOARD_STEPS_PER_TURN 16000 CACHE STRING
     "Steps per joint turn: full steps x microsteps x gear (pulses_per_rad = this / 2 pi)")
-set(TRAJLAB_BOARD_MAX_RATE 60000 CACHE STRING "Pulses/s per axis the board announces")
+set(TRAJLAB_BOARD_MAX_RATE 50000 CACHE STRING "Pulses/s per axis the board announces")
 set(TRAJLAB_BOARD_MAX_ACCEL 2000000 CACHE STRING "Pulses/s^2 per axis the board announces")
 if(NOT TRAJLAB_BOARD_DRIVER MATCHES "^(a4988|drv8825|tmc2209)$")
   message(FATAL_ERROR "TRAJLAB_BOARD_DRIVER = ${TRAJLAB_BOARD_DRIVER}: must be a4988, drv8825 or tmc2209")

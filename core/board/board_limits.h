@@ -3,10 +3,10 @@
 // the resolution and the limits the step generator sustains. Build options (CMake sets them):
 //   TRAJLAB_BOARD_STEPS_PER_TURN  steps per turn of a joint: full steps · microsteps · gear
 //                                 (default 200 · 16 · 5 = 16 000, 2546.48 pulses/rad)
-//   TRAJLAB_BOARD_MAX_RATE        pulses/s per axis (default 60 000: measured in simavr, every
+//   TRAJLAB_BOARD_MAX_RATE        pulses/s per axis (default 50 000: measured in simavr, every
 //                                 step lands in its period with both axes at it on the same
-//                                 schedule and the link at line rate; at most the step
-//                                 generator's 127 pulses a period)
+//                                 schedule and TICKS frames coming at the line's full 500 kbaud;
+//                                 at most the step generator's 127 pulses a period)
 //   TRAJLAB_BOARD_MAX_ACCEL       pulses/s² per axis (default 2 000 000: the motors' limit, and
 //                                 the deceleration of a safe stop the host configures)
 
@@ -18,7 +18,7 @@
 #define TRAJLAB_BOARD_STEPS_PER_TURN 16000
 #endif
 #ifndef TRAJLAB_BOARD_MAX_RATE
-#define TRAJLAB_BOARD_MAX_RATE 60000
+#define TRAJLAB_BOARD_MAX_RATE 50000
 #endif
 #ifndef TRAJLAB_BOARD_MAX_ACCEL
 #define TRAJLAB_BOARD_MAX_ACCEL 2000000
