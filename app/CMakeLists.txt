@@ -31,3 +31,9 @@ target_link_libraries(trajlab PRIVATE trajlab_ui trajlab_args trajlab_warnings)
 # The controller emulator: a thin main over the emulator core and the transports.
 add_executable(trajlab-ctl-sim ctl_sim_main.cpp)
 target_link_libraries(trajlab-ctl-sim PRIVATE trajlab_core trajlab_sim trajlab_transport trajlab_warnings)
+
+# The simulated board (simavr): built when core/board_sim found simavr.
+if(TARGET trajlab_board_sim)
+  add_executable(trajlab-avr-sim avr_sim_main.cpp)
+  target_link_libraries(trajlab-avr-sim PRIVATE trajlab_board_sim trajlab_warnings)
+endif()

@@ -32,3 +32,6 @@ endif()
 
 # trajlab_sim (MuJoCo) is a library of its own on top of trajlab_core.
 add_subdirectory(sim)
+
+# trajlab_board_sim (simavr) is a library of its own on top of trajlab_core, when simavr is found.
+add_subdirectory(board_sim)
