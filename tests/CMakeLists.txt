@@ -29,6 +29,7 @@ add_subdirectory(sim)
 add_subdirectory(tune)
 add_subdirectory(teach)
 add_subdirectory(ui)
+add_subdirectory(board_sim)
 # Timings under the sanitizers mean nothing; the long runs are run in the normal tree.
 if(NOT TRAJLAB_SANITIZE)
   add_subdirectory(bench)

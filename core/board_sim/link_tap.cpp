@@ -68,10 +68,10 @@ void LinkTap::boardFrame(const Frame& frame, std::uint64_t cycle) {
       return;
     }
     case MessageType::Ack:
-      return accepted(decodeAck(frame.payload).sequence, false, cycle);
+      return accepted(decodeAck(frame.payload).sequence, cycle);
     case MessageType::Status: {
       const Status status = decodeStatus(frame.payload);
-      accepted(status.lastAccepted, true, cycle);
+      accepted(status.lastAccepted, cycle);
       const bool stopping =
           status.state == ControllerState::Stopping || status.state == ControllerState::Faulted;
       if (stopping && cycle > configAt_ + static_cast<std::uint64_t>(kStatusAfterConfigS * cpuHz_))
@@ -84,11 +84,11 @@ void LinkTap::boardFrame(const Frame& frame, std::uint64_t cycle) {
   }
 }
 
-// The board accepted frame `sequence` (`andBefore`: and the ones before it).
-void LinkTap::accepted(std::uint16_t sequence, bool andBefore, std::uint64_t cycle) {
+// The board accepted frame `sequence` and the ones before it (within half the sequence space).
+void LinkTap::accepted(std::uint16_t sequence, std::uint64_t cycle) {
   for (auto it = pending_.begin(); it != pending_.end();) {
     const auto behind = static_cast<std::uint16_t>(sequence - it->first);
-    if (behind == 0 || (andBefore && behind < 0x8000)) {
+    if (behind < 0x8000) {
       audit_.entries(it->second.first, it->second.pulses, cycle);
       it = pending_.erase(it);
     } else {

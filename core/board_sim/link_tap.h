@@ -1,9 +1,9 @@
 #pragma once
 // The link between host and board read as it passes the simulated board's USART: the host's
 // CONFIG, TICKS, STOP and ESTOP, the board's HELLO (its timer period), ACKs and STATUS. A TICKS
-// frame's entries count as the board's once it acknowledges the frame (ACK, or a STATUS whose
-// last accepted sequence covers it): frames the board refused (out of sequence, beyond credit,
-// bad CRC) never count. The step audit is told all of it.
+// frame's entries count as the board's once it acknowledges the frame (an ACK of it or of a later
+// frame, or a STATUS whose last accepted sequence covers it): frames the board refused (out of
+// sequence, beyond credit, bad CRC) never count. The step audit is told all of it.
 
 #include <cstdint>
 #include <map>
@@ -34,7 +34,7 @@ class LinkTap {
   };
   void hostFrame(const Frame& frame, std::uint64_t cycle);
   void boardFrame(const Frame& frame, std::uint64_t cycle);
-  void accepted(std::uint16_t sequence, bool andBefore, std::uint64_t cycle);
+  void accepted(std::uint16_t sequence, std::uint64_t cycle);
 
   StepAudit& audit_;
   std::uint32_t cpuHz_;
