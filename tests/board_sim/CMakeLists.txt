@@ -22,3 +22,13 @@ add_custom_target(board_sim_pin_firmware DEPENDS ${pin_firmware})
 trajlab_gtest(board_sim_tests step_audit_test.cpp avr_sim_program_test.cpp)
 target_link_libraries(board_sim_tests PRIVATE trajlab_board_sim Qt6::Core nlohmann_json::nlohmann_json)
 add_dependencies(board_sim_tests trajlab-avr-sim board_sim_pin_firmware)
+
+# TrajLab's firmware on the simulated board, end to end (the firmware's elf from app/firmware):
+# streams in real time, the longest a minute, so a longer timeout than trajlab_gtest's.
+add_executable(board_stream_tests board_stream_test.cpp board_host_test.cpp)
+target_link_libraries(board_stream_tests PRIVATE trajlab_core trajlab_cli_core trajlab_transport
+                      Qt6::Core nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main
+                      trajlab_warnings)
+target_include_directories(board_stream_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+gtest_discover_tests(board_stream_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 400 LABELS board_sim)
+add_dependencies(board_stream_tests trajlab-avr-sim)
