@@ -61,7 +61,7 @@ std::string boardReportJson(const BoardReport& r) {
       {"required_dir_setup_us", board::kDirSetupMinNs * 1e-3},
       {"min_step_interval_us", intervals},
       {"max_step_rate", rates},
-      {"isr_vector", r.isrVector},
+      {"isr_vectors", r.isrVectors},
       {"isr_load", r.isrLoad},
       {"isr_cycles_per_step", r.isrCyclesPerStep},
       {"interrupt_load", interrupts},

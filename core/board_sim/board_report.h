@@ -10,8 +10,9 @@
 //                            from a DIR edge to the next STEP rise (null: none measured); the
 //                            driver preset's minimums beside them ("driver", "required_…")
 //   "max_step_rate"          per axis, the most steps in one timer period / the period [steps/s]
-//   "isr_load"               the step timer vector's share of the cycles from the first to the
-//                            last STEP edge ("isr_vector" names it; "isr_cycles_per_step")
+//   "isr_load"               the step timer's share of the cycles from the first to the last
+//                            STEP edge: every vector but the USARTs' ("isr_vectors" names them;
+//                            "isr_cycles_per_step": those cycles per step, both axes)
 //   "interrupt_load"         every vector that ran: its share of all simulated cycles
 //   "fell_behind_s"          simulated time lost to falling behind wall-clock time
 //   "stop"                   null, or how matching ended and the ramp after it: "cause",
@@ -35,7 +36,7 @@ struct BoardReport {
   double simulatedS = 0;
   std::uint32_t timerPeriodUs = 0;  // the board's HELLO (0: none seen)
   StepTotals steps;
-  std::string isrVector;  // "" when no interrupt ran
+  std::vector<std::string> isrVectors;  // the step timer's vectors that ran
   double isrLoad = 0;
   double isrCyclesPerStep = 0;
   std::vector<std::pair<std::string, double>> interruptLoad;

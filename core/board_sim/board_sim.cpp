@@ -186,16 +186,18 @@ std::string BoardSim::reportJson(const std::string& ended) const {
   r.simulatedS = static_cast<double>(now) / board::kCpuHz;
   r.timerPeriodUs = p.tap.timerPeriodUs();
   r.steps = p.audit.totals();
-  const int vector = p.isr.stepVector(now);
-  if (vector > 0) {
-    r.isrVector = IsrMeter::name(vector);
-    const std::uint64_t span = p.lastStep - p.firstStep;
-    const std::uint64_t inSpan = p.isr.cycles(vector, p.lastStep) - p.isrAtFirstStep[vector];
-    r.isrLoad = span > 0 ? static_cast<double>(inSpan) / span : 0;
-    const std::uint64_t steps =
-        static_cast<std::uint64_t>(std::abs(r.steps.pulses[0]) + std::abs(r.steps.pulses[1]));
-    r.isrCyclesPerStep = steps > 0 ? static_cast<double>(inSpan) / steps : 0;
+  // The step timer's vectors from the first to the last step edge.
+  std::uint64_t inSpan = 0;
+  for (int v = 1; v < IsrMeter::kVectors; ++v) {
+    if (IsrMeter::isUsart(v) || p.isr.cycles(v, now) == 0) continue;
+    r.isrVectors.push_back(IsrMeter::name(v));
+    inSpan += p.isr.cycles(v, p.lastStep) - p.isrAtFirstStep[v];
   }
+  const std::uint64_t span = p.lastStep - p.firstStep;
+  r.isrLoad = span > 0 ? static_cast<double>(inSpan) / span : 0;
+  const std::uint64_t steps =
+      static_cast<std::uint64_t>(std::abs(r.steps.pulses[0]) + std::abs(r.steps.pulses[1]));
+  r.isrCyclesPerStep = steps > 0 ? static_cast<double>(inSpan) / steps : 0;
   for (int v = 1; v < IsrMeter::kVectors; ++v)
     if (p.isr.cycles(v, now) > 0)
       r.interruptLoad.emplace_back(IsrMeter::name(v),

@@ -22,10 +22,6 @@ constexpr const char* kNames[IsrMeter::kVectors] = {
     "TIMER5_COMPB", "TIMER5_COMPC", "TIMER5_OVF",   "USART2_RX",    "USART2_UDRE",  "USART2_TX",
     "USART3_RX",    "USART3_UDRE",  "USART3_TX"};
 
-bool isUsart(int vector) {
-  return std::string(kNames[vector]).rfind("USART", 0) == 0;
-}
-
 }  // namespace
 
 IsrMeter::IsrMeter(AvrBoard& board) : board_(board) {
@@ -47,13 +43,8 @@ std::uint64_t IsrMeter::cycles(int vector, std::uint64_t now) const {
   return cycles_[vector] + (vector == current_ ? now - since_ : 0);
 }
 
-int IsrMeter::stepVector(std::uint64_t now) const {
-  int busiest = 0;
-  for (int v = 1; v < kVectors; ++v)
-    if (!isUsart(v) && cycles(v, now) > 0 &&
-        (busiest == 0 || cycles(v, now) > cycles(busiest, now)))
-      busiest = v;
-  return busiest;
+bool IsrMeter::isUsart(int vector) {
+  return name(vector).rfind("USART", 0) == 0;
 }
 
 std::string IsrMeter::name(int vector) {

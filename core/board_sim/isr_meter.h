@@ -1,7 +1,8 @@
 #pragma once
 // The share of the CPU each interrupt vector takes: simavr signals the vector running (its number,
 // 0 for none; nested ones innermost) on entry and at RETI, and the cycles between are the
-// vector's. The step timer's vector is the busiest one that is not a USART's.
+// vector's. The step timer's vectors are those that are not a USART's (TrajLab's firmware: Timer1
+// compare C at each period, A and B at each step of axis 0 and 1).
 
 #include <array>
 #include <cstdint>
@@ -19,8 +20,8 @@ class IsrMeter {
 
   // Cycles spent in `vector` until `now`.
   std::uint64_t cycles(int vector, std::uint64_t now) const;
-  // The busiest vector but the USARTs' (0 when none ran).
-  int stepVector(std::uint64_t now) const;
+  // Whether `vector` is a USART's (the link's, not the step timer's).
+  static bool isUsart(int vector);
   // avr-libc's name of a vector: "TIMER1_COMPA".
   static std::string name(int vector);
 

@@ -47,7 +47,7 @@ TEST(AvrSimProgram, TheHostsBytesEchoAndThePinsAreCounted) {
   EXPECT_GE(r["min_step_width_us"].get<double>(), 2.0);
   EXPECT_LT(r["min_step_width_us"].get<double>(), 3.0);
   EXPECT_GE(r["min_dir_setup_us"].get<double>(), 10.0);
-  EXPECT_EQ(r["isr_vector"], "TIMER1_COMPA");
+  EXPECT_EQ(r["isr_vectors"], json::array({"TIMER1_COMPA"}));
   EXPECT_GT(r["isr_load"].get<double>(), 0.0);
   EXPECT_LT(r["isr_load"].get<double>(), 0.2);
   EXPECT_GT(r["isr_cycles_per_step"].get<double>(), 0.0);

@@ -35,7 +35,8 @@ std::vector<std::uint8_t> ticks(std::uint32_t first, std::uint32_t count) {
 
 // A session opened: HELLO read, CONFIG at `sequence` acknowledged.
 Hello openSession(TestHost& host, std::uint32_t runLength, std::uint16_t sequence = 0) {
-  const Hello hello = host.hello();
+  EXPECT_TRUE(host.port().isOpen());
+  const Hello hello = host.hello().value_or(Hello{});
   EXPECT_GE(hello.axes[0].maxPulseRate, 10000u);
   EXPECT_GE(hello.axes[1].maxPulseRate, 10000u);
   host.send(MessageType::Config, sequence, encodePayload(TestHost::tickConfig(hello, runLength)));
@@ -50,10 +51,11 @@ Hello openSession(TestHost& host, std::uint32_t runLength, std::uint16_t sequenc
 TEST(BoardHost, TheHelloIsTheBoardsTickOnlyVersionTwo) {
   AvrSimProcess sim(kFirmware);
   TestHost host(sim.device());
-  const Hello hello = host.hello();
-  EXPECT_EQ(hello.protocolVersion, 2);
-  EXPECT_EQ(hello.timerPeriodUs, 1000u);
-  EXPECT_GE(hello.bufferCapacity, 254u);
+  const std::optional<Hello> hello = host.hello();
+  ASSERT_TRUE(hello);
+  EXPECT_EQ(hello->protocolVersion, 2);
+  EXPECT_EQ(hello->timerPeriodUs, 1000u);
+  EXPECT_GE(hello->bufferCapacity, 254u);
 }
 
 TEST(BoardHost, AFrameOutOfSequenceIsRefusedNamingTheNumberExpected) {

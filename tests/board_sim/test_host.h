@@ -2,9 +2,8 @@
 // A small host for the independent-host checks, written on core/link's codec alone (no
 // core/host): it opens the board's serial device raw, asks for HELLO with HEARTBEATs, sends
 // frames of its own making (at any sequence number, with a bad CRC, beyond the credit) and waits
-// for the board's answers.
-
-#include <gtest/gtest.h>
+// for the board's answers. No GoogleTest in it: the step-rate benchmark drives the board with it
+// too.
 
 #include <optional>
 
@@ -17,7 +16,7 @@ namespace trajlab {
 
 class TestHost {
  public:
-  explicit TestHost(const std::string& device) : port_(device) { EXPECT_TRUE(port_.isOpen()); }
+  explicit TestHost(const std::string& device) : port_(device) {}
 
   RawPort& port() { return port_; }
 
@@ -53,8 +52,8 @@ class TestHost {
     }
   }
 
-  // HEARTBEATs every 100 ms until a HELLO comes: its payload.
-  Hello hello() {
+  // HEARTBEATs every 100 ms until a HELLO comes: its payload (nothing within the hang deadline).
+  std::optional<Hello> hello() {
     for (int tries = 0; tries < kHangMs / 100; ++tries) {
       send(MessageType::Heartbeat, 0, encodePayload(Heartbeat{0}));
       port_.received.clear();
@@ -65,7 +64,6 @@ class TestHost {
             frame && frame->type == MessageType::Hello)
           return decodeHello(frame->payload);
     }
-    ADD_FAILURE() << "no HELLO from the board";
     return {};
   }
 
