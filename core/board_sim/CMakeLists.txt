@@ -12,6 +12,7 @@ endif()
 
 add_library(trajlab_board_sim STATIC
   avr_board.cpp
+  compare_guard.cpp
   uart_bridge.cpp
   step_audit.cpp
   isr_meter.cpp

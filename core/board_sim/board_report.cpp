@@ -76,6 +76,7 @@ std::string boardReportJson(const BoardReport& r) {
       {"bad_board_frames", r.badBoardFrames},
       {"runs", s.runs},
       {"stop", stopOf(s)},
+      {"compares_recovered", r.comparesRecovered},
       {"ended", r.ended}};
   return report.dump(2) + "\n";
 }

@@ -19,6 +19,7 @@
 //                            "from_pulses" (the last entry's pulses per period), "distance",
 //                            "duration_s", "decel" (CONFIG's [pulses/s²]), "periods" (steps per
 //                            timer period from the stop on)
+//   "compares_recovered"     timer compares simavr lost and the simulation raised (CompareGuard)
 //   "ended"                  why the simulation ended
 
 #include <array>
@@ -48,6 +49,7 @@ struct BoardReport {
   bool hostLeft = false;
   std::uint64_t bytesLost = 0;
   std::uint64_t badHostFrames = 0, badBoardFrames = 0;
+  std::uint64_t comparesRecovered = 0;
   std::string ended;
 };
 

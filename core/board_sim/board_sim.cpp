@@ -10,6 +10,7 @@
 #include "board/board_pins.h"
 #include "board_sim/avr_board.h"
 #include "board_sim/board_report.h"
+#include "board_sim/compare_guard.h"
 #include "board_sim/isr_meter.h"
 #include "board_sim/link_tap.h"
 #include "board_sim/step_audit.h"
@@ -36,6 +37,7 @@ const std::array<board::Pin, kBoardAxes> kEnablePins = {board::kAxis0Enable, boa
 struct BoardSim::Parts {
   BoardSimOptions options;
   AvrBoard board;
+  CompareGuard guard;
   StepAudit audit;
   LinkTap tap;
   IsrMeter isr;
@@ -54,6 +56,7 @@ struct BoardSim::Parts {
   explicit Parts(const BoardSimOptions& o)
       : options(o),
         board(o.firmware, board::kCpuHz),
+        guard(board),
         audit(board::kCpuHz),
         tap(audit, board::kCpuHz),
         isr(board),
@@ -213,6 +216,7 @@ std::string BoardSim::reportJson(const std::string& ended) const {
   r.bytesLost = p.bridge.bytesLost();
   r.badHostFrames = p.tap.badHostFrames();
   r.badBoardFrames = p.tap.badBoardFrames();
+  r.comparesRecovered = p.guard.raised();
   r.ended = ended;
   return boardReportJson(r);
 }
