@@ -33,8 +33,8 @@ std::string avrSimUsage() {
          "  --pty                serve the board's serial port on a pseudo-terminal\n"
          "  --report FILE.json   write the report there (pulses counted on the pins, periods,\n"
          "                       late steps, step widths, DIR setup, ISR load, …)\n"
-         "  --estop-at SECONDS   open the E-stop input (PE5 high) this long after the host\n"
-         "                       opened the port\n"
+         "  --estop-at SECONDS   open the E-stop input (PE5 high) this long after the first\n"
+         "                       step (the input is closed, low, from reset until then)\n"
          "  --vcd FILE           write the pins, the running ISR and the serial bytes as a VCD\n"
          "  --help               this text\n";
 }

@@ -48,6 +48,8 @@ std::string boardReportJson(const BoardReport& r) {
       {"simulated_s", r.simulatedS},
       {"timer_period_us", r.timerPeriodUs},
       {"pulses", s.pulses},
+      {"steps", s.steps},
+      {"start_pulses", s.startPulses},
       {"periods", s.periods},
       {"matched_pulses", s.matched},
       {"late_steps", s.lateSteps},

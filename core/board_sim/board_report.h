@@ -1,8 +1,10 @@
 #pragma once
 // The simulated board's report, a JSON object:
-//   "pulses": [a0, a1]       steps counted on the STEP pins since reset, signed by DIR
+//   "pulses": [a0, a1]       the axes' counts on the pins: the last CONFIG's "start_pulses" and
+//                            the steps counted on the STEP pins since, signed by DIR (what the
+//                            board's STATUS reports); "steps": the signed steps since reset
 //   "periods"                the run's entries the pins reached (the last one with a step)
-//   "matched_pulses"         the run's steps matched to the host's tick entries, signed
+//   "matched_pulses"         start_pulses and the run's steps matched to the host's entries
 //   "late_steps"             matched steps outside their timer period (StepAudit's grid), and
 //                            steps overdue by more than a period; "wrong_dir_steps" against
 //                            their entry's sign; "extra_steps" beyond the run's last entry

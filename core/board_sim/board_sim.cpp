@@ -118,11 +118,10 @@ struct BoardSim::Parts {
     vcdOn = true;
   }
 
-  // The E-stop pin, --estop-at after the host connected.
+  // The E-stop pin, --estop-at after the first step (mid-run, whatever the host's start-up took).
   void driveEstop() {
-    if (estopDriven || !options.estopAtS || bridge.connectedAtCycle() == 0) return;
-    const std::uint64_t at = bridge.connectedAtCycle() + cycles(*options.estopAtS);
-    if (board.cycle() < at) return;
+    if (estopDriven || !options.estopAtS || !stepped) return;
+    if (board.cycle() < firstStep + cycles(*options.estopAtS)) return;
     estopDriven = true;
     estopCycle = board.cycle();
     board.drivePin(board::kEstop.port, board::kEstop.bit, board::kEstopRunLevel == 0);
@@ -191,7 +190,7 @@ std::string BoardSim::reportJson(const std::string& ended) const {
   r.steps = p.audit.totals();
   // The step timer's vectors from the first to the last step edge.
   std::uint64_t inSpan = 0;
-  for (int v = 1; v < IsrMeter::kVectors; ++v) {
+  for (int v = 1; v < IsrMeter::kVectors && p.stepped; ++v) {
     if (IsrMeter::isUsart(v) || p.isr.cycles(v, now) == 0) continue;
     r.isrVectors.push_back(IsrMeter::name(v));
     inSpan += p.isr.cycles(v, p.lastStep) - p.isrAtFirstStep[v];

@@ -2,7 +2,8 @@
 // The simulated board: TrajLab's Mega 2560 firmware on simavr's ATmega2560 at 16 MHz, paced to
 // wall-clock time, its USART0 bridged to a pseudo-terminal (the address a host streams to), its
 // STEP and DIR pins audited against the host's tick entries (StepAudit), the E-stop input driven
-// (low from reset, high from --estop-at on), a VCD written when asked, and the report at the end.
+// (low from reset, high from --estop-at after the first step on), a VCD written when asked, and the
+// report at the end.
 //
 // It ends on the end of the input — the host closed the port after having opened it; the board
 // then runs on until it is at rest (drivers off and no step for a while, or its link timeout and

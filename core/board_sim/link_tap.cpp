@@ -37,8 +37,9 @@ void LinkTap::hostFrame(const Frame& frame, std::uint64_t cycle) {
       if (config.mode != StreamMode::Ticks) return;
       pending_.clear();
       configAt_ = cycle;
-      audit_.config(config.runLength, {config.axes[0].maxPulseAccel, config.axes[1].maxPulseAccel},
-                    config.linkTimeoutMs, cycle);
+      audit_.config(config.runLength, {config.axes[0].startPulses, config.axes[1].startPulses},
+                    {config.axes[0].maxPulseAccel, config.axes[1].maxPulseAccel},
+                    config.linkTimeoutMs);
       return;
     }
     case MessageType::Ticks: {

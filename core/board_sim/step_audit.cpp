@@ -18,8 +18,8 @@ void keepMin(std::uint64_t& least, std::uint64_t value) {
 
 }  // namespace
 
-void StepAudit::config(std::uint32_t runLength, std::array<std::uint32_t, kBoardAxes> decel,
-                       std::uint32_t linkTimeoutMs, std::uint64_t) {
+void StepAudit::config(std::uint32_t runLength, std::array<std::int32_t, kBoardAxes> startPulses,
+                       std::array<std::uint32_t, kBoardAxes> decel, std::uint32_t linkTimeoutMs) {
   phase_ = Phase::Matching;
   runLength_ = runLength;
   entries_.clear();
@@ -34,13 +34,18 @@ void StepAudit::config(std::uint32_t runLength, std::array<std::uint32_t, kBoard
   totals_.configDecel = decel;
   totals_.linkTimeoutMs = linkTimeoutMs;
   totals_.periods = 0;
-  totals_.matched = {};
+  for (std::size_t a = 0; a < kBoardAxes; ++a) {
+    totals_.startPulses[a] = startPulses[a];
+    totals_.pulses[a] = startPulses[a];
+    totals_.matched[a] = startPulses[a];
+  }
   totals_.stopped = false;
   totals_.stopCause = "";
   totals_.stopPeriods.clear();
   totals_.stopDistance = {};
   totals_.stopFromPulses = {};
   totals_.stopDurationS = 0;
+  lastMatched_ = {};
 }
 
 void StepAudit::entries(std::uint32_t first,
@@ -88,8 +93,7 @@ void StepAudit::endMatching(std::uint64_t cycle, const char* cause) {
   lastStopStep_ = cycle;
   stopFirstPeriod_ = gridPeriod(cycle);
   totals_.stopAtPeriod = stopFirstPeriod_;
-  const std::uint64_t before = stopFirstPeriod_ > 0 ? stopFirstPeriod_ - 1 : 0;
-  if (const Entry* entry = entryAt(before)) totals_.stopFromPulses = entry->pulses;
+  totals_.stopFromPulses = lastMatched_;
 }
 
 std::int64_t StepAudit::gridStart() const {
@@ -125,17 +129,18 @@ void StepAudit::step(std::size_t axis, bool level, std::uint64_t cycle) {
 void StepAudit::rise(std::size_t a, std::uint64_t cycle) {
   Axis& x = axes_[a];
   const int sign = x.dir == (board::kDirPositiveLevel != 0) ? 1 : -1;
+  totals_.steps[a] += sign;
   totals_.pulses[a] += sign;
   if (x.haveDirEdge) keepMin(totals_.minDirSetupCycles, cycle - x.dirEdge);
   if (x.haveRise) keepMin(totals_.minStepIntervalCycles[a], cycle - x.rise);
   x.rise = cycle;
   x.haveRise = true;
-  // A host that left: the board's link timeout ends the run one timeout after its last byte.
+  // A host that left: the board's link timeout has ended the run two periods after one timeout
+  // from its last byte (the board's own report of the stop usually comes first).
   const std::uint64_t timeout = std::uint64_t{totals_.linkTimeoutMs} * (cpuHz_ / 1000);
-  if (phase_ == Phase::Matching && hostLeft_ && cycle >= lastHostByte_ + timeout)
-    endMatching(
-        std::max(lastHostByte_ + timeout, lastHostByte_ + 2 * periodCycles_) - 2 * periodCycles_,
-        "host left");
+  const std::uint64_t linkLoss = lastHostByte_ + timeout + 2 * periodCycles_;
+  if (phase_ == Phase::Matching && hostLeft_ && cycle >= linkLoss)
+    endMatching(linkLoss, "host left");
   if (phase_ == Phase::Matching && periodCycles_ > 0) matchStep(a, sign, cycle);
   binStep(a, sign, cycle);
 }
@@ -175,6 +180,7 @@ void StepAudit::matchStep(std::size_t a, int sign, std::uint64_t cycle) {
     hi_ = std::min(hi_, hi);
   }
   ++x.done;
+  if (x.entry + 1 >= totals_.periods) lastMatched_ = entry->pulses;
   totals_.matched[a] += sign;
   totals_.periods = std::max<std::uint64_t>(totals_.periods, x.entry + 1);
   dropPassedEntries(cycle);

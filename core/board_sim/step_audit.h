@@ -10,10 +10,11 @@
 // A step whose DIR level disagrees with its entry's sign is a wrong-direction step.
 //
 // Matching ends where the board stops executing the host's entries: at an E-stop edge, at a
-// STOP or ESTOP from the host, at a Stopping/Faulted STATUS from the board, when an entry is
-// missing or arrived after its period began (an underrun), or one link timeout after the last byte
-// of a host that has left. The steps after that are the stop's: binned on the grid, their
-// periods kept (to check the ramp), their time and distance measured.
+// STOP or ESTOP from the host, at a Stopping/Faulted STATUS from the board (the late steps of the
+// ramp before it taken back), when an entry is missing or arrived after its period began (an
+// underrun), or two periods after one link timeout from the last byte of a host that has left. The
+// steps after that are the stop's: binned on the grid, their periods kept (to check the ramp),
+// their time and distance measured.
 
 #include <array>
 #include <cstdint>
@@ -26,8 +27,11 @@ inline constexpr std::size_t kBoardAxes = 2;
 
 // What the audit found; the report's numbers.
 struct StepTotals {
-  std::array<std::int64_t, kBoardAxes> pulses{};   // steps signed by DIR, since reset
-  std::array<std::int64_t, kBoardAxes> matched{};  // steps matched to entries, signed
+  std::array<std::int64_t, kBoardAxes> steps{};  // steps signed by DIR, since reset
+  // The axes' counts: the last CONFIG's start_pulses and the steps since (steps before a CONFIG).
+  std::array<std::int64_t, kBoardAxes> pulses{};
+  std::array<std::int64_t, kBoardAxes> startPulses{};  // the last CONFIG's
+  std::array<std::int64_t, kBoardAxes> matched{};  // start_pulses + the steps matched to entries
   std::uint64_t periods = 0;             // entries the pins executed (the last one matched)
   std::uint64_t lateSteps = 0;           // matched steps outside their period
   std::uint64_t wrongDirSteps = 0;       // matched steps with DIR against the entry's sign
@@ -42,8 +46,9 @@ struct StepTotals {
   bool stopped = false;
   const char* stopCause = "";      // "estop pin", "underrun", "host left", …
   std::uint64_t stopAtPeriod = 0;  // the grid period matching ended in
-  std::array<std::int16_t, kBoardAxes> stopFromPulses{};  // the last matched entry [pulses/period]
-  std::array<std::int64_t, kBoardAxes> stopDistance{};    // signed steps after the stop began
+  std::array<std::int16_t, kBoardAxes>
+      stopFromPulses{};                                 // the latest matched entry [pulses/period]
+  std::array<std::int64_t, kBoardAxes> stopDistance{};  // signed steps after the stop began
   double stopDurationS = 0;  // from the stop's start to its last step [s]
   std::vector<std::array<std::int32_t, kBoardAxes>> stopPeriods;  // signed steps per grid period
   std::array<std::uint32_t, kBoardAxes> configDecel{};  // CONFIG's max_pulse_accel [pulses/s²]
@@ -59,9 +64,9 @@ class StepAudit {
   // --- The link, as the bridge passed it ---
   void timerPeriod(std::uint64_t cycles) { periodCycles_ = cycles; }
   std::uint64_t periodCycles() const { return periodCycles_; }
-  // CONFIG: a new run of `runLength` entries.
-  void config(std::uint32_t runLength, std::array<std::uint32_t, kBoardAxes> decel,
-              std::uint32_t linkTimeoutMs, std::uint64_t cycle);
+  // CONFIG: a new run of `runLength` entries from the counts `startPulses`.
+  void config(std::uint32_t runLength, std::array<std::int32_t, kBoardAxes> startPulses,
+              std::array<std::uint32_t, kBoardAxes> decel, std::uint32_t linkTimeoutMs);
   // TICKS: entries `first` … of the run, accepted by the board at `cycle` (its ACK); an entry
   // seen again keeps its first time.
   void entries(std::uint32_t first, const std::vector<std::array<std::int16_t, kBoardAxes>>& pulses,
@@ -126,6 +131,7 @@ class StepAudit {
   std::array<std::int64_t, kBoardAxes> binCount_{};
   std::uint64_t stopStartCycle_ = 0, lastStopStep_ = 0;
   std::uint64_t stopFirstPeriod_ = 0;
+  std::array<std::int16_t, kBoardAxes> lastMatched_{};  // the latest entry a step matched
 };
 
 }  // namespace trajlab

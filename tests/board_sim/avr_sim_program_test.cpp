@@ -56,7 +56,7 @@ TEST(AvrSimProgram, TheHostsBytesEchoAndThePinsAreCounted) {
 }
 
 TEST(AvrSimProgram, TheEstopInputStopsTheSteps) {
-  // 20 ms after the host opened the port: before the 100 periods are through.
+  // 20 ms after the first step: before the 100 periods are through.
   AvrSimProcess sim(kPinFirmware, {"--estop-at", "0.02"});
   {
     RawPort port(sim.device());

@@ -76,6 +76,28 @@ TEST(BoardHost, AFrameOutOfSequenceIsRefusedNamingTheNumberExpected) {
   EXPECT_EQ(decodeAck(answer->payload).sequence, 1);
 }
 
+// A host may send within the credit and the window without waiting (spec, flow control): four
+// full TICKS frames back to back (4 KB, 83 ms of the line at full rate) are all accepted.
+TEST(BoardHost, FramesBackToBackAtTheLinesFullRateAreAllAccepted) {
+  AvrSimProcess sim(kFirmware);
+  TestHost host(sim.device());
+  const Hello hello = openSession(host, 2000);
+  ASSERT_GE(hello.bufferCapacity, 4 * kMaxTicksPerFrame);
+  for (std::uint16_t k = 0; k < 4; ++k)
+    host.send(MessageType::Ticks, static_cast<std::uint16_t>(k + 1),
+              ticks(k * kMaxTicksPerFrame, kMaxTicksPerFrame));
+  // The board's STATUS (every 100 ms) until it has accepted them all, or says it never will.
+  std::optional<Status> status;
+  for (int reports = 0; reports < 20; ++reports) {
+    const std::optional<Frame> frame = host.next(MessageType::Status);
+    ASSERT_TRUE(frame);
+    status = decodeStatus(frame->payload);
+    if (status->lastAccepted == 4) break;
+  }
+  EXPECT_EQ(status->lastAccepted, 4);
+  EXPECT_EQ(status->bufferFill, 4 * kMaxTicksPerFrame);
+}
+
 TEST(BoardHost, AFrameWithABadCrcIsIgnored) {
   AvrSimProcess sim(kFirmware);
   TestHost host(sim.device());

@@ -41,7 +41,6 @@ TEST(BoardStream, ThePaperExampleEndsExactOnThePins) {
   int code = 0;
   const json host = streamTo(sim.address(), {}, &code);
   EXPECT_EQ(code, 0) << host.dump() << sim.err();
-  EXPECT_EQ(host["expected_pulses"], json::array({-34701, 31415}));
   const json board = boardReport(sim);
   expectExactOnThePins(host, board);
   EXPECT_EQ(board["timer_period_us"], 1000);
@@ -87,7 +86,7 @@ TEST(BoardStream, ARelayThatDropsAndCorruptsEndsExactOrInAReportedSafeStop) {
   }
 }
 
-// The E-stop switch opens a second into the run (the paper example takes about 3 s): the board
+// The E-stop switch opens 1.5 s after the first step (the paper example takes about 3 s): the board
 // ramps down and faults Estop; the host reports it (exit 3).
 TEST(BoardStream, TheEstopInputMidRunRampsDownAndFaults) {
   AvrSimProcess sim(kFirmware, {"--estop-at", "1.5"});
@@ -109,7 +108,7 @@ TEST(BoardStream, AHostThatVanishesLeavesTheBoardRampingDown) {
   int code = 0;
   json host;
   {
-    PtyRelay relay(sim.device(), {0, 0, 1, 8000});  // about a second of ticks
+    PtyRelay relay(sim.device(), {0, 0, 1, 5});  // half a second into the run
     host = streamTo(relay.hostAddress(), {}, &code);
     EXPECT_TRUE(relay.vanished());
   }

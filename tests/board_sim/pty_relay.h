@@ -2,8 +2,9 @@
 // A relay between a host and the simulated board for fault tests: it opens the board's serial
 // device, offers the host a pseudo-terminal of its own, and passes the bytes both ways as they
 // come, a chunk (what one read gives, about a frame) at a time: dropped or with one byte
-// corrupted at the given probabilities (seeded), or — to make the host vanish — both sides closed
-// after a number of the host's bytes (the board sees its port closed, the host its link lost).
+// corrupted at the given probabilities (seeded), or — to make the host vanish mid-run — both
+// sides closed once the board has reported Running a number of times (its STATUS, every 100 ms:
+// the board sees its port closed, the host its link lost).
 
 #include <fcntl.h>
 #include <poll.h>
@@ -24,7 +25,7 @@ struct RelayFaults {
   double drop = 0;     // a chunk lost [probability]
   double corrupt = 0;  // a chunk with one byte changed [probability]
   unsigned seed = 1;
-  long vanishAfter = -1;  // the host's bytes after which both sides close (−1: never)
+  int vanishAfter = -1;  // the board's Running STATUS frames before both sides close (−1: never)
 };
 
 class PtyRelay {
@@ -70,12 +71,13 @@ class PtyRelay {
       }
   }
 
-  // One chunk from `from` to `to`, its faults applied; the host's bytes counted.
+  // One chunk from `from` to `to`, its faults applied; the board's chunks watched for Running.
   void pass(int from, int to, bool fromHost) {
     std::uint8_t chunk[4096];
-    const ssize_t got = ::read(from, chunk, sizeof chunk);
+    ssize_t got = ::read(from, chunk, sizeof chunk);
     if (got <= 0) return;
-    if (fromHost && faults_.vanishAfter >= 0 && (hostBytes_ += got) >= faults_.vanishAfter) {
+    if (!fromHost && faults_.vanishAfter >= 0 &&
+        (runningReports_ += running(chunk, got)) >= faults_.vanishAfter) {
       vanished_ = true;
       closeAll();
       return;
@@ -98,6 +100,25 @@ class PtyRelay {
     }
   }
 
+  // The STATUS frames in the board's bytes that say Running: sync, length 28, type 0x08,
+  // sequence (2 bytes), then the state 2.
+  int running(const std::uint8_t* chunk, ssize_t got) {
+    static constexpr int kStatus[] = {0xA5, 0x5A, 0x1C, 0x00, 0x08, -1, -1, 0x02};
+    int found = 0;
+    for (ssize_t i = 0; i < got; ++i) {
+      const int want = kStatus[matched_];
+      if (want < 0 || chunk[i] == want) {
+        if (++matched_ == sizeof kStatus / sizeof kStatus[0]) {
+          ++found;
+          matched_ = 0;
+        }
+      } else {
+        matched_ = chunk[i] == kStatus[0] ? 1 : 0;
+      }
+    }
+    return found;
+  }
+
   void relay() {
     while (!stop_ && !vanished_) {
       pollfd fds[2] = {{host_, POLLIN, 0}, {board_, POLLIN, 0}};
@@ -113,7 +134,8 @@ class PtyRelay {
   std::string hostDevice_;
   std::thread thread_;
   std::atomic<bool> stop_{false}, vanished_{false};
-  long hostBytes_ = 0;
+  int runningReports_ = 0;   // the board's Running STATUS frames so far
+  std::size_t matched_ = 0;  // bytes of such a frame matched so far
   std::atomic<long> dropped_{0}, corrupted_{0};
 };
 

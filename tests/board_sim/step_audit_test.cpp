@@ -18,8 +18,8 @@ struct AuditRun {
   explicit AuditRun(const std::vector<std::array<std::int16_t, 2>>& entries,
                     std::uint32_t length = 0) {
     audit.timerPeriod(T);
-    audit.config(length ? length : static_cast<std::uint32_t>(entries.size()), {1000, 1000}, 100,
-                 0);
+    audit.config(length ? length : static_cast<std::uint32_t>(entries.size()), {0, 0}, {1000, 1000},
+                 100);
     audit.entries(0, entries, 0);
   }
   // A step pulse on `axis` at `cycle`, DIR at `positive` from well before.
@@ -40,6 +40,7 @@ TEST(StepAudit, StepsInTheirPeriodsMatchExactly) {
   run.step(1, t0 + 2 * T + 8000, true);
   const StepTotals t = run.audit.totals();
   EXPECT_EQ(t.pulses, (std::array<std::int64_t, 2>{3, 0}));
+  EXPECT_EQ(t.steps, t.pulses);
   EXPECT_EQ(t.matched, t.pulses);
   EXPECT_EQ(t.periods, 3u);
   EXPECT_EQ(t.lateSteps, 0u);
@@ -78,7 +79,7 @@ TEST(StepAudit, StepsThatNeverCameAreOverdue) {
 TEST(StepAudit, AnEntryAcknowledgedAfterItsPeriodBeganIsAnUnderrun) {
   StepAudit audit(kHz);
   audit.timerPeriod(T);
-  audit.config(3, {1000, 1000}, 100, 0);
+  audit.config(3, {0, 0}, {1000, 1000}, 100);
   audit.entries(0, {{1, 0}, {1, 0}}, 0);
   audit.dir(0, true, 100);
   audit.step(0, true, 5000);
@@ -103,7 +104,7 @@ TEST(StepAudit, AfterAnEstopTheStepsAreTheRampsPerPeriod) {
   const StepTotals t = run.audit.totals();
   EXPECT_TRUE(t.stopped);
   EXPECT_STREQ(t.stopCause, "E-stop pin");
-  EXPECT_EQ(t.stopFromPulses[0], 4);
+  EXPECT_EQ(t.stopFromPulses[0], 4);  // the latest entry a step matched
   ASSERT_EQ(t.stopPeriods.size(), 2u);
   EXPECT_EQ(t.stopPeriods[0][0], 3);
   EXPECT_EQ(t.stopPeriods[1][0], 1);
@@ -113,12 +114,12 @@ TEST(StepAudit, AfterAnEstopTheStepsAreTheRampsPerPeriod) {
   EXPECT_NEAR(t.stopDurationS, (2 * T + 2000 - T) / double(kHz), 1e-9);
 }
 
-TEST(StepAudit, AHostThatLeftEndsMatchingOneLinkTimeoutAfterItsLastByte) {
+TEST(StepAudit, AHostThatLeftEndsMatchingALinkTimeoutAfterItsLastByte) {
   AuditRun run({{1, 0}, {1, 0}}, 1000);
   run.audit.hostByte(100);
   run.audit.hostLeft();
   run.step(0, 5000, true);
-  run.step(0, 100 + 100 * (kHz / 1000) + 5000, true);  // after the 100 ms link timeout
+  run.step(0, 100 + 100 * (kHz / 1000) + 2 * T + 5000, true);  // the 100 ms timeout and 2 periods
   const StepTotals t = run.audit.totals();
   EXPECT_TRUE(t.stopped);
   EXPECT_STREQ(t.stopCause, "host left");
@@ -140,12 +141,13 @@ TEST(StepAudit, AReportedStopTakesBackTheRampsLateSteps) {
 TEST(StepAudit, ANewConfigStartsANewRun) {
   AuditRun run({{1, 0}});
   run.step(0, 5000, true);
-  run.audit.config(1, {1000, 1000}, 100, 10 * T);
+  run.audit.config(1, {0, 0}, {1000, 1000}, 100);
   run.audit.entries(0, {{-1, 0}}, 10 * T);
   run.step(0, 11 * T + 5000, false);
   const StepTotals t = run.audit.totals();
   EXPECT_EQ(t.runs, 2u);
-  EXPECT_EQ(t.pulses[0], 0);
+  EXPECT_EQ(t.steps[0], 0);
+  EXPECT_EQ(t.pulses[0], -1);
   EXPECT_EQ(t.matched[0], -1);
   EXPECT_EQ(t.lateSteps, 0u);
 }
