@@ -19,8 +19,8 @@ struct SizeRule {
 // The rules in type-byte order (type 0x01 first), from the one message table.
 constexpr SizeRule kSizeRules[] = {
 #define TRAJLAB_BOARD_SIZE_RULE(enumerator, byte, name, direction, sequenced, fixed, entry, \
-                                entries)                                                    \
-  {fixed, entry, entries},
+                                fewest, most)                                               \
+  {fixed, entry, most},
     TRAJLAB_WIRE_MESSAGES(TRAJLAB_BOARD_SIZE_RULE)
 #undef TRAJLAB_BOARD_SIZE_RULE
 };
