@@ -54,6 +54,8 @@ TEST(BoardHost, TheHelloIsTheBoardsTickOnlyVersionTwo) {
   const std::optional<Hello> hello = host.hello();
   ASSERT_TRUE(hello);
   EXPECT_EQ(hello->protocolVersion, 2);
+  EXPECT_EQ(hello->modes, kModeTicks);
+  EXPECT_EQ(hello->name, "mega2560-ramps");
   EXPECT_EQ(hello->timerPeriodUs, 1000u);
   EXPECT_GE(hello->bufferCapacity, 254u);
 }

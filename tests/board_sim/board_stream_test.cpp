@@ -48,6 +48,19 @@ TEST(BoardStream, ThePaperExampleEndsExactOnThePins) {
 }
 
 // One minute at the board's 1 ms period: 60 000 entries, many times its buffer, in real time.
+// Knot mode needs the planner the board does not have: refused before the first frame, naming it.
+TEST(BoardStream, KnotModeIsRefusedBeforeTheFirstFrame) {
+  AvrSimProcess sim(kFirmware);
+  const CliResult r = runCoreCli({"stream", kPaper, "--to", sim.address(), "--mode", "knots"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "controller \"mega2560-ramps\" at " + sim.address() +
+                " runs tick mode only (HELLO modes = ticks): stream with --mode ticks");
+  const json board = boardReport(sim);
+  EXPECT_EQ(board["runs"], 0);
+  EXPECT_EQ(board["steps"], json::array({0, 0}));
+}
+
 TEST(BoardStream, AOneMinutePathEndsExactOnThePins) {
   AvrSimProcess sim(kFirmware);
   int code = 0;
