@@ -33,6 +33,8 @@
 //                       every method, build the model, simulate each (target < 1 s wall)
 //   StreamMemory/<knots> peak RSS of a fresh process streaming the paper example with that many
 //                       knots (in-process streamPlan, and trajlab-cli plan --stream)
+//   BoardStepRate/<n>, BoardPaperIsrLoad  the board firmware's step generator in simavr
+//                       (board_step_rate.cpp; built when simavr and the firmware are)
 // Run: ./trajlab.sh bench [--benchmark_filter=REGEX] [--benchmark_repetitions=N].
 
 #include <benchmark/benchmark.h>

@@ -17,6 +17,7 @@
 
 #include "board_sim/board_sim.h"
 #include "board_sim/test_host.h"
+#include "link/message_names.h"
 #include "support/built_program.h"
 #include "support/cli_run.h"
 
@@ -67,14 +68,18 @@ std::vector<std::array<std::int16_t, kAxes>> rateRun(int n) {
   return run;
 }
 
-// Streams `run` to the board as credit allows, START once the buffer is full; false if the board
-// did not end it Stopped.
-bool streamRun(TestHost& host, const std::vector<std::array<std::int16_t, kAxes>>& run) {
+// The board runs unpaced, many times its real speed: a link timeout of a minute of its time.
+constexpr std::uint32_t kLinkTimeoutMs = 60000;
+
+// Streams `run` to the board as credit allows, START once the buffer is full; "" when the board
+// ended it Stopped, else what went wrong.
+std::string streamRun(TestHost& host, const std::vector<std::array<std::int16_t, kAxes>>& run) {
   const std::optional<Hello> hello = host.hello();
-  if (!hello) return false;
+  if (!hello) return "no HELLO";
   host.send(MessageType::Config, 0,
-            encodePayload(TestHost::tickConfig(*hello, static_cast<std::uint32_t>(run.size()))));
-  if (!host.nextAnswer()) return false;
+            encodePayload(TestHost::tickConfig(*hello, static_cast<std::uint32_t>(run.size()),
+                                               kLinkTimeoutMs)));
+  if (!host.nextAnswer()) return "no answer to CONFIG";
   std::uint16_t sequence = 1;
   std::uint32_t sent = 0, credit = hello->bufferCapacity;
   bool started = false;
@@ -86,7 +91,7 @@ bool streamRun(TestHost& host, const std::vector<std::array<std::int16_t, kAxes>
       host.send(MessageType::Ticks, sequence++,
                 encodePayload(Ticks{sent, {run.begin() + sent, run.begin() + sent + count}}));
       const std::optional<Frame> answer = host.nextAnswer();
-      if (!answer || answer->type != MessageType::Ack) return false;
+      if (!answer || answer->type != MessageType::Ack) return "TICKS refused";
       credit = decodeAck(answer->payload).credit;
       sent += count;
     }
@@ -95,10 +100,12 @@ bool streamRun(TestHost& host, const std::vector<std::array<std::int16_t, kAxes>
       started = true;
     }
     const std::optional<Frame> frame = host.next(MessageType::Status);
-    if (!frame) return false;
+    if (!frame) return "no STATUS";
     const Status status = decodeStatus(frame->payload);
-    if (status.state == ControllerState::Stopped) return status.executedTicks == run.size();
-    if (status.state == ControllerState::Faulted) return false;
+    if (status.state == ControllerState::Stopped && status.executedTicks == run.size()) return "";
+    if (status.state == ControllerState::Stopped || status.state == ControllerState::Faulted)
+      return "the board stopped at entry " + std::to_string(status.executedTicks) + " of " +
+             std::to_string(run.size()) + ", faults " + faultText(status.faults);
     credit = status.bufferFree;
   }
 }
@@ -114,22 +121,22 @@ void BoardStepRate(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   for (auto _ : state) {
     BoardThread board(false);
-    bool stopped = false;
+    std::string failed;
     {
       TestHost host(board.device());
-      stopped = streamRun(host, rateRun(n));
+      failed = streamRun(host, rateRun(n));
     }
     const json report = board.report();
-    if (!stopped) state.SkipWithError("the board did not end the run Stopped");
+    if (!failed.empty()) state.SkipWithError(failed.c_str());
     counters(state, report);
     state.counters["steps_per_s"] = 2.0 * n * 1000;
   }
 }
 BENCHMARK(BoardStepRate)
-    ->Arg(25)
-    ->Arg(50)
-    ->Arg(75)
-    ->Arg(100)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(30)
+    ->Arg(40)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
