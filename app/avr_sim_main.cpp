@@ -40,14 +40,14 @@ int run(trajlab::AvrSimCommand command) {
   FILE* address = ::fdopen(out, "w");
   BoardSim sim(command.board);
   sim.setLog([](const std::string& line) { std::cerr << line << std::endl; });
-  std::fprintf(address, "%s\n", sim.address().c_str());
-  std::fflush(address);
-
+  // The signals first: a parent may send SIGTERM as soon as it has read the address.
   struct sigaction action {};
   action.sa_handler = onSignal;
   ::sigaction(SIGINT, &action, nullptr);
   ::sigaction(SIGTERM, &action, nullptr);
   ::signal(SIGPIPE, SIG_IGN);
+  std::fprintf(address, "%s\n", sim.address().c_str());
+  std::fflush(address);
 
   const std::string ended = sim.run(gStop);
   std::cerr << "trajlab-avr-sim: " << ended << "\n";
