@@ -10,7 +10,6 @@
 
 #include "board/board_limits.h"
 #include "board_harness.h"
-#include "link/wire_fields.h"
 
 namespace trajlab::board_test {
 namespace {
@@ -38,22 +37,20 @@ TEST(BoardController, GreetsWithAVersion2HelloOfTicksOnly) {
   const auto frames = board.replies();
   ASSERT_EQ(frames.size(), 1u);
   ASSERT_EQ(frames[0].type, MessageType::Hello);
-  const auto& p = frames[0].payload;
-  ASSERT_EQ(p.size(), 60u);
-  WireReader in(p, "HELLO", 60);
-  EXPECT_EQ(in.u16("protocol_version"), 2);
-  EXPECT_EQ(in.u8("axes"), 2);
-  EXPECT_EQ(in.u8("modes"), 0x01);
-  EXPECT_EQ(in.u32("timer_period_us"), board::kTimerPeriodUs);
-  EXPECT_EQ(in.u32("buffer_capacity"), board::kBufferCapacity);
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_NEAR(in.f64("pulses_per_rad"), board::kStepsPerTurn / (2 * std::numbers::pi),
+  ASSERT_EQ(frames[0].payload.size(), 60u);
+  // TrajLab's codec reads it (and checks every field's rule).
+  const Hello hello = decodeHello(frames[0].payload);
+  EXPECT_EQ(hello.protocolVersion, 2);
+  EXPECT_EQ(hello.modes, kModeTicks);
+  EXPECT_EQ(hello.name, "mega2560-ramps");
+  EXPECT_EQ(hello.timerPeriodUs, board::kTimerPeriodUs);
+  EXPECT_EQ(hello.bufferCapacity, board::kBufferCapacity);
+  for (const AxisInfo& axis : hello.axes) {
+    EXPECT_NEAR(axis.pulsesPerRad, board::kStepsPerTurn / (2 * std::numbers::pi),
                 board::kStepsPerTurn * 1e-11);
-    EXPECT_EQ(in.u32("max_pulse_rate"), board::kMaxPulseRate);
-    EXPECT_EQ(in.u32("max_pulse_accel"), board::kMaxPulseAccel);
+    EXPECT_EQ(axis.maxPulseRate, board::kMaxPulseRate);
+    EXPECT_EQ(axis.maxPulseAccel, board::kMaxPulseAccel);
   }
-  const std::string name(p.begin() + 44, p.end());
-  EXPECT_EQ(name, std::string("mega2560-ramps") + std::string(2, '\0'));
 }
 
 TEST(BoardController, IdleSendsHeartbeatsAndAnswersOneWithHello) {
@@ -208,6 +205,63 @@ TEST(BoardController, AConfigBeyondTheBoardsLimitsIsABadPayload) {
   const auto naks = BoardHarness::naks(board.replies());
   ASSERT_EQ(naks.size(), 1u);
   EXPECT_EQ(naks[0].reason, NakReason::BadPayload);
+}
+
+TEST(BoardController, ARefusedConfigChangesNothing) {
+  Session board(100);
+  board.ticks(1, 0, constant(5, 1, 1));
+  board.replies();
+  // A field outside its rule: the NAK names the number the session expects, which goes on.
+  Config config = tickConfig(100);
+  config.axes[0].maxPulseRate = 0;
+  board.config(7, config);
+  auto naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 1u);
+  EXPECT_EQ(naks[0].reason, NakReason::BadPayload);
+  EXPECT_EQ(naks[0].sequence, 2);
+  EXPECT_EQ(naks[0].credit, board::kBufferCapacity - 5);
+  EXPECT_EQ(board.controller().state(), board::State::Configured);
+  // A NaN in an f64 field (knot mode's, ignored in tick mode, still a bad payload) and a method
+  // in tick mode likewise.
+  std::vector<std::uint8_t> payload = encodePayload(tickConfig(100));
+  payload[12 + 6] = 0xF8;
+  payload[12 + 7] = 0x7F;  // blend_ratio: a quiet NaN
+  board.send({MessageType::Config, 8, payload});
+  payload = encodePayload(tickConfig(100));
+  payload[1] = 3;  // method
+  board.send({MessageType::Config, 9, payload});
+  naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 2u);
+  for (const Nak& nak : naks) {
+    EXPECT_EQ(nak.reason, NakReason::BadPayload);
+    EXPECT_EQ(nak.sequence, 2);
+  }
+  board.ticks(2, 5, constant(5, 1, 1));
+  EXPECT_EQ(BoardHarness::acks(board.replies()).size(), 1u);
+}
+
+TEST(BoardController, InIdleTheNakNamesSequence0) {
+  BoardHarness board;
+  board.replies();
+  board.command(MessageType::Stop, 41);
+  const auto naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 1u);
+  EXPECT_EQ(naks[0].reason, NakReason::WrongState);
+  EXPECT_EQ(naks[0].sequence, 0);
+}
+
+TEST(BoardController, AConfigWhileRunningIsTheWrongStateAndTheRunGoesOn) {
+  Session board(1000);
+  board.ticks(1, 0, constant(200, 1, 1));
+  board.command(MessageType::Start, 2);
+  board.run(10);
+  board.replies();
+  board.config(0, tickConfig(10));
+  const auto naks = BoardHarness::naks(board.replies());
+  ASSERT_EQ(naks.size(), 1u);
+  EXPECT_EQ(naks[0].reason, NakReason::WrongState);
+  EXPECT_EQ(naks[0].sequence, 3);
+  EXPECT_EQ(board.controller().state(), board::State::Running);
 }
 
 TEST(BoardController, SequencedFramesBeforeConfigAreTheWrongState) {
