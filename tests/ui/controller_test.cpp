@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -24,6 +25,7 @@
 #include <QTest>
 #include <chrono>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "common/error.h"
@@ -476,6 +478,43 @@ TEST_F(ControllerPanelTest, TheSimulatedBoardIsTheOtherLocalControllerAndAMissin
       << status;
   EXPECT_FALSE(panel->emulatorRunning());
   EXPECT_TRUE(panel->localKindBox()->isEnabled());
+}
+
+// Issue 22: the dock starts the simulated board (the firmware in simavr on a pty), connects to it
+// over its serial address and streams the paper example: ok at the planned counts, and the
+// STEP/DIR pins the simulator counted equal them too.
+TEST_F(ControllerPanelTest, StreamsThePaperExampleToTheSimulatedBoardPinForPin) {
+  const std::string program = builtProgram("trajlab-avr-sim");
+  if (!QFile::exists(QString::fromStdString(program)))
+    GTEST_SKIP() << "no simavr in this build: " << program;
+  qputenv("TRAJLAB_AVR_SIM", program.c_str());
+  QTemporaryDir folder;
+  const QString reportFile = folder.filePath("board.json");
+  panel->localKindBox()->setCurrentIndex(1);
+  panel->emulatorOptionsField()->setText("--report " + reportFile);
+  QTest::mouseClick(panel->emulatorButton(), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return panel->isConnected(); }, kWaitMs))
+      << panel->emulatorStatusLabel()->text().toStdString();
+  EXPECT_TRUE(panel->emulatorStatusLabel()->text().startsWith("simulated board running on serial:"))
+      << panel->emulatorStatusLabel()->text().toStdString();
+  ASSERT_TRUE(panel->hello().has_value());
+  EXPECT_EQ(panel->hello()->name, "mega2560-ramps");
+  EXPECT_TRUE(panel->helloLabel()->text().contains("runs <b>ticks</b>"));
+
+  const StreamReport report = streamToTheEnd();
+  ASSERT_TRUE(report.ok) << report.error;
+  EXPECT_EQ(report.controllerPulses, report.expectedPulses);
+  EXPECT_TRUE(panel->resultText().startsWith("ok: ")) << panel->resultText().toStdString();
+
+  // Stopped, the simulator writes what the pins did.
+  stopEmulator();
+  QFile file(reportFile);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly)) << reportFile.toStdString();
+  const nlohmann::json pins = nlohmann::json::parse(file.readAll().toStdString());
+  EXPECT_EQ(pins.at("pulses").at(0).get<std::int64_t>(), report.expectedPulses[0]);
+  EXPECT_EQ(pins.at("pulses").at(1).get<std::int64_t>(), report.expectedPulses[1]);
+  EXPECT_EQ(pins.at("late_steps").get<long>(), 0);
+  qunsetenv("TRAJLAB_AVR_SIM");
 }
 
 // Stopping the emulator closes our link to it first: "not connected", not a lost link; its totals
