@@ -139,7 +139,7 @@ sanitized_tree() {
 # The suites whose tests wait on threads, processes, timers and links (ctest labels: the tests'
 # folders): the window and its docks (recovery, tour, sweep and controller panels), the emulator,
 # the host, streaming, the link and its transports, sweeps. `stress` runs them under load.
-STRESS_AREAS=(ui emulator host stream link transport tune)
+STRESS_AREAS=(ui emulator host stream link transport tune board_sim)
 
 # --- 3. Run a GUI program, under xvfb-run when there is no display ---
 run_gui() {
