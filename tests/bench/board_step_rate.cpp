@@ -137,6 +137,7 @@ BENCHMARK(BoardStepRate)
     ->Arg(20)
     ->Arg(30)
     ->Arg(40)
+    ->Arg(50)  // the shipped firmware's announced limit: 50 000 steps/s an axis
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
