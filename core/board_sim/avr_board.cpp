@@ -1,5 +1,7 @@
 #include "board_sim/avr_board.h"
 
+#include <cstdlib>
+
 #include <avr_extint.h>
 #include <avr_ioport.h>
 #include <sim_avr.h>
@@ -56,6 +58,9 @@ AvrBoard::AvrBoard(const std::string& elfPath, std::uint32_t cpuHz) : cpuHz_(cpu
   avr_init(avr_);
   firmware.frequency = cpuHz;
   avr_load_firmware(avr_, &firmware);
+  // The core holds copies of the program, EEPROM, fuses and lock bits: ours are given back.
+  for (std::uint8_t* copied : {firmware.flash, firmware.eeprom, firmware.fuse, firmware.lockbits})
+    std::free(copied);
   avr_->frequency = cpuHz;
   avr_->sleep = noSleep;
 }
