@@ -250,13 +250,17 @@ const MethodInfo& methodInfo(Method method) {
   throw Error("unknown planner method " + std::to_string(static_cast<int>(method)));
 }
 
-Method methodFromId(std::string_view id) {
+std::string methodIdList() {
   std::string known;
-  for (const MethodInfo& info : allMethods()) {
-    if (info.id == id) return info.method;
+  for (const MethodInfo& info : allMethods())
     known += (known.empty() ? "" : ", ") + std::string(info.id);
-  }
-  throw Error("unknown planner method '" + printable(id) + "' (known: " + known + ")");
+  return known;
+}
+
+Method methodFromId(std::string_view id) {
+  for (const MethodInfo& info : allMethods())
+    if (info.id == id) return info.method;
+  throw Error("unknown planner method '" + printable(id) + "' (known: " + methodIdList() + ")");
 }
 
 }  // namespace trajlab

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -90,5 +91,7 @@ const std::vector<MethodInfo>& allMethods();
 const MethodInfo& methodInfo(Method method);
 // Throws Error "unknown planner method 'x' (known: linear, cubic, …)".
 Method methodFromId(std::string_view id);
+// Every method's id in the list's order, as messages list them: "linear, cubic, …".
+std::string methodIdList();
 
 }  // namespace trajlab

@@ -90,14 +90,6 @@ TEST(Scenario, SetOverridesAnyValue) {
   }
 }
 
-// Every method's id, in the list's order, as an unknown method's message lists them.
-std::string knownMethodIds() {
-  std::string known;
-  for (const MethodInfo& info : allMethods())
-    known += (known.empty() ? "" : ", ") + std::string(info.id);
-  return known;
-}
-
 struct BadCase {
   const char* what;
   std::string override;  // applied to the paper example's file
@@ -163,9 +155,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"zero speed", "timing.speed=0", "timing.speed = 0 must be positive [m/s]"},
         BadCase{"bad servo period", "servo_period=-0.001",
                 "servo_period = -0.001 must be positive [s]"},
-        BadCase{
-            "unknown method", "planner.method=\"spline\"",
-            "planner.method: unknown planner method 'spline' (known: " + knownMethodIds() + ")"},
+        BadCase{"unknown method", "planner.method=\"spline\"",
+                "planner.method: unknown planner method 'spline' (known: " + methodIdList() + ")"},
         BadCase{"format version", "trajlab=2", "trajlab = 2: this TrajLab reads format version 1"}),
     [](const ::testing::TestParamInfo<BadCase>& info) {
       std::string name = info.param.what;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/error.h"
 #include "knot_sets.h"
 #include "plan/batch.h"
@@ -62,12 +64,12 @@ TEST(MethodTable, ThePapersMethodsComeFirstInItsOrderWithItsNames) {
 
 // An unknown id is refused with every known one, in the list's order.
 TEST(MethodTable, UnknownIdListsTheKnownOnes) {
-  std::string known;
-  for (const MethodInfo& info : allMethods())
-    known += (known.empty() ? "" : ", ") + std::string(info.id);
+  const std::string known = methodIdList();
   EXPECT_EQ(errorOf([] { methodFromId("xyz"); }),
             "unknown planner method 'xyz' (known: " + known + ")");
   EXPECT_EQ(known.substr(0, 32), "linear, cubic, cubic-quartic-end");
+  EXPECT_EQ(std::count(known.begin(), known.end(), ','),
+            static_cast<long>(allMethods().size()) - 1);
 }
 
 TEST(Validate, BadSettingsNameKeyValueAndRange) {
