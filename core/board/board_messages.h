@@ -20,16 +20,40 @@ enum class Type : uint8_t {
 #undef TRAJLAB_BOARD_TYPE
 };
 
+// A message's fixed part and its entry [bytes], from the one message table.
+constexpr uint16_t fixedSize(Type type) {
+  switch (type) {
+#define TRAJLAB_BOARD_FIXED(enumerator, byte, name, direction, sequenced, fixed, ...) \
+  case Type::enumerator:                                                              \
+    return fixed;
+    TRAJLAB_WIRE_MESSAGES(TRAJLAB_BOARD_FIXED)
+#undef TRAJLAB_BOARD_FIXED
+  }
+  return 0;
+}
+constexpr uint16_t entrySize(Type type) {
+  switch (type) {
+#define TRAJLAB_BOARD_ENTRY(enumerator, byte, name, direction, sequenced, fixed, entry, ...) \
+  case Type::enumerator:                                                                     \
+    return entry;
+    TRAJLAB_WIRE_MESSAGES(TRAJLAB_BOARD_ENTRY)
+#undef TRAJLAB_BOARD_ENTRY
+  }
+  return 0;
+}
+
 // Payload sizes the board writes or reads whole [bytes].
-constexpr uint16_t kHelloSize = 60;  // version 2
-constexpr uint16_t kStatusSize = 28;
-constexpr uint16_t kAckSize = 8;
-constexpr uint16_t kNakSize = 8;
-constexpr uint16_t kHeartbeatSize = 4;
-constexpr uint16_t kConfigSize = 72;
-constexpr uint16_t kTicksHeaderSize = 8;
-constexpr uint16_t kTickEntrySize = 4;
-constexpr uint8_t kHelloNameSize = 16;
+constexpr uint8_t kHelloNameSize = entrySize(Type::Hello);                // version 2's one entry
+constexpr uint16_t kHelloSize = fixedSize(Type::Hello) + kHelloNameSize;  // version 2
+constexpr uint16_t kStatusSize = fixedSize(Type::Status);
+constexpr uint16_t kAckSize = fixedSize(Type::Ack);
+constexpr uint16_t kNakSize = fixedSize(Type::Nak);
+constexpr uint16_t kHeartbeatSize = fixedSize(Type::Heartbeat);
+constexpr uint16_t kConfigSize = fixedSize(Type::Config);
+constexpr uint16_t kTicksHeaderSize = fixedSize(Type::Ticks);
+constexpr uint16_t kTickEntrySize = entrySize(Type::Ticks);
+static_assert(kHelloSize == 60 && kStatusSize == 28 && kConfigSize == 72 && kTickEntrySize == 4,
+              "the board's payload layouts (board_messages.cpp) are these sizes");
 // The largest frame the board sends: a HELLO.
 constexpr uint16_t kMaxSentFrame = kHeaderSize + kHelloSize + kCrcSize;
 
