@@ -23,7 +23,7 @@ BUILD_DIR=${TRAJLAB_BUILD_DIR:-build}
 PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   qt6-base-dev libqt6opengl6-dev qt6-serialport-dev qt6-svg-dev libqcustomplot-dev
-  libeigen3-dev libmujoco-dev libqhull-dev nlohmann-json3-dev
+  libeigen3-dev libmujoco-dev libqhull-dev nlohmann-json3-dev libdxflib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libgl1-mesa-dev socat stress-ng
   gcc-avr avr-libc simavr libsimavr-dev libelf-dev avrdude
@@ -32,7 +32,7 @@ PACKAGES=(
 # The fuzzing tree needs only the core's packages and clang's libFuzzer.
 FUZZ_PACKAGES=(
   build-essential cmake ninja-build pkg-config libeigen3-dev libmujoco-dev libqhull-dev
-  nlohmann-json3-dev clang libclang-rt-14-dev llvm
+  nlohmann-json3-dev libdxflib-dev clang libclang-rt-14-dev llvm
 )
 FUZZ_TARGETS=(scenario tick_file mjcf host_link emulator_link)
 
