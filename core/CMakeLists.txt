@@ -23,6 +23,7 @@ add_subdirectory(emulator)
 add_subdirectory(host)
 add_subdirectory(tune)
 add_subdirectory(teach)
+add_subdirectory(import)
 
 # trajlab_board (freestanding C++14, the firmware's logic) is a library of its own.
 add_subdirectory(board)

@@ -32,8 +32,12 @@ struct ImportOptions {
   // Metres per file unit; 0: the file's own unit (G-code G20/G21, SVG's units, DXF $INSUNITS,
   // a CSV unit header), and metres where the file names none.
   double scale = 0;
-  Vec2 origin = Vec2::Zero();  // where the file's (0, 0) lands [m]
+  Vec2 origin = Vec2::Zero();      // where the file's (0, 0) lands [m]
   double flattenTolerance = 1e-5;  // the largest distance of a flattened curve from the curve [m]
 };
+
+// The length of a sub-path: its lines' and arcs' lengths summed [m] (an arc whose end is its start
+// counts a full turn).
+double subPathLength(const SubPath& path);
 
 }  // namespace trajlab

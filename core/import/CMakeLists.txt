@@ -1,0 +1,1 @@
+target_sources(trajlab_core PRIVATE drawing.cpp)

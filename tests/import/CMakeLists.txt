@@ -1,0 +1,1 @@
+trajlab_gtest(import_tests drawing_test.cpp)
