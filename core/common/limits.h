@@ -26,6 +26,9 @@ constexpr int kMaxListedSegments = 1'000;
 // Points of a polyline or freehand stroke as written, and of a freehand stroke once resampled
 // every 2 mm (so a freehand stroke is at most 200 m long).
 constexpr int kMaxPathPoints = 100'000;
+// Elements nested in an imported SVG drawing (groups in groups), checked as it is read: an
+// iterative reader needs no bound for its own sake, this one keeps a hostile file's cost small.
+constexpr int kMaxSvgDepth = 64;
 // Freehand smoothing: Gaussian standard deviation [m].
 constexpr double kMaxSmoothing = 0.1;
 // Link lengths l1, l2 [m].
