@@ -169,7 +169,14 @@ Drawing readDxf(const std::string& path, const ImportOptions& options) {
   Collector collector(marks, file, budget);
   std::istringstream stream(text);
   DL_Dxf dxf;
-  dxf.in(stream, &collector);
+  try {
+    dxf.in(stream, &collector);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    // dxflib's own failures (a "dxflib" comment too short for its version throws out_of_range).
+    throw Error(file + ": dxflib cannot read it (" + e.what() + ")");
+  }
   // Metres per drawing unit.
   double scale = options.scale;
   if (scale == 0) {

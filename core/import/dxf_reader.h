@@ -11,8 +11,9 @@
 // drawing unit. Frame: the drawing's (0, 0) lands at ImportOptions::origin, y up as in DXF.
 //
 // Bounds: the file as readFile takes it; at most limits::kMaxPathPoints entities in ENTITIES and
-// pieces in all; every point within ±limits::kMaxCoordinate m. dxflib prints nothing while it
-// reads (its only messages are for writing DXF and for HATCH edges, which are skipped).
+// pieces in all; every point within ±limits::kMaxCoordinate m; anything dxflib throws becomes an
+// Error. dxflib prints while it reads only for a HATCH edge type it does not know (a line to
+// standard output) and a malformed "dxflib" version comment (to standard error).
 
 #include <string>
 

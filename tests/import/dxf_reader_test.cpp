@@ -140,6 +140,9 @@ TEST(DxfReader, MalformedFilesAreRefusedNamingTheLineTheEntityAndTheRule) {
   EXPECT_EQ(error(dxf("0\nTEXT\n1\nhello\n")),
             "it draws nothing TrajLab follows (a LINE, ARC, CIRCLE, LWPOLYLINE or POLYLINE in the "
             "ENTITIES section)");
+  EXPECT_EQ(error("999\ndxflib\n" + good),
+            "dxflib cannot read it (basic_string::substr: __pos (which is 7) > this->size() "
+            "(which is 6))");
   EXPECT_EQ(error(dxf(line("1", 0, 0, 1, 0), 99)),
             "$INSUNITS = 99 is not a unit TrajLab reads (0 to 16)");
   EXPECT_EQ(error(dxf(line("1", 0, 0, 1e7, 0))),
