@@ -12,7 +12,7 @@ struct PathPiece {
   Kind kind = Kind::Line;
   Vec2 end = Vec2::Zero();     // where the piece ends [m]
   Vec2 center = Vec2::Zero();  // Arc: the circle's centre [m]; its start and end lie on the circle
-  bool ccw = true;             // Arc: counter-clockwise; an arc whose end is its start is a full turn
+  bool ccw = true;  // Arc: counter-clockwise; an arc whose end is its start is a full turn
 };
 
 }  // namespace trajlab
