@@ -30,7 +30,7 @@ struct Drawing {
 // How a file's numbers become metres in the scenario's frame: p_m = origin + scale · p_file.
 struct ImportOptions {
   // Metres per file unit; 0: the file's own unit (G-code G20/G21, SVG's units, DXF $INSUNITS,
-  // a CSV unit header), and metres where the file names none.
+  // a CSV unit header); where the file names none, the format's usual unit (README "Importing").
   double scale = 0;
   Vec2 origin = Vec2::Zero();      // where the file's (0, 0) lands [m]
   double flattenTolerance = 1e-5;  // the largest distance of a flattened curve from the curve [m]
