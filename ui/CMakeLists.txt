@@ -19,6 +19,11 @@ add_library(trajlab_ui STATIC
   project/recovery_store.cpp
   canvas/tool_icons.cpp
   canvas/workspace_canvas.cpp
+  points/knot_table_model.cpp
+  points/path_edit.cpp
+  points/path_points_model.cpp
+  points/points_panel.cpp
+  points/table_text.cpp
   plots/impulse_labels.cpp
   plots/plot_panel.cpp
   compare/comparison_model.cpp

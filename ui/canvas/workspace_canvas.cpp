@@ -735,6 +735,12 @@ void WorkspaceCanvas::deleteSelection() {
   }
 }
 
+void WorkspaceCanvas::selectVertex(int index) {
+  const bool exists = index >= 0 && index < static_cast<int>(handlePoints(Handle::Vertex).size());
+  selected_ = exists ? Handle{Handle::Vertex, index} : Handle{};
+  update();
+}
+
 void WorkspaceCanvas::cancelDrawing() {
   drawing_.clear();
   arcSweep_ = 0;
@@ -781,6 +787,7 @@ void WorkspaceCanvas::mousePressEvent(QMouseEvent* event) {
   switch (tool_) {
     case Tool::Select:
       selected_ = dragging_ = handleAt(event->position());
+      emit vertexSelected(selected_.kind == Handle::Vertex ? selected_.index : -1);
       ++dragSerial_;
       panning_ = dragging_.kind == Handle::None;
       break;

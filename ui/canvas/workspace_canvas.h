@@ -57,6 +57,9 @@ class WorkspaceCanvas : public QWidget {
 
   void deleteSelection();
   void cancelDrawing();
+  // Selects the polyline's vertex `index` (−1, or a path without vertex handles: none), as a click
+  // on it does, without emitting vertexSelected.
+  void selectVertex(int index);
 
   QSize sizeHint() const override { return {640, 560}; }
 
@@ -72,6 +75,7 @@ class WorkspaceCanvas : public QWidget {
   void edited(const trajlab::Scenario& scenario, const QString& text, const QString& mergeKey);
   void cursorMoved(const QString& text);  // coordinates in cm (and why unreachable)
   void message(const QString& text);      // refusals and hints for the status bar
+  void vertexSelected(int index);         // a click selected vertex `index` (−1: no vertex)
 
  protected:
   void paintEvent(QPaintEvent*) override;

@@ -40,6 +40,7 @@
 #include "parameters/parameter_panel.h"
 #include "plan/method_info.h"
 #include "plots/plot_panel.h"
+#include "points/points_panel.h"
 #include "project/examples.h"
 #include "project/planning.h"
 #include "project/project.h"
@@ -109,6 +110,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
       sweep_(new SweepPanel(project_)),
       lookahead_(new LookaheadStrip),
       tour_(new TourPanel(project_)),
+      points_(new PointsPanel(project_, planning_)),
       cursorLabel_(new QLabel(this)),
       planLabel_(new QLabel(this)),
       progress_(new QProgressBar(this)),
@@ -212,6 +214,9 @@ MainWindow::MainWindow(Options options, QWidget* parent)
                 note);
           });
   connect(canvas_, &WorkspaceCanvas::cursorMoved, cursorLabel_, &QLabel::setText);
+  // The canvas's selected vertex and the points table's current row follow each other.
+  connect(canvas_, &WorkspaceCanvas::vertexSelected, points_, &PointsPanel::selectPoint);
+  connect(points_, &PointsPanel::pointSelected, canvas_, &WorkspaceCanvas::selectVertex);
   connect(canvas_, &WorkspaceCanvas::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
 
@@ -305,6 +310,7 @@ void MainWindow::buildDocks() {
   dock(tr("Ranking"), "ranking", comparison_->ranking(), Qt::RightDockWidgetArea, false);
   dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea, false);
   dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea, true);
+  dock(tr("Points && knots"), "points", points_, Qt::BottomDockWidgetArea, false);
   // The guided tour, under the parameters, while it runs; left only by its Leave button (which
   // asks whether to return to the user's scenario).
   QDockWidget* tourDock = dock(tr("Guided tour"), "tour", tour_, Qt::LeftDockWidgetArea, true);

@@ -34,6 +34,7 @@ class ParameterPanel;
 class Planning;
 struct PlanSet;
 class PlotPanel;
+class PointsPanel;
 class Project;
 class RecoveryKeeper;
 class RobotView;
@@ -80,6 +81,7 @@ class MainWindow : public QMainWindow {
   SweepPanel* sweep() const { return sweep_; }
   LookaheadStrip* lookahead() const { return lookahead_; }
   TourPanel* tour() const { return tour_; }
+  PointsPanel* points() const { return points_; }
   // The recovery copy of this window's unsaved work; null without Options::recoveryDir (or when
   // its folder cannot be used: the status bar says why).
   RecoveryKeeper* recovery() const { return recovery_.get(); }
@@ -152,6 +154,7 @@ class MainWindow : public QMainWindow {
   SweepPanel* sweep_;
   LookaheadStrip* lookahead_;
   TourPanel* tour_;
+  PointsPanel* points_;
   std::unique_ptr<RecoveryKeeper> recovery_;  // destroyed before the project it watches
   QSpinBox* errorGain_ = nullptr;
   QActionGroup* methodActions_ = nullptr;
