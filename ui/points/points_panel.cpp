@@ -62,6 +62,7 @@ PointsPanel::PointsPanel(Project* project, Planning* planning, QWidget* parent)
       pointsCaption_(caption()),
       knotsCaption_(caption()),
       message_(new QLabel),
+      splitter_(new QSplitter(Qt::Vertical)),
       insert_(new QPushButton(tr("Insert point"))),
       delete_(new QPushButton(tr("Delete"))) {
   // The points with their buttons and message line, and the knots, side by side.
@@ -85,13 +86,12 @@ PointsPanel::PointsPanel(Project* project, Planning* planning, QWidget* parent)
   rightLayout->setContentsMargins(0, 0, 0, 0);
   rightLayout->addWidget(knotsCaption_);
   rightLayout->addWidget(knotsView_, 1);
-  auto* splitter = new QSplitter(Qt::Horizontal);
-  splitter->addWidget(left);
-  splitter->addWidget(right);
-  splitter->setChildrenCollapsible(false);
+  splitter_->addWidget(left);
+  splitter_->addWidget(right);
+  splitter_->setChildrenCollapsible(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
-  layout->addWidget(splitter);
+  layout->addWidget(splitter_);
   pointsView_->installEventFilter(this);
   knotsView_->installEventFilter(this);
 
@@ -208,6 +208,12 @@ void PointsPanel::selectPoint(int index) {
     pointsView_->selectRow(index);
   }
   selecting_ = false;
+}
+
+// The tables side by side in a wide dock, one above the other in a tall one.
+void PointsPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  splitter_->setOrientation(width() > 2 * height() ? Qt::Horizontal : Qt::Vertical);
 }
 
 // Ctrl+C in either table, Ctrl+V, Delete and Insert in the points: the tables' own, before the

@@ -1,7 +1,7 @@
 #pragma once
 // The "Points & knots" dock: the path's points as numbers (points/path_points_model.h), editable
 // by typing, Insert / Delete and pasting rows from a spreadsheet, each one undoable edit of the
-// project; beside them the knots of the shown plan (points/knot_table_model.h), read-only. Ctrl+C
+// project; beside them (under them in a dock taller than wide) the knots of the shown plan (points/knot_table_model.h), read-only. Ctrl+C
 // copies the selected cells of either table as tab-separated text with a header row; Ctrl+V
 // pastes rows into the points (over the selected rows, all of them when all are selected; from
 // the current row on when one is; appended when none is). A refused edit changes nothing and its
@@ -11,6 +11,7 @@
 
 class QLabel;
 class QPushButton;
+class QSplitter;
 class QTableView;
 
 namespace trajlab {
@@ -49,6 +50,7 @@ class PointsPanel : public QWidget {
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void showScenario();
@@ -64,6 +66,7 @@ class PointsPanel : public QWidget {
   QLabel* pointsCaption_;
   QLabel* knotsCaption_;
   QLabel* message_;
+  QSplitter* splitter_;
   QPushButton* insert_;
   QPushButton* delete_;
   bool selecting_ = false;  // selectPoint is selecting: no pointSelected
