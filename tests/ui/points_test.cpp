@@ -76,10 +76,9 @@ TEST_F(PointsTest, EditingAPointsXChangesThePathAndUndoRestoresItExactly) {
   EXPECT_EQ(points()->index(1, PathPointsModel::X).data().toString(), "42.5");
   EXPECT_EQ(panel()->message(), "");
   // The arc length at each point follows.
-  EXPECT_DOUBLE_EQ(points()->index(1, PathPointsModel::ArcLength)
-                       .data(PathPointsModel::ValueRole)
-                       .toDouble(),
-                   100 * (Vec2(0.425, 0.0) - Vec2(0.45, 0.2)).norm());
+  EXPECT_DOUBLE_EQ(
+      points()->index(1, PathPointsModel::ArcLength).data(PathPointsModel::ValueRole).toDouble(),
+      100 * (Vec2(0.425, 0.0) - Vec2(0.45, 0.2)).norm());
   project()->undoStack()->undo();
   settle();
   EXPECT_TRUE(project()->scenario() == before);
@@ -147,7 +146,8 @@ TEST_F(PointsTest, ThreeRowsPastedFromATsvBecomeThePathInMetres) {
   EXPECT_EQ(path().points.size(), 4u);
   // Comma-separated without a header, with a third column (s, ignored), over rows 1 and 2.
   paste("44,5,0\r\n46,-5,10\r\n", 1, 2);
-  EXPECT_EQ(path().points, (std::vector<Vec2>{{0.45, 0.2}, {0.44, 0.05}, {0.46, -0.05}, {0.4, -0.25}}));
+  EXPECT_EQ(path().points,
+            (std::vector<Vec2>{{0.45, 0.2}, {0.44, 0.05}, {0.46, -0.05}, {0.4, -0.25}}));
   // One row selected: the pasted rows overwrite from it on, past the end they are appended.
   paste("41\t-30\n42\t-35\n", 3, 3);
   EXPECT_EQ(path().points.size(), 5u);
@@ -183,9 +183,9 @@ TEST_F(PointsTest, AMalformedPasteNamesLineColumnAndValueAndChangesNothing) {
 TEST_F(PointsTest, CopyGivesTabSeparatedTextWithAHeaderRow) {
   setPolyline({{0.45, 0.2}, {0.5, 0.0}, {0.45, -0.2}});
   QTableView* view = panel()->pointsView();
-  view->selectionModel()->select(
-      QItemSelection(points()->index(0, PathPointsModel::X), points()->index(1, PathPointsModel::Y)),
-      QItemSelectionModel::ClearAndSelect);
+  view->selectionModel()->select(QItemSelection(points()->index(0, PathPointsModel::X),
+                                                points()->index(1, PathPointsModel::Y)),
+                                 QItemSelectionModel::ClearAndSelect);
   QTest::keySequence(view, QKeySequence::Copy);
   EXPECT_EQ(QApplication::clipboard()->text(), "x [cm]\ty [cm]\n45\t20\n50\t0\n");
   // The whole points table, s included; pasted back, the path stays the same.
@@ -199,10 +199,9 @@ TEST_F(PointsTest, CopyGivesTabSeparatedTextWithAHeaderRow) {
   EXPECT_EQ(path().points, before);
   // The knots: the time column of the first two knots.
   QTableView* knots = panel()->knotsView();
-  knots->selectionModel()->select(
-      QItemSelection(knots->model()->index(0, KnotTableModel::Time),
-                     knots->model()->index(1, KnotTableModel::Time)),
-      QItemSelectionModel::ClearAndSelect);
+  knots->selectionModel()->select(QItemSelection(knots->model()->index(0, KnotTableModel::Time),
+                                                 knots->model()->index(1, KnotTableModel::Time)),
+                                  QItemSelectionModel::ClearAndSelect);
   QTest::keySequence(knots, QKeySequence::Copy);
   EXPECT_EQ(QApplication::clipboard()->text(),
             QString("t [s]\n0\n%1\n").arg(shown().prepared.knots.time[1], 0, 'g', 10));
@@ -283,8 +282,7 @@ TEST_F(PointsTest, TheDockFitsAt1366x768And1920x1080) {
     EXPECT_TRUE(window->rect().contains(QRect(dock->mapTo(window.get(), QPoint()), dock->size())));
     for (QTableView* view : {panel()->pointsView(), panel()->knotsView()})
       EXPECT_GE(view->viewport()->height(), 4 * view->verticalHeader()->defaultSectionSize());
-    saveScreenshot(window.get(),
-                   QString("points-%1x%2.png").arg(size.width()).arg(size.height()));
+    saveScreenshot(window.get(), QString("points-%1x%2.png").arg(size.width()).arg(size.height()));
   }
 }
 }  // namespace

@@ -47,7 +47,9 @@ QVariant KnotTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid()) return {};
   switch (role) {
     case Qt::DisplayRole:
-      return cellNumber(value(index.row(), index.column()));
+      return shownNumber(value(index.row(), index.column()));
+    case Qt::EditRole:
+      return copiedNumber(value(index.row(), index.column()));
     case ValueRole:
       return value(index.row(), index.column());
     case Qt::TextAlignmentRole:

@@ -43,7 +43,7 @@ CheckedEdit checkPathEdit(const Scenario& current, const std::vector<PathSetting
     std::vector<std::string> problems;
     for (std::string problem : e.problems())
       problems.push_back(problem.rfind(kSource + ": ", 0) == 0 ? problem.substr(kSource.size() + 2)
-                                                                : problem);
+                                                               : problem);
     if (problems.empty()) problems.push_back(e.what());
     const auto isNew = [&](const std::string& p) {
       return std::find(before.begin(), before.end(), p) == before.end();

@@ -10,7 +10,6 @@ namespace trajlab {
 
 namespace {
 
-
 // The layout of a path's rows.
 PathPointsModel::Layout layoutOf(const PathSpec& path) {
   if (path.type == PathSpec::Type::Polyline || path.type == PathSpec::Type::Freehand)
@@ -48,7 +47,8 @@ void PathPointsModel::setScenario(const Scenario& scenario) {
   if (!same) beginResetModel();
   scenario_ = scenario;
   layout_ = layout;
-  arcLengths_ = layout == Layout::Points ? arcLengthsOf(scenario.path.points) : std::vector<double>{};
+  arcLengths_ =
+      layout == Layout::Points ? arcLengthsOf(scenario.path.points) : std::vector<double>{};
   if (!same) return endResetModel();
   if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
 }
@@ -56,7 +56,8 @@ void PathPointsModel::setScenario(const Scenario& scenario) {
 int PathPointsModel::rowCount(const QModelIndex& parent) const {
   if (parent.isValid()) return 0;
   return layout_ == Layout::Points ? static_cast<int>(arcLengths_.size())
-                                   : layout_ == Layout::Arc ? 1 : 0;
+         : layout_ == Layout::Arc  ? 1
+                                   : 0;
 }
 
 int PathPointsModel::columnCount(const QModelIndex& parent) const {
@@ -68,7 +69,7 @@ double PathPointsModel::value(int row, int column) const {
   const PathSpec& p = scenario_.path;
   if (layout_ == Layout::Points) {
     const Vec2& point = p.points[static_cast<std::size_t>(row)];
-    const double m = column == X ? point.x()
+    const double m = column == X   ? point.x()
                      : column == Y ? point.y()
                                    : arcLengths_[static_cast<std::size_t>(row)];
     return m * kCmPerM;
@@ -116,9 +117,9 @@ QVariant PathPointsModel::data(const QModelIndex& index, int role) const {
   switch (role) {
     case Qt::DisplayRole:
     case Qt::EditRole:
-      if (direction)
-        return scenario_.path.ccw ? tr("counter-clockwise") : tr("clockwise");
-      return cellNumber(value(index.row(), index.column()));
+      if (direction) return scenario_.path.ccw ? tr("counter-clockwise") : tr("clockwise");
+      return role == Qt::DisplayRole ? shownNumber(value(index.row(), index.column()))
+                                     : copiedNumber(value(index.row(), index.column()));
     case ValueRole:
       return direction ? QVariant() : QVariant(value(index.row(), index.column()));
     case Qt::TextAlignmentRole:
@@ -137,8 +138,9 @@ Qt::ItemFlags PathPointsModel::flags(const QModelIndex& index) const {
 QVariant PathPointsModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (role == Qt::ToolTipRole && orientation == Qt::Horizontal && layout_ == Layout::Points &&
       section == ArcLength)
-    return tr("Arc length at the point along the straight segments between the points (a "
-              "freehand stroke: as drawn, before smoothing); not editable");
+    return tr(
+        "Arc length at the point along the straight segments between the points (a "
+        "freehand stroke: as drawn, before smoothing); not editable");
   if (role != Qt::DisplayRole) return {};
   if (orientation == Qt::Vertical) return section;
   if (layout_ == Layout::Arc) {
@@ -156,7 +158,7 @@ bool PathPointsModel::setData(const QModelIndex& index, const QVariant& value, i
   if (key.empty()) return false;
   const QString text = value.toString();
   // The text the cell shows, given back unchanged: no edit (it is rounded to ten digits).
-  if (text.trimmed() == data(index).toString()) return false;
+  if (text.trimmed() == data(index, Qt::EditRole).toString()) return false;
   const CheckedEdit edit = checkPathEdit(scenario_, {{key, cellJson(text, perSi)}});
   if (!edit.problem.isEmpty()) {
     emit refused(edit.problem);
@@ -178,11 +180,14 @@ void PathPointsModel::editPoints(const std::vector<Vec2>& points, const QString&
 }
 
 void PathPointsModel::insertPoint(int row) {
-  if (layout_ != Layout::Points) return emit refused(tr("Only a polyline's or a freehand "
-                                                        "stroke's points can be inserted"));
+  if (layout_ != Layout::Points)
+    return emit refused(
+        tr("Only a polyline's or a freehand "
+           "stroke's points can be inserted"));
   std::vector<Vec2> points = scenario_.path.points;
   if (points.size() < 2) return;
-  const std::size_t at = static_cast<std::size_t>(std::clamp(row, 0, static_cast<int>(points.size()) - 2));
+  const std::size_t at =
+      static_cast<std::size_t>(std::clamp(row, 0, static_cast<int>(points.size()) - 2));
   points.insert(points.begin() + static_cast<std::ptrdiff_t>(at) + 1,
                 (points[at] + points[at + 1]) / 2);
   editPoints(points, tr("Insert point %1").arg(at + 1));
@@ -198,8 +203,9 @@ void PathPointsModel::removePoints(int first, int count) {
 
 void PathPointsModel::pastePoints(int first, int count, const QString& text) {
   if (layout_ != Layout::Points)
-    return emit refused(tr("Paste takes the points of a polyline or a freehand stroke; an arc's "
-                           "values are typed into its row"));
+    return emit refused(
+        tr("Paste takes the points of a polyline or a freehand stroke; an arc's "
+           "values are typed into its row"));
   const PastedRows pasted = parsePastedRows(text);
   if (pasted.rows.empty()) return emit refused(tr("Paste refused: the clipboard holds no rows"));
   // The points before and after the replaced ones as they are, the pasted ones as their text.
@@ -236,7 +242,8 @@ void PathPointsModel::pastePoints(int first, int count, const QString& text) {
     where = tr("line %1").arg(pasted.lines[static_cast<std::size_t>(r)]);
     for (int c : {X, Y})
       if (!cellValue(fields[c])) {
-        where += tr(", column %1 = \"%2\"").arg(headerData(c, Qt::Horizontal).toString(), fields[c]);
+        where +=
+            tr(", column %1 = \"%2\"").arg(headerData(c, Qt::Horizontal).toString(), fields[c]);
         break;
       }
     where += ": ";

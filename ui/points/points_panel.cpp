@@ -30,7 +30,7 @@ QTableView* numberTable(QAbstractItemModel* model) {
   view->setSelectionBehavior(QAbstractItemView::SelectItems);
   view->setSelectionMode(QAbstractItemView::ExtendedSelection);
   view->verticalHeader()->setDefaultSectionSize(view->fontMetrics().height() + 6);
-  view->horizontalHeader()->setStretchLastSection(true);
+  view->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   view->setWordWrap(false);
   return view;
 }
@@ -96,11 +96,10 @@ PointsPanel::PointsPanel(Project* project, Planning* planning, QWidget* parent)
   knotsView_->installEventFilter(this);
 
   // Edits go to the project as one undoable step each; refusals stay on the message line.
-  connect(points_, &PathPointsModel::edited, this,
-          [this](const Scenario& s, const QString& text) {
-            showMessage({});
-            project_->edit(s, text);
-          });
+  connect(points_, &PathPointsModel::edited, this, [this](const Scenario& s, const QString& text) {
+    showMessage({});
+    project_->edit(s, text);
+  });
   connect(points_, &PathPointsModel::refused, this, &PointsPanel::showMessage);
   connect(insert_, &QPushButton::clicked, this, &PointsPanel::insertPoint);
   connect(delete_, &QPushButton::clicked, this, &PointsPanel::deleteSelectedPoints);
@@ -136,12 +135,12 @@ void PointsPanel::showScenario() {
   const QString hint = tr("double-click a value to edit it; Ctrl+V pastes rows of x, y [cm]");
   switch (points_->layout()) {
     case PathPointsModel::Layout::Points:
-      pointsCaption_->setText(
-          tr("<b>Path points</b>: %1 of %2 points (%3)")
-              .arg(s.path.type == PathSpec::Type::Freehand ? tr("a freehand stroke")
-                                                           : tr("a polyline"))
-              .arg(s.path.points.size())
-              .arg(hint));
+      pointsCaption_->setText(tr("<b>Path points</b>: %1 of %2 points (%3)")
+                                  .arg(s.path.type == PathSpec::Type::Freehand
+                                           ? tr("a freehand stroke")
+                                           : tr("a polyline"))
+                                  .arg(s.path.points.size())
+                                  .arg(hint));
       break;
     case PathPointsModel::Layout::Arc:
       pointsCaption_->setText(tr("<b>Path</b>: an arc (double-click a value to edit it)"));
@@ -223,9 +222,10 @@ bool PointsPanel::eventFilter(QObject* watched, QEvent* event) {
     return QWidget::eventFilter(watched, event);
   auto* key = static_cast<QKeyEvent*>(event);
   const bool inPoints = watched == pointsView_;
-  const bool ours = key->matches(QKeySequence::Copy) ||
-                    (inPoints && (key->matches(QKeySequence::Paste) ||
-                                  key->matches(QKeySequence::Delete) || key->key() == Qt::Key_Insert));
+  const bool ours =
+      key->matches(QKeySequence::Copy) ||
+      (inPoints && (key->matches(QKeySequence::Paste) || key->matches(QKeySequence::Delete) ||
+                    key->key() == Qt::Key_Insert));
   if (!ours) return QWidget::eventFilter(watched, event);
   if (event->type() == QEvent::ShortcutOverride) {
     event->accept();

@@ -1,11 +1,11 @@
 #pragma once
-// The "Points & knots" dock: the path's points as numbers (points/path_points_model.h), editable
+// The "Points and knots" dock: the path's points as numbers (points/path_points_model.h), editable
 // by typing, Insert / Delete and pasting rows from a spreadsheet, each one undoable edit of the
-// project; beside them (under them in a dock taller than wide) the knots of the shown plan (points/knot_table_model.h), read-only. Ctrl+C
-// copies the selected cells of either table as tab-separated text with a header row; Ctrl+V
-// pastes rows into the points (over the selected rows, all of them when all are selected; from
-// the current row on when one is; appended when none is). A refused edit changes nothing and its
-// reason stays on the line under the points.
+// project; beside them (under them in a dock taller than wide) the knots of the shown plan
+// (points/knot_table_model.h), read-only. Ctrl+C copies the selected cells of either table as
+// tab-separated text with a header row; Ctrl+V pastes rows into the points (over the selected rows,
+// all of them when all are selected; from the current row on when one is; appended when none is). A
+// refused edit changes nothing and its reason stays on the line under the points.
 
 #include <QWidget>
 

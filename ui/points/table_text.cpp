@@ -7,7 +7,11 @@
 
 namespace trajlab {
 
-QString cellNumber(double value) {
+QString shownNumber(double value) {
+  return QString::number(value, 'g', 6);
+}
+
+QString copiedNumber(double value) {
   return QString::number(value, 'g', 10);
 }
 
@@ -33,7 +37,7 @@ QString selectionAsTsv(const QAbstractItemModel& model, const QModelIndexList& s
     QStringList fields;
     for (int c : columns) {
       const QModelIndex i = model.index(r, c);
-      fields << (selected.contains(i) ? i.data().toString() : QString());
+      fields << (selected.contains(i) ? i.data(Qt::EditRole).toString() : QString());
     }
     lines << fields.join('\t');
   }

@@ -310,7 +310,7 @@ void MainWindow::buildDocks() {
   dock(tr("Ranking"), "ranking", comparison_->ranking(), Qt::RightDockWidgetArea, false);
   dock(tr("Explain"), "explain", explanation_, Qt::RightDockWidgetArea, false);
   dock(tr("Sweep"), "sweep", sweep_, Qt::RightDockWidgetArea, true);
-  dock(tr("Points && knots"), "points", points_, Qt::RightDockWidgetArea, false);
+  dock(tr("Points and knots"), "points", points_, Qt::RightDockWidgetArea, false);
   // The guided tour, under the parameters, while it runs; left only by its Leave button (which
   // asks whether to return to the user's scenario).
   QDockWidget* tourDock = dock(tr("Guided tour"), "tour", tour_, Qt::LeftDockWidgetArea, true);
