@@ -7,6 +7,7 @@
 
 #include <QClipboard>
 #include <QHeaderView>
+#include <QLineEdit>
 #include <QTableView>
 #include <nlohmann/json.hpp>
 
@@ -70,7 +71,17 @@ TEST_F(PointsTest, EditingAPointsXChangesThePathAndUndoRestoresItExactly) {
   const Scenario before = project()->scenario();
   ASSERT_EQ(points()->rowCount(), 3);
   EXPECT_EQ(points()->index(1, PathPointsModel::X).data().toString(), "50");
-  type(1, PathPointsModel::X, "42.5");
+  // Typed into the cell's editor, as a user does (double-click, type, Enter).
+  QTableView* view = panel()->pointsView();
+  const QModelIndex cell = points()->index(1, PathPointsModel::X);
+  view->setCurrentIndex(cell);
+  view->edit(cell);
+  auto* editor = view->findChild<QLineEdit*>();
+  ASSERT_NE(editor, nullptr);
+  editor->selectAll();
+  QTest::keyClicks(editor, "42.5");
+  QTest::keyClick(editor, Qt::Key_Return);
+  settle();
   EXPECT_EQ(path().points[1], Vec2(0.425, 0.0));
   EXPECT_EQ(path().points[0], before.path.points[0]);
   EXPECT_EQ(points()->index(1, PathPointsModel::X).data().toString(), "42.5");
@@ -79,7 +90,9 @@ TEST_F(PointsTest, EditingAPointsXChangesThePathAndUndoRestoresItExactly) {
   EXPECT_DOUBLE_EQ(
       points()->index(1, PathPointsModel::ArcLength).data(PathPointsModel::ValueRole).toDouble(),
       100 * (Vec2(0.425, 0.0) - Vec2(0.45, 0.2)).norm());
-  project()->undoStack()->undo();
+  // Ctrl+Z in the table: the window's Undo.
+  panel()->pointsView()->setFocus();
+  QTest::keySequence(panel()->pointsView(), QKeySequence::Undo);
   settle();
   EXPECT_TRUE(project()->scenario() == before);
   EXPECT_EQ(path().points, before.path.points);
@@ -273,6 +286,8 @@ TEST_F(PointsTest, AnArcShowsItsCentreRadiusAndAnglesEditable) {
 TEST_F(PointsTest, TheDockFitsAt1366x768And1920x1080) {
   setPolyline({{0.45, 0.2}, {0.5, 0.0}, {0.45, -0.2}, {0.4, -0.25}});
   window->showWorkspace("draw");
+  paste("40\t10\n45\tabc\n", 0, 3);  // a refusal on the message line
+  ASSERT_FALSE(panel()->message().isEmpty());
   for (const QSize size : {QSize(1366, 768), QSize(1920, 1080)}) {
     window->resize(size);
     ASSERT_TRUE(window->raiseDock("points"));

@@ -42,6 +42,17 @@ QLabel* caption() {
   return label;
 }
 
+// A side of the splitter: `top` above `table`, which takes the room, and `under` (if any) below.
+QWidget* tableColumn(QLayout* top, QTableView* table, QWidget* under) {
+  auto* column = new QWidget;
+  auto* layout = new QVBoxLayout(column);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(top);
+  layout->addWidget(table, 1);
+  if (under) layout->addWidget(under);
+  return column;
+}
+
 // The rows that have a selected cell in `view`.
 std::set<int> selectedRows(const QTableView& view) {
   std::set<int> rows;
@@ -75,19 +86,10 @@ PointsPanel::PointsPanel(Project* project, Planning* planning, QWidget* parent)
   buttons->addWidget(pointsCaption_, 1);
   buttons->addWidget(insert_);
   buttons->addWidget(delete_);
-  auto* left = new QWidget;
-  auto* leftLayout = new QVBoxLayout(left);
-  leftLayout->setContentsMargins(0, 0, 0, 0);
-  leftLayout->addLayout(buttons);
-  leftLayout->addWidget(pointsView_, 1);
-  leftLayout->addWidget(message_);
-  auto* right = new QWidget;
-  auto* rightLayout = new QVBoxLayout(right);
-  rightLayout->setContentsMargins(0, 0, 0, 0);
-  rightLayout->addWidget(knotsCaption_);
-  rightLayout->addWidget(knotsView_, 1);
-  splitter_->addWidget(left);
-  splitter_->addWidget(right);
+  auto* knotsTop = new QHBoxLayout;
+  knotsTop->addWidget(knotsCaption_);
+  splitter_->addWidget(tableColumn(buttons, pointsView_, message_));
+  splitter_->addWidget(tableColumn(knotsTop, knotsView_, nullptr));
   splitter_->setChildrenCollapsible(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 2, 4, 2);
@@ -123,7 +125,6 @@ QString PointsPanel::message() const {
 
 void PointsPanel::showMessage(const QString& text) {
   message_->setText(text);
-  message_->setVisible(!text.isEmpty());
 }
 
 void PointsPanel::showScenario() {
