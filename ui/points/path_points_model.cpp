@@ -181,9 +181,7 @@ void PathPointsModel::editPoints(const std::vector<Vec2>& points, const QString&
 
 void PathPointsModel::insertPoint(int row) {
   if (layout_ != Layout::Points)
-    return emit refused(
-        tr("Only a polyline's or a freehand "
-           "stroke's points can be inserted"));
+    return emit refused(tr("Only a polyline's or a freehand stroke's points can be inserted"));
   std::vector<Vec2> points = scenario_.path.points;
   if (points.size() < 2) return;
   const std::size_t at =
@@ -194,7 +192,9 @@ void PathPointsModel::insertPoint(int row) {
 }
 
 void PathPointsModel::removePoints(int first, int count) {
-  if (layout_ != Layout::Points || count <= 0) return;
+  if (layout_ != Layout::Points)
+    return emit refused(tr("Only a polyline's or a freehand stroke's points can be deleted"));
+  if (count <= 0) return;
   std::vector<Vec2> points = scenario_.path.points;
   points.erase(points.begin() + first, points.begin() + first + count);
   editPoints(points, count == 1 ? tr("Delete point %1").arg(first)
