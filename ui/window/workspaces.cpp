@@ -18,6 +18,7 @@ const std::vector<WorkspaceInfo>& allWorkspaces() {
         {"plots", R, nullptr, 0.42},
         {"view3d", R, "plots", 0},
         {"sweep", R, "plots", 0},
+        {"points", R, "plots", 0},
         {"comparison", B, nullptr, 0.22}}},
       {"compare",
        "Compare",
