@@ -53,6 +53,7 @@ add_library(trajlab_ui STATIC
   shared/cell_table_model.cpp
   shared/palette.cpp
   shared/sort_last_proxy.cpp
+  sweep/sweep_heat_map.cpp
   sweep/sweep_job.cpp
   sweep/sweep_panel.cpp
   sweep/sweep_plot.cpp

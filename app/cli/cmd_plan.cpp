@@ -4,9 +4,11 @@
 #include <cstring>
 
 #include "cli/command.h"
+#include "cli/method_list.h"
 #include "common/error.h"
 #include "common/file_io.h"
 #include "common/limits.h"
+#include "io/export_meta.h"
 #include "io/streamed_csv.h"
 #include "io/trajectory_file.h"
 #include "pipeline/knots_for_accuracy.h"
@@ -58,9 +60,30 @@ int runStream(const Args& args, const Scenario& given, std::optional<Method> met
   return kOk;
 }
 
+// --methods: every listed method planned on the one prepared scenario and written to one file,
+// its metadata first (io/trajectory_file.h: saveTrajectories).
+int runMethods(const Args& args, const Scenario& scenario, std::ostream& out) {
+  const std::vector<Method> methods = methodList(args);
+  const PreparedScenario prepared = onScenario(args, [&] { return prepare(scenario); });
+  std::vector<PlanResult> results;
+  for (const Method m : methods)
+    results.push_back(onScenario(args, [&] { return planMethod(prepared, m); }));
+  std::vector<const PlanResult*> shown;
+  size_t samples = 0;
+  for (const PlanResult& r : results) shown.push_back(&r), samples += r.samples.size();
+  const std::string file = args.value("--out");
+  saveTrajectories(file, exportMeta(prepared.scenario, args.positional[0], methods, "trajectory"),
+                   prepared, shown);
+  out << file << ": " << samples << " samples of " << methods.size() << " methods\n";
+  return kOk;
+}
+
 int runPlan(const Args& args, std::ostream& out, std::ostream&) {
   const Scenario scenario = scenarioArgument(args);
   if (!args.has("--out")) throw UsageError("missing --out FILE (.csv or .json)");
+  if (args.has("--methods") && (args.has("--method") || args.has("--stream")))
+    throw UsageError("--methods writes several methods to one file: not with --method or --stream");
+  if (args.has("--methods")) return runMethods(args, scenario, out);
   std::optional<Method> method;
   if (args.has("--method")) method = methodFromId(args.value("--method"));
   if (args.has("--stream")) return runStream(args, scenario, method, out);
@@ -79,7 +102,7 @@ Command planCommand() {
   return {
       "plan",
       "plan one method and write the sampled trajectory",
-      "usage: trajlab-cli plan SCENARIO [--method ID] --out FILE [--stream]\n"
+      "usage: trajlab-cli plan SCENARIO [--method ID | --methods id,id,…] --out FILE [--stream]\n"
       "                        [--set key.path=value]...\n\n"
       "Plans SCENARIO with its own method (or ID) and writes the trajectory:\n"
       "  FILE.csv   header t,q1,q2,dq1,dq2,ddq1,ddq2,x,y; one row per servo sample; SI units;\n"
@@ -87,6 +110,12 @@ Command planCommand() {
       "  FILE.json  the knots, the pieces (t0, duration, coefficients of τ^k per joint) and\n"
       "             the samples\n"
       "The file is written atomically. Method ids: trajlab-cli compare --help.\n\n"
+      "--methods id,id,… writes every listed method into one file, beginning with what made it\n"
+      "(\"# key: value\" lines in CSV, a \"meta\" object in JSON: trajlab version, content,\n"
+      "scenario name, source file, scenario_fnv1a64 hash, methods, knots, planner, servo_period):\n"
+      "  FILE.csv   the long format: header method,t,q1,q2,dq1,dq2,ddq1,ddq2,x,y, each row the\n"
+      "             method's own CSV row with its id in front\n"
+      "  FILE.json  {meta, methods: [each method's FILE.json as above]}\n\n"
       "--stream plans and samples on-line without storing the path: the knots are made one by\n"
       "one, the pieces sampled as they come and the CSV rows written at once (to FILE.csv, or\n"
       "to standard output for --out -), so memory stays flat however many knots there are\n"
@@ -97,7 +126,7 @@ Command planCommand() {
           " samples, more than the free space of the file's\n"
           "file system (at 225 bytes a row), and for --out - (or a FIFO or a device, written\n"
           "through) whatever planning finds (the stream is planned once without writing first).\n",
-      {{"--method", "--out"}, {"--stream"}},
+      {{"--method", "--methods", "--out"}, {"--stream"}},
       runPlan};
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "io/comparison_file.h"
+#include "io/export_meta.h"
 #include "io/finite_values.h"
 #include "io/text_table.h"
 #include "pipeline/compare.h"
@@ -96,7 +97,10 @@ int runSimulate(const Args& args, std::ostream& out, std::ostream&) {
 
   if (args.has("--out")) {
     const Simulated& r = runs.front();
-    saveSimulation(args.value("--out"), *r.planned.result, *r.sim);
+    saveSimulation(
+        args.value("--out"),
+        exportMeta(prepared.scenario, args.positional[0], {r.planned.method}, "simulation"),
+        *r.planned.result, *r.sim);
   }
   if (args.has("--json")) {
     out << simulationJson(runs, realTimeFactor, timestep, steps);
@@ -160,7 +164,9 @@ Command simulateCommand() {
           "tracking}]} with planned and tracked as the rows of compare --json (deg, cm, s);\n"
           "tracked maxima come from the servo samples.\n"
           "--out FILE.csv (one method): the plan's columns t,q1,q2,dq1,dq2,ddq1,ddq2,x,y and\n"
-          "q1_act,q2_act,dq1_act,dq2_act,tau1,tau2,x_act,y_act (SI), written atomically.\n",
+          "q1_act,q2_act,dq1_act,dq2_act,tau1,tau2,x_act,y_act (SI), written atomically, after\n"
+          "\"# key: value\" lines saying what made it (trajlab version, scenario, source file,\n"
+          "its hash, method, knots, planner, servo_period; a CSV reader skips them as comments).\n",
           {{"--method", "--out"}, {"--all", "--json"}},
           runSimulate};
 }

@@ -6,6 +6,7 @@
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "io/export_meta.h"
 #include "io/finite_values.h"
 #include "io/number_text.h"
 #include "pipeline/prepared_scenario.h"
@@ -103,15 +104,55 @@ std::string trajectoryJson(const PreparedScenario& prepared, const PlanResult& r
   return root.dump(1) + "\n";
 }
 
-void saveTrajectory(const std::string& file, const PreparedScenario& prepared,
-                    const PlanResult& result) {
+std::string trajectoriesCsv(const ExportMeta& meta, const std::vector<const PlanResult*>& results) {
+  std::string text = metaCsvLines(meta) + kTrajectoriesCsvHeader;
+  for (const PlanResult* r : results) {
+    for (const Sample& s : r->samples) requireFiniteSample(s, r->settings.method);
+    const std::string id(methodInfo(r->settings.method).id);
+    for (const Sample& s : r->samples) {
+      text += id + ',';
+      appendCsvRow(text, s);
+    }
+  }
+  return text;
+}
+
+std::string trajectoriesJson(const ExportMeta& meta, const PreparedScenario& prepared,
+                             const std::vector<const PlanResult*>& results) {
+  json methods = json::array();
+  for (const PlanResult* r : results) methods.push_back(json::parse(trajectoryJson(prepared, *r)));
+  return json{{"meta", metaJson(meta)}, {"methods", methods}}.dump(1) + "\n";
+}
+
+namespace {
+
+// Writes `toCsv()` or `toJson()` by the file's extension, atomically.
+template <class Csv, class Json>
+void saveByExtension(const std::string& file, const Csv& toCsv, const Json& toJson) {
   const std::string ext = fileExtension(file);
   if (ext == ".csv")
-    writeFileAtomically(file, trajectoryCsv(result));
+    writeFileAtomically(file, toCsv());
   else if (ext == ".json")
-    writeFileAtomically(file, trajectoryJson(prepared, result));
+    writeFileAtomically(file, toJson());
   else
     throw Error(file + ": unknown trajectory format '" + ext + "' (use .csv or .json)");
+}
+
+}  // namespace
+
+void saveTrajectories(const std::string& file, const ExportMeta& meta,
+                      const PreparedScenario& prepared,
+                      const std::vector<const PlanResult*>& results) {
+  saveByExtension(
+      file, [&] { return trajectoriesCsv(meta, results); },
+      [&] { return trajectoriesJson(meta, prepared, results); });
+}
+
+void saveTrajectory(const std::string& file, const PreparedScenario& prepared,
+                    const PlanResult& result) {
+  saveByExtension(
+      file, [&] { return trajectoryCsv(result); },
+      [&] { return trajectoryJson(prepared, result); });
 }
 
 }  // namespace trajlab

@@ -4,8 +4,14 @@
 // .json: {"scenario": name, "method": id, "servo_period", "knots": [...], "pieces": [{"t0",
 //         "duration", "degree", "segment", "block", "coefficients": [[…joint 1…], […joint 2…]]},
 //         …], "samples": {"t": […], "q1": […], …}}.
+// Several methods at once (`plan --methods`, the window's Export of every shown method), each file
+// beginning with its metadata (io/export_meta.h):
+// .csv:  "# key: value" lines, then the long format: header method,t,q1,…,y and per method its
+//        rows, each row that method's CSV row with the method's id in front.
+// .json: {"meta": {…}, "methods": [the single-method JSON of each, in order]}.
 
 #include <string>
+#include <vector>
 
 #include "pipeline/plan_result.h"
 
@@ -33,5 +39,20 @@ std::string trajectoryJson(const PreparedScenario& prepared, const PlanResult& r
 // Throws Error "FILE: unknown trajectory format '.txt' (use .csv or .json)" or a write error.
 void saveTrajectory(const std::string& file, const PreparedScenario& prepared,
                     const PlanResult& result);
+
+struct ExportMeta;
+
+// The long-format CSV header line (with its newline).
+constexpr const char* kTrajectoriesCsvHeader = "method,t,q1,q2,dq1,dq2,ddq1,ddq2,x,y\n";
+
+// The several methods' file texts, `meta` first. Throws Error as trajectoryCsv does.
+std::string trajectoriesCsv(const ExportMeta& meta, const std::vector<const PlanResult*>& results);
+std::string trajectoriesJson(const ExportMeta& meta, const PreparedScenario& prepared,
+                             const std::vector<const PlanResult*>& results);
+
+// As saveTrajectory, for several methods.
+void saveTrajectories(const std::string& file, const ExportMeta& meta,
+                      const PreparedScenario& prepared,
+                      const std::vector<const PlanResult*>& results);
 
 }  // namespace trajlab

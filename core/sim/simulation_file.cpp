@@ -2,6 +2,7 @@
 
 #include "common/error.h"
 #include "common/file_io.h"
+#include "io/export_meta.h"
 #include "io/finite_values.h"
 #include "io/number_text.h"
 #include "io/trajectory_file.h"
@@ -36,11 +37,12 @@ std::string simulationCsv(const PlanResult& plan, const SimulationResult& sim) {
   return text;
 }
 
-void saveSimulation(const std::string& file, const PlanResult& plan, const SimulationResult& sim) {
+void saveSimulation(const std::string& file, const ExportMeta& meta, const PlanResult& plan,
+                    const SimulationResult& sim) {
   const std::string ext = fileExtension(file);
   if (ext != ".csv")
     throw Error(file + ": the simulation is written as CSV (.csv), not '" + ext + "'");
-  writeFileAtomically(file, simulationCsv(plan, sim));
+  writeFileAtomically(file, metaCsvLines(meta) + simulationCsv(plan, sim));
 }
 
 }  // namespace trajlab

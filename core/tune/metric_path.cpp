@@ -1,10 +1,12 @@
 #include "tune/metric_path.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
 #include "common/message_text.h"
 #include "io/comparison_file.h"
+#include "metrics/metric_columns.h"
 
 namespace trajlab {
 
@@ -111,6 +113,23 @@ const std::vector<std::string>& knownMetrics() {
 
 void checkMetric(const std::string& path) {
   numberAt(formRow(), path);
+}
+
+std::string metricUnit(const std::string& path) {
+  // The path with each index part as the column's "#" ("joints.1.max_acc_deg_s2" →
+  // "joints.#.max_acc_deg_s2").
+  std::string pattern;
+  size_t start = 0;
+  while (start <= path.size()) {
+    const size_t dot = std::min(path.find('.', start), path.size());
+    const std::string part = path.substr(start, dot - start);
+    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+    pattern += (start ? "." : "") + (index ? std::string("#") : part);
+    start = dot + 1;
+  }
+  for (const MetricColumn& column : metricColumns())
+    if (column.key == pattern) return std::string(column.unit);
+  return "";
 }
 
 double metricValue(const json& row, const std::string& path) {

@@ -29,6 +29,10 @@ const std::vector<std::string>& knownMetrics();
 //   "metric 'continuity' is not a number: it is []".
 void checkMetric(const std::string& path);
 
+// The unit of metric `path` as the files write it ("cm", "deg/s²", "s"; "" for a count or a path
+// that names no metric column, metrics/metric_columns.h).
+std::string metricUnit(const std::string& path);
+
 // The metric `path` of a method row (deg, cm, s as the row). Throws Error as checkMetric() does.
 double metricValue(const nlohmann::ordered_json& row, const std::string& path);
 

@@ -57,7 +57,22 @@ std::string keyValueText(double value, bool integer) {
 }
 
 Scenario SweptKey::scenarioAt(double value) const {
-  return parseScenario(text_, source_, {key_ + "=" + valueText(value)});
+  std::vector<std::string> sets = held_;
+  sets.push_back(key_ + "=" + valueText(value));
+  return parseScenario(text_, source_, sets);
+}
+
+std::string SweptKey::pointText(double value) const {
+  return heldText_ + key_ + " = " + valueText(value);
+}
+
+SweptKey SweptKey::heldWith(const SweptKey& other, double value) const {
+  SweptKey held = *this;
+  held.held_ = other.held_;
+  held.held_.push_back(other.key_ + "=" + other.valueText(value));
+  held.held_.insert(held.held_.end(), held_.begin(), held_.end());
+  held.heldText_ = other.pointText(value) + ", " + heldText_;
+  return held;
 }
 
 }  // namespace trajlab

@@ -7,6 +7,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace trajlab {
 
@@ -34,8 +35,15 @@ class SweptKey {
   // The --set value text of valueAt(value): digits for an integer key, the shortest text that
   // reads back to the same double for a real one.
   std::string valueText(double value) const;
-  // The scenario with KEY = valueAt(value). Throws ScenarioError as `--set KEY=value` does.
+  // The scenario with KEY = valueAt(value) (after the held keys, heldWith). Throws ScenarioError
+  // as `--set KEY=value` does.
   Scenario scenarioAt(double value) const;
+  // Where `value` is, for messages: "knots.s = 2.5", after the held keys' ("knots.s = 2.5,
+  // knots.segments = 12").
+  std::string pointText(double value) const;
+  // This key with `other` held at `value` first, as `--set OTHER=value --set KEY=…` loads it
+  // (a two-parameter sweep's second key along one value of the first).
+  SweptKey heldWith(const SweptKey& other, double value) const;
   // The name the scenario's messages start with.
   const std::string& source() const { return source_; }
 
@@ -44,6 +52,8 @@ class SweptKey {
   std::string source_;  // its name in messages
   std::string key_;     // the key path
   bool integer_ = false;
+  std::vector<std::string> held_;  // the --set texts set before the key's ("knots.s=2.5")
+  std::string heldText_;           // their pointText, each followed by ", "
 };
 
 // The number `key` holds in `scenario` as saved (scenarioToJson, every key written), as the sweep

@@ -6,6 +6,7 @@
 // The limit is given to the run (SweepSpec::maxWork, OptimizeSpec::maxWork).
 
 #include <string>
+#include <vector>
 
 #include "common/limits.h"
 
@@ -13,6 +14,12 @@
 #include "tune/swept_key.h"
 
 namespace trajlab {
+
+// A point a run plans at: `key` (with the keys it holds, SweptKey::heldWith) at `value`.
+struct TunePoint {
+  SweptKey key;
+  double value = 0;
+};
 
 class TuneWork {
  public:
@@ -26,17 +33,23 @@ class TuneWork {
   // `maxWork` is the limit (TrajLab's everywhere but in tests).
   TuneWork(std::string what, const SweptKey& key, double from, double to, int values, int methods,
            double maxWork = limits::kMaxTuneWork);
+  // The same bound for a run over a grid: `values` its sizes ({41, 30}: 41 × 30 values), `ends`
+  // the points whose costliest one bounds every point's work (a two-parameter sweep's corners):
+  // "sweep of knots.s from 1 to 5 and knots.segments from 2 to 1000000: 41 × 30 values × 1003175
+  // knots and samples at knots.s = 1, knots.segments = 1000000 (…) is about 1.2e+09, more than …".
+  TuneWork(std::string what, const std::vector<TunePoint>& ends, const std::vector<int>& values,
+           int methods, double maxWork = limits::kMaxTuneWork);
 
-  // Before the value `value` of the key is measured on `online`: counts its work, or throws Error
-  // when it would take the run past the limit (the key's value, the work done and the value's).
-  void spend(double value, const OnlineScenario& online);
+  // Before the point `point` (SweptKey::pointText: "knots.s = 2") is measured on `online`:
+  // counts its work, or throws Error when it would take the run past the limit (the point, the
+  // work done and the point's).
+  void spend(const std::string& point, const OnlineScenario& online);
 
  private:
   // The work of one value's scenario: its knot search, and every method's knots and samples.
   double workOf(const OnlineScenario& online) const;
 
   std::string what_;
-  const SweptKey& key_;
   int methods_;
   double maxWork_;
   double spent_ = 0;  // knots and samples counted so far

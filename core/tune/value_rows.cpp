@@ -24,7 +24,7 @@ std::vector<json> rowsAt(const SweptKey& key, double value, const std::vector<Me
     } catch (const Error& e) {
       throw Error(printable(key.source(), 200) + ": " + e.what());  // as compare names the file
     }
-    if (work) work->spend(value, *online);
+    if (work) work->spend(key.pointText(value), *online);
   } catch (const Error& e) {
     return std::vector<json>(methods.size(), json{{"error", e.what()}});
   }

@@ -2,7 +2,8 @@
 # and process can be.
 trajlab_gtest(output_tests atomic_file_writer_test.cpp finite_output_test.cpp
               stream_output_test.cpp stream_interrupt_test.cpp comparison_markdown_test.cpp
-              comparison_exports_test.cpp writers_test.cpp)
+              comparison_exports_test.cpp writers_test.cpp
+              trajectory_exports_test.cpp)
 target_link_libraries(output_tests PRIVATE trajlab_cli)
 # The comparison's exports as they were (golden/), and where a mismatch leaves the new text.
 target_compile_definitions(output_tests PRIVATE

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io/export_meta.h"
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -52,7 +54,14 @@ TEST(SimCli, CsvHasThePlanColumnsAndTheActualOnes) {
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string text = readFile(file.string());
   fs::remove(file);
-  EXPECT_EQ(text.substr(0, text.find('\n')),
+  // What made it first (a changed format: the "# key: value" lines are new), then the columns.
+  const ExportMeta meta = readCsvMeta(text);
+  EXPECT_EQ(meta.value("content"), "simulation");
+  EXPECT_EQ(meta.value("methods"), "lspb");
+  EXPECT_EQ(meta.value("source"), kPaper);
+  const size_t columns = text.find("\nt,") + 1;
+  EXPECT_EQ(text.substr(0, columns), metaCsvLines(meta));
+  EXPECT_EQ(text.substr(columns, text.find('\n', columns) - columns),
             "t,q1,q2,dq1,dq2,ddq1,ddq2,x,y,q1_act,q2_act,dq1_act,dq2_act,tau1,tau2,x_act,y_act");
   EXPECT_NE(r.out.find("LSPB"), std::string::npos) << r.out;
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -86,6 +87,99 @@ TEST(SweepPlotCli, AnUnwritablePathIsRefusedNamingIt) {
   const CliResult r = sweepPlot(file);
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "cannot write " + file + ": No such file or directory\n");
+}
+
+// --- Two keys: the heat map ---
+
+CliResult heatMap(const std::vector<std::string>& more) {
+  std::vector<std::string> args{"sweep",    kPaper,           "--param", "knots.s",   "--from",
+                                "1",        "--to",           "5",       "--steps",   "3",
+                                "--param2", "knots.segments", "--from2", "6",         "--to2",
+                                "10",       "--steps2",       "3",       "--methods", "cubic,lspb"};
+  args.insert(args.end(), more.begin(), more.end());
+  return runCli(args);
+}
+
+TEST(SweepPlotCli, TwoKeysDrawAHeatMapPanelPerMethodAtomically) {
+  TestFolder folder;
+  const std::string file = folder.file("heat.png");
+  const CliResult r = heatMap({"--plot", file});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("max_path_error_cm at 3 × 3 values of knots.s and knots.segments"),
+            std::string::npos)
+      << r.out;
+  const std::string png = contents(file);
+  EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
+  EXPECT_GT(png.size(), 20'000u);
+  // Two panels side by side (2 columns × 560 + the scale's 110) by one row of 420, twice.
+  EXPECT_EQ(bigEndian(png, 16), 2u * (2 * 560 + 110));
+  EXPECT_EQ(bigEndian(png, 20), 2u * 420);
+  EXPECT_EQ(folder.names(), (std::set<std::string>{"heat.png"}));  // no temporary left
+  ASSERT_EQ(
+      heatMap({"--plot", folder.file("heat.svg"), "--metric", "joints.1.max_acc_deg_s2"}).code, 0);
+  const std::string svg = contents(folder.file("heat.svg"));
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+TEST(SweepPlotCli, BadSecondKeysAreRefusedWithTheMessageAndNoFile) {
+  TestFolder folder;
+  const std::string file = folder.file("heat.png");
+  const auto refusal = [&](std::vector<std::string> args, int code) {
+    args.insert(args.end(), {"--plot", file});
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.code, code) << r.out;
+    EXPECT_EQ(r.out, "");
+    return r.err.substr(0, r.err.find('\n'));
+  };
+  const std::vector<std::string> one{"sweep", kPaper, "--param", "knots.s", "--from",
+                                     "1",     "--to", "5",       "--steps", "3"};
+  const auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> args = one;
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+  };
+  EXPECT_EQ(
+      refusal(with({"--param2", "knots.s", "--from2", "1", "--to2", "2", "--steps2", "2"}), 1),
+      "knots.s is swept twice: --param2 must name another key than --param");
+  EXPECT_EQ(
+      refusal(with({"--param2", "knots.segments", "--from2", "1", "--to2", "2", "--steps2", "0"}),
+              2),
+      "trajlab-cli sweep: --steps2 0 is out of range: 2 to 1001");
+  EXPECT_EQ(refusal(with({"--param2", "knots.segments", "--from2", "1", "--to2", "2"}), 2),
+            "trajlab-cli sweep: missing --steps2 M (with --param2)");
+  EXPECT_EQ(refusal(with({"--param2", "knots.segments", "--to2", "2", "--steps2", "2"}), 2),
+            "trajlab-cli sweep: missing --from2");
+  EXPECT_EQ(refusal(with({"--steps2", "2"}), 2),
+            "trajlab-cli sweep: --steps2 needs --param2 KEY (the second swept key)");
+  EXPECT_EQ(
+      refusal(with({"--param2", "planner.method", "--from2", "1", "--to2", "2", "--steps2", "2"}),
+              1),
+      "planner.method = \"linear+overlapped\": the swept key must be a number");
+  EXPECT_TRUE(folder.names().empty());
+}
+
+TEST(SweepPlotCli, TwoKeysTableAndCsvHaveALinePerPoint) {
+  const CliResult csv = heatMap({"--csv"});
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')), "knots.s,knots.segments,cubic,lspb");
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 10);
+  EXPECT_EQ(csv.out.substr(csv.out.find('\n') + 1, 6), "1,6,1.");
+}
+
+// A one-key sweep prints what it printed before two-key sweeps, byte for byte.
+TEST(SweepPlotCli, OneKeyTableAndCsvAreAsBefore) {
+  const std::string golden = TRAJLAB_TUNE_GOLDEN_DIR;
+  const std::vector<std::string> s{"sweep",   kPaper, "--param",   "knots.s",
+                                   "--from",  "1",    "--to",      "5",
+                                   "--steps", "3",    "--methods", "cubic,lspb,block-434"};
+  EXPECT_EQ(runCli(s).out, contents(golden + "/sweep_s.txt"));
+  std::vector<std::string> csv = s;
+  csv.push_back("--csv");
+  EXPECT_EQ(runCli(csv).out, contents(golden + "/sweep_s.csv"));
+  EXPECT_EQ(runCli({"sweep", kPaper, "--param", "knots.segments", "--from", "2", "--to", "4",
+                    "--steps", "3", "--methods", "block-434,linear"})
+                .out,
+            contents(golden + "/sweep_segments.txt"));
 }
 
 }  // namespace

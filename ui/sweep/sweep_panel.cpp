@@ -10,6 +10,7 @@
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "project/project.h"
 #include "shared/display_units.h"
 #include "shared/method_text.h"
+#include "sweep/sweep_heat_map.h"
 #include "sweep/sweep_job.h"
 #include "sweep/sweep_plot.h"
 #include "tune/metric_path.h"
@@ -82,6 +84,9 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
   layout->addWidget(buildSweepForm());
   plot_ = new SweepPlot(this);
   layout->addWidget(plot_, 1);
+  heat_ = new SweepHeatMap(this);
+  layout->addWidget(heat_, 1);
+  heat_->hide();
   layout->addWidget(buildOptimizeForm());
 
   connect(job_, &SweepJob::progress, this, [this](double fraction) {
@@ -92,12 +97,20 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
     lastSweep_ = result;
     lastMetric_ = metric_->currentText().toStdString();
     plot_->setCurrentValue(savedKeyValue(project_->scenario(), result.key));
-    plot_->setResult(result, lastMetric_);
-    showStatus(tr("%1 values of %2 × %3 methods")
-                   .arg(result.values.size())
-                   .arg(QString::fromStdString(result.key))
-                   .arg(result.methods.size()),
-               false);
+    showSweep();
+    if (result.twoKeys())
+      showStatus(tr("%1 × %2 values of %3 and %4 × %5 methods")
+                     .arg(result.values.size())
+                     .arg(result.values2.size())
+                     .arg(QString::fromStdString(result.key), QString::fromStdString(result.key2))
+                     .arg(result.methods.size()),
+                 false);
+    else
+      showStatus(tr("%1 values of %2 × %3 methods")
+                     .arg(result.values.size())
+                     .arg(QString::fromStdString(result.key))
+                     .arg(result.methods.size()),
+                 false);
   });
   connect(job_, &SweepJob::optimizeDone, this, [this](const OptimizeResult& r) {
     lastOptimize_ = r;
@@ -154,10 +167,52 @@ QWidget* SweepPanel::buildSweepForm() {
   row->addWidget(to_, 1);
   row->addWidget(new QLabel(tr("steps"), range));
   row->addWidget(steps_);
-  connect(key_, &QComboBox::textActivated, this, &SweepPanel::keyChosen);
-  connect(key_, &QComboBox::currentTextChanged, this, &SweepPanel::showKeyKind);
-  keyChosen(key_->currentText());
-  showKeyKind(key_->currentText());
+  connect(key_, &QComboBox::textActivated, this,
+          [this](const QString& key) { keyChosen(key, from_, to_); });
+  connect(key_, &QComboBox::currentTextChanged, this,
+          [this](const QString& key) { showKeyKind(key, from_, to_); });
+  keyChosen(key_->currentText(), from_, to_);
+  showKeyKind(key_->currentText(), from_, to_);
+
+  // The second parameter (off by default): its key and range, and the method the map shows.
+  useSecond_ = new QCheckBox(tr("and"), box);
+  useSecond_->setToolTip(
+      tr("Sweep a second parameter along every value of the first: the plot "
+         "becomes a heat map of one method's metric over both"));
+  key2_ = new QComboBox(box);
+  key2_->setEditable(true);
+  key2_->setInsertPolicy(QComboBox::NoInsert);
+  for (const CommonKey& k : kCommonKeys) key2_->addItem(k.key);
+  key2_->setCurrentText("knots.segments");
+  key2_->setToolTip(tr("The second key varied (another than the first)"));
+  from2_ = valueBox(box);
+  to2_ = valueBox(box);
+  steps2_ = new QSpinBox(box);
+  steps2_->setRange(2, limits::kMaxSweepSteps);
+  steps2_->setValue(11);
+  auto* range2 = new QWidget(box);
+  auto* row2 = new QHBoxLayout(range2);
+  row2->setContentsMargins(0, 0, 0, 0);
+  row2->addWidget(from2_, 1);
+  row2->addWidget(new QLabel(tr("to"), range2));
+  row2->addWidget(to2_, 1);
+  row2->addWidget(new QLabel(tr("steps"), range2));
+  row2->addWidget(steps2_);
+  connect(key2_, &QComboBox::textActivated, this,
+          [this](const QString& key) { keyChosen(key, from2_, to2_); });
+  connect(key2_, &QComboBox::currentTextChanged, this,
+          [this](const QString& key) { showKeyKind(key, from2_, to2_); });
+  keyChosen(key2_->currentText(), from2_, to2_);
+  showKeyKind(key2_->currentText(), from2_, to2_);
+  mapMethod_ = new QComboBox(box);
+  for (const MethodInfo& info : allMethods())
+    mapMethod_->addItem(methodName(info.method), static_cast<int>(info.method));
+  mapMethod_->setCurrentIndex(
+      mapMethod_->findData(static_cast<int>(project_->scenario().planner.method)));
+  mapMethod_->setToolTip(tr("The method whose metric the heat map shows"));
+  connect(mapMethod_, &QComboBox::currentIndexChanged, this, [this] {
+    if (lastSweep_ && lastSweep_->twoKeys()) showSweep();
+  });
 
   methods_ = new QListWidget(box);
   for (const MethodInfo& info : allMethods()) {
@@ -187,7 +242,7 @@ QWidget* SweepPanel::buildSweepForm() {
       return;  // still being typed
     }
     lastMetric_ = text.toStdString();
-    plot_->setResult(*lastSweep_, lastMetric_);
+    showSweep();
   });
 
   run_ = new QPushButton(tr("Run"), box);
@@ -212,10 +267,21 @@ QWidget* SweepPanel::buildSweepForm() {
 
   form->addRow(tr("Parameter"), key_);
   form->addRow(tr("From"), range);
+  form->addRow(useSecond_, key2_);
+  form->addRow(tr("From"), range2);
+  form->addRow(tr("Map of"), mapMethod_);
   form->addRow(tr("Methods"), methods_);
   form->addRow(tr("Metric"), metric_);
   form->addRow(buttons);
   form->addRow(status_);
+  // The second key's range and the map's method only while it is ticked.
+  const auto showSecond = [form, range2, this](bool on) {
+    key2_->setEnabled(on);
+    form->setRowVisible(range2, on);
+    form->setRowVisible(mapMethod_, on);
+  };
+  connect(useSecond_, &QCheckBox::toggled, this, showSecond);
+  showSecond(false);
   return box;
 }
 
@@ -271,24 +337,44 @@ QWidget* SweepPanel::buildOptimizeForm() {
   return box;
 }
 
-void SweepPanel::keyChosen(const QString& key) {
+void SweepPanel::keyChosen(const QString& key, QDoubleSpinBox* from, QDoubleSpinBox* to) {
   for (const CommonKey& k : kCommonKeys)
     if (key == k.key) {
-      from_->setValue(k.from);
-      to_->setValue(k.to);
+      from->setValue(k.from);
+      to->setValue(k.to);
     }
 }
 
-void SweepPanel::showKeyKind(const QString& key) {
+void SweepPanel::showKeyKind(const QString& key, QDoubleSpinBox* from, QDoubleSpinBox* to) {
   // An integer key's range in integers; a real one's (or a key still being typed) with decimals.
   bool integer = false;
   try {
-    integer = SweptKey(project_->scenario(), source(), key.trimmed().toStdString(), from_->value())
+    integer = SweptKey(project_->scenario(), source(), key.trimmed().toStdString(), from->value())
                   .integer();
   } catch (const std::exception&) {
     // Not a numeric key (or one still being typed): shown as a real one.
   }
-  for (QDoubleSpinBox* box : {from_, to_}) box->setDecimals(integer ? 0 : kValueDecimals);
+  for (QDoubleSpinBox* box : {from, to}) box->setDecimals(integer ? 0 : kValueDecimals);
+}
+
+void SweepPanel::showSweep() {
+  if (!lastSweep_) return;
+  const SweepResult& r = *lastSweep_;
+  plot_->setVisible(!r.twoKeys());
+  heat_->setVisible(r.twoKeys());
+  if (!r.twoKeys()) {
+    plot_->setResult(r, lastMetric_);
+    return;
+  }
+  // The chosen method, or the first swept one when it was not swept.
+  auto chosen = static_cast<Method>(mapMethod_->currentData().toInt());
+  if (std::none_of(r.methods.begin(), r.methods.end(),
+                   [&](const SweptMethod& m) { return m.method == chosen; })) {
+    chosen = r.methods.front().method;
+    const QSignalBlocker quiet(mapMethod_);
+    mapMethod_->setCurrentIndex(mapMethod_->findData(static_cast<int>(chosen)));
+  }
+  heat_->setResult(r, lastMetric_, {chosen});
 }
 
 std::vector<Method> SweepPanel::checkedMethods() const {
@@ -319,6 +405,9 @@ void SweepPanel::runSweep() {
   spec.from = from_->value();
   spec.to = to_->value();
   spec.steps = steps_->value();
+  if (useSecond_->isChecked())
+    spec.second = SweepAxis{key2_->currentText().trimmed().toStdString(), from2_->value(),
+                            to2_->value(), steps2_->value()};
   spec.methods = checkedMethods();
   try {
     checkMetric(metric_->currentText().trimmed().toStdString());

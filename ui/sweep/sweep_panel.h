@@ -1,6 +1,8 @@
 #pragma once
 // The Sweep dock: one scenario key varied from A to B in N steps, the chosen methods compared at
-// every value (core/tune/sweep.h) and one metric plotted against the key; and the optimiser
+// every value (core/tune/sweep.h) and one metric plotted against the key; with the second
+// parameter ticked, a second key varied along each value of the first and the metric of one of
+// the methods shown as a heat map over both (its minimum marked); and the optimiser
 // (core/tune/optimize.h): the value in [A, B] that minimises the metric for one method, with an
 // optional limit `metric <= value`, which Apply sets on the scenario as one undoable edit. Runs in
 // a worker thread on a copy of the scenario (progress, Cancel): a sweep never changes it.
@@ -24,6 +26,7 @@ class QSpinBox;
 namespace trajlab {
 
 class Project;
+class SweepHeatMap;
 class SweepJob;
 class SweepPlot;
 
@@ -44,6 +47,13 @@ class SweepPanel : public QWidget {
   QProgressBar* progressBar() const { return progress_; }
   QLabel* statusLabel() const { return status_; }
   SweepPlot* sweepPlot() const { return plot_; }
+  QCheckBox* secondBox() const { return useSecond_; }
+  QComboBox* key2Box() const { return key2_; }
+  QDoubleSpinBox* from2Box() const { return from2_; }
+  QDoubleSpinBox* to2Box() const { return to2_; }
+  QSpinBox* steps2Box() const { return steps2_; }
+  QComboBox* mapMethodBox() const { return mapMethod_; }
+  SweepHeatMap* heatMap() const { return heat_; }
   QComboBox* optimizeMethodBox() const { return optMethod_; }
   QCheckBox* limitBox() const { return useLimit_; }
   QComboBox* limitMetricBox() const { return limitMetric_; }
@@ -66,8 +76,11 @@ class SweepPanel : public QWidget {
   void runSweep();
   void runOptimize();
   void applyOptimum();
-  void keyChosen(const QString& key);    // the common keys' usual ranges
-  void showKeyKind(const QString& key);  // integers for an integer key (SweptKey::integer)
+  // The common keys' usual ranges into `from`, `to`.
+  static void keyChosen(const QString& key, QDoubleSpinBox* from, QDoubleSpinBox* to);
+  // Integers in `from`, `to` for an integer key (SweptKey::integer).
+  void showKeyKind(const QString& key, QDoubleSpinBox* from, QDoubleSpinBox* to);
+  void showSweep();  // lastSweep_ with lastMetric_: the line plot, or the heat map of two keys
   void setRunning(bool running);
   void showStatus(const QString& text, bool error);
   std::string source() const;  // the name the core's messages start with
@@ -85,6 +98,13 @@ class SweepPanel : public QWidget {
   QProgressBar* progress_;
   QLabel* status_;
   SweepPlot* plot_;
+  QCheckBox* useSecond_;
+  QComboBox* key2_;
+  QDoubleSpinBox* from2_;
+  QDoubleSpinBox* to2_;
+  QSpinBox* steps2_;
+  QComboBox* mapMethod_;  // the method the heat map shows
+  SweepHeatMap* heat_;
   QComboBox* optMethod_;
   QCheckBox* useLimit_;
   QComboBox* limitMetric_;

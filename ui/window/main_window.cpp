@@ -34,6 +34,7 @@
 #include "controller/controller_panel.h"
 #include "explain/explanation_view.h"
 #include "io/comparison_file.h"
+#include "io/export_meta.h"
 #include "io/tick_file.h"
 #include "io/trajectory_file.h"
 #include "lookahead/lookahead_strip.h"
@@ -397,6 +398,8 @@ void MainWindow::buildActions() {
   file->addSeparator();
   action(file, tr("Export &trajectory (CSV/JSON)…"), QKeySequence(tr("Ctrl+E")),
          &MainWindow::exportTrajectory);
+  action(file, tr("Export all &shown methods' trajectories (CSV/JSON)…"), QKeySequence(),
+         &MainWindow::exportShownTrajectories);
   action(file, tr("Export &comparison table…"), QKeySequence(), &MainWindow::exportComparison);
   action(file, tr("Export &plots (PNG/PDF/SVG)…"), QKeySequence(tr("Ctrl+Shift+E")),
          &MainWindow::exportPlots);
@@ -806,6 +809,25 @@ void MainWindow::exportTrajectory() {
   exportFile(tr("trajectory"), "trajectory.csv",
              tr("CSV samples (*.csv);;JSON pieces and samples (*.json)"), [&](const QString& file) {
                saveTrajectory(file.toStdString(), plans->prepared, plans->main);
+             });
+}
+
+// The own method and every overlaid one that plans, in one file with its metadata header.
+void MainWindow::exportShownTrajectories() {
+  const auto plans = plansToExport();
+  if (!plans) return;
+  std::vector<const PlanResult*> shown{&plans->main};
+  std::vector<Method> methods{plans->main.settings.method};
+  for (const MethodOutcome& o : plans->overlays)
+    if (o.result) shown.push_back(&*o.result), methods.push_back(o.method);
+  exportFile(tr("trajectories"), "trajectories.csv",
+             tr("CSV, a row per method and sample (*.csv);;JSON per method (*.json)"),
+             [&](const QString& file) {
+               saveTrajectories(
+                   file.toStdString(),
+                   exportMeta(plans->prepared.scenario, project_->displayName().toStdString(),
+                              methods, "trajectory"),
+                   plans->prepared, shown);
              });
 }
 

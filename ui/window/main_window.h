@@ -126,6 +126,7 @@ class MainWindow : public QMainWindow {
   bool saveAs();
   void openDialog();
   void exportTrajectory();
+  void exportShownTrajectories();
   void exportComparison();
   void exportPlots();
   void exportCanvas();
