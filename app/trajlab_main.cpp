@@ -28,6 +28,7 @@
 #include "common/last_resort.h"
 #include "common/live_temporaries.h"
 #include "common/memory_policy.h"
+#include "common/version.h"
 #include "last_resort_application.h"
 #include "project/planning.h"
 #include "project/project.h"
@@ -84,7 +85,7 @@ int runGui(int& argc, char** argv) {
   trajlab::LastResortApplication app(argc, argv);
   QApplication::setOrganizationName("TrajLab");
   QApplication::setApplicationName("TrajLab");
-  QApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationVersion(trajlab::trajlabVersion());
 
   // The options, once Qt has taken its own (-platform, -style, …) off the arguments.
   trajlab::WindowOptions options;

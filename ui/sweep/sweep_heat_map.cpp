@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "shared/image_export.h"
 #include "shared/method_text.h"
@@ -28,6 +29,9 @@ QCPColorGradient evenGradient() {
   g.setNanHandling(QCPColorGradient::nhTransparent);
   return g;
 }
+
+// Above this ratio of the largest value to the smallest, the colour scale is logarithmic.
+constexpr double kLogRatio = 100;
 
 // Cell i of n values from `front` to `back`, where the map draws it (evenly spaced).
 double cellAt(const std::vector<double>& values, size_t i) {
@@ -118,7 +122,12 @@ void SweepHeatMap::setResult(const SweepResult& result, const std::string& metri
         if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
         map->data()->setCell(static_cast<int>(i), static_cast<int>(j), v);
       }
-    map->rescaleAxes();
+    // The whole cells in view: half a cell beyond the first and the last centre.
+    for (auto [axis, range, n] : {std::tuple{x, keyRange(result.values), result.values.size()},
+                                  std::tuple{y, keyRange(result.values2), result.values2.size()}}) {
+      const double half = n > 1 ? 0.5 * range.size() / static_cast<double>(n - 1) : 0;
+      axis->setRange(range.lower - half, range.upper + half);
+    }
 
     // The minimum: a ring at its cell, its value and point in the title.
     const std::optional<SweepMinimum> least = sweepMinimum(result, m, metric);
@@ -152,6 +161,14 @@ void SweepHeatMap::setResult(const SweepResult& result, const std::string& metri
     }
     title->setText(heading);
     title->setFont(font());
+  }
+  // A logarithmic scale when the values span more than two decades (methods a hundred times
+  // apart would else share one dark colour).
+  if (lo > 0 && hi / lo > kLogRatio) {
+    scale->setDataScaleType(QCPAxis::stLogarithmic);
+    scale->axis()->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+    scaleLabel_ += tr(", logarithmic");
+    scale->setLabel(scaleLabel_);
   }
   if (lo <= hi) scale->setDataRange(lo < hi ? QCPRange(lo, hi) : QCPRange(lo - 0.5, hi + 0.5));
   plot_->replot();

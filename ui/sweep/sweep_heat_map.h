@@ -1,9 +1,9 @@
 #pragma once
 // The plot of a two-parameter sweep: one metric over the grid of the two keys, a heat map panel
 // per method shown (the first key across, the second up), one colour scale for all with the
-// metric and its unit. Each panel marks its method's minimum (a ring at the cell, its value and
-// the point in the panel's title); a point where the method cannot run is left blank.
-// `qcustomplot.h` is included only in the .cpp.
+// metric and its unit (logarithmic when the values span more than two decades). Each panel marks
+// its method's minimum (a ring at the cell, its value and the point in the panel's title); a point
+// where the method cannot run is left blank. `qcustomplot.h` is included only in the .cpp.
 
 #include <QSize>
 #include <QString>

@@ -175,7 +175,7 @@ QWidget* SweepPanel::buildSweepForm() {
   showKeyKind(key_->currentText(), from_, to_);
 
   // The second parameter (off by default): its key and range, and the method the map shows.
-  useSecond_ = new QCheckBox(tr("and"), box);
+  useSecond_ = new QCheckBox(tr("and a second"), box);
   useSecond_->setToolTip(
       tr("Sweep a second parameter along every value of the first: the plot "
          "becomes a heat map of one method's metric over both"));
@@ -265,9 +265,15 @@ QWidget* SweepPanel::buildSweepForm() {
   status_->setWordWrap(true);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
-  form->addRow(tr("Parameter"), key_);
+  // The first key with the second's tick beside it, so that the form is no taller while it is off.
+  auto* keys = new QWidget(box);
+  auto* keysRow = new QHBoxLayout(keys);
+  keysRow->setContentsMargins(0, 0, 0, 0);
+  keysRow->addWidget(key_, 1);
+  keysRow->addWidget(useSecond_);
+  form->addRow(tr("Parameter"), keys);
   form->addRow(tr("From"), range);
-  form->addRow(useSecond_, key2_);
+  form->addRow(tr("and"), key2_);
   form->addRow(tr("From"), range2);
   form->addRow(tr("Map of"), mapMethod_);
   form->addRow(tr("Methods"), methods_);
@@ -276,7 +282,7 @@ QWidget* SweepPanel::buildSweepForm() {
   form->addRow(status_);
   // The second key's range and the map's method only while it is ticked.
   const auto showSecond = [form, range2, this](bool on) {
-    key2_->setEnabled(on);
+    form->setRowVisible(key2_, on);
     form->setRowVisible(range2, on);
     form->setRowVisible(mapMethod_, on);
   };
