@@ -1,6 +1,8 @@
 #pragma once
 // How knots are chosen on a path and how they are timed (scenario keys "knots" and "timing").
 
+#include <vector>
+
 namespace trajlab {
 
 struct KnotSpec {
@@ -43,11 +45,17 @@ struct TimingSpec {
     Speed,     // constant Cartesian speed along the path: T_i = length_i / speed
     Duration,  // constant Cartesian speed chosen so that the whole path takes `duration`
     Equal,     // every segment takes `segmentTime`
+    // A taught trajectory: `times` gives each path vertex its time (knots mode Vertices), the
+    // knot times t_k = times[k] − times[0].
+    Taught,
   };
   Mode mode = Mode::Speed;
   double speed = 0.1;        // [m/s] (Speed mode)
   double duration = 1.0;     // [s] (Duration mode)
   double segmentTime = 0.1;  // [s] (Equal mode)
+  // Taught mode: one time per path vertex [s], the first ≥ 0, increasing, at most
+  // limits::kMaxDuration; empty in the other modes unless a file gives them.
+  std::vector<double> times = {};
 };
 
 }  // namespace trajlab

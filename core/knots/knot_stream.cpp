@@ -47,11 +47,40 @@ std::string segmentTimeProblem(const TimingSpec& t) {
   return positiveProblem(t.segmentTime, "timing.segment_time", "s", limits::kMaxSegmentTime);
 }
 
+// The first problem of the taught times, or "": each finite, the first from 0 to
+// limits::kMaxDuration, each greater than the one before; none at all only outside Taught mode.
+std::string timesProblem(const TimingSpec& t) {
+  if (t.times.empty())
+    return t.mode == TimingSpec::Mode::Taught
+               ? "timing.times is empty: timing.mode = \"taught\" needs one time per path vertex "
+                 "[s]"
+               : "";
+  const auto at = [](std::size_t i) { return "timing.times[" + std::to_string(i) + "]"; };
+  if (t.times.size() > static_cast<std::size_t>(limits::kMaxPathPoints))
+    return "timing.times has " + std::to_string(t.times.size()) + " times, more than the " +
+           std::to_string(limits::kMaxPathPoints) + " path vertices TrajLab takes";
+  for (std::size_t i = 0; i < t.times.size(); ++i) {
+    const double v = t.times[i];
+    if (!std::isfinite(v)) return at(i) + " = " + fmt(v) + " must be a finite time [s]";
+    if (i == 0 && !(v >= 0 && v <= limits::kMaxDuration))
+      return at(0) + " = " + fmtBeside(v, v < 0 ? 0 : limits::kMaxDuration) +
+             " must be from 0 to " + fmt(limits::kMaxDuration) + " [s]";
+    if (i > 0 && !(v > t.times[i - 1]))
+      return at(i) + " = " + fmtBeside(v, t.times[i - 1]) + " must be greater than " + at(i - 1) +
+             " = " + fmtBeside(t.times[i - 1], v) + ": taught times increase [s]";
+    if (!(v - t.times[0] <= limits::kMaxDuration))
+      return at(i) + " = " + fmt(v) + " is more than " + fmt(limits::kMaxDuration) + " s after " +
+             at(0) + " = " + fmt(t.times[0]) + " [s]";
+  }
+  return "";
+}
+
 }  // namespace
 
 std::vector<std::string> timingProblems(const TimingSpec& timing) {
   // Every mode's value: a file or a --set may hold them all, and a mode switch uses them.
-  return listed({speedProblem(timing), durationProblem(timing), segmentTimeProblem(timing)});
+  return listed({speedProblem(timing), durationProblem(timing), segmentTimeProblem(timing),
+                 timesProblem(timing)});
 }
 
 void checkTiming(const TimingSpec& timing) {
@@ -62,6 +91,8 @@ void checkTiming(const TimingSpec& timing) {
       return throwFirst(listed({durationProblem(timing)}));
     case TimingSpec::Mode::Equal:
       return throwFirst(listed({segmentTimeProblem(timing)}));
+    case TimingSpec::Mode::Taught:
+      return throwFirst(listed({timesProblem(timing)}));
   }
 }
 
@@ -76,6 +107,7 @@ double segmentDuration(double length, double pathLength, const TimingSpec& timin
     case TimingSpec::Mode::Duration:
       return timing.duration * (length / pathLength);
     case TimingSpec::Mode::Equal:
+    case TimingSpec::Mode::Taught:  // timed by knot, not by length (KnotPlacement::duration)
       break;
   }
   return timing.segmentTime;
@@ -121,9 +153,9 @@ void checkKnotSpec(const KnotSpec& spec) {
 
 KnotPlacement::KnotPlacement(const Path& path, const KnotSpec& spec) : path_(path), spec_(spec) {
   if (spec.mode == KnotSpec::Mode::Vertices) {
-    // Taught points: the polyline's own vertices.
-    if (path.kind() != Path::Kind::Polyline)
-      throw Error("knots.mode = \"vertices\" needs a polyline path, the path is " +
+    // Taught points: the polyline's own vertices, or a compound path's piece ends.
+    if (path.kind() != Path::Kind::Polyline && path.kind() != Path::Kind::Compound)
+      throw Error("knots.mode = \"vertices\" needs a polyline or compound path, the path is " +
                   std::string(path.kind() == Path::Kind::Arc ? "an arc" : "freehand"));
     n_ = static_cast<int>(path.vertices().size()) - 1;
     return;
@@ -148,8 +180,23 @@ double KnotPlacement::arcLength(int k) const {
   return end_ + (k - 1) * d_;
 }
 
+void KnotPlacement::checkTaught(const TimingSpec& timing) const {
+  if (timing.mode != TimingSpec::Mode::Taught) return;
+  if (spec_.mode != KnotSpec::Mode::Vertices)
+    throw Error(std::string("timing.mode = \"taught\" times the path's vertices: it needs ") +
+                "knots.mode = \"vertices\", not \"" +
+                (spec_.mode == KnotSpec::Mode::Segments ? "segments" : "deviation") + "\"");
+  if (timing.times.size() != static_cast<std::size_t>(n_) + 1)
+    throw Error("timing.times has " + std::to_string(timing.times.size()) + " times and the path " +
+                std::to_string(n_ + 1) +
+                " vertices: a taught trajectory gives each vertex one time");
+}
+
 double KnotPlacement::duration(int k, const TimingSpec& timing) const {
-  const double T = segmentDuration(arcLength(k) - arcLength(k - 1), path_.length(), timing);
+  checkTaught(timing);
+  const double T = timing.mode == TimingSpec::Mode::Taught
+                       ? timing.times[k] - timing.times[k - 1]
+                       : segmentDuration(arcLength(k) - arcLength(k - 1), path_.length(), timing);
   if (!(T >= limits::kMinSegmentDuration))
     throw Error("knots: segment " + std::to_string(k) + " (P" + std::to_string(k - 1) + " to P" +
                 std::to_string(k) + ") would last " + fmtBeside(T, limits::kMinSegmentDuration) +

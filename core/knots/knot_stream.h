@@ -35,10 +35,12 @@ class KnotPlacement {
   int segments() const { return n_; }  // n
   double arcLength(int k) const;       // s_k [m], k = 0 … n
   // T_k of segment k (P_{k−1} to P_k, k = 1 … n) under `timing` [s]. Throws Error "knots:
-  // segment k … would last …" below limits::kMinSegmentDuration.
+  // segment k … would last …" below limits::kMinSegmentDuration, and for taught timing unless
+  // the knots are the vertices (Vertices mode) and `timing` has one time for each.
   double duration(int k, const TimingSpec& timing) const;
 
  private:
+  void checkTaught(const TimingSpec& timing) const;
   const Path& path_;
   KnotSpec spec_;
   int n_ = 0;
@@ -72,7 +74,8 @@ class KnotStream {
   std::size_t pathCursor_ = 0, jointCursor_ = 0;  // where the last knot's lookups ended
 };
 
-// Duration [s] of a segment of `length` [m] on a path of `pathLength` [m] (timing not checked).
+// Duration [s] of a segment of `length` [m] on a path of `pathLength` [m] (timing not checked;
+// Taught timing times knots, not lengths: KnotPlacement::duration).
 double segmentDuration(double length, double pathLength, const TimingSpec& timing);
 // The checks of a knot spec that need no path: knots.segments within 1 … limits::kMaxSegments,
 // knots.s within 1 … limits::kMaxEndFactor, knots.tolerance_cm positive and at most

@@ -1,1 +1,1 @@
-target_sources(trajlab_core PRIVATE path.cpp)
+target_sources(trajlab_core PRIVATE path.cpp path_piece.cpp)

@@ -20,6 +20,24 @@ std::string beyondCoordinates(const Vec2& p) {
   return "(" + shown(p.x()) + ", " + shown(p.y()) + ")";
 }
 
+// The angle from `start` along a sweep (signed: > 0 counter-clockwise) of the circle point
+// nearest p, within the arc: past its end, the closer end [rad, ≥ 0].
+double angleAlongArc(const Vec2& p, const Vec2& center, double start, double sweep) {
+  const Vec2 d = p - center;
+  double a = std::atan2(d.y(), d.x()) - start;
+  const double dir = sweep > 0 ? 1.0 : -1.0;
+  a = std::fmod(dir * a, 2 * kPi);
+  if (a < 0) a += 2 * kPi;
+  const double span = std::abs(sweep);
+  if (a > span) a = (a - span < 2 * kPi - a) ? span : 0.0;  // past the end: the closer end
+  return a;
+}
+
+// A compound path's key for piece i, as messages name it.
+std::string pieceKey(std::size_t i) {
+  return "path.pieces[" + std::to_string(i) + "]";
+}
+
 }  // namespace
 
 Path Path::polyline(std::vector<Vec2> points) {
@@ -70,6 +88,61 @@ Path Path::arc(const Vec2& center, double radius, double startAngle, double endA
   path.start_ = startAngle;
   path.sweep_ = ccw ? sweep : -sweep;
   path.length_ = radius * sweep;
+  return path;
+}
+
+Path Path::compound(const Vec2& start, std::vector<PathPiece> pieces) {
+  // Validate: a piece or more, coordinates bounded, each piece of some length, arcs on circles.
+  if (pieces.empty()) throw Error("path.pieces is empty: a compound path needs at least 1 piece");
+  if (pieces.size() > static_cast<size_t>(limits::kMaxPathPoints))
+    throw Error("path.pieces has " + std::to_string(pieces.size()) + " pieces, more than the " +
+                std::to_string(limits::kMaxPathPoints) + " TrajLab takes");
+  const auto within = [](const Vec2& p) {
+    return p.cwiseAbs().maxCoeff() <= limits::kMaxCoordinate;
+  };
+  const std::string bound = " must have coordinates within ±" + fmt(limits::kMaxCoordinate) + " m";
+  if (!within(start)) throw Error("path.start = " + beyondCoordinates(start) + bound);
+  Path path;
+  path.kind_ = Kind::Compound;
+  path.vertices_.reserve(pieces.size() + 1);
+  path.vertices_.push_back(start);
+  path.cumulative_.assign(1, 0.0);
+  path.circles_.reserve(pieces.size());
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const PathPiece& piece = pieces[i];
+    const Vec2 from = path.vertices_.back();
+    if (!within(piece.end))
+      throw Error(pieceKey(i) + ".end = " + beyondCoordinates(piece.end) + bound);
+    Circle circle;
+    double length = 0;
+    if (piece.kind == PathPiece::Kind::Line) {
+      if (piece.end == from)
+        throw Error(pieceKey(i) + " = a line to (" + fmt(piece.end.x()) + ", " +
+                    fmt(piece.end.y()) + ") repeats the previous point: pieces must have length");
+      length = (piece.end - from).norm();
+    } else {
+      if (!within(piece.center))
+        throw Error(pieceKey(i) + ".center = " + beyondCoordinates(piece.center) + bound);
+      const std::string problem = arcRadiusProblem(from, piece);
+      if (!problem.empty()) throw Error(pieceKey(i) + " (an arc): " + problem);
+      // The sweep in the arc's direction, into (0, 2π] (end = start: a full turn), as
+      // subPathLength measures it.
+      const Vec2 a = from - piece.center, b = piece.end - piece.center;
+      circle.center = piece.center;
+      circle.radius = a.norm();
+      circle.start = std::atan2(a.y(), a.x());
+      double sweep = std::atan2(b.y(), b.x()) - circle.start;
+      if (!piece.ccw) sweep = -sweep;
+      sweep = std::fmod(sweep, 2 * kPi);
+      if (sweep <= 0) sweep += 2 * kPi;
+      circle.sweep = piece.ccw ? sweep : -sweep;
+      length = circle.radius * sweep;
+    }
+    path.circles_.push_back(circle);
+    path.vertices_.push_back(piece.end);
+    path.cumulative_.push_back(path.cumulative_.back() + length);
+  }
+  path.length_ = path.cumulative_.back();
   return path;
 }
 
@@ -193,18 +266,29 @@ Vec2 Path::pointOnSegment(int i, double s) const {
   return vertices_[i] + u * (vertices_[i + 1] - vertices_[i]);
 }
 
+Vec2 Path::pointOnPiece(int i, double s) const {
+  const Circle& circle = circles_[i];
+  if (circle.radius == 0) return pointOnSegment(i, s);
+  const double u = (s - cumulative_[i]) / (cumulative_[i + 1] - cumulative_[i]);
+  if (u >= 1) return vertices_[i + 1];
+  const double a = circle.start + circle.sweep * u;
+  return circle.center + circle.radius * Vec2(std::cos(a), std::sin(a));
+}
+
 Vec2 Path::pointAt(double s) const {
   s = std::clamp(s, 0.0, length_);
   if (kind_ == Kind::Arc) {
     const double a = start_ + sweep_ * (s / length_);
     return center_ + radius_ * Vec2(std::cos(a), std::sin(a));
   }
+  if (kind_ == Kind::Compound) return pointOnPiece(segmentAt(s), s);
   return pointOnSegment(segmentAt(s), s);
 }
 
 Vec2 Path::pointAt(double s, std::size_t& cursor) const {
   if (kind_ == Kind::Arc) return pointAt(s);
   s = std::clamp(s, 0.0, length_);
+  if (kind_ == Kind::Compound) return pointOnPiece(segmentNear(s, cursor), s);
   return pointOnSegment(segmentNear(s, cursor), s);
 }
 
@@ -216,32 +300,66 @@ Vec2 Path::tangentAt(double s) const {
     return dir * Vec2(-std::sin(a), std::cos(a));
   }
   const int i = segmentAt(s);
+  if (kind_ == Kind::Compound && circles_[i].radius > 0) {
+    const Circle& circle = circles_[i];
+    const double u = (s - cumulative_[i]) / (cumulative_[i + 1] - cumulative_[i]);
+    const double a = circle.start + circle.sweep * std::min(u, 1.0);
+    const double dir = circle.sweep > 0 ? 1.0 : -1.0;
+    return dir * Vec2(-std::sin(a), std::cos(a));
+  }
   return (vertices_[i + 1] - vertices_[i]).normalized();
 }
 
 Path::Nearest Path::nearest(const Vec2& p) const {
+  if (kind_ == Kind::Compound) return nearestOnCompound(p);
   return kind_ == Kind::Arc ? nearestOnArc(p) : nearestOnPolyline(p, 0);
 }
 
 Path::Nearest Path::nearest(const Vec2& p, const Nearest& previous) const {
   if (kind_ == Kind::Arc) return nearestOnArc(p);
+  if (kind_ == Kind::Compound) return nearestOnCompound(p);
   return nearestOnPolyline(p,
                            std::clamp(previous.segment, 0, static_cast<int>(vertices_.size()) - 2));
 }
 
 Path::Nearest Path::nearestOnArc(const Vec2& p) const {
   Nearest best;
-  // Angle of p along the sweep, clamped into the arc.
-  const Vec2 d = p - center_;
-  double a = std::atan2(d.y(), d.x()) - start_;
-  const double dir = sweep_ > 0 ? 1.0 : -1.0;
-  a = std::fmod(dir * a, 2 * kPi);
-  if (a < 0) a += 2 * kPi;
-  const double span = std::abs(sweep_);
-  if (a > span) a = (a - span < 2 * kPi - a) ? span : 0.0;  // past the end: the closer end
-  best.s = radius_ * a;
+  best.s = radius_ * angleAlongArc(p, center_, start_, sweep_);
   best.point = pointAt(best.s);
   best.distance = (p - best.point).norm();
+  return best;
+}
+
+Path::Nearest Path::nearestOnPiece(const Vec2& p, int i) const {
+  Nearest near;
+  near.segment = i;
+  const Circle& circle = circles_[i];
+  if (circle.radius > 0) {
+    // The circle point nearest p, clamped into the arc.
+    near.s = cumulative_[i] +
+             circle.radius * angleAlongArc(p, circle.center, circle.start, circle.sweep);
+    near.s = std::min(near.s, cumulative_[i + 1]);
+    near.point = pointOnPiece(i, near.s);
+  } else {
+    // The projection on the line, clamped into it.
+    const Vec2 a = vertices_[i], ab = vertices_[i + 1] - a;
+    const double len2 = ab.squaredNorm();
+    const double u = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+    near.point = a + u * ab;
+    near.s = cumulative_[i] + u * std::sqrt(len2);
+  }
+  near.distance = (p - near.point).norm();
+  return near;
+}
+
+// Every piece in order, the first of equally near ones kept (the first one whatever its
+// distance, NaN for a point that is not finite, so that the answer is a point of the path).
+Path::Nearest Path::nearestOnCompound(const Vec2& p) const {
+  Nearest best = nearestOnPiece(p, 0);
+  for (int i = 1; i < static_cast<int>(circles_.size()); ++i) {
+    const Nearest near = nearestOnPiece(p, i);
+    if (near.distance < best.distance) best = near;
+  }
   return best;
 }
 

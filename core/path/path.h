@@ -1,18 +1,20 @@
 #pragma once
-// A Cartesian path for the tool: polyline, circular arc or freehand stroke, parametrised by arc
-// length s ∈ [0, length()] [m]. A value type; copying is cheap enough for GUI edits.
+// A Cartesian path for the tool: polyline, circular arc, freehand stroke or compound path (lines
+// and arcs end to end, as imported drawings hold), parametrised by arc length s ∈ [0, length()]
+// [m]. A value type; copying is cheap enough for GUI edits.
 
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
 #include "common/vec2.h"
+#include "path/path_piece.h"
 
 namespace trajlab {
 
 class Path {
  public:
-  enum class Kind { Polyline, Arc, Freehand };
+  enum class Kind { Polyline, Arc, Freehand, Compound };
 
   // ≥ 2 points, no two consecutive ones equal. A "line" is a 2-point polyline.
   static Path polyline(std::vector<Vec2> points);
@@ -23,6 +25,11 @@ class Path {
   // smoothed by a Gaussian of standard deviation `smoothing` [m] (0: none); the ends stay fixed.
   static Path freehand(const std::vector<Vec2>& raw, double smoothing);
   static constexpr double kFreehandSpacing = 0.002;  // resampling step of freehand strokes [m]
+  // Lines and arcs end to end from `start` (1 … limits::kMaxPathPoints pieces, coordinates within
+  // ±limits::kMaxCoordinate, no piece of zero length; an arc whose end is its start is a full
+  // turn). Throws Error naming the piece ("path.pieces[3]") when an arc's end is not on the circle
+  // of its start: their radii may differ by at most kArcRadiusTolerance (arcRadiusProblem).
+  static Path compound(const Vec2& start, std::vector<PathPiece> pieces);
 
   Kind kind() const { return kind_; }
   double length() const { return length_; }  // [m]
@@ -38,16 +45,17 @@ class Path {
     double s = 0;         // arc length of the nearest path point [m]
     Vec2 point;           // the nearest path point
     double distance = 0;  // distance from the query point [m]
-    int segment = 0;      // the polyline segment it lies on (0 on an arc)
+    int segment = 0;      // the polyline segment or compound piece it lies on (0 on an arc)
   };
   Nearest nearest(const Vec2& p) const;
   // The same point, found faster when it is near `previous` (the answer for the previous of a
   // sequence of close points): the search starts at its segment and widens only as far as a
   // closer point could lie, so that its cost depends on how far the answer moved, not on the
-  // path's length or vertex count.
+  // path's length or vertex count. A compound path scans its pieces in both (linear in pieces).
   Nearest nearest(const Vec2& p, const Nearest& previous) const;
 
-  // Polyline and freehand: the (processed) vertices and their arc lengths. Arc: empty.
+  // Polyline and freehand: the (processed) vertices and their arc lengths. Compound: the start
+  // and each piece's end (knots mode "vertices" puts a knot at each). Arc: empty.
   const std::vector<Vec2>& vertices() const { return vertices_; }
   const std::vector<double>& vertexArcLengths() const { return cumulative_; }
 
@@ -62,6 +70,10 @@ class Path {
   int segmentNear(double s, std::size_t& cursor) const;
   Vec2 pointOnSegment(int i, double s) const;  // polyline: the point at s on segment i
   Nearest nearestOnArc(const Vec2& p) const;
+  // Compound: the point at s on piece i, the nearest point on piece i, and on every piece.
+  Vec2 pointOnPiece(int i, double s) const;
+  Nearest nearestOnPiece(const Vec2& p, int i) const;
+  Nearest nearestOnCompound(const Vec2& p) const;
   // Polyline: the nearest point, the search started from the leaf holding segment `seed` (any).
   Nearest nearestOnPolyline(const Vec2& p, int seed) const;
 
@@ -100,6 +112,12 @@ class Path {
   std::vector<double> cumulative_;  // arc length at each vertex
   Vec2 center_ = Vec2::Zero();
   double radius_ = 0, start_ = 0, sweep_ = 0;  // sweep_ is signed: > 0 counter-clockwise [rad]
+  // Compound: each piece's circle (a line: radius 0), from vertices_[i] to vertices_[i + 1].
+  struct Circle {
+    Vec2 center = Vec2::Zero();               // [m]
+    double radius = 0, start = 0, sweep = 0;  // [m], [rad], signed [rad] as the arc's
+  };
+  std::vector<Circle> circles_;
 };
 
 }  // namespace trajlab

@@ -21,6 +21,8 @@ Path PathSpec::build() const {
       return Path::arc(center, radius, degToRad(startDeg), degToRad(endDeg), ccw);
     case Type::Freehand:
       return Path::freehand(points, smoothing);
+    case Type::Compound:
+      return Path::compound(start, pieces);
     case Type::Polyline:
       break;
   }
@@ -35,11 +37,13 @@ bool operator==(const Scenario& a, const Scenario& b) {
          a.robot.dynamics == b.robot.dynamics && pa.type == pb.type && pa.points == pb.points &&
          pa.center == pb.center && pa.radius == pb.radius && pa.startDeg == pb.startDeg &&
          pa.endDeg == pb.endDeg && pa.ccw == pb.ccw && pa.smoothing == pb.smoothing &&
-         a.knots == b.knots && a.timing.mode == b.timing.mode && a.timing.speed == b.timing.speed &&
+         pa.start == pb.start && pa.pieces == pb.pieces && a.knots == b.knots &&
+         a.timing.mode == b.timing.mode && a.timing.speed == b.timing.speed &&
          a.timing.duration == b.timing.duration && a.timing.segmentTime == b.timing.segmentTime &&
-         a.planner.method == b.planner.method && a.planner.blendRatio == b.planner.blendRatio &&
-         a.planner.alpha == b.planner.alpha && a.planner.blockSize == b.planner.blockSize &&
-         a.servoPeriod == b.servoPeriod && a.servo == b.servo && a.viewJson == b.viewJson;
+         a.timing.times == b.timing.times && a.planner.method == b.planner.method &&
+         a.planner.blendRatio == b.planner.blendRatio && a.planner.alpha == b.planner.alpha &&
+         a.planner.blockSize == b.planner.blockSize && a.servoPeriod == b.servoPeriod &&
+         a.servo == b.servo && a.viewJson == b.viewJson;
 }
 
 Scenario paperExample() {

@@ -9,6 +9,7 @@
 
 #include "common/vec2.h"
 #include "knots/knot_spec.h"
+#include "path/path_piece.h"
 #include "plan/planner_settings.h"
 #include "robot/scara.h"
 #include "sim/dynamics.h"
@@ -29,15 +30,17 @@ struct RobotSpec {
 };
 
 struct PathSpec {
-  enum class Type { Polyline, Arc, Freehand };
+  enum class Type { Polyline, Arc, Freehand, Compound };
   Type type = Type::Polyline;
-  std::vector<Vec2> points;    // Polyline, Freehand [m]
-  Vec2 center = Vec2::Zero();  // Arc [m]
-  double radius = 0.1;         // Arc [m]
-  double startDeg = 0;         // Arc [deg]
-  double endDeg = 90;          // Arc [deg]
-  bool ccw = true;             // Arc
-  double smoothing = 0.005;    // Freehand: Gaussian standard deviation [m]
+  std::vector<Vec2> points;            // Polyline, Freehand [m]
+  Vec2 center = Vec2::Zero();          // Arc [m]
+  double radius = 0.1;                 // Arc [m]
+  double startDeg = 0;                 // Arc [deg]
+  double endDeg = 90;                  // Arc [deg]
+  bool ccw = true;                     // Arc
+  double smoothing = 0.005;            // Freehand: Gaussian standard deviation [m]
+  Vec2 start = Vec2::Zero();           // Compound: where the first piece starts [m]
+  std::vector<PathPiece> pieces = {};  // Compound: lines and arcs end to end [m]
 
   Path build() const;  // throws Error for a degenerate path
 };

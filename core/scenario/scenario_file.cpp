@@ -14,10 +14,10 @@
 #include "path/path.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
+#include "scenario/scenario.h"
 #include "scenario/sim_checks.h"
 #include "scenario/strict_json.h"
 #include "scenario/view_state.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
 
@@ -191,12 +191,56 @@ class Reader {
     }
   }
 
+  // A compound path's pieces: {"line": [x, y]} or {"arc": [x, y], "center": [x, y], "ccw": b}.
+  void pieces(const Json& j, std::vector<PathPiece>& out) {
+    if (!j.contains("pieces")) return missing("path.pieces");
+    const Json& list = j["pieces"];
+    if (!list.is_array())
+      return problem("path.pieces", list, "must be an array of {\"line\": …} and {\"arc\": …}");
+    if (list.size() > static_cast<size_t>(limits::kMaxPathPoints))
+      return problem("path.pieces", list,
+                     "TrajLab takes at most " + std::to_string(limits::kMaxPathPoints) + " pieces");
+    out.clear();
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string at = "path.pieces[" + std::to_string(i) + "]";
+      const Json& item = list[i];
+      PathPiece piece;
+      if (item.is_object() && item.contains("line")) {
+        object(item, at, {"line"});
+        if (point(item["line"], at + ".line", piece.end)) out.push_back(piece);
+      } else if (item.is_object() && item.contains("arc")) {
+        object(item, at, {"arc", "center", "ccw"});
+        piece.kind = PathPiece::Kind::Arc;
+        for (const char* key : {"center", "ccw"})
+          if (!item.contains(key)) missing(at + "." + key);
+        const bool end = point(item["arc"], at + ".arc", piece.end);
+        const bool center =
+            item.contains("center") && point(item["center"], at + ".center", piece.center);
+        boolean(item, "ccw", at, piece.ccw);
+        if (end && center) out.push_back(piece);
+      } else {
+        problem(at, item,
+                "must be {\"line\": [x, y]} or {\"arc\": [x, y], \"center\": [x, y], \"ccw\": "
+                "true or false} [m]");
+      }
+    }
+  }
+
   void path(const Json& j, PathSpec& p) {
     if (!j.is_object()) return problem("path", j, "must be an object");
-    const int type = choice(j, "type", "path", {"polyline", "arc", "freehand"});
+    const int type = choice(j, "type", "path", {"polyline", "arc", "freehand", "compound"});
     if (type == -1) return missing("path.type");
     if (type < 0) return;
     p.type = static_cast<PathSpec::Type>(type);
+    if (p.type == PathSpec::Type::Compound) {
+      object(j, "path", {"type", "start", "pieces"});
+      if (j.contains("start"))
+        point(j["start"], "path.start", p.start);
+      else
+        missing("path.start");
+      pieces(j, p.pieces);
+      return;
+    }
     if (p.type == PathSpec::Type::Arc) {
       object(j, "path", {"type", "center", "radius", "start_deg", "end_deg", "ccw"});
       for (const char* key : {"center", "radius", "start_deg", "end_deg"})
@@ -235,12 +279,26 @@ class Reader {
   }
 
   void timing(const Json& j, TimingSpec& t) {
-    if (!object(j, "timing", {"mode", "speed", "duration", "segment_time"})) return;
-    const int mode = choice(j, "mode", "timing", {"speed", "duration", "equal"});
+    if (!object(j, "timing", {"mode", "speed", "duration", "segment_time", "times"})) return;
+    const int mode = choice(j, "mode", "timing", {"speed", "duration", "equal", "taught"});
     if (mode >= 0) t.mode = static_cast<TimingSpec::Mode>(mode);
     number(j, "speed", "timing", t.speed);
     number(j, "duration", "timing", t.duration);
     number(j, "segment_time", "timing", t.segmentTime);
+    if (!j.contains("times")) return;
+    // The taught times, one per path vertex (their rules: timingProblems).
+    const Json& times = j["times"];
+    if (!times.is_array()) return problem("timing.times", times, "must be an array of times [s]");
+    if (times.size() > static_cast<size_t>(limits::kMaxPathPoints))
+      return problem("timing.times", times,
+                     "TrajLab takes at most " + std::to_string(limits::kMaxPathPoints) + " times");
+    t.times.clear();
+    for (size_t i = 0; i < times.size(); ++i) {
+      if (times[i].is_number())
+        t.times.push_back(times[i].get<double>());
+      else
+        problem("timing.times[" + std::to_string(i) + "]", times[i], "must be a number [s]");
+    }
   }
 
   void planner(const Json& j, PlannerSettings& p) {
@@ -573,6 +631,19 @@ std::string scenarioToJson(const Scenario& s) {
               {"end_deg", s.path.endDeg},
               {"ccw", s.path.ccw}};
       break;
+    case PathSpec::Type::Compound: {
+      Json pieces = Json::array();
+      for (const PathPiece& piece : s.path.pieces) {
+        if (piece.kind == PathPiece::Kind::Line)
+          pieces.push_back({{"line", pointJson(piece.end)}});
+        else
+          pieces.push_back({{"arc", pointJson(piece.end)},
+                            {"center", pointJson(piece.center)},
+                            {"ccw", piece.ccw}});
+      }
+      path = {{"type", "compound"}, {"start", pointJson(s.path.start)}, {"pieces", pieces}};
+      break;
+    }
     case PathSpec::Type::Polyline:
     case PathSpec::Type::Freehand: {
       Json points = Json::array();
@@ -595,11 +666,12 @@ std::string scenarioToJson(const Scenario& s) {
     root["knots"] = {{"mode", knotModes[static_cast<int>(s.knots.mode)]},
                      {"segments", s.knots.segments},
                      {"s", s.knots.s}};
-  static const char* timingModes[] = {"speed", "duration", "equal"};
+  static const char* timingModes[] = {"speed", "duration", "equal", "taught"};
   root["timing"] = {{"mode", timingModes[static_cast<int>(s.timing.mode)]},
                     {"speed", s.timing.speed},
                     {"duration", s.timing.duration},
                     {"segment_time", s.timing.segmentTime}};
+  if (!s.timing.times.empty()) root["timing"]["times"] = s.timing.times;
   Json planner = {{"method", std::string(methodInfo(s.planner.method).id)},
                   {"blend_ratio", s.planner.blendRatio},
                   {"block_size", s.planner.blockSize}};

@@ -70,7 +70,8 @@ TEST(Knots, VerticesModeUsesThePolylinesOwnPoints) {
     knotArcLengths(Path::arc({0, 0}, 1, 0, 1, true), {KnotSpec::Mode::Vertices, 0, 1});
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "knots.mode = \"vertices\" needs a polyline path, the path is an arc");
+    EXPECT_STREQ(e.what(),
+                 "knots.mode = \"vertices\" needs a polyline or compound path, the path is an arc");
   }
 }
 

@@ -149,7 +149,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad point", "path.points.0=[0.4]",
                 "path.points[0] = [0.4]: must be a point [x, y] of two numbers [m]"},
         BadCase{"bad path type", "path.type=\"spline\"",
-                "path.type = \"spline\": must be one of \"polyline\", \"arc\", \"freehand\""},
+                "path.type = \"spline\": must be one of \"polyline\", \"arc\", \"freehand\", "
+                "\"compound\""},
         BadCase{"arc key on a polyline", "path.radius=0.1",
                 "path.radius: unknown key (known: points, type)"},
         BadCase{"zero speed", "timing.speed=0", "timing.speed = 0 must be positive [m/s]"},

@@ -41,6 +41,8 @@ QString pathKindName(PathSpec::Type type) {
       return QObject::tr("Arc");
     case PathSpec::Type::Freehand:
       return QObject::tr("Freehand");
+    case PathSpec::Type::Compound:
+      return QObject::tr("Lines and arcs");
     case PathSpec::Type::Polyline:
       break;
   }
@@ -208,7 +210,8 @@ QWidget* ParameterPanel::buildTimingGroup() {
   auto* box = new QGroupBox(tr("Timing"), this);
   auto* form = new QFormLayout(box);
   timingMode_ = new QComboBox(box);
-  timingMode_->addItems({tr("constant speed"), tr("total duration"), tr("equal segment time")});
+  timingMode_->addItems(
+      {tr("constant speed"), tr("total duration"), tr("equal segment time"), tr("taught times")});
   timingMode_->setToolTip(tr("How the knot times are chosen"));
   connect(timingMode_, &QComboBox::activated, this, [this](int index) {
     Scenario s = scenario_;
@@ -346,11 +349,12 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
     const QSignalBlocker block(knotMode_);
     knotMode_->setCurrentIndex(knotMode_->findData(static_cast<int>(scenario.knots.mode)));
   }
-  // Knots at the vertices apply to polylines only (arcs have none; a freehand stroke's are its
-  // resampling).
+  // Knots at the vertices apply to polylines and compound paths only (arcs have none; a freehand
+  // stroke's are its resampling).
   if (auto* model = qobject_cast<QStandardItemModel*>(knotMode_->model())) {
     QStandardItem* vertices = model->item(1);
-    const bool polyline = scenario.path.type == PathSpec::Type::Polyline;
+    const bool polyline = scenario.path.type == PathSpec::Type::Polyline ||
+                          scenario.path.type == PathSpec::Type::Compound;
     vertices->setEnabled(polyline || scenario.knots.mode == KnotSpec::Mode::Vertices);
     vertices->setToolTip(polyline ? QString() : tr("Only a polyline has vertices to put knots at"));
   }
@@ -364,6 +368,14 @@ void ParameterPanel::setScenario(const Scenario& scenario) {
   {
     const QSignalBlocker block(timingMode_);
     timingMode_->setCurrentIndex(static_cast<int>(scenario.timing.mode));
+  }
+  // Taught times come with an imported trajectory (a CSV with a t column), one per vertex.
+  if (auto* model = qobject_cast<QStandardItemModel*>(timingMode_->model())) {
+    QStandardItem* taught = model->item(static_cast<int>(TimingSpec::Mode::Taught));
+    taught->setEnabled(!scenario.timing.times.empty());
+    taught->setToolTip(scenario.timing.times.empty()
+                           ? tr("Only an imported taught trajectory has times for its points")
+                           : QString());
   }
   speed_->setValue(scenario.timing.speed * kCm);
   duration_->setValue(scenario.timing.duration);

@@ -54,6 +54,11 @@ double plannedWork(const Scenario& scenario) {
       case TimingSpec::Mode::Equal:
         duration = (knots - 1) * scenario.timing.segmentTime;
         break;
+      case TimingSpec::Mode::Taught:
+        duration = scenario.timing.times.empty()
+                       ? 0
+                       : scenario.timing.times.back() - scenario.timing.times.front();
+        break;
     }
     const double work = duration / scenario.servoPeriod + knots;
     return std::isfinite(work) && work > 0 ? work : 0;
