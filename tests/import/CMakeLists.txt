@@ -1,1 +1,2 @@
-trajlab_gtest(import_tests drawing_test.cpp compound_path_test.cpp)
+trajlab_gtest(import_tests drawing_test.cpp compound_path_test.cpp gcode_reader_test.cpp
+              csv_points_reader_test.cpp scenario_from_drawing_test.cpp taught_times_test.cpp)
