@@ -12,7 +12,8 @@ target_link_libraries(trajlab_args PUBLIC trajlab_core PRIVATE trajlab_warnings)
 #   the whole trajlab-cli.
 add_library(trajlab_cli_core STATIC
   cli/cli.cpp cli/cmd_knots.cpp cli/cmd_validate.cpp cli/cmd_plan.cpp cli/cmd_compare.cpp
-  cli/cmd_cost.cpp cli/cmd_stream.cpp cli/method_list.cpp cli/cmd_optimize.cpp cli/cmd_explain.cpp)
+  cli/cmd_cost.cpp cli/cmd_stream.cpp cli/method_list.cpp cli/cmd_optimize.cpp cli/cmd_explain.cpp
+  cli/cmd_import.cpp)
 target_include_directories(trajlab_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trajlab_cli_core PUBLIC trajlab_args trajlab_core trajlab_transport
                       PRIVATE Qt6::Core nlohmann_json::nlohmann_json trajlab_warnings)

@@ -10,6 +10,7 @@ add_library(trajlab_ui STATIC
   window/idle_memory_return.cpp
   window/recovery_offer.cpp
   project/commands.cpp
+  project/drawing_import.cpp
   project/planning.cpp
   project/project.cpp
   project/examples.cpp

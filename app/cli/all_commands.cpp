@@ -7,9 +7,10 @@
 namespace trajlab::cli {
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> list = {
-      knotsCommand(),    validateCommand(), planCommand(), compareCommand(), sweepCommand(),
-      optimizeCommand(), simulateCommand(), costCommand(), streamCommand(),  explainCommand()};
+  static const std::vector<Command> list = {knotsCommand(),    validateCommand(), importCommand(),
+                                            planCommand(),     compareCommand(),  sweepCommand(),
+                                            optimizeCommand(), simulateCommand(), costCommand(),
+                                            streamCommand(),   explainCommand()};
   return list;
 }
 

@@ -25,9 +25,9 @@ void overview(const std::vector<Command>& commands, std::ostream& out) {
 }  // namespace
 
 const std::vector<Command>& coreCommands() {
-  static const std::vector<Command> list = {knotsCommand(),   validateCommand(), planCommand(),
-                                            compareCommand(), optimizeCommand(), costCommand(),
-                                            streamCommand(),  explainCommand()};
+  static const std::vector<Command> list = {knotsCommand(), validateCommand(), importCommand(),
+                                            planCommand(),  compareCommand(),  optimizeCommand(),
+                                            costCommand(),  streamCommand(),   explainCommand()};
   return list;
 }
 

@@ -24,7 +24,6 @@ struct Command {
   int (*run)(const Args& args, std::ostream& out, std::ostream& err);
 };
 
-
 // The scenario named by the first positional argument, with the --set overrides applied.
 // Throws UsageError when no file is given, ScenarioError when it is bad.
 Scenario scenarioArgument(const Args& args);
@@ -46,6 +45,7 @@ auto onScenario(const Args& args, Step&& step) -> decltype(step()) {
 // The individual commands (each in its own file).
 Command knotsCommand();
 Command validateCommand();
+Command importCommand();
 Command planCommand();
 Command compareCommand();
 Command costCommand();

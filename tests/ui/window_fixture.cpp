@@ -24,8 +24,10 @@ Dialogs::TourLeaveChoice RecordingDialogs::askLeaveTour(QWidget*) {
   return tourAnswer;
 }
 
-QString RecordingDialogs::openFileName(QWidget*, const QString&, const QString&, const QString&) {
-  return {};
+QString RecordingDialogs::openFileName(QWidget*, const QString&, const QString&,
+                                       const QString& filter) {
+  openFilter = filter;
+  return openAnswer;
 }
 
 QString RecordingDialogs::saveFileName(QWidget*, const QString&, const QString& suggestion,

@@ -49,7 +49,9 @@ struct RecordingDialogs : Dialogs {
   TourLeaveChoice tourAnswer = TourLeaveChoice::Restore;
   int tourAsked = 0;
   TourLeaveChoice askLeaveTour(QWidget*) override;
-  QString openFileName(QWidget*, const QString&, const QString&, const QString&) override;
+  QString openFileName(QWidget*, const QString&, const QString&, const QString& filter) override;
+  QString openAnswer;  // the file every open dialog answers with (empty: cancelled)
+  QString openFilter;  // the filter the last open dialog offered
   QString saveFileName(QWidget*, const QString&, const QString& suggestion,
                        const QString&) override;
   std::vector<QString> saveSuggestions;

@@ -40,6 +40,7 @@
 #include "parameters/parameter_panel.h"
 #include "plan/method_info.h"
 #include "plots/plot_panel.h"
+#include "project/drawing_import.h"
 #include "project/examples.h"
 #include "project/planning.h"
 #include "project/project.h"
@@ -383,6 +384,7 @@ void MainWindow::buildActions() {
       ->setIcon(icon(QStyle::SP_FileIcon));
   action(file, tr("&Open…"), QKeySequence::Open, &MainWindow::openDialog)
       ->setIcon(icon(QStyle::SP_DialogOpenButton));
+  action(file, tr("&Import…"), QKeySequence(tr("Ctrl+I")), &MainWindow::importDialog);
   file->addMenu(buildRecentMenu());
   QMenu* examples = file->addMenu(tr("Open &example"));
   for (const QFileInfo& f :
@@ -718,6 +720,28 @@ void MainWindow::openDialog() {
   if (!file.isEmpty()) openFile(file);
 }
 
+void MainWindow::importDialog() {
+  const QString file =
+      dialogs_->openFileName(this, tr("Import a drawing"), lastDir(), drawingFileFilter());
+  if (!file.isEmpty()) importFile(file);
+}
+
+bool MainWindow::importFile(const QString& file) {
+  QString note;
+  Scenario imported;
+  try {
+    imported = importedScenario(file, project_->scenario(), &note);
+  } catch (const std::exception& e) {  // ScenarioError lists every problem, one a line
+    showError(tr("Cannot import %1").arg(QFileInfo(file).fileName()), inDisplayUnits(e.what()));
+    return false;
+  }
+  project_->edit(imported, tr("Import %1").arg(QFileInfo(file).fileName()));
+  rememberDir(file);
+  statusBar()->showMessage(
+      note.isEmpty() ? tr("Imported %1").arg(QFileInfo(file).fileName()) : note, 8000);
+  return true;
+}
+
 bool MainWindow::openFile(const QString& file) {
   if (!maybeSave()) return false;
   ViewState view;
@@ -930,7 +954,11 @@ void MainWindow::dropEvent(QDropEvent* event) {
   const auto urls = event->mimeData()->urls();
   if (urls.isEmpty() || !urls.first().isLocalFile()) return;
   event->acceptProposedAction();
-  openFile(urls.first().toLocalFile());
+  const QString file = urls.first().toLocalFile();
+  if (isDrawingFile(file))
+    importFile(file);
+  else
+    openFile(file);
 }
 
 }  // namespace trajlab

@@ -64,6 +64,8 @@ class MainWindow : public QMainWindow {
 
   // File operations; each returns false when cancelled or failed (after telling the user why).
   bool openFile(const QString& file);  // asks to save unsaved changes first
+  // Replaces the path by a drawing's first sub-path (an undoable edit; G-code, CSV of points).
+  bool importFile(const QString& file);
   bool saveTo(const QString& file);
   void newProject();
 
@@ -125,6 +127,7 @@ class MainWindow : public QMainWindow {
   bool save();
   bool saveAs();
   void openDialog();
+  void importDialog();
   void exportTrajectory();
   void exportComparison();
   void exportPlots();
