@@ -38,6 +38,9 @@ TEST_F(ImportTest, FileImportReplacesThePathByTheGcodePartUndoably) {
 TEST_F(ImportTest, DroppingAGcodeFileImportsIt) {
   QMimeData mime;
   mime.setUrls({QUrl::fromLocalFile(slotFile())});
+  QDragEnterEvent enter(QPoint(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &enter);
+  EXPECT_TRUE(enter.isAccepted());
   QDropEvent drop(QPointF(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(window.get(), &drop);
   settle();
