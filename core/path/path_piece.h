@@ -15,13 +15,10 @@ struct PathPiece {
   Vec2 end = Vec2::Zero();     // where the piece ends [m]
   Vec2 center = Vec2::Zero();  // Arc: the circle's centre [m]; its start and end lie on the circle
   bool ccw = true;  // Arc: counter-clockwise; an arc whose end is its start is a full turn
-<<<<<<< HEAD
-=======
 
   friend bool operator==(const PathPiece& a, const PathPiece& b) {
     return a.kind == b.kind && a.end == b.end && a.center == b.center && a.ccw == b.ccw;
   }
->>>>>>> import-gcode
 };
 
 // How far an arc's end may lie off the circle through its start: the two radii may differ by
