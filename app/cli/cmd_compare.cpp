@@ -108,6 +108,24 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
     extra.add(cells);
   }
   extra.print(out);
+
+  // The rate limits, where the scenario sets them: every limit exceeded, and the time-scale fit.
+  if (!anyLimitChecks(outcomes)) return kOk;
+  out << "\nRate limits (robot.limits): each joint and kind above its limit (an impulse exceeds\n"
+         "any acceleration or jerk limit), and the uniform time scale k that meets the tightest\n"
+         "limit exactly (velocity / k, acceleration / k², jerk / k³) with the cycle time it "
+         "costs:\n\n";
+  TextTable limits({"method", "limits exceeded", "time-scale to fit"});
+  for (const MethodOutcome& o : outcomes) {
+    if (!o.result) continue;
+    const Metrics& m = o.result->metrics;
+    std::string exceeded;
+    for (const LimitCheck& c : m.limitChecks)
+      if (c.exceeded()) exceeded += (exceeded.empty() ? "" : "; ") + limitCheckText(c);
+    limits.add(
+        {methodLabel(o.result->settings), exceeded.empty() ? "none" : exceeded, limitFitText(m)});
+  }
+  limits.print(out);
   return kOk;
 }
 
@@ -131,6 +149,12 @@ Command compareCommand() {
       "mean velocity and acceleration; then geometric path error, jerk, impulses, continuity.\n"
       "--paper puts the paper's own Table 2 values under TrajLab's (joint θ2).\n"
       "--json prints every joint and both error definitions (deg, cm, s).\n"
+      "Where the scenario sets robot.limits (velocity_deg_s, acceleration_deg_s2, jerk_deg_s3),\n"
+      "each row also has limits_exceeded (joint, kind, largest, limit, first_exceeded_s; largest\n"
+      "\"impulse\" for a velocity jump under an acceleration or jerk limit, or an acceleration\n"
+      "jump under a jerk limit), limits_exceeded_count and fit_limits (time_scale k: every time\n"
+      "times k meets the tightest limit exactly; cycle_time_change_s = T·k − T; null where an\n"
+      "impulse leaves no scale that fits); the tables get a \"limits\" column and a last table.\n"
       "--markdown prints the Table-2-like table alone as a Markdown table (with --paper, the\n"
       "paper's rows under TrajLab's as in the text), then the methods that cannot run.\n\n"
       "methods:\n" +

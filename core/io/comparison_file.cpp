@@ -1,6 +1,7 @@
 #include "io/comparison_file.h"
 
 #include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -30,9 +31,25 @@ json& slot(json& row, std::string_view key, int joint) {
   return *node;
 }
 
-// A list column: every velocity jump of the joint, or the continuity class at every knot; null
-// when the metrics keep the counts alone.
+// Each limit check the plan exceeds, in the limit's unit (deg/s^order).
+json limitsExceededJson(const Metrics& m) {
+  json list = json::array();
+  for (const LimitCheck& c : m.limitChecks) {
+    if (!c.exceeded()) continue;
+    list.push_back({{"joint", c.joint},
+                    {"kind", rateKindName(c.kind)},
+                    {"largest", c.impulse ? json("impulse") : json(radToDeg(c.largest))},
+                    {"limit", radToDeg(c.limit)},
+                    {"unit", rateUnitDeg(c.kind)},
+                    {"first_exceeded_s", *c.firstExceeded}});
+  }
+  return list;
+}
+
+// A list column: every velocity jump of the joint, or the continuity class at every knot (null
+// when the metrics keep the counts alone), or the limits exceeded.
 json listJson(const MetricColumn& column, const Metrics& m, int joint) {
+  if (column.id == MetricId::LimitsExceeded) return limitsExceededJson(m);
   if (!m.listed) return json();
   json list = json::array();
   if (column.id == MetricId::Impulses)
@@ -68,6 +85,7 @@ std::string quotedField(std::string text) {
 json metricsJson(const Metrics& m) {
   json entry = json::object();
   for (const MetricColumn& column : metricColumns()) {
+    if (!columnApplies(column, m)) continue;
     const int joints = column.scope == MetricScope::PerJoint ? kJoints : 1;
     for (int j = 0; j < joints; ++j) {
       json& value = slot(entry, column.key, j);
@@ -75,11 +93,19 @@ json metricsJson(const Metrics& m) {
         value = listJson(column, m, j);
       else if (column.kind == MetricKind::Count)
         value = static_cast<long>(columnValue(column, m, j));
+      else if (column.id == MetricId::FitTimeScale || column.id == MetricId::FitCycleTimeChange)
+        value = std::isfinite(columnValue(column, m, j)) ? json(columnValue(column, m, j)) : json();
       else
         value = columnValue(column, m, j);
     }
   }
   return entry;
+}
+
+bool anyLimitChecks(const std::vector<MethodOutcome>& outcomes) {
+  for (const MethodOutcome& o : outcomes)
+    if (o.result && !o.result->metrics.limitChecks.empty()) return true;
+  return false;
 }
 
 std::string comparisonJson(const std::vector<MethodOutcome>& outcomes) {
@@ -89,23 +115,31 @@ std::string comparisonJson(const std::vector<MethodOutcome>& outcomes) {
 }
 
 std::string comparisonCsv(const std::vector<MethodOutcome>& outcomes) {
+  // The CSV's columns, then the rate-limit ones where limits are checked.
+  std::vector<MetricId> columns(std::begin(kCsvColumns), std::end(kCsvColumns));
+  if (anyLimitChecks(outcomes))
+    for (MetricId id : kLimitColumns)
+      if (!metricColumn(id).csv.empty()) columns.push_back(id);
   std::string text = "id,name,joint";
-  for (MetricId id : kCsvColumns) text += "," + std::string(metricColumn(id).csv);
+  for (MetricId id : columns) text += "," + std::string(metricColumn(id).csv);
   text += ",error\n";
   for (const MethodOutcome& o : outcomes) {
     const MethodInfo& info = methodInfo(o.method);
     const std::string head = std::string(info.id) + "," + quotedField(std::string(info.name)) + ",";
     if (!o.result) {
       // The joint and every column empty, then the reason.
-      text += head + std::string(1 + std::size(kCsvColumns), ',') + quotedField(o.error) + "\n";
+      text += head + std::string(1 + columns.size(), ',') + quotedField(o.error) + "\n";
       continue;
     }
     methodJson(o);  // every number finite (the CSV holds the same ones)
     const Metrics& m = o.result->metrics;
     for (int j = 0; j < kJoints; ++j) {
       text += head + std::to_string(j + 1);
-      for (MetricId id : kCsvColumns)
-        text += "," + exactNumber(columnValue(metricColumn(id), m, j));
+      // An empty cell where no time scale fits.
+      for (MetricId id : columns) {
+        const double value = columnValue(metricColumn(id), m, j);
+        text += "," + (std::isfinite(value) ? exactNumber(value) : std::string());
+      }
       text += ",\n";
     }
   }

@@ -6,6 +6,8 @@
 #include <utility>
 
 #include "common/error.h"
+#include "io/comparison_file.h"
+#include "metrics/limit_fit.h"
 #include "metrics/metric_columns.h"
 #include "metrics/paper_table2.h"
 #include "plan/method_info.h"
@@ -25,6 +27,24 @@ std::string percent(double relative) {
 
 }  // namespace
 
+std::string limitCheckText(const LimitCheck& c) {
+  const std::string unit = rateUnitDeg(c.kind);
+  const std::string head = "θ" + std::to_string(c.joint + 1) + " " + rateKindName(c.kind) + ": ";
+  const std::string largest =
+      c.impulse ? std::string("impulse") : "largest " + fixedDecimals(radToDeg(c.largest), 2);
+  const std::string when =
+      c.firstExceeded ? ", first above at " + fixedDecimals(*c.firstExceeded, 4) + " s" : "";
+  return head + largest + ", limit " + fixedDecimals(radToDeg(c.limit), 2) + " " + unit + when;
+}
+
+std::string limitFitText(const Metrics& m) {
+  const LimitFit fit = fitLimits(m);
+  if (!fit.possible) return "no time scale fits: " + fit.why;
+  const std::string change = fixedDecimals(fit.cycleTimeChange, 4);
+  return "×" + fixedDecimals(fit.scale, 4) + " (" + (fit.scale >= 1 ? "slower, +" : "faster, ") +
+         change + " s)";
+}
+
 int shownJoint(int joint, const Metrics& m) {
   if (joint != 0) return joint - 1;
   return m.joints[0].pathError.max > m.joints[1].pathError.max ? 0 : 1;
@@ -36,8 +56,11 @@ ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
   if (joint < 0 || joint > 2)
     throw Error("comparison table: joint = " + std::to_string(joint) +
                 " must be 0 (the worse), 1 or 2");
+  // The paper's columns, then the count of limits exceeded where limits are checked.
+  std::vector<MetricId> columns(std::begin(kTable2Columns), std::end(kTable2Columns));
+  if (anyLimitChecks(outcomes)) columns.push_back(MetricId::LimitsExceededCount);
   std::vector<std::string> header{"method"};
-  for (MetricId id : kTable2Columns) header.push_back(columnHeader(metricColumn(id)));
+  for (MetricId id : columns) header.push_back(columnHeader(metricColumn(id)));
   ComparisonText text{TextTable(std::move(header))};
   TextTable& table = text.table;
   // Counts a paper cell: TrajLab's value against the paper's.
@@ -58,7 +81,7 @@ ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
     const int j = shownJoint(joint, m);
     std::vector<std::string> cells{methodLabel(o.result->settings) +
                                    (joint == 0 ? " (θ" + std::to_string(j + 1) + ")" : "")};
-    for (MetricId id : kTable2Columns) {
+    for (MetricId id : columns) {
       const MetricColumn& column = metricColumn(id);
       cells.push_back(isImpulse(column, m, j)
                           ? "δ(t)"
@@ -77,7 +100,7 @@ ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
       return fixedDecimals(d.paper, column.decimals) + " " + compared(d);
     };
     std::vector<std::string> paperCells{"  paper (ours vs paper)"};
-    for (MetricId id : kTable2Columns) paperCells.push_back(paperCell(metricColumn(id)));
+    for (MetricId id : columns) paperCells.push_back(paperCell(metricColumn(id)));
     table.add(paperCells);
   }
   return text;

@@ -28,11 +28,19 @@ struct ComparisonText {
   int paperCells = 0, within5 = 0, within15 = 0;
 };
 
+// One exceeded limit in words: "θ2 velocity: largest 41.23, limit 40 deg/s, first above at
+// 1.2345 s", "θ1 jerk: impulse, limit 5000 deg/s^3, first at 0.0000 s".
+std::string limitCheckText(const LimitCheck& check);
+// The time-scale fit in words: "×1.2345 (slower, +0.4567 s)", "×0.8 (faster, −0.2 s)", or why no
+// scale fits.
+std::string limitFitText(const Metrics& metrics);
+
 // The joint (0 or 1) a row of `metrics` shows for ComparisonTableOptions::joint `joint`.
 int shownJoint(int joint, const Metrics& metrics);
 
-// The table of `outcomes`. Throws Error "comparison table: joint = 3 must be 0 (the worse), 1 or
-// 2" for another joint.
+// The table of `outcomes`; where the scenario sets robot.limits, a last column "limits": how many
+// joint and kind limits each method exceeds. Throws Error "comparison table: joint = 3 must be 0
+// (the worse), 1 or 2" for another joint.
 ComparisonText comparisonText(const std::vector<MethodOutcome>& outcomes,
                               const ComparisonTableOptions& options);
 

@@ -1,6 +1,8 @@
 #include "metrics/metric_columns.h"
 
+#include <algorithm>
 #include <array>
+#include <limits>
 
 #include "common/error.h"
 #include "common/vec2.h"
@@ -43,12 +45,24 @@ static_assert(idsInOrder());
 
 }  // namespace
 
+double fitValue(const Metrics& m, bool cycleTime) {
+  const LimitFit fit = fitLimits(m);
+  if (!fit.possible) return std::numeric_limits<double>::infinity();
+  return cycleTime ? fit.cycleTimeChange : fit.scale;
+}
+
 std::span<const MetricColumn> metricColumns() {
   return kColumns;
 }
 
 const MetricColumn& metricColumn(MetricId id) {
   return kColumns[static_cast<std::size_t>(id)];
+}
+
+bool columnApplies(const MetricColumn& column, const Metrics& m) {
+  const bool limitColumn = std::find(std::begin(kLimitColumns), std::end(kLimitColumns),
+                                     column.id) != std::end(kLimitColumns);
+  return !limitColumn || !m.limitChecks.empty();
 }
 
 double columnValue(const MetricColumn& column, const Metrics& m, int joint) {

@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "metrics/limit_fit.h"
 #include "metrics/metrics.h"
 #include "plan/method_info.h"
 
@@ -47,6 +48,7 @@ enum class MetricScale { None, RadToDeg, MToCm };
 //   geometric    the same measure under the geometric path error (the column itself if none)
 //   paper column the column of the paper's Table 2 (1–8, as printed), 0 for none
 //   value        the SI value of Metrics m for joint j (0 for a list)
+// The rate-limit columns (kLimitColumns) are in a row only when its scenario sets robot.limits.
 #define TRAJLAB_METRIC_COLUMNS(X)                                                                  \
   X(Duration, "duration_s", Real, PerMethod, None, "s", "duration_s", "duration", "duration", 4,   \
     3, false, Duration, 0, m.duration)                                                             \
@@ -97,7 +99,21 @@ enum class MetricScale { None, RadToDeg, MToCm };
   X(C1Knots, "continuity_counts.C1", Count, PerMethod, None, "", "", "C1 knots", "C1\nknots", 0,   \
     0, false, C1Knots, 0, static_cast<double>(m.continuityCount[1]))                               \
   X(C2Knots, "continuity_counts.C2", Count, PerMethod, None, "", "", "C2 knots", "C2\nknots", 0,   \
-    0, false, C2Knots, 0, static_cast<double>(m.continuityCount[2]))
+    0, false, C2Knots, 0, static_cast<double>(m.continuityCount[2]))                               \
+  X(LimitsExceeded, "limits_exceeded", List, PerMethod, None, "", "", "limits exceeded",           \
+    "limits\nexceeded", 0, 0, false, LimitsExceeded, 0, 0)                                         \
+  X(LimitsExceededCount, "limits_exceeded_count", Count, PerMethod, None, "", "limits_exceeded",   \
+    "limits", "limits\nexceeded", 0, 0, false, LimitsExceededCount, 0,                             \
+    static_cast<double>(limitsExceededCount(m)))                                                   \
+  X(FitTimeScale, "fit_limits.time_scale", Real, PerMethod, None, "", "fit_time_scale",            \
+    "fit scale", "fit\nscale", 4, 3, false, FitTimeScale, 0, fitValue(m, false))                   \
+  X(FitCycleTimeChange, "fit_limits.cycle_time_change_s", Real, PerMethod, None, "s",              \
+    "fit_cycle_time_change_s", "fit Δt", "fit\nΔt", 4, 3, false, FitCycleTimeChange, 0,            \
+    fitValue(m, true))
+
+// The time-scale fit's scale k, or with `cycleTime` its T·k − T [s]; ∞ where no scale fits
+// (metrics/limit_fit.h: an impulse, or every limited value zero).
+double fitValue(const Metrics& m, bool cycleTime);
 
 // The columns' ids, in the list's order.
 enum class MetricId {
@@ -166,10 +182,18 @@ inline constexpr MetricId kWindowColumns[] = {
     MetricId::PathErrorMax,        MetricId::PathErrorMean, MetricId::CartesianErrorMax,
     MetricId::CartesianErrorMean,  MetricId::MaxVel,        MetricId::MaxAcc,
     MetricId::MeanAccInclImpulses, MetricId::ImpulseCount};
+// The columns of the rate limits (robot.limits): in a row, a file and a table only where the
+// scenario sets some (columnApplies).
+inline constexpr MetricId kLimitColumns[] = {MetricId::LimitsExceeded,
+                                             MetricId::LimitsExceededCount, MetricId::FitTimeScale,
+                                             MetricId::FitCycleTimeChange};
 // The window's ranking chart offers these, the first shown at the start.
 inline constexpr MetricId kRankedColumns[] = {MetricId::PathErrorMax, MetricId::PathErrorMean,
                                               MetricId::CartesianErrorMax, MetricId::MaxAcc,
                                               MetricId::ImpulseCount};
+
+// Whether `m` has a value for `column`: a rate-limit column only where limits are checked.
+bool columnApplies(const MetricColumn& column, const Metrics& m);
 
 // The value of `column` in Metrics `m` for joint `joint` (ignored by a per-method column), in the
 // column's unit (deg, cm…; a count as a number).

@@ -14,4 +14,10 @@ const char* continuityName(Continuity c) {
   return "C2";
 }
 
+long limitsExceededCount(const Metrics& m) {
+  long count = 0;
+  for (const LimitCheck& check : m.limitChecks) count += check.exceeded();
+  return count;
+}
+
 }  // namespace trajlab

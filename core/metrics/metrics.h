@@ -5,8 +5,10 @@
 // (the distance to the nearest path point).
 
 #include <array>
+#include <optional>
 #include <vector>
 
+#include "metrics/rate_limits.h"
 #include "plan/joint_knot.h"
 
 namespace trajlab {
@@ -33,7 +35,31 @@ struct JointMetrics {
   std::vector<Impulse> impulses;   // velocity jumps, in time order (all when Metrics::listed)
   long impulseCount = 0;           // velocity jumps, always counted
   double maxJerk = 0;              // max |d³q_j/dt³| of the finite part [rad/s³]
+  // How far q_j leaves the robot's joint limits [lo, hi] (robot.joint_limits_deg) over the
+  // pieces, exact; 0 within [rad].
+  double limitExcess = 0;
 };
+
+// One joint against one of its rate limits (robot.limits), over the whole plan.
+struct LimitCheck {
+  int joint = 0;  // 0 is θ1
+  RateKind kind = RateKind::Velocity;
+  double limit = 0;    // [rad/s^order]
+  double largest = 0;  // the largest |d^order q / dt^order| of the finite part [rad/s^order]
+  // An impulse in this derivative: a velocity jump (acceleration and jerk) or an acceleration
+  // jump (jerk), at a knot or at the ends against rest. It exceeds any limit (`largest` stays
+  // the finite part's).
+  bool impulse = false;
+  // The first time the value rises above the limit (by more than kLimitTolerance of it), or the
+  // first impulse, whichever comes first [s]; none: the plan keeps the limit.
+  std::optional<double> firstExceeded;
+
+  bool exceeded() const { return firstExceeded.has_value(); }
+};
+
+// A value counts as above its limit beyond limit · (1 + kLimitTolerance): a plan time-scaled to
+// meet a limit exactly keeps it despite rounding.
+constexpr double kLimitTolerance = 1e-9;
 
 // Smoothness reached at a knot: C0 (position only), C1 (and velocity), C2 (and acceleration).
 enum class Continuity { C0 = 0, C1 = 1, C2 = 2 };
@@ -50,7 +76,13 @@ struct Metrics {
   // Whether `continuity` and every joint's `impulses` list every knot and jump; a long path
   // measured on-line keeps the counts alone (limits::kMaxListedKnots), and the lists stay empty.
   bool listed = true;
+  // Every joint and kind the scenario limits, kind by kind (velocity first), θ1 before θ2; empty
+  // when it limits none.
+  std::vector<LimitCheck> limitChecks;
 };
+
+// How many limit checks the plan exceeds.
+long limitsExceededCount(const Metrics& m);
 
 const char* continuityName(Continuity c);  // "C0", "C1", "C2"
 

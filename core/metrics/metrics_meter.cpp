@@ -5,31 +5,12 @@
 #include <stdexcept>
 
 #include "joint_path/joint_path.h"
+#include "metrics/piece_derivative.h"
 #include "metrics/poly_extremes.h"
 
 namespace trajlab {
 
 namespace {
-
-// Coefficients of the r-th derivative of joint j's polynomial in a piece.
-std::array<double, kMaxDegree + 1> derivative(const Piece<double>& piece, int j, int r,
-                                              int& degree) {
-  std::array<double, kMaxDegree + 1> d{};
-  degree = std::max(0, piece.degree - r);
-  for (int k = r; k <= piece.degree; ++k) {
-    double factor = 1;
-    for (int m = 0; m < r; ++m) factor *= k - m;
-    d[k - r] = factor * piece.c[j][k];
-  }
-  return d;
-}
-
-// Largest |r-th derivative| of joint j over a piece, exact (ends and interior extremes).
-double pieceMaxAbs(const Piece<double>& piece, int j, int r) {
-  int degree = 0;
-  const auto d = derivative(piece, j, r, degree);
-  return maxAbsOnInterval(d.data(), degree, piece.duration);
-}
 
 void accumulate(ErrorStats& stats, double value) {
   stats.max = std::max(stats.max, value);
@@ -87,7 +68,12 @@ void MetricsMeter::addPiece(const Piece<double>& piece) {
     jm.maxVel = std::max(jm.maxVel, pieceMaxAbs(piece, j, 1));
     jm.maxAcc = std::max(jm.maxAcc, pieceMaxAbs(piece, j, 2));
     jm.maxJerk = std::max(jm.maxJerk, pieceMaxAbs(piece, j, 3));
+    const PieceDerivative q = pieceDerivative(piece, j, 0);
+    const auto [least, largest] = rangeOnInterval(q.c.data(), q.degree, piece.duration);
+    const JointLimit& limit = jointLimits_[j];
+    jm.limitExcess = std::max({jm.limitExcess, limit.lo - least, largest - limit.hi});
   }
+  limits_.addPiece(piece);
 
   // The knots before this piece's start now have both neighbours known.
   while (current_ && !pendingKnots_.empty() && pendingKnots_.front() < piece.t0) {
@@ -109,6 +95,7 @@ void MetricsMeter::addPiece(const Piece<double>& piece) {
 }
 
 void MetricsMeter::addBreak(double t, const JointState& before, const JointState& after) {
+  limits_.addBreak(t, before, after);
   for (int j = 0; j < kJoints; ++j) {
     const double dv = after.dq[j] - before.dq[j];
     if (std::abs(dv) <= kVelocityJumpTolerance) continue;
@@ -149,6 +136,7 @@ Metrics MetricsMeter::finish() {
 
   Metrics m = std::move(m_);
   m.listed = listKnots_;
+  m.limitChecks = limits_.checks();
   m.duration = end - startTime_;
   samples_.finishInto(m);
   for (int j = 0; j < kJoints; ++j)

@@ -12,12 +12,12 @@
 
 #include "eval/sample.h"
 #include "eval/trajectory.h"
+#include "joint_path/joint_path.h"
+#include "metrics/limit_meter.h"
 #include "metrics/metrics.h"
 #include "path/path.h"
 
 namespace trajlab {
-
-class JointPath;
 
 // Tolerances below which a jump counts as continuous: velocity [rad/s], acceleration [rad/s²].
 constexpr double kVelocityJumpTolerance = 1e-9;
@@ -47,13 +47,18 @@ class SampleMeter {
 
 // Everything Table 2 reports of a planned motion: the samples' measures, the exact maxima of
 // |q̇|, |q̈|, |d³q/dt³| from the pieces, the velocity jumps at every break (the robot at rest
-// before t_0 and after t_n) and the continuity class at every knot.
+// before t_0 and after t_n), the continuity class at every knot and the rate-limit checks
+// (LimitMeter).
 class MetricsMeter {
  public:
   // `listKnots`: keep the per-knot lists (Metrics::continuity, JointMetrics::impulses) besides
-  // the counts. `jointPath` must outlive the meter.
-  MetricsMeter(const JointPath& jointPath, bool listKnots)
-      : samples_(jointPath), listKnots_(listKnots) {}
+  // the counts. `limits` (SI): the robot's rate limits to check (RobotSpec::rateLimits()).
+  // `jointPath` must outlive the meter.
+  MetricsMeter(const JointPath& jointPath, bool listKnots, const RateLimits& limits = {})
+      : samples_(jointPath),
+        listKnots_(listKnots),
+        jointLimits_(jointPath.robot().params().limits),
+        limits_(limits) {}
 
   // Knot k = 0, 1, …, n: its time t_k [s], before every piece that starts after it.
   void addKnotTime(double t);
@@ -73,6 +78,8 @@ class MetricsMeter {
 
   SampleMeter samples_;
   bool listKnots_;
+  std::array<JointLimit, kJoints> jointLimits_;  // the robot's [lo, hi] per joint [rad]
+  LimitMeter limits_;
   Metrics m_;
   std::deque<double> pendingKnots_;  // knot times not yet classified
   long knotsAdded_ = 0;

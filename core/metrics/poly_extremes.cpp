@@ -79,4 +79,37 @@ double maxAbsOnInterval(const double* c, int degree, double T) {
   return best;
 }
 
+std::pair<double, double> rangeOnInterval(const double* c, int degree, double T) {
+  const double a = polyValue(c, degree, 0), b = polyValue(c, degree, T);
+  std::pair<double, double> range{std::min(a, b), std::max(a, b)};
+  if (degree < 2) return range;
+  std::array<double, kMaxDegree> d{};
+  for (int k = 1; k <= degree; ++k) d[k - 1] = k * c[k];
+  for (double r : polyRoots(d.data(), degree - 1, 0, T)) {
+    const double v = polyValue(c, degree, r);
+    range = {std::min(range.first, v), std::max(range.second, v)};
+  }
+  return range;
+}
+
+std::optional<double> firstAbove(const double* c, int degree, double T, double bound) {
+  const auto above = [&](double tau) { return std::abs(polyValue(c, degree, tau)) > bound; };
+  if (above(0)) return 0.0;
+  // |p| crosses the bound only where p = ±bound: between consecutive crossings it stays on one
+  // side, so a point inside each gap tells which.
+  std::array<double, kMaxDegree + 1> shifted{};
+  std::copy(c, c + degree + 1, shifted.begin());
+  std::vector<double> cuts;
+  for (double sign : {-1.0, 1.0}) {
+    shifted[0] = c[0] + sign * bound;
+    const std::vector<double> roots = polyRoots(shifted.data(), degree, 0, T);
+    cuts.insert(cuts.end(), roots.begin(), roots.end());
+  }
+  std::sort(cuts.begin(), cuts.end());
+  cuts.push_back(T);
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i)
+    if (cuts[i + 1] > cuts[i] && above(0.5 * (cuts[i] + cuts[i + 1]))) return cuts[i];
+  return std::nullopt;
+}
+
 }  // namespace trajlab

@@ -3,6 +3,8 @@
 // at a root of p'. Roots are isolated between the critical points of the polynomial (where it is
 // monotone) and refined by bisection to the last bit.
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace trajlab {
@@ -15,5 +17,13 @@ std::vector<double> polyRoots(const double* c, int degree, double a, double b);
 
 // max |p(τ)| over τ ∈ [0, T].
 double maxAbsOnInterval(const double* c, int degree, double T);
+
+// The least and the largest p(τ) over τ ∈ [0, T].
+std::pair<double, double> rangeOnInterval(const double* c, int degree, double T);
+
+// The first τ ∈ [0, T] after which |p| rises above `bound` (≥ 0): 0 when |p(0)| > bound, else
+// the first root of p − bound or p + bound past which |p| > bound; none when |p| ≤ bound on all
+// of [0, T] (touching it is not rising above it).
+std::optional<double> firstAbove(const double* c, int degree, double T, double bound);
 
 }  // namespace trajlab

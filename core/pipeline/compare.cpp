@@ -11,11 +11,11 @@
 #include "knots/desired_cursor.h"
 #include "knots/knot_stream.h"
 #include "metrics/metrics_meter.h"
+#include "pipeline/online_scenario.h"
 #include "pipeline/prepared_scenario.h"
 #include "plan/method.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
-#include "pipeline/online_scenario.h"
 
 namespace trajlab {
 
@@ -75,7 +75,8 @@ PlanResult measureOnline(const OnlineScenario& online, Method method, const Canc
 
   KnotStream knots(online.jointPath, scenario.knots, scenario.timing);
   DesiredCursor desired(online.jointPath);
-  MetricsMeter meter(online.jointPath, n <= limits::kMaxListedSegments);
+  MetricsMeter meter(online.jointPath, n <= limits::kMaxListedSegments,
+                     scenario.robot.rateLimits());
   const Scara& robot = online.jointPath.robot();
   long samples = 0;
   const auto emit = [&](double t, const Piece<double>& piece) {

@@ -146,7 +146,7 @@ PlanResult planMethod(const PreparedScenario& prepared, std::optional<Method> me
   // The pieces through the servo sampler on the reference's grid, sample for sample, each
   // measured as it is made; the knots and pieces measured too.
   const Reference& ref = prepared.reference;
-  MetricsMeter meter(prepared.jointPath, true);
+  MetricsMeter meter(prepared.jointPath, true, prepared.scenario.robot.rateLimits());
   for (double t : prepared.knots.time) meter.addKnotTime(t);
   std::vector<Sample> samples;
   samples.reserve(ref.t.size());

@@ -15,6 +15,10 @@ ScaraParams RobotSpec::params() const {
   return p;
 }
 
+RateLimits RobotSpec::rateLimits() const {
+  return scaledRateLimits(rateLimitsDeg, degToRad(1));
+}
+
 Path PathSpec::build() const {
   switch (type) {
     case Type::Arc:
@@ -32,10 +36,11 @@ bool operator==(const Scenario& a, const Scenario& b) {
   const auto& pb = b.path;
   return a.name == b.name && a.robot.l1 == b.robot.l1 && a.robot.l2 == b.robot.l2 &&
          a.robot.elbow == b.robot.elbow && a.robot.jointLimitsDeg == b.robot.jointLimitsDeg &&
-         a.robot.dynamics == b.robot.dynamics && pa.type == pb.type && pa.points == pb.points &&
-         pa.center == pb.center && pa.radius == pb.radius && pa.startDeg == pb.startDeg &&
-         pa.endDeg == pb.endDeg && pa.ccw == pb.ccw && pa.smoothing == pb.smoothing &&
-         a.knots == b.knots && a.timing.mode == b.timing.mode && a.timing.speed == b.timing.speed &&
+         a.robot.rateLimitsDeg == b.robot.rateLimitsDeg && a.robot.dynamics == b.robot.dynamics &&
+         pa.type == pb.type && pa.points == pb.points && pa.center == pb.center &&
+         pa.radius == pb.radius && pa.startDeg == pb.startDeg && pa.endDeg == pb.endDeg &&
+         pa.ccw == pb.ccw && pa.smoothing == pb.smoothing && a.knots == b.knots &&
+         a.timing.mode == b.timing.mode && a.timing.speed == b.timing.speed &&
          a.timing.duration == b.timing.duration && a.timing.segmentTime == b.timing.segmentTime &&
          a.planner.method == b.planner.method && a.planner.blendRatio == b.planner.blendRatio &&
          a.planner.alpha == b.planner.alpha && a.planner.blockSize == b.planner.blockSize &&

@@ -9,6 +9,7 @@
 
 #include "common/vec2.h"
 #include "knots/knot_spec.h"
+#include "metrics/rate_limits.h"
 #include "plan/planner_settings.h"
 #include "robot/scara.h"
 #include "sim/dynamics.h"
@@ -24,8 +25,12 @@ struct RobotSpec {
   std::array<std::array<double, 2>, 2> jointLimitsDeg{
       {{-360, 360}, {-180, 180}}};  // [[lo, hi] θ1, θ2] [deg]
   RobotDynamics dynamics;           // masses, friction, motors: what the simulation uses
+  // robot.limits: the joints' velocity [deg/s], acceleration [deg/s²] and jerk [deg/s³] limits,
+  // each optional (a compare row reports where a plan exceeds them).
+  RateLimits rateLimitsDeg{};
 
-  ScaraParams params() const;  // in SI
+  ScaraParams params() const;     // in SI
+  RateLimits rateLimits() const;  // in SI: rad/s, rad/s², rad/s³
 };
 
 struct PathSpec {

@@ -14,10 +14,10 @@
 #include "path/path.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
+#include "scenario/scenario.h"
 #include "scenario/sim_checks.h"
 #include "scenario/strict_json.h"
 #include "scenario/view_state.h"
-#include "scenario/scenario.h"
 
 namespace trajlab {
 
@@ -131,11 +131,13 @@ class Reader {
   }
 
   void robot(const Json& j, RobotSpec& r) {
-    if (!object(j, "robot", {"l1", "l2", "elbow", "joint_limits_deg", "dynamics"})) return;
+    if (!object(j, "robot", {"l1", "l2", "elbow", "joint_limits_deg", "limits", "dynamics"}))
+      return;
     number(j, "l1", "robot", r.l1);
     number(j, "l2", "robot", r.l2);
     integer(j, "elbow", "robot", r.elbow, -1, 1, "must be 1 or -1");
     if (j.contains("dynamics")) dynamics(j["dynamics"], r.dynamics);
+    if (j.contains("limits")) rateLimits(j["limits"], r.rateLimitsDeg);
     if (!j.contains("joint_limits_deg")) return;
     const Json& lim = j["joint_limits_deg"];
     const auto pair = [](const Json& v) {
@@ -146,6 +148,21 @@ class Reader {
                      "must be [[lo, hi], [lo, hi]] in degrees for θ1 and θ2");
     for (int i = 0; i < 2; ++i)
       for (int k = 0; k < 2; ++k) r.jointLimitsDeg[i][k] = lim[i][k].get<double>();
+  }
+
+  // Each kind's [j1, j2], present only where the file has it.
+  void rateLimits(const Json& j, RateLimits& limits) {
+    const std::string at = "robot.limits";
+    std::set<std::string> keys;
+    for (RateKind kind : kRateKindList) keys.insert(rateLimitKey(kind));
+    if (!object(j, at, keys)) return;
+    for (RateKind kind : kRateKindList) {
+      if (!j.contains(rateLimitKey(kind))) continue;
+      JointPair value{};
+      const std::size_t before = problems_.size();
+      pair(j, rateLimitKey(kind), at, value, rateUnitDeg(kind));
+      if (problems_.size() == before) limits[static_cast<int>(kind)] = value;
+    }
   }
 
   void dynamics(const Json& j, RobotDynamics& d) {
@@ -516,7 +533,8 @@ std::vector<std::string> meaningProblems(const Scenario& s, bool pathUsable) {
   };
   check([&] { checkServoPeriod(s.servoPeriod); });
   check([&] { validateSettings(s.planner); });
-  for (const auto& list : {dynamicsProblems(s.robot.dynamics), servoProblems(s.servo)})
+  for (const auto& list : {rateLimitProblems(s.robot.rateLimitsDeg),
+                           dynamicsProblems(s.robot.dynamics), servoProblems(s.servo)})
     problems.insert(problems.end(), list.begin(), list.end());
   std::optional<Scara> robot;
   std::optional<Path> path;
@@ -562,6 +580,11 @@ std::string scenarioToJson(const Scenario& s) {
                      {"rotor_inertia", d.rotorInertia},
                      {"gear_ratio", d.gearRatio},
                      {"torque_limit", d.torqueLimit}}}};
+  // Only the kinds the scenario limits (none: no "limits" key).
+  for (RateKind kind : kRateKindList) {
+    const auto& limit = s.robot.rateLimitsDeg[static_cast<int>(kind)];
+    if (limit) root["robot"]["limits"][rateLimitKey(kind)] = *limit;
+  }
   const auto pointJson = [](const Vec2& p) { return Json::array({p.x(), p.y()}); };
   Json path;
   switch (s.path.type) {

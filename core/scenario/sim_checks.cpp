@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "common/error.h"
 #include "common/limits.h"
@@ -34,8 +35,7 @@ class RangeCheck {
   void within(const std::string& key, double value, double least, double most, const char* unit) {
     if (!(value > 0) || !std::isfinite(value)) return add(key, value, "must be positive", unit);
     if (value < least)
-      return add(key, fmtBeside(value, least), "must be at least " + fmtBeside(least, value),
-                 unit);
+      return add(key, fmtBeside(value, least), "must be at least " + fmtBeside(least, value), unit);
     atMost(key, value, most, unit);
   }
 
@@ -55,6 +55,18 @@ class RangeCheck {
 };
 
 }  // namespace
+
+std::vector<std::string> rateLimitProblems(const RateLimits& limitsDeg) {
+  std::vector<std::string> problems;
+  RangeCheck check(problems);
+  for (RateKind kind : kRateKindList) {
+    const auto& limit = limitsDeg[static_cast<int>(kind)];
+    if (limit)
+      check.pair(std::string("robot.limits.") + rateLimitKey(kind), *limit, 0,
+                 std::numeric_limits<double>::max(), rateUnitDeg(kind), false);
+  }
+  return problems;
+}
 
 std::vector<std::string> dynamicsProblems(const RobotDynamics& d) {
   std::vector<std::string> problems;

@@ -1,5 +1,6 @@
 #pragma once
-// The range checks of the simulated robot (robot.dynamics) and servo (servo): every value within
+// The range checks of the robot's rate limits (robot.limits), the simulated robot (robot.dynamics)
+// and servo (servo): every value within
 // the bounds of common/limits.h, one message per bad value naming its key, the value and the rule,
 // e.g. "servo.timestep = 0 must be positive [s]",
 //      "robot.dynamics.link_mass[1] = -2 must be positive [kg]".
@@ -7,12 +8,16 @@
 #include <string>
 #include <vector>
 
+#include "metrics/rate_limits.h"
 #include "sim/dynamics.h"
 
 namespace trajlab {
 
 struct Scenario;
 
+// Every problem of robot.limits: each limit given positive and finite, e.g.
+// "robot.limits.velocity_deg_s[1] = 0 must be positive [deg/s]" (empty: ok).
+std::vector<std::string> rateLimitProblems(const RateLimits& limitsDeg);
 // Every problem of robot.dynamics (empty: ok).
 std::vector<std::string> dynamicsProblems(const RobotDynamics& dynamics);
 // Every problem of servo (empty: ok).

@@ -1,5 +1,6 @@
 #include "tune/metric_path.h"
 
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "common/error.h"
@@ -67,9 +68,14 @@ const json& numberAt(const json& row, const std::string& path) {
       (inside.empty() ? "is " + printable(node->dump(), 40) : "holds " + shortList(inside)));
 }
 
-// A row as metricsJson writes it, with no values: the form every row has.
+// A row as metricsJson writes it, with no values: the form every row has, with the rate-limit
+// columns a scenario with robot.limits adds (one limit met, so that the fit is a number).
 const json& formRow() {
-  static const json row = metricsJson(Metrics{});
+  static const json row = [] {
+    Metrics m;
+    m.limitChecks.push_back({0, RateKind::Velocity, 1, 1, false, {}});
+    return metricsJson(m);
+  }();
   return row;
 }
 
@@ -115,6 +121,13 @@ void checkMetric(const std::string& path) {
 
 double metricValue(const json& row, const std::string& path) {
   checkMetric(path);
+  // A rate-limit metric where the scenario sets no limits; a fit no time scale makes is ∞.
+  const json* node = findKeyPath(row, path);
+  if (!node)
+    throw Error("metric '" + printable(path) +
+                "' is in a row only when the scenario sets robot.limits (velocity_deg_s, "
+                "acceleration_deg_s2 or jerk_deg_s3)");
+  if (node->is_null()) return std::numeric_limits<double>::infinity();
   return numberAt(row, path).get<double>();
 }
 

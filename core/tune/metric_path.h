@@ -16,8 +16,9 @@ const nlohmann::ordered_json* findKeyPath(const nlohmann::ordered_json& root,
                                           const std::string& path);
 
 // Every metric a row has, in the row's order: the paths of its numbers (duration_s,
-// max_path_error_cm, …, joints.1.max_jerk_deg_s3). Velocity jumps (joints.N.impulses), whose
-// count varies from row to row, are not among them.
+// max_path_error_cm, …, joints.1.max_jerk_deg_s3, then limits_exceeded_count and fit_limits.…,
+// which a row has where its scenario sets robot.limits). Velocity jumps (joints.N.impulses) and
+// the limits exceeded (limits_exceeded), whose count varies from row to row, are not among them.
 const std::vector<std::string>& knownMetrics();
 
 // Throws Error unless `path` is one of knownMetrics():
@@ -29,7 +30,9 @@ const std::vector<std::string>& knownMetrics();
 //   "metric 'continuity' is not a number: it is []".
 void checkMetric(const std::string& path);
 
-// The metric `path` of a method row (deg, cm, s as the row). Throws Error as checkMetric() does.
+// The metric `path` of a method row (deg, cm, s as the row). Throws Error as checkMetric() does,
+// and for a rate-limit metric (limits_exceeded_count, fit_limits.…) that the row lacks (its
+// scenario sets no robot.limits); a fit that is null (no time scale fits) is +∞.
 double metricValue(const nlohmann::ordered_json& row, const std::string& path);
 
 }  // namespace trajlab

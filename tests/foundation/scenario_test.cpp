@@ -46,6 +46,24 @@ TEST(Scenario, EveryShippedScenarioLoadsAndRoundTripsExactly) {
   }
 }
 
+TEST(Scenario, RateLimitsRoundTripAndAbsentOnesStayAbsent) {
+  const std::string plain = scenarioToJson(paperExample());
+  EXPECT_EQ(plain.find("\"limits\""), std::string::npos);
+  Scenario s = paperExample();
+  s.robot.rateLimitsDeg[0] = std::array<double, 2>{1.0 / 3.0, 90};
+  s.robot.rateLimitsDeg[2] = std::array<double, 2>{5000, 1e-300};
+  const std::string text = scenarioToJson(s);
+  EXPECT_NE(text.find("\"velocity_deg_s\""), std::string::npos);
+  EXPECT_EQ(text.find("\"acceleration_deg_s2\""), std::string::npos);
+  const Scenario back = parseScenario(text, "mem");
+  EXPECT_EQ(back, s);
+  EXPECT_FALSE(back.robot.rateLimitsDeg[1]);
+  EXPECT_EQ(scenarioToJson(back), text);
+  EXPECT_EQ(loadScenario(resource("paper-fig6.json"), {"robot.limits.jerk_deg_s3=[5000,1e-300]"})
+                .robot.rateLimitsDeg[2],
+            s.robot.rateLimitsDeg[2]);
+}
+
 TEST(Scenario, AwkwardDoublesAndViewStateRoundTripBitForBit) {
   Scenario s = paperExample();
   s.knots.s = 0.1 + 0.2 + 2.0;  // 2.3000000000000003
@@ -140,6 +158,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad limits", "robot.joint_limits_deg=[1,2]",
                 "robot.joint_limits_deg = [1,2]: must be [[lo, hi], [lo, hi]] in degrees for θ1 "
                 "and θ2"},
+        BadCase{"rate limit not a pair", "robot.limits.velocity_deg_s=[1]",
+                "robot.limits.velocity_deg_s = [1]: must be [j1, j2], two numbers [deg/s]"},
+        BadCase{"zero acceleration limit", "robot.limits.acceleration_deg_s2=[100,0]",
+                "robot.limits.acceleration_deg_s2[1] = 0 must be positive [deg/s^2]"},
+        BadCase{"negative jerk limit", "robot.limits.jerk_deg_s3=[-1,5]",
+                "robot.limits.jerk_deg_s3[0] = -1 must be positive [deg/s^3]"},
+        BadCase{"unknown rate limit", "robot.limits.speed=1",
+                "robot.limits.speed: unknown key (known: acceleration_deg_s2, jerk_deg_s3, "
+                "velocity_deg_s)"},
+        BadCase{"rate limits not an object", "robot.limits=3",
+                "robot.limits = 3: must be an object"},
         BadCase{
             "unreachable point", "path.points.1=[0.496,-0.44]",
             "path at s = 0.705325 m of 0.716 m: leaves the reachable annulus 0.068 m ≤ r ≤ 0.656 m "
