@@ -115,17 +115,14 @@ int runCompare(const Args& args, std::ostream& out, std::ostream&) {
          "any acceleration or jerk limit), and the uniform time scale k that meets the tightest\n"
          "limit exactly (velocity / k, acceleration / k², jerk / k³) with the cycle time it "
          "costs:\n\n";
-  TextTable limits({"method", "limits exceeded", "time-scale to fit"});
   for (const MethodOutcome& o : outcomes) {
     if (!o.result) continue;
     const Metrics& m = o.result->metrics;
-    std::string exceeded;
+    out << methodLabel(o.result->settings) << ": " << limitsExceededCount(m)
+        << " exceeded; time-scale to fit " << limitFitText(m) << "\n";
     for (const LimitCheck& c : m.limitChecks)
-      if (c.exceeded()) exceeded += (exceeded.empty() ? "" : "; ") + limitCheckText(c);
-    limits.add(
-        {methodLabel(o.result->settings), exceeded.empty() ? "none" : exceeded, limitFitText(m)});
+      if (c.exceeded()) out << "  " << limitCheckText(c) << "\n";
   }
-  limits.print(out);
   return kOk;
 }
 

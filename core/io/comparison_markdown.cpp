@@ -32,17 +32,19 @@ std::string limitCheckText(const LimitCheck& c) {
   const std::string head = "θ" + std::to_string(c.joint + 1) + " " + rateKindName(c.kind) + ": ";
   const std::string largest =
       c.impulse ? std::string("impulse") : "largest " + fixedDecimals(radToDeg(c.largest), 2);
-  const std::string when =
-      c.firstExceeded ? ", first above at " + fixedDecimals(*c.firstExceeded, 4) + " s" : "";
+  const std::string when = !c.firstExceeded ? ""
+                           : c.impulse
+                               ? ", first at " + fixedDecimals(*c.firstExceeded, 4) + " s"
+                               : ", first above at " + fixedDecimals(*c.firstExceeded, 4) + " s";
   return head + largest + ", limit " + fixedDecimals(radToDeg(c.limit), 2) + " " + unit + when;
 }
 
 std::string limitFitText(const Metrics& m) {
   const LimitFit fit = fitLimits(m);
-  if (!fit.possible) return "no time scale fits: " + fit.why;
+  if (!fit.possible) return "none: " + fit.why;
   const std::string change = fixedDecimals(fit.cycleTimeChange, 4);
   return "×" + fixedDecimals(fit.scale, 4) + " (" + (fit.scale >= 1 ? "slower, +" : "faster, ") +
-         change + " s)";
+         change + " s of cycle time)";
 }
 
 int shownJoint(int joint, const Metrics& m) {

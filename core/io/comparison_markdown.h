@@ -28,11 +28,11 @@ struct ComparisonText {
   int paperCells = 0, within5 = 0, within15 = 0;
 };
 
-// One exceeded limit in words: "θ2 velocity: largest 41.23, limit 40 deg/s, first above at
-// 1.2345 s", "θ1 jerk: impulse, limit 5000 deg/s^3, first at 0.0000 s".
+// One exceeded limit in words: "θ2 velocity: largest 41.23, limit 40.00 deg/s, first above at
+// 1.2345 s", "θ1 jerk: impulse, limit 5000.00 deg/s^3, first at 0.0000 s".
 std::string limitCheckText(const LimitCheck& check);
-// The time-scale fit in words: "×1.2345 (slower, +0.4567 s)", "×0.8 (faster, −0.2 s)", or why no
-// scale fits.
+// The time-scale fit in words: "×1.2345 (slower, +0.4567 s of cycle time)", "×0.8000 (faster,
+// -0.2000 s of cycle time)", or "none: " and why no scale fits (metrics/limit_fit.h).
 std::string limitFitText(const Metrics& metrics);
 
 // The joint (0 or 1) a row of `metrics` shows for ComparisonTableOptions::joint `joint`.

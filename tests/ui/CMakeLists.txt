@@ -23,7 +23,7 @@ add_executable(ui_tests ui_test_main.cpp window_test.cpp trust_test.cpp display_
                deviation_panel_test.cpp sweep_test.cpp lookahead_test.cpp tour_test.cpp
                comparison_test.cpp comparison_model_test.cpp recovery_test.cpp workspaces_test.cpp
                polyline_simplify_test.cpp idle_memory_return_test.cpp image_writers_test.cpp
-               math_html_test.cpp window_defects_test.cpp)
+               math_html_test.cpp window_defects_test.cpp rate_limits_window_test.cpp)
 target_link_libraries(ui_tests PRIVATE trajlab_window_fixture trajlab_ui trajlab_cli QCustomPlotQt6::QCustomPlotQt6 trajlab_qt_test GTest::gtest
                       nlohmann_json::nlohmann_json trajlab_warnings)
 target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)

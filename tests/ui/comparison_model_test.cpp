@@ -11,6 +11,7 @@
 #include <limits>
 #include <set>
 
+#include "common/vec2.h"
 #include "compare/comparison_model.h"
 #include "compare/comparison_table.h"
 #include "metrics/metric_columns.h"
@@ -71,7 +72,6 @@ std::shared_ptr<PlanTable> paperTableAt(int segments) {
   const PreparedScenario prepared = prepare(s);
   table->scenario = prepared.scenario;
   table->own = s.planner.method;
-  table->limitsDeg = s.robot.jointLimitsDeg;
   table->outcomes = compareMethods(prepared, everyMethod());
   return table;
 }
@@ -228,6 +228,36 @@ TEST(ComparisonModel, TheSortRoleHoldsEachCellsNumberAndTheMethodsThatCannotRunS
 
 // Under the geometric error definition the error columns show their geometric twins (the
 // schema's), under the same headers; the worse joint takes the larger of the two joints.
+// Issue 23: a row is flagged (⚠ and a tooltip naming joint, kind, largest, limit, first time)
+// exactly where its method exceeds one of robot.limits, as core measured it.
+TEST(ComparisonModel, TheRowsThatExceedARateLimitAreFlagged) {
+  Scenario s = paperExample();
+  s.robot.rateLimitsDeg[0] = std::array<double, 2>{1000, 40};
+  auto table = std::make_shared<PlanTable>();
+  const PreparedScenario prepared = prepare(s);
+  table->scenario = prepared.scenario;
+  table->own = s.planner.method;
+  table->outcomes = compareMethods(prepared, everyMethod());
+  Model model;
+  model.show({.table = table});
+  int flagged = 0, clear = 0;
+  for (int row = 0; row < model.rowCount(); ++row) {
+    const MethodOutcome& o = outcomeOf(*table, model.row(row).method);
+    if (!o.result) continue;
+    const bool over = o.result->metrics.joints[1].maxVel > degToRad(40) * (1 + kLimitTolerance);
+    SCOPED_TRACE(methodInfo(o.method).id);
+    EXPECT_EQ(model.rateLimitsExceeded(row), over ? 1 : 0);
+    const QString text = model.index(row, Model::Limits).data().toString();
+    const QString tip = model.index(row, Model::Limits).data(Qt::ToolTipRole).toString();
+    EXPECT_EQ(text.contains("⚠"), over) << text.toStdString();
+    EXPECT_EQ(tip.contains("θ2 velocity: largest"), over) << tip.toStdString();
+    EXPECT_TRUE(tip.contains("Time-scale to fit")) << tip.toStdString();
+    (over ? flagged : clear)++;
+  }
+  EXPECT_GT(flagged, 0);
+  EXPECT_GT(clear, 0);
+}
+
 TEST(ComparisonModel, TheGeometricDefinitionAndTheWorseJointShowTheSchemasValues) {
   const std::shared_ptr<PlanTable> table = paperTableAt(8);
   Model model;

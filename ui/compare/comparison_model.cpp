@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "common/vec2.h"
+#include "io/comparison_markdown.h"
 #include "metrics/paper_table2.h"
 #include "plan/method_info.h"
 #include "plan/planner_settings.h"
@@ -37,16 +38,6 @@ QString valueHeader(const MetricColumn& column) {
   return label + (label.contains('\n') ? " [" : "\n[") + QString::fromStdString(unit) + "]";
 }
 
-// How far joint j of `result`'s samples leaves its limits [deg] (0 when they stay within).
-double limitExcessOf(const PlanResult& result, const PlanTable& table, int j) {
-  double excess = 0;
-  for (const Sample& s : result.samples) {
-    const double q = radToDeg(s.q[j]);
-    excess = std::max({excess, table.limitsDeg[j][0] - q, q - table.limitsDeg[j][1]});
-  }
-  return excess;
-}
-
 }  // namespace
 
 ComparisonModel::ComparisonModel(QObject* parent) : CellTableModel(ColumnCount, parent) {
@@ -54,7 +45,9 @@ ComparisonModel::ComparisonModel(QObject* parent) : CellTableModel(ColumnCount, 
   setHeader(Name, tr("method"));
   setHeader(Smooth, tr("weakest\nknot"));
   setHeader(Limits, tr("joint\nlimits"),
-            tr("Whether both joints stay within their limits along the planned motion"));
+            tr("Whether both joints stay within their position limits along the planned motion, "
+               "and within their velocity, acceleration and jerk limits where the scenario sets "
+               "them (robot.limits; ⚠ marks a row that exceeds one, its tooltip says where)"));
   setHeader(About, tr("about the method"));
   setValueHeaders();
 }
@@ -146,18 +139,36 @@ ComparisonModel::Row ComparisonModel::makeRow(const MethodOutcome& o, int index,
   smooth.alignment = Qt::AlignCenter;
   smooth.toolTip = tr("The weakest smoothness over the knots P0 … Pn (ends against rest)");
 
-  // Joint limits: both joints, whatever the table shows.
+  // Joint limits: both joints, whatever the table shows; the position limits, then the rate
+  // limits the scenario sets (core measured both on the planned pieces).
+  const Metrics& planned = o.result->metrics;
   QStringList over;
   for (int j = 0; j < 2; ++j) {
-    shown.limitExcessDeg[j] = limitExcessOf(*o.result, table, j);
+    shown.limitExcessDeg[j] = radToDeg(planned.joints[j].limitExcess);
     if (shown.limitExcessDeg[j] > 0)
       over << tr("θ%1 by %2°").arg(j + 1).arg(shown.limitExcessDeg[j], 0, 'f', 1);
   }
+  QStringList rates;
+  for (const LimitCheck& check : planned.limitChecks)
+    if (check.exceeded()) rates << QString::fromStdString(limitCheckText(check));
+  shown.ratesExceeded = static_cast<int>(rates.size());
   Cell& limits = row.cells[Limits];
-  limits.text = over.isEmpty() ? tr("within") : tr("leaves: %1").arg(over.join(", "));
-  limits.sortKey = std::max(shown.limitExcessDeg[0], shown.limitExcessDeg[1]);
+  QStringList words;
+  if (!over.isEmpty()) words << tr("leaves: %1").arg(over.join(", "));
+  if (!rates.isEmpty())
+    words << (rates.size() == 1 ? tr("⚠ 1 rate limit") : tr("⚠ %1 rate limits").arg(rates.size()));
+  limits.text = words.isEmpty() ? tr("within") : words.join(" · ");
+  limits.sortKey = std::max(shown.limitExcessDeg[0], shown.limitExcessDeg[1]) +
+                   static_cast<double>(rates.size());
   limits.alignment = Qt::AlignCenter;
-  if (!over.isEmpty()) limits.foreground = kOverLimits;
+  if (!words.isEmpty()) limits.foreground = kOverLimits;
+  if (!rates.isEmpty())
+    limits.toolTip = tr("Exceeds (robot.limits):\n%1\nTime-scale to fit: %2")
+                         .arg(rates.join("\n"), QString::fromStdString(limitFitText(planned)));
+  else if (!planned.limitChecks.empty())
+    limits.toolTip = tr("Within every velocity, acceleration and jerk limit (robot.limits).\n"
+                        "Time-scale to fit: %1")
+                         .arg(QString::fromStdString(limitFitText(planned)));
   return row;
 }
 
@@ -244,6 +255,10 @@ const Metrics* ComparisonModel::metrics(int row) const {
 
 bool ComparisonModel::showsTracked(int row) const {
   return metrics_.at(static_cast<std::size_t>(row)).tracked;
+}
+
+int ComparisonModel::rateLimitsExceeded(int row) const {
+  return metrics_.at(static_cast<std::size_t>(row)).ratesExceeded;
 }
 
 double ComparisonModel::limitExcessDeg(int row, int joint) const {

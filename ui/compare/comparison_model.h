@@ -74,8 +74,12 @@ class ComparisonModel : public CellTableModel {
   const Metrics* metrics(int row) const;
   // Whether row `row` shows the tracked values of the simulated SCARA.
   bool showsTracked(int row) const;
-  // How far joint `joint`'s planned samples of row `row` leave the joint's limits [deg], 0 within.
+  // How far joint `joint`'s planned motion of row `row` leaves the joint's limits [deg], 0 within
+  // (core's Metrics: JointMetrics::limitExcess).
   double limitExcessDeg(int row, int joint) const;
+  // How many of the scenario's rate limits (robot.limits) row `row`'s planned motion exceeds; the
+  // Limits cell then shows ⚠ and lists them in its tooltip.
+  int rateLimitsExceeded(int row) const;
   // How many rows have values.
   int plannedCount() const;
 
@@ -94,6 +98,7 @@ class ComparisonModel : public CellTableModel {
     const Metrics* metrics = nullptr;  // planned or tracked; null: cannot run here
     bool tracked = false;
     std::array<double, 2> limitExcessDeg{};
+    int ratesExceeded = 0;
   };
 
   // The value columns' headers: the metrics as the definition chosen shows them.

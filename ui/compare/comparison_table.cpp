@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPushButton>
 #include <QScrollBar>
 #include <QSplitter>
 #include <QTabWidget>
@@ -22,6 +23,7 @@
 #include "compare/ranking_chart.h"
 #include "compare/reason_delegate.h"
 #include "io/comparison_markdown.h"
+#include "metrics/limit_fit.h"
 #include "shared/sort_last_proxy.h"
 
 namespace trajlab {
@@ -83,6 +85,13 @@ ComparisonTable::ComparisonTable(QWidget* parent)
   controls->addWidget(values_);
   controls->addWidget(againstPaper_);
   controls->addStretch(1);
+  // Time-scale to fit: shown where the scenario sets rate limits (robot.limits).
+  fit_ = new QPushButton(tr("Time-scale to fit"), this);
+  fit_->hide();
+  connect(fit_, &QPushButton::clicked, this, [this] {
+    if (fitScale_ > 0) emit timeScaleRequested(fitScale_);
+  });
+  controls->addWidget(fit_);
   // The hint under the choices, wrapped when the table is narrow (it sets no minimum width).
   auto* hint = new QLabel(
       tr("✓ = overlay · double-click = make current · click a header to sort · best in green"),
@@ -230,6 +239,7 @@ void ComparisonTable::refill() {
                 definition_->currentIndex() == 1, values_->currentIndex() == TrackedValues,
                 !stale_.isEmpty(), againstPaper_->isChecked()});
   note_->setText(noteText());
+  showFit();
 
   // The current method's row is selected; the view keeps the user's scroll position (a ✓ must not
   // scroll the next row away) and brings the current method into view only when it changed.
@@ -241,6 +251,30 @@ void ComparisonTable::refill() {
   }
   if (current == shownCurrent_) view_->verticalScrollBar()->setValue(scroll);
   shownCurrent_ = current;
+}
+
+void ComparisonTable::showFit() {
+  // The scenario's own method, as planned: the uniform time scale that meets its tightest limit.
+  fitScale_ = 0;
+  const MethodOutcome* own = nullptr;
+  if (data_)
+    for (const MethodOutcome& o : data_->outcomes)
+      if (o.method == data_->own && o.result) own = &o;
+  const bool limited = own && !own->result->metrics.limitChecks.empty() && stale_.isEmpty();
+  fit_->setVisible(limited);
+  if (!limited) return;
+  const LimitFit fit = fitLimits(own->result->metrics);
+  fit_->setEnabled(fit.possible);
+  const QString words = QString::fromStdString(limitFitText(own->result->metrics));
+  fit_->setText(fit.possible ? tr("Time-scale to fit (×%1)").arg(fit.scale, 0, 'f', 3)
+                             : tr("Time-scale to fit"));
+  fit_->setToolTip(
+      fit.possible
+          ? tr("Times %1's motion uniformly so that its tightest rate limit is met exactly "
+               "(velocity / k, acceleration / k², jerk / k³), through the timing (undoable): %2")
+                .arg(methodName(data_->own), words)
+          : tr("%1: %2").arg(methodName(data_->own), words));
+  if (fit.possible) fitScale_ = fit.scale;
 }
 
 QString ComparisonTable::noteText() const {

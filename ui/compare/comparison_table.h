@@ -25,6 +25,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QPushButton;
 class QTabWidget;
 class QTableView;
 
@@ -72,6 +73,8 @@ class ComparisonTable : public QWidget {
   KnotsNeededView* knotsNeeded() const { return knots_; }
   // The tabs: Table 2 (this table), Table 1 (costTable()), knots for an accuracy (knotsNeeded()).
   QTabWidget* tabs() const { return tabs_; }
+  // "Time-scale to fit" (hidden where the scenario sets no robot.limits).
+  QPushButton* fitButton() const { return fit_; }
   // The Table-2-like table as Markdown, exactly what `trajlab-cli compare SCENARIO --markdown
   // --joint J` prints for the joint chosen here (J = 1, 2 or worse; the planned motion and the
   // time-synchronous error whatever the other choices; the paper's rows not included).
@@ -85,11 +88,15 @@ class ComparisonTable : public QWidget {
   void methodActivated(trajlab::Method method);
   // The table shows the tracked values (true) or the planned ones.
   void trackedValuesShown(bool shown);
+  // "Time-scale to fit": every time of the scenario's own method times k meets its tightest rate
+  // limit exactly (metrics/limit_fit.h); the window applies it to the timing, undoably.
+  void timeScaleRequested(double k);
 
  private:
   // Shows the newest data with the choices made; the note under the table from what it shows.
   void refill();
   QString noteText() const;
+  void showFit();  // the time-scale-to-fit button, for the scenario's own method
 
   std::shared_ptr<const PlanTable> data_;
   std::shared_ptr<const ShownSimulation> simulation_;
@@ -99,6 +106,8 @@ class ComparisonTable : public QWidget {
   QComboBox* definition_;
   QComboBox* values_;        // planned, or tracked by the simulated SCARA
   QCheckBox* againstPaper_;  // ours − the paper's, shown on the paper's example only
+  QPushButton* fit_;         // time-scale to fit, where robot.limits is set
+  double fitScale_ = 0;      // the scale it applies (0: none)
   ComparisonModel* model_;
   SortLastProxy* proxy_;  // the order shown: none (the table's) until a header is clicked
   QTableView* view_;

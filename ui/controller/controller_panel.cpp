@@ -643,7 +643,7 @@ void ControllerPanel::showPhase() {
     default:
       linkStatus_->setText(tr("connected to %1").arg(linkAddress_));
   }
-  if (hello_) helloLabel_->setText(helloText(*hello_));
+  if (hello_) helloLabel_->setText(helloText(*hello_, project_->scenario().robot.rateLimits()));
   if (!hello_) helloLabel_->clear();
   helloLabel_->setVisible(hello_.has_value());
 

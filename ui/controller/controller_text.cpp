@@ -1,6 +1,7 @@
 #include "controller/controller_text.h"
 
 #include "link/message_names.h"
+#include "link/rate_limits_in_pulses.h"
 
 #include <QObject>
 #include <QStringList>
@@ -34,7 +35,7 @@ QString stateText(ControllerState state) {
   return QString::fromUtf8(stateName(state));
 }
 
-QString helloText(const Hello& hello) {
+QString helloText(const Hello& hello, const RateLimits& scenarioLimits) {
   const double periodS = hello.timerPeriodUs * 1e-6;
   // Its name and modes, then the timer and the buffer.
   const QString name =
@@ -63,9 +64,35 @@ QString helloText(const Hello& hello) {
         .arg(grouped(axis.maxPulseAccel))
         .arg(readable(axis.maxPulseAccel / axis.pulsesPerRad));
   };
-  if (hello.axes[0] == hello.axes[1]) return html + axisLine("θ1, θ2", hello.axes[0]);
-  for (std::size_t i = 0; i < kAxes; ++i)
-    html += axisLine(QString("θ%1").arg(i + 1), hello.axes[i]);
+  if (hello.axes[0] == hello.axes[1]) {
+    html += axisLine("θ1, θ2", hello.axes[0]);
+  } else {
+    for (std::size_t i = 0; i < kAxes; ++i)
+      html += axisLine(QString("θ%1").arg(i + 1), hello.axes[i]);
+  }
+  // The scenario's limits in the same units, beside the controller's: above it in red.
+  const auto inPulses = rateLimitsInPulses(scenarioLimits, hello);
+  const auto beside = [](const std::optional<double>& scenario, std::uint32_t controller,
+                         const QString& what, const QString& unit) {
+    if (!scenario) return QString();
+    const QString value = QObject::tr("%1 %2 %3").arg(what, readable(*scenario), unit);
+    if (*scenario <= controller) return value;
+    return QObject::tr("<span style='color:#b00020'>%1 (above the controller's %2)</span>")
+        .arg(value, grouped(controller));
+  };
+  for (std::size_t i = 0; i < kAxes; ++i) {
+    const QStringList parts{beside(inPulses[i].rate, hello.axes[i].maxPulseRate,
+                                   QObject::tr("rate"), QObject::tr("pulses/s")),
+                            beside(inPulses[i].accel, hello.axes[i].maxPulseAccel,
+                                   QObject::tr("ramp"), QObject::tr("pulses/s²"))};
+    QStringList shown;
+    for (const QString& part : parts)
+      if (!part.isEmpty()) shown << part;
+    if (!shown.isEmpty())
+      html += QObject::tr("<br>scenario's limits (robot.limits), θ%1: %2")
+                  .arg(i + 1)
+                  .arg(shown.join(" · "));
+  }
   return html;
 }
 

@@ -7,6 +7,7 @@
 
 #include "host/host_session.h"
 #include "link/messages.h"
+#include "metrics/rate_limits.h"
 
 namespace trajlab {
 
@@ -16,8 +17,11 @@ QString stateText(ControllerState state);
 // The HELLO as rich text: timer period [µs] and rate [kHz], buffer [entries] and what it holds
 // of ticks [s], then per axis (one line for both when they are alike) the resolution
 // [pulses/rad], the largest pulse rate [pulses/s] with the joint speed it allows [rad/s], and the
-// largest ramp [pulses/s²] with the joint acceleration [rad/s²].
-QString helloText(const Hello& hello);
+// largest ramp [pulses/s²] with the joint acceleration [rad/s²]; then, where the scenario sets
+// velocity or acceleration limits (robot.limits, `scenarioLimits` in SI), those limits in the
+// controller's pulses beside its own (core/link/rate_limits_in_pulses.h), marked where the
+// scenario asks more than the controller allows.
+QString helloText(const Hello& hello, const RateLimits& scenarioLimits = {});
 
 // How a stream ended, in one or two lines: "ok: the controller ended at [a, b] pulses, as
 // planned", or the report's error, then "faults: Underrun, LinkLoss" whenever the controller

@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 
+#include "metrics/metrics.h"
 #include "plots/impulse_labels.h"
 #include "project/planning.h"
 #include "shared/image_export.h"
@@ -189,6 +190,7 @@ void PlotPanel::setPlans(std::shared_ptr<const PlanSet> plans) {
   simulatedOverlays_.clear();
   for (QCPItemLine*& c : cursor_) c = nullptr;
   limitLines_.clear();
+  rateLimitMarks_.clear();
   impulseLabels_.clear();
   impulseArrows_ = 0;
   impulseMarks_.clear();
@@ -385,6 +387,7 @@ void PlotPanel::addMarks(const PlanSet& plans) {
   }
 
   addLimits(plans, small);
+  addRateLimits(plans, small);
   addImpulses(plans, small);
   addContinuity(plans, small);
 }
@@ -460,6 +463,58 @@ void PlotPanel::addLimits(const PlanSet& plans, const QFont& small) {
   plansNote_ = overlayNote_.isEmpty() ? words : overlayNote_ + "\n" + words;
   showNote();
   styleNote_->setFont(small);
+}
+
+// The rate limits (robot.limits) of the current method in the velocity and acceleration rows: ±
+// the limit as dashed lines in the joint's colour, and a solid line where the motion first
+// exceeds it (core's LimitCheck); the jerk, which has no row, in the note.
+void PlotPanel::addRateLimits(const PlanSet& plans, const QFont& small) {
+  QStringList jerk;
+  for (const LimitCheck& check : plans.main.metrics.limitChecks) {
+    const int j = check.joint;
+    const double limitDeg = radToDeg(check.limit);
+    if (check.kind == RateKind::Jerk) {
+      if (check.exceeded())
+        jerk << tr("θ%1 jerk above %2 °/s³ first at %3 s")
+                    .arg(j + 1)
+                    .arg(limitDeg)
+                    .arg(*check.firstExceeded, 0, 'f', 4);
+      continue;
+    }
+    const Row row = check.kind == RateKind::Velocity ? Velocity : Acceleration;
+    QCPAxisRect* rect = rows_[row];
+    for (double y : {limitDeg, -limitDeg}) {
+      auto* line = new QCPItemStraightLine(plot_);
+      line->point1->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+      line->point2->setAxes(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+      line->point1->setCoords(0, y);
+      line->point2->setCoords(1, y);
+      line->setClipAxisRect(rect);
+      line->setPen(QPen(jointColor(j), 1.2, Qt::DashLine));
+      line->setLayer(kMarksLayer);
+    }
+    if (!check.exceeded()) continue;
+    const double t = *check.firstExceeded;
+    verticalLine(plot_, rect, t, QPen(jointColor(j), 2), kMarksLayer);
+    auto* label = new QCPItemText(plot_);
+    timeAndHeight(label->position, rect);
+    label->position->setCoords(t, 0.02);
+    // Right of the line in the first half of the motion, left of it in the second.
+    const auto& knots = plans.prepared.knots.time;
+    const bool late = t > 0.5 * (knots.front() + knots.back());
+    label->setPositionAlignment(Qt::AlignTop | (late ? Qt::AlignRight : Qt::AlignLeft));
+    label->setText(tr(" θ%1 > %2 ").arg(j + 1).arg(check.impulse ? tr("limit (δ)") : tr("limit")));
+    label->setFont(small);
+    label->setColor(jointColor(j));
+    label->setClipToAxisRect(true);
+    label->setClipAxisRect(rect);
+    label->setLayer(kMarksLayer);
+    rateLimitMarks_.push_back({row, j, t});
+  }
+  if (plans.main.metrics.limitChecks.empty()) return;
+  plansNote_ += " · " + tr("rate limits dashed, solid where first exceeded");
+  if (!jerk.isEmpty()) plansNote_ += " · " + jerk.join(" · ");
+  showNote();
 }
 
 // Velocity jumps as arrows in the acceleration row, for the current method and the overlaid ones

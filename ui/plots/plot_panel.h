@@ -68,6 +68,11 @@ class PlotPanel : public QWidget {
   // one per knot or merged where they would crowd: plots/impulse_labels.h).
   const std::vector<std::pair<int, double>>& limitLines() const { return limitLines_; }
   int impulseArrows() const { return impulseArrows_; }
+  // The current method's first exceedances of robot.limits marked: (row, joint, time [s]) in the
+  // velocity or acceleration row.
+  const std::vector<std::tuple<int, int, double>>& rateLimitMarks() const {
+    return rateLimitMarks_;
+  }
   const QStringList& impulseLabels() const { return impulseLabels_; }
   // The continuity marks under the acceleration row: (knot k, "C0" or "C1") for every knot the
   // current method does not pass in C2 (C0: the velocity jumps, an impulse; C1: the acceleration
@@ -89,6 +94,7 @@ class PlotPanel : public QWidget {
   void addMarksAndCursor();  // of plans_
   void addMarks(const PlanSet& plans);
   void addLimits(const PlanSet& plans, const QFont& small);
+  void addRateLimits(const PlanSet& plans, const QFont& small);
   void addImpulses(const PlanSet& plans, const QFont& small);
   void addContinuity(const PlanSet& plans, const QFont& small);
   void placeImpulseLabels();  // after each layout: the labels of impulseMarks_
@@ -108,6 +114,7 @@ class PlotPanel : public QWidget {
   std::map<std::pair<int, int>, QCPGraph*> simulated_;  // the current method's, by (row, joint)
   std::vector<QCPGraph*> simulatedOverlays_;            // the overlaid methods' tracking errors
   std::vector<std::pair<int, double>> limitLines_;
+  std::vector<std::tuple<int, int, double>> rateLimitMarks_;
   int impulseArrows_ = 0;
   double presentationScale_ = 1;
   QStringList impulseLabels_;

@@ -71,7 +71,6 @@ PlanAttempt computePlanSet(const PlanRequest& request, const CancelToken* token)
   auto table = std::make_shared<PlanTable>();
   table->scenario = set->prepared.scenario;
   table->own = request.scenario.planner.method;
-  table->limitsDeg = request.scenario.robot.jointLimitsDeg;
   table->paperExample = isPaperExample(request.scenario);
   table->outcomes = compareMethods(set->prepared, everyMethod(), token);
   for (const MethodOutcome& outcome : table->outcomes) {

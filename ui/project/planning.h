@@ -37,8 +37,7 @@ struct PlanSet {
 struct PlanTable {
   Scenario scenario;  // as planned: a deviation spec resolved (PreparedScenario::scenario)
   std::vector<MethodOutcome> outcomes;
-  Method own{};                                      // the scenario's own method
-  std::array<std::array<double, 2>, 2> limitsDeg{};  // the robot's [[lo, hi] θ1, θ2] [deg]
+  Method own{};  // the scenario's own method
   bool paperExample =
       false;  // the scenario is the paper's Fig. 6 example (robot, path, knots, timing)
 };

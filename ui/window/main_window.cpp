@@ -37,6 +37,7 @@
 #include "io/tick_file.h"
 #include "io/trajectory_file.h"
 #include "lookahead/lookahead_strip.h"
+#include "metrics/limit_fit.h"
 #include "parameters/parameter_panel.h"
 #include "plan/method_info.h"
 #include "plots/plot_panel.h"
@@ -171,6 +172,11 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(comparison_, &ComparisonTable::trackedValuesShown, planning_,
           &Planning::setTrackedTableWanted);
   connect(comparison_, &ComparisonTable::overlayChanged, this, &MainWindow::replan);
+  connect(comparison_, &ComparisonTable::timeScaleRequested, this, [this](double k) {
+    Scenario s = project_->scenario();
+    s.timing = timeScaledTiming(s.timing, k);
+    project_->edit(s, tr("Time-scale to fit ×%1").arg(k, 0, 'f', 4));
+  });
   connect(comparison_, &ComparisonTable::methodActivated, this, [this](Method m) {
     Scenario s = project_->scenario();
     s.planner.method = m;
