@@ -30,9 +30,9 @@ TEST_F(RateLimitsWindowTest, ThePlotsMarkTheFirstExceedances) {
   std::vector<std::tuple<int, int, double>> expected;
   for (const LimitCheck& c : shown().main.metrics.limitChecks)
     if (c.exceeded() && c.kind != RateKind::Jerk)
-      expected.emplace_back(c.kind == RateKind::Velocity ? PlotPanel::Velocity
-                                                         : PlotPanel::Acceleration,
-                            c.joint, *c.firstExceeded);
+      expected.emplace_back(
+          c.kind == RateKind::Velocity ? PlotPanel::Velocity : PlotPanel::Acceleration, c.joint,
+          *c.firstExceeded);
   ASSERT_FALSE(expected.empty());
   EXPECT_EQ(window->plots()->rateLimitMarks(), expected);
 }
