@@ -25,6 +25,10 @@ std::string keyPath(const MetricColumn& column, int joint) {
 TEST(MetricColumns, EveryColumnIsAtItsKeyPathInTheJsonRow) {
   Metrics m;
   m.joints[1].impulseCount = 3;
+  // Without limits checked the rate-limit columns are absent; with one, every column is there.
+  for (MetricId id : kLimitColumns)
+    EXPECT_EQ(findKeyPath(metricsJson(m), std::string(metricColumn(id).key)), nullptr);
+  m.limitChecks.push_back({1, RateKind::Acceleration, 2, 1, false, {}});
   const nlohmann::ordered_json row = metricsJson(m);
   for (const MetricColumn& column : metricColumns()) {
     const bool perJoint = column.scope == MetricScope::PerJoint;

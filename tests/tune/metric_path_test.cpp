@@ -36,7 +36,7 @@ TEST(MetricPath, KnownMetricsAreEveryNumberOfARowButTheImpulses) {
   EXPECT_EQ(known.size(), numbers);
   EXPECT_EQ(known.front(), "duration_s");
   EXPECT_EQ(known[1], "max_path_error_cm");
-  EXPECT_EQ(known.back(), "continuity_counts.C2");
+  EXPECT_EQ(known.back(), "fit_limits.cycle_time_change_s");  // where robot.limits is set
   const auto has = [&](const char* key) {
     return std::find(known.begin(), known.end(), key) != known.end();
   };
