@@ -15,6 +15,10 @@ ScaraParams RobotSpec::params() const {
   return p;
 }
 
+RateLimits RobotSpec::rateLimits() const {
+  return scaledRateLimits(rateLimitsDeg, degToRad(1));
+}
+
 Path PathSpec::build() const {
   switch (type) {
     case Type::Arc:
@@ -34,10 +38,11 @@ bool operator==(const Scenario& a, const Scenario& b) {
   const auto& pb = b.path;
   return a.name == b.name && a.robot.l1 == b.robot.l1 && a.robot.l2 == b.robot.l2 &&
          a.robot.elbow == b.robot.elbow && a.robot.jointLimitsDeg == b.robot.jointLimitsDeg &&
-         a.robot.dynamics == b.robot.dynamics && pa.type == pb.type && pa.points == pb.points &&
-         pa.center == pb.center && pa.radius == pb.radius && pa.startDeg == pb.startDeg &&
-         pa.endDeg == pb.endDeg && pa.ccw == pb.ccw && pa.smoothing == pb.smoothing &&
-         pa.start == pb.start && pa.pieces == pb.pieces && a.knots == b.knots &&
+         a.robot.rateLimitsDeg == b.robot.rateLimitsDeg && a.robot.dynamics == b.robot.dynamics &&
+         pa.type == pb.type && pa.points == pb.points && pa.center == pb.center &&
+         pa.radius == pb.radius && pa.startDeg == pb.startDeg && pa.endDeg == pb.endDeg &&
+         pa.ccw == pb.ccw && pa.smoothing == pb.smoothing && pa.start == pb.start &&
+         pa.pieces == pb.pieces && a.knots == b.knots &&
          a.timing.mode == b.timing.mode && a.timing.speed == b.timing.speed &&
          a.timing.duration == b.timing.duration && a.timing.segmentTime == b.timing.segmentTime &&
          a.timing.times == b.timing.times && a.planner.method == b.planner.method &&
