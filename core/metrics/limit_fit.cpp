@@ -53,6 +53,9 @@ TimingSpec timeScaledTiming(const TimingSpec& timing, double k) {
     case TimingSpec::Mode::Equal:
       scaled.segmentTime = timing.segmentTime * k;
       break;
+    case TimingSpec::Mode::Taught:
+      for (double& t : scaled.times) t *= k;
+      break;
   }
   return scaled;
 }

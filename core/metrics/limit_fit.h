@@ -26,7 +26,8 @@ struct LimitFit {
 LimitFit fitLimits(const Metrics& m);
 
 // The timing that times the motion k times slower: speed / k (Speed mode), duration · k
-// (Duration), segment time · k (Equal); the other modes' keys as they are.
+// (Duration), segment time · k (Equal), every taught time · k (Taught); the other modes' keys as
+// they are.
 TimingSpec timeScaledTiming(const TimingSpec& timing, double k);
 
 }  // namespace trajlab

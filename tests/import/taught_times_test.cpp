@@ -2,6 +2,7 @@
 
 #include "knots/knot_set.h"
 #include "knots/knot_stream.h"
+#include "metrics/limit_fit.h"
 #include "path/path.h"
 #include "robot/scara.h"
 #include "scenario/scenario.h"
@@ -47,6 +48,20 @@ TEST(TaughtTimes, EachBadTimeIsNamedWithItsIndexValueAndRule) {
   EXPECT_EQ(checkScenario(s).at(0),
             "timing.mode = \"taught\" times the path's vertices: it needs knots.mode = "
             "\"vertices\", not \"segments\"");
+}
+
+// Time-scale to fit on a taught trajectory: every taught time k times later, so every knot's time
+// from the first is k times longer (what slows the motion k times).
+TEST(TaughtTimes, TimeScalingATaughtTrajectoryScalesEveryKnotTime) {
+  const Scenario s = taught();
+  Scenario slower = s;
+  slower.timing = timeScaledTiming(s.timing, 1.5);
+  const Scara robot(s.robot.params());
+  const KnotSet knots = buildKnots(s.path.build(), s.knots, s.timing, robot);
+  const KnotSet scaled = buildKnots(slower.path.build(), slower.knots, slower.timing, robot);
+  ASSERT_EQ(scaled.time.size(), knots.time.size());
+  for (size_t k = 0; k < knots.time.size(); ++k)
+    EXPECT_NEAR(scaled.time[k], 1.5 * knots.time[k], 1e-15) << k;
 }
 
 }  // namespace
