@@ -36,14 +36,7 @@ TEST_F(ImportTest, FileImportReplacesThePathByTheGcodePartUndoably) {
 }
 
 TEST_F(ImportTest, DroppingAGcodeFileImportsIt) {
-  QMimeData mime;
-  mime.setUrls({QUrl::fromLocalFile(slotFile())});
-  QDragEnterEvent enter(QPoint(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window.get(), &enter);
-  EXPECT_TRUE(enter.isAccepted());
-  QDropEvent drop(QPointF(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window.get(), &drop);
-  settle();
+  EXPECT_TRUE(dropFile(slotFile()));
   EXPECT_TRUE(dialogs->errors.empty()) << dialogs->errors.front().toStdString();
   EXPECT_EQ(project()->scenario().path.type, PathSpec::Type::Compound);
   EXPECT_TRUE(project()->fileName().isEmpty());  // imported, not opened

@@ -2,7 +2,10 @@
 
 #include <qcustomplot.h>
 
+#include <QDropEvent>
+#include <QMimeData>
 #include <QScrollArea>
+#include <QUrl>
 
 #include "pipeline/plan_result.h"
 #include "pipeline/prepared_scenario.h"
@@ -88,6 +91,18 @@ void WindowTest::SetUp() {
 void WindowTest::settle() {
   window->planning()->waitForIdle();
   QApplication::processEvents();
+}
+
+bool WindowTest::dropFile(const QString& file) {
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(file)});
+  QDragEnterEvent enter(QPoint(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &enter);
+  if (!enter.isAccepted()) return false;
+  QDropEvent drop(QPointF(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window.get(), &drop);
+  settle();
+  return drop.isAccepted();
 }
 
 void WindowTest::drawLine(const Vec2& a, const Vec2& b) {

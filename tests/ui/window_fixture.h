@@ -85,6 +85,9 @@ class WindowTest : public ::testing::Test {
   void drawLine(const Vec2& a, const Vec2& b);
   void setSpin(NumberField* field, double v);
   void pickMethod(Method m);
+  // Drags `file` onto the window and drops it, as a file manager does, and lets it plan; whether
+  // the window took the drag and the drop.
+  bool dropFile(const QString& file);
   // Every curve of the current method equals the core's samples of the same scenario, in display
   // units.
   void expectPlotsMatchCore();

@@ -223,16 +223,8 @@ TEST_F(WindowTest, DroppingAFileOpensIt) {
   ASSERT_TRUE(window->saveTo(file));
   project()->reset(paperExample());
 
-  QMimeData mime;
-  mime.setUrls({QUrl::fromLocalFile(file)});
-  QDragEnterEvent enter(QPoint(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window.get(), &enter);
-  EXPECT_TRUE(enter.isAccepted());
-  QDropEvent drop(QPointF(200, 200), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(window.get(), &drop);
-  settle();
+  EXPECT_TRUE(dropFile(file));
   EXPECT_TRUE(dialogs->errors.empty()) << dialogs->errors.front().toStdString();
-  EXPECT_TRUE(drop.isAccepted());
   EXPECT_EQ(project()->fileName(), QFileInfo(file).absoluteFilePath());
   EXPECT_EQ(project()->scenario().knots.segments, 6);
   EXPECT_EQ(shown().prepared.knots.segments(), 6);

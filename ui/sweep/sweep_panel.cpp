@@ -144,66 +144,54 @@ SweepPanel::SweepPanel(Project* project, QWidget* parent)
 
 // --- Forms ---
 
-QWidget* SweepPanel::buildSweepForm() {
-  auto* box = new QGroupBox(tr("Sweep"), this);
-  auto* form = new QFormLayout(box);
-  key_ = new QComboBox(box);
-  key_->setEditable(true);
-  key_->setInsertPolicy(QComboBox::NoInsert);
-  for (const CommonKey& k : kCommonKeys) key_->addItem(k.key);
-  key_->setToolTip(
-      tr("The scenario key varied, as --set writes it (any numeric key may be typed: "
-         "robot.joint_limits_deg.1.0). Values in the file's units (m, s, rad)."));
-  from_ = valueBox(box);
-  to_ = valueBox(box);
-  steps_ = new QSpinBox(box);
-  steps_->setRange(2, limits::kMaxSweepSteps);
-  steps_->setValue(11);
+QWidget* SweepPanel::buildKeyRange(QWidget* box, const QString& initialKey, QComboBox*& key,
+                                   QDoubleSpinBox*& from, QDoubleSpinBox*& to, QSpinBox*& steps) {
+  // The key (one of the common ones, or any typed), then "from … to … steps …" in one row.
+  key = new QComboBox(box);
+  key->setEditable(true);
+  key->setInsertPolicy(QComboBox::NoInsert);
+  for (const CommonKey& k : kCommonKeys) key->addItem(k.key);
+  key->setCurrentText(initialKey);
+  from = valueBox(box);
+  to = valueBox(box);
+  steps = new QSpinBox(box);
+  steps->setRange(2, limits::kMaxSweepSteps);
+  steps->setValue(11);
   auto* range = new QWidget(box);
   auto* row = new QHBoxLayout(range);
   row->setContentsMargins(0, 0, 0, 0);
-  row->addWidget(from_, 1);
+  row->addWidget(from, 1);
   row->addWidget(new QLabel(tr("to"), range));
-  row->addWidget(to_, 1);
+  row->addWidget(to, 1);
   row->addWidget(new QLabel(tr("steps"), range));
-  row->addWidget(steps_);
-  connect(key_, &QComboBox::textActivated, this,
-          [this](const QString& key) { keyChosen(key, from_, to_); });
-  connect(key_, &QComboBox::currentTextChanged, this,
-          [this](const QString& key) { showKeyKind(key, from_, to_); });
-  keyChosen(key_->currentText(), from_, to_);
-  showKeyKind(key_->currentText(), from_, to_);
+  row->addWidget(steps);
+  // A key chosen from the list takes its usual range; any key shows whether it is an integer.
+  QDoubleSpinBox* const fromBox = from;
+  QDoubleSpinBox* const toBox = to;
+  connect(key, &QComboBox::textActivated, this,
+          [this, fromBox, toBox](const QString& k) { keyChosen(k, fromBox, toBox); });
+  connect(key, &QComboBox::currentTextChanged, this,
+          [this, fromBox, toBox](const QString& k) { showKeyKind(k, fromBox, toBox); });
+  keyChosen(key->currentText(), from, to);
+  showKeyKind(key->currentText(), from, to);
+  return range;
+}
+
+QWidget* SweepPanel::buildSweepForm() {
+  auto* box = new QGroupBox(tr("Sweep"), this);
+  auto* form = new QFormLayout(box);
+  QWidget* range = buildKeyRange(box, kCommonKeys[0].key, key_, from_, to_, steps_);
+  key_->setToolTip(
+      tr("The scenario key varied, as --set writes it (any numeric key may be typed: "
+         "robot.joint_limits_deg.1.0). Values in the file's units (m, s, rad)."));
 
   // The second parameter (off by default): its key and range, and the method the map shows.
   useSecond_ = new QCheckBox(tr("and a second"), box);
   useSecond_->setToolTip(
       tr("Sweep a second parameter along every value of the first: the plot "
          "becomes a heat map of one method's metric over both"));
-  key2_ = new QComboBox(box);
-  key2_->setEditable(true);
-  key2_->setInsertPolicy(QComboBox::NoInsert);
-  for (const CommonKey& k : kCommonKeys) key2_->addItem(k.key);
-  key2_->setCurrentText("knots.segments");
+  QWidget* range2 = buildKeyRange(box, "knots.segments", key2_, from2_, to2_, steps2_);
   key2_->setToolTip(tr("The second key varied (another than the first)"));
-  from2_ = valueBox(box);
-  to2_ = valueBox(box);
-  steps2_ = new QSpinBox(box);
-  steps2_->setRange(2, limits::kMaxSweepSteps);
-  steps2_->setValue(11);
-  auto* range2 = new QWidget(box);
-  auto* row2 = new QHBoxLayout(range2);
-  row2->setContentsMargins(0, 0, 0, 0);
-  row2->addWidget(from2_, 1);
-  row2->addWidget(new QLabel(tr("to"), range2));
-  row2->addWidget(to2_, 1);
-  row2->addWidget(new QLabel(tr("steps"), range2));
-  row2->addWidget(steps2_);
-  connect(key2_, &QComboBox::textActivated, this,
-          [this](const QString& key) { keyChosen(key, from2_, to2_); });
-  connect(key2_, &QComboBox::currentTextChanged, this,
-          [this](const QString& key) { showKeyKind(key, from2_, to2_); });
-  keyChosen(key2_->currentText(), from2_, to2_);
-  showKeyKind(key2_->currentText(), from2_, to2_);
   mapMethod_ = new QComboBox(box);
   for (const MethodInfo& info : allMethods())
     mapMethod_->addItem(methodName(info.method), static_cast<int>(info.method));

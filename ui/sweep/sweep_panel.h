@@ -72,6 +72,10 @@ class SweepPanel : public QWidget {
 
  private:
   QWidget* buildSweepForm();
+  // A swept key's controls in `box`: the key (starting at `initialKey`), and the returned row of
+  // its from, to and steps, each following the key chosen.
+  QWidget* buildKeyRange(QWidget* box, const QString& initialKey, QComboBox*& key,
+                         QDoubleSpinBox*& from, QDoubleSpinBox*& to, QSpinBox*& steps);
   QWidget* buildOptimizeForm();
   void runSweep();
   void runOptimize();
