@@ -87,7 +87,7 @@ TEST(ImportFormats, TheListNamesEveryFormatInItsMessage) {
     importFormatNamed("hpgl");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--format \"hpgl\": the formats are gcode, svg, dxf, csv");
+    EXPECT_STREQ(e.what(), "--format hpgl: the formats are gcode, svg, dxf, csv");
   }
 }
 

@@ -3,16 +3,20 @@
 // never changed by a sweep. Screenshots go to $TRAJLAB_SCREENSHOT_DIR when it is set.
 
 #include <qcustomplot.h>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <algorithm>
 #include <cmath>
 
 #include "plan/method.h"
 #include "screenshot.h"
 #include "shared/method_text.h"
+#include "sweep/sweep_heat_map.h"
 #include "sweep/sweep_job.h"
 #include "sweep/sweep_panel.h"
 #include "sweep/sweep_plot.h"
@@ -111,6 +115,41 @@ TEST_F(SweepTest, AFiveStepSweepOfSForTwoMethodsPlotsCoresRows) {
   ASSERT_TRUE(window->raiseDock("sweep"));
   saveScreenshot(window.get(), "sweep-window.png");
   saveScreenshot(panel(), "sweep-dock.png");
+}
+
+// The second key: ticked, a sweep of s against n draws the chosen method's heat map of core's
+// grid, its minimum the grid's; unticked, the form is as before.
+TEST_F(SweepTest, ASecondKeyDrawsTheHeatMapOfCoresGrid) {
+  setUpSweep("knots.s", 1, 3, 3, {Method::Cubic, Method::Lspb}, "max_path_error_cm");
+  panel()->secondBox()->setChecked(true);
+  panel()->key2Box()->setCurrentText("knots.segments");
+  panel()->from2Box()->setValue(4);
+  panel()->to2Box()->setValue(8);
+  panel()->steps2Box()->setValue(3);
+  panel()->mapMethodBox()->setCurrentIndex(
+      panel()->mapMethodBox()->findData(static_cast<int>(Method::Lspb)));
+  const Scenario before = project()->scenario();
+  QTest::mouseClick(panel()->runButton(), Qt::LeftButton);
+  waitForSweep();
+
+  SweepSpec spec{"knots.s", 1, 3, 3, panel()->checkedMethods()};
+  spec.second = SweepAxis{"knots.segments", 4, 8, 3};
+  const SweepResult expected = sweep(before, project()->displayName().toStdString(), spec);
+  ASSERT_EQ(panel()->heatMap()->panels().size(), 1u);
+  const auto& shown = panel()->heatMap()->panels()[0];
+  EXPECT_EQ(shown.method, Method::Lspb);
+  const size_t m =
+      std::find(spec.methods.begin(), spec.methods.end(), Method::Lspb) - spec.methods.begin();
+  const auto minimum = sweepMinimum(expected, m, "max_path_error_cm");
+  ASSERT_TRUE(minimum && shown.minimum);
+  EXPECT_EQ(shown.minimum->i, minimum->i);
+  EXPECT_EQ(shown.minimum->j, minimum->j);
+  EXPECT_DOUBLE_EQ(shown.minimum->value, minimum->value);
+  EXPECT_EQ(panel()->heatMap()->scaleLabel(), "max_path_error_cm [cm]");
+  EXPECT_TRUE(project()->scenario() == before);
+
+  ASSERT_TRUE(window->raiseDock("sweep"));
+  saveScreenshot(window.get(), "sweep-heat-map-window.png");
 }
 
 TEST_F(SweepTest, AMethodThatCannotRunIsAGapAndListed) {
