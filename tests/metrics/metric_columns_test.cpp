@@ -37,8 +37,9 @@ TEST(MetricColumns, EveryColumnIsAtItsKeyPathInTheJsonRow) {
       const nlohmann::ordered_json* value = findKeyPath(row, keyPath(column, j));
       ASSERT_NE(value, nullptr) << keyPath(column, j);
       EXPECT_EQ(value->is_array(), column.kind == MetricKind::List) << column.key;
-      if (column.kind != MetricKind::List)
+      if (column.kind != MetricKind::List) {
         EXPECT_EQ(value->get<double>(), columnValue(column, m, j)) << column.key;
+      }
     }
   }
 }

@@ -153,7 +153,9 @@ TEST(RateLimits, AccelerationAndJerkLimitsCountImpulsesAndJumpsFirst) {
           earlier(velocityJump, firstAboveByScan(t, j, 2, acc.limit * (1 + kLimitTolerance)));
       EXPECT_EQ(acc.impulse, velocityJump.has_value()) << id << " θ" << j + 1;
       ASSERT_EQ(acc.exceeded(), expectedAcc.has_value()) << id << " θ" << j + 1;
-      if (expectedAcc) EXPECT_NEAR(*acc.firstExceeded, *expectedAcc, 1e-9) << id;
+      if (expectedAcc) {
+        EXPECT_NEAR(*acc.firstExceeded, *expectedAcc, 1e-9) << id;
+      }
       impulses += acc.impulse;
       finite += acc.exceeded() && !acc.impulse;
       within += !acc.exceeded();
@@ -164,7 +166,9 @@ TEST(RateLimits, AccelerationAndJerkLimitsCountImpulsesAndJumpsFirst) {
           earlier(jump, firstAboveByScan(t, j, 3, jerk.limit * (1 + kLimitTolerance)));
       EXPECT_EQ(jerk.impulse, jump.has_value()) << id << " θ" << j + 1;
       ASSERT_EQ(jerk.exceeded(), expectedJerk.has_value()) << id << " θ" << j + 1;
-      if (expectedJerk) EXPECT_NEAR(*jerk.firstExceeded, *expectedJerk, 1e-9) << id;
+      if (expectedJerk) {
+        EXPECT_NEAR(*jerk.firstExceeded, *expectedJerk, 1e-9) << id;
+      }
     }
   }
   EXPECT_GT(impulses, 0);
@@ -186,8 +190,11 @@ TEST(RateLimits, LimitsAboveEveryMethodsLargestValueFlagNone) {
   for (const MethodOutcome& o : storedOutcomes(s)) {
     if (!o.result) continue;
     const Metrics& m = o.result->metrics;
-    for (const LimitCheck& c : m.limitChecks)
-      if (!c.impulse) EXPECT_FALSE(c.exceeded()) << methodInfo(o.method).id;
+    for (const LimitCheck& c : m.limitChecks) {
+      if (!c.impulse) {
+        EXPECT_FALSE(c.exceeded()) << methodInfo(o.method).id;
+      }
+    }
     // Only velocity jumps exceed the acceleration limit.
     const bool jumps = m.joints[0].impulseCount + m.joints[1].impulseCount > 0;
     EXPECT_EQ(limitsExceededCount(m) > 0, jumps) << methodInfo(o.method).id;
