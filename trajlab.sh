@@ -118,7 +118,12 @@ fuzz() {
   # The executions and the time: libFuzzer's last line ("Done 1234567 runs in 181 second(s)").
   grep -E '^Done [0-9]+ runs|^stat::(number_of_executed_units|average_exec_per_sec)' "$log" |
     sed "s/^/trajlab.sh: fuzz $target: /" >&2 || true
-  [ "$status" -eq 0 ] || say "fuzz $target: a finding (exit status $status): see $artifacts"
+  # libFuzzer ends with 72 when interrupted (Ctrl+C, SIGINT): no finding.
+  case "$status" in
+    0) ;;
+    72) say "fuzz $target: interrupted, no finding" ;;
+    *) say "fuzz $target: a finding (exit status $status): see $artifacts" ;;
+  esac
   return "$status"
 }
 
