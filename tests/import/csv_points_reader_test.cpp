@@ -7,17 +7,13 @@
 #include "import/scenario_from_drawing.h"
 #include "pipeline/plan_result.h"
 #include "pipeline/prepared_scenario.h"
+#include "support/error_of.h"
 
 namespace trajlab {
 namespace {
 
 std::string refusal(const std::string& text) {
-  try {
-    parseCsvPoints(text, "p.csv", {});
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return errorOf([&] { parseCsvPoints(text, "p.csv", {}); });
 }
 
 TEST(CsvPointsReader, AHeaderNamesTheUnitsAndTheTimes) {

@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/resource_dir.h"
+#include "support/error_of.h"
 #include "support/test_folder.h"
 
 namespace trajlab {
@@ -18,12 +19,7 @@ constexpr double kInch = 0.0254;
 
 // The message parseGcode throws for `text` ("" when it reads).
 std::string refusal(const std::string& text) {
-  try {
-    parseGcode(text, "f.ngc", {});
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
+  return errorOf([&] { parseGcode(text, "f.ngc", {}); });
 }
 
 SubPath only(const Drawing& drawing) {
