@@ -8,6 +8,7 @@
 #include "common/file_io.h"
 #include "common/message_text.h"
 #include "import/import_text.h"
+#include "import/piece_budget.h"
 
 namespace trajlab {
 
@@ -57,6 +58,7 @@ Drawing parseCsvPoints(const std::string& text, const std::string& file,
   std::vector<Vec2> points;
   std::string_view rest = text;
   std::size_t lineNumber = 0;
+  PieceBudget budget(file);
   while (!rest.empty()) {
     const std::size_t newline = rest.find('\n');
     std::string_view row = rest.substr(0, newline);
@@ -93,7 +95,7 @@ Drawing parseCsvPoints(const std::string& text, const std::string& file,
     if (!points.empty() && p == points.back())
       throw Error(where + ": (" + fmt(raw.x()) + ", " + fmt(raw.y()) +
                   ") repeats the point before it: each step must have length");
-    if (!points.empty()) checkPieceCount(points.size() - 1, where);
+    if (!points.empty()) budget.take(1, "line " + std::to_string(lineNumber));
     points.push_back(p);
     if (columns == 3) {
       const double t = finiteNumber(cells[2], where, "t") * tUnit;

@@ -9,6 +9,7 @@
 #include "common/file_io.h"
 #include "common/message_text.h"
 #include "import/import_text.h"
+#include "import/piece_budget.h"
 
 namespace trajlab {
 
@@ -35,7 +36,7 @@ std::string codeText(char letter, double value) {
 class GcodeParser {
  public:
   GcodeParser(const std::string& file, const ImportOptions& options)
-      : file_(file), options_(options) {}
+      : file_(file), options_(options), budget_(file) {}
 
   Drawing parse(std::string_view text) {
     std::size_t lineNumber = 0;
@@ -44,6 +45,7 @@ class GcodeParser {
       std::string_view line = text.substr(0, newline);
       text = newline == std::string_view::npos ? std::string_view{} : text.substr(newline + 1);
       where_ = fileLine(file_, ++lineNumber);
+      line_ = "line " + std::to_string(lineNumber);
       execute(words(line));
     }
     if (drawing_.paths.empty())
@@ -234,7 +236,7 @@ class GcodeParser {
 
   // A piece of the current sub-path, which it starts after a rapid or at the first cut.
   void add(const PathPiece& piece) {
-    checkPieceCount(pieces_++, where_);
+    budget_.take(1, line_);
     if (!cutting_) {
       SubPath path;
       path.start = metres(position_, "the start");
@@ -253,6 +255,7 @@ class GcodeParser {
   const std::string& file_;
   const ImportOptions& options_;
   std::string where_;
+  std::string line_;  // "line 12", as the piece budget names it
   Drawing drawing_;
   double unit_ = kMetresPerMillimetre;  // metres per file unit (G20/G21)
   bool incremental_ = false;            // G91
@@ -260,7 +263,7 @@ class GcodeParser {
   Vec2 position_ = Vec2::Zero();        // in file units
   bool cutting_ = false;                // a sub-path is open
   bool ended_ = false;                  // M2/M30 read
-  std::size_t pieces_ = 0;              // in the whole drawing
+  PieceBudget budget_;                  // pieces in the whole drawing
 };
 
 }  // namespace

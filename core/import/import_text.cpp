@@ -35,10 +35,4 @@ Vec2 fileToMetres(const Vec2& p, const Vec2& scale, const Vec2& origin, const st
   return m;
 }
 
-void checkPieceCount(std::size_t count, const std::string& where) {
-  if (count >= static_cast<std::size_t>(limits::kMaxPathPoints))
-    throw Error(where + ": more than " + std::to_string(limits::kMaxPathPoints) +
-                " pieces, the most a drawing may hold");
-}
-
 }  // namespace trajlab

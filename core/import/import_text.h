@@ -1,7 +1,7 @@
 #pragma once
 // What every drawing reader shares: a number read from the file's text (finite, or refused with
-// where, the text and the rule), a file point turned into metres within the coordinate bound, and
-// the bound on how many pieces a file may hold.
+// where, the text and the rule) and a file point turned into metres within the coordinate bound
+// (the bound on how many pieces a file may hold: import/piece_budget.h).
 
 #include <string>
 #include <string_view>
@@ -22,9 +22,5 @@ double finiteNumber(std::string_view text, const std::string& where, const std::
 // y) in the file is (X, Y) m, beyond the ±1000 m TrajLab takes" beyond limits::kMaxCoordinate.
 Vec2 fileToMetres(const Vec2& p, const Vec2& scale, const Vec2& origin, const std::string& where,
                   const std::string& name);
-
-// Throws Error "WHERE: more than 100000 pieces, the most a drawing may hold" once `count` pieces
-// exceed limits::kMaxPathPoints (a reader calls it before adding each piece).
-void checkPieceCount(std::size_t count, const std::string& where);
 
 }  // namespace trajlab

@@ -102,7 +102,10 @@ TEST(GcodeReader, EachMalformedInputIsRefusedWithItsLineValueAndRule) {
 TEST(GcodeReader, TooManyPiecesAreRefusedAtTheFirstBeyondTheLimit) {
   std::string text;
   for (int i = 1; i <= 100001; ++i) text += "G1 X" + std::to_string(i % 2) + "\n";
-  EXPECT_EQ(refusal(text), "f.ngc:100001: more than 100000 pieces, the most a drawing may hold");
+  EXPECT_EQ(
+      refusal(text),
+      "f.ngc: line 100001: the drawing needs more than 100000 pieces (lines and arcs, with the "
+      "lines curves are flattened into); TrajLab reads at most 100000");
 }
 
 TEST(GcodeReader, AMissingFileAndAFolderAreRefused) {
